@@ -1,0 +1,122 @@
+// `ksobi bench sim`: agent cycles per second of the embedded world against bare mj_step
+// loops on the same generated model, for one robot + ball and for 22 robots.
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "ksobi/sim/mujoco/mujoco_world.h"
+#include "verbs.h"
+
+namespace ksobi::app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Rates {
+  double world = 0;  ///< agent cycles per second of MujocoWorld
+  double bare = 0;   ///< the same physics by plain mj_step calls
+};
+
+// every robot stands in place, its joints held by the UT-style P controller; the bare loop
+// then replays the motor controls and applied forces the world produced, from the same
+// start state, so both integrate the same motion and only our bookkeeping differs
+Rates Measure(const std::shared_ptr<const sim::WorldModel>& model, int cycles) {
+  sim::MujocoWorld w(model, 1);
+  const int n = w.num_robots();
+  for (int r = 0; r < n; ++r) {
+    w.SetJointAngles(r, model->description(r).StandingPose());
+    w.PlaceRobot(r, -13.0 + 1.2 * (r % 11), -6.0 + 1.2 * (r / 11), 0);
+  }
+  auto control = [&] {
+    for (int r = 0; r < n; ++r) {
+      const auto pose = model->description(r).StandingPose();
+      const auto& p = w.perception(r);
+      for (int j = 0; j < w.num_joints(r); ++j) w.SetJointVelocity(r, j, 0.15 * (pose[j] - p.joint_deg[j]));
+    }
+  };
+  for (int i = 0; i < 50; ++i) {  // settle
+    control();
+    w.Step();
+  }
+  const mjModel* m = model->mj();
+  mjData* start = mj_copyData(nullptr, m, w.raw_data());
+  std::vector<mjtNum> ctrl(static_cast<size_t>(cycles) * m->nu), xfrc(static_cast<size_t>(cycles) * 6 * m->nbody);
+  Rates rates;
+  double busy = 0;
+  for (int i = 0; i < cycles; ++i) {
+    const auto t0 = Clock::now();
+    control();
+    w.Step();
+    busy += std::chrono::duration<double>(Clock::now() - t0).count();
+    std::copy_n(w.raw_data()->ctrl, m->nu, ctrl.begin() + static_cast<long>(i) * m->nu);
+    std::copy_n(w.raw_data()->xfrc_applied, 6 * m->nbody, xfrc.begin() + static_cast<long>(i) * 6 * m->nbody);
+  }
+  rates.world = cycles / busy;
+  if (w.fault().active) std::fprintf(stderr, "warning: world fault during bench: %s\n", w.fault().what.c_str());
+  const int sub = model->substeps();
+  const auto t0 = Clock::now();
+  for (int i = 0; i < cycles; ++i) {
+    std::copy_n(ctrl.begin() + static_cast<long>(i) * m->nu, m->nu, start->ctrl);
+    std::copy_n(xfrc.begin() + static_cast<long>(i) * 6 * m->nbody, 6 * m->nbody, start->xfrc_applied);
+    for (int s = 0; s < sub; ++s) mj_step(m, start);
+  }
+  rates.bare = cycles / std::chrono::duration<double>(Clock::now() - t0).count();
+  mj_deleteData(start);
+  return rates;
+}
+
+}  // namespace
+
+void RegisterBenchSim(CLI::App& bench) {
+  struct Opts {
+    int cycles = 5000;
+    int cycles22 = 500;
+    int type = 0;
+    bool json = false;
+  };
+  auto opts = std::make_shared<Opts>();
+  CLI::App* cmd = bench.add_subcommand("sim", "agent cycles per second: our world vs bare mj_step (one core)");
+  cmd->add_option("--cycles", opts->cycles, "cycles for the one-robot scenes")->check(CLI::PositiveNumber);
+  cmd->add_option("--cycles22", opts->cycles22, "cycles for the 22-robot scene")->check(CLI::PositiveNumber);
+  cmd->add_option("--type", opts->type, "NAO type 0..4")->check(CLI::Range(0, 4));
+  cmd->add_flag("--json", opts->json, "print one JSON object");
+  cmd->callback([opts] {
+    const auto model1 = sim::WorldModel::Create(sim::MakeScene(1, opts->type));
+    const auto model22 = sim::WorldModel::Create(sim::MakeScene(22, opts->type));
+    if (!opts->json) std::printf("ksobi bench sim: %d cycles (one robot + ball), %d cycles (22 robots), one core\n", opts->cycles, opts->cycles22);
+    const Rates one = Measure(model1, opts->cycles);
+    const Rates many = Measure(model22, opts->cycles22);
+    const double world = one.world, bare = one.bare, world22 = many.world, bare22 = many.bare;
+    const double overhead = bare / world - 1.0;
+    nlohmann::json j = {
+        {"world_cycles_per_s", world},
+        {"bare_cycles_per_s", bare},
+        {"overhead_fraction", overhead},
+        {"real_time_factor", world * 0.02},
+        {"world22_cycles_per_s", world22},
+        {"bare22_cycles_per_s", bare22},
+        {"substeps_per_cycle", model1->substeps()},
+        {"timestep_s", model1->scene().physics.timestep},
+        {"robot_type", opts->type},
+        {"mujoco_version", mj_versionString()},
+    };
+    if (opts->json) {
+      std::printf("%s\n", j.dump().c_str());
+      return;
+    }
+    std::printf("  one robot + ball : world %8.0f cycles/s (%.0fx real time), bare mj_step %8.0f cycles/s, overhead %+.1f %%\n",
+                world, world * 0.02, bare, 100 * overhead);
+    std::printf("  22 robots + ball : world %8.0f cycles/s (%.1fx real time), bare mj_step %8.0f cycles/s\n", world22,
+                world22 * 0.02, bare22);
+    std::printf("  (%d MuJoCo sub-steps of %.4f s per 0.02 s cycle; MuJoCo %s)\n", model1->substeps(),
+                model1->scene().physics.timestep, mj_versionString());
+  });
+}
+
+}  // namespace ksobi::app

@@ -1,0 +1,25 @@
+// ksobi: keyframe sampling, optimization and behaviour integration for RoboCup 3D.
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "verbs.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"ksobi: learn RoboCup 3D skills by keyframe sampling, optimization and behaviour integration"};
+  app.set_version_flag("--version", KSOBI_VERSION);
+  app.require_subcommand(1);
+  CLI::App* bench = app.add_subcommand("bench", "benchmarks (speed figures)");
+  bench->require_subcommand(1);
+  ksobi::app::RegisterBenchSim(*bench);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ksobi: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,10 @@
+#pragma once
+// each verb registers its CLI11 subcommand
+
+#include <CLI/CLI.hpp>
+
+namespace ksobi::app {
+
+void RegisterBenchSim(CLI::App& bench);
+
+}  // namespace ksobi::app

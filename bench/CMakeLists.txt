@@ -1,0 +1,3 @@
+# Google Benchmark programs (speed is measured here and by `ksobi bench`, never in tests)
+add_executable(ksobi_bench_world world_bench.cc)
+target_link_libraries(ksobi_bench_world PRIVATE ksobi_sim_mujoco benchmark::benchmark benchmark::benchmark_main)

@@ -1,0 +1,9 @@
+add_library(ksobi_common
+  error.cc
+  rng.cc
+)
+target_include_directories(ksobi_common PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(ksobi_common PUBLIC Eigen3::Eigen)
+target_compile_definitions(ksobi_common PUBLIC KSOBI_VERSION="${PROJECT_VERSION}")
+
+ksobi_add_test(ksobi_common_test SOURCES test/rng_test.cc LIBS ksobi_common)

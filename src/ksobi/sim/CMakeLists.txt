@@ -1,0 +1,17 @@
+add_library(ksobi_sim
+  perception.cc
+  play_mode.cc
+  referee.cc
+)
+target_link_libraries(ksobi_sim PUBLIC ksobi_robot)
+
+add_library(ksobi_sim_mujoco
+  mujoco/mjcf_builder.cc
+  mujoco/mujoco_world.cc
+)
+target_link_libraries(ksobi_sim_mujoco PUBLIC ksobi_sim PRIVATE ksobi::mujoco)
+
+ksobi_add_test(ksobi_sim_test SOURCES test/referee_test.cc LIBS ksobi_sim)
+ksobi_add_test(ksobi_sim_mujoco_test
+  SOURCES mujoco/test/mujoco_world_test.cc mujoco/test/calibration_test.cc
+  LIBS ksobi_sim_mujoco ksobi::mujoco)

@@ -1,0 +1,474 @@
+#include "ksobi/sim/mujoco/mujoco_world.h"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <mutex>
+
+#include "ksobi/common/check.h"
+#include "ksobi/common/error.h"
+#include "ksobi/sim/field.h"
+#include "ksobi/sim/mujoco/mjcf_builder.h"
+
+namespace ksobi::sim {
+
+namespace {
+
+// mujoco's warnings are counted in mjData and turned into world faults; keep stderr quiet
+void QuietWarning(const char*) {}
+
+std::once_flag g_warning_once;
+
+mjModel* Compile(const std::string& xml) {
+  std::call_once(g_warning_once, [] { mju_user_warning = QuietWarning; });
+  mjVFS vfs;
+  mj_defaultVFS(&vfs);
+  const char* name = "ksobi_scene.xml";
+  if (mj_makeEmptyFileVFS(&vfs, name, static_cast<int>(xml.size())) != 0) {
+    throw InputError("scene", 0, "cannot create the in-memory model file");
+  }
+  const int idx = mj_findFileVFS(&vfs, name);
+  std::memcpy(vfs.filedata[idx], xml.data(), xml.size());
+  char err[1000] = "";
+  mjModel* m = mj_loadXML(name, &vfs, err, sizeof err);
+  mj_deleteVFS(&vfs);
+  if (!m) throw InputError("generated MJCF", 0, std::string("MuJoCo refused the model: ") + err);
+  return m;
+}
+
+int Id(const mjModel* m, mjtObj type, const std::string& name) {
+  const int id = mj_name2id(m, type, name.c_str());
+  KSOBI_CHECK(id >= 0);
+  return id;
+}
+
+}  // namespace
+
+std::string SceneConfig::Validate() const {
+  if (robots.size() > 22) return "at most 22 robots in one world";
+  for (const auto& r : robots) {
+    if (r.type < 0 || r.type >= robot::kNumTypes) return "robot type must be 0..4";
+    if (r.unum < 1 || r.unum > 11) return "uniform number must be 1..11";
+    if (r.team == Team::kNone) return "every robot needs a team";
+  }
+  const double ratio = kCycle / physics.timestep;
+  if (!(physics.timestep > 0) || std::abs(ratio - std::round(ratio)) > 1e-9) {
+    return "physics.timestep must divide the 0.02 s cycle";
+  }
+  if (!(physics.motor_kv > 0)) return "physics.motor_kv must be > 0";
+  if (!(physics.motor_max_torque > 0)) return "physics.motor_max_torque must be > 0";
+  if (physics.robot_solref_timeconst < 2 * physics.timestep ||
+      physics.ball_solref_timeconst < 2 * physics.timestep) {
+    return "contact time constants must be at least twice the timestep";
+  }
+  return "";
+}
+
+SceneConfig MakeScene(int num_robots, int type) {
+  SceneConfig s;
+  s.robots.clear();
+  const int left = (num_robots + 1) / 2;
+  for (int i = 0; i < num_robots; ++i) {
+    const bool l = i < left;
+    s.robots.push_back({type, l ? Team::kLeft : Team::kRight, l ? i + 1 : i - left + 1});
+  }
+  return s;
+}
+
+std::shared_ptr<const WorldModel> WorldModel::Create(const SceneConfig& scene) {
+  if (const std::string e = scene.Validate(); !e.empty()) throw InputError("scene", 0, e);
+  std::shared_ptr<WorldModel> w(new WorldModel());
+  w->scene_ = scene;
+  for (const auto& r : scene.robots) w->robots_.push_back(robot::MakeNao(r.type));
+  w->mjcf_ = BuildMjcf(scene, w->robots_);
+  w->m_ = Compile(w->mjcf_);
+  const mjModel* m = w->m_;
+  w->substeps_ = static_cast<int>(std::lround(kCycle / scene.physics.timestep));
+  w->ball_body_ = Id(m, mjOBJ_BODY, "ball");
+  w->ball_geom_ = Id(m, mjOBJ_GEOM, "ball");
+  w->ground_geom_ = Id(m, mjOBJ_GEOM, "ground");
+  const int ball_joint = Id(m, mjOBJ_JOINT, "ball");
+  w->ball_qpos_ = m->jnt_qposadr[ball_joint];
+  w->ball_dof_ = m->jnt_dofadr[ball_joint];
+  w->geom_robot_.assign(m->ngeom, -1);
+  for (int r = 0; r < w->num_robots(); ++r) {
+    const auto& d = w->robots_[r];
+    const std::string pre = RobotPrefix(r);
+    RobotIndex ix;
+    const int root = Id(m, mjOBJ_JOINT, pre + "root");
+    ix.root_qpos = m->jnt_qposadr[root];
+    ix.root_dof = m->jnt_dofadr[root];
+    ix.torso_body = Id(m, mjOBJ_BODY, pre + "torso");
+    ix.first_body = ix.torso_body;
+    ix.num_bodies = static_cast<int>(d.bodies.size());
+    ix.first_dof = ix.root_dof;
+    ix.num_dofs = 6 + d.num_joints();
+    for (const auto& j : d.joints) {
+      const std::string name = pre + std::string(robot::EffectorName(j.id));
+      const int jid = Id(m, mjOBJ_JOINT, name);
+      ix.qpos[j.id] = m->jnt_qposadr[jid];
+      ix.dof[j.id] = m->jnt_dofadr[jid];
+      ix.actuator[j.id] = Id(m, mjOBJ_ACTUATOR, name);
+      ix.lo[j.id] = DegToRad(j.min_deg);
+      ix.hi[j.id] = DegToRad(j.max_deg);
+      ix.max_speed[j.id] = j.max_speed;
+    }
+    ix.foot_body[kLeftFoot] = Id(m, mjOBJ_BODY, pre + "lfoot");
+    ix.foot_body[kRightFoot] = Id(m, mjOBJ_BODY, pre + "rfoot");
+    if (d.params.toes) {
+      ix.foot_body[kLeftToe] = Id(m, mjOBJ_BODY, pre + "ltoe");
+      ix.foot_body[kRightToe] = Id(m, mjOBJ_BODY, pre + "rtoe");
+    }
+    // bodies of one robot are contiguous (depth-first emission)
+    for (int b = ix.first_body; b < ix.first_body + ix.num_bodies; ++b) {
+      KSOBI_CHECK(m->body_rootid[b] == ix.torso_body);
+    }
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->body_rootid[m->geom_bodyid[g]] == ix.torso_body) w->geom_robot_[g] = r;
+    }
+    w->index_.push_back(ix);
+  }
+  return w;
+}
+
+WorldModel::~WorldModel() {
+  if (m_) mj_deleteModel(m_);
+}
+
+MujocoWorld::MujocoWorld(std::shared_ptr<const WorldModel> model, uint64_t seed)
+    : model_(std::move(model)), seed_(seed), rng_(seed) {
+  KSOBI_CHECK(model_ != nullptr);
+  d_ = mj_makeData(model_->mj());
+  KSOBI_CHECK(d_ != nullptr);
+  const int n = num_robots();
+  commanded_.assign(n, {});
+  delayed_.assign(n, {});
+  motor_vel_.assign(n, {});
+  perceptions_.assign(n, {});
+  prev_torso_vel_.assign(n, Vec3::Zero());
+  touching_.assign(n, 0);
+  touches_.reserve(n);
+  frp_weight_.assign(n, {});
+  Reset();
+}
+
+MujocoWorld::~MujocoWorld() {
+  if (d_) mj_deleteData(d_);
+}
+
+void MujocoWorld::Reset() {
+  const mjModel* m = model_->mj();
+  mj_resetData(m, d_);
+  rng_ = Rng(seed_);
+  referee_.Reset();
+  fault_ = {};
+  latency_ = model_->scene().physics.latency;
+  cycle_ = 0;
+  ball_on_ground_ = false;
+  for (int i = 0; i < mjNWARNING && i < 8; ++i) warnings_[i] = 0;
+  const int n = num_robots();
+  std::vector<int> slot(3, 0);
+  for (int r = 0; r < n; ++r) {
+    commanded_[r].fill(0);
+    delayed_[r].fill(0);
+    motor_vel_[r].fill(0);
+    prev_torso_vel_[r].setZero();
+    // SimSpark's automatic init slots: columns from the corner, 1.2 m apart
+    const Team team = model_->scene().robots[r].team;
+    const int k = slot[static_cast<int>(team)]++;
+    const double x = -15 + 0.8 + 0.8 * (k / 16);
+    const double y = 9.2 - 1.2 * (k % 16);
+    if (team == Team::kLeft) PlaceRobot(r, x, y, 0);
+    else PlaceRobot(r, -x, y, 180);
+  }
+  PlaceBall(Vec3(0, 0, kBallRadius));
+  mj_forward(m, d_);
+  UpdatePerceptions();
+}
+
+void MujocoWorld::SetJointVelocity(int robot, int joint, double v) {
+  KSOBI_CHECK(robot >= 0 && robot < num_robots());
+  KSOBI_CHECK(joint >= 0 && joint < num_joints(robot));
+  // a NaN command is dropped (the motor keeps its previous target), never simulated
+  if (!std::isfinite(v)) return;
+  commanded_[robot][joint] = v;
+}
+
+void MujocoWorld::PlaceRobot(int robot, double x, double y, double heading_deg, bool noise) {
+  KSOBI_CHECK(robot >= 0 && robot < num_robots());
+  const RobotIndex& ix = model_->index(robot);
+  const PhysicsConfig& p = model_->scene().physics;
+  if (noise) {
+    x += rng_.Uniform(-1, 1) * p.beam_noise_xy;
+    y += rng_.Uniform(-1, 1) * p.beam_noise_xy;
+    heading_deg += rng_.Uniform(-1, 1) * p.beam_noise_deg;
+  }
+  // heading 0 faces +x: the model's forward axis (+y) turned by heading - 90 degrees
+  const double yaw = DegToRad(heading_deg - 90.0);
+  mjtNum* q = d_->qpos + ix.root_qpos;
+  q[0] = x;
+  q[1] = y;
+  q[2] = model_->description(robot).SoleDepth() + 0.015;
+  q[3] = std::cos(yaw / 2);
+  q[4] = 0;
+  q[5] = 0;
+  q[6] = std::sin(yaw / 2);
+  for (int i = 0; i < ix.num_dofs; ++i) d_->qvel[ix.first_dof + i] = 0;
+  prev_torso_vel_[robot].setZero();
+}
+
+void MujocoWorld::SetJointAngles(int robot, const robot::JointArray<double>& deg) {
+  KSOBI_CHECK(robot >= 0 && robot < num_robots());
+  const RobotIndex& ix = model_->index(robot);
+  for (int j = 0; j < num_joints(robot); ++j) {
+    const double a = std::clamp(DegToRad(deg[j]), ix.lo[j], ix.hi[j]);
+    d_->qpos[ix.qpos[j]] = a;
+    d_->qvel[ix.dof[j]] = 0;
+    commanded_[robot][j] = delayed_[robot][j] = motor_vel_[robot][j] = 0;
+  }
+}
+
+void MujocoWorld::PlaceBall(const Vec3& pos, const Vec3& vel) {
+  const int qa = model_->ball_qpos(), da = model_->ball_dof();
+  d_->qpos[qa + 0] = pos.x();
+  d_->qpos[qa + 1] = pos.y();
+  d_->qpos[qa + 2] = pos.z();
+  d_->qpos[qa + 3] = 1;
+  d_->qpos[qa + 4] = d_->qpos[qa + 5] = d_->qpos[qa + 6] = 0;
+  for (int i = 0; i < 6; ++i) d_->qvel[da + i] = 0;
+  d_->qvel[da + 0] = vel.x();
+  d_->qvel[da + 1] = vel.y();
+  d_->qvel[da + 2] = vel.z();
+}
+
+void MujocoWorld::KickOff(Team team) {
+  referee_.KickOff(team, rng_.Uniform());
+  RefreshGameState();
+}
+
+void MujocoWorld::RefreshGameState() {
+  for (auto& p : perceptions_) {
+    p.play_mode = referee_.play_mode();
+    p.game_time = referee_.game_time();
+    p.score_left = referee_.score_left();
+    p.score_right = referee_.score_right();
+  }
+}
+
+void MujocoWorld::Step() {
+  if (fault_.active) return;
+  const mjModel* m = model_->mj();
+  const int n = num_robots();
+  // commands: with latency the agents' commands of the previous cycle act now
+  for (int r = 0; r < n; ++r) {
+    const RobotIndex& ix = model_->index(r);
+    const auto& cmd = latency_ ? delayed_[r] : commanded_[r];
+    for (int j = 0; j < num_joints(r); ++j) {
+      // SimSpark writes a new motor velocity only while the joint is strictly inside its stops
+      const double q = d_->qpos[ix.qpos[j]];
+      if (q > ix.lo[j] && q < ix.hi[j]) {
+        motor_vel_[r][j] = std::clamp(cmd[j], -ix.max_speed[j], ix.max_speed[j]);
+      }
+    }
+    if (latency_) delayed_[r] = commanded_[r];
+  }
+  std::fill(touching_.begin(), touching_.end(), 0);
+  const Vec3 prev_ball(d_->qpos[model_->ball_qpos()], d_->qpos[model_->ball_qpos() + 1],
+                       d_->qpos[model_->ball_qpos() + 2]);
+  for (int s = 0; s < model_->substeps(); ++s) {
+    SubStep();
+    if (DetectFault()) return;
+  }
+  ++cycle_;
+  UpdatePerceptions();
+  // rules
+  touches_.clear();
+  for (int r = 0; r < n; ++r) {
+    if (touching_[r]) touches_.push_back({r, model_->scene().robots[r].team});
+  }
+  const Vec3 ball_now(d_->qpos[model_->ball_qpos()], d_->qpos[model_->ball_qpos() + 1],
+                      d_->qpos[model_->ball_qpos() + 2]);
+  const RefereeOutput out = referee_.Update(kCycleSeconds, prev_ball, ball_now, touches_, n);
+  if (out.place_ball) {
+    PlaceBall(*out.place_ball);
+    mj_kinematics(m, d_);
+  }
+  RefreshGameState();
+  if (out.place_ball) {
+    for (auto& p : perceptions_) {
+      p.ball_pos = *out.place_ball;
+      p.ball_vel.setZero();
+    }
+  }
+}
+
+void MujocoWorld::SubStep() {
+  const mjModel* m = model_->mj();
+  const PhysicsConfig& p = model_->scene().physics;
+  mj_step1(m, d_);
+  // contacts of this sub-step: who touches the ball, is the ball on the ground
+  const int ball_geom = model_->ball_geom();
+  ball_on_ground_ = false;
+  for (int c = 0; c < d_->ncon; ++c) {
+    const mjContact& con = d_->contact[c];
+    int other;
+    if (con.geom1 == ball_geom) other = con.geom2;
+    else if (con.geom2 == ball_geom) other = con.geom1;
+    else continue;
+    if (other == model_->ground_geom()) {
+      ball_on_ground_ = true;
+    } else if (const int r = model_->geom_robot(other); r >= 0) {
+      touching_[r] = 1;
+    }
+  }
+  // velocity motors, as ODE's: each sub-step the joint is driven to its target velocity with
+  // at most the torque limit. Euler integrates the joint damping kv implicitly:
+  // (M + h kv) dv = h (ctrl - kv qvel + other), so ctrl = kv qvel + (M / h + kv) dv gives the
+  // velocity change dv for the joint's own inertia M (diagonal of the mass matrix), with dv
+  // limited to what the torque limit allows in one sub-step (h tmax / M)
+  const double kv = p.motor_kv, tmax = p.motor_max_torque, h = p.timestep;
+  for (int r = 0; r < num_robots(); ++r) {
+    const RobotIndex& ix = model_->index(r);
+    for (int j = 0; j < num_joints(r); ++j) {
+      const int dof = ix.dof[j];
+      const double qv = d_->qvel[dof];
+      const double inertia = d_->qM[m->dof_Madr[dof]];
+      const double dv_max = h * tmax / inertia;
+      // at a stop the motor does not push further into it (ODE's stops are nearly rigid)
+      double target = motor_vel_[r][j];
+      const double q = d_->qpos[ix.qpos[j]];
+      if ((q >= ix.hi[j] && target > 0) || (q <= ix.lo[j] && target < 0)) target = 0;
+      const double dv = std::clamp(target - qv, -dv_max, dv_max);
+      d_->ctrl[ix.actuator[j]] = kv * qv + (inertia / h + kv) * dv;
+    }
+    // drag on every robot body: -c v and -c omega at the body's centre of mass
+    for (int b = ix.first_body; b < ix.first_body + ix.num_bodies; ++b) {
+      mjtNum vel[6];
+      mj_objectVelocity(m, d_, mjOBJ_BODY, b, vel, 0);
+      mjtNum* f = d_->xfrc_applied + 6 * b;
+      f[0] = -robot::kBodyLinearDrag * vel[3];
+      f[1] = -robot::kBodyLinearDrag * vel[4];
+      f[2] = -robot::kBodyLinearDrag * vel[5];
+      f[3] = -robot::kBodyAngularDrag * vel[0];
+      f[4] = -robot::kBodyAngularDrag * vel[1];
+      f[5] = -robot::kBodyAngularDrag * vel[2];
+    }
+  }
+  // the ball: drag, and rolling resistance while it touches the ground
+  {
+    const int b = model_->ball_body();
+    const mjtNum* v = d_->qvel + model_->ball_dof();  // linear (world), angular (local)
+    mjtNum* f = d_->xfrc_applied + 6 * b;
+    const double roll = ball_on_ground_ ? p.ball_rolling_damping : 0.0;
+    f[0] = -(kBallLinearDrag + roll) * v[0];
+    f[1] = -(kBallLinearDrag + roll) * v[1];
+    f[2] = -kBallLinearDrag * v[2];
+    // angular drag: qvel is in the ball frame, xfrc in the world frame
+    const mjtNum* R = d_->xmat + 9 * b;
+    for (int i = 0; i < 3; ++i) {
+      f[3 + i] = -kBallAngularDrag * (R[3 * i] * v[3] + R[3 * i + 1] * v[4] + R[3 * i + 2] * v[5]);
+    }
+  }
+  mj_step2(m, d_);
+}
+
+bool MujocoWorld::DetectFault() {
+  const mjModel* m = model_->mj();
+  std::string what;
+  for (int w : {mjWARN_BADQACC, mjWARN_BADQVEL, mjWARN_BADQPOS, mjWARN_CONTACTFULL, mjWARN_CNSTRFULL}) {
+    if (d_->warning[w].number > warnings_[w]) {
+      static const char* names[] = {"near-singular inertia", "contact list full", "constraint list full",
+                                    "visual geoms full", "bad qpos (NaN or huge)", "bad qvel (NaN or huge)",
+                                    "bad qacc (physics blow-up)", "bad ctrl"};
+      what = std::string("MuJoCo warning: ") + names[w];
+      warnings_[w] = d_->warning[w].number;
+      break;
+    }
+  }
+  if (what.empty()) {
+    for (int i = 0; i < m->nv; ++i) {
+      if (!std::isfinite(d_->qvel[i]) || std::abs(d_->qvel[i]) > 1e4) {
+        what = "velocity blow-up in dof " + std::to_string(i);
+        break;
+      }
+    }
+  }
+  if (what.empty()) return false;
+  fault_.active = true;
+  fault_.what = what + " at t=" + std::to_string(time()) + " s";
+  return true;
+}
+
+void MujocoWorld::UpdatePerceptions() {
+  const mjModel* m = model_->mj();
+  const int n = num_robots();
+  const int bq = model_->ball_qpos(), bd = model_->ball_dof();
+  const Vec3 ball_pos(d_->qpos[bq], d_->qpos[bq + 1], d_->qpos[bq + 2]);
+  const Vec3 ball_vel(d_->qvel[bd], d_->qvel[bd + 1], d_->qvel[bd + 2]);
+  for (int r = 0; r < n; ++r) {
+    const RobotIndex& ix = model_->index(r);
+    Perception& p = perceptions_[r];
+    p.time = time();
+    p.num_joints = num_joints(r);
+    for (int j = 0; j < p.num_joints; ++j) p.joint_deg[j] = RadToDeg(d_->qpos[ix.qpos[j]]);
+    const mjtNum* q = d_->qpos + ix.root_qpos;
+    const mjtNum* v = d_->qvel + ix.root_dof;
+    p.torso_pos = Vec3(q[0], q[1], q[2]);
+    p.torso_rot = Quat(q[3], q[4], q[5], q[6]).normalized();
+    // free-joint angular velocity is already in the body frame
+    p.gyro = Vec3(RadToDeg(v[3]), RadToDeg(v[4]), RadToDeg(v[5]));
+    const Vec3 lin(v[0], v[1], v[2]);
+    const Vec3 acc_world = (lin - prev_torso_vel_[r]) / kCycleSeconds + Vec3(0, 0, kGravity);
+    p.acc = p.torso_rot.conjugate() * acc_world;
+    prev_torso_vel_[r] = lin;
+    p.ball_pos = ball_pos;
+    p.ball_vel = ball_vel;
+    p.touching_ball = touching_[r] != 0;
+    for (auto& f : p.frp) f = ForceResistance{};
+    frp_weight_[r].fill(0.0);
+  }
+  // foot force-resistance from the last sub-step's contacts (positions of that sub-step)
+  for (int c = 0; c < d_->ncon; ++c) {
+    const mjContact& con = d_->contact[c];
+    for (int side = 0; side < 2; ++side) {
+      const int g = side == 0 ? con.geom1 : con.geom2;
+      const int r = model_->geom_robot(g);
+      if (r < 0) continue;
+      const int body = m->geom_bodyid[g];
+      const RobotIndex& ix = model_->index(r);
+      int sensor = -1;
+      for (int k = 0; k < 4; ++k) {
+        if (ix.foot_body[k] == body) sensor = k;
+      }
+      if (sensor < 0) continue;
+      mjtNum cf[6];
+      mj_contactForce(m, d_, c, cf);
+      // force on geom2 is +F along the frame, on geom1 -F
+      const mjtNum* fr = con.frame;
+      Vec3 fw = cf[0] * Vec3(fr[0], fr[1], fr[2]) + cf[1] * Vec3(fr[3], fr[4], fr[5]) +
+                cf[2] * Vec3(fr[6], fr[7], fr[8]);
+      if (side == 0) fw = -fw;
+      Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d_->xmat + 9 * body);
+      const Vec3 xb(d_->xpos[3 * body], d_->xpos[3 * body + 1], d_->xpos[3 * body + 2]);
+      const Vec3 pl = R.transpose() * (Vec3(con.pos[0], con.pos[1], con.pos[2]) - xb);
+      const Vec3 fl = R.transpose() * fw;
+      ForceResistance& out = perceptions_[r].frp[sensor];
+      const double w = std::abs(cf[0]);
+      // the point is the force-weighted mean of the contact points
+      out.point += w * pl;
+      out.force += fl;
+      out.contact = true;
+      frp_weight_[r][sensor] += w;
+    }
+  }
+  for (int r = 0; r < n; ++r) {
+    for (int k = 0; k < 4; ++k) {
+      if (frp_weight_[r][k] > 0) perceptions_[r].frp[k].point /= frp_weight_[r][k];
+    }
+  }
+  RefreshGameState();
+}
+
+}  // namespace ksobi::sim

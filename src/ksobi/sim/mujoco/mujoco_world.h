@@ -1,0 +1,136 @@
+#pragma once
+/// The embedded RoboCup 3D world on MuJoCo. WorldModel is immutable and shared (one
+/// mjModel); MujocoWorld holds one run's state (mjData, commands, rules, perceptions), so
+/// N worlds can step in N threads from one model.
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ksobi/common/rng.h"
+#include "ksobi/robot/nao.h"
+#include "ksobi/sim/mujoco/scene.h"
+#include "ksobi/sim/simulator.h"
+
+struct mjModel_;
+struct mjData_;
+
+namespace ksobi::sim {
+
+/// Index tables of one robot inside the generated model.
+struct RobotIndex {
+  int root_qpos = 0, root_dof = 0;       ///< free joint of the torso
+  int torso_body = 0;
+  int first_body = 0, num_bodies = 0;    ///< contiguous body ids
+  int first_dof = 0, num_dofs = 0;       ///< contiguous dofs (root included)
+  robot::JointArray<int> qpos{}, dof{}, actuator{};
+  std::array<int, 4> foot_body{-1, -1, -1, -1};  ///< by FootSensor (toes: type 4 only)
+  robot::JointArray<double> lo{}, hi{};  ///< hard stops, rad
+  robot::JointArray<double> max_speed{}; ///< rad/s
+};
+
+class WorldModel {
+ public:
+  /// Builds the robots, generates the MJCF and compiles it. Throws InputError if the scene
+  /// is invalid or MuJoCo refuses the model.
+  static std::shared_ptr<const WorldModel> Create(const SceneConfig& scene);
+  ~WorldModel();
+  WorldModel(const WorldModel&) = delete;
+  WorldModel& operator=(const WorldModel&) = delete;
+
+  const mjModel_* mj() const { return m_; }
+  const SceneConfig& scene() const { return scene_; }
+  int num_robots() const { return static_cast<int>(robots_.size()); }
+  const robot::NaoDescription& description(int robot) const { return robots_[robot]; }
+  const RobotIndex& index(int robot) const { return index_[robot]; }
+  const std::string& mjcf() const { return mjcf_; }
+  /// MuJoCo sub-steps per 0.02 s agent cycle.
+  int substeps() const { return substeps_; }
+  int ball_body() const { return ball_body_; }
+  int ball_qpos() const { return ball_qpos_; }
+  int ball_dof() const { return ball_dof_; }
+  int ball_geom() const { return ball_geom_; }
+  int ground_geom() const { return ground_geom_; }
+  /// The robot a geom belongs to, -1 for the ball and static geoms.
+  int geom_robot(int geom) const { return geom_robot_[geom]; }
+
+ private:
+  WorldModel() = default;
+  SceneConfig scene_;
+  std::vector<robot::NaoDescription> robots_;
+  std::vector<RobotIndex> index_;
+  std::vector<int> geom_robot_;
+  std::string mjcf_;
+  mjModel_* m_ = nullptr;
+  int substeps_ = 4;
+  int ball_body_ = 0, ball_qpos_ = 0, ball_dof_ = 0, ball_geom_ = 0, ground_geom_ = 0;
+};
+
+class MujocoWorld final : public Simulator {
+ public:
+  /// `seed` drives every random choice of this world (beam noise, coin toss).
+  explicit MujocoWorld(std::shared_ptr<const WorldModel> model, uint64_t seed = 0);
+  ~MujocoWorld() override;
+  MujocoWorld(const MujocoWorld&) = delete;
+  MujocoWorld& operator=(const MujocoWorld&) = delete;
+
+  // Simulator
+  int num_robots() const override { return model_->num_robots(); }
+  int num_joints(int robot) const override { return model_->description(robot).num_joints(); }
+  void SetJointVelocity(int robot, int joint, double rad_per_s) override;
+  void Step() override;
+  const Perception& perception(int robot) const override { return perceptions_[robot]; }
+  const Fault& fault() const override { return fault_; }
+  double time() const override { return static_cast<double>(cycle_) * kCycleSeconds; }
+  void PlaceRobot(int robot, double x, double y, double heading_deg, bool noise = false) override;
+  void PlaceBall(const Vec3& pos, const Vec3& vel = Vec3::Zero()) override;
+  void SetPlayMode(PlayMode mode) override { referee_.SetPlayMode(mode); RefreshGameState(); }
+  void KickOff(Team team) override;
+  const Referee& referee() const override { return referee_; }
+
+  /// Back to the initial state: robots at their init slots in the construction pose, ball
+  /// at the centre, BeforeKickOff, time 0, commands 0, fault cleared, generator re-seeded.
+  void Reset();
+  /// Trainer extra: sets the robot's joint angles (degrees) and zeroes its joint velocities
+  /// and commands (the real server cannot do this; kick optimizers use it to start poses).
+  void SetJointAngles(int robot, const robot::JointArray<double>& deg);
+  /// Latency on/off (default from the physics config).
+  void set_latency(bool on) { latency_ = on; }
+  bool latency() const { return latency_; }
+  int64_t cycle() const { return cycle_; }
+  Rng& rng() { return rng_; }
+  const WorldModel& model() const { return *model_; }
+  /// For tests and benchmarks of the backend itself.
+  mjData_* raw_data() { return d_; }
+
+  static constexpr double kCycleSeconds = 0.02;
+
+ private:
+  void SubStep();
+  void UpdatePerceptions();
+  void RefreshGameState();
+  bool DetectFault();
+
+  std::shared_ptr<const WorldModel> model_;
+  mjData_* d_ = nullptr;
+  uint64_t seed_;
+  Rng rng_;
+  Referee referee_;
+  Fault fault_;
+  bool latency_ = true;
+  int64_t cycle_ = 0;
+  std::vector<robot::JointArray<double>> commanded_;  ///< the agents' latest commands, rad/s
+  std::vector<robot::JointArray<double>> delayed_;    ///< queued for the next cycle (latency)
+  std::vector<robot::JointArray<double>> motor_vel_;  ///< what the motors are driving now
+  std::vector<Perception> perceptions_;
+  std::vector<Vec3> prev_torso_vel_;
+  std::vector<uint8_t> touching_;
+  std::vector<Touch> touches_;
+  std::vector<std::array<double, 4>> frp_weight_;
+  bool ball_on_ground_ = false;
+  std::array<int, 8> warnings_{};
+};
+
+}  // namespace ksobi::sim

@@ -1,0 +1,245 @@
+#include "ksobi/sim/mujoco/mujoco_world.h"
+
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "ksobi/sim/field.h"
+#include "ksobi/common/error.h"
+#include "ksobi/sim/mujoco/mjcf_builder.h"
+#include "world_test_util.h"
+
+namespace ksobi::sim {
+namespace {
+
+using robot::JointArray;
+
+std::shared_ptr<const WorldModel> OneRobot(int type = 0) { return WorldModel::Create(MakeScene(1, type)); }
+
+TEST(WorldModel, GeneratedModelHasTheSpecifiedMassAndJoints) {
+  for (int t = 0; t < robot::kNumTypes; ++t) {
+    const auto model = OneRobot(t);
+    const mjModel* m = model->mj();
+    const RobotIndex& ix = model->index(0);
+    double mass = 0;
+    for (int b = ix.first_body; b < ix.first_body + ix.num_bodies; ++b) mass += m->body_mass[b];
+    EXPECT_NEAR(mass, 4.6071, 1e-9) << "type " << t;
+    EXPECT_EQ(m->nu, t == 4 ? 24 : 22);
+    // the joint ranges are the description's
+    for (int j = 0; j < model->description(0).num_joints(); ++j) {
+      const int jid = mj_name2id(m, mjOBJ_JOINT, (RobotPrefix(0) + std::string(robot::EffectorName(j))).c_str());
+      ASSERT_GE(jid, 0);
+      EXPECT_NEAR(m->jnt_range[2 * jid], DegToRad(model->description(0).joints[j].min_deg), 1e-9);
+    }
+  }
+}
+
+TEST(WorldModel, InvalidSceneIsAnInputError) {
+  SceneConfig s = MakeScene(1);
+  s.physics.timestep = 0.003;
+  EXPECT_THROW(WorldModel::Create(s), InputError);
+  EXPECT_THROW(WorldModel::Create(MakeScene(23)), InputError);
+}
+
+class StandTest : public ::testing::TestWithParam<int> {};
+
+TEST_P(StandTest, DefaultPoseStaysUprightFor10Seconds) {
+  const auto model = OneRobot(GetParam());
+  MujocoWorld w(model, 1);
+  const auto pose = model->description(0).StandingPose();
+  testing::StandAndSettle(w, 0, -2, 1, 0, pose, 0.3);
+  const double z0 = w.perception(0).torso_pos.z();
+  double max_dev = 0, max_tilt = 0;
+  for (int i = 0; i < 500; ++i) {
+    testing::HoldPose(w, 0, pose);
+    w.Step();
+    max_dev = std::max(max_dev, std::abs(w.perception(0).torso_pos.z() - z0));
+    max_tilt = std::max(max_tilt, TiltDeg(w.perception(0).torso_rot));
+  }
+  EXPECT_FALSE(w.fault().active) << w.fault().what;
+  EXPECT_LT(max_dev, 0.01);
+  EXPECT_LT(max_tilt, 5.0);
+  EXPECT_NEAR(z0, model->description(0).SoleDepth(), 0.006);
+}
+INSTANTIATE_TEST_SUITE_P(AllTypes, StandTest, ::testing::Values(0, 1, 2, 3, 4));
+
+TEST(World, StandingHeightFootForcesAndAccelerometerMatchTheRealServer) {
+  const auto model = OneRobot(0);
+  MujocoWorld w(model, 1);
+  testing::StandAndSettle(w, 0, -2, 1, 0, model->description(0).StandingPose(), 2.0);
+  const Perception& p = w.perception(0);
+  EXPECT_GE(p.torso_pos.z(), 0.381);
+  EXPECT_LE(p.torso_pos.z(), 0.3855);
+  for (int f : {kLeftFoot, kRightFoot}) {
+    EXPECT_TRUE(p.frp[f].contact);
+    EXPECT_NEAR(p.frp[f].force.z(), 22.6, 2.0);
+    // contact point near the sole, in the foot frame
+    EXPECT_NEAR(p.frp[f].point.z(), -0.01, 0.005);
+  }
+  EXPECT_FALSE(p.frp[kLeftToe].contact);
+  EXPECT_NEAR(p.frp[kLeftFoot].force.z() + p.frp[kRightFoot].force.z(), 4.6071 * kGravity, 1.0);
+  EXPECT_NEAR(p.acc.z(), 9.81, 0.05);
+  EXPECT_NEAR(p.acc.x(), 0.0, 0.05);
+  EXPECT_NEAR(p.gyro.norm(), 0.0, 0.5);
+  EXPECT_NEAR(Heading(p.torso_rot), 0.0, 1.0);
+}
+
+TEST(World, ClampedJointSpeedAndRangeLimit) {
+  const auto model = OneRobot(0);
+  MujocoWorld w(model, 1);
+  testing::StandAndSettle(w, 0, 0, 5, 0, model->description(0).StandingPose(), 0.2);
+  w.SetJointVelocity(0, robot::kHe1, 100.0);
+  std::vector<double> a;
+  for (int i = 0; i < 40; ++i) {
+    w.Step();
+    a.push_back(w.perception(0).joint_deg[robot::kHe1]);
+  }
+  // 6.1395 rad/s = 7.035 deg per cycle once the motor has accelerated
+  const double per_cycle = RadToDeg(robot::kJointMaxSpeed) * 0.02;
+  for (int i = 4; i < 14; ++i) EXPECT_NEAR(a[i] - a[i - 1], per_cycle, 0.02 * per_cycle) << "cycle " << i;
+  // it stops at the 120 degree stop and stays there
+  EXPECT_NEAR(a.back(), 120.0, 1.0);
+  EXPECT_NEAR(a[a.size() - 2], a.back(), 0.1);
+}
+
+TEST(World, OneRadianPerSecondShowsAsOnePointFifteenDegreesPerCycle) {
+  const auto model = OneRobot(0);
+  MujocoWorld w(model, 1);
+  testing::StandAndSettle(w, 0, 0, 5, 0, model->description(0).StandingPose(), 0.2);
+  w.SetJointVelocity(0, robot::kHe1, 1.0);
+  std::vector<double> a = {w.perception(0).joint_deg[robot::kHe1]};
+  for (int i = 0; i < 12; ++i) {
+    w.Step();
+    a.push_back(w.perception(0).joint_deg[robot::kHe1]);
+  }
+  for (int i = 6; i < 12; ++i) EXPECT_NEAR(a[i] - a[i - 1], 1.146, 0.03);
+}
+
+TEST(World, CommandsAnswerWithOneCycleLatency) {
+  const auto model = OneRobot(0);
+  for (bool latency : {true, false}) {
+    MujocoWorld w(model, 1);
+    w.set_latency(latency);
+    testing::StandAndSettle(w, 0, 0, 5, 0, model->description(0).StandingPose(), 0.2);
+    for (int j = 0; j < w.num_joints(0); ++j) w.SetJointVelocity(0, j, 0.0);
+    w.Step();
+    w.Step();
+    const double a0 = w.perception(0).joint_deg[robot::kLae2];
+    // the command answers percept n; SimSpark applies it in the step of cycle n + 2
+    w.SetJointVelocity(0, robot::kLae2, 3.0);
+    w.Step();
+    const double a1 = w.perception(0).joint_deg[robot::kLae2];
+    w.Step();
+    const double a2 = w.perception(0).joint_deg[robot::kLae2];
+    if (latency) {
+      EXPECT_NEAR(a1, a0, 0.05);
+      EXPECT_GT(a2 - a1, 1.0);
+    } else {
+      EXPECT_GT(a1 - a0, 1.0);
+    }
+  }
+}
+
+TEST(World, CommandsPersistUntilReplaced) {
+  const auto model = OneRobot(0);
+  MujocoWorld w(model, 1);
+  testing::StandAndSettle(w, 0, 0, 5, 0, model->description(0).StandingPose(), 0.2);
+  w.SetJointVelocity(0, robot::kHe2, -1.0);
+  for (int i = 0; i < 10; ++i) w.Step();
+  const double a = w.perception(0).joint_deg[robot::kHe2];
+  for (int i = 0; i < 5; ++i) w.Step();
+  EXPECT_NEAR(w.perception(0).joint_deg[robot::kHe2] - a, -5 * 1.146, 0.2);
+}
+
+TEST(World, TwoWorldsFromOneModelStayBitIdentical) {
+  const auto model = WorldModel::Create(MakeScene(2));
+  MujocoWorld a(model, 5), b(model, 5);
+  for (MujocoWorld* w : {&a, &b}) {
+    w->PlaceRobot(0, -1, 0, 0, true);
+    w->PlaceRobot(1, 1, 0.3, 180, true);
+    w->PlaceBall(Vec3(0, 0, 0.3), Vec3(0.5, 0.2, 0));
+  }
+  for (int i = 0; i < 1000; ++i) {
+    for (MujocoWorld* w : {&a, &b}) {
+      for (int r = 0; r < 2; ++r) {
+        for (int j = 0; j < w->num_joints(r); ++j) {
+          w->SetJointVelocity(r, j, 2.0 * std::sin(0.01 * i + j + r));
+        }
+      }
+      w->Step();
+    }
+  }
+  const mjModel* m = model->mj();
+  EXPECT_EQ(std::memcmp(a.raw_data()->qpos, b.raw_data()->qpos, sizeof(mjtNum) * m->nq), 0);
+  EXPECT_EQ(std::memcmp(a.raw_data()->qvel, b.raw_data()->qvel, sizeof(mjtNum) * m->nv), 0);
+  EXPECT_EQ(a.perception(1).joint_deg, b.perception(1).joint_deg);
+  EXPECT_FALSE(a.fault().active);
+}
+
+TEST(World, BeamNoiseDependsOnTheSeed) {
+  const auto model = OneRobot(0);
+  MujocoWorld a(model, 1), b(model, 1), c(model, 2);
+  for (MujocoWorld* w : {&a, &b, &c}) {
+    w->PlaceRobot(0, -3, -4, 0, true);
+    w->Step();
+  }
+  const Vec3 pa = a.perception(0).torso_pos, pb = b.perception(0).torso_pos, pc = c.perception(0).torso_pos;
+  EXPECT_EQ(pa, pb);
+  EXPECT_NE(pa.x(), pc.x());
+  EXPECT_LE(std::abs(pa.x() + 3), 0.05 + 1e-3);
+  EXPECT_LE(std::abs(pc.y() + 4), 0.05 + 1e-3);
+  // without noise the beam is exact
+  a.PlaceRobot(0, -3, -4, 90, false);
+  a.Step();
+  EXPECT_NEAR(a.perception(0).torso_pos.x(), -3, 1e-3);
+  EXPECT_NEAR(Heading(a.perception(0).torso_rot), 90, 0.5);
+}
+
+TEST(World, BlowUpIsAFaultAndResetRecovers) {
+  const auto model = OneRobot(0);
+  MujocoWorld w(model, 1);
+  w.PlaceBall(Vec3(0, 0, 0.5), Vec3(1e9, 0, 0));
+  w.Step();
+  ASSERT_TRUE(w.fault().active);
+  EXPECT_FALSE(w.fault().what.empty());
+  const double t = w.time();
+  w.Step();  // a faulted world does not advance
+  EXPECT_EQ(w.time(), t);
+  w.Reset();
+  EXPECT_FALSE(w.fault().active);
+  for (int i = 0; i < 10; ++i) w.Step();
+  EXPECT_FALSE(w.fault().active);
+  // NaN joint angles: reported, never simulated silently
+  JointArray<double> bad{};
+  bad[robot::kLle3] = std::nan("");
+  w.SetJointAngles(0, bad);
+  w.Step();
+  EXPECT_TRUE(w.fault().active);
+  for (double v : w.perception(0).joint_deg) EXPECT_FALSE(std::isnan(v));
+  // a NaN command is dropped
+  w.Reset();
+  w.SetJointVelocity(0, robot::kHe1, std::nan(""));
+  w.Step();
+  w.Step();
+  EXPECT_FALSE(w.fault().active);
+}
+
+TEST(World, TwentyTwoRobotsStepTogether) {
+  const auto model = WorldModel::Create(MakeScene(22));
+  MujocoWorld w(model, 3);
+  EXPECT_EQ(w.num_robots(), 22);
+  for (int i = 0; i < 25; ++i) {
+    for (int r = 0; r < 22; ++r) testing::HoldPose(w, r, model->description(r).StandingPose());
+    w.Step();
+  }
+  EXPECT_FALSE(w.fault().active) << w.fault().what;
+  for (int r = 0; r < 22; ++r) EXPECT_GT(w.perception(r).torso_pos.z(), 0.3);
+  // right-team robots start on their side, facing -x
+  EXPECT_GT(w.perception(21).torso_pos.x(), 0);
+  EXPECT_NEAR(std::abs(Heading(w.perception(21).torso_rot)), 180, 2);
+}
+
+}  // namespace
+}  // namespace ksobi::sim

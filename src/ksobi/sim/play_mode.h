@@ -1,0 +1,26 @@
+#pragma once
+/// SimSpark's play modes (index = the server's play_modes list) and teams.
+
+#include <optional>
+#include <string_view>
+
+namespace ksobi::sim {
+
+enum class PlayMode : int {
+  kBeforeKickOff = 0, kKickOffLeft, kKickOffRight, kPlayOn, kKickInLeft, kKickInRight,
+  kCornerKickLeft, kCornerKickRight, kGoalKickLeft, kGoalKickRight, kOffsideLeft,
+  kOffsideRight, kGameOver, kGoalLeft, kGoalRight, kFreeKickLeft, kFreeKickRight,
+  kDirectFreeKickLeft, kDirectFreeKickRight, kPassLeft, kPassRight,
+};
+inline constexpr int kNumPlayModes = 21;
+
+enum class Team : int { kNone = 0, kLeft = 1, kRight = 2 };
+
+/// The server's name of a play mode ("BeforeKickOff", "KickOff_Left", "corner_kick_left", ...).
+std::string_view PlayModeName(PlayMode mode);
+std::optional<PlayMode> PlayModeFromName(std::string_view name);
+inline Team Opponent(Team t) {
+  return t == Team::kLeft ? Team::kRight : (t == Team::kRight ? Team::kLeft : Team::kNone);
+}
+
+}  // namespace ksobi::sim

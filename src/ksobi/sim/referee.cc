@@ -1,0 +1,319 @@
+#include "ksobi/sim/referee.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ksobi/sim/field.h"
+
+// Choices where the domain notes leave room (see also referee.h):
+// * Touches are contacts per cycle. For the taker's double touch only a *new* contact
+//   counts (the robot did not touch the ball in the previous cycle), so one kick that
+//   stays in contact for a few cycles is a single touch.
+// * Set pieces (kick-in, corner, goal kick, free kicks, offside, pass): during the
+//   kick-in pause the ball is held at its spot and touches are ignored; after it any
+//   touch takes the set piece (-> PlayOn). A set piece started by the trainer
+//   (SetPlayMode) does not hold the ball. "_left"/"_right" is the team taking it.
+// * Spots: kick-in where the ball crossed the side line (x clamped to the field);
+//   corner at the corner flag (x = +/-15, y = +/-10) on the side the ball left;
+//   goal kick 1 m in front of the goal centre (x = +/-14, y = 0); free kick after a
+//   double touch where the ball is (clamped to the field). All on the ground.
+// * Ball out over a side line with no touch yet: kick-in for the team whose half it is;
+//   over a goal line with no touch yet: goal kick.
+// * The kick-off team's scoring restriction ends at any mode change other than the
+//   kick-off -> PlayOn switch (out, foul, drop ball, trainer).
+// * Not modelled: player clearing, offside, goals from indirect free kicks / kick-ins.
+
+namespace ksobi::sim {
+namespace {
+
+constexpr double kTimeEps = 1e-6;  // float accumulation of dt
+constexpr double kGoalHalfWidth = kGoalWidth / 2;
+constexpr double kGoalKickDist = 1.0;  // goal-kick spot in front of the goal line
+
+Vec3 OnGround(double x, double y) { return Vec3(x, y, kBallRadius); }
+Vec3 Centre() { return OnGround(0, 0); }
+
+bool IsKickOff(PlayMode m) { return m == PlayMode::kKickOffLeft || m == PlayMode::kKickOffRight; }
+
+// the team taking a set piece, kNone if `m` is not one
+Team SetPieceTeam(PlayMode m) {
+  switch (m) {
+    case PlayMode::kKickInLeft:
+    case PlayMode::kCornerKickLeft:
+    case PlayMode::kGoalKickLeft:
+    case PlayMode::kOffsideLeft:
+    case PlayMode::kFreeKickLeft:
+    case PlayMode::kDirectFreeKickLeft:
+    case PlayMode::kPassLeft:
+      return Team::kLeft;
+    case PlayMode::kKickInRight:
+    case PlayMode::kCornerKickRight:
+    case PlayMode::kGoalKickRight:
+    case PlayMode::kOffsideRight:
+    case PlayMode::kFreeKickRight:
+    case PlayMode::kDirectFreeKickRight:
+    case PlayMode::kPassRight:
+      return Team::kRight;
+    default:
+      return Team::kNone;
+  }
+}
+
+PlayMode ForTeam(Team t, PlayMode left, PlayMode right) { return t == Team::kLeft ? left : right; }
+
+double Sign(double v) { return v < 0 ? -1.0 : 1.0; }
+
+// fraction along a -> b where |coordinate| reaches `limit` (0 if a is already there)
+double CrossFraction(double a, double b, double limit) {
+  if (std::abs(a) >= limit || a == b) return 0.0;
+  return std::clamp((Sign(b) * limit - a) / (b - a), 0.0, 1.0);
+}
+
+// +1: ball in the goal at x > 0, -1: at x < 0, 0: no goal
+int GoalSide(const Vec3& prev, const Vec3& ball) {
+  const double s = Sign(ball.x());
+  const double ax = std::abs(ball.x());
+  // goal sensor box: centre past the goal line, inside the posts, below the sensor top
+  if (ax > kHalfLength && ax <= kHalfLength + kGoalDepth + kBallRadius &&
+      std::abs(ball.y()) <= kGoalHalfWidth && ball.z() <= kGoalSensorTop) {
+    return static_cast<int>(s);
+  }
+  // fast ball: fully past the line and its path crossed the line inside the goal mouth
+  if (ax >= kHalfLength + kBallRadius && s * prev.x() < kHalfLength) {
+    const double t = (s * kHalfLength - prev.x()) / (ball.x() - prev.x());
+    const Vec3 p = prev + t * (ball - prev);
+    if (std::abs(p.y()) < kGoalHalfWidth && p.z() < kGoalHeight) return static_cast<int>(s);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void Referee::Reset() { *this = Referee(config_); }
+
+void Referee::EnterMode(PlayMode mode) {
+  mode_ = mode;
+  mode_time_ = 0;
+  taker_ = -1;
+  taker_team_ = Team::kNone;
+  taker_may_not_touch_ = false;
+  kickoff_team_ = Team::kNone;
+  kickoff_no_score_ = false;
+  hold_ball_ = false;
+}
+
+void Referee::SetPlayMode(PlayMode mode) {
+  if (mode == PlayMode::kKickOffLeft) {
+    KickOff(Team::kLeft);
+  } else if (mode == PlayMode::kKickOffRight) {
+    KickOff(Team::kRight);
+  } else {
+    EnterMode(mode);
+  }
+}
+
+void Referee::KickOff(Team team, double coin) {
+  if (team == Team::kNone) {
+    if (half_ == 2 && first_half_kickoff_ != Team::kNone) {
+      team = Opponent(first_half_kickoff_);
+    } else {
+      team = coin < 0.5 ? Team::kLeft : Team::kRight;
+    }
+  }
+  if (half_ == 1 && first_half_kickoff_ == Team::kNone) first_half_kickoff_ = team;
+  EnterMode(ForTeam(team, PlayMode::kKickOffLeft, PlayMode::kKickOffRight));
+  kickoff_team_ = team;
+  // cleared in Update when the >2-agents rules do not apply
+  kickoff_no_score_ = config_.enforce_kickoff_rules;
+}
+
+void Referee::StartSetPiece(PlayMode mode, const Vec3& spot, RefereeOutput* out) {
+  EnterMode(mode);
+  out_position_ = spot;
+  hold_ball_ = true;
+  out->place_ball = spot;
+}
+
+bool Referee::WasTouching(int robot) const {
+  return std::find(prev_touching_.begin(), prev_touching_.end(), robot) != prev_touching_.end();
+}
+
+RefereeOutput Referee::Update(double dt, const Vec3& prev_ball, const Vec3& ball,
+                              const std::vector<Touch>& touches, int num_agents) {
+  RefereeOutput out;
+  const bool restrict = config_.enforce_kickoff_rules && num_agents > 2;
+  if (!restrict) {
+    kickoff_no_score_ = false;
+    taker_may_not_touch_ = false;
+  }
+
+  mode_time_ += dt;
+  if (mode_ != PlayMode::kBeforeKickOff && mode_ != PlayMode::kGameOver) {
+    game_time_ += dt;
+    CheckTime(&out);
+  }
+
+  switch (mode_) {
+    case PlayMode::kBeforeKickOff:
+      out.place_ball = Centre();
+      break;
+    case PlayMode::kGameOver:
+      break;
+    case PlayMode::kGoalLeft:
+    case PlayMode::kGoalRight:
+      if (mode_time_ >= config_.goal_pause_time - kTimeEps) {
+        // kick-off for the team that conceded
+        KickOff(mode_ == PlayMode::kGoalLeft ? Team::kRight : Team::kLeft);
+        out.place_ball = Centre();
+        out.events.push_back(RefereeEvent::kKickOff);
+      }
+      break;
+    default: {
+      // kick-off, PlayOn, set pieces
+      const bool waiting = mode_ != PlayMode::kPlayOn;
+      HandleTouches(ball, touches, restrict, &out);
+      if (waiting && mode_ != PlayMode::kPlayOn &&
+          mode_time_ >= config_.drop_ball_time - kTimeEps) {
+        // nobody took it: drop ball where it is
+        EnterMode(PlayMode::kPlayOn);
+        out.events.push_back(RefereeEvent::kDropBall);
+      }
+      if (mode_ == PlayMode::kPlayOn) CheckBall(prev_ball, ball, &out);
+      break;
+    }
+  }
+
+  prev_touching_.clear();
+  for (const Touch& t : touches) prev_touching_.push_back(t.robot);
+  return out;
+}
+
+void Referee::CheckTime(RefereeOutput* out) {
+  if (half_ == 1 && game_time_ >= config_.half_time - kTimeEps) {
+    EnterMode(PlayMode::kBeforeKickOff);
+    half_ = 2;
+    out->events.push_back(RefereeEvent::kHalfTime);
+  } else if (half_ == 2 && game_time_ >= 2 * config_.half_time - kTimeEps) {
+    EnterMode(PlayMode::kGameOver);
+    out->events.push_back(RefereeEvent::kGameOver);
+  }
+}
+
+void Referee::HandleTouches(const Vec3& ball, const std::vector<Touch>& touches, bool restrict,
+                            RefereeOutput* out) {
+  const Team set_piece_team = SetPieceTeam(mode_);
+  if (set_piece_team != Team::kNone && mode_time_ < config_.kick_in_pause_time - kTimeEps) {
+    // pause: nobody may take it yet
+    if (hold_ball_) out->place_ball = out_position_;
+    return;
+  }
+  std::vector<int> seen;  // robots already handled this cycle
+  for (const Touch& t : touches) {
+    const bool fresh =
+        !WasTouching(t.robot) && std::find(seen.begin(), seen.end(), t.robot) == seen.end();
+    seen.push_back(t.robot);
+    last_touch_robot_ = t.robot;
+    last_touch_team_ = t.team;
+
+    if (mode_ != PlayMode::kPlayOn) {
+      // the first touch takes the kick-off / set piece
+      const Team awarded = IsKickOff(mode_) ? kickoff_team_ : set_piece_team;
+      mode_ = PlayMode::kPlayOn;
+      mode_time_ = 0;
+      hold_ball_ = false;
+      taker_ = t.robot;
+      taker_team_ = t.team;
+      taker_may_not_touch_ = restrict && t.team == awarded;
+      out->events.push_back(RefereeEvent::kPlayOn);
+    } else if (taker_may_not_touch_) {
+      if (t.robot != taker_) {
+        taker_may_not_touch_ = false;
+      } else if (fresh) {
+        // double touch by the taker: indirect free kick for the opponents
+        const Team to = Opponent(taker_team_);
+        const Vec3 spot = OnGround(std::clamp(ball.x(), -kHalfLength, kHalfLength),
+                                   std::clamp(ball.y(), -kHalfWidth, kHalfWidth));
+        StartSetPiece(ForTeam(to, PlayMode::kFreeKickLeft, PlayMode::kFreeKickRight), spot, out);
+        out->events.push_back(RefereeEvent::kDoubleTouchFoul);
+        return;
+      }
+    }
+
+    if (kickoff_no_score_ &&
+        (t.team != kickoff_team_ || ball.head<2>().norm() > kCentreCircleRadius)) {
+      kickoff_no_score_ = false;
+    }
+  }
+}
+
+void Referee::CheckBall(const Vec3& prev_ball, const Vec3& ball, RefereeOutput* out) {
+  if (const int side = GoalSide(prev_ball, ball); side != 0) {
+    Goal(side, ball, out);
+    return;
+  }
+  if (std::abs(ball.x()) >= kOutX || std::abs(ball.y()) >= kOutY) BallOut(prev_ball, ball, out);
+}
+
+void Referee::Goal(int side, const Vec3& ball, RefereeOutput* out) {
+  const Team scorer = side > 0 ? Team::kLeft : Team::kRight;
+  if (kickoff_no_score_) {
+    out->events.push_back(RefereeEvent::kGoalDisallowed);
+    if (scorer == kickoff_team_) {
+      // straight from the kick-off: goal kick for the defenders
+      StartSetPiece(ForTeam(Opponent(scorer), PlayMode::kGoalKickLeft, PlayMode::kGoalKickRight),
+                    OnGround(side * (kHalfLength - kGoalKickDist), 0), out);
+    } else {
+      // own goal of the kick-off team: corner kick for the opponents
+      StartSetPiece(ForTeam(scorer, PlayMode::kCornerKickLeft, PlayMode::kCornerKickRight),
+                    OnGround(side * kHalfLength, Sign(ball.y()) * kHalfWidth), out);
+    }
+    return;
+  }
+  if (scorer == Team::kLeft) {
+    ++score_left_;
+    EnterMode(PlayMode::kGoalLeft);
+    out->events.push_back(RefereeEvent::kGoalLeft);
+  } else {
+    ++score_right_;
+    EnterMode(PlayMode::kGoalRight);
+    out->events.push_back(RefereeEvent::kGoalRight);
+  }
+}
+
+void Referee::BallOut(const Vec3& prev_ball, const Vec3& ball, RefereeOutput* out) {
+  const bool over_x = std::abs(ball.x()) >= kOutX;
+  const bool over_y = std::abs(ball.y()) >= kOutY;
+  bool goal_line = over_x;
+  if (over_x && over_y) {
+    // out over both lines in one cycle: the one crossed first
+    goal_line = CrossFraction(prev_ball.x(), ball.x(), kOutX) <=
+                CrossFraction(prev_ball.y(), ball.y(), kOutY);
+  }
+  out->events.push_back(RefereeEvent::kOut);
+
+  if (!goal_line) {
+    // kick-in where the ball crossed the side line
+    const double t = CrossFraction(prev_ball.y(), ball.y(), kHalfWidth);
+    const double x =
+        std::clamp(prev_ball.x() + t * (ball.x() - prev_ball.x()), -kHalfLength, kHalfLength);
+    const Team to = last_touch_team_ != Team::kNone ? Opponent(last_touch_team_)
+                                                    : (x < 0 ? Team::kLeft : Team::kRight);
+    StartSetPiece(ForTeam(to, PlayMode::kKickInLeft, PlayMode::kKickInRight),
+                  OnGround(x, Sign(ball.y()) * kHalfWidth), out);
+    return;
+  }
+
+  const double s = Sign(ball.x());
+  // the goal at x > 0 is defended by Right
+  const Team defender = s > 0 ? Team::kRight : Team::kLeft;
+  if (last_touch_team_ == defender) {
+    StartSetPiece(
+        ForTeam(Opponent(defender), PlayMode::kCornerKickLeft, PlayMode::kCornerKickRight),
+        OnGround(s * kHalfLength, Sign(ball.y()) * kHalfWidth), out);
+  } else {
+    StartSetPiece(ForTeam(defender, PlayMode::kGoalKickLeft, PlayMode::kGoalKickRight),
+                  OnGround(s * (kHalfLength - kGoalKickDist), 0), out);
+  }
+}
+
+}  // namespace ksobi::sim

@@ -1,0 +1,114 @@
+#pragma once
+/// The game rules the embedded world enforces (SoccerRuleAspect / GameStateAspect subset):
+/// play modes, game time and halves, goals and ball out (section 7.5), the kick-off
+/// rules (7.4: first touch -> PlayOn, drop ball after 15 s, and with more than two agents
+/// the kick-off taker's double touch and the kick-off team's scoring restriction), goal
+/// pause and the next kick-off, set pieces after out. Pure logic: it sees the ball and
+/// who touched it, and asks the world to move the ball; it knows nothing of MuJoCo.
+
+#include <optional>
+#include <vector>
+
+#include "ksobi/common/geometry.h"
+#include "ksobi/sim/play_mode.h"
+
+namespace ksobi::sim {
+
+struct RefereeConfig {
+  double half_time = 300.0;            ///< s of game time per half (RuleHalfTime)
+  double goal_pause_time = 3.0;        ///< s (RuleGoalPauseTime)
+  double kick_in_pause_time = 1.0;     ///< s (RuleKickInPauseTime)
+  double drop_ball_time = 15.0;        ///< s without a touch in a set piece -> drop ball
+  /// The >2-agents rules of 7.4 and the set-piece taker rule of 7.5 (still need > 2 agents).
+  bool enforce_kickoff_rules = true;
+};
+
+/// A robot touching the ball in this cycle.
+struct Touch {
+  int robot = 0;   ///< world robot index
+  Team team = Team::kLeft;
+};
+
+/// What happened this cycle (for tasks and logs).
+enum class RefereeEvent {
+  kNone, kKickOff, kPlayOn, kGoalLeft, kGoalRight, kGoalDisallowed, kOut, kDoubleTouchFoul,
+  kDropBall, kHalfTime, kGameOver,
+};
+
+struct RefereeOutput {
+  std::vector<RefereeEvent> events;       ///< in order of occurrence
+  std::optional<Vec3> place_ball;         ///< the world must put the ball here (at rest)
+};
+
+class Referee {
+ public:
+  explicit Referee(RefereeConfig config = {}) : config_(config) {}
+
+  /// Back to the start of a game: BeforeKickOff, time 0, half 1, score 0:0, no touches.
+  void Reset();
+
+  /// Advances game time by dt (s) where it runs and applies the rules for one cycle.
+  /// `ball` is the ball centre after this cycle's physics (world frame), `prev_ball`
+  /// before it; `touches` are the robots in contact with the ball this cycle; `num_agents`
+  /// is the number of robots in the world.
+  RefereeOutput Update(double dt, const Vec3& prev_ball, const Vec3& ball,
+                       const std::vector<Touch>& touches, int num_agents);
+
+  /// Trainer/agent operations.
+  void SetPlayMode(PlayMode mode);
+  /// KickOff_Left / KickOff_Right for `team`; kNone picks by coin toss with `coin` in [0,1).
+  void KickOff(Team team, double coin = 0.0);
+  void SetGameTime(double t) { game_time_ = t; }
+  void SetScore(int left, int right) { score_left_ = left; score_right_ = right; }
+
+  PlayMode play_mode() const { return mode_; }
+  double game_time() const { return game_time_; }
+  /// Time spent in the current play mode, s.
+  double mode_time() const { return mode_time_; }
+  int half() const { return half_; }
+  int score_left() const { return score_left_; }
+  int score_right() const { return score_right_; }
+  /// Last robot to touch the ball (-1: nobody yet) and its team.
+  int last_touch_robot() const { return last_touch_robot_; }
+  Team last_touch_team() const { return last_touch_team_; }
+  /// The robot that took the current kick-off/set piece (-1: none).
+  int set_piece_taker() const { return taker_; }
+  /// True while the kick-off team may not yet score (7.4).
+  bool kickoff_team_cannot_score() const { return kickoff_no_score_; }
+  const RefereeConfig& config() const { return config_; }
+
+ private:
+  // enters `mode` with a fresh mode time and no set-piece state
+  void EnterMode(PlayMode mode);
+  // goes to a set piece with the ball put at `spot` (held there during the pause)
+  void StartSetPiece(PlayMode mode, const Vec3& spot, RefereeOutput* out);
+  void CheckTime(RefereeOutput* out);
+  // touches in kick-off, set pieces and PlayOn; may change the mode
+  void HandleTouches(const Vec3& ball, const std::vector<Touch>& touches, bool restrict,
+                     RefereeOutput* out);
+  // goals and ball out, in PlayOn
+  void CheckBall(const Vec3& prev_ball, const Vec3& ball, RefereeOutput* out);
+  void Goal(int side, const Vec3& ball, RefereeOutput* out);
+  void BallOut(const Vec3& prev_ball, const Vec3& ball, RefereeOutput* out);
+  bool WasTouching(int robot) const;
+
+  RefereeConfig config_;
+  PlayMode mode_ = PlayMode::kBeforeKickOff;
+  double game_time_ = 0;
+  double mode_time_ = 0;
+  int half_ = 1;
+  int score_left_ = 0, score_right_ = 0;
+  int last_touch_robot_ = -1;
+  Team last_touch_team_ = Team::kNone;
+  int taker_ = -1;
+  Team taker_team_ = Team::kNone;
+  Team kickoff_team_ = Team::kNone;   ///< team restricted from scoring (7.4)
+  bool kickoff_no_score_ = false;
+  bool taker_may_not_touch_ = false;
+  Team first_half_kickoff_ = Team::kNone;
+  Vec3 out_position_ = Vec3::Zero();   ///< set-piece spot
+  bool hold_ball_ = false;             ///< hold the ball at out_position_ during the pause
+  std::vector<int> prev_touching_;     ///< robots touching the ball in the previous cycle
+};
+
+}  // namespace ksobi::sim

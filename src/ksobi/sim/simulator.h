@@ -1,0 +1,46 @@
+#pragma once
+/// One interface for a RoboCup 3D world: the embedded MuJoCo world and (later) the
+/// network world over SimSpark's protocols sit behind it.
+
+#include <string>
+#include <vector>
+
+#include "ksobi/sim/perception.h"
+#include "ksobi/sim/referee.h"
+
+namespace ksobi::sim {
+
+/// A world fault (physics blow-up, lost server): an outcome, not an exception.
+struct Fault {
+  bool active = false;
+  std::string what;
+};
+
+class Simulator {
+ public:
+  virtual ~Simulator() = default;
+
+  virtual int num_robots() const = 0;
+  virtual int num_joints(int robot) const = 0;
+
+  /// Sets the target angular velocity of one joint (rad/s; clamped by the motor model).
+  /// Persists until replaced. With latency on, takes effect one cycle later (as SimSpark).
+  virtual void SetJointVelocity(int robot, int joint, double rad_per_s) = 0;
+  /// Advances one agent cycle (0.02 s): physics sub-steps, rules, perceptions.
+  virtual void Step() = 0;
+  virtual const Perception& perception(int robot) const = 0;
+  virtual const Fault& fault() const = 0;
+  virtual double time() const = 0;
+
+  // trainer operations
+  /// Puts the robot's torso at (x, y) facing `heading_deg` (0 = +x), upright, in the pose
+  /// given by its current joint angles, velocities zeroed, as SimSpark's beam (no noise
+  /// unless `noise` is set, then the world's seeded beam noise is added).
+  virtual void PlaceRobot(int robot, double x, double y, double heading_deg, bool noise = false) = 0;
+  virtual void PlaceBall(const Vec3& pos, const Vec3& vel = Vec3::Zero()) = 0;
+  virtual void SetPlayMode(PlayMode mode) = 0;
+  virtual void KickOff(Team team) = 0;
+  virtual const Referee& referee() const = 0;
+};
+
+}  // namespace ksobi::sim
