@@ -1,6 +1,7 @@
 add_executable(ksobi
   main.cc
   bench_sim.cc
+  calibrate.cc
 )
 target_link_libraries(ksobi PRIVATE ksobi_sim_mujoco ksobi::mujoco CLI11::CLI11 nlohmann_json::nlohmann_json)
 # the CLI lives at build/ksobi

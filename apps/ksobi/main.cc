@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   CLI::App* bench = app.add_subcommand("bench", "benchmarks (speed figures)");
   bench->require_subcommand(1);
   ksobi::app::RegisterBenchSim(*bench);
+  ksobi::app::RegisterCalibrate(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -6,5 +6,6 @@
 namespace ksobi::app {
 
 void RegisterBenchSim(CLI::App& bench);
+void RegisterCalibrate(CLI::App& app);
 
 }  // namespace ksobi::app

@@ -57,6 +57,10 @@ std::string SceneConfig::Validate() const {
   if (!(physics.timestep > 0) || std::abs(ratio - std::round(ratio)) > 1e-9) {
     return "physics.timestep must divide the 0.02 s cycle";
   }
+  if (physics.solver != "Newton" && physics.solver != "CG" &&
+      physics.solver != "PGS") {
+    return "physics.solver must be Newton, CG or PGS";
+  }
   if (!(physics.motor_kv > 0)) return "physics.motor_kv must be > 0";
   if (!(physics.motor_max_torque > 0)) return "physics.motor_max_torque must be > 0";
   if (physics.robot_solref_timeconst < 2 * physics.timestep ||

@@ -31,6 +31,7 @@ struct PhysicsConfig {
   double ball_rolling_damping = 0.004;   ///< N per m/s, horizontal force while on the ground (rolls 0.677 m per m/s)
   double joint_limit_timeconst = 0.01;   ///< s, hard stops
   int solver_iterations = 50;
+  std::string solver = "Newton";    ///< MuJoCo constraint solver: Newton, CG or PGS
   bool latency = true;              ///< SimSpark's one-cycle action delay
   double beam_noise_xy = 0.05;      ///< m, half-width of the uniform beam noise (when requested)
   double beam_noise_deg = 10.0;     ///< degrees
