@@ -79,6 +79,7 @@ void RegisterBenchSim(CLI::App& bench) {
     int cycles22 = 500;
     int type = 0;
     bool json = false;
+    std::string solver = "Newton";
   };
   auto opts = std::make_shared<Opts>();
   CLI::App* cmd = bench.add_subcommand("sim", "agent cycles per second: our world vs bare mj_step (one core)");
@@ -86,9 +87,12 @@ void RegisterBenchSim(CLI::App& bench) {
   cmd->add_option("--cycles22", opts->cycles22, "cycles for the 22-robot scene")->check(CLI::PositiveNumber);
   cmd->add_option("--type", opts->type, "NAO type 0..4")->check(CLI::Range(0, 4));
   cmd->add_flag("--json", opts->json, "print one JSON object");
+  cmd->add_option("--solver", opts->solver, "MuJoCo constraint solver")->check(CLI::IsMember({"Newton", "CG", "PGS"}));
   cmd->callback([opts] {
-    const auto model1 = sim::WorldModel::Create(sim::MakeScene(1, opts->type));
-    const auto model22 = sim::WorldModel::Create(sim::MakeScene(22, opts->type));
+    sim::SceneConfig scene1 = sim::MakeScene(1, opts->type), scene22 = sim::MakeScene(22, opts->type);
+    scene1.physics.solver = scene22.physics.solver = opts->solver;
+    const auto model1 = sim::WorldModel::Create(scene1);
+    const auto model22 = sim::WorldModel::Create(scene22);
     if (!opts->json) std::printf("ksobi bench sim: %d cycles (one robot + ball), %d cycles (22 robots), one core\n", opts->cycles, opts->cycles22);
     const Rates one = Measure(model1, opts->cycles);
     const Rates many = Measure(model22, opts->cycles22);
@@ -104,6 +108,7 @@ void RegisterBenchSim(CLI::App& bench) {
         {"substeps_per_cycle", model1->substeps()},
         {"timestep_s", model1->scene().physics.timestep},
         {"robot_type", opts->type},
+        {"solver", opts->solver},
         {"mujoco_version", mj_versionString()},
     };
     if (opts->json) {

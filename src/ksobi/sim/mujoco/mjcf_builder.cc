@@ -1,5 +1,6 @@
 #include "ksobi/sim/mujoco/mjcf_builder.h"
 
+#include <cstdint>
 #include <cstdio>
 #include <sstream>
 
@@ -22,8 +23,22 @@ void Box(std::ostringstream& os, const std::string& name, const Vec3& pos, const
      << "\" size=\"" << V3(half) << "\"/>\n";
 }
 
-void Geom(std::ostringstream& os, const std::string& name, const robot::BodySpec& b) {
+// collision bits: robot i owns bit i, static geoms bit 30, the ball bit 31; a robot's geoms
+// accept every bit but their own, so nothing inside one robot collides (no exclude lists,
+// whose linear search dominated 22-robot scenes)
+constexpr uint32_t kStaticBit = 1u << 30;
+constexpr uint32_t kBallBit = 1u << 31;
+uint32_t RobotBit(int r) { return 1u << r; }
+
+void Geom(std::ostringstream& os, const std::string& name, const robot::BodySpec& b, int robot, int num_robots) {
   os << "<geom name=\"" << name << "\" class=\"" << (b.collider ? "robot" : "massonly") << "\" ";
+  if (b.collider) {
+    uint32_t accept = kStaticBit | kBallBit;
+    for (int o = 0; o < num_robots; ++o) {
+      if (o != robot) accept |= RobotBit(o);
+    }
+    os << "contype=\"" << RobotBit(robot) << "\" conaffinity=\"" << accept << "\" ";
+  }
   switch (b.shape) {
     case robot::Shape::kBox:
       os << "type=\"box\" size=\"" << V3(b.size / 2) << "\"";
@@ -60,7 +75,7 @@ std::string BuildMjcf(const SceneConfig& scene, const std::vector<robot::NaoDesc
      << Num(p.robot_friction) << " 0.005 0.0001\" solref=\"" << Num(p.robot_solref_timeconst) << " "
      << Num(p.robot_solref_dampratio) << "\"/></default>\n"
      << "    <default class=\"massonly\"><geom contype=\"0\" conaffinity=\"0\" group=\"3\"/></default>\n"
-     << "    <default class=\"static\"><geom contype=\"1\" conaffinity=\"1\" condim=\"3\" friction=\"1 0.005 0.0001\" solref=\""
+     << "    <default class=\"static\"><geom contype=\"" << kStaticBit << "\" conaffinity=\"" << kBallBit << "\" condim=\"3\" friction=\"1 0.005 0.0001\" solref=\""
      << Num(p.robot_solref_timeconst) << " 1\"/></default>\n"
      << "  </default>\n"
      << "  <worldbody>\n"
@@ -88,7 +103,7 @@ std::string BuildMjcf(const SceneConfig& scene, const std::vector<robot::NaoDesc
   os << "    <body name=\"ball\" pos=\"0 0 " << Num(kBallRadius) << "\">\n"
      << "      <freejoint name=\"ball\"/>\n"
      << "      <geom name=\"ball\" type=\"sphere\" size=\"" << Num(kBallRadius) << "\" mass=\""
-     << Num(kBallMass) << "\" priority=\"1\" contype=\"1\" conaffinity=\"1\" condim=\"3\" friction=\""
+     << Num(kBallMass) << "\" priority=\"1\" contype=\"" << kBallBit << "\" conaffinity=\"" << (kStaticBit | kBallBit | 0x3fffffffu) << "\" condim=\"3\" friction=\""
      << Num(p.ball_friction) << " 0.005 0.0001\" solref=\"" << Num(p.ball_solref_timeconst) << " "
      << Num(p.ball_solref_dampratio) << "\"/>\n"
      << "    </body>\n";
@@ -116,7 +131,7 @@ std::string BuildMjcf(const SceneConfig& scene, const std::vector<robot::NaoDesc
            << V3(j.anchor - body.pos) << "\" axis=\"" << V3(j.axis) << "\" range=\""
            << Num(DegToRad(j.min_deg)) << " " << Num(DegToRad(j.max_deg)) << "\"/>";
       }
-      Geom(os, pre + body.name, body);
+      Geom(os, pre + body.name, body, r, n);
       os << "\n";
       for (int c : children[b]) self(self, c, depth + 1);
       os << ind << "</body>\n";
@@ -130,20 +145,7 @@ std::string BuildMjcf(const SceneConfig& scene, const std::vector<robot::NaoDesc
       os << "    <motor name=\"" << name << "\" joint=\"" << name << "\"/>\n";
     }
   }
-  os << "  </actuator>\n  <contact>\n";
-  // no collisions inside one robot
-  for (int r = 0; r < n; ++r) {
-    const auto& d = robots[r];
-    for (size_t a = 0; a < d.bodies.size(); ++a) {
-      if (!d.bodies[a].collider) continue;
-      for (size_t b = a + 1; b < d.bodies.size(); ++b) {
-        if (!d.bodies[b].collider) continue;
-        os << "    <exclude body1=\"" << RobotPrefix(r) << d.bodies[a].name << "\" body2=\""
-           << RobotPrefix(r) << d.bodies[b].name << "\"/>\n";
-      }
-    }
-  }
-  os << "  </contact>\n</mujoco>\n";
+  os << "  </actuator>\n</mujoco>\n";
   return os.str();
 }
 

@@ -14,7 +14,7 @@ std::string RobotPrefix(int robot);
 
 /// The MJCF of the whole scene: ground, goals and border walls, ball, robots (each at a
 /// parking spot off the field, in the construction pose), one motor per joint, and
-/// exclusions that switch off collisions inside a robot.
+/// collision bits that switch off collisions inside a robot but keep them between robots.
 std::string BuildMjcf(const SceneConfig& scene, const std::vector<robot::NaoDescription>& robots);
 
 }  // namespace ksobi::sim

@@ -226,6 +226,32 @@ TEST(World, BlowUpIsAFaultAndResetRecovers) {
   EXPECT_FALSE(w.fault().active);
 }
 
+TEST(World, NoSelfCollisionButRobotsCollideWithEachOther) {
+  const auto model = WorldModel::Create(MakeScene(2));
+  MujocoWorld w(model, 1);
+  // arms swung into the torso and the legs: no contact inside one robot
+  JointArray<double> pose = model->description(0).StandingPose();
+  pose[robot::kLae1] = -30;
+  pose[robot::kLae2] = 90;
+  pose[robot::kRae1] = -30;
+  pose[robot::kRae2] = -90;
+  w.SetJointAngles(0, pose);
+  w.PlaceRobot(0, 0, 3, 0);
+  w.PlaceRobot(1, 0.12, 3, 180);  // overlapping the first robot
+  double separation0 = 0.12;
+  for (int i = 0; i < 20; ++i) {
+    testing::HoldPose(w, 0, pose);
+    w.Step();
+    const mjData* d = w.raw_data();
+    for (int c = 0; c < d->ncon; ++c) {
+      const int r1 = model->geom_robot(d->contact[c].geom1), r2 = model->geom_robot(d->contact[c].geom2);
+      if (r1 >= 0 && r2 >= 0) EXPECT_NE(r1, r2) << "self-collision in robot " << r1;
+    }
+  }
+  const double separation = (w.perception(0).torso_pos - w.perception(1).torso_pos).head<2>().norm();
+  EXPECT_GT(separation, separation0 + 0.02);  // they pushed each other apart
+}
+
 TEST(World, TwentyTwoRobotsStepTogether) {
   const auto model = WorldModel::Create(MakeScene(22));
   MujocoWorld w(model, 3);
