@@ -17,11 +17,13 @@ void BM_WorldCycle(benchmark::State& state) {
     for (int r = 0; r < n; ++r) {
       const auto pose = model->description(r).StandingPose();
       const auto& p = w.perception(r);
-      for (int j = 0; j < w.num_joints(r); ++j) w.SetJointVelocity(r, j, 0.15 * (pose[j] - p.joint_deg[j]));
+      for (int j = 0; j < w.num_joints(r); ++j)
+        w.SetJointVelocity(r, j, 0.15 * (pose[j] - p.joint_deg[j]));
     }
     w.Step();
   }
-  state.counters["cycles_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["cycles_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_WorldCycle)->Arg(1)->Arg(22)->Unit(benchmark::kMicrosecond);
 

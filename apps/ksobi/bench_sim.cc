@@ -5,9 +5,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <vector>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "ksobi/sim/mujoco/mujoco_world.h"
 #include "verbs.h"
@@ -37,7 +37,8 @@ Rates Measure(const std::shared_ptr<const sim::WorldModel>& model, int cycles) {
     for (int r = 0; r < n; ++r) {
       const auto pose = model->description(r).StandingPose();
       const auto& p = w.perception(r);
-      for (int j = 0; j < w.num_joints(r); ++j) w.SetJointVelocity(r, j, 0.15 * (pose[j] - p.joint_deg[j]));
+      for (int j = 0; j < w.num_joints(r); ++j)
+        w.SetJointVelocity(r, j, 0.15 * (pose[j] - p.joint_deg[j]));
     }
   };
   for (int i = 0; i < 50; ++i) {  // settle
@@ -46,7 +47,8 @@ Rates Measure(const std::shared_ptr<const sim::WorldModel>& model, int cycles) {
   }
   const mjModel* m = model->mj();
   mjData* start = mj_copyData(nullptr, m, w.raw_data());
-  std::vector<mjtNum> ctrl(static_cast<size_t>(cycles) * m->nu), xfrc(static_cast<size_t>(cycles) * 6 * m->nbody);
+  std::vector<mjtNum> ctrl(static_cast<size_t>(cycles) * m->nu),
+      xfrc(static_cast<size_t>(cycles) * 6 * m->nbody);
   Rates rates;
   double busy = 0;
   for (int i = 0; i < cycles; ++i) {
@@ -55,15 +57,18 @@ Rates Measure(const std::shared_ptr<const sim::WorldModel>& model, int cycles) {
     w.Step();
     busy += std::chrono::duration<double>(Clock::now() - t0).count();
     std::copy_n(w.raw_data()->ctrl, m->nu, ctrl.begin() + static_cast<long>(i) * m->nu);
-    std::copy_n(w.raw_data()->xfrc_applied, 6 * m->nbody, xfrc.begin() + static_cast<long>(i) * 6 * m->nbody);
+    std::copy_n(w.raw_data()->xfrc_applied, 6 * m->nbody,
+                xfrc.begin() + static_cast<long>(i) * 6 * m->nbody);
   }
   rates.world = cycles / busy;
-  if (w.fault().active) std::fprintf(stderr, "warning: world fault during bench: %s\n", w.fault().what.c_str());
+  if (w.fault().active)
+    std::fprintf(stderr, "warning: world fault during bench: %s\n", w.fault().what.c_str());
   const int sub = model->substeps();
   const auto t0 = Clock::now();
   for (int i = 0; i < cycles; ++i) {
     std::copy_n(ctrl.begin() + static_cast<long>(i) * m->nu, m->nu, start->ctrl);
-    std::copy_n(xfrc.begin() + static_cast<long>(i) * 6 * m->nbody, 6 * m->nbody, start->xfrc_applied);
+    std::copy_n(xfrc.begin() + static_cast<long>(i) * 6 * m->nbody, 6 * m->nbody,
+                start->xfrc_applied);
     for (int s = 0; s < sub; ++s) mj_step(m, start);
   }
   rates.bare = cycles / std::chrono::duration<double>(Clock::now() - t0).count();
@@ -82,18 +87,26 @@ void RegisterBenchSim(CLI::App& bench) {
     std::string solver = "Newton";
   };
   auto opts = std::make_shared<Opts>();
-  CLI::App* cmd = bench.add_subcommand("sim", "agent cycles per second: our world vs bare mj_step (one core)");
-  cmd->add_option("--cycles", opts->cycles, "cycles for the one-robot scenes")->check(CLI::PositiveNumber);
-  cmd->add_option("--cycles22", opts->cycles22, "cycles for the 22-robot scene")->check(CLI::PositiveNumber);
+  CLI::App* cmd =
+      bench.add_subcommand("sim", "agent cycles per second: our world vs bare mj_step (one core)");
+  cmd->add_option("--cycles", opts->cycles, "cycles for the one-robot scenes")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--cycles22", opts->cycles22, "cycles for the 22-robot scene")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--type", opts->type, "NAO type 0..4")->check(CLI::Range(0, 4));
   cmd->add_flag("--json", opts->json, "print one JSON object");
-  cmd->add_option("--solver", opts->solver, "MuJoCo constraint solver")->check(CLI::IsMember({"Newton", "CG", "PGS"}));
+  cmd->add_option("--solver", opts->solver, "MuJoCo constraint solver")
+      ->check(CLI::IsMember({"Newton", "CG", "PGS"}));
   cmd->callback([opts] {
-    sim::SceneConfig scene1 = sim::MakeScene(1, opts->type), scene22 = sim::MakeScene(22, opts->type);
+    sim::SceneConfig scene1 = sim::MakeScene(1, opts->type),
+                     scene22 = sim::MakeScene(22, opts->type);
     scene1.physics.solver = scene22.physics.solver = opts->solver;
     const auto model1 = sim::WorldModel::Create(scene1);
     const auto model22 = sim::WorldModel::Create(scene22);
-    if (!opts->json) std::printf("ksobi bench sim: %d cycles (one robot + ball), %d cycles (22 robots), one core\n", opts->cycles, opts->cycles22);
+    if (!opts->json)
+      std::printf(
+          "ksobi bench sim: %d cycles (one robot + ball), %d cycles (22 robots), one core\n",
+          opts->cycles, opts->cycles22);
     const Rates one = Measure(model1, opts->cycles);
     const Rates many = Measure(model22, opts->cycles22);
     const double world = one.world, bare = one.bare, world22 = many.world, bare22 = many.bare;
@@ -115,12 +128,16 @@ void RegisterBenchSim(CLI::App& bench) {
       std::printf("%s\n", j.dump().c_str());
       return;
     }
-    std::printf("  one robot + ball : world %8.0f cycles/s (%.0fx real time), bare mj_step %8.0f cycles/s, overhead %+.1f %%\n",
-                world, world * 0.02, bare, 100 * overhead);
-    std::printf("  22 robots + ball : world %8.0f cycles/s (%.1fx real time), bare mj_step %8.0f cycles/s\n", world22,
-                world22 * 0.02, bare22);
-    std::printf("  (%d MuJoCo sub-steps of %.4f s per 0.02 s cycle; MuJoCo %s)\n", model1->substeps(),
-                model1->scene().physics.timestep, mj_versionString());
+    std::printf(
+        "  one robot + ball : world %8.0f cycles/s (%.0fx real time), bare mj_step %8.0f cycles/s, "
+        "overhead %+.1f %%\n",
+        world, world * 0.02, bare, 100 * overhead);
+    std::printf(
+        "  22 robots + ball : world %8.0f cycles/s (%.1fx real time), bare mj_step %8.0f "
+        "cycles/s\n",
+        world22, world22 * 0.02, bare22);
+    std::printf("  (%d MuJoCo sub-steps of %.4f s per 0.02 s cycle; MuJoCo %s)\n",
+                model1->substeps(), model1->scene().physics.timestep, mj_versionString());
   });
 }
 

@@ -17,7 +17,8 @@ using sim::MujocoWorld;
 
 void Hold(MujocoWorld& w, const robot::JointArray<double>& pose) {
   const auto& p = w.perception(0);
-  for (int j = 0; j < w.num_joints(0); ++j) w.SetJointVelocity(0, j, 0.15 * (pose[j] - p.joint_deg[j]));
+  for (int j = 0; j < w.num_joints(0); ++j)
+    w.SetJointVelocity(0, j, 0.15 * (pose[j] - p.joint_deg[j]));
 }
 
 nlohmann::json Measure(int type) {
@@ -69,7 +70,8 @@ nlohmann::json Measure(int type) {
         if (i == 99) at2 = w.perception(0).ball_pos.x() + 5;
       }
       const double d = w.perception(0).ball_pos.x() + 5;
-      roll[std::to_string(static_cast<int>(v0))] = {{"distance", d}, {"per_mps", d / v0}, {"share_in_2s", at2 / d}};
+      roll[std::to_string(static_cast<int>(v0))] = {
+          {"distance", d}, {"per_mps", d / v0}, {"share_in_2s", at2 / d}};
     }
     out["ball_roll"] = roll;
     MujocoWorld w(model, 1);
@@ -97,33 +99,50 @@ nlohmann::json Measure(int type) {
 void RegisterCalibrate(CLI::App& app) {
   auto type = std::make_shared<int>(0);
   auto json = std::make_shared<bool>(false);
-  CLI::App* cmd = app.add_subcommand("calibrate", "the embedded world's figures next to the real server's (spec section 10)");
+  CLI::App* cmd = app.add_subcommand(
+      "calibrate", "the embedded world's figures next to the real server's (spec section 10)");
   cmd->add_option("--type", *type, "NAO type 0..4")->check(CLI::Range(0, 4));
   cmd->add_flag("--json", *json, "print one JSON object");
   cmd->callback([type, json] {
     nlohmann::json m = Measure(*type);
-    const nlohmann::json real = {
-        {"stand_torso_z", "0.381-0.384"}, {"stand_foot_fz", 22.59}, {"stand_acc_z", 9.81},
-        {"joint_deg_per_cycle_at_1", 1.146}, {"joint_deg_per_cycle_at_100", 7.02},
-        {"ball_roll_per_mps", 0.677}, {"ball_roll_share_in_2s", 0.88},
-        {"ball_rebound_apex_from_1m", 0.387}, {"ball_rest_z", 0.04028}};
+    const nlohmann::json real = {{"stand_torso_z", "0.381-0.384"},
+                                 {"stand_foot_fz", 22.59},
+                                 {"stand_acc_z", 9.81},
+                                 {"joint_deg_per_cycle_at_1", 1.146},
+                                 {"joint_deg_per_cycle_at_100", 7.02},
+                                 {"ball_roll_per_mps", 0.677},
+                                 {"ball_roll_share_in_2s", 0.88},
+                                 {"ball_rebound_apex_from_1m", 0.387},
+                                 {"ball_rest_z", 0.04028}};
     if (*json) {
-      std::printf("%s\n", nlohmann::json({{"type", *type}, {"embedded", m}, {"real_server", real}}).dump().c_str());
+      std::printf(
+          "%s\n",
+          nlohmann::json({{"type", *type}, {"embedded", m}, {"real_server", real}}).dump().c_str());
       return;
     }
-    std::printf("ksobi calibrate (type %d): embedded world vs real server (rcssserver3d 0.7.3)\n", *type);
-    std::printf("  standing torso centre z    %.4f m        real 0.381-0.384 m\n", m["stand_torso_z"].get<double>());
-    std::printf("  foot force z (left/right)  %.2f / %.2f N   real 22.59 N each\n", m["stand_left_foot_fz"].get<double>(),
-                m["stand_right_foot_fz"].get<double>());
-    std::printf("  standing ACC z             %.2f m/s^2    real 9.81\n", m["stand_acc_z"].get<double>());
-    std::printf("  joint at 1 rad/s           %.3f deg/cycle real 1.146\n", m["joint_deg_per_cycle_at_1"].get<double>());
-    std::printf("  joint at 100 rad/s         %.3f deg/cycle real 7.02 (clamped)\n", m["joint_deg_per_cycle_at_100"].get<double>());
+    std::printf("ksobi calibrate (type %d): embedded world vs real server (rcssserver3d 0.7.3)\n",
+                *type);
+    std::printf("  standing torso centre z    %.4f m        real 0.381-0.384 m\n",
+                m["stand_torso_z"].get<double>());
+    std::printf("  foot force z (left/right)  %.2f / %.2f N   real 22.59 N each\n",
+                m["stand_left_foot_fz"].get<double>(), m["stand_right_foot_fz"].get<double>());
+    std::printf("  standing ACC z             %.2f m/s^2    real 9.81\n",
+                m["stand_acc_z"].get<double>());
+    std::printf("  joint at 1 rad/s           %.3f deg/cycle real 1.146\n",
+                m["joint_deg_per_cycle_at_1"].get<double>());
+    std::printf("  joint at 100 rad/s         %.3f deg/cycle real 7.02 (clamped)\n",
+                m["joint_deg_per_cycle_at_100"].get<double>());
     for (auto& [k, v] : m["ball_roll"].items()) {
-      std::printf("  ball rolled at %s m/s       %.3f m = %.3f m per m/s (%.0f %% in 2 s)  real 0.677 (88 %%)\n", k.c_str(),
-                  v["distance"].get<double>(), v["per_mps"].get<double>(), 100 * v["share_in_2s"].get<double>());
+      std::printf(
+          "  ball rolled at %s m/s       %.3f m = %.3f m per m/s (%.0f %% in 2 s)  real 0.677 (88 "
+          "%%)\n",
+          k.c_str(), v["distance"].get<double>(), v["per_mps"].get<double>(),
+          100 * v["share_in_2s"].get<double>());
     }
-    std::printf("  ball dropped from 1 m      apex %.3f m    real 0.387 m\n", m["ball_rebound_apex_from_1m"].get<double>());
-    std::printf("  resting ball centre z      %.4f m        real 0.04028 m\n", m["ball_rest_z"].get<double>());
+    std::printf("  ball dropped from 1 m      apex %.3f m    real 0.387 m\n",
+                m["ball_rebound_apex_from_1m"].get<double>());
+    std::printf("  resting ball centre z      %.4f m        real 0.04028 m\n",
+                m["ball_rest_z"].get<double>());
   });
 }
 

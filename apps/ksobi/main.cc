@@ -7,7 +7,9 @@
 #include "verbs.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"ksobi: learn RoboCup 3D skills by keyframe sampling, optimization and behaviour integration"};
+  CLI::App app{
+      "ksobi: learn RoboCup 3D skills by keyframe sampling, optimization and behaviour "
+      "integration"};
   app.set_version_flag("--version", KSOBI_VERSION);
   app.require_subcommand(1);
   CLI::App* bench = app.add_subcommand("bench", "benchmarks (speed figures)");

@@ -43,8 +43,16 @@ int MirrorJoint(int joint) {
 
 double MirrorSign(int joint) {
   switch (joint) {
-    case kLae2: case kLae3: case kLae4: case kRae2: case kRae3: case kRae4:
-    case kLle2: case kLle6: case kRle2: case kRle6:
+    case kLae2:
+    case kLae3:
+    case kLae4:
+    case kRae2:
+    case kRae3:
+    case kRae4:
+    case kLle2:
+    case kLle6:
+    case kRle2:
+    case kRle6:
       return -1.0;
     default:
       return 1.0;

@@ -10,12 +10,30 @@ namespace ksobi::robot {
 
 /// Canonical joint order used everywhere in ksobi (arrays of angles, commands, skills).
 enum JointId : int {
-  kHe1 = 0, kHe2,                          // head yaw, head pitch
-  kLae1, kLae2, kLae3, kLae4,              // left shoulder pitch, shoulder roll, elbow yaw, elbow roll
-  kRae1, kRae2, kRae3, kRae4,              // right arm
-  kLle1, kLle2, kLle3, kLle4, kLle5, kLle6,  // left hip yaw-pitch, hip roll, hip pitch, knee, ankle p/r
-  kRle1, kRle2, kRle3, kRle4, kRle5, kRle6,  // right leg
-  kLle7, kRle7,                            // toes (type 4 only)
+  kHe1 = 0,
+  kHe2,  // head yaw, head pitch
+  kLae1,
+  kLae2,
+  kLae3,
+  kLae4,  // left shoulder pitch, shoulder roll, elbow yaw, elbow roll
+  kRae1,
+  kRae2,
+  kRae3,
+  kRae4,  // right arm
+  kLle1,
+  kLle2,
+  kLle3,
+  kLle4,
+  kLle5,
+  kLle6,  // left hip yaw-pitch, hip roll, hip pitch, knee, ankle p/r
+  kRle1,
+  kRle2,
+  kRle3,
+  kRle4,
+  kRle5,
+  kRle6,  // right leg
+  kLle7,
+  kRle7,  // toes (type 4 only)
 };
 
 /// Joints of types 0-3; type 4 adds the two toes.

@@ -53,7 +53,8 @@ NaoTypeParams NaoTypeParamsFor(int type) {
       p.toes = true;
       break;
     default:
-      throw InputError("robot type", 0, "unknown NAO type " + std::to_string(type) + " (expected 0..4)");
+      throw InputError("robot type", 0,
+                       "unknown NAO type " + std::to_string(type) + " (expected 0..4)");
   }
   return p;
 }
@@ -64,8 +65,8 @@ NaoDescription MakeNao(int type) {
   d.params = NaoTypeParamsFor(type);
   const NaoTypeParams& p = d.params;
 
-  auto add = [&](const std::string& name, int parent, Shape shape, Vec3 size, double mass,
-                 Vec3 rel, bool collider) {
+  auto add = [&](const std::string& name, int parent, Shape shape, Vec3 size, double mass, Vec3 rel,
+                 bool collider) {
     const Vec3 base = parent < 0 ? Vec3::Zero() : d.bodies[parent].pos;
     d.bodies.push_back({name, parent, shape, size, mass, base + rel, collider});
     return static_cast<int>(d.bodies.size()) - 1;
@@ -87,19 +88,26 @@ NaoDescription MakeNao(int type) {
     const double s = side == 0 ? -1.0 : 1.0;
     const std::string n = side == 0 ? "l" : "r";
     const int base = side == 0 ? kLae1 : kRae1;
-    const int sh = add(n + "shoulder", torso, Shape::kSphere, {0.01, 0, 0}, 0.07, {0.098 * s, 0, 0.075}, false);
-    const int ua = add(n + "upperarm", sh, Shape::kBox, {0.07, 0.08, 0.06}, 0.15, {0.01 * s, 0.02, 0}, true);
+    const int sh = add(n + "shoulder", torso, Shape::kSphere, {0.01, 0, 0}, 0.07,
+                       {0.098 * s, 0, 0.075}, false);
+    const int ua =
+        add(n + "upperarm", sh, Shape::kBox, {0.07, 0.08, 0.06}, 0.15, {0.01 * s, 0.02, 0}, true);
     const int el = add(n + "elbow", ua, Shape::kSphere, {0.01, 0, 0}, 0.035,
                        {-0.01 * s, p.elbow_rel_upper_arm_y, 0.009}, false);
-    const int la = add(n + "lowerarm", el, Shape::kBox, {0.05, 0.11, 0.05}, 0.2, {0, 0.05, 0}, true);
+    const int la =
+        add(n + "lowerarm", el, Shape::kBox, {0.05, 0.11, 0.05}, 0.2, {0, 0.05, 0}, true);
     const Vec3 shoulder_c = d.bodies[sh].pos;
     const Vec3 elbow_c = d.bodies[el].pos;
     joint(base + 0, sh, shoulder_c, {1, 0, 0}, -120, 120);
-    if (side == 0) joint(base + 1, ua, shoulder_c, {0, 0, 1}, -1, 95);
-    else joint(base + 1, ua, shoulder_c, {0, 0, 1}, -95, 1);
+    if (side == 0)
+      joint(base + 1, ua, shoulder_c, {0, 0, 1}, -1, 95);
+    else
+      joint(base + 1, ua, shoulder_c, {0, 0, 1}, -95, 1);
     joint(base + 2, el, elbow_c, {0, 1, 0}, -120, 120);
-    if (side == 0) joint(base + 3, la, elbow_c, {0, 0, 1}, -90, 1);
-    else joint(base + 3, la, elbow_c, {0, 0, 1}, -1, 90);
+    if (side == 0)
+      joint(base + 3, la, elbow_c, {0, 0, 1}, -90, 1);
+    else
+      joint(base + 3, la, elbow_c, {0, 0, 1}, -1, 90);
   }
 
   // legs
@@ -111,10 +119,12 @@ NaoDescription MakeNao(int type) {
     const int base = left ? kLle1 : kRle1;
     const int hip1 = add(n + "hip1", torso, Shape::kSphere, {0.01, 0, 0}, 0.09,
                          {p.hip1_rel_torso_x * s, -0.01, -0.115}, false);
-    const int hip2 = add(n + "hip2", hip1, Shape::kSphere, {0.01, 0, 0}, 0.125, Vec3::Zero(), false);
+    const int hip2 =
+        add(n + "hip2", hip1, Shape::kSphere, {0.01, 0, 0}, 0.125, Vec3::Zero(), false);
     const int thigh = add(n + "thigh", hip2, Shape::kBox, {0.07, 0.07, 0.14}, 0.275,
                           {0, 0.01, p.thigh_rel_hip2_z}, true);
-    const int shank = add(n + "shank", thigh, Shape::kBox, {0.08, 0.07, 0.11}, 0.225, {0, 0.005, -0.125}, true);
+    const int shank =
+        add(n + "shank", thigh, Shape::kBox, {0.08, 0.07, 0.11}, 0.225, {0, 0.005, -0.125}, true);
     const int ankle = add(n + "ankle", shank, Shape::kSphere, {0.01, 0, 0}, 0.125,
                           {0, -0.01, p.ankle_rel_shank_z}, false);
     int foot;
@@ -122,31 +132,37 @@ NaoDescription MakeNao(int type) {
       foot = add(n + "foot", ankle, Shape::kBox, {0.08, 0.16, 0.02}, 0.2, {0, 0.03, -0.04}, true);
     } else {
       const double len = 0.16 - kToeLength;
-      foot = add(n + "foot", ankle, Shape::kBox, {0.08, len, 0.02}, 0.2 * (1 - kToeLength / 0.16 / 2),
-                 {0, len / 2 - 0.05, -0.04}, true);
+      foot = add(n + "foot", ankle, Shape::kBox, {0.08, len, 0.02},
+                 0.2 * (1 - kToeLength / 0.16 / 2), {0, len / 2 - 0.05, -0.04}, true);
     }
     feet.push_back(foot);
     const Vec3 hip_c = d.bodies[hip1].pos;
     const Vec3 knee = d.bodies[shank].pos + Vec3(0, -0.01, 0.045);
     const Vec3 ankle_c = d.bodies[ankle].pos;
     const Vec3 roll_anchor = d.bodies[foot].pos + Vec3(0, -0.03, 0.035);
-    if (left) joint(base + 0, hip1, hip_c, {-0.7071, 0, -0.7071}, -90, 1);
-    else joint(base + 0, hip1, hip_c, {-0.7071, 0, 0.7071}, -90, 1);
-    if (left) joint(base + 1, hip2, hip_c, {0, 1, 0}, -25, 45);
-    else joint(base + 1, hip2, hip_c, {0, 1, 0}, -45, 25);
+    if (left)
+      joint(base + 0, hip1, hip_c, {-0.7071, 0, -0.7071}, -90, 1);
+    else
+      joint(base + 0, hip1, hip_c, {-0.7071, 0, 0.7071}, -90, 1);
+    if (left)
+      joint(base + 1, hip2, hip_c, {0, 1, 0}, -25, 45);
+    else
+      joint(base + 1, hip2, hip_c, {0, 1, 0}, -45, 25);
     joint(base + 2, thigh, hip_c, {1, 0, 0}, -25, 100);
     joint(base + 3, shank, knee, {1, 0, 0}, -130, 1);
     joint(base + 4, ankle, ankle_c, {1, 0, 0}, -45, 75, p.ankle_pitch_speed);
-    if (left) joint(base + 5, foot, roll_anchor, {0, 1, 0}, -45, 25, p.ankle_roll_speed);
-    else joint(base + 5, foot, roll_anchor, {0, 1, 0}, -25, 45, p.ankle_roll_speed);
+    if (left)
+      joint(base + 5, foot, roll_anchor, {0, 1, 0}, -45, 25, p.ankle_roll_speed);
+    else
+      joint(base + 5, foot, roll_anchor, {0, 1, 0}, -25, 45, p.ankle_roll_speed);
   }
 
   if (p.toes) {
     for (int side = 0; side < 2; ++side) {
       const std::string n = side == 0 ? "l" : "r";
       const int foot = feet[side];
-      const int toe = add(n + "toe", foot, Shape::kBox, {0.08, kToeLength, 0.01}, 0.2 - d.bodies[foot].mass,
-                          {0, 0.08, -0.005}, true);
+      const int toe = add(n + "toe", foot, Shape::kBox, {0.08, kToeLength, 0.01},
+                          0.2 - d.bodies[foot].mass, {0, 0.08, -0.005}, true);
       const Vec3 anchor = d.bodies[toe].pos + Vec3(0, -kToeLength / 2, -0.005);
       joint(side == 0 ? kLle7 : kRle7, toe, anchor, {1, 0, 0}, -1, 70);
     }

@@ -16,23 +16,25 @@ enum class Shape { kBox, kSphere, kCapsule };
 
 /// One rigid body: a uniform-density solid of its shape with the given total mass.
 struct BodySpec {
-  std::string name;      ///< e.g. "torso", "lthigh"
-  int parent = -1;       ///< index into NaoDescription::bodies, -1 for the torso
+  std::string name;  ///< e.g. "torso", "lthigh"
+  int parent = -1;   ///< index into NaoDescription::bodies, -1 for the torso
   Shape shape = Shape::kBox;
-  Vec3 size = Vec3::Zero();  ///< box: full lengths x y z; sphere: (r, 0, 0); capsule along z: (r, cylinder length, 0)
-  double mass = 0;       ///< kg
+  Vec3 size = Vec3::Zero();  ///< box: full lengths x y z; sphere: (r, 0, 0); capsule along z: (r,
+                             ///< cylinder length, 0)
+  double mass = 0;           ///< kg
   Vec3 pos = Vec3::Zero();   ///< centre relative to the torso centre in the construction pose, m
-  bool collider = false; ///< false: mass only, no geometry (SimSpark's joint "spheres")
+  bool collider = false;     ///< false: mass only, no geometry (SimSpark's joint "spheres")
 };
 
 /// One hinge between a child body and its parent.
 struct JointSpec {
-  int id = 0;            ///< JointId
-  int child = 0;         ///< index into bodies
+  int id = 0;                  ///< JointId
+  int child = 0;               ///< index into bodies
   Vec3 anchor = Vec3::Zero();  ///< relative to the torso centre in the construction pose, m
-  Vec3 axis = Vec3::UnitX();   ///< unit axis in the robot frame; positive angle by the right-hand rule
+  Vec3 axis =
+      Vec3::UnitX();  ///< unit axis in the robot frame; positive angle by the right-hand rule
   double min_deg = 0, max_deg = 0;  ///< hard stops
-  double max_speed = 0;  ///< rad/s, the motor's velocity clamp
+  double max_speed = 0;             ///< rad/s, the motor's velocity clamp
 };
 
 /// Per-type offsets of naorobottypes.rb.
@@ -56,8 +58,8 @@ inline constexpr int kNumTypes = 5;
 struct NaoDescription {
   int type = 0;
   NaoTypeParams params;
-  std::vector<BodySpec> bodies;  ///< bodies[0] is the torso; parents come before children
-  std::vector<JointSpec> joints; ///< 22 (types 0-3) or 24 (type 4), in JointId order
+  std::vector<BodySpec> bodies;   ///< bodies[0] is the torso; parents come before children
+  std::vector<JointSpec> joints;  ///< 22 (types 0-3) or 24 (type 4), in JointId order
 
   int num_joints() const { return static_cast<int>(joints.size()); }
   /// Index of a body by name, -1 if absent.

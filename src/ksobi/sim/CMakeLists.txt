@@ -14,4 +14,4 @@ target_link_libraries(ksobi_sim_mujoco PUBLIC ksobi_sim PRIVATE ksobi::mujoco)
 ksobi_add_test(ksobi_sim_test SOURCES test/referee_test.cc LIBS ksobi_sim)
 ksobi_add_test(ksobi_sim_mujoco_test
   SOURCES mujoco/test/mujoco_world_test.cc mujoco/test/calibration_test.cc
-  LIBS ksobi_sim_mujoco ksobi::mujoco)
+  LIBS ksobi_sim_mujoco ksobi::mujoco Threads::Threads)

@@ -13,14 +13,14 @@ inline constexpr double kGoalWidth = 2.1;                ///< posts at y = +/-1.
 inline constexpr double kGoalDepth = 0.6;
 inline constexpr double kGoalHeight = 0.8;
 inline constexpr double kGoalWallThickness = 0.04;
-inline constexpr double kCentreCircleRadius = 2.0;       ///< = FreeKickDistance
+inline constexpr double kCentreCircleRadius = 2.0;  ///< = FreeKickDistance
 inline constexpr double kFreeKickMoveDist = 2.5;
 inline constexpr double kBallRadius = 0.042;
 inline constexpr double kBallMass = 0.026;
-inline constexpr double kBallLinearDrag = 0.01;          ///< N per m/s
-inline constexpr double kBallAngularDrag = 0.00005;      ///< N m per rad/s
+inline constexpr double kBallLinearDrag = 0.01;      ///< N per m/s
+inline constexpr double kBallAngularDrag = 0.00005;  ///< N m per rad/s
 inline constexpr double kGravity = 9.81;
-inline constexpr double kCycle = 0.02;                   ///< s of simulated time per agent cycle
+inline constexpr double kCycle = 0.02;  ///< s of simulated time per agent cycle
 inline constexpr double kPenaltyLength = 1.8;
 inline constexpr double kPenaltyHalfWidth = 3.0;
 /// Ball out when its centre is at |x| >= kOutX or |y| >= kOutY (1 mm margin).

@@ -10,29 +10,30 @@ namespace ksobi::sim {
 
 /// Foot force-resistance perceptor (FRP lf / rf / lf1 / rf1).
 struct ForceResistance {
-  bool contact = false;     ///< the perceptor reports only cycles with contact
-  Vec3 point = Vec3::Zero();  ///< force-weighted contact point in the foot's frame, rel. foot centre
+  bool contact = false;  ///< the perceptor reports only cycles with contact
+  Vec3 point =
+      Vec3::Zero();  ///< force-weighted contact point in the foot's frame, rel. foot centre
   Vec3 force = Vec3::Zero();  ///< total contact force on the foot in the foot's frame, N
 };
 
 enum FootSensor : int { kLeftFoot = 0, kRightFoot = 1, kLeftToe = 2, kRightToe = 3 };
 
 struct Perception {
-  double time = 0;          ///< simulated time since the world started, s
-  double game_time = 0;     ///< s
+  double time = 0;       ///< simulated time since the world started, s
+  double game_time = 0;  ///< s
   PlayMode play_mode = PlayMode::kBeforeKickOff;
   int score_left = 0, score_right = 0;
-  int num_joints = 22;      ///< 22, or 24 for type 4
+  int num_joints = 22;                    ///< 22, or 24 for type 4
   robot::JointArray<double> joint_deg{};  ///< measured angles (HJ), degrees
-  Vec3 gyro = Vec3::Zero(); ///< torso angular velocity in the torso frame, deg/s (GYR)
-  Vec3 acc = Vec3::Zero();  ///< (v - v_prev)/dt - g in the torso frame, m/s^2 (ACC)
-  ForceResistance frp[4];   ///< indexed by FootSensor
+  Vec3 gyro = Vec3::Zero();  ///< torso angular velocity in the torso frame, deg/s (GYR)
+  Vec3 acc = Vec3::Zero();   ///< (v - v_prev)/dt - g in the torso frame, m/s^2 (ACC)
+  ForceResistance frp[4];    ///< indexed by FootSensor
   // ground truth (not sent to agents by the real server; for tasks and trainers)
-  Vec3 torso_pos = Vec3::Zero();       ///< torso centre, world frame
-  Quat torso_rot = Quat::Identity();   ///< torso (model) frame in the world frame
+  Vec3 torso_pos = Vec3::Zero();      ///< torso centre, world frame
+  Quat torso_rot = Quat::Identity();  ///< torso (model) frame in the world frame
   Vec3 ball_pos = Vec3::Zero();
   Vec3 ball_vel = Vec3::Zero();
-  bool touching_ball = false;          ///< a part of this robot touched the ball this cycle
+  bool touching_ball = false;  ///< a part of this robot touched the ball this cycle
 };
 
 /// Heading of the robot (degrees, 0 = facing world +x, counter-clockwise), as in `beam`.

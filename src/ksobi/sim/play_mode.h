@@ -7,10 +7,27 @@
 namespace ksobi::sim {
 
 enum class PlayMode : int {
-  kBeforeKickOff = 0, kKickOffLeft, kKickOffRight, kPlayOn, kKickInLeft, kKickInRight,
-  kCornerKickLeft, kCornerKickRight, kGoalKickLeft, kGoalKickRight, kOffsideLeft,
-  kOffsideRight, kGameOver, kGoalLeft, kGoalRight, kFreeKickLeft, kFreeKickRight,
-  kDirectFreeKickLeft, kDirectFreeKickRight, kPassLeft, kPassRight,
+  kBeforeKickOff = 0,
+  kKickOffLeft,
+  kKickOffRight,
+  kPlayOn,
+  kKickInLeft,
+  kKickInRight,
+  kCornerKickLeft,
+  kCornerKickRight,
+  kGoalKickLeft,
+  kGoalKickRight,
+  kOffsideLeft,
+  kOffsideRight,
+  kGameOver,
+  kGoalLeft,
+  kGoalRight,
+  kFreeKickLeft,
+  kFreeKickRight,
+  kDirectFreeKickLeft,
+  kDirectFreeKickRight,
+  kPassLeft,
+  kPassRight,
 };
 inline constexpr int kNumPlayModes = 21;
 

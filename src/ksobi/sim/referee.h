@@ -15,29 +15,38 @@
 namespace ksobi::sim {
 
 struct RefereeConfig {
-  double half_time = 300.0;            ///< s of game time per half (RuleHalfTime)
-  double goal_pause_time = 3.0;        ///< s (RuleGoalPauseTime)
-  double kick_in_pause_time = 1.0;     ///< s (RuleKickInPauseTime)
-  double drop_ball_time = 15.0;        ///< s without a touch in a set piece -> drop ball
+  double half_time = 300.0;         ///< s of game time per half (RuleHalfTime)
+  double goal_pause_time = 3.0;     ///< s (RuleGoalPauseTime)
+  double kick_in_pause_time = 1.0;  ///< s (RuleKickInPauseTime)
+  double drop_ball_time = 15.0;     ///< s without a touch in a set piece -> drop ball
   /// The >2-agents rules of 7.4 and the set-piece taker rule of 7.5 (still need > 2 agents).
   bool enforce_kickoff_rules = true;
 };
 
 /// A robot touching the ball in this cycle.
 struct Touch {
-  int robot = 0;   ///< world robot index
+  int robot = 0;  ///< world robot index
   Team team = Team::kLeft;
 };
 
 /// What happened this cycle (for tasks and logs).
 enum class RefereeEvent {
-  kNone, kKickOff, kPlayOn, kGoalLeft, kGoalRight, kGoalDisallowed, kOut, kDoubleTouchFoul,
-  kDropBall, kHalfTime, kGameOver,
+  kNone,
+  kKickOff,
+  kPlayOn,
+  kGoalLeft,
+  kGoalRight,
+  kGoalDisallowed,
+  kOut,
+  kDoubleTouchFoul,
+  kDropBall,
+  kHalfTime,
+  kGameOver,
 };
 
 struct RefereeOutput {
-  std::vector<RefereeEvent> events;       ///< in order of occurrence
-  std::optional<Vec3> place_ball;         ///< the world must put the ball here (at rest)
+  std::vector<RefereeEvent> events;  ///< in order of occurrence
+  std::optional<Vec3> place_ball;    ///< the world must put the ball here (at rest)
 };
 
 class Referee {
@@ -59,7 +68,10 @@ class Referee {
   /// KickOff_Left / KickOff_Right for `team`; kNone picks by coin toss with `coin` in [0,1).
   void KickOff(Team team, double coin = 0.0);
   void SetGameTime(double t) { game_time_ = t; }
-  void SetScore(int left, int right) { score_left_ = left; score_right_ = right; }
+  void SetScore(int left, int right) {
+    score_left_ = left;
+    score_right_ = right;
+  }
 
   PlayMode play_mode() const { return mode_; }
   double game_time() const { return game_time_; }
@@ -102,13 +114,13 @@ class Referee {
   Team last_touch_team_ = Team::kNone;
   int taker_ = -1;
   Team taker_team_ = Team::kNone;
-  Team kickoff_team_ = Team::kNone;   ///< team restricted from scoring (7.4)
+  Team kickoff_team_ = Team::kNone;  ///< team restricted from scoring (7.4)
   bool kickoff_no_score_ = false;
   bool taker_may_not_touch_ = false;
   Team first_half_kickoff_ = Team::kNone;
-  Vec3 out_position_ = Vec3::Zero();   ///< set-piece spot
-  bool hold_ball_ = false;             ///< hold the ball at out_position_ during the pause
-  std::vector<int> prev_touching_;     ///< robots touching the ball in the previous cycle
+  Vec3 out_position_ = Vec3::Zero();  ///< set-piece spot
+  bool hold_ball_ = false;            ///< hold the ball at out_position_ during the pause
+  std::vector<int> prev_touching_;    ///< robots touching the ball in the previous cycle
 };
 
 }  // namespace ksobi::sim

@@ -36,7 +36,8 @@ class Simulator {
   /// Puts the robot's torso at (x, y) facing `heading_deg` (0 = +x), upright, in the pose
   /// given by its current joint angles, velocities zeroed, as SimSpark's beam (no noise
   /// unless `noise` is set, then the world's seeded beam noise is added).
-  virtual void PlaceRobot(int robot, double x, double y, double heading_deg, bool noise = false) = 0;
+  virtual void PlaceRobot(int robot, double x, double y, double heading_deg,
+                          bool noise = false) = 0;
   virtual void PlaceBall(const Vec3& pos, const Vec3& vel = Vec3::Zero()) = 0;
   virtual void SetPlayMode(PlayMode mode) = 0;
   virtual void KickOff(Team team) = 0;

@@ -52,13 +52,15 @@ TEST(Nao, TypeDifferences) {
   EXPECT_NEAR(d2.joints[kRle6].max_speed, 3.47234, 1e-12);
   EXPECT_NEAR(d2.joints[kLle3].max_speed, kJointMaxSpeed, 1e-12);
   const auto d1 = MakeNao(1);
-  EXPECT_NEAR(d1.bodies[d1.FindBody("lelbow")].pos.y() - d1.bodies[d1.FindBody("lupperarm")].pos.y(),
-              0.10664, 1e-12);
+  EXPECT_NEAR(
+      d1.bodies[d1.FindBody("lelbow")].pos.y() - d1.bodies[d1.FindBody("lupperarm")].pos.y(),
+      0.10664, 1e-12);
   const auto d4 = MakeNao(4);
   const auto& foot = d4.bodies[d4.FindBody("rfoot")];
   EXPECT_NEAR(foot.size.y(), 0.16 - kToeLength, 1e-12);
   EXPECT_NEAR(foot.mass, 0.177801, 1e-6);
-  EXPECT_NEAR(d4.joints[kRle6].anchor.y() - d4.bodies[d4.FindBody("rankle")].pos.y(), -0.0178, 1e-3);
+  EXPECT_NEAR(d4.joints[kRle6].anchor.y() - d4.bodies[d4.FindBody("rankle")].pos.y(), -0.0178,
+              1e-3);
 }
 
 TEST(Nao, RangesMirrorAcrossSides) {

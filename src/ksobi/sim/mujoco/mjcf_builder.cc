@@ -30,7 +30,8 @@ constexpr uint32_t kStaticBit = 1u << 30;
 constexpr uint32_t kBallBit = 1u << 31;
 uint32_t RobotBit(int r) { return 1u << r; }
 
-void Geom(std::ostringstream& os, const std::string& name, const robot::BodySpec& b, int robot, int num_robots) {
+void Geom(std::ostringstream& os, const std::string& name, const robot::BodySpec& b, int robot,
+          int num_robots) {
   os << "<geom name=\"" << name << "\" class=\"" << (b.collider ? "robot" : "massonly") << "\" ";
   if (b.collider) {
     uint32_t accept = kStaticBit | kBallBit;
@@ -62,20 +63,24 @@ std::string BuildMjcf(const SceneConfig& scene, const std::vector<robot::NaoDesc
   const int n = static_cast<int>(robots.size());
   std::ostringstream os;
   os << "<mujoco model=\"ksobi\">\n"
-     << "  <compiler angle=\"radian\" inertiafromgeom=\"true\" boundmass=\"0\" boundinertia=\"0\"/>\n"
+     << "  <compiler angle=\"radian\" inertiafromgeom=\"true\" boundmass=\"0\" "
+        "boundinertia=\"0\"/>\n"
      << "  <option timestep=\"" << Num(p.timestep) << "\" gravity=\"0 0 " << Num(-kGravity)
-     << "\" integrator=\"Euler\" cone=\"pyramidal\" solver=\"" << p.solver << "\" iterations=\"" << p.solver_iterations
-     << "\" tolerance=\"1e-8\"/>\n"
+     << "\" integrator=\"Euler\" cone=\"pyramidal\" solver=\"" << p.solver << "\" iterations=\""
+     << p.solver_iterations << "\" tolerance=\"1e-8\"/>\n"
      << "  <size njmax=\"" << 300 + 120 * n << "\" nconmax=\"" << 60 + 40 * n << "\"/>\n"
      << "  <default>\n"
      << "    <joint limited=\"true\" damping=\"" << Num(p.motor_kv) << "\" armature=\""
      << Num(p.armature) << "\" solreflimit=\"" << Num(p.joint_limit_timeconst) << " 1\"/>\n"
      << "    <motor ctrllimited=\"false\" gear=\"1\"/>\n"
-     << "    <default class=\"robot\"><geom contype=\"1\" conaffinity=\"1\" condim=\"3\" friction=\""
+     << "    <default class=\"robot\"><geom contype=\"1\" conaffinity=\"1\" condim=\"3\" "
+        "friction=\""
      << Num(p.robot_friction) << " 0.005 0.0001\" solref=\"" << Num(p.robot_solref_timeconst) << " "
      << Num(p.robot_solref_dampratio) << "\"/></default>\n"
-     << "    <default class=\"massonly\"><geom contype=\"0\" conaffinity=\"0\" group=\"3\"/></default>\n"
-     << "    <default class=\"static\"><geom contype=\"" << kStaticBit << "\" conaffinity=\"" << kBallBit << "\" condim=\"3\" friction=\"1 0.005 0.0001\" solref=\""
+     << "    <default class=\"massonly\"><geom contype=\"0\" conaffinity=\"0\" "
+        "group=\"3\"/></default>\n"
+     << "    <default class=\"static\"><geom contype=\"" << kStaticBit << "\" conaffinity=\""
+     << kBallBit << "\" condim=\"3\" friction=\"1 0.005 0.0001\" solref=\""
      << Num(p.robot_solref_timeconst) << " 1\"/></default>\n"
      << "  </default>\n"
      << "  <worldbody>\n"
@@ -88,9 +93,12 @@ std::string BuildMjcf(const SceneConfig& scene, const std::vector<robot::NaoDesc
       const double cx = side * (kHalfLength + kGoalDepth / 2);
       const double hz = kGoalHeight / 2;
       Box(os, g + "side1", {cx, kGoalWidth / 2 + t / 2, hz}, {kGoalDepth / 2, t / 2, hz}, "static");
-      Box(os, g + "side2", {cx, -(kGoalWidth / 2 + t / 2), hz}, {kGoalDepth / 2, t / 2, hz}, "static");
-      Box(os, g + "back", {side * (kHalfLength + 0.58 + t / 2), 0, hz}, {t / 2, kGoalWidth / 2, hz}, "static");
-      Box(os, g + "roof", {cx, 0, kGoalHeight + t / 2}, {kGoalDepth / 2, kGoalWidth / 2 + t, t / 2}, "static");
+      Box(os, g + "side2", {cx, -(kGoalWidth / 2 + t / 2), hz}, {kGoalDepth / 2, t / 2, hz},
+          "static");
+      Box(os, g + "back", {side * (kHalfLength + 0.58 + t / 2), 0, hz}, {t / 2, kGoalWidth / 2, hz},
+          "static");
+      Box(os, g + "roof", {cx, 0, kGoalHeight + t / 2}, {kGoalDepth / 2, kGoalWidth / 2 + t, t / 2},
+          "static");
     }
     // border walls, 1 m x 1 m in section, 10 m behind the goal lines and 15 m beyond the sides
     Box(os, "wall_xp", {24.99 + 0.5, 0, 0.5}, {0.5, 25.5, 0.5}, "static");
@@ -103,7 +111,8 @@ std::string BuildMjcf(const SceneConfig& scene, const std::vector<robot::NaoDesc
   os << "    <body name=\"ball\" pos=\"0 0 " << Num(kBallRadius) << "\">\n"
      << "      <freejoint name=\"ball\"/>\n"
      << "      <geom name=\"ball\" type=\"sphere\" size=\"" << Num(kBallRadius) << "\" mass=\""
-     << Num(kBallMass) << "\" priority=\"1\" contype=\"" << kBallBit << "\" conaffinity=\"" << (kStaticBit | kBallBit | 0x3fffffffu) << "\" condim=\"3\" friction=\""
+     << Num(kBallMass) << "\" priority=\"1\" contype=\"" << kBallBit << "\" conaffinity=\""
+     << (kStaticBit | kBallBit | 0x3fffffffu) << "\" condim=\"3\" friction=\""
      << Num(p.ball_friction) << " 0.005 0.0001\" solref=\"" << Num(p.ball_solref_timeconst) << " "
      << Num(p.ball_solref_dampratio) << "\"/>\n"
      << "    </body>\n";
@@ -116,7 +125,8 @@ std::string BuildMjcf(const SceneConfig& scene, const std::vector<robot::NaoDesc
     // children of each body, and the joint that moves each body
     std::vector<std::vector<int>> children(d.bodies.size());
     std::vector<int> joint_of(d.bodies.size(), -1);
-    for (size_t b = 1; b < d.bodies.size(); ++b) children[d.bodies[b].parent].push_back(static_cast<int>(b));
+    for (size_t b = 1; b < d.bodies.size(); ++b)
+      children[d.bodies[b].parent].push_back(static_cast<int>(b));
     for (const auto& j : d.joints) joint_of[j.child] = j.id;
     auto emit = [&](auto&& self, int b, int depth) -> void {
       const auto& body = d.bodies[b];

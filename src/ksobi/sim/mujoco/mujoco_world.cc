@@ -57,8 +57,7 @@ std::string SceneConfig::Validate() const {
   if (!(physics.timestep > 0) || std::abs(ratio - std::round(ratio)) > 1e-9) {
     return "physics.timestep must divide the 0.02 s cycle";
   }
-  if (physics.solver != "Newton" && physics.solver != "CG" &&
-      physics.solver != "PGS") {
+  if (physics.solver != "Newton" && physics.solver != "CG" && physics.solver != "PGS") {
     return "physics.solver must be Newton, CG or PGS";
   }
   if (!(physics.motor_kv > 0)) return "physics.motor_kv must be > 0";
@@ -184,8 +183,10 @@ void MujocoWorld::Reset() {
     const int k = slot[static_cast<int>(team)]++;
     const double x = -15 + 0.8 + 0.8 * (k / 16);
     const double y = 9.2 - 1.2 * (k % 16);
-    if (team == Team::kLeft) PlaceRobot(r, x, y, 0);
-    else PlaceRobot(r, -x, y, 180);
+    if (team == Team::kLeft)
+      PlaceRobot(r, x, y, 0);
+    else
+      PlaceRobot(r, -x, y, 180);
   }
   PlaceBall(Vec3(0, 0, kBallRadius));
   mj_forward(m, d_);
@@ -318,9 +319,12 @@ void MujocoWorld::SubStep() {
   for (int c = 0; c < d_->ncon; ++c) {
     const mjContact& con = d_->contact[c];
     int other;
-    if (con.geom1 == ball_geom) other = con.geom2;
-    else if (con.geom2 == ball_geom) other = con.geom1;
-    else continue;
+    if (con.geom1 == ball_geom)
+      other = con.geom2;
+    else if (con.geom2 == ball_geom)
+      other = con.geom1;
+    else
+      continue;
     if (other == model_->ground_geom()) {
       ball_on_ground_ = true;
     } else if (const int r = model_->geom_robot(other); r >= 0) {
@@ -381,10 +385,12 @@ void MujocoWorld::SubStep() {
 bool MujocoWorld::DetectFault() {
   const mjModel* m = model_->mj();
   std::string what;
-  for (int w : {mjWARN_BADQACC, mjWARN_BADQVEL, mjWARN_BADQPOS, mjWARN_CONTACTFULL, mjWARN_CNSTRFULL}) {
+  for (int w :
+       {mjWARN_BADQACC, mjWARN_BADQVEL, mjWARN_BADQPOS, mjWARN_CONTACTFULL, mjWARN_CNSTRFULL}) {
     if (d_->warning[w].number > warnings_[w]) {
-      static const char* names[] = {"near-singular inertia", "contact list full", "constraint list full",
-                                    "visual geoms full", "bad qpos (NaN or huge)", "bad qvel (NaN or huge)",
+      static const char* names[] = {"near-singular inertia",      "contact list full",
+                                    "constraint list full",       "visual geoms full",
+                                    "bad qpos (NaN or huge)",     "bad qvel (NaN or huge)",
                                     "bad qacc (physics blow-up)", "bad ctrl"};
       what = std::string("MuJoCo warning: ") + names[w];
       warnings_[w] = d_->warning[w].number;

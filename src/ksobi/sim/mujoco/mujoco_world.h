@@ -21,14 +21,14 @@ namespace ksobi::sim {
 
 /// Index tables of one robot inside the generated model.
 struct RobotIndex {
-  int root_qpos = 0, root_dof = 0;       ///< free joint of the torso
+  int root_qpos = 0, root_dof = 0;  ///< free joint of the torso
   int torso_body = 0;
-  int first_body = 0, num_bodies = 0;    ///< contiguous body ids
-  int first_dof = 0, num_dofs = 0;       ///< contiguous dofs (root included)
+  int first_body = 0, num_bodies = 0;  ///< contiguous body ids
+  int first_dof = 0, num_dofs = 0;     ///< contiguous dofs (root included)
   robot::JointArray<int> qpos{}, dof{}, actuator{};
   std::array<int, 4> foot_body{-1, -1, -1, -1};  ///< by FootSensor (toes: type 4 only)
-  robot::JointArray<double> lo{}, hi{};  ///< hard stops, rad
-  robot::JointArray<double> max_speed{}; ///< rad/s
+  robot::JointArray<double> lo{}, hi{};          ///< hard stops, rad
+  robot::JointArray<double> max_speed{};         ///< rad/s
 };
 
 class WorldModel {
@@ -86,7 +86,10 @@ class MujocoWorld final : public Simulator {
   double time() const override { return static_cast<double>(cycle_) * kCycleSeconds; }
   void PlaceRobot(int robot, double x, double y, double heading_deg, bool noise = false) override;
   void PlaceBall(const Vec3& pos, const Vec3& vel = Vec3::Zero()) override;
-  void SetPlayMode(PlayMode mode) override { referee_.SetPlayMode(mode); RefreshGameState(); }
+  void SetPlayMode(PlayMode mode) override {
+    referee_.SetPlayMode(mode);
+    RefreshGameState();
+  }
   void KickOff(Team team) override;
   const Referee& referee() const override { return referee_; }
 

@@ -11,36 +11,38 @@ namespace ksobi::sim {
 
 /// One robot of the scene.
 struct RobotSpec {
-  int type = 0;              ///< NAO type 0..4
+  int type = 0;  ///< NAO type 0..4
   Team team = Team::kLeft;
-  int unum = 1;              ///< uniform number 1..11
+  int unum = 1;  ///< uniform number 1..11
 };
 
 /// Physics parameters. Defaults are calibrated against the real server (domain spec 10).
 struct PhysicsConfig {
-  double timestep = 0.005;          ///< s per MuJoCo sub-step; the 0.02 s cycle must be a multiple
-  double motor_kv = 100.0;          ///< N m s / rad, velocity-servo gain (implicit joint damping)
-  double motor_max_torque = 10.0;   ///< N m, SimSpark's dParamFMax
-  double armature = 0.03;           ///< kg m^2 rotor inertia per joint (damps a contact/joint limit cycle of Euler)
-  double robot_friction = 1.0;      ///< Coulomb friction of robot parts (ODE: infinite)
+  double timestep = 0.005;         ///< s per MuJoCo sub-step; the 0.02 s cycle must be a multiple
+  double motor_kv = 100.0;         ///< N m s / rad, velocity-servo gain (implicit joint damping)
+  double motor_max_torque = 10.0;  ///< N m, SimSpark's dParamFMax
+  double armature =
+      0.03;  ///< kg m^2 rotor inertia per joint (damps a contact/joint limit cycle of Euler)
+  double robot_friction = 1.0;           ///< Coulomb friction of robot parts (ODE: infinite)
   double robot_solref_timeconst = 0.02;  ///< s, robot contact stiffness
   double robot_solref_dampratio = 1.0;
-  double ball_solref_timeconst = 0.04;   ///< s, ball contact stiffness (soft, as ODE CFM 0.05)
-  double ball_solref_dampratio = 0.15;   ///< < 1 gives the ball its bounce (apex 0.39 m from 1 m)
+  double ball_solref_timeconst = 0.04;  ///< s, ball contact stiffness (soft, as ODE CFM 0.05)
+  double ball_solref_dampratio = 0.15;  ///< < 1 gives the ball its bounce (apex 0.39 m from 1 m)
   double ball_friction = 1.0;
-  double ball_rolling_damping = 0.004;   ///< N per m/s, horizontal force while on the ground (rolls 0.677 m per m/s)
-  double joint_limit_timeconst = 0.01;   ///< s, hard stops
+  double ball_rolling_damping =
+      0.004;  ///< N per m/s, horizontal force while on the ground (rolls 0.677 m per m/s)
+  double joint_limit_timeconst = 0.01;  ///< s, hard stops
   int solver_iterations = 50;
-  std::string solver = "Newton";    ///< MuJoCo constraint solver: Newton, CG or PGS
-  bool latency = true;              ///< SimSpark's one-cycle action delay
-  double beam_noise_xy = 0.05;      ///< m, half-width of the uniform beam noise (when requested)
-  double beam_noise_deg = 10.0;     ///< degrees
+  std::string solver = "Newton";  ///< MuJoCo constraint solver: Newton, CG or PGS
+  bool latency = true;            ///< SimSpark's one-cycle action delay
+  double beam_noise_xy = 0.05;    ///< m, half-width of the uniform beam noise (when requested)
+  double beam_noise_deg = 10.0;   ///< degrees
 };
 
 struct SceneConfig {
   std::vector<RobotSpec> robots = {RobotSpec{}};
   PhysicsConfig physics;
-  bool goals = true;                ///< the goal frames and border walls as solid boxes
+  bool goals = true;  ///< the goal frames and border walls as solid boxes
   /// Returns an empty string if valid, else what is wrong.
   std::string Validate() const;
 };

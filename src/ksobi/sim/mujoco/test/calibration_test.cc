@@ -65,7 +65,8 @@ TEST(Calibration, RestingBallSinksLessThanFiveMillimetres) {
 }
 
 // ball shot from (x0, y0) with velocity (vx, vy) in PlayOn; returns the play mode 3 s later
-PlayMode Shoot(BallWorld& b, Vec3 from, Vec3 vel, double* max_x = nullptr, double* final_x = nullptr) {
+PlayMode Shoot(BallWorld& b, Vec3 from, Vec3 vel, double* max_x = nullptr,
+               double* final_x = nullptr) {
   b.w.SetPlayMode(PlayMode::kPlayOn);
   b.w.PlaceBall(from, vel);
   PlayMode first = PlayMode::kPlayOn;

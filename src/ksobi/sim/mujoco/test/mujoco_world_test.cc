@@ -5,9 +5,10 @@
 
 #include <cmath>
 #include <cstring>
+#include <thread>
 
-#include "ksobi/sim/field.h"
 #include "ksobi/common/error.h"
+#include "ksobi/sim/field.h"
 #include "ksobi/sim/mujoco/mjcf_builder.h"
 #include "world_test_util.h"
 
@@ -16,7 +17,9 @@ namespace {
 
 using robot::JointArray;
 
-std::shared_ptr<const WorldModel> OneRobot(int type = 0) { return WorldModel::Create(MakeScene(1, type)); }
+std::shared_ptr<const WorldModel> OneRobot(int type = 0) {
+  return WorldModel::Create(MakeScene(1, type));
+}
 
 TEST(WorldModel, GeneratedModelHasTheSpecifiedMassAndJoints) {
   for (int t = 0; t < robot::kNumTypes; ++t) {
@@ -29,7 +32,8 @@ TEST(WorldModel, GeneratedModelHasTheSpecifiedMassAndJoints) {
     EXPECT_EQ(m->nu, t == 4 ? 24 : 22);
     // the joint ranges are the description's
     for (int j = 0; j < model->description(0).num_joints(); ++j) {
-      const int jid = mj_name2id(m, mjOBJ_JOINT, (RobotPrefix(0) + std::string(robot::EffectorName(j))).c_str());
+      const int jid = mj_name2id(m, mjOBJ_JOINT,
+                                 (RobotPrefix(0) + std::string(robot::EffectorName(j))).c_str());
       ASSERT_GE(jid, 0);
       EXPECT_NEAR(m->jnt_range[2 * jid], DegToRad(model->description(0).joints[j].min_deg), 1e-9);
     }
@@ -98,7 +102,8 @@ TEST(World, ClampedJointSpeedAndRangeLimit) {
   }
   // 6.1395 rad/s = 7.035 deg per cycle once the motor has accelerated
   const double per_cycle = RadToDeg(robot::kJointMaxSpeed) * 0.02;
-  for (int i = 4; i < 14; ++i) EXPECT_NEAR(a[i] - a[i - 1], per_cycle, 0.02 * per_cycle) << "cycle " << i;
+  for (int i = 4; i < 14; ++i)
+    EXPECT_NEAR(a[i] - a[i - 1], per_cycle, 0.02 * per_cycle) << "cycle " << i;
   // it stops at the 120 degree stop and stays there
   EXPECT_NEAR(a.back(), 120.0, 1.0);
   EXPECT_NEAR(a[a.size() - 2], a.back(), 0.1);
@@ -178,6 +183,29 @@ TEST(World, TwoWorldsFromOneModelStayBitIdentical) {
   EXPECT_FALSE(a.fault().active);
 }
 
+TEST(World, WorldsInThreadsShareOneModelAndMatchSerial) {
+  const auto model = OneRobot(0);
+  auto run = [&](uint64_t seed, std::vector<double>* out) {
+    MujocoWorld w(model, seed);
+    w.PlaceRobot(0, -1, 0, 0, true);
+    for (int i = 0; i < 300; ++i) {
+      for (int j = 0; j < w.num_joints(0); ++j) w.SetJointVelocity(0, j, std::sin(0.02 * i + j));
+      w.Step();
+    }
+    const Perception& p = w.perception(0);
+    *out = {p.torso_pos.x(), p.torso_pos.y(), p.torso_pos.z(), p.joint_deg[robot::kLle3]};
+  };
+  std::vector<double> serial1, serial2, par1, par2;
+  run(1, &serial1);
+  run(2, &serial2);
+  std::thread t1(run, 1, &par1), t2(run, 2, &par2);
+  t1.join();
+  t2.join();
+  EXPECT_EQ(serial1, par1);
+  EXPECT_EQ(serial2, par2);
+  EXPECT_NE(serial1, serial2);
+}
+
 TEST(World, BeamNoiseDependsOnTheSeed) {
   const auto model = OneRobot(0);
   MujocoWorld a(model, 1), b(model, 1), c(model, 2);
@@ -185,7 +213,8 @@ TEST(World, BeamNoiseDependsOnTheSeed) {
     w->PlaceRobot(0, -3, -4, 0, true);
     w->Step();
   }
-  const Vec3 pa = a.perception(0).torso_pos, pb = b.perception(0).torso_pos, pc = c.perception(0).torso_pos;
+  const Vec3 pa = a.perception(0).torso_pos, pb = b.perception(0).torso_pos,
+             pc = c.perception(0).torso_pos;
   EXPECT_EQ(pa, pb);
   EXPECT_NE(pa.x(), pc.x());
   EXPECT_LE(std::abs(pa.x() + 3), 0.05 + 1e-3);
@@ -244,11 +273,13 @@ TEST(World, NoSelfCollisionButRobotsCollideWithEachOther) {
     w.Step();
     const mjData* d = w.raw_data();
     for (int c = 0; c < d->ncon; ++c) {
-      const int r1 = model->geom_robot(d->contact[c].geom1), r2 = model->geom_robot(d->contact[c].geom2);
+      const int r1 = model->geom_robot(d->contact[c].geom1),
+                r2 = model->geom_robot(d->contact[c].geom2);
       if (r1 >= 0 && r2 >= 0) EXPECT_NE(r1, r2) << "self-collision in robot " << r1;
     }
   }
-  const double separation = (w.perception(0).torso_pos - w.perception(1).torso_pos).head<2>().norm();
+  const double separation =
+      (w.perception(0).torso_pos - w.perception(1).torso_pos).head<2>().norm();
   EXPECT_GT(separation, separation0 + 0.02);  // they pushed each other apart
 }
 

@@ -7,7 +7,8 @@
 namespace ksobi::sim::testing {
 
 /// Commands every joint of `robot` towards `pose` (deg): v = gain * error_deg rad/s.
-inline void HoldPose(MujocoWorld& w, int robot, const robot::JointArray<double>& pose, double gain = 0.15) {
+inline void HoldPose(MujocoWorld& w, int robot, const robot::JointArray<double>& pose,
+                     double gain = 0.15) {
   const Perception& p = w.perception(robot);
   for (int j = 0; j < w.num_joints(robot); ++j) {
     w.SetJointVelocity(robot, j, gain * (pose[j] - p.joint_deg[j]));
