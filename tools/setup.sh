@@ -4,7 +4,7 @@ set -euo pipefail
 
 packages=(
   cmake g++ ninja-build
-  libmujoco-dev libeigen3-dev nlohmann-json3-dev libcli11-dev libspdlog-dev
+  libmujoco-dev libeigen3-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libpugixml-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin
   python3

@@ -2,7 +2,8 @@ add_executable(ksobi
   main.cc
   bench_sim.cc
   calibrate.cc
+  skill_verbs.cc
 )
-target_link_libraries(ksobi PRIVATE ksobi_sim_mujoco ksobi::mujoco CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(ksobi PRIVATE ksobi_skill ksobi_sim_mujoco ksobi::mujoco CLI11::CLI11 nlohmann_json::nlohmann_json)
 # the CLI lives at build/ksobi
 set_target_properties(ksobi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   bench->require_subcommand(1);
   ksobi::app::RegisterBenchSim(*bench);
   ksobi::app::RegisterCalibrate(app);
+  ksobi::app::RegisterSkill(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

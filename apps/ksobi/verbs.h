@@ -7,5 +7,6 @@ namespace ksobi::app {
 
 void RegisterBenchSim(CLI::App& bench);
 void RegisterCalibrate(CLI::App& app);
+void RegisterSkill(CLI::App& app);
 
 }  // namespace ksobi::app

@@ -39,6 +39,9 @@ class Simulator {
   virtual void PlaceRobot(int robot, double x, double y, double heading_deg,
                           bool noise = false) = 0;
   virtual void PlaceBall(const Vec3& pos, const Vec3& vel = Vec3::Zero()) = 0;
+  /// Sets joint angles (degrees) directly, velocities and commands zeroed. Not every backend
+  /// can (the real server cannot): returns false where unsupported.
+  virtual bool SetJointAngles(int robot, const robot::JointArray<double>& deg) = 0;
   virtual void SetPlayMode(PlayMode mode) = 0;
   virtual void KickOff(Team team) = 0;
   virtual const Referee& referee() const = 0;

@@ -224,7 +224,7 @@ void MujocoWorld::PlaceRobot(int robot, double x, double y, double heading_deg, 
   prev_torso_vel_[robot].setZero();
 }
 
-void MujocoWorld::SetJointAngles(int robot, const robot::JointArray<double>& deg) {
+bool MujocoWorld::SetJointAngles(int robot, const robot::JointArray<double>& deg) {
   KSOBI_CHECK(robot >= 0 && robot < num_robots());
   const RobotIndex& ix = model_->index(robot);
   for (int j = 0; j < num_joints(robot); ++j) {
@@ -233,6 +233,7 @@ void MujocoWorld::SetJointAngles(int robot, const robot::JointArray<double>& deg
     d_->qvel[ix.dof[j]] = 0;
     commanded_[robot][j] = delayed_[robot][j] = motor_vel_[robot][j] = 0;
   }
+  return true;
 }
 
 void MujocoWorld::PlaceBall(const Vec3& pos, const Vec3& vel) {

@@ -98,7 +98,7 @@ class MujocoWorld final : public Simulator {
   void Reset();
   /// Trainer extra: sets the robot's joint angles (degrees) and zeroes its joint velocities
   /// and commands (the real server cannot do this; kick optimizers use it to start poses).
-  void SetJointAngles(int robot, const robot::JointArray<double>& deg);
+  bool SetJointAngles(int robot, const robot::JointArray<double>& deg) override;
   /// Latency on/off (default from the physics config).
   void set_latency(bool on) { latency_ = on; }
   bool latency() const { return latency_; }

@@ -1,0 +1,81 @@
+#include "ksobi/skill/formats/skill_io.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "ksobi/common/error.h"
+#include "ksobi/skill/formats/fcp_xml.h"
+#include "ksobi/skill/formats/json_format.h"
+#include "ksobi/skill/formats/skl.h"
+
+namespace ksobi::skill {
+
+Format FormatOf(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".json") return Format::kJson;
+  if (ext == ".skl") return Format::kSkl;
+  if (ext == ".xml") return Format::kFcpXml;
+  throw InputError(path, 0, "unknown skill format '" + ext + "' (expected .json, .skl or .xml)");
+}
+
+std::string ReadTextFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot open file");
+  std::ostringstream os;
+  os << in.rdbuf();
+  if (in.bad()) throw InputError(path, 0, "read error");
+  return os.str();
+}
+
+std::vector<Skill> LoadSkills(const std::string& path, const std::vector<std::string>& param_files) {
+  switch (FormatOf(path)) {
+    case Format::kJson:
+      return ParseSkillJson(ReadTextFile(path), path);
+    case Format::kSkl:
+      return ReadSkl(path, param_files);
+    case Format::kFcpXml:
+      return {ReadFcpXml(path)};
+  }
+  return {};
+}
+
+Skill LoadSkill(const std::string& path, const std::string& name, const std::vector<std::string>& param_files) {
+  std::vector<Skill> all = LoadSkills(path, param_files);
+  if (all.empty()) throw InputError(path, 0, "no skill in file");
+  if (name.empty()) return all.front();
+  std::string names;
+  for (auto& s : all) {
+    if (s.name == name) return s;
+    names += (names.empty() ? "" : ", ") + s.name;
+  }
+  throw InputError(path, 0, "no skill named '" + name + "' (the file has: " + names + ")");
+}
+
+void SaveSkills(const std::string& path, const std::vector<Skill>& skills) {
+  std::string text;
+  switch (FormatOf(path)) {
+    case Format::kJson:
+      text = WriteSkillJson(skills);
+      break;
+    case Format::kSkl:
+      text = WriteSkl(skills);
+      break;
+    case Format::kFcpXml:
+      if (skills.size() != 1) throw InputError(path, 0, "a slot XML file holds exactly one skill");
+      text = WriteFcpXml(skills[0]);
+      break;
+  }
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(path, 0, "cannot write file");
+    out << text;
+    out.flush();
+    if (!out) throw InputError(path, 0, "write error");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError(path, 0, "cannot rename the temporary file");
+}
+
+}  // namespace ksobi::skill

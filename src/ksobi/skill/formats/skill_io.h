@@ -1,0 +1,26 @@
+#pragma once
+/// Reading and writing skills in any supported format, chosen by the file extension:
+/// .json (ksobi native), .skl (UT Austin Villa, with parameter files), .xml (FC Portugal slots).
+
+#include <string>
+#include <vector>
+
+#include "ksobi/skill/skill.h"
+
+namespace ksobi::skill {
+
+enum class Format { kJson, kSkl, kFcpXml };
+
+/// Throws InputError for an unknown extension.
+Format FormatOf(const std::string& path);
+/// All skills of a file. `param_files` are used by .skl (later files override).
+std::vector<Skill> LoadSkills(const std::string& path, const std::vector<std::string>& param_files = {});
+/// One skill by name (empty: the first). Throws InputError if the name is not in the file.
+Skill LoadSkill(const std::string& path, const std::string& name = "",
+                const std::vector<std::string>& param_files = {});
+/// Writes atomically (temporary file, then rename). Slot XML holds one skill.
+void SaveSkills(const std::string& path, const std::vector<Skill>& skills);
+/// Whole file as a string; throws InputError naming the file if unreadable.
+std::string ReadTextFile(const std::string& path);
+
+}  // namespace ksobi::skill

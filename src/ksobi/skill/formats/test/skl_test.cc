@@ -1,0 +1,462 @@
+#include "ksobi/skill/formats/skl.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+
+#include "ksobi/common/error.h"
+#include "ksobi/robot/joints.h"
+
+namespace ksobi::skill {
+namespace {
+
+using namespace robot;
+
+// the example files; KSOBI_SKL_TEST_DATA may name the folder, else it sits next to this file
+std::string DataPath(const std::string& name) {
+#ifdef KSOBI_SKL_TEST_DATA
+  return std::string(KSOBI_SKL_TEST_DATA) + "/" + name;
+#else
+  return (std::filesystem::path(__FILE__).parent_path() / "data" / name).string();
+#endif
+}
+
+std::string WriteTemp(const std::string& name, const std::string& text) {
+  const std::string path = testing::TempDir() + "/" + name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+// the message of the InputError that parsing throws, or "no error"
+std::string ErrorOf(const std::string& text,
+                    const std::map<std::string, std::string>& params = {}) {
+  try {
+    ParseSkl(text, "bad.skl", params);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// one skill with one state whose body starts on line 3
+std::string Wrap(const std::string& body) {
+  return "STARTSKILL A\nSTARTSTATE\n" + body + "\nENDSTATE\nENDSKILL\n";
+}
+
+// "" if the skills are identical field by field, else the first difference (for readable
+// failures; the tests check operator== as well)
+std::string Diff(const Keyframe& a, const Keyframe& b) {
+  if (a.hold != b.hold) return "hold " + std::to_string(a.hold) + " != " + std::to_string(b.hold);
+  for (int j = 0; j < kMaxJoints; ++j) {
+    const JointTarget &x = a.joints[j], &y = b.joints[j];
+    const std::string name(EffectorName(j));
+    if (x.mode != y.mode) return name + ": mode differs";
+    if (x.angle != y.angle)
+      return name + ": angle " + std::to_string(x.angle) + " != " + std::to_string(y.angle);
+    if (x.scale != y.scale) return name + ": scale differs";
+  }
+  return "";
+}
+
+std::string Diff(const Skill& a, const Skill& b) {
+  if (a.name != b.name) return "name " + a.name + " != " + b.name;
+  if (a.metadata != b.metadata) return a.name + ": metadata differs";
+  if (a.keyframes.size() != b.keyframes.size()) return a.name + ": number of keyframes differs";
+  for (size_t i = 0; i < a.keyframes.size(); ++i) {
+    const std::string d = Diff(a.keyframes[i], b.keyframes[i]);
+    if (!d.empty()) return a.name + ", keyframe " + std::to_string(i) + ", " + d;
+  }
+  return "";
+}
+
+std::string Diff(const std::vector<Skill>& a, const std::vector<Skill>& b) {
+  if (a.size() != b.size()) return "number of skills differs";
+  for (size_t i = 0; i < a.size(); ++i) {
+    const std::string d = Diff(a[i], b[i]);
+    if (!d.empty()) return d;
+  }
+  return "";
+}
+
+const std::vector<std::string> kBothParams = {DataPath("example_params.txt"),
+                                              DataPath("example_params_override.txt")};
+
+TEST(SklParams, ReadsSkippingCommentsAndOverridesInOrder) {
+  const auto p = ReadParamFiles({DataPath("example_params.txt")});
+  EXPECT_EQ(p.size(), 6u);
+  EXPECT_EQ(p.at("crouch_hip"), "20");  // the 99 inside the block comment is skipped
+  EXPECT_EQ(p.at("kick_swing"), "45");
+  EXPECT_EQ(p.count("// a line without a tab is ignored"), 0u);
+  EXPECT_EQ(ReadParamFiles(kBothParams).at("kick_swing"), "50");
+  EXPECT_EQ(ReadParamFiles({kBothParams[1], kBothParams[0]}).at("kick_swing"), "45");
+}
+
+TEST(SklParams, ValueIsEverythingAfterTheFirstTab) {
+  const auto path = WriteTemp("tabs.txt", "a\tb\tc\r\n#x\t1\nempty\t\n");
+  const auto p = ReadParamFiles({path});
+  EXPECT_EQ(p.at("a"), "b\tc");
+  EXPECT_EQ(p.at("empty"), "");
+  EXPECT_EQ(p.count("#x"), 0u);
+}
+
+TEST(SklParams, Errors) {
+  const auto open = WriteTemp("open_comment.txt", "a\t1\n/* start\nb\t2\n */\n");
+  try {
+    ReadParamFiles({open});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), open + ":2: unterminated block comment");
+  }
+  const std::string missing = testing::TempDir() + "/no_such_params.txt";
+  try {
+    ReadParamFiles({missing});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), missing + ": cannot open file");
+  }
+}
+
+Skill ExpectedKickLeft(double swing) {
+  const auto reset = DefaultResetPose();
+  Skill s;
+  s.name = "SKILL_KSOBI_KICK_LEFT";
+  s.metadata = {{"kick_keyframe", "2"}, {"start_pose", "-0.18,0.05,10"}};
+  Keyframe lean;
+  for (int j = kLle1; j <= kRle6; ++j) lean.Set(j, reset[j]);
+  lean.Set(kLle2, 8);
+  lean.Set(kRle2, 8);
+  lean.Set(kLle6, -8);
+  lean.Set(kRle6, -8);
+  lean.hold = 0.2;
+  Keyframe lift;
+  lift.Increment(kLle3, -10);
+  lift.Increment(kLle4, -60);
+  lift.Increment(kLle5, 15);
+  lift.hold = 0.16;
+  Keyframe swing_kf;
+  swing_kf.Set(kLle3, swing - 5, 1.5);
+  swing_kf.Set(kLle4, -10, 1.5);
+  swing_kf.Set(kLle5, 10);
+  swing_kf.hold = 0.12;
+  Keyframe recover;
+  for (int j = kLle1; j <= kLle6; ++j) recover.Set(j, reset[j]);
+  recover.joints[kLle3].scale = 1;
+  recover.joints[kLle4].scale = 1;
+  recover.hold = 0.5;
+  s.keyframes = {lean, lift, swing_kf, recover};
+  return s;
+}
+
+TEST(SklRead, GoldenExamples) {
+  const auto skills = ReadSkl(DataPath("examples.skl"), kBothParams);
+  ASSERT_EQ(skills.size(), 4u);
+  EXPECT_EQ(skills[0].name, "SKILL_KSOBI_STAND");
+  EXPECT_EQ(skills[1].name, "SKILL_KSOBI_CROUCH");
+  EXPECT_EQ(skills[2].name, "SKILL_KSOBI_KICK_LEFT");
+  EXPECT_EQ(skills[3].name, "SKILL_KSOBI_KICK_RIGHT");
+
+  // stand: reset of every part = the default pose on the 22 base joints, toes untouched
+  const Skill& stand = skills[0];
+  ASSERT_EQ(stand.keyframes.size(), 1u);
+  const auto reset = DefaultResetPose();
+  for (int j = 0; j < kNumBaseJoints; ++j) {
+    EXPECT_EQ(stand.keyframes[0].joints[j].mode, TargetMode::kAbsolute) << j;
+    EXPECT_EQ(stand.keyframes[0].joints[j].angle, reset[j]) << j;
+    EXPECT_FALSE(stand.keyframes[0].joints[j].scale) << j;
+  }
+  EXPECT_EQ(stand.keyframes[0].joints[kLle7].mode, TargetMode::kNone);
+  EXPECT_EQ(stand.keyframes[0].joints[kLae1].angle, -50);
+  EXPECT_EQ(stand.keyframes[0].joints[kRae2].angle, -30);
+  EXPECT_EQ(stand.keyframes[0].joints[kRle6].angle, 6);
+  EXPECT_EQ(stand.keyframes[0].hold, 0.5);
+  EXPECT_EQ(stand.metadata, (std::map<std::string, std::string>{{"robot_type", "4"}}));
+
+  // crouch: "( -$crouch_knee - $crouch_hip )" pastes to ( --40 - 20 ) = 20
+  const Skill& crouch = skills[1];
+  ASSERT_EQ(crouch.keyframes.size(), 1u);
+  Keyframe c;
+  for (int j : {kLle3, kRle3}) c.Set(j, 20);
+  for (int j : {kLle4, kRle4}) c.Set(j, -40);
+  for (int j : {kLle5, kRle5}) c.Set(j, 20);
+  c.hold = 0.1 + 0.1 * 2;
+  EXPECT_EQ(Diff(crouch.keyframes[0], c), "");
+  EXPECT_NE(crouch.keyframes[0].hold, 0.4);
+  EXPECT_TRUE(crouch.metadata.empty());
+
+  EXPECT_EQ(Diff(skills[2], ExpectedKickLeft(50)), "");
+  EXPECT_EQ(skills[2].keyframes[2].joints[kLle3].angle, 45);
+
+  // REFLECTSKILL = Mirror, with the start pose mirrored too
+  EXPECT_EQ(Diff(skills[3], Mirror(skills[2], "SKILL_KSOBI_KICK_RIGHT")), "");
+  EXPECT_EQ(skills[3].keyframes[0].joints[kLle2].angle, -8);
+  EXPECT_EQ(skills[3].keyframes[0].joints[kRle6].angle, 8);
+  EXPECT_EQ(skills[3].keyframes[2].joints[kRle3].angle, 45);
+  EXPECT_EQ(skills[3].keyframes[2].joints[kRle3].scale, 1.5);
+  EXPECT_EQ(skills[3].keyframes[1].joints[kRle4].mode, TargetMode::kRelative);
+  EXPECT_EQ(skills[3].keyframes[2].joints[kLle3].mode, TargetMode::kNone);
+  EXPECT_EQ(skills[3].metadata.at("kick_keyframe"), "2");
+  EXPECT_NE(skills[3].metadata.at("start_pose"), skills[2].metadata.at("start_pose"));
+
+  for (const Skill& s : skills) EXPECT_EQ(Validate(s, MakeNao(4)), "") << s.name;
+}
+
+TEST(SklRead, ParameterFileOrderChangesTheKick) {
+  const auto skills = ReadSkl(DataPath("examples.skl"), {DataPath("example_params.txt")});
+  EXPECT_EQ(Diff(skills[2], ExpectedKickLeft(45)), "");
+  EXPECT_EQ(skills[2].keyframes[2].joints[kLle3].angle, 40);
+}
+
+TEST(SklRead, MacroCombinationsWithinAState) {
+  const auto s = ParseSkl(Wrap("inctar lle3 5 EFF_LL3 2 EFF_LL4 -1 end\n"
+                               "settar EFF_LL4 -20 EFF_LL5 3 EFF_LL5 4 end\n"
+                               "setscale he1 2 EFF_LL4 0.5 end\n"
+                               "wait 0.02 end"),
+                          "t.skl", {});
+  const Keyframe& k = s.at(0).keyframes.at(0);
+  EXPECT_EQ(k.joints[kLle3].mode, TargetMode::kRelative);  // two inctars add up
+  EXPECT_EQ(k.joints[kLle3].angle, 7);
+  EXPECT_EQ(k.joints[kLle4].mode, TargetMode::kAbsolute);  // settar overrides inctar
+  EXPECT_EQ(k.joints[kLle4].angle, -20);
+  EXPECT_EQ(k.joints[kLle4].scale, 0.5);
+  EXPECT_EQ(k.joints[kLle5].angle, 4);
+  EXPECT_EQ(k.joints[kHe1].mode, TargetMode::kNone);  // setscale alone keeps the mode
+  EXPECT_EQ(k.joints[kHe1].scale, 2);
+  EXPECT_EQ(k.NumTargets(), 3);
+}
+
+TEST(SklRead, ExpressionsAndLayout) {
+  // no spaces needed around operators; newlines inside an expression; unary chains
+  const auto s = ParseSkl(Wrap("settar EFF_LL3(1+2*3-4/2)EFF_LL4 -\n(2*(3+\n4)) EFF_LL5 - -+1.5e1\n"
+                               "EFF_LL6 .5 EFF_LL2 2. end wait $t end"),
+                          "t.skl", {{"t", "(0.5)"}});
+  const Keyframe& k = s.at(0).keyframes.at(0);
+  EXPECT_EQ(k.joints[kLle3].angle, 5);
+  EXPECT_EQ(k.joints[kLle4].angle, -14);
+  EXPECT_EQ(k.joints[kLle5].angle, 15);
+  EXPECT_EQ(k.joints[kLle6].angle, 0.5);
+  EXPECT_EQ(k.joints[kLle2].angle, 2);
+  EXPECT_EQ(k.hold, 0.5);
+}
+
+TEST(SklWrite, ExactText) {
+  Skill s;
+  s.name = "SKILL_X";
+  s.metadata = {{"kick_keyframe", "0"}};
+  Keyframe k;
+  k.Set(kLle3, 25.5);
+  k.Increment(kRle4, -0.1, 1.25);
+  k.joints[kHe2].scale = 0.5;
+  k.hold = 0.3;
+  s.keyframes = {k};
+  EXPECT_EQ(WriteSkl({s}),
+            "# ksobi-meta kick_keyframe 0\n"
+            "STARTSKILL SKILL_X\n"
+            "STARTSTATE\n"
+            "settar EFF_LL3 25.5 end\n"
+            "inctar EFF_RL4 -0.1 end\n"
+            "setscale EFF_H2 0.5 EFF_RL4 1.25 end\n"
+            "wait 0.3 end\n"
+            "ENDSTATE\n"
+            "ENDSKILL\n\n");
+}
+
+TEST(SklWrite, RoundTripIsBitIdentical) {
+  Skill a;
+  a.name = "kick.v2-left";
+  a.metadata = {{"start_pose", "-0.2,0.05,0"},
+                {"note", " two  spaces, 100% \n newline $x # hash "},
+                {"key with space", ""},
+                {"", "empty key"}};
+  Keyframe k1;
+  k1.Set(kLle3, 0.1);
+  k1.Set(kLle4, -1.0 / 3.0, 1.0 / 7.0);
+  k1.Set(kLle5, -0.0);
+  k1.Set(kLle7, 4.9406564584124654e-324);
+  k1.Increment(kRle3, 123456.789e10);
+  k1.Increment(kRle7, -1e-300);
+  k1.joints[kHe1].scale = 0.0;
+  k1.hold = 0.1 + 0.2;
+  Keyframe k2;  // empty keyframe: only a wait
+  k2.hold = 1e-3;
+  a.keyframes = {k1, k2};
+  Skill b = Mirror(a, "b");
+  b.metadata.clear();
+
+  const std::string text = WriteSkl({a, b});
+  const auto back = ParseSkl(text, "rt.skl", {});
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(Diff(back[0], a), "");
+  EXPECT_TRUE(back[0] == a);
+  EXPECT_EQ(Diff(back[1], b), "");
+  EXPECT_TRUE(back[1] == b);
+  EXPECT_TRUE(std::signbit(back[0].keyframes[0].joints[kLle5].angle));
+  EXPECT_EQ(WriteSkl(back), text);
+
+  // the golden skills survive too
+  const auto ex = ReadSkl(DataPath("examples.skl"), kBothParams);
+  const auto ex_back = ParseSkl(WriteSkl(ex), "ex.skl", {});
+  EXPECT_EQ(Diff(ex_back, ex), "");
+  EXPECT_TRUE(ex_back == ex);
+}
+
+TEST(SklWrite, RejectsWhatCannotBeReadBack) {
+  Skill s;
+  s.keyframes.resize(1);
+  for (const std::string name : {"", "a b", "a#b", "a$b", "ENDSKILL"}) {
+    s.name = name;
+    EXPECT_THROW(WriteSkl({s}), InputError) << name;
+  }
+  s.name = "ok";
+  s.keyframes[0].Set(kLle3, std::numeric_limits<double>::quiet_NaN());
+  try {
+    WriteSkl({s});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "skill 'ok': keyframe 0, EFF_LL3: angle is not finite");
+  }
+}
+
+TEST(SklRead, MetadataBelongsToTheFollowingSkill) {
+  const auto s = ParseSkl("# ksobi-meta a 1\n" + Wrap("wait 1 end") +
+                              "#ksobi-meta b 2\n# ksobi-metax c 3\n"
+                              "REFLECTSKILL A B # ksobi-meta d 4\n# ksobi-meta e 5\n",
+                          "m.skl", {});
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[0].metadata, (std::map<std::string, std::string>{{"a", "1"}}));
+  EXPECT_EQ(s[1].metadata, (std::map<std::string, std::string>{{"a", "1"}, {"b", "2"}}));
+}
+
+TEST(SklRead, MalformedInputs) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {Wrap("settar EFF_XX3 1 end\nwait 1 end"), "bad.skl:3: unknown joint 'EFF_XX3'"},
+      {Wrap("settar llj3 1 end\nwait 1 end"), "bad.skl:3: unknown joint 'llj3'"},
+      {Wrap("wait 1 end\nsettar EFF_LL3 120 end"),
+       "bad.skl:4: angle 120 of EFF_LL3 outside the range -25 .. 100"},
+      {Wrap("settar rle2 20 end\ninctar lle3 500 end\ninctar rle2 -70 end\nwait 1 end"),
+       "bad.skl:5: angle -50 of rle2 outside the range -45 .. 25"},
+      {Wrap("inctar EFF_LL3 1e308 * 10 end"), "bad.skl:3: expression result is not finite"},
+      {Wrap("inctar EFF_LL3 1e999 end"), "bad.skl:3: number out of range '1e999'"},
+      {Wrap("inctar EFF_LL3 $x end"), "bad.skl:3: expected a number, found 'nan'"},
+      {Wrap("inctar EFF_LL3 (2 -\n 1) / (1 - 1) end"), "bad.skl:4: division by zero"},
+      {Wrap("inctar EFF_LL3 25end wait 1 end"), "bad.skl:3: malformed number '25end'"},
+      {Wrap("inctar EFF_LL3 1e+ end"), "bad.skl:3: malformed number '1e+'"},
+      {Wrap("wait -0.5 end"), "bad.skl:3: hold time must be > 0"},
+      {Wrap("wait 1 - 1 end"), "bad.skl:3: hold time must be > 0"},
+      {Wrap("settar EFF_LL3 10\nwait 0.1 end"),
+       "bad.skl:4: missing 'end' of 'settar' (line 3) before 'wait'"},
+      {Wrap("wait 0.1"), "bad.skl:4: missing 'end' of 'wait' (line 3) before 'ENDSTATE'"},
+      {Wrap("reset LEG_LEFT\n\nwait 1 end"),
+       "bad.skl:5: missing 'end' of 'reset' (line 3) before 'wait'"},
+      {"STARTSKILL A\nSTARTSTATE\nwait 0.1 end\n",
+       "bad.skl:3: missing ENDSTATE (state started at line 2)"},
+      {"STARTSKILL A\nSTARTSTATE\nwait 0.1 end\nENDSTATE\n\n",
+       "bad.skl:5: missing ENDSKILL of skill 'A' (started at line 1)"},
+      {"STARTSKILL A\nSTARTSTATE\nsettar EFF_LL3 1",
+       "bad.skl:3: missing 'end' of 'settar' (line 3) at end of file"},
+      {"STARTSKILL A\nSTARTSTATE\nwait 1 end\nENDSTATE\nSTARTSKILL B\n",
+       "bad.skl:5: missing ENDSKILL of skill 'A' before 'STARTSKILL'"},
+      {Wrap("wait 1 end\nSTARTSTATE"), "bad.skl:4: missing ENDSTATE before 'STARTSTATE'"},
+      {Wrap("settar EFF_LL3 $kick end\nwait 1 end"), "bad.skl:3: unknown parameter '$kick'"},
+      {Wrap("settar EFF_LL3 $ end"), "bad.skl:3: '$' without a parameter name"},
+      {Wrap("settar EFF_LL3 (\n1 + 2 end\nwait 1 end"), "bad.skl:3: unbalanced parenthesis"},
+      {Wrap("settar EFF_LL3 1 + 2) end"), "bad.skl:3: unbalanced parenthesis"},
+      {Wrap("settar EFF_LL3 1 ) end"), "bad.skl:3: unbalanced parenthesis"},
+      {Wrap("settarr EFF_LL3 1 end"), "bad.skl:3: unknown keyword 'settarr'"},
+      {"# x\nSTARTSKIL A\n", "bad.skl:2: unknown keyword 'STARTSKIL'"},
+      {"STARTSTATE\n", "bad.skl:1: unexpected 'STARTSTATE' outside a skill"},
+      {Wrap("wait 1 end") + "REFLECTSKILL B C\n", "bad.skl:6: REFLECTSKILL of unknown skill 'B'"},
+      {"", "bad.skl: no skills in file"},
+      {"# only a comment\n\n", "bad.skl: no skills in file"},
+      {Wrap("wait 1 end") + Wrap("wait 1 end"),
+       "bad.skl:6: duplicate skill name 'A' (first defined at line 1)"},
+      {Wrap("wait 1 end") + "REFLECTSKILL A A\n",
+       "bad.skl:6: duplicate skill name 'A' (first defined at line 1)"},
+      {Wrap("settar EFF_LL3 1 end"), "bad.skl:4: state without wait"},
+      {Wrap("wait 1 end wait 2 end"), "bad.skl:3: state with more than one wait"},
+      {Wrap("wait 1 end\nsetfoot LEG_LEFT 0 0 0 0 0 0 end"),
+       "bad.skl:4: 'setfoot' is not supported yet (needs inverse kinematics)"},
+      {Wrap("STARTCURVE LEG_LEFT"),
+       "bad.skl:3: 'STARTCURVE' is not supported yet (needs inverse kinematics)"},
+      {Wrap("stabilize LEG_LEFT 0 0 end"),
+       "bad.skl:3: 'stabilize' is not supported yet (needs inverse kinematics)"},
+      {Wrap("reset LEG_MIDDLE end"), "bad.skl:3: unknown body part 'LEG_MIDDLE'"},
+      {Wrap("setscale EFF_LL3 -1 end"), "bad.skl:3: scale of EFF_LL3 must be >= 0 (got -1)"},
+      {Wrap("settar end wait 1 end"), "bad.skl:3: 'settar' without joints"},
+      {Wrap("wait 1 end end"), "bad.skl:3: unexpected 'end'"},
+      {Wrap("wait 1 end , "), "bad.skl:3: unexpected character ','"},
+      {"STARTSKILL A\nENDSKILL\n", "bad.skl:2: skill 'A' has no states"},
+      {"STARTSKILL\nSTARTSTATE\n",
+       "bad.skl:2: missing skill name after STARTSKILL (found 'STARTSTATE')"},
+      {Wrap("settar EFF_LL3 " + std::string(100000, '(')),
+       "bad.skl:3: expression nested too deeply"},
+      {Wrap("settar EFF_LL3 " + std::string(100000, '-') + "1"),
+       "bad.skl:3: expression nested too deeply"},
+  };
+  for (const auto& [text, expected] : cases) {
+    EXPECT_EQ(ErrorOf(text, {{"x", "nan"}}), expected) << text.substr(0, 200);
+  }
+}
+
+TEST(SklRead, SubstitutionKeepsLineNumbersAndSkipsComments) {
+  // a multi-line value stays on its line; '$' in comments is not substituted
+  EXPECT_EQ(
+      ErrorOf(Wrap("# $nope\nsettar EFF_LL3 $v end\nsettar EFF_XX 1 end"), {{"v", "1\n+\n2"}}),
+      "bad.skl:5: unknown joint 'EFF_XX'");
+  // a '#' pasted in from a value comments out the rest of the line
+  EXPECT_EQ(ErrorOf(Wrap("wait $v end"), {{"v", "1 # x"}}),
+            "bad.skl:4: missing 'end' of 'wait' (line 3) before 'ENDSTATE'");
+}
+
+TEST(SklRead, MissingFile) {
+  const std::string missing = testing::TempDir() + "/no_such.skl";
+  try {
+    ReadSkl(missing, {});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), missing + ": cannot open file");
+  }
+}
+
+TEST(SklRead, MutatedInputsNeverCrash) {
+  std::ifstream in(DataPath("examples.skl"));
+  const std::string base((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(base.empty());
+  const auto params = ReadParamFiles(kBothParams);
+  const std::string alphabet = "()+-*/.e0123456789 \n#$_aEND";
+  std::mt19937 rng(12345);
+  int parsed = 0, rejected = 0;
+  for (int i = 0; i < 3000; ++i) {
+    std::string t = base;
+    const int edits = 1 + static_cast<int>(rng() % 4);
+    for (int e = 0; e < edits; ++e) {
+      const size_t pos = rng() % t.size();
+      switch (rng() % 3) {
+        case 0:
+          t.erase(pos, 1 + rng() % 8);
+          break;
+        case 1:
+          t.insert(pos, 1, alphabet[rng() % alphabet.size()]);
+          break;
+        default:
+          t.resize(pos);
+          break;
+      }
+      if (t.empty()) t = "x";
+    }
+    try {
+      ParseSkl(t, "fuzz.skl", params);
+      ++parsed;
+    } catch (const InputError&) {
+      ++rejected;
+    }
+  }
+  EXPECT_GT(parsed, 0);
+  EXPECT_GT(rejected, 0);
+}
+
+}  // namespace
+}  // namespace ksobi::skill

@@ -1,0 +1,106 @@
+#include "ksobi/skill/runner.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "ksobi/common/error.h"
+
+namespace ksobi::skill {
+
+bool StartPoseOf(const Skill& s, double* dx, double* dy, double* yaw) {
+  auto it = s.metadata.find(kMetaStartPose);
+  if (it == s.metadata.end()) return false;
+  char c1 = 0, c2 = 0;
+  std::istringstream is(it->second);
+  double a, b, c;
+  if (!(is >> a >> c1 >> b >> c2 >> c) || c1 != ',' || c2 != ',' || !std::isfinite(a + b + c)) {
+    throw InputError("skill " + s.name, 0, "metadata start_pose: expected \"dx,dy,yaw\", got \"" + it->second + "\"");
+  }
+  *dx = a;
+  *dy = b;
+  *yaw = c;
+  return true;
+}
+
+RunResult RunSkill(sim::Simulator& w, int r, const robot::NaoDescription& nao, const Skill& s, const RunOptions& opt) {
+  if (const std::string e = Validate(s, nao); !e.empty()) throw InputError("skill " + s.name, 0, e);
+  double dx = opt.dx, dy = opt.dy, yaw = opt.yaw;
+  if (opt.use_metadata_start) StartPoseOf(s, &dx, &dy, &yaw);
+  robot::JointArray<double> pose = nao.StandingPose();
+  if (!s.keyframes.empty()) {
+    for (int j = 0; j < nao.num_joints(); ++j) {
+      if (s.keyframes[0].joints[j].mode == TargetMode::kAbsolute) pose[j] = s.keyframes[0].joints[j].angle;
+    }
+  }
+  w.SetJointAngles(r, pose);
+  w.PlaceRobot(r, dx, dy, yaw);
+  w.PlaceBall(Vec3(0, 0, 0.042));
+  KeyframeExecutor hold(nao);
+  hold.SetTargets(pose);
+  robot::JointArray<double> cmd{};
+  auto send = [&] {
+    for (int j = 0; j < nao.num_joints(); ++j) w.SetJointVelocity(r, j, cmd[j]);
+    w.Step();
+  };
+  for (int i = 0, n = static_cast<int>(std::lround(opt.settle / 0.02)); i < n; ++i) {
+    hold.Cycle(w.perception(r).joint_deg, &cmd);
+    send();
+  }
+  w.SetPlayMode(sim::PlayMode::kPlayOn);
+  KeyframeExecutor kex(nao);
+  SlotExecutor sex(nao);
+  kex.SetTargets(hold.targets());
+  if (opt.slot) sex.Start(s, w.perception(r).joint_deg);
+  else kex.Start(s, w.perception(r).joint_deg);
+  if (opt.record) {
+    *opt.record << "time";
+    for (int j = 0; j < nao.num_joints(); ++j) *opt.record << ',' << robot::PerceptorName(j);
+    for (int j = 0; j < nao.num_joints(); ++j) *opt.record << ',' << robot::EffectorName(j) << "_target";
+    for (int j = 0; j < nao.num_joints(); ++j) *opt.record << ',' << robot::EffectorName(j) << "_command";
+    *opt.record << '\n';
+    opt.record->precision(10);
+  }
+  RunResult res;
+  const double t0 = w.time();
+  Vec3 last_ball = w.perception(r).ball_pos;
+  double still_since = t0;
+  const int max_cycles = static_cast<int>(std::lround(opt.max_time / 0.02));
+  for (int i = 0; i < max_cycles; ++i) {
+    const sim::Perception& p = w.perception(r);
+    const bool running = opt.slot ? !sex.done() : !kex.done();
+    if (opt.slot) sex.Cycle(p.joint_deg, &cmd);
+    else kex.Cycle(p.joint_deg, &cmd);
+    if (opt.record && running) {
+      const auto& tg = opt.slot ? sex.targets() : kex.targets();
+      *opt.record << p.time - t0;
+      for (int j = 0; j < nao.num_joints(); ++j) *opt.record << ',' << p.joint_deg[j];
+      for (int j = 0; j < nao.num_joints(); ++j) *opt.record << ',' << tg[j];
+      for (int j = 0; j < nao.num_joints(); ++j) *opt.record << ',' << cmd[j];
+      *opt.record << '\n';
+    }
+    send();
+    if (w.fault().active) {
+      res.fault = true;
+      res.fault_what = w.fault().what;
+      break;
+    }
+    const sim::Perception& q = w.perception(r);
+    res.ball_max_height = std::max(res.ball_max_height, q.ball_pos.z() - 0.042);
+    if (!res.fell && (sim::TiltDeg(q.torso_rot) > kFallTiltDeg || q.torso_pos.z() < kFallTorsoHeight)) {
+      res.fell = true;
+      res.fell_at = q.time - t0;
+    }
+    // the run ends once the skill is over and the ball moved less than 1 cm in 0.5 s
+    if ((q.ball_pos - last_ball).norm() > 0.01) {
+      last_ball = q.ball_pos;
+      still_since = q.time;
+    }
+    const bool over = opt.slot ? sex.done() : kex.done();
+    if (over && q.time - still_since >= 0.5) break;
+  }
+  res.ball = w.perception(r).ball_pos;
+  res.duration = w.time() - t0;
+  return res;
+}
+
+}  // namespace ksobi::skill

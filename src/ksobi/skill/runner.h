@@ -1,0 +1,46 @@
+#pragma once
+/// Runs one skill on one robot of a world: start pose relative to the ball, settle while
+/// standing, run the skill with its executor, simulate until the ball stops. (The kick
+/// episode with fitness and failure reasons builds on this in the task layer.)
+
+#include <ostream>
+
+#include "ksobi/sim/simulator.h"
+#include "ksobi/skill/executor.h"
+#include "ksobi/skill/skill.h"
+
+namespace ksobi::skill {
+
+struct RunOptions {
+  double settle = 1.0;        ///< s standing in the start pose before the skill
+  bool slot = false;          ///< FC Portugal slot executor instead of the keyframe executor
+  double max_time = 15.0;     ///< s after the skill starts
+  bool use_metadata_start = true;  ///< start pose from the skill's "start_pose" metadata
+  double dx = -0.2, dy = 0, yaw = 0;  ///< else: torso offset from the ball (m, m, deg; 0 = facing +x)
+  std::ostream* record = nullptr;   ///< CSV: time, measured angles (perceptor names), targets, commands
+};
+
+struct RunResult {
+  bool fell = false;
+  double fell_at = -1;        ///< s after the skill started
+  Vec3 ball = Vec3::Zero();   ///< final ball position
+  double ball_max_height = 0; ///< m above resting height
+  double duration = 0;        ///< s simulated after the skill started
+  bool fault = false;
+  std::string fault_what;
+};
+
+/// Torso tilt (deg) or torso height (m) beyond which a robot counts as fallen.
+inline constexpr double kFallTiltDeg = 50.0;
+inline constexpr double kFallTorsoHeight = 0.25;
+
+/// Parses metadata "dx,dy,yaw"; returns false if absent, throws InputError if malformed.
+bool StartPoseOf(const Skill& s, double* dx, double* dy, double* yaw);
+
+/// Runs `s` on robot `robot` of `world` with the ball at the centre spot. The robot starts
+/// in the skill's first absolute pose (standing pose elsewhere). Throws InputError if the
+/// skill does not validate for the robot.
+RunResult RunSkill(sim::Simulator& world, int robot, const robot::NaoDescription& nao, const Skill& s,
+                   const RunOptions& options = {});
+
+}  // namespace ksobi::skill

@@ -1,0 +1,132 @@
+#include "ksobi/skill/skill.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "ksobi/common/format.h"
+
+namespace ksobi::skill {
+
+void Keyframe::Set(int joint, double deg, std::optional<double> scale) {
+  joints[joint].mode = TargetMode::kAbsolute;
+  joints[joint].angle = deg;
+  if (scale) joints[joint].scale = scale;
+}
+
+void Keyframe::Increment(int joint, double deg, std::optional<double> scale) {
+  joints[joint].mode = TargetMode::kRelative;
+  joints[joint].angle = deg;
+  if (scale) joints[joint].scale = scale;
+}
+
+bool Keyframe::IsRelative() const {
+  bool any = false;
+  for (const auto& j : joints) {
+    if (j.mode == TargetMode::kAbsolute) return false;
+    any |= j.mode == TargetMode::kRelative;
+  }
+  return any;
+}
+
+bool Keyframe::IsAbsolute() const {
+  for (const auto& j : joints) {
+    if (j.mode == TargetMode::kRelative) return false;
+  }
+  return true;
+}
+
+int Keyframe::NumTargets() const {
+  int n = 0;
+  for (const auto& j : joints) n += j.mode != TargetMode::kNone;
+  return n;
+}
+
+double Skill::Duration() const {
+  double t = 0;
+  for (const auto& k : keyframes) t += k.hold;
+  return t;
+}
+
+Keyframe Mirror(const Keyframe& k) {
+  Keyframe m;
+  m.hold = k.hold;
+  for (int j = 0; j < robot::kMaxJoints; ++j) {
+    const int o = robot::MirrorJoint(j);
+    m.joints[o] = k.joints[j];
+    m.joints[o].angle = robot::MirrorSign(j) * k.joints[j].angle;
+    // -0.0 would break the identity of mirroring twice only in its sign bit; keep +0
+    if (m.joints[o].angle == 0) m.joints[o].angle = 0;
+  }
+  return m;
+}
+
+Skill Mirror(const Skill& s, const std::string& new_name) {
+  Skill m;
+  m.name = new_name.empty() ? s.name + "_mirrored" : new_name;
+  m.metadata = s.metadata;
+  for (const auto& k : s.keyframes) m.keyframes.push_back(Mirror(k));
+  if (auto it = s.metadata.find(kMetaStartPose); it != s.metadata.end()) {
+    double dx = 0, dy = 0, yaw = 0;
+    char c1 = 0, c2 = 0;
+    std::istringstream is(it->second);
+    if (is >> dx >> c1 >> dy >> c2 >> yaw && c1 == ',' && c2 == ',') {
+      m.metadata[kMetaStartPose] = ShortestDouble(dx) + ',' + ShortestDouble(dy == 0 ? 0.0 : -dy) + ',' +
+                                   ShortestDouble(yaw == 0 ? 0.0 : -yaw);
+    }
+  }
+  return m;
+}
+
+std::vector<robot::JointArray<double>> AccumulatedTargets(const Skill& s,
+                                                          const robot::JointArray<double>& start) {
+  std::vector<robot::JointArray<double>> out;
+  robot::JointArray<double> t = start;
+  for (const auto& k : s.keyframes) {
+    for (int j = 0; j < robot::kMaxJoints; ++j) {
+      if (k.joints[j].mode == TargetMode::kAbsolute) t[j] = k.joints[j].angle;
+      if (k.joints[j].mode == TargetMode::kRelative) t[j] += k.joints[j].angle;
+    }
+    out.push_back(t);
+  }
+  return out;
+}
+
+std::string Validate(const Skill& s, const robot::NaoDescription& robot) {
+  const int n = robot.num_joints();
+  robot::JointArray<double> t = robot.StandingPose();
+  for (size_t i = 0; i < s.keyframes.size(); ++i) {
+    const Keyframe& k = s.keyframes[i];
+    const std::string where = "keyframe " + std::to_string(i);
+    if (!std::isfinite(k.hold) || k.hold <= 0) return where + ": hold time must be > 0 (got " + std::to_string(k.hold) + ")";
+    for (int j = 0; j < robot::kMaxJoints; ++j) {
+      const JointTarget& jt = k.joints[j];
+      if (jt.mode == TargetMode::kNone && !jt.scale) continue;
+      const std::string jw = where + ", joint " + std::string(robot::EffectorName(j));
+      if (j >= n) return jw + ": robot type " + std::to_string(robot.type) + " has no such joint";
+      if (!std::isfinite(jt.angle)) return jw + ": angle is not a number";
+      if (jt.scale && (!std::isfinite(*jt.scale) || *jt.scale < 0)) return jw + ": scale must be a finite number >= 0";
+      if (jt.mode == TargetMode::kAbsolute) t[j] = jt.angle;
+      if (jt.mode == TargetMode::kRelative) t[j] += jt.angle;
+      const auto& spec = robot.joints[j];
+      if (jt.mode != TargetMode::kNone && (t[j] < spec.min_deg - 1e-9 || t[j] > spec.max_deg + 1e-9)) {
+        std::ostringstream os;
+        os << jw << ": target " << t[j] << " deg outside the range " << spec.min_deg << " .. " << spec.max_deg;
+        return os.str();
+      }
+    }
+  }
+  return "";
+}
+
+robot::JointArray<double> DefaultResetPose() {
+  using namespace robot;
+  JointArray<double> q{};
+  q[kLae1] = -50; q[kLae2] = 30; q[kLae3] = 0; q[kLae4] = -50;
+  q[kLle1] = 0; q[kLle2] = 6; q[kLle3] = 18; q[kLle4] = -30; q[kLle5] = 18; q[kLle6] = -6;
+  for (int j : {kLae1, kLae2, kLae3, kLae4, kLle1, kLle2, kLle3, kLle4, kLle5, kLle6}) {
+    q[MirrorJoint(j)] = MirrorSign(j) * q[j];
+  }
+  return q;
+}
+
+}  // namespace ksobi::skill

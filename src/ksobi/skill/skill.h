@@ -1,0 +1,80 @@
+#pragma once
+/// Keyframe skills as the thesis defines them (section 2): a keyframe holds, per joint, a
+/// target angle (degrees) and a scale (the share of the joint's drive allowed to reach the
+/// target), absolute or relative; a skill is a list of (keyframe, hold time) pairs.
+/// A joint may be left out of a keyframe (it keeps its current target). To hold the
+/// league's formats losslessly a keyframe may mix absolute and relative joints (UT's
+/// settar / inctar in one state); the thesis's keyframes are the special cases "all
+/// absolute" and "all relative".
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ksobi/robot/joints.h"
+#include "ksobi/robot/nao.h"
+
+namespace ksobi::skill {
+
+/// What a keyframe does to one joint's target.
+enum class TargetMode { kNone, kAbsolute, kRelative };
+
+struct JointTarget {
+  TargetMode mode = TargetMode::kNone;
+  double angle = 0;                 ///< degrees: the target (absolute) or its increment (relative)
+  std::optional<double> scale;      ///< share of the drive, persists until set again; unset = keep
+  bool operator==(const JointTarget&) const = default;
+};
+
+struct Keyframe {
+  robot::JointArray<JointTarget> joints{};
+  double hold = 0.02;               ///< s this keyframe stays the target (rounded up to whole cycles)
+
+  /// Sets an absolute / relative target (and optionally the scale) of one joint.
+  void Set(int joint, double deg, std::optional<double> scale = std::nullopt);
+  void Increment(int joint, double deg, std::optional<double> scale = std::nullopt);
+  /// True if every set joint is relative (the thesis's relative keyframe); false if none is.
+  bool IsRelative() const;
+  bool IsAbsolute() const;
+  /// Number of joints with a target.
+  int NumTargets() const;
+  bool operator==(const Keyframe&) const = default;
+};
+
+/// A named skill with free metadata (string values; known keys below).
+struct Skill {
+  std::string name;
+  std::vector<Keyframe> keyframes;
+  std::map<std::string, std::string> metadata;
+
+  double Duration() const;
+  bool operator==(const Skill&) const = default;
+};
+
+/// Metadata keys used by ksobi.
+inline constexpr const char* kMetaKickKeyframe = "kick_keyframe";    ///< index of the keyframe that kicks
+inline constexpr const char* kMetaPlantKeyframe = "plant_keyframe";  ///< index where the plant foot is set
+inline constexpr const char* kMetaStartPose = "start_pose";          ///< "dx,dy,yaw": torso offset from the ball, m, m, deg
+inline constexpr const char* kMetaRobotType = "robot_type";
+
+/// Mirrors left and right (robot::MirrorJoint / MirrorSign; the league's REFLECTSKILL rule).
+/// Mirroring twice gives the original skill. The start pose's lateral offset dy and yaw flip too.
+Skill Mirror(const Skill& s, const std::string& new_name = "");
+Keyframe Mirror(const Keyframe& k);
+
+/// Checks a skill against a robot: hold times > 0 and finite, angles and scales finite,
+/// absolute targets and accumulated targets (starting from `start` for joints never set
+/// absolutely) inside the joint ranges, no toe joints for types 0-3. Returns an empty string
+/// if valid, else "keyframe K, joint NAME: what is wrong".
+std::string Validate(const Skill& s, const robot::NaoDescription& robot);
+
+/// The targets after each keyframe, accumulating relative ones from `start` (degrees).
+std::vector<robot::JointArray<double>> AccumulatedTargets(const Skill& s,
+                                                          const robot::JointArray<double>& start);
+
+/// The default pose the league's `reset` puts a body part into (UT's defaults): arms
+/// -50/30/0/-50 (sign-mirrored on the right), legs 0/6/18/-30/18/-6 (mirrored), head 0.
+robot::JointArray<double> DefaultResetPose();
+
+}  // namespace ksobi::skill

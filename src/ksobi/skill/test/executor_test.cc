@@ -1,0 +1,159 @@
+#include "ksobi/skill/executor.h"
+
+#include <gtest/gtest.h>
+
+namespace ksobi::skill {
+namespace {
+
+using namespace robot;
+
+Skill Timed(std::vector<double> holds) {
+  Skill s;
+  s.name = "timed";
+  double a = 0;
+  for (double h : holds) {
+    Keyframe k;
+    k.Set(kHe1, a += 10);
+    k.hold = h;
+    s.keyframes.push_back(k);
+  }
+  return s;
+}
+
+TEST(KeyframeExecutor, SwitchesKeyframesOnTheExpectedCycles) {
+  const auto nao = MakeNao(0);
+  const Skill s = Timed({0.1, 0.05, 0.33});
+  KeyframeExecutor ex(nao);
+  JointArray<double> measured{}, cmd{};
+  ex.Start(s, measured);
+  std::vector<int> kf;
+  for (int i = 0; i < 30; ++i) {
+    ex.Cycle(measured, &cmd);
+    kf.push_back(ex.keyframe());
+  }
+  // 0.1 s = 5 cycles, 0.05 s rounds up to 3 cycles, 0.33 s to 17 cycles
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(kf[i], 0) << i;
+  for (int i = 5; i < 8; ++i) EXPECT_EQ(kf[i], 1) << i;
+  for (int i = 8; i < 25; ++i) EXPECT_EQ(kf[i], 2) << i;
+  for (int i = 25; i < 30; ++i) EXPECT_EQ(kf[i], -1) << i;
+  EXPECT_TRUE(ex.done());
+  // targets persist after the end
+  EXPECT_DOUBLE_EQ(ex.targets()[kHe1], 30);
+  ex.Cycle(measured, &cmd);
+  EXPECT_NEAR(cmd[kHe1], 0.15 * 30, 1e-12);
+}
+
+TEST(KeyframeExecutor, RelativeKeyframesAccumulateOnTheTarget) {
+  const auto nao = MakeNao(0);
+  Skill s;
+  s.name = "rel";
+  Keyframe a;
+  a.Set(kLle3, 10);
+  a.hold = 0.02;
+  Keyframe b;
+  b.Increment(kLle3, 5);
+  b.hold = 0.02;
+  s.keyframes = {a, b, b, b};
+  KeyframeExecutor ex(nao);
+  JointArray<double> measured{}, cmd{};
+  measured[kLle3] = 3;  // the measured angle does not matter: inctar adds to the target
+  ex.Start(s, measured);
+  std::vector<double> t;
+  for (int i = 0; i < 4; ++i) {
+    ex.Cycle(measured, &cmd);
+    t.push_back(ex.targets()[kLle3]);
+  }
+  EXPECT_EQ(t, (std::vector<double>{10, 15, 20, 25}));
+  // clamped to the joint range
+  Skill big = s;
+  big.keyframes[1].Increment(kLle3, 500);
+  KeyframeExecutor ex2(nao);
+  ex2.Start(big, measured);
+  ex2.Cycle(measured, &cmd);
+  ex2.Cycle(measured, &cmd);
+  EXPECT_DOUBLE_EQ(ex2.targets()[kLle3], 100);
+}
+
+TEST(KeyframeExecutor, ControllerAndScales) {
+  const auto nao = MakeNao(0);
+  Skill s;
+  s.name = "scale";
+  Keyframe a;
+  a.Set(kLle4, -20, 0.5);
+  a.Set(kRle4, -20);
+  a.hold = 1;
+  s.keyframes = {a};
+  KeyframeExecutor ex(nao);
+  JointArray<double> measured{}, cmd{};
+  ex.Start(s, measured);
+  ex.Cycle(measured, &cmd);
+  // error -20: p term -3, d term -0.2 on the first cycle; scale 0.5 halves it
+  EXPECT_NEAR(cmd[kRle4], -3.2, 1e-12);
+  EXPECT_NEAR(cmd[kLle4], -1.6, 1e-12);
+  measured[kRle4] = -10;
+  ex.Cycle(measured, &cmd);
+  EXPECT_NEAR(cmd[kRle4], 0.15 * -10 + 0.01 * 10, 1e-12);
+  // untouched joints hold where they were at the start
+  EXPECT_DOUBLE_EQ(cmd[kHe1], 0);
+  // scales persist into the next skill
+  Skill t;
+  t.name = "next";
+  Keyframe b;
+  b.Set(kLle4, -30);
+  b.hold = 0.02;
+  t.keyframes = {b};
+  ex.Start(t, measured);
+  EXPECT_DOUBLE_EQ(ex.scales()[kLle4], 0.5);
+}
+
+TEST(KeyframeExecutor, RecordsEveryCycle) {
+  const auto nao = MakeNao(0);
+  const Skill s = Timed({0.04, 0.04});
+  KeyframeExecutor ex(nao);
+  ex.set_recording(true);
+  JointArray<double> measured{}, cmd{};
+  ex.Start(s, measured);
+  for (int i = 0; i < 5; ++i) ex.Cycle(measured, &cmd);
+  ASSERT_EQ(ex.record().size(), 5u);
+  EXPECT_EQ(ex.record()[2].keyframe, 1);
+  EXPECT_DOUBLE_EQ(ex.record()[2].target[kHe1], 20);
+  EXPECT_EQ(ex.record()[2].measured, measured);
+  EXPECT_EQ(ex.record()[4].keyframe, -1);
+  EXPECT_GT(ex.record()[0].command[kHe1], 0);
+}
+
+TEST(SlotExecutor, InterpolatesLinearlyAndAimsOneCycleAhead) {
+  const auto nao = MakeNao(0);
+  Skill s;
+  s.name = "slots";
+  Keyframe a;
+  a.Set(kLle3, 40);
+  a.hold = 0.1;  // 5 cycles
+  Keyframe b;
+  b.Set(kLle3, 0);
+  b.Set(kRle3, 20);
+  b.hold = 0.04;
+  s.keyframes = {a, b};
+  SlotExecutor ex(nao);
+  JointArray<double> measured{}, cmd{};
+  ex.Start(s, measured);
+  std::vector<double> t;
+  for (int i = 0; i < 8; ++i) {
+    ex.Cycle(measured, &cmd);
+    t.push_back(ex.targets()[kLle3]);
+  }
+  EXPECT_NEAR(t[0], 8, 1e-9);
+  EXPECT_NEAR(t[4], 40, 1e-9);
+  // second slot starts from the first slot's goal, 2 cycles to 0
+  EXPECT_NEAR(t[5], 20, 1e-9);
+  EXPECT_NEAR(t[6], 0, 1e-9);
+  EXPECT_TRUE(ex.done());
+  // dead-beat: the command covers the remaining degrees in one cycle, capped at 7.03 deg
+  SlotExecutor fresh(nao);
+  fresh.Start(s, measured);
+  fresh.Cycle(measured, &cmd);
+  EXPECT_NEAR(cmd[kLle3], 7.03 * 0.8726646259971648, 1e-9);
+}
+
+}  // namespace
+}  // namespace ksobi::skill

@@ -1,0 +1,88 @@
+#include "ksobi/skill/skill.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace ksobi::skill {
+namespace {
+
+using namespace robot;
+
+Skill Sample() {
+  Skill s;
+  s.name = "sample";
+  s.metadata[kMetaStartPose] = "-0.2,0.05,10";
+  Keyframe a;
+  a.Set(kLle3, 20, 1.5);
+  a.Set(kLae2, 30);
+  a.Set(kRle6, 5);
+  a.hold = 0.1;
+  Keyframe b;
+  b.Increment(kLle3, 5);
+  b.Increment(kHe1, 10);
+  b.hold = 0.05;
+  s.keyframes = {a, b};
+  return s;
+}
+
+TEST(Skill, MirrorSwapsSidesAndFlipsRollYawJoints) {
+  const Skill m = Mirror(Sample(), "m");
+  EXPECT_EQ(m.name, "m");
+  const Keyframe& a = m.keyframes[0];
+  EXPECT_EQ(a.joints[kRle3].mode, TargetMode::kAbsolute);
+  EXPECT_DOUBLE_EQ(a.joints[kRle3].angle, 20);  // pitch keeps its sign
+  EXPECT_EQ(a.joints[kRle3].scale, 1.5);
+  EXPECT_DOUBLE_EQ(a.joints[kRae2].angle, -30);  // roll flips
+  EXPECT_DOUBLE_EQ(a.joints[kLle6].angle, -5);
+  EXPECT_EQ(a.joints[kLle3].mode, TargetMode::kNone);
+  EXPECT_DOUBLE_EQ(m.keyframes[1].joints[kHe1].angle, 10);  // head yaw: REFLECTSKILL keeps it
+  EXPECT_EQ(m.metadata.at(kMetaStartPose), "-0.2,-0.05,-10");
+}
+
+TEST(Skill, MirrorTwiceIsTheIdentity) {
+  const Skill s = Sample();
+  Skill twice = Mirror(Mirror(s), s.name);
+  EXPECT_EQ(twice.keyframes, s.keyframes);
+  EXPECT_EQ(twice.metadata.at(kMetaStartPose), "-0.2,0.05,10");
+}
+
+TEST(Skill, RelativeAndAbsoluteKeyframes) {
+  const Skill s = Sample();
+  EXPECT_TRUE(s.keyframes[0].IsAbsolute());
+  EXPECT_FALSE(s.keyframes[0].IsRelative());
+  EXPECT_TRUE(s.keyframes[1].IsRelative());
+  EXPECT_EQ(s.keyframes[0].NumTargets(), 3);
+  EXPECT_NEAR(s.Duration(), 0.15, 1e-12);
+  const auto acc = AccumulatedTargets(s, JointArray<double>{});
+  EXPECT_DOUBLE_EQ(acc[1][kLle3], 25);
+  EXPECT_DOUBLE_EQ(acc[1][kHe1], 10);
+}
+
+TEST(Skill, ValidateNamesKeyframeAndJoint) {
+  const auto nao = MakeNao(0);
+  EXPECT_EQ(Validate(Sample(), nao), "");
+  Skill s = Sample();
+  s.keyframes[1].Increment(kLle3, 90);  // 20 + 90 > 100
+  EXPECT_EQ(Validate(s, nao), "keyframe 1, joint lle3: target 110 deg outside the range -25 .. 100");
+  s = Sample();
+  s.keyframes[0].hold = 0;
+  EXPECT_EQ(Validate(s, nao).rfind("keyframe 0: hold time must be > 0", 0), 0u);
+  s = Sample();
+  s.keyframes[0].Set(kLle7, 10);
+  EXPECT_EQ(Validate(s, nao), "keyframe 0, joint lle7: robot type 0 has no such joint");
+  EXPECT_EQ(Validate(s, MakeNao(4)), "");
+  s = Sample();
+  s.keyframes[1].joints[kHe1].angle = std::nan("");
+  EXPECT_EQ(Validate(s, nao), "keyframe 1, joint he1: angle is not a number");
+}
+
+TEST(Skill, DefaultResetPoseIsMirrorSymmetric) {
+  const auto q = DefaultResetPose();
+  for (int j = 0; j < kNumBaseJoints; ++j) EXPECT_DOUBLE_EQ(q[MirrorJoint(j)], MirrorSign(j) * q[j]);
+  EXPECT_DOUBLE_EQ(q[kLle4], -30);
+  EXPECT_DOUBLE_EQ(q[kRae4], 50);
+}
+
+}  // namespace
+}  // namespace ksobi::skill
