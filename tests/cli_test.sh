@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# end-to-end checks of the ksobi command line: ksobi binary as $1, repo root as $2
+set -u
+ksobi=$1
+root=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+check() {  # check NAME CONDITION...
+  local name=$1
+  shift
+  if "$@"; then echo "ok   $name"; else echo "FAIL $name"; fail=1; fi
+}
+
+# validate the shipped examples
+"$ksobi" skill validate "$root"/data/skills/*.json "$root"/data/skills/*.xml > "$tmp/v.out" 2>&1
+check "validate examples" test $? -eq 0
+"$ksobi" skill validate "$root"/data/skills/kick_short_left.skl --params "$root"/data/skills/kick_short_left_params.txt > /dev/null 2>&1
+check "validate skl with params" test $? -eq 0
+
+# a malformed file: exit 1 and file:line: message
+printf 'STARTSKILL s\nSTARTSTATE\nsettar EFF_LL3 20 EFF_XX9 1 end\nwait 0.1 end\nENDSTATE\nENDSKILL\n' > "$tmp/bad.skl"
+"$ksobi" skill validate "$tmp/bad.skl" > "$tmp/bad.out" 2>&1
+code=$?
+check "malformed skl exits 1" test $code -eq 1
+check "malformed skl names file and line" grep -q "bad.skl:3:" "$tmp/bad.out"
+printf '{"name": "x", "keyframes": [{"hold": 0}]}' > "$tmp/bad.json"
+"$ksobi" skill validate "$tmp/bad.json" > "$tmp/badj.out" 2>&1
+check "malformed json names the field" grep -q "keyframes\[0\].hold" "$tmp/badj.out"
+
+# conversions: json -> skl -> json equals json -> json
+"$ksobi" skill convert "$root/data/skills/kick_short_left.json" "$tmp/k.skl" > /dev/null &&
+  "$ksobi" skill convert "$tmp/k.skl" "$tmp/k2.json" > /dev/null &&
+  "$ksobi" skill convert "$root/data/skills/kick_short_left.json" "$tmp/k1.json" > /dev/null
+check "json -> skl -> json is lossless" cmp -s "$tmp/k1.json" "$tmp/k2.json"
+# mirror twice is the identity
+"$ksobi" skill mirror "$tmp/k1.json" "$tmp/m1.json" > /dev/null && "$ksobi" skill mirror "$tmp/m1.json" "$tmp/m2.json" > /dev/null
+check "mirror twice" bash -c "grep -v '\"name\"' '$tmp/k1.json' > '$tmp/a' && grep -v '\"name\"' '$tmp/m2.json' > '$tmp/b' && cmp -s '$tmp/a' '$tmp/b'"
+
+# run the kick and its mirror on the embedded simulation
+"$ksobi" skill run "$root/data/skills/kick_short_left.json" --json --record "$tmp/rec.csv" > "$tmp/run.json"
+check "run reports json" grep -q '"fell":false' "$tmp/run.json"
+check "run moves the ball forward" python3 -c "import json,sys; r=json.load(open('$tmp/run.json')); sys.exit(0 if r['ball_final'][0] > 1.5 and r['ball_final'][1] > 0 else 1)"
+check "record has perceptor columns" bash -c "head -1 '$tmp/rec.csv' | grep -q '^time,hj1,hj2,laj1'"
+"$ksobi" skill run "$tmp/m1.json" --json > "$tmp/runm.json"
+check "mirrored kick goes to the other side" python3 -c "import json,sys; a=json.load(open('$tmp/run.json'))['ball_final']; b=json.load(open('$tmp/runm.json'))['ball_final']; sys.exit(0 if abs(a[0]-b[0]) < 0.1 and a[1]*b[1] < 0 else 1)"
+
+# figures as json
+"$ksobi" bench sim --json --cycles 100 --cycles22 3 > "$tmp/bench.json"
+check "bench sim keys" python3 -c "import json,sys; r=json.load(open('$tmp/bench.json')); sys.exit(0 if all(k in r for k in ('world_cycles_per_s','bare_cycles_per_s','world22_cycles_per_s')) else 1)"
+"$ksobi" calibrate --json > "$tmp/cal.json"
+check "calibrate json" python3 -c "import json,sys; r=json.load(open('$tmp/cal.json')); sys.exit(0 if 0.38 < r['embedded']['stand_torso_z'] < 0.386 else 1)"
+exit $fail
