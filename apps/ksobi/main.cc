@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   ksobi::app::RegisterBenchSim(*bench);
   ksobi::app::RegisterCalibrate(app);
   ksobi::app::RegisterSkill(app);
+  ksobi::app::RegisterEvaluate(app);
+  ksobi::app::RegisterBenchEvaluate(*bench);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -8,5 +8,7 @@ namespace ksobi::app {
 void RegisterBenchSim(CLI::App& bench);
 void RegisterCalibrate(CLI::App& app);
 void RegisterSkill(CLI::App& app);
+void RegisterEvaluate(CLI::App& app);
+void RegisterBenchEvaluate(CLI::App& bench);
 
 }  // namespace ksobi::app

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "ksobi/robot/nao.h"
 #include "ksobi/sim/perception.h"
 #include "ksobi/sim/referee.h"
 
@@ -22,6 +23,11 @@ class Simulator {
 
   virtual int num_robots() const = 0;
   virtual int num_joints(int robot) const = 0;
+  /// The robot's description (type, bodies, joint ranges).
+  virtual const robot::NaoDescription& description(int robot) const = 0;
+  /// Back to the initial state of the world (robots at their init slots, ball at the centre,
+  /// BeforeKickOff, faults cleared).
+  virtual void Reset() = 0;
 
   /// Sets the target angular velocity of one joint (rad/s; clamped by the motor model).
   /// Persists until replaced. With latency on, takes effect one cycle later (as SimSpark).

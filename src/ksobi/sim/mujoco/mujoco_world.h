@@ -79,6 +79,7 @@ class MujocoWorld final : public Simulator {
   // Simulator
   int num_robots() const override { return model_->num_robots(); }
   int num_joints(int robot) const override { return model_->description(robot).num_joints(); }
+  const robot::NaoDescription& description(int robot) const override { return model_->description(robot); }
   void SetJointVelocity(int robot, int joint, double rad_per_s) override;
   void Step() override;
   const Perception& perception(int robot) const override { return perceptions_[robot]; }
@@ -95,7 +96,7 @@ class MujocoWorld final : public Simulator {
 
   /// Back to the initial state: robots at their init slots in the construction pose, ball
   /// at the centre, BeforeKickOff, time 0, commands 0, fault cleared, generator re-seeded.
-  void Reset();
+  void Reset() override;
   /// Trainer extra: sets the robot's joint angles (degrees) and zeroes its joint velocities
   /// and commands (the real server cannot do this; kick optimizers use it to start poses).
   bool SetJointAngles(int robot, const robot::JointArray<double>& deg) override;

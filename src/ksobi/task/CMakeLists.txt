@@ -1,0 +1,11 @@
+add_library(ksobi_task
+  kick_task.cc
+  fitness.cc
+  evaluate.cc
+)
+target_link_libraries(ksobi_task PUBLIC ksobi_skill ksobi_sim Threads::Threads)
+
+ksobi_add_test(ksobi_task_test
+  SOURCES test/kick_task_test.cc test/fitness_test.cc
+  LIBS ksobi_task ksobi_sim_mujoco)
+target_compile_definitions(ksobi_task_test PRIVATE KSOBI_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -1,0 +1,107 @@
+#pragma once
+/// The kick episode of the thesis's optimization (section 5.2): a robot at a start pose
+/// relative to the ball at the centre spot settles, the play mode switches to kick-off, the
+/// skill runs, and the world is simulated until the ball has stopped. It measures where the
+/// ball went and detects the failures the fitness functions punish.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ksobi/sim/simulator.h"
+#include "ksobi/skill/skill.h"
+
+namespace ksobi::task {
+
+/// Why an episode failed (a fitness of -1 in the thesis).
+enum class Failure {
+  kNone,
+  kFell,            ///< torso tilt or height beyond the thresholds, before the ball stopped
+  kKickedBackward,  ///< ball x < -0.25 m at any time
+  kRanIntoBall,     ///< touched the ball before the kick keyframe (or while settling)
+  kMissedBall,      ///< never touched the ball (touch task)
+  kTouchedTwice,    ///< touched the ball in two separate contacts (touch task)
+  kWorldFault,      ///< physics blow-up (not the candidate's fault: re-evaluate)
+  kInvalid,         ///< the candidate could not be built (NaN parameters, invalid skill)
+};
+std::string_view FailureName(Failure f);
+
+/// Seeded noise on each trial's start (uniform in +/- the given half-widths).
+struct NoiseConfig {
+  double start_xy = 0.01;   ///< m, on the torso's start offset
+  double start_yaw = 1.0;   ///< deg
+  double ball_xy = 0.005;   ///< m, on the ball's position
+};
+
+struct KickTaskConfig {
+  double settle = 1.0;             ///< s standing in the start pose before the skill (league kick optimizers: 3)
+  double time_limit = 15.0;        ///< s after the skill starts
+  double target_x = 15.0;          ///< m, the target point (the opponent goal centre)
+  double target_y = 0.0;
+  double fall_tilt_deg = 50.0;     ///< torso tilt that counts as fallen
+  double fall_height = 0.25;       ///< m, torso centre height that counts as fallen
+  double backward_x = -0.25;       ///< m, ball x that counts as a backward kick
+  double still_distance = 0.01;    ///< m: the ball has stopped when it moves less than this ...
+  double still_time = 0.5;         ///< ... in this many seconds
+  double air_height = 0.5;         ///< m, ball centre height for the air distance
+  double after_skill = 1.0;        ///< s simulated at least after the skill ends (a late fall still counts)
+  bool stop_on_failure = true;     ///< end the episode at the first failure (faster; the result is -1 anyway)
+  bool require_touch = false;      ///< a never-touched ball is a failure (touch task)
+  bool single_touch = false;       ///< a second separate contact is a failure (touch task)
+  bool slot_executor = false;      ///< run the skill with the FC Portugal slot executor
+  NoiseConfig noise;
+  std::string Validate() const;
+};
+
+/// Torso offset from the ball: x (m, along +x, the kick direction), y (m), yaw (deg, 0 = facing +x).
+struct StartPose {
+  double dx = -0.2, dy = 0.0, yaw = 0.0;
+};
+/// From the skill's metadata "start_pose", else the default.
+StartPose SkillStartPose(const skill::Skill& s);
+
+struct KickResult {
+  Failure failure = Failure::kNone;
+  std::string detail;              ///< human-readable detail of the failure
+  Vec3 ball_start = Vec3::Zero();
+  Vec3 ball_final = Vec3::Zero();
+  double angle_offset_deg = 0;     ///< between the kick direction and the target direction
+  double air_distance = 0;         ///< m travelled along x before first descending below air_height
+  double max_height = 0;           ///< m, highest ball centre minus its radius
+  bool goal_path = false;          ///< the ball's path crosses the goal line between the posts (from the centre)
+  bool touched = false;
+  int touches = 0;                 ///< separate contacts
+  double first_touch_time = -1;    ///< s after the skill started
+  int first_touch_keyframe = -1;
+  double duration = 0;             ///< s simulated after the skill started
+  StartPose start;                 ///< the start pose actually used (noise included)
+  std::vector<Vec3> trajectory;    ///< ball centre each cycle from the skill's start
+};
+
+/// Air distance of a trajectory: the x where the ball first descends below `height` after
+/// having been above it, minus the start x; 0 if it never rose above `height`.
+double AirDistance(const std::vector<Vec3>& trajectory, double height);
+/// True if the path from `start` crosses the line x = goal_x inside |y| < half_width (and
+/// below the crossbar); a ball that stops short is extrapolated along its start-to-final line.
+bool CrossesGoal(const std::vector<Vec3>& trajectory, const Vec3& start, const Vec3& final_pos, double goal_x,
+                 double half_width, double height);
+
+/// One kick task: immutable configuration; RunTrial uses the caller's world (one per thread).
+class KickTask {
+ public:
+  explicit KickTask(KickTaskConfig config) : config_(std::move(config)) {}
+  const KickTaskConfig& config() const { return config_; }
+
+  /// Runs one trial of `s` for robot 0 of `world` (reset first). The noise of the trial is
+  /// drawn from `seed`; the same seed gives the same result.
+  KickResult RunTrial(sim::Simulator& world, const skill::Skill& s, const StartPose& start, uint64_t seed,
+                      bool record_trajectory = true) const;
+
+ private:
+  KickTaskConfig config_;
+};
+
+/// Seed of trial `trial` of an evaluation seeded with `seed`.
+uint64_t TrialSeed(uint64_t seed, int trial);
+
+}  // namespace ksobi::task

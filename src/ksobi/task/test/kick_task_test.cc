@@ -1,0 +1,115 @@
+#include "ksobi/task/kick_task.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ksobi/sim/mujoco/mujoco_world.h"
+#include "ksobi/skill/formats/skill_io.h"
+#include "ksobi/task/evaluate.h"
+
+namespace ksobi::task {
+namespace {
+
+std::string Data(const std::string& f) { return std::string(KSOBI_DATA_DIR) + "/skills/" + f; }
+
+struct Fixture : ::testing::Test {
+  std::shared_ptr<const sim::WorldModel> model = sim::WorldModel::Create(sim::MakeScene(1));
+  sim::MujocoWorld world{model, 1};
+  KickTaskConfig config;
+  FitnessConfig initial;
+  WorldFactory factory = [m = model] { return std::make_unique<sim::MujocoWorld>(m, 1); };
+  KickResult Run(const skill::Skill& s, const StartPose& p, uint64_t seed = 1) {
+    return KickTask(config).RunTrial(world, s, p, seed);
+  }
+};
+
+TEST_F(Fixture, StandingStillDoesNotFail) {
+  const skill::Skill s = skill::LoadSkill(Data("stand.json"));
+  const KickResult r = Run(s, {-0.3, 0, 0});
+  EXPECT_EQ(r.failure, Failure::kNone) << r.detail;
+  EXPECT_NEAR(Fitness(initial, r), r.ball_final.x(), 1e-12);
+  EXPECT_NEAR(r.ball_final.x(), r.ball_start.x(), 0.01);
+  EXPECT_FALSE(r.touched);
+}
+
+TEST_F(Fixture, AKickGetsItsFinalX) {
+  const skill::Skill s = skill::LoadSkill(Data("kick_short_left.json"));
+  const KickResult r = Run(s, SkillStartPose(s));
+  EXPECT_EQ(r.failure, Failure::kNone) << r.detail;
+  EXPECT_GT(r.ball_final.x(), 1.5);
+  EXPECT_DOUBLE_EQ(Fitness(initial, r), r.ball_final.x());
+  EXPECT_TRUE(r.touched);
+  EXPECT_EQ(r.first_touch_keyframe, 3);  // the swing
+  EXPECT_LT(r.angle_offset_deg, 15);
+  EXPECT_DOUBLE_EQ(r.air_distance, 0);   // a ground kick
+  EXPECT_FALSE(r.trajectory.empty());
+}
+
+TEST_F(Fixture, WalkingIntoTheBallIsARanIntoBallFailure) {
+  skill::Skill s = skill::LoadSkill(Data("kick_short_left.json"));
+  // the swing (keyframe 3) hits the ball, but the kick is declared to be keyframe 5
+  s.metadata[skill::kMetaKickKeyframe] = "5";
+  const KickResult r = Run(s, SkillStartPose(s));
+  EXPECT_EQ(r.failure, Failure::kRanIntoBall) << r.detail;
+  EXPECT_DOUBLE_EQ(Fitness(initial, r), -1);
+  // placed on top of the ball: touched while settling
+  const KickResult close = Run(skill::LoadSkill(Data("stand.json")), {-0.12, -0.055, 0});
+  EXPECT_EQ(close.failure, Failure::kRanIntoBall) << close.detail;
+}
+
+TEST_F(Fixture, KickingBackwardFails) {
+  const skill::Skill s = skill::LoadSkill(Data("kick_short_left.json"));
+  // facing -x behind the ball: the same kick sends it backward
+  const KickResult r = Run(s, {0.17, 0.055, 180});
+  EXPECT_EQ(r.failure, Failure::kKickedBackward) << r.detail;
+  EXPECT_DOUBLE_EQ(Fitness(initial, r), -1);
+}
+
+TEST_F(Fixture, ASkillThatFallsFails) {
+  skill::Skill s = skill::LoadSkill(Data("stand.json"));
+  // leaning far forward on the ankles topples the robot
+  skill::Keyframe lean;
+  lean.Set(robot::kLle5, -40);
+  lean.Set(robot::kRle5, -40);
+  lean.Set(robot::kLle3, 40);
+  lean.Set(robot::kRle3, 40);
+  lean.hold = 0.5;
+  s.keyframes.push_back(lean);
+  const KickResult r = Run(s, {-0.5, 0, 0});
+  EXPECT_EQ(r.failure, Failure::kFell) << r.detail;
+  EXPECT_DOUBLE_EQ(Fitness(initial, r), -1);
+}
+
+TEST_F(Fixture, SameSeedSameScoreDifferentSeedsDifferentStarts) {
+  const skill::Skill s = skill::LoadSkill(Data("kick_short_left.json"));
+  const KickResult a = Run(s, SkillStartPose(s), 7), b = Run(s, SkillStartPose(s), 7), c = Run(s, SkillStartPose(s), 8);
+  EXPECT_EQ(a.ball_final, b.ball_final);
+  EXPECT_EQ(a.start.dx, b.start.dx);
+  EXPECT_NE(a.start.dx, c.start.dx);
+  EXPECT_NE(a.ball_start.x(), c.ball_start.x());
+  EXPECT_LE(std::abs(a.start.dx - SkillStartPose(s).dx), config.noise.start_xy);
+}
+
+TEST_F(Fixture, InvalidCandidatesAreNotSimulated) {
+  skill::Skill s = skill::LoadSkill(Data("kick_short_left.json"));
+  s.keyframes[2].joints[robot::kLle3].angle = std::nan("");
+  const KickResult r = Run(s, SkillStartPose(s));
+  EXPECT_EQ(r.failure, Failure::kInvalid);
+  EXPECT_EQ(r.detail, "keyframe 2, joint lle3: angle is not a number");
+}
+
+TEST_F(Fixture, TrialsAreIndependentOfTheThreadCount) {
+  const skill::Skill s = skill::LoadSkill(Data("kick_short_left.json"));
+  const KickTask task(config);
+  const Evaluation one = EvaluateSkill(factory, task, initial, s, SkillStartPose(s), 4, 3, 1);
+  const Evaluation two = EvaluateSkill(factory, task, initial, s, SkillStartPose(s), 4, 3, 2);
+  ASSERT_EQ(one.trials, 4);
+  EXPECT_EQ(one.fitness, two.fitness);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(one.per_trial[i].fitness, two.per_trial[i].fitness);
+  EXPECT_NE(one.per_trial[0].fitness, one.per_trial[1].fitness);  // noise differs per trial
+  EXPECT_GT(one.fitness, 1.0);
+}
+
+}  // namespace
+}  // namespace ksobi::task
