@@ -45,6 +45,17 @@ check "record has perceptor columns" bash -c "head -1 '$tmp/rec.csv' | grep -q '
 "$ksobi" skill run "$tmp/m1.json" --json > "$tmp/runm.json"
 check "mirrored kick goes to the other side" python3 -c "import json,sys; a=json.load(open('$tmp/run.json'))['ball_final']; b=json.load(open('$tmp/runm.json'))['ball_final']; sys.exit(0 if abs(a[0]-b[0]) < 0.1 and a[1]*b[1] < 0 else 1)"
 
+# the kick episode and the parametrization
+"$ksobi" evaluate "$root/data/skills/kick_short_left.json" --trials 2 --threads 2 --seed 4 --json > "$tmp/ev.json"
+check "evaluate json keys" python3 -c "import json,sys; r=json.load(open('$tmp/ev.json')); k=('fitness','failure','ball_final','air_distance','angle_offset_deg','max_height','trials','per_trial'); sys.exit(0 if all(x in r for x in k) and r['trials']==2 and len(r['per_trial'])==2 and r['failure'] is None and r['fitness']>1.5 else 1)"
+"$ksobi" evaluate "$root/data/skills/kick_short_left.json" --trials 2 --threads 1 --seed 4 --json > "$tmp/ev1.json"
+check "evaluate is deterministic across thread counts" python3 -c "import json,sys; a=json.load(open('$tmp/ev.json')); b=json.load(open('$tmp/ev1.json')); sys.exit(0 if a['fitness']==b['fitness'] else 1)"
+"$ksobi" evaluate "$root/data/skills/stand.json" --start -0.12,-0.055,0 --json > "$tmp/ran.json"
+check "evaluate reports ran_into_ball" grep -q '"failure":"ran_into_ball"' "$tmp/ran.json"
+"$ksobi" reduce "$root/data/skills/kick_short_left.json" -o "$tmp/params.json" > "$tmp/reduce.out"
+check "reduce prints the summary" grep -q "start pose parameters: 3" "$tmp/reduce.out"
+check "reduce writes the parametrization" python3 -c "import json,sys; r=json.load(open('$tmp/params.json')); sys.exit(0 if len(r['parameters'])==20 else 1)"
+
 # figures as json
 "$ksobi" bench sim --json --cycles 100 --cycles22 3 > "$tmp/bench.json"
 check "bench sim keys" python3 -c "import json,sys; r=json.load(open('$tmp/bench.json')); sys.exit(0 if all(k in r for k in ('world_cycles_per_s','bare_cycles_per_s','world22_cycles_per_s')) else 1)"

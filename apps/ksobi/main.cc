@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   ksobi::app::RegisterCalibrate(app);
   ksobi::app::RegisterSkill(app);
   ksobi::app::RegisterEvaluate(app);
+  ksobi::app::RegisterReduce(app);
   ksobi::app::RegisterBenchEvaluate(*bench);
   try {
     app.parse(argc, argv);

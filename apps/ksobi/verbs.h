@@ -9,6 +9,7 @@ void RegisterBenchSim(CLI::App& bench);
 void RegisterCalibrate(CLI::App& app);
 void RegisterSkill(CLI::App& app);
 void RegisterEvaluate(CLI::App& app);
+void RegisterReduce(CLI::App& app);
 void RegisterBenchEvaluate(CLI::App& bench);
 
 }  // namespace ksobi::app
