@@ -1,0 +1,78 @@
+#include "ksobi/eval/kick_objective.h"
+
+namespace ksobi::eval {
+
+namespace {
+
+class KickWorker final : public Worker {
+ public:
+  KickWorker(const KickObjective* objective, std::shared_ptr<const sim::WorldModel> model)
+      : objective_(objective), world_(std::move(model), 1), task_(objective->config().task) {}
+
+  EvalResult Evaluate(const std::vector<double>& x, uint64_t seed) override {
+    EvalResult out;
+    skill::Skill s;
+    task::StartPose start;
+    std::string error;
+    if (!objective_->Decode(x, &s, &start, &error)) {
+      out.status = EvalStatus::kFailed;
+      out.fitness = objective_->config().fitness.failure_value;
+      out.penalty = -1e9;
+      out.detail = error;
+      return out;
+    }
+    const KickObjectiveConfig& c = objective_->config();
+    double sum = 0, survived = 0;
+    int failures = 0;
+    for (int i = 0; i < c.trials; ++i) {
+      const task::KickResult r = task_.RunTrial(world_, s, start, task::TrialSeed(seed, i), false);
+      if (r.failure == task::Failure::kWorldFault) {
+        out.status = EvalStatus::kRetry;
+        out.detail = "world fault: " + r.detail;
+        return out;
+      }
+      const double f = task::Fitness(c.fitness, r);
+      sum += f;
+      if (r.failure != task::Failure::kNone) {
+        ++failures;
+        survived += r.duration;
+        if (out.detail.empty()) out.detail = std::string(task::FailureName(r.failure)) + ": " + r.detail;
+      }
+    }
+    out.fitness = sum / c.trials;
+    if (failures == c.trials) {
+      out.status = EvalStatus::kFailed;
+      out.penalty = survived / c.trials;
+    }
+    return out;
+  }
+
+ private:
+  const KickObjective* objective_;
+  sim::MujocoWorld world_;
+  task::KickTask task_;
+};
+
+}  // namespace
+
+KickObjective::KickObjective(std::shared_ptr<const sim::WorldModel> model,
+                             std::shared_ptr<const reduce::Parametrization> params, KickObjectiveConfig config)
+    : model_(std::move(model)), params_(std::move(params)), config_(std::move(config)) {
+  task::AdaptTaskToFitness(config_.fitness, &config_.task);
+}
+
+WorkerFactory KickObjective::Factory() const {
+  return [this] { return std::make_unique<KickWorker>(this, model_); };
+}
+
+bool KickObjective::Decode(const std::vector<double>& x, skill::Skill* s, task::StartPose* start,
+                           std::string* error) const {
+  double st[3];
+  if (!params_->Decode(x, s, st, error)) return false;
+  start->dx = st[0];
+  start->dy = st[1];
+  start->yaw = st[2];
+  return true;
+}
+
+}  // namespace ksobi::eval

@@ -1,0 +1,40 @@
+#pragma once
+/// The kick optimization's objective: a parameter vector is decoded into a skill and start
+/// pose (reduce::Parametrization), run for K seeded trials of the kick task, and scored by
+/// the mean fitness. Immutable and shared; each worker gets its own world.
+
+#include <memory>
+
+#include "ksobi/eval/backend.h"
+#include "ksobi/reduce/parametrization.h"
+#include "ksobi/sim/mujoco/mujoco_world.h"
+#include "ksobi/task/evaluate.h"
+
+namespace ksobi::eval {
+
+struct KickObjectiveConfig {
+  task::KickTaskConfig task;
+  task::FitnessConfig fitness;
+  int trials = 1;  ///< trials per candidate (mean fitness)
+};
+
+class KickObjective {
+ public:
+  KickObjective(std::shared_ptr<const sim::WorldModel> model, std::shared_ptr<const reduce::Parametrization> params,
+                KickObjectiveConfig config);
+  /// A worker with its own world. Evaluate(x, seed): kOk with the mean fitness; kFailed if
+  /// x does not decode (NaN) or every trial failed (penalty = mean seconds before the
+  /// failure, so later falls rank higher); kRetry if a trial hit a world fault.
+  WorkerFactory Factory() const;
+  /// The skill and start pose a vector decodes to (for saving the best).
+  bool Decode(const std::vector<double>& x, skill::Skill* s, task::StartPose* start, std::string* error) const;
+  const KickObjectiveConfig& config() const { return config_; }
+  const reduce::Parametrization& parametrization() const { return *params_; }
+
+ private:
+  std::shared_ptr<const sim::WorldModel> model_;
+  std::shared_ptr<const reduce::Parametrization> params_;
+  KickObjectiveConfig config_;
+};
+
+}  // namespace ksobi::eval

@@ -1,0 +1,251 @@
+#include "ksobi/eval/mpi/mpi_backend.h"
+
+#include <stdexcept>
+
+#ifdef KSOBI_HAVE_MPI
+#include <mpi.h>
+
+#include <chrono>
+#include <cstring>
+#include <deque>
+#include <thread>
+#include <vector>
+#endif
+
+namespace ksobi::eval {
+
+#ifndef KSOBI_HAVE_MPI
+
+bool MpiCompiled() { return false; }
+MpiSession::MpiSession(int*, char***) {
+  throw std::runtime_error("MPI backend not available: this ksobi was built without MPI (install libopenmpi-dev and rebuild)");
+}
+MpiSession::~MpiSession() = default;
+std::unique_ptr<Backend> MakeMpiBackend(const WorkerFactory&, double) {
+  throw std::runtime_error("MPI backend not available: this ksobi was built without MPI");
+}
+void RunMpiWorker(const WorkerFactory&) { throw std::runtime_error("MPI backend not available"); }
+
+#else
+
+namespace {
+
+constexpr int kTagJob = 1, kTagResult = 2, kTagStop = 3;
+
+// job: int64 id, uint64 seed, int32 n, n doubles
+std::vector<char> PackJob(int64_t id, const Job& j) {
+  const int32_t n = static_cast<int32_t>(j.x.size());
+  std::vector<char> b(8 + 8 + 4 + 8 * static_cast<size_t>(n));
+  std::memcpy(b.data(), &id, 8);
+  std::memcpy(b.data() + 8, &j.seed, 8);
+  std::memcpy(b.data() + 16, &n, 4);
+  if (n) std::memcpy(b.data() + 20, j.x.data(), 8 * static_cast<size_t>(n));
+  return b;
+}
+
+bool UnpackJob(const std::vector<char>& b, int64_t* id, Job* j) {
+  if (b.size() < 20) return false;
+  int32_t n = 0;
+  std::memcpy(id, b.data(), 8);
+  std::memcpy(&j->seed, b.data() + 8, 8);
+  std::memcpy(&n, b.data() + 16, 4);
+  if (n < 0 || b.size() != 20 + 8 * static_cast<size_t>(n)) return false;
+  j->x.resize(n);
+  if (n) std::memcpy(j->x.data(), b.data() + 20, 8 * static_cast<size_t>(n));
+  return true;
+}
+
+// result: int64 id, int32 status, double fitness, penalty, seconds, int32 len, detail
+std::vector<char> PackResult(int64_t id, const EvalResult& r) {
+  const int32_t status = static_cast<int32_t>(r.status);
+  const std::string d = r.detail.substr(0, 1000);
+  const int32_t len = static_cast<int32_t>(d.size());
+  std::vector<char> b(8 + 4 + 24 + 4 + d.size());
+  char* p = b.data();
+  std::memcpy(p, &id, 8);
+  std::memcpy(p + 8, &status, 4);
+  std::memcpy(p + 12, &r.fitness, 8);
+  std::memcpy(p + 20, &r.penalty, 8);
+  std::memcpy(p + 28, &r.seconds, 8);
+  std::memcpy(p + 36, &len, 4);
+  if (len) std::memcpy(p + 40, d.data(), d.size());
+  return b;
+}
+
+bool UnpackResult(const std::vector<char>& b, int64_t* id, EvalResult* r) {
+  if (b.size() < 40) return false;
+  int32_t status = 0, len = 0;
+  const char* p = b.data();
+  std::memcpy(id, p, 8);
+  std::memcpy(&status, p + 8, 4);
+  std::memcpy(&r->fitness, p + 12, 8);
+  std::memcpy(&r->penalty, p + 20, 8);
+  std::memcpy(&r->seconds, p + 28, 8);
+  std::memcpy(&len, p + 36, 4);
+  if (len < 0 || b.size() != 40 + static_cast<size_t>(len) || status < 0 || status > 2) return false;
+  r->status = static_cast<EvalStatus>(status);
+  r->detail.assign(p + 40, static_cast<size_t>(len));
+  return true;
+}
+
+std::vector<char> Receive(int source, int tag, MPI_Status* st) {
+  int count = 0;
+  MPI_Get_count(st, MPI_BYTE, &count);
+  std::vector<char> b(count);
+  MPI_Recv(b.data(), count, MPI_BYTE, source, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  return b;
+}
+
+class MpiBackend final : public Backend {
+ public:
+  MpiBackend(const WorkerFactory& f, double timeout) : factory_(f), timeout_(timeout) {
+    MPI_Comm_size(MPI_COMM_WORLD, &size_);
+    alive_.assign(size_, true);
+  }
+  ~MpiBackend() override {
+    for (int r = 1; r < size_; ++r) {
+      if (alive_[r]) MPI_Send(nullptr, 0, MPI_BYTE, r, kTagStop, MPI_COMM_WORLD);
+    }
+  }
+  int workers() const override { return std::max(1, size_ - 1); }
+  std::string name() const override { return "mpi"; }
+
+  std::vector<EvalResult> EvaluateBatch(const std::vector<Job>& jobs) override {
+    using Clock = std::chrono::steady_clock;
+    std::vector<EvalResult> out(jobs.size());
+    std::vector<bool> have(jobs.size(), false);
+    std::deque<int64_t> queue;
+    for (size_t i = 0; i < jobs.size(); ++i) queue.push_back(static_cast<int64_t>(i));
+    std::vector<int64_t> busy(size_, -1);
+    std::vector<Clock::time_point> started(size_);
+    size_t done = 0;
+    while (done < jobs.size()) {
+      // hand out jobs to idle live ranks
+      for (int r = 1; r < size_ && !queue.empty(); ++r) {
+        if (!alive_[r] || busy[r] >= 0) continue;
+        const int64_t id = queue.front();
+        queue.pop_front();
+        const std::vector<char> b = PackJob(id + static_cast<int64_t>(batch_) * (1LL << 32), jobs[id]);
+        if (MPI_Send(b.data(), static_cast<int>(b.size()), MPI_BYTE, r, kTagJob, MPI_COMM_WORLD) != MPI_SUCCESS) {
+          alive_[r] = false;
+          queue.push_front(id);
+          continue;
+        }
+        busy[r] = id;
+        started[r] = Clock::now();
+      }
+      // no live worker: evaluate here so the run goes on
+      bool any_alive = false;
+      for (int r = 1; r < size_; ++r) any_alive |= alive_[r];
+      if (!any_alive) {
+        if (!local_) local_ = factory_();
+        while (!queue.empty()) {
+          const int64_t id = queue.front();
+          queue.pop_front();
+          if (!have[id]) {
+            out[id] = SafeEvaluate(*local_, jobs[id]);
+            have[id] = true;
+            ++done;
+          }
+        }
+        continue;
+      }
+      int flag = 0;
+      MPI_Status st;
+      MPI_Iprobe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &flag, &st);
+      if (flag) {
+        const int src = st.MPI_SOURCE;
+        const std::vector<char> b = Receive(src, kTagResult, &st);
+        int64_t wire = 0;
+        EvalResult r;
+        if (UnpackResult(b, &wire, &r) && (wire >> 32) == static_cast<int64_t>(batch_)) {
+          const int64_t id = wire & 0xffffffffLL;
+          if (id >= 0 && id < static_cast<int64_t>(jobs.size()) && !have[id]) {
+            out[id] = std::move(r);
+            have[id] = true;
+            ++done;
+          }
+        }
+        if (src > 0 && src < size_) busy[src] = -1;
+        continue;
+      }
+      // timeouts: the job goes to another rank, the silent rank is given up
+      for (int r = 1; r < size_; ++r) {
+        if (busy[r] >= 0 && std::chrono::duration<double>(Clock::now() - started[r]).count() > timeout_) {
+          alive_[r] = false;
+          if (!have[busy[r]]) queue.push_back(busy[r]);
+          busy[r] = -1;
+        }
+      }
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    ++batch_;
+    return out;
+  }
+
+ private:
+  WorkerFactory factory_;
+  double timeout_;
+  int size_ = 1;
+  std::vector<bool> alive_;
+  std::unique_ptr<Worker> local_;
+  uint64_t batch_ = 0;
+};
+
+}  // namespace
+
+bool MpiCompiled() { return true; }
+
+MpiSession::MpiSession(int* argc, char*** argv) {
+  int initialized = 0;
+  MPI_Initialized(&initialized);
+  if (!initialized) {
+    int provided = 0;
+    MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided);
+  }
+  MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+}
+
+MpiSession::~MpiSession() {
+  int finalized = 0;
+  MPI_Finalized(&finalized);
+  if (!finalized) MPI_Finalize();
+}
+
+std::unique_ptr<Backend> MakeMpiBackend(const WorkerFactory& factory, double timeout) {
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  if (size == 1) return MakeSerialBackend(factory);
+  return std::make_unique<MpiBackend>(factory, timeout);
+}
+
+void RunMpiWorker(const WorkerFactory& factory) {
+  std::unique_ptr<Worker> worker = factory();
+  while (true) {
+    MPI_Status st;
+    if (MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &st) != MPI_SUCCESS) return;
+    if (st.MPI_TAG == kTagStop) {
+      MPI_Recv(nullptr, 0, MPI_BYTE, 0, kTagStop, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      return;
+    }
+    const std::vector<char> b = Receive(0, st.MPI_TAG, &st);
+    if (st.MPI_TAG != kTagJob) continue;
+    int64_t id = 0;
+    Job job;
+    EvalResult r;
+    if (UnpackJob(b, &id, &job)) {
+      r = SafeEvaluate(*worker, job);
+    } else {
+      r.status = EvalStatus::kRetry;
+      r.detail = "malformed job message";
+    }
+    const std::vector<char> out = PackResult(id, r);
+    if (MPI_Send(out.data(), static_cast<int>(out.size()), MPI_BYTE, 0, kTagResult, MPI_COMM_WORLD) != MPI_SUCCESS) return;
+  }
+}
+
+#endif
+
+}  // namespace ksobi::eval
