@@ -3,3 +3,13 @@ if(KSOBI_BUILD_TESTS)
   add_test(NAME cli_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:ksobi> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 300)
 endif()
+
+# the MPI backend under mpirun (3 ranks on this machine's 2 cores)
+find_package(MPI COMPONENTS CXX QUIET)
+if(KSOBI_BUILD_TESTS AND MPI_CXX_FOUND AND KSOBI_WITH_MPI)
+  add_executable(ksobi_mpi_backend_check mpi_backend_check.cc)
+  target_link_libraries(ksobi_mpi_backend_check PRIVATE ksobi_eval)
+  add_test(NAME mpi_backend COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np 3 $<TARGET_FILE:ksobi_mpi_backend_check>)
+  set_tests_properties(mpi_backend PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "MPI CHECK OK"
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+endif()

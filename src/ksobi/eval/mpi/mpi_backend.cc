@@ -103,9 +103,8 @@ class MpiBackend final : public Backend {
     alive_.assign(size_, true);
   }
   ~MpiBackend() override {
-    for (int r = 1; r < size_; ++r) {
-      if (alive_[r]) MPI_Send(nullptr, 0, MPI_BYTE, r, kTagStop, MPI_COMM_WORLD);
-    }
+    // every rank, also those given up after a timeout (a slow rank must still end)
+    for (int r = 1; r < size_; ++r) MPI_Send(nullptr, 0, MPI_BYTE, r, kTagStop, MPI_COMM_WORLD);
   }
   int workers() const override { return std::max(1, size_ - 1); }
   std::string name() const override { return "mpi"; }
