@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <thread>
+#include <vector>
 
 #include "ksobi/common/error.h"
 #include "ksobi/sim/mujoco/mujoco_world.h"
@@ -13,6 +14,28 @@
 #include "verbs.h"
 
 namespace ksobi::app {
+
+namespace {
+
+// the machine's own parallel speedup: a pure arithmetic loop on 1 and on n threads, so the
+// evaluation scaling can be read against what the cores deliver at all
+double MachineSpeedup(int n) {
+  using Clock = std::chrono::steady_clock;
+  auto spin = [] {
+    volatile double x = 0;
+    for (long i = 0; i < 150000000L; ++i) x = x + static_cast<double>(i) * 1e-9;
+  };
+  auto t0 = Clock::now();
+  for (int i = 0; i < n; ++i) spin();
+  const double serial = std::chrono::duration<double>(Clock::now() - t0).count();
+  t0 = Clock::now();
+  std::vector<std::thread> ts;
+  for (int i = 0; i < n; ++i) ts.emplace_back(spin);
+  for (auto& t : ts) t.join();
+  return serial / std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+}  // namespace
 
 void RegisterBenchEvaluate(CLI::App& bench) {
   struct Opts {
@@ -58,6 +81,7 @@ void RegisterBenchEvaluate(CLI::App& bench) {
     const task::Evaluation en = task::EvaluateSkill(factory, kt, f, s, start, o->trials, 5, n);
     const double walln = std::chrono::duration<double>(Clock::now() - t0).count();
     const double speedup = wall1 / walln;
+    const double machine = MachineSpeedup(n);
     nlohmann::json j = {{"ms_per_episode", ms_per_episode},
                         {"simulated_s_per_episode", sim_seconds / o->episodes},
                         {"episodes", o->episodes},
@@ -68,6 +92,8 @@ void RegisterBenchEvaluate(CLI::App& bench) {
                         {"trials_per_s_n_threads", o->trials / walln},
                         {"speedup", speedup},
                         {"scaling_efficiency", speedup / n},
+                        {"machine_speedup", machine},
+                        {"scaling_vs_machine", speedup / machine},
                         {"same_result", e1.fitness == en.fitness}};
     if (o->json) {
       std::printf("%s\n", j.dump().c_str());
@@ -79,6 +105,8 @@ void RegisterBenchEvaluate(CLI::App& bench) {
     std::printf("  %d trials: 1 thread %.2f trials/s, %d threads %.2f trials/s: speedup %.2f (%.0f %% of linear), same result %s\n",
                 o->trials, o->trials / wall1, n, o->trials / walln, speedup, 100 * speedup / n,
                 e1.fitness == en.fitness ? "yes" : "NO");
+    std::printf("  machine baseline: a pure arithmetic loop on %d threads runs %.2fx faster than on one; the evaluation reaches %.0f %% of that\n",
+                n, machine, 100 * speedup / machine);
   });
 }
 
