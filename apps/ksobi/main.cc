@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   ksobi::app::RegisterSkill(app);
   ksobi::app::RegisterEvaluate(app);
   ksobi::app::RegisterReduce(app);
+  ksobi::app::RegisterObserve(app);
   ksobi::app::RegisterBenchEvaluate(*bench);
   try {
     app.parse(argc, argv);

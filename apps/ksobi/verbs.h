@@ -10,6 +10,7 @@ void RegisterCalibrate(CLI::App& app);
 void RegisterSkill(CLI::App& app);
 void RegisterEvaluate(CLI::App& app);
 void RegisterReduce(CLI::App& app);
+void RegisterObserve(CLI::App& app);
 void RegisterBenchEvaluate(CLI::App& bench);
 
 }  // namespace ksobi::app

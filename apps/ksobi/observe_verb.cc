@@ -1,0 +1,131 @@
+// `ksobi observe --teacher SKILL | --recording FILE [--every K] [--absolute] -o SEED.json`:
+// keyframe sampling (the thesis's KS step) and the seed's kick next to the teacher's
+
+#include <cstdio>
+#include <sstream>
+#include <nlohmann/json.hpp>
+
+#include "ksobi/common/error.h"
+#include "ksobi/reduce/parametrization.h"
+#include "ksobi/sampling/observation.h"
+#include "ksobi/sampling/sampler.h"
+#include "ksobi/sim/mujoco/mujoco_world.h"
+#include "ksobi/skill/formats/skill_io.h"
+#include "ksobi/task/evaluate.h"
+#include "verbs.h"
+
+namespace ksobi::app {
+
+void RegisterObserve(CLI::App& app) {
+  struct Opts {
+    std::string teacher, recording, name, out, start;
+    std::vector<std::string> params;
+    int every = 3, type = 0, trials = 1;
+    double settle = 1.0;
+    bool absolute = false, json = false;
+    uint64_t seed = 1;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* cmd = app.add_subcommand("observe", "keyframe sampling: observe a teacher (live or recorded) into a seed skill");
+  auto* t = cmd->add_option("--teacher", o->teacher, "teacher skill, run live in the embedded world (.xml: slot executor)");
+  auto* r = cmd->add_option("--recording", o->recording, "recorded trajectory CSV (time + one column per joint)");
+  t->excludes(r);
+  cmd->add_option("--skill", o->name, "skill name in the teacher file");
+  cmd->add_option("--params", o->params, "parameter files for a .skl teacher");
+  cmd->add_option("--every", o->every, "sample every K cycles (3: 16.67 Hz, as the thesis)")->check(CLI::PositiveNumber);
+  cmd->add_flag("--absolute", o->absolute, "all keyframes absolute (the thesis's footnote)");
+  cmd->add_option("--start", o->start, "seed start pose DX,DY,YAW for a recording (default: -0.2,0,0)");
+  cmd->add_option("--type", o->type, "NAO type")->check(CLI::Range(0, 4));
+  cmd->add_option("--trials", o->trials, "trials when comparing the kicks")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", o->seed, "seed of the comparison trials");
+  cmd->add_option("-o,--out", o->out, "seed skill to write (.json, .skl or .xml)")->required();
+  cmd->add_flag("--json", o->json, "print one JSON object");
+  cmd->callback([o] {
+    if (o->teacher.empty() == o->recording.empty()) throw InputError("ksobi observe", 0, "give exactly one of --teacher or --recording");
+    const auto model = sim::WorldModel::Create(sim::MakeScene(1, o->type));
+    const auto& nao = model->description(0);
+    sampling::SamplerConfig sc;
+    sc.every = o->every;
+    sc.absolute = o->absolute;
+    skill::Skill teacher;
+    bool slot = false;
+    task::StartPose start;
+    sampling::SampleResult res;
+    if (!o->teacher.empty()) {
+      teacher = skill::LoadSkill(o->teacher, o->name, o->params);
+      slot = skill::FormatOf(o->teacher) == skill::Format::kFcpXml;
+      start = task::SkillStartPose(teacher);
+      sim::MujocoWorld w(model, 1);
+      sampling::LiveTeacher source(w, 0, nao, teacher, start.dx, start.dy, start.yaw, o->settle, slot);
+      sc.name = teacher.name + "_seed";
+      res = sampling::SampleSkill(source, sc);
+    } else {
+      sampling::RecordingSource source(o->recording, nao.num_joints());
+      if (!o->start.empty()) {
+        char c1 = 0, c2 = 0;
+        std::istringstream is(o->start);
+        if (!(is >> start.dx >> c1 >> start.dy >> c2 >> start.yaw) || c1 != ',' || c2 != ',') {
+          throw InputError("--start", 0, "expected DX,DY,YAW");
+        }
+      }
+      sc.name = "recording_seed";
+      res = sampling::SampleSkill(source, sc);
+    }
+    skill::Skill& seed = res.skill;
+    seed.metadata[skill::kMetaStartPose] =
+        std::to_string(start.dx) + "," + std::to_string(start.dy) + "," + std::to_string(start.yaw);
+    seed.metadata[skill::kMetaRobotType] = std::to_string(o->type);
+    skill::SaveSkills(o->out, {seed});
+
+    // the parameter count before and after the thesis's reduction
+    reduce::ReductionConfig rc;
+    const auto params = reduce::Parametrization::Build(seed, nao, rc);
+
+    // the seed's kick next to the teacher's
+    task::WorldFactory wf = [model] { return std::make_unique<sim::MujocoWorld>(model, 1); };
+    task::FitnessConfig f;
+    task::KickTaskConfig tc;
+    tc.settle = o->settle;
+    const task::Evaluation es = task::EvaluateSkill(wf, task::KickTask(tc), f, seed, start, o->trials, o->seed, 2);
+    nlohmann::json j = {{"keyframes", seed.keyframes.size()},
+                        {"plant_keyframe", res.plant_keyframe},
+                        {"kick_keyframe", res.kick_keyframe},
+                        {"kicking_leg", res.kicking_leg},
+                        {"observations", res.observations},
+                        {"every", o->every},
+                        {"seed_distance", es.ball_x},
+                        {"seed_failure", es.failures ? nlohmann::json(task::FailureName(es.first_failure)) : nlohmann::json()},
+                        {"seed_fitness", es.fitness},
+                        {"parameters_total", params.summary().total_angles},
+                        {"parameters_reduced", params.summary().angle_params},
+                        {"parameters_start", params.summary().start_params},
+                        {"out", o->out}};
+    if (!o->teacher.empty()) {
+      task::KickTaskConfig tt = tc;
+      tt.slot_executor = slot;
+      const task::Evaluation et = task::EvaluateSkill(wf, task::KickTask(tt), f, teacher, start, o->trials, o->seed, 2);
+      j["teacher_distance"] = et.ball_x;
+      j["teacher_failure"] = et.failures ? nlohmann::json(task::FailureName(et.first_failure)) : nlohmann::json();
+    } else {
+      j["teacher_distance"] = nullptr;
+    }
+    if (o->json) {
+      std::printf("%s\n", j.dump().c_str());
+      return;
+    }
+    std::printf("observed %d cycles, sampled every %d: %zu keyframes (%s), plant keyframe %d, kick keyframe %d\n",
+                res.observations, o->every, seed.keyframes.size(), o->absolute ? "absolute" : "relative", res.plant_keyframe,
+                res.kick_keyframe);
+    std::printf("%s\n", params.summary().Report().c_str());
+    std::printf("%-10s %10s  %s\n", "kick", "distance", "failure");
+    if (!o->teacher.empty()) {
+      std::printf("%-10s %9.2fm  %s\n", "teacher", j["teacher_distance"].get<double>(),
+                  j["teacher_failure"].is_null() ? "-" : j["teacher_failure"].get<std::string>().c_str());
+    }
+    std::printf("%-10s %9.2fm  %s\n", "seed", es.ball_x,
+                es.failures ? std::string(task::FailureName(es.first_failure)).c_str() : "-");
+    std::printf("wrote %s\n", o->out.c_str());
+  });
+}
+
+}  // namespace ksobi::app
