@@ -56,6 +56,23 @@ check "evaluate reports ran_into_ball" grep -q '"failure":"ran_into_ball"' "$tmp
 check "reduce prints the summary" grep -q "start pose parameters: 3" "$tmp/reduce.out"
 check "reduce writes the parametrization" python3 -c "import json,sys; r=json.load(open('$tmp/params.json')); sys.exit(0 if len(r['parameters'])==20 else 1)"
 
+# optimize: resume after SIGKILL in the middle of a run gives the uninterrupted run's generations
+kick="$root/data/skills/kick_short_left.json"
+"$ksobi" optimize "$kick" --population 8 --generations 8 --threads 2 --out "$tmp/opt_a" --json > "$tmp/opt_a.json" 2> /dev/null
+check "optimize writes its run directory" bash -c "test -s '$tmp/opt_a/stats.csv' && test -s '$tmp/opt_a/best.json' && test -s '$tmp/opt_a/checkpoint.json' && test -s '$tmp/opt_a/config.json'"
+"$ksobi" optimize "$kick" --population 8 --generations 8 --threads 1 --out "$tmp/opt_b" > /dev/null 2>&1 &
+pid=$!
+for i in $(seq 1 200); do
+  [ -f "$tmp/opt_b/stats.csv" ] && [ "$(wc -l < "$tmp/opt_b/stats.csv")" -ge 3 ] && break
+  sleep 0.02
+done
+kill -9 $pid 2> /dev/null
+wait $pid 2> /dev/null
+"$ksobi" optimize --resume "$tmp/opt_b" --threads 2 > /dev/null 2>&1
+check "resume after SIGKILL reproduces the run" bash -c "cut -d, -f1-9 '$tmp/opt_a/stats.csv' > '$tmp/sa' && cut -d, -f1-9 '$tmp/opt_b/stats.csv' > '$tmp/sb' && cmp -s '$tmp/sa' '$tmp/sb' && cmp -s '$tmp/opt_a/best.json' '$tmp/opt_b/best.json'"
+"$ksobi" evaluate "$tmp/opt_a/best.json" --json > "$tmp/best_eval.json"
+check "the best skill reloads and evaluates" python3 -c "import json,sys; r=json.load(open('$tmp/best_eval.json')); sys.exit(0 if r['trials']==1 else 1)"
+
 # figures as json
 "$ksobi" bench sim --json --cycles 100 --cycles22 3 > "$tmp/bench.json"
 check "bench sim keys" python3 -c "import json,sys; r=json.load(open('$tmp/bench.json')); sys.exit(0 if all(k in r for k in ('world_cycles_per_s','bare_cycles_per_s','world22_cycles_per_s')) else 1)"

@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   ksobi::app::RegisterEvaluate(app);
   ksobi::app::RegisterReduce(app);
   ksobi::app::RegisterObserve(app);
+  ksobi::app::RegisterOptimize(app);
+  ksobi::app::RegisterBenchCmaes(*bench);
   ksobi::app::RegisterBenchEvaluate(*bench);
   try {
     app.parse(argc, argv);

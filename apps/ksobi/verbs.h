@@ -11,6 +11,8 @@ void RegisterSkill(CLI::App& app);
 void RegisterEvaluate(CLI::App& app);
 void RegisterReduce(CLI::App& app);
 void RegisterObserve(CLI::App& app);
+void RegisterOptimize(CLI::App& app);
+void RegisterBenchCmaes(CLI::App& bench);
 void RegisterBenchEvaluate(CLI::App& bench);
 
 }  // namespace ksobi::app

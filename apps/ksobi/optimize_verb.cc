@@ -1,0 +1,183 @@
+// `ksobi optimize SKILL --reduced PARAMS.json ...`: CMA-ES over the reduced parameters of a
+// skill, on threads or under MPI, with progress, statistics, the best skill and checkpoints
+
+#include <mujoco/mujoco.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "ksobi/common/error.h"
+#include "ksobi/eval/mpi/mpi_backend.h"
+#include "ksobi/eval/optimization_run.h"
+#include "ksobi/skill/formats/skill_io.h"
+#include "verbs.h"
+
+namespace ksobi::app {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+void OnSignal(int) { g_stop = true; }
+
+struct OptimizeOpts {
+  std::string skill_file, skill_name, reduced, fitness = "initial", out, resume, backend = "threads";
+  std::vector<std::string> skill_params;
+  int population = 0, generations = 50, trials = 1, threads = 0, type = 0;
+  double sigma = 3.0, settle = 1.0;
+  uint64_t seed = 1;
+  std::string restarts = "none";
+  bool json = false;
+};
+
+nlohmann::json ToJson(const OptimizeOpts& o) {
+  return {{"skill", o.skill_file},     {"skill_name", o.skill_name}, {"skill_params", o.skill_params},
+          {"reduced", o.reduced},      {"fitness", o.fitness},       {"population", o.population},
+          {"generations", o.generations}, {"trials", o.trials},     {"seed", o.seed},
+          {"sigma0", o.sigma},         {"settle", o.settle},         {"robot_type", o.type},
+          {"restarts", o.restarts}};
+}
+
+void FromJson(const nlohmann::json& j, OptimizeOpts* o) {
+  o->skill_file = j.at("skill");
+  o->skill_name = j.at("skill_name");
+  o->skill_params = j.at("skill_params").get<std::vector<std::string>>();
+  o->reduced = j.at("reduced");
+  o->fitness = j.at("fitness");
+  o->population = j.at("population");
+  o->generations = j.at("generations");
+  o->trials = j.at("trials");
+  o->seed = j.at("seed");
+  o->sigma = j.at("sigma0");
+  o->settle = j.at("settle");
+  o->type = j.at("robot_type");
+  o->restarts = j.at("restarts");
+}
+
+std::string Duration(double s) {
+  char b[64];
+  if (s < 120) std::snprintf(b, sizeof b, "%.0fs", s);
+  else if (s < 7200) std::snprintf(b, sizeof b, "%.0fm%02.0fs", std::floor(s / 60), std::fmod(s, 60));
+  else std::snprintf(b, sizeof b, "%.1fh", s / 3600);
+  return b;
+}
+
+}  // namespace
+
+void RegisterOptimize(CLI::App& app) {
+  auto o = std::make_shared<OptimizeOpts>();
+  CLI::App* cmd = app.add_subcommand("optimize", "CMA-ES over a skill's reduced parameters (threads or MPI)");
+  cmd->add_option("skill", o->skill_file, "seed skill");
+  cmd->add_option("--skill", o->skill_name, "skill name in the file");
+  cmd->add_option("--params", o->skill_params, "parameter files for a .skl skill");
+  cmd->add_option("--reduced", o->reduced, "parametrization from `ksobi reduce` (default: the default reduction)");
+  cmd->add_option("--fitness", o->fitness, "initial | accuracy | air | touch");
+  cmd->add_option("--population", o->population, "lambda (0: CMA-ES default)");
+  cmd->add_option("--generations", o->generations, "generations")->check(CLI::PositiveNumber);
+  cmd->add_option("--trials", o->trials, "trials per candidate (mean fitness)")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", o->seed, "seed of CMA-ES and of the trial noise");
+  cmd->add_option("--sigma", o->sigma, "initial step (deg for angles and yaw, cm for x/y, 10 ms for holds)");
+  cmd->add_option("--settle", o->settle, "seconds standing before the skill");
+  cmd->add_option("--type", o->type, "NAO type")->check(CLI::Range(0, 4));
+  cmd->add_option("--restarts", o->restarts, "none | ipop | bipop");
+  cmd->add_option("--threads", o->threads, "worker threads (0: all cores)");
+  cmd->add_option("--backend", o->backend, "threads | mpi (run under mpirun)")->check(CLI::IsMember({"threads", "mpi"}));
+  cmd->add_option("-o,--out", o->out, "run directory (default runs/optimize-<seed>)");
+  cmd->add_option("--resume", o->resume, "continue the run in this directory");
+  cmd->add_flag("--json", o->json, "print one JSON object at the end");
+  cmd->callback([o] {
+    OptimizeOpts opt = *o;
+    std::string dir = opt.out;
+    if (!opt.resume.empty()) {
+      dir = opt.resume;
+      FromJson(nlohmann::json::parse(eval::ReadRunConfig(dir)), &opt);
+    }
+    if (opt.skill_file.empty()) throw InputError("ksobi optimize", 0, "a seed skill is required (or --resume RUN_DIR)");
+    if (dir.empty()) dir = "runs/optimize-" + std::to_string(opt.seed);
+    const skill::Skill seed = skill::LoadSkill(opt.skill_file, opt.skill_name, opt.skill_params);
+    const auto model = sim::WorldModel::Create(sim::MakeScene(1, opt.type));
+    const auto& nao = model->description(0);
+    std::shared_ptr<const reduce::Parametrization> params;
+    if (opt.reduced.empty()) {
+      params = std::make_shared<const reduce::Parametrization>(reduce::Parametrization::Build(seed, nao, {}));
+    } else {
+      params = std::make_shared<const reduce::Parametrization>(
+          reduce::Parametrization::FromJson(skill::ReadTextFile(opt.reduced), opt.reduced, seed, nao));
+    }
+    eval::KickObjectiveConfig kc;
+    kc.fitness.name = opt.fitness;
+    if (const auto e = kc.fitness.Validate(); !e.empty()) throw InputError("--fitness", 0, e);
+    kc.task.settle = opt.settle;
+    kc.task.slot_executor = skill::FormatOf(opt.skill_file) == skill::Format::kFcpXml;
+    kc.trials = opt.trials;
+    const eval::KickObjective objective(model, params, kc);
+    eval::OptimizeConfig oc;
+    oc.population = opt.population;
+    oc.generations = opt.generations;
+    oc.sigma0 = opt.sigma;
+    oc.seed = opt.seed;
+    oc.restarts = opt.restarts;
+    if (const auto e = oc.Validate(); !e.empty()) throw InputError("ksobi optimize", 0, e);
+
+    std::unique_ptr<eval::MpiSession> mpi;
+    std::unique_ptr<eval::Backend> backend;
+    if (opt.backend == "mpi") {
+      mpi = std::make_unique<eval::MpiSession>(nullptr, nullptr);
+      if (mpi->rank() != 0) {
+        eval::RunMpiWorker(objective.Factory());
+        return;
+      }
+      backend = eval::MakeMpiBackend(objective.Factory());
+    } else {
+      backend = eval::MakeThreadBackend(objective.Factory(), opt.threads);
+    }
+    nlohmann::json resolved = ToJson(opt);
+    resolved["parameters"] = params->size();
+    resolved["backend"] = backend->name();
+    resolved["workers"] = backend->workers();
+    resolved["mujoco_version"] = mj_versionString();
+    resolved["ksobi_version"] = KSOBI_VERSION;
+    std::unique_ptr<eval::OptimizationRun> run;
+    if (!opt.resume.empty()) {
+      run = eval::OptimizationRun::Resume(objective, *backend, oc, dir);
+    } else {
+      run = std::make_unique<eval::OptimizationRun>(objective, *backend, oc, dir, resolved.dump(1) + "\n");
+    }
+    std::signal(SIGINT, OnSignal);
+    std::signal(SIGTERM, OnSignal);
+    if (!opt.json) {
+      std::fprintf(stderr, "ksobi optimize: %s, %d parameters, fitness %s, %d trial(s) per candidate, %s x %d, run %s\n",
+                   seed.name.c_str(), params->size(), opt.fitness.c_str(), opt.trials, backend->name().c_str(),
+                   backend->workers(), dir.c_str());
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    int64_t first_gen = -1;
+    const eval::RunSummary s = run->Run(
+        [&](const eval::GenerationStats& st, int total) {
+          if (first_gen < 0) first_gen = st.generation - 1;
+          const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          const double per = el / std::max<int64_t>(1, st.generation - first_gen);
+          if (!opt.json) {
+            std::fprintf(stderr, "gen %4lld/%d  best %8.3f  so far %8.3f  mean %8.3f  fail %3d  sigma %6.3f  %6.1f evals/s  ETA %s\n",
+                         static_cast<long long>(st.generation), total, st.best,
+                         std::isfinite(st.best_so_far) ? st.best_so_far : -1.0, st.mean, st.failures, st.sigma,
+                         st.evals_per_s, Duration(per * (total - st.generation)).c_str());
+          }
+        },
+        &g_stop);
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    nlohmann::json j = {{"run_dir", dir},          {"generations", s.generations}, {"evaluations", s.evaluations},
+                        {"best_fitness", s.best_fitness}, {"reason", s.reason},   {"interrupted", s.interrupted},
+                        {"best_skill", dir + "/best.json"}, {"seed", opt.seed},    {"parameters", params->size()}};
+    if (opt.json) std::printf("%s\n", j.dump().c_str());
+    else std::fprintf(stderr, "%s after %lld generations, %lld evaluations: best fitness %.3f, best skill %s/best.json\n",
+                      s.reason.c_str(), static_cast<long long>(s.generations), static_cast<long long>(s.evaluations),
+                      s.best_fitness, dir.c_str());
+  });
+}
+
+}  // namespace ksobi::app

@@ -1,0 +1,266 @@
+#include "ksobi/eval/optimization_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "ksobi/common/error.h"
+#include "ksobi/common/format.h"
+#include "ksobi/optimize/cmaes.h"
+#include "ksobi/skill/formats/skill_io.h"
+#include "ksobi/task/kick_task.h"
+
+namespace ksobi::eval {
+
+namespace fs = std::filesystem;
+
+std::string OptimizeConfig::Validate() const {
+  if (population < 0 || population == 1) return "population must be 0 (default) or >= 2";
+  if (generations < 1) return "generations must be >= 1";
+  if (!(sigma0 > 0)) return "sigma0 must be > 0";
+  if (restarts != "none" && restarts != "ipop" && restarts != "bipop") return "restarts must be none, ipop or bipop";
+  return "";
+}
+
+uint64_t OptimizationRun::CandidateSeed(uint64_t seed, int64_t generation, int k) {
+  return task::TrialSeed(task::TrialSeed(seed, static_cast<int>(generation)), k);
+}
+
+namespace {
+
+// scale of each parameter kind: the optimizer works in deg, cm and 10 ms units
+double Scale(reduce::Parameter::Kind k) {
+  switch (k) {
+    case reduce::Parameter::Kind::kStartX:
+    case reduce::Parameter::Kind::kStartY:
+      return 0.01;
+    case reduce::Parameter::Kind::kHold:
+      return 0.01;
+    default:
+      return 1.0;
+  }
+}
+
+void WriteAtomic(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(path, 0, "cannot write");
+    out << text;
+    out.flush();
+    if (!out) throw InputError(path, 0, "write error");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError(path, 0, "cannot rename the temporary file");
+}
+
+const char* kCsvHeader = "generation,best,mean,median,best_so_far,sigma,condition,evaluations,failures,wall_s,evals_per_s\n";
+
+}  // namespace
+
+struct OptimizationRun::Impl {
+  const KickObjective& objective;
+  Backend& backend;
+  OptimizeConfig config;
+  std::string dir;
+  std::vector<double> scale;
+  std::unique_ptr<optimize::Cmaes> es;
+  double best_so_far = -std::numeric_limits<double>::infinity();
+
+  Impl(const KickObjective& o, Backend& b, OptimizeConfig c, std::string d)
+      : objective(o), backend(b), config(std::move(c)), dir(std::move(d)) {
+    for (const auto& p : objective.parametrization().parameters()) scale.push_back(Scale(p.kind));
+  }
+
+  optimize::Options Options() const {
+    const auto& par = objective.parametrization();
+    const int n = par.size();
+    optimize::Options o;
+    o.n = n;
+    o.lambda = config.population;
+    o.sigma0 = config.sigma0;
+    o.seed = config.seed;
+    o.maximize = true;
+    o.max_generations = 0;  // the run loop counts generations, so a resumed run can be extended
+    o.x0.resize(n);
+    o.lower.resize(n);
+    o.upper.resize(n);
+    const auto x0 = par.initial(), lo = par.lower(), hi = par.upper();
+    for (int i = 0; i < n; ++i) {
+      o.x0[i] = x0[i] / scale[i];
+      o.lower[i] = lo[i] / scale[i];
+      o.upper[i] = hi[i] / scale[i];
+    }
+    o.restarts = config.restarts == "ipop"    ? optimize::RestartStrategy::kIpop
+                 : config.restarts == "bipop" ? optimize::RestartStrategy::kBipop
+                                              : optimize::RestartStrategy::kNone;
+    return o;
+  }
+
+  std::vector<double> Physical(const Eigen::Ref<const Eigen::VectorXd>& g) const {
+    std::vector<double> x(g.size());
+    for (int i = 0; i < g.size(); ++i) x[i] = g[i] * scale[i];
+    return x;
+  }
+
+  void SaveBest() const {
+    const auto& s = es->state();
+    if (!s.has_best) return;
+    skill::Skill best;
+    task::StartPose start;
+    std::string error;
+    if (!objective.Decode(Physical(s.best_x), &best, &start, &error)) return;
+    best.metadata[skill::kMetaStartPose] =
+        ShortestDouble(start.dx) + "," + ShortestDouble(start.dy) + "," + ShortestDouble(start.yaw);
+    best.metadata["optimized_fitness"] = ShortestDouble(es->options().maximize ? -s.best_f : s.best_f);
+    best.metadata["optimized_fitness_function"] = objective.config().fitness.name;
+    best.metadata["optimized_seed"] = std::to_string(config.seed);
+    best.metadata["optimized_evaluation"] = std::to_string(s.best_evaluation);
+    skill::SaveSkills(dir + "/best.json", {best});
+  }
+};
+
+OptimizationRun::OptimizationRun(const KickObjective& objective, Backend& backend, OptimizeConfig config,
+                                 std::string run_dir)
+    : impl_(std::make_unique<Impl>(objective, backend, std::move(config), std::move(run_dir))) {}
+
+OptimizationRun::OptimizationRun(const KickObjective& objective, Backend& backend, OptimizeConfig config,
+                                 std::string run_dir, const std::string& resolved_config_json)
+    : OptimizationRun(objective, backend, std::move(config), std::move(run_dir)) {
+  if (const auto e = impl_->config.Validate(); !e.empty()) throw InputError("optimize config", 0, e);
+  fs::create_directories(impl_->dir);
+  if (fs::exists(impl_->dir + "/checkpoint.json")) {
+    throw InputError(impl_->dir, 0, "holds a checkpoint already: use --resume, or another --out");
+  }
+  WriteAtomic(impl_->dir + "/config.json", resolved_config_json);
+  WriteAtomic(impl_->dir + "/stats.csv", kCsvHeader);
+  impl_->es = std::make_unique<optimize::Cmaes>(impl_->Options());
+}
+
+std::unique_ptr<OptimizationRun> OptimizationRun::Resume(const KickObjective& objective, Backend& backend,
+                                                         OptimizeConfig config, std::string run_dir) {
+  std::unique_ptr<OptimizationRun> r(new OptimizationRun(objective, backend, std::move(config), run_dir));
+  const std::string ck = run_dir + "/checkpoint.json";
+  if (!fs::exists(ck)) throw InputError(run_dir, 0, "no checkpoint.json to resume from");
+  r->impl_->es = std::make_unique<optimize::Cmaes>(optimize::Cmaes::Load(ck));
+  if (r->impl_->es->options().n != objective.parametrization().size()) {
+    throw InputError(ck, 0, "the checkpoint is for " + std::to_string(r->impl_->es->options().n) +
+                                " parameters, the parametrization has " +
+                                std::to_string(objective.parametrization().size()));
+  }
+  // drop statistics rows written after the checkpoint (a kill between the two writes)
+  const int64_t g = r->impl_->es->generation();
+  std::ifstream in(run_dir + "/stats.csv");
+  std::string line, kept = kCsvHeader;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    if (std::atoll(line.c_str()) <= g) kept += line + "\n";
+  }
+  WriteAtomic(run_dir + "/stats.csv", kept);
+  const auto& s = r->impl_->es->state();
+  if (s.has_best) r->impl_->best_so_far = -s.best_f;
+  return r;
+}
+
+OptimizationRun::~OptimizationRun() = default;
+
+RunSummary OptimizationRun::Run(const ProgressFn& progress, const std::atomic<bool>* stop) {
+  Impl& m = *impl_;
+  RunSummary sum;
+  sum.run_dir = m.dir;
+  std::ofstream csv(m.dir + "/stats.csv", std::ios::app);
+  while (!m.es->Done() && m.es->generation() < m.config.generations) {
+    if (stop && stop->load()) {
+      sum.interrupted = true;
+      break;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const int64_t gen = m.es->generation();
+    const Eigen::MatrixXd& X = m.es->Ask();
+    const int lambda = static_cast<int>(X.cols());
+    std::vector<Job> jobs(lambda);
+    for (int k = 0; k < lambda; ++k) jobs[k] = {m.Physical(X.col(k)), CandidateSeed(m.config.seed, gen, k)};
+    std::vector<double> values(lambda, 0.0), fitness(lambda, 0.0);
+    std::vector<optimize::EvalStatus> status(lambda, optimize::EvalStatus::kOk);
+    std::vector<int> todo(lambda);
+    for (int k = 0; k < lambda; ++k) todo[k] = k;
+    int64_t evals = 0;
+    int failures = 0;
+    while (true) {
+      std::vector<Job> batch;
+      for (int k : todo) batch.push_back(jobs[k]);
+      const std::vector<EvalResult> res = m.backend.EvaluateBatch(batch);
+      evals += static_cast<int64_t>(res.size());
+      for (size_t i = 0; i < todo.size(); ++i) {
+        const int k = todo[i];
+        const EvalResult& r = res[i];
+        fitness[k] = r.fitness;
+        switch (r.status) {
+          case EvalStatus::kOk:
+            status[k] = optimize::EvalStatus::kOk;
+            values[k] = r.fitness;
+            break;
+          case EvalStatus::kFailed:
+            status[k] = optimize::EvalStatus::kFailed;
+            values[k] = r.penalty;
+            break;
+          case EvalStatus::kRetry:
+            status[k] = optimize::EvalStatus::kRetry;
+            values[k] = std::nan("");
+            break;
+        }
+      }
+      const optimize::TellResult tr = m.es->Tell(values, status);
+      if (tr.completed) break;
+      todo = tr.retry;
+    }
+    for (int k = 0; k < lambda; ++k) failures += status[k] != optimize::EvalStatus::kOk;
+    // statistics of this generation (failures at their fitness value, -1)
+    std::vector<double> f = fitness;
+    std::sort(f.begin(), f.end());
+    GenerationStats st;
+    st.generation = m.es->generation();
+    st.best = f.back();
+    double sumf = 0;
+    for (double v : f) sumf += v;
+    st.mean = sumf / lambda;
+    st.median = lambda % 2 ? f[lambda / 2] : 0.5 * (f[lambda / 2 - 1] + f[lambda / 2]);
+    const auto summary = m.es->GetSummary();
+    if (m.es->state().has_best) m.best_so_far = -m.es->state().best_f;
+    st.best_so_far = m.best_so_far;
+    st.sigma = m.es->sigma();
+    st.condition = summary.axis_ratio * summary.axis_ratio;
+    st.evaluations = m.es->evaluations();
+    st.failures = failures;
+    st.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    st.evals_per_s = evals / std::max(1e-9, st.wall_s);
+    char row[512];
+    std::snprintf(row, sizeof row, "%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%lld,%d,%.4f,%.2f\n",
+                  static_cast<long long>(st.generation), st.best, st.mean, st.median, st.best_so_far, st.sigma, st.condition,
+                  static_cast<long long>(st.evaluations), st.failures, st.wall_s, st.evals_per_s);
+    csv << row;
+    csv.flush();
+    m.SaveBest();
+    m.es->Save(m.dir + "/checkpoint.json");
+    if (progress) progress(st, m.config.generations);
+  }
+  sum.generations = m.es->generation();
+  sum.evaluations = m.es->evaluations();
+  sum.best_fitness = m.best_so_far;
+  if (sum.interrupted) sum.reason = "interrupted (resume with --resume " + m.dir + ")";
+  else if (m.es->Done()) sum.reason = m.es->GetSummary().reason_text;
+  else sum.reason = "generations done";
+  return sum;
+}
+
+std::string ReadRunConfig(const std::string& run_dir) {
+  const std::string p = run_dir + "/config.json";
+  if (!fs::exists(p)) throw InputError(p, 0, "missing: not a ksobi run directory");
+  return skill::ReadTextFile(p);
+}
+
+}  // namespace ksobi::eval
