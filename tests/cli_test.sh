@@ -73,6 +73,46 @@ check "resume after SIGKILL reproduces the run" bash -c "cut -d, -f1-9 '$tmp/opt
 "$ksobi" evaluate "$tmp/opt_a/best.json" --json > "$tmp/best_eval.json"
 check "the best skill reloads and evaluates" python3 -c "import json,sys; r=json.load(open('$tmp/best_eval.json')); sys.exit(0 if r['trials']==1 else 1)"
 
+check "the best skill evaluates to its recorded fitness" python3 - "$ksobi" "$tmp/opt_a/best.json" <<'PY'
+import json, subprocess, sys
+ksobi, best = sys.argv[1], sys.argv[2]
+meta = json.load(open(best))["metadata"]
+out = subprocess.run([ksobi, "evaluate", best, "--seed", meta["optimized_trial_seed"], "--trials", meta["optimized_trials"], "--json"],
+                     capture_output=True, text=True, check=True).stdout
+sys.exit(0 if json.loads(out)["fitness"] == float(meta["optimized_fitness"]) else 1)
+PY
+
+# the demo at a tiny budget: every artifact, the report, and resume after an interruption
+teacher="$root/data/skills/teacher_kick.xml"
+[ -f "$teacher" ] || teacher="$root/data/skills/kick_short_left.xml"
+"$ksobi" demo --budget tiny --out "$tmp/demo" --teacher "$teacher" > "$tmp/demo.out" 2> "$tmp/demo.err"
+check "demo prints Table 1" grep -q "^learned " "$tmp/demo.out"
+check "demo artifacts are well formed" python3 - "$tmp/demo" <<'PY'
+import csv, json, os, sys
+d = sys.argv[1]
+s = json.load(open(f"{d}/summary.json"))
+rows = ["teacher", "seed", "learned", "accuracy", "air"]
+ok = all(r in s and all(k in s[r] for k in ("mean_distance", "stderr", "fall_rate", "trials")) for r in rows)
+ok &= "angle_error_deg" in s["accuracy"] and "air_distance" in s["air"]
+for run in ("opt_initial", "opt_accuracy", "opt_air"):
+    rows_csv = list(csv.DictReader(open(f"{d}/{run}/stats.csv")))
+    ok &= len(rows_csv) >= 2 and all(float(r["evaluations"]) > 0 for r in rows_csv)
+html = open(f"{d}/report.html").read()
+ok &= "Table 1" in html and html.count("<svg") >= 3 and "learned" in html
+ok &= os.path.getsize(f"{d}/seed.json") > 0 and os.path.getsize(f"{d}/reduction.txt") > 0
+sys.exit(0 if ok else 1)
+PY
+"$ksobi" demo --budget tiny --out "$tmp/demo2" --teacher "$teacher" > /dev/null 2>&1 &
+pid=$!
+for i in $(seq 1 300); do
+  [ -f "$tmp/demo2/opt_initial/stats.csv" ] && [ "$(wc -l < "$tmp/demo2/opt_initial/stats.csv")" -ge 2 ] && break
+  sleep 0.02
+done
+kill -INT $pid 2> /dev/null
+wait $pid 2> /dev/null
+"$ksobi" demo --resume "$tmp/demo2" > "$tmp/demo2.out" 2>&1
+check "resumed demo finishes with the same Table 1" bash -c "grep -A6 '^Table 1' '$tmp/demo.out' | tail -5 > '$tmp/t1' && grep -A6 '^Table 1' '$tmp/demo2.out' | tail -5 > '$tmp/t2' && cmp -s '$tmp/t1' '$tmp/t2'"
+
 # figures as json
 "$ksobi" bench sim --json --cycles 100 --cycles22 3 > "$tmp/bench.json"
 check "bench sim keys" python3 -c "import json,sys; r=json.load(open('$tmp/bench.json')); sys.exit(0 if all(k in r for k in ('world_cycles_per_s','bare_cycles_per_s','world22_cycles_per_s')) else 1)"

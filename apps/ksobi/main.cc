@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   ksobi::app::RegisterReduce(app);
   ksobi::app::RegisterObserve(app);
   ksobi::app::RegisterOptimize(app);
+  ksobi::app::RegisterReport(app);
+  ksobi::app::RegisterDemo(app);
   ksobi::app::RegisterBenchCmaes(*bench);
   ksobi::app::RegisterBenchEvaluate(*bench);
   try {

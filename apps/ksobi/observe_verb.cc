@@ -72,6 +72,7 @@ void RegisterObserve(CLI::App& app) {
       res = sampling::SampleSkill(source, sc);
     }
     skill::Skill& seed = res.skill;
+    const int clamped = skill::ClampToRanges(&seed, nao);
     seed.metadata[skill::kMetaStartPose] =
         std::to_string(start.dx) + "," + std::to_string(start.dy) + "," + std::to_string(start.yaw);
     seed.metadata[skill::kMetaRobotType] = std::to_string(o->type);
@@ -99,6 +100,7 @@ void RegisterObserve(CLI::App& app) {
                         {"parameters_total", params.summary().total_angles},
                         {"parameters_reduced", params.summary().angle_params},
                         {"parameters_start", params.summary().start_params},
+                        {"clamped_targets", clamped},
                         {"out", o->out}};
     if (!o->teacher.empty()) {
       task::KickTaskConfig tt = tc;

@@ -12,6 +12,8 @@ void RegisterEvaluate(CLI::App& app);
 void RegisterReduce(CLI::App& app);
 void RegisterObserve(CLI::App& app);
 void RegisterOptimize(CLI::App& app);
+void RegisterReport(CLI::App& app);
+void RegisterDemo(CLI::App& app);
 void RegisterBenchCmaes(CLI::App& bench);
 void RegisterBenchEvaluate(CLI::App& bench);
 

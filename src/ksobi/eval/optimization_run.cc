@@ -69,6 +69,11 @@ struct OptimizationRun::Impl {
   std::vector<double> scale;
   std::unique_ptr<optimize::Cmaes> es;
   double best_so_far = -std::numeric_limits<double>::infinity();
+  // the best successful candidate, tracked here so best.json can name its trial seed
+  bool has_best = false;
+  double best_fitness = -std::numeric_limits<double>::infinity();
+  uint64_t best_seed = 0;
+  int64_t best_generation = 0;
 
   Impl(const KickObjective& o, Backend& b, OptimizeConfig c, std::string d)
       : objective(o), backend(b), config(std::move(c)), dir(std::move(d)) {
@@ -106,19 +111,20 @@ struct OptimizationRun::Impl {
     return x;
   }
 
-  void SaveBest() const {
-    const auto& s = es->state();
-    if (!s.has_best) return;
+  void SaveBest(const std::vector<double>& x) const {
     skill::Skill best;
     task::StartPose start;
     std::string error;
-    if (!objective.Decode(Physical(s.best_x), &best, &start, &error)) return;
+    if (!objective.Decode(x, &best, &start, &error)) return;
     best.metadata[skill::kMetaStartPose] =
         ShortestDouble(start.dx) + "," + ShortestDouble(start.dy) + "," + ShortestDouble(start.yaw);
-    best.metadata["optimized_fitness"] = ShortestDouble(es->options().maximize ? -s.best_f : s.best_f);
+    // enough to reproduce the recorded fitness: ksobi evaluate best.json --seed S --trials K
+    best.metadata["optimized_fitness"] = ShortestDouble(best_fitness);
     best.metadata["optimized_fitness_function"] = objective.config().fitness.name;
-    best.metadata["optimized_seed"] = std::to_string(config.seed);
-    best.metadata["optimized_evaluation"] = std::to_string(s.best_evaluation);
+    best.metadata["optimized_trial_seed"] = std::to_string(best_seed);
+    best.metadata["optimized_trials"] = std::to_string(objective.config().trials);
+    best.metadata["optimized_generation"] = std::to_string(best_generation);
+    best.metadata["optimized_run_seed"] = std::to_string(config.seed);
     skill::SaveSkills(dir + "/best.json", {best});
   }
 };
@@ -163,6 +169,17 @@ std::unique_ptr<OptimizationRun> OptimizationRun::Resume(const KickObjective& ob
   WriteAtomic(run_dir + "/stats.csv", kept);
   const auto& s = r->impl_->es->state();
   if (s.has_best) r->impl_->best_so_far = -s.best_f;
+  // the best candidate so far, from best.json's metadata
+  if (fs::exists(run_dir + "/best.json")) {
+    const skill::Skill best = skill::LoadSkill(run_dir + "/best.json");
+    auto get = [&](const char* k) { auto it = best.metadata.find(k); return it == best.metadata.end() ? std::string() : it->second; };
+    if (!get("optimized_fitness").empty()) {
+      r->impl_->has_best = true;
+      r->impl_->best_fitness = std::strtod(get("optimized_fitness").c_str(), nullptr);
+      r->impl_->best_seed = std::strtoull(get("optimized_trial_seed").c_str(), nullptr, 10);
+      r->impl_->best_generation = std::atoll(get("optimized_generation").c_str());
+    }
+  }
   return r;
 }
 
@@ -218,7 +235,21 @@ RunSummary OptimizationRun::Run(const ProgressFn& progress, const std::atomic<bo
       if (tr.completed) break;
       todo = tr.retry;
     }
-    for (int k = 0; k < lambda; ++k) failures += status[k] != optimize::EvalStatus::kOk;
+    int best_k = -1;
+    for (int k = 0; k < lambda; ++k) {
+      failures += status[k] != optimize::EvalStatus::kOk;
+      if (status[k] == optimize::EvalStatus::kOk && std::isfinite(fitness[k]) &&
+          (!m.has_best || fitness[k] > m.best_fitness) && (best_k < 0 || fitness[k] > fitness[best_k])) {
+        best_k = k;
+      }
+    }
+    if (best_k >= 0) {
+      m.has_best = true;
+      m.best_fitness = fitness[best_k];
+      m.best_seed = jobs[best_k].seed;
+      m.best_generation = gen + 1;
+      m.SaveBest(jobs[best_k].x);
+    }
     // statistics of this generation (failures at their fitness value, -1)
     std::vector<double> f = fitness;
     std::sort(f.begin(), f.end());
@@ -230,7 +261,7 @@ RunSummary OptimizationRun::Run(const ProgressFn& progress, const std::atomic<bo
     st.mean = sumf / lambda;
     st.median = lambda % 2 ? f[lambda / 2] : 0.5 * (f[lambda / 2 - 1] + f[lambda / 2]);
     const auto summary = m.es->GetSummary();
-    if (m.es->state().has_best) m.best_so_far = -m.es->state().best_f;
+    if (m.has_best) m.best_so_far = m.best_fitness;
     st.best_so_far = m.best_so_far;
     st.sigma = m.es->sigma();
     st.condition = summary.axis_ratio * summary.axis_ratio;
@@ -244,13 +275,12 @@ RunSummary OptimizationRun::Run(const ProgressFn& progress, const std::atomic<bo
                   static_cast<long long>(st.evaluations), st.failures, st.wall_s, st.evals_per_s);
     csv << row;
     csv.flush();
-    m.SaveBest();
     m.es->Save(m.dir + "/checkpoint.json");
     if (progress) progress(st, m.config.generations);
   }
   sum.generations = m.es->generation();
   sum.evaluations = m.es->evaluations();
-  sum.best_fitness = m.best_so_far;
+  sum.best_fitness = m.has_best ? m.best_fitness : std::nan("");
   if (sum.interrupted) sum.reason = "interrupted (resume with --resume " + m.dir + ")";
   else if (m.es->Done()) sum.reason = m.es->GetSummary().reason_text;
   else sum.reason = "generations done";

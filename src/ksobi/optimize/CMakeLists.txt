@@ -18,5 +18,6 @@ ksobi_add_test(ksobi_optimize_test
     test/checkpoint_test.cc
     test/cmaes_test.cc
     test/strategy_parameters_test.cc
+    test/symmetric_eigen_test.cc
   LIBS ksobi_optimize
 )

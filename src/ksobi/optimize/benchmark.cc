@@ -38,11 +38,11 @@ struct Reference {
 };
 // docs/cmaes-reference.md 3.2, fixed x0, medians of 10 seeds
 constexpr Reference kReferences[] = {
-    {"sphere", 10, 1488, 1497},      {"sphere", 40, 5263, 5251},
-    {"ellipsoid", 10, 4440, 4210},   {"ellipsoid", 40, 49952, 48486},
-    {"rosenbrock", 10, 5317, 5326},  {"rosenbrock", 40, 63319, 63927},
-    {"cigar", 10, 4033, 3960},       {"cigar", 40, 16224, 16042},
-    {"discus", 10, 3218, 3104},      {"discus", 40, 21336, 20768},
+    {"sphere", 10, 1488, 1497},     {"sphere", 40, 5263, 5251},
+    {"ellipsoid", 10, 4440, 4210},  {"ellipsoid", 40, 49952, 48486},
+    {"rosenbrock", 10, 5317, 5326}, {"rosenbrock", 40, 63319, 63927},
+    {"cigar", 10, 4033, 3960},      {"cigar", 40, 16224, 16042},
+    {"discus", 10, 3218, 3104},     {"discus", 40, 21336, 20768},
 };
 
 std::string Fmt(const char* format, double v) {
@@ -186,8 +186,8 @@ BenchmarkReport RunBenchmarks(const BenchmarkOptions& options,
   }
   if (options.overhead) {
     report.has_overhead = true;
-    report.overhead = MeasureOverhead(options.overhead_n, options.overhead_lambda,
-                                      options.overhead_generations);
+    report.overhead =
+        MeasureOverhead(options.overhead_n, options.overhead_lambda, options.overhead_generations);
   }
   return report;
 }
@@ -242,14 +242,15 @@ std::string BenchmarkReport::ToMarkdown() const {
       "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const BenchmarkCell& c : cells) {
     const bool any = c.successes > 0;
-    out += "| " + c.function + " | " + std::to_string(c.n) + " | " + std::to_string(c.lambda) +
-           " | " + std::to_string(c.successes) + "/" + std::to_string(c.runs) + " | " +
-           (any ? Fmt("%.0f", c.median_evaluations) : "-") + " | " +
-           (any ? std::to_string(c.min_evaluations) + "-" + std::to_string(c.max_evaluations) : "-") +
-           " | " + (any ? Fmt("%.0f", c.median_generations) : "-") + " | " +
-           (std::isnan(c.reference_median) ? "-" : Fmt("%.0f", c.reference_median)) + " | " +
-           (std::isnan(c.reference_median_pycma) ? "-" : Fmt("%.0f", c.reference_median_pycma)) +
-           " | " + (std::isfinite(c.ratio) ? Fmt("%.3f", c.ratio) : "-") + " |\n";
+    out +=
+        "| " + c.function + " | " + std::to_string(c.n) + " | " + std::to_string(c.lambda) + " | " +
+        std::to_string(c.successes) + "/" + std::to_string(c.runs) + " | " +
+        (any ? Fmt("%.0f", c.median_evaluations) : "-") + " | " +
+        (any ? std::to_string(c.min_evaluations) + "-" + std::to_string(c.max_evaluations) : "-") +
+        " | " + (any ? Fmt("%.0f", c.median_generations) : "-") + " | " +
+        (std::isnan(c.reference_median) ? "-" : Fmt("%.0f", c.reference_median)) + " | " +
+        (std::isnan(c.reference_median_pycma) ? "-" : Fmt("%.0f", c.reference_median_pycma)) +
+        " | " + (std::isfinite(c.ratio) ? Fmt("%.3f", c.ratio) : "-") + " |\n";
   }
   if (has_overhead) {
     out += "\noverhead (ask + tell, f excluded) at n = " + std::to_string(overhead.n) +

@@ -18,7 +18,8 @@ BoxTransform::BoxTransform(const Eigen::VectorXd& lower, const Eigen::VectorXd& 
     const double lb = lower[i], ub = upper[i];
     KSOBI_CHECK(lb < ub);
     const bool has_lb = std::isfinite(lb), has_ub = std::isfinite(ub);
-    const double half = (has_lb && has_ub) ? (ub - lb) / 2 : std::numeric_limits<double>::infinity();
+    const double half =
+        (has_lb && has_ub) ? (ub - lb) / 2 : std::numeric_limits<double>::infinity();
     if (has_lb) al_[i] = std::min(half, (1 + std::abs(lb)) / 20);
     if (has_ub) au_[i] = std::min(half, (1 + std::abs(ub)) / 20);
     active_ |= has_lb || has_ub;

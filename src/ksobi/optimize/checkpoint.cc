@@ -258,7 +258,8 @@ class Reader {
   }
   Rng RngState(const Json& obj, const std::string& prefix, const char* key, uint64_t seed) const {
     Rng rng(seed);
-    if (!rng.FromString(String(obj, prefix, key))) Fail(Join(prefix, key), "malformed generator state");
+    if (!rng.FromString(String(obj, prefix, key)))
+      Fail(Join(prefix, key), "malformed generator state");
     return rng;
   }
   TerminationReason Reason(const Json& obj, const std::string& prefix, const char* key) const {
@@ -391,8 +392,8 @@ std::string CheckpointToText(const Options& options, const CmaesState& state) {
   j["options"] = OptionsJson(options);
   j["state"] = StateJson(state);
   const std::string body = j.dump(1) + "\n";
-  return body + kTrailer + " bytes=" + std::to_string(body.size()) + " fnv1a64=" +
-         Hex64(Fnv1a64(body)) + "\n";
+  return body + kTrailer + " bytes=" + std::to_string(body.size()) +
+         " fnv1a64=" + Hex64(Fnv1a64(body)) + "\n";
 }
 
 CheckpointData CheckpointFromText(const std::string& text, const std::string& source) {
@@ -473,7 +474,8 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
   if (::rename(tmp.c_str(), path.c_str()) != 0) fail("cannot rename " + tmp);
   // make the rename durable
   const size_t slash = path.rfind('/');
-  const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+  const std::string dir =
+      slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
   const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dfd >= 0) {
     ::fsync(dfd);
@@ -487,7 +489,8 @@ void WriteCheckpoint(const std::string& path, const Options& options, const Cmae
 
 CheckpointData ReadCheckpoint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, std::string("cannot open checkpoint: ") + std::strerror(errno));
+  if (!in)
+    throw InputError(path, 0, std::string("cannot open checkpoint: ") + std::strerror(errno));
   std::ostringstream ss;
   ss << in.rdbuf();
   if (in.bad()) throw InputError(path, 0, "cannot read checkpoint");

@@ -55,7 +55,8 @@ const char* ToString(RestartStrategy strategy) {
 }
 
 bool RestartStrategyFromString(std::string_view text, RestartStrategy* strategy) {
-  for (RestartStrategy s : {RestartStrategy::kNone, RestartStrategy::kIpop, RestartStrategy::kBipop}) {
+  for (RestartStrategy s :
+       {RestartStrategy::kNone, RestartStrategy::kIpop, RestartStrategy::kBipop}) {
     if (text == ToString(s)) {
       *strategy = s;
       return true;
@@ -112,7 +113,7 @@ std::string Options::Validate() const {
 // ---------------------------------------------------------------------------
 // construction and runs
 
-Cmaes::Cmaes(const Options& options) : options_(options) {
+Cmaes::Cmaes(const Options& options) : options_(options), eigen_solver_(std::max(options.n, 1)) {
   const std::string error = options.Validate();
   if (!error.empty()) throw InputError("cmaes options", 0, error);
   const int n = options.n;
@@ -124,8 +125,8 @@ Cmaes::Cmaes(const Options& options) : options_(options) {
     if (bounds_.active()) {
       for (int i = 0; i < n; ++i) {
         const double lb = options.lower[i], ub = options.upper[i];
-        options_.x0[i] = (std::isfinite(lb) && std::isfinite(ub)) ? 0.5 * (lb + ub)
-                                                                  : std::clamp(0.0, lb, ub);
+        options_.x0[i] =
+            (std::isfinite(lb) && std::isfinite(ub)) ? 0.5 * (lb + ub) : std::clamp(0.0, lb, ub);
       }
     }
   }
@@ -133,11 +134,10 @@ Cmaes::Cmaes(const Options& options) : options_(options) {
   default_lambda_ = options.lambda != 0 ? options.lambda : DefaultPopulationSize(n);
   options_.lambda = default_lambda_;
 
-  eigen_solver_ = SymmetricEigen(n);
   state_.rng = Rng(options.seed);
   state_.rng_at_ask = state_.rng;
   state_.large_lambda = default_lambda_;
-  state_.runs.reserve(options.max_restarts + 1);
+  state_.runs.reserve(std::min(options.max_restarts, 1000) + 1);
   StartRun(default_lambda_, options.sigma0, false);
 }
 
@@ -239,7 +239,8 @@ void Cmaes::Restart() {
     // sigma_s = sigma0 10^(-2u), lambda_large = the next large population size
     const double u = s.rng.Uniform();
     const double ratio = 0.5 * next_large() / default_lambda_;
-    const int lam = std::max(2, static_cast<int>(std::floor(default_lambda_ * std::pow(ratio, u * u))));
+    const int lam =
+        std::max(2, static_cast<int>(std::floor(default_lambda_ * std::pow(ratio, u * u))));
     StartRun(lam, options_.sigma0 * std::pow(10.0, -2.0 * u), true);
     return;
   }
@@ -299,7 +300,7 @@ void Cmaes::Report(int k, double value, EvalStatus status) {
   if (status == EvalStatus::kRetry) {
     ++s.retried_evaluations;
     if (++s.retries[k] <= options_.max_retries) return;  // stays pending
-    status = EvalStatus::kFailed;  // keeps crashing: its own fault
+    status = EvalStatus::kFailed;                        // keeps crashing: its own fault
     value = std::numeric_limits<double>::quiet_NaN();
   }
   if (status == EvalStatus::kOk && std::isnan(value)) status = EvalStatus::kFailed;
@@ -398,10 +399,11 @@ void Cmaes::CompleteGeneration() {
     if (first_tied < informative - 1) informative = first_tied;
   }
   const int ranked = options_.rank_ungraded_failures && informative > 0 ? lam : informative;
-  if (ranked >= 2 && Update(ranked)) {
-    s.failed_generations = 0;
+  const bool updated = ranked >= 2 && Update(ranked);
+  if (!updated && n_ok + n_graded < 2) {
+    ++s.failed_generations;  // failures took the ranking away (ties are FlatFitness's)
   } else {
-    ++s.failed_generations;
+    s.failed_generations = 0;
   }
   ++s.generation;
   ++s.run_generation;
@@ -502,7 +504,8 @@ bool Cmaes::Update(int k) {
 
   // step-size path (43); C^{-1/2} <y>_w = B D^{-1} B^T B D <z>_w = B <z>_w
   tmp_.noalias() = s.eigvec * z_w_;
-  s.p_sigma = (1.0 - p.c_sigma) * s.p_sigma + std::sqrt(p.c_sigma * (2.0 - p.c_sigma) * mu_eff) * tmp_;
+  s.p_sigma =
+      (1.0 - p.c_sigma) * s.p_sigma + std::sqrt(p.c_sigma * (2.0 - p.c_sigma) * mu_eff) * tmp_;
   const double ps_norm = s.p_sigma.norm();
 
   // stall indicator h_sigma, with g = number of updates before this one
@@ -744,19 +747,20 @@ Summary Cmaes::GetSummary() const {
 
 std::string Summary::BriefReport() const {
   std::string out = "CMA-ES ";
-  out += reason == TerminationReason::kNone ? "running" : std::string("stopped: ") + reason_text +
-                                                              " (" + Describe(reason) + ")";
+  out += reason == TerminationReason::kNone
+             ? "running"
+             : std::string("stopped: ") + reason_text + " (" + Describe(reason) + ")";
   out += "; " + std::to_string(evaluations) + " evaluations (" +
          std::to_string(failed_evaluations) + " failed, " + std::to_string(retried_evaluations) +
-         " retried), " + std::to_string(generations) + " generations, " +
-         std::to_string(restarts) + " restarts, lambda " + std::to_string(lambda);
+         " retried), " + std::to_string(generations) + " generations, " + std::to_string(restarts) +
+         " restarts, lambda " + std::to_string(lambda);
   if (has_best) {
     out += "; best f " + FormatDouble(best_f) + " at evaluation " + std::to_string(best_evaluation);
   } else {
     out += "; no successful evaluation";
   }
-  out += "; sigma " + FormatDouble(sigma) + ", axis ratio " + FormatDouble(axis_ratio) +
-         "; seed " + std::to_string(seed);
+  out += "; sigma " + FormatDouble(sigma) + ", axis ratio " + FormatDouble(axis_ratio) + "; seed " +
+         std::to_string(seed);
   return out;
 }
 
@@ -765,7 +769,8 @@ std::string Summary::FullReport() const {
   out += "\n";
   if (has_best) {
     out += "best x:";
-    for (Eigen::Index i = 0; i < best_x.size(); ++i) out.append(" ").append(FormatDouble(best_x[i]));
+    for (Eigen::Index i = 0; i < best_x.size(); ++i)
+      out.append(" ").append(FormatDouble(best_x[i]));
     out += "\n";
   }
   out += "mean:";

@@ -48,8 +48,9 @@
 /// constants c_sigma, d_sigma, c_c of the nominal lambda (so the paths stay unbiased under
 /// random selection); k == lambda is exactly the textbook update. A generation with k < 2
 /// carries no ranking information: mean, sigma, C and the paths stay unchanged (the
-/// generation counter advances, new samples are drawn); Options::max_failed_generations such
-/// generations in a row stop with TerminationReason::kAllFailed.
+/// generation counter advances, new samples are drawn); Options::max_failed_generations
+/// generations in a row with fewer than two successes or graded failures stop with
+/// TerminationReason::kAllFailed (all-equal values end in FlatFitness instead).
 /// Why: reference 3.4 measured +16 ... +29 % evaluations on the sphere and +38 ... +43 % on the
 /// ellipsoid at 20 % x-independent failures when they are ranked worst (their negative
 /// weights inject random directions into C), +16 ... +28 % for resample / median fill. Here,
@@ -103,49 +104,71 @@ bool RestartStrategyFromString(std::string_view text, RestartStrategy* strategy)
 /// constructor does). Units: x0, bounds, sigma0 in the units of the optimized vector.
 struct Options {
   // problem
-  int n = 0;                   ///< dimension, >= 1 (required)
-  Eigen::VectorXd x0;          ///< initial mean (phenotype, inside the box); empty = 0, or the box centre where both bounds are finite
-  double sigma0 = 0.3;         ///< initial step size (> 0); about 1/4 of the range to search
-  int lambda = 0;              ///< population size (>= 2); 0 = 4 + floor(3 ln n)
-  uint64_t seed = 1;           ///< seed of the generator; recorded in the summary and checkpoint
-  Eigen::VectorXd lower;       ///< box lower bounds (size n, -inf = open) or empty = no box
-  Eigen::VectorXd upper;       ///< box upper bounds (size n, +inf = open) or empty = no box
-  bool maximize = false;       ///< maximize f (minimizes -f internally; f reported in the user's sign)
+  int n = 0;  ///< dimension, >= 1 (required)
+  /// Initial mean (phenotype, inside the box); empty = 0, or the box centre where both bounds are
+  /// finite
+  Eigen::VectorXd x0;
+  double sigma0 = 0.3;    ///< initial step size (> 0); about 1/4 of the range to search
+  int lambda = 0;         ///< population size (>= 2); 0 = 4 + floor(3 ln n)
+  uint64_t seed = 1;      ///< seed of the generator; recorded in the summary and checkpoint
+  Eigen::VectorXd lower;  ///< box lower bounds (size n, -inf = open) or empty = no box
+  Eigen::VectorXd upper;  ///< box upper bounds (size n, +inf = open) or empty = no box
+  /// Maximize f (minimizes -f internally; f reported in the user's sign)
+  bool maximize = false;
 
   // strategy (the defaults are the reference's)
-  bool active = true;          ///< active covariance update with negative weights
-  double alpha_cov = 2.0;      ///< scale of c1 and c_mu (the tutorial suggests ~0.5 on noisy problems)
-  int eigen_gap = 0;           ///< updates between eigendecompositions; 0 = max(1, floor(1/(10 n (c1 + c_mu))))
+  bool active = true;  ///< active covariance update with negative weights
+  /// Scale of c1 and c_mu (the tutorial suggests ~0.5 on noisy problems)
+  double alpha_cov = 2.0;
+  /// Updates between eigendecompositions; 0 = max(1, floor(1/(10 n (c1 + c_mu))))
+  int eigen_gap = 0;
 
   // termination: global (ends the optimization)
   int64_t max_generations = 0;  ///< total generations over all runs; 0 = no limit
-  int64_t max_evaluations = 0;  ///< total evaluations over all runs, failed and retried ones included; 0 = no limit
-  double target_f = std::numeric_limits<double>::quiet_NaN();  ///< stop when a successful f <= target_f (>= when maximizing); NaN = off
-  int max_failed_generations = 10;  ///< stop after this many consecutive generations without ranking information; 0 = off
+  /// Total evaluations over all runs, failed and retried ones included; 0 = no limit
+  int64_t max_evaluations = 0;
+  /// Stop when a successful f <= target_f (>= when maximizing); NaN = off
+  double target_f = std::numeric_limits<double>::quiet_NaN();
+  /// AllFailed: stop after this many consecutive generations with fewer than 2 successes or graded
+  /// failures; 0 = off
+  int max_failed_generations = 10;
 
   // termination: per run (ends the run; a restart strategy starts the next one)
   int64_t max_run_generations = 0;  ///< generations per run; 0 = 100 + 150 (n+3)^2 / sqrt(lambda)
-  double tol_fun = 1e-12;       ///< TolFun: range of the last 10 + ceil(30 n / lambda) best f and this generation's f; 0 = off
+  /// TolFun: range of the last 10 + ceil(30 n / lambda) best f and this generation's f; 0 = off
+  double tol_fun = 1e-12;
   double tol_fun_hist = 1e-12;  ///< TolFunHist: range of the same best-f history alone; 0 = off
-  double tol_x = 1e-12;         ///< TolX, relative to the run's sigma0: all sigma sqrt(C_ii) and sigma |p_c,i| below; 0 = off
-  double tol_up_sigma = 1e20;   ///< TolUpSigma: sigma / sigma0 > this * sqrt(max eigenvalue of C); inf = off
+  /// TolX, relative to the run's sigma0: all sigma sqrt(C_ii) and sigma |p_c,i| below; 0 = off
+  double tol_x = 1e-12;
+  /// TolUpSigma: sigma / sigma0 > this * sqrt(max eigenvalue of C); inf = off
+  double tol_up_sigma = 1e20;
   double tol_fac_up_x = 1e3;    ///< TolFacUpX: some sigma sqrt(C_ii) > this * sigma0; inf = off
   double max_condition = 1e14;  ///< ConditionCov: condition number of C above this; inf = off
-  bool no_effect_axis = true;   ///< NoEffectAxis: mean + 0.1 sigma sqrt(lambda_i) b_i == mean, i = g mod n
-  bool no_effect_coord = true;  ///< NoEffectCoord: mean_i + 0.2 sigma sqrt(C_ii) == mean_i for some i
-  bool stagnation = true;       ///< Stagnation over max(100 + 100 n^1.5 / lambda, 20 % of the run) generations (<= 20000)
-  int flat_fitness_generations = 2;  ///< FlatFitness after this many flat generations in a row; 0 = off
+  /// NoEffectAxis: mean + 0.1 sigma sqrt(lambda_i) b_i == mean, i = g mod n
+  bool no_effect_axis = true;
+  /// NoEffectCoord: mean_i + 0.2 sigma sqrt(C_ii) == mean_i for some i
+  bool no_effect_coord = true;
+  /// Stagnation over max(100 + 100 n^1.5 / lambda, 20 % of the run) generations (<= 20000)
+  bool stagnation = true;
+  /// FlatFitness after this many flat generations in a row; 0 = off
+  int flat_fitness_generations = 2;
 
   // failures
-  int max_retries = 3;  ///< kRetry reports per candidate before it counts as kFailed without penalty
-  bool rank_ungraded_failures = false;  ///< rank kFailed-without-penalty last (by index, negative weights) instead of leaving them out of the update
+  /// kRetry reports per candidate before it counts as kFailed without penalty
+  int max_retries = 3;
+  /// Rank kFailed-without-penalty last (by index, negative weights) instead of leaving them out of
+  /// the update
+  bool rank_ungraded_failures = false;
 
   // restarts
-  RestartStrategy restarts = RestartStrategy::kNone;  ///< what to do when a run-local criterion fires
-  int max_restarts = 9;             ///< restarts after the first run
-  double population_factor = 2.0;   ///< IPOP / BIPOP-large: lambda multiplier per large restart (> 1)
+  /// What to do when a run-local criterion fires
+  RestartStrategy restarts = RestartStrategy::kNone;
+  int max_restarts = 9;  ///< restarts after the first run
+  /// IPOP / BIPOP-large: lambda multiplier per large restart (> 1)
+  double population_factor = 2.0;
 
-  bool check_invariants = false;  ///< KSOBI_CHECK the state invariants after every update (tests; O(n^2))
+  /// KSOBI_CHECK the state invariants after every update (tests; costs an O(n^3) eigensolve)
+  bool check_invariants = false;
 
   /// "" if valid, else what is wrong, field name first.
   std::string Validate() const;
@@ -153,35 +176,37 @@ struct Options {
 
 /// One run between restarts.
 struct RunRecord {
-  int lambda = 0;              ///< population size of the run
-  double sigma0 = 0;           ///< initial step size of the run
-  bool small_regime = false;   ///< BIPOP small-population run
-  int64_t generations = 0;     ///< generations of the run
-  int64_t evaluations = 0;     ///< evaluations of the run
-  double best_f = std::numeric_limits<double>::quiet_NaN();  ///< best successful f of the run (user's sign), NaN = none
+  int lambda = 0;             ///< population size of the run
+  double sigma0 = 0;          ///< initial step size of the run
+  bool small_regime = false;  ///< BIPOP small-population run
+  int64_t generations = 0;    ///< generations of the run
+  int64_t evaluations = 0;    ///< evaluations of the run
+  /// Best successful f of the run (user's sign), NaN = none
+  double best_f = std::numeric_limits<double>::quiet_NaN();
   TerminationReason reason = TerminationReason::kNone;  ///< why it ended (kNone: still running)
 };
 
 /// Result of an optimization (or a snapshot while it runs).
 struct Summary {
   TerminationReason reason = TerminationReason::kNone;  ///< kNone while running
-  std::string reason_text;     ///< ToString(reason)
-  uint64_t seed = 0;           ///< Options::seed
-  int n = 0;                   ///< dimension
-  int64_t generations = 0;     ///< total generations (Tell calls that completed)
-  int64_t evaluations = 0;     ///< total evaluations, including failed and retried ones
+  std::string reason_text;                              ///< ToString(reason)
+  uint64_t seed = 0;                                    ///< Options::seed
+  int n = 0;                                            ///< dimension
+  int64_t generations = 0;          ///< total generations (Tell calls that completed)
+  int64_t evaluations = 0;          ///< total evaluations, including failed and retried ones
   int64_t failed_evaluations = 0;   ///< results that counted as kFailed
   int64_t retried_evaluations = 0;  ///< results reported as kRetry
-  int restarts = 0;            ///< restarts performed
-  int lambda = 0;              ///< population size of the current (last) run
-  bool has_best = false;       ///< a successful evaluation exists
+  int restarts = 0;                 ///< restarts performed
+  int lambda = 0;                   ///< population size of the current (last) run
+  bool has_best = false;            ///< a successful evaluation exists
   double best_f = std::numeric_limits<double>::quiet_NaN();  ///< best successful f (user's sign)
-  Eigen::VectorXd best_x;      ///< its phenotype (empty if none)
-  int64_t best_evaluation = 0; ///< 1-based evaluation index of the best
-  Eigen::VectorXd mean;        ///< phenotype of the current mean (the recommended solution under noise)
-  double sigma = 0;            ///< current step size
-  double axis_ratio = 1;       ///< sqrt(condition number of C)
-  std::vector<RunRecord> runs; ///< every run so far, the current one last
+  Eigen::VectorXd best_x;                                    ///< its phenotype (empty if none)
+  int64_t best_evaluation = 0;  ///< 1-based evaluation index of the best
+  /// Phenotype of the current mean (the recommended solution under noise)
+  Eigen::VectorXd mean;
+  double sigma = 0;             ///< current step size
+  double axis_ratio = 1;        ///< sqrt(condition number of C)
+  std::vector<RunRecord> runs;  ///< every run so far, the current one last
 
   /// One line: reason, counters, best f.
   std::string BriefReport() const;
@@ -192,22 +217,23 @@ struct Summary {
 /// Outcome of Tell.
 struct TellResult {
   bool completed = false;  ///< the generation was complete and the update was done
-  std::vector<int> retry;  ///< candidates still without a final result (re-evaluate Candidate(k), report again)
+  /// Candidates still without a final result (re-evaluate Candidate(k), report again)
+  std::vector<int> retry;
 };
 
 /// The complete mutable state. Public for checkpoints and inspection; change it only
 /// through Cmaes. Vectors are genotypes unless noted.
 struct CmaesState {
   // distribution
-  int lambda = 0;              ///< population size of the current run
-  Eigen::VectorXd mean;        ///< m (genotype)
-  double sigma = 0;            ///< step size
-  Eigen::MatrixXd cov;         ///< C (full, exactly symmetric)
-  Eigen::MatrixXd eigvec;      ///< B of the last eigendecomposition (columns)
-  Eigen::VectorXd axis_len;    ///< D: square roots of the eigenvalues of the last decomposition
-  Eigen::VectorXd p_sigma;     ///< step-size path
-  Eigen::VectorXd p_c;         ///< covariance path
-  int64_t eigen_update = 0;    ///< run_updates at the last eigendecomposition
+  int lambda = 0;            ///< population size of the current run
+  Eigen::VectorXd mean;      ///< m (genotype)
+  double sigma = 0;          ///< step size
+  Eigen::MatrixXd cov;       ///< C (full, exactly symmetric)
+  Eigen::MatrixXd eigvec;    ///< B of the last eigendecomposition (columns)
+  Eigen::VectorXd axis_len;  ///< D: square roots of the eigenvalues of the last decomposition
+  Eigen::VectorXd p_sigma;   ///< step-size path
+  Eigen::VectorXd p_c;       ///< covariance path
+  int64_t eigen_update = 0;  ///< run_updates at the last eigendecomposition
 
   // counters
   int64_t generation = 0;           ///< generations completed, all runs
@@ -215,7 +241,8 @@ struct CmaesState {
   int64_t failed_evaluations = 0;   ///< results that counted as failed
   int64_t retried_evaluations = 0;  ///< kRetry results
   int64_t run_generation = 0;       ///< generations of the current run
-  int64_t run_updates = 0;          ///< distribution updates of the current run (h_sigma, eigen schedule)
+  /// Distribution updates of the current run (h_sigma, eigen schedule)
+  int64_t run_updates = 0;
   int64_t run_start_evaluations = 0;  ///< evaluations when the current run began
 
   Rng rng;  ///< the generator (seeded from Options::seed)
@@ -223,17 +250,18 @@ struct CmaesState {
   // best so far (successful evaluations only; internal sign: minimized)
   bool has_best = false;
   double best_f = std::numeric_limits<double>::infinity();  ///< internal sign
-  Eigen::VectorXd best_x;        ///< phenotype
-  int64_t best_evaluation = 0;   ///< 1-based evaluation index
-  double run_best_f = std::numeric_limits<double>::infinity();  ///< best of the current run, internal sign
+  Eigen::VectorXd best_x;                                   ///< phenotype
+  int64_t best_evaluation = 0;                              ///< 1-based evaluation index
+  /// Best of the current run, internal sign
+  double run_best_f = std::numeric_limits<double>::infinity();
 
   // termination histories (successful f only, internal sign)
-  History best_history;         ///< generation-best f, last 10 + ceil(30 n / lambda)
-  History stag_best;            ///< generation-best f for Stagnation (<= 20000)
-  History stag_median;          ///< generation-median f for Stagnation (<= 20000)
-  int flat_generations = 0;     ///< consecutive flat-fitness generations
-  int failed_generations = 0;   ///< consecutive generations without ranking information
-  bool numerical_error = false; ///< the last eigendecomposition failed
+  History best_history;          ///< generation-best f, last 10 + ceil(30 n / lambda)
+  History stag_best;             ///< generation-best f for Stagnation (<= 20000)
+  History stag_median;           ///< generation-median f for Stagnation (<= 20000)
+  int flat_generations = 0;      ///< consecutive flat-fitness generations
+  int failed_generations = 0;    ///< consecutive generations with < 2 successes or graded failures
+  bool numerical_error = false;  ///< the last eigendecomposition failed
 
   // restarts
   int restarts = 0;               ///< restarts performed
@@ -248,10 +276,10 @@ struct CmaesState {
 
   // the generation in flight (asked, not yet completed)
   bool in_flight = false;
-  Rng rng_at_ask;               ///< generator state before this generation was sampled
-  std::vector<int> cand_state;  ///< per candidate: 0 pending, 1 ok, 2 failed
-  std::vector<double> values;   ///< per candidate: reported value (user's sign), NaN if none
-  std::vector<int> retries;     ///< per candidate: kRetry reports so far
+  Rng rng_at_ask;                   ///< generator state before this generation was sampled
+  std::vector<int> cand_state;      ///< per candidate: 0 pending, 1 ok, 2 failed
+  std::vector<double> values;       ///< per candidate: reported value (user's sign), NaN if none
+  std::vector<int> retries;         ///< per candidate: kRetry reports so far
   std::vector<int64_t> eval_index;  ///< per candidate: 1-based evaluation index of the final result
 };
 
@@ -336,19 +364,19 @@ class Cmaes {
 
   // workspace (sized per run, never allocated per generation)
   SymmetricEigen eigen_solver_;
-  Eigen::MatrixXd bd_;           // B D
-  Eigen::MatrixXd z_;            // n x lambda standard normal samples
-  Eigen::MatrixXd y_;            // B D z
-  Eigen::MatrixXd x_;            // genotypes m + sigma y
-  Eigen::MatrixXd population_;   // phenotypes
-  Eigen::MatrixXd y_scaled_;     // columns sqrt(|w_i°|) y_{i:lambda}
+  Eigen::MatrixXd bd_;          // B D
+  Eigen::MatrixXd z_;           // n x lambda standard normal samples
+  Eigen::MatrixXd y_;           // B D z
+  Eigen::MatrixXd x_;           // genotypes m + sigma y
+  Eigen::MatrixXd population_;  // phenotypes
+  Eigen::MatrixXd y_scaled_;    // columns sqrt(|w_i°|) y_{i:lambda}
   Eigen::VectorXd y_w_, z_w_, tmp_;
   StrategyParameters gen_params_;    // selection parameters for fewer ranked candidates
   std::vector<double> gen_weights_;  // this generation's weights by rank
-  std::vector<int> order_;       // candidate indices by rank
-  std::vector<int> cls_;         // 0 ok, 1 graded failure, 2 ungraded failure
-  std::vector<double> key_;      // internal-sign sort key
-  std::vector<double> scratch_;  // medians
+  std::vector<int> order_;           // candidate indices by rank
+  std::vector<int> cls_;             // 0 ok, 1 graded failure, 2 ungraded failure
+  std::vector<double> key_;          // internal-sign sort key
+  std::vector<double> scratch_;      // medians
 };
 
 /// Shortest stagnation window in generations, 100 + ceil(100 n^1.5 / lambda).

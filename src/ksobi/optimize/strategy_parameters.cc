@@ -81,8 +81,7 @@ void FillStrategyParameters(int n, int lambda, double alpha_cov, bool active,
   // step size and cumulation (54)-(56)
   p.c_m = 1.0;
   p.c_sigma = (p.mu_eff + 2.0) / (dn + p.mu_eff + 5.0);
-  p.d_sigma =
-      1.0 + 2.0 * std::max(0.0, std::sqrt((p.mu_eff - 1.0) / (dn + 1.0)) - 1.0) + p.c_sigma;
+  p.d_sigma = 1.0 + 2.0 * std::max(0.0, std::sqrt((p.mu_eff - 1.0) / (dn + 1.0)) - 1.0) + p.c_sigma;
   p.c_c = (4.0 + p.mu_eff / dn) / (dn + 4.0 + 2.0 * p.mu_eff / dn);
   p.chi_n = std::sqrt(dn) * (1.0 - 1.0 / (4.0 * dn) + 1.0 / (21.0 * dn * dn));
   p.eigen_gap = std::max(1, static_cast<int>(std::floor(1.0 / (10.0 * dn * (p.c1 + p.c_mu)))));

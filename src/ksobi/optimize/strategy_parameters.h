@@ -14,26 +14,27 @@ namespace ksobi::optimize {
 
 /// All constants of one (n, lambda) strategy; computed once, never changed during a run.
 struct StrategyParameters {
-  int n = 0;                ///< dimension
-  int lambda = 0;           ///< population size
-  int mu = 0;               ///< number of positively weighted parents, floor(lambda / 2)
-  double mu_eff = 0;        ///< variance effective selection mass of the positive weights
-  double mu_eff_neg = 0;    ///< the same for the negative weights
-  double alpha_cov = 2;     ///< learning-rate scale of c1 and c_mu
-  double c1 = 0;            ///< rank-one learning rate (57)
-  double c_mu = 0;          ///< rank-mu learning rate (58), variant without 1/4 (see above)
-  double c_sigma = 0;       ///< step-size cumulation (55)
-  double d_sigma = 0;       ///< step-size damping (55)
-  double c_c = 0;           ///< covariance-path cumulation (56)
-  double c_m = 1;           ///< mean learning rate (54)
-  double chi_n = 0;         ///< E||N(0, I)|| approximation sqrt(n) (1 - 1/(4n) + 1/(21 n^2))
+  int n = 0;                    ///< dimension
+  int lambda = 0;               ///< population size
+  int mu = 0;                   ///< number of positively weighted parents, floor(lambda / 2)
+  double mu_eff = 0;            ///< variance effective selection mass of the positive weights
+  double mu_eff_neg = 0;        ///< the same for the negative weights
+  double alpha_cov = 2;         ///< learning-rate scale of c1 and c_mu
+  double c1 = 0;                ///< rank-one learning rate (57)
+  double c_mu = 0;              ///< rank-mu learning rate (58), variant without 1/4 (see above)
+  double c_sigma = 0;           ///< step-size cumulation (55)
+  double d_sigma = 0;           ///< step-size damping (55)
+  double c_c = 0;               ///< covariance-path cumulation (56)
+  double c_m = 1;               ///< mean learning rate (54)
+  double chi_n = 0;             ///< E||N(0, I)|| approximation sqrt(n) (1 - 1/(4n) + 1/(21 n^2))
   double alpha_mu_neg = 0;      ///< (50) 1 + c1 / c_mu
   double alpha_mu_eff_neg = 0;  ///< (51) 1 + 2 mu_eff_neg / (mu_eff + 2)
   double alpha_posdef_neg = 0;  ///< (52) (1 - c1 - c_mu) / (n c_mu)
   double alpha_neg = 0;         ///< the minimum of the three above, scale of the negative weights
-  Eigen::VectorXd weights;  ///< size lambda, by rank (best first): positive sum to 1, then <= 0
-  double sum_weights = 0;   ///< sum of all lambda weights (enters the decay factor of C)
-  int eigen_gap = 1;        ///< generations between eigendecompositions, max(1, floor(1/(10 n (c1 + c_mu))))
+  Eigen::VectorXd weights;      ///< size lambda, by rank (best first): positive sum to 1, then <= 0
+  double sum_weights = 0;       ///< sum of all lambda weights (enters the decay factor of C)
+  /// Generations between eigendecompositions, max(1, floor(1/(10 n (c1 + c_mu))))
+  int eigen_gap = 1;
 };
 
 /// lambda = 4 + floor(3 ln n) (48).

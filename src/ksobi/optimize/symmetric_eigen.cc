@@ -10,8 +10,15 @@
 
 namespace ksobi::optimize {
 
+namespace {
+int CheckedSize(int n) {
+  KSOBI_CHECK(n >= 1);
+  return n;
+}
+}  // namespace
+
 SymmetricEigen::SymmetricEigen(int n)
-    : packed_(n, n),
+    : packed_(CheckedSize(n), n),
       h_coeffs_(std::max(n - 1, 0)),
       diag_(n),
       subdiag_(std::max(n - 1, 0)),
@@ -19,7 +26,15 @@ SymmetricEigen::SymmetricEigen(int n)
       w_(n),
       solver_(n),
       eigenvalues_(n),
-      eigenvectors_(n, n) {}
+      eigenvectors_(n, n) {
+  // a trivial decomposition so that the solver's status is initialized (Eigen leaves it
+  // unset until the first compute, and copying the solver would read it)
+  diag_.setOnes();
+  subdiag_.setZero();
+  solver_.computeFromTridiagonal(diag_, subdiag_, Eigen::EigenvaluesOnly);
+  eigenvalues_.setOnes();
+  eigenvectors_.setIdentity();
+}
 
 bool SymmetricEigen::Compute(const Eigen::MatrixXd& a, bool with_vectors) {
   const Eigen::Index n = packed_.rows();
@@ -42,8 +57,8 @@ bool SymmetricEigen::Compute(const Eigen::MatrixXd& a, bool with_vectors) {
   Eigen::internal::tridiagonalization_inplace(packed_, h_coeffs_);
   diag_ = packed_.diagonal();
   subdiag_ = packed_.diagonal<-1>();
-  solver_.computeFromTridiagonal(diag_, subdiag_,
-                                 with_vectors ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly);
+  solver_.computeFromTridiagonal(
+      diag_, subdiag_, with_vectors ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly);
   if (solver_.info() != Eigen::Success) return false;
   eigenvalues_ = solver_.eigenvalues() * scale;
   if (!with_vectors) return true;

@@ -12,8 +12,8 @@ namespace ksobi::optimize {
 
 class SymmetricEigen {
  public:
-  /// Preallocates for n x n matrices.
-  explicit SymmetricEigen(int n = 0);
+  /// Preallocates for n x n matrices, n >= 1.
+  explicit SymmetricEigen(int n = 1);
   /// Decomposes a (n x n; only its lower triangle is read); false if the solver failed.
   bool Compute(const Eigen::MatrixXd& a, bool with_vectors = true);
   /// Ascending eigenvalues of the last Compute.
@@ -22,11 +22,11 @@ class SymmetricEigen {
   const Eigen::MatrixXd& eigenvectors() const { return eigenvectors_; }
 
  private:
-  Eigen::MatrixXd packed_;           // a / scale, then T and the reflectors, packed
-  Eigen::VectorXd h_coeffs_;         // reflector coefficients tau_k
-  Eigen::VectorXd diag_, subdiag_;   // T
-  Eigen::VectorXd v_;                // tau_k times the tail of reflector k
-  Eigen::RowVectorXd w_;             // v_k^T V
+  Eigen::MatrixXd packed_;          // a / scale, then T and the reflectors, packed
+  Eigen::VectorXd h_coeffs_;        // reflector coefficients tau_k
+  Eigen::VectorXd diag_, subdiag_;  // T
+  Eigen::VectorXd v_;               // tau_k times the tail of reflector k
+  Eigen::RowVectorXd w_;            // v_k^T V
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver_;
   Eigen::VectorXd eigenvalues_;
   Eigen::MatrixXd eigenvectors_;

@@ -9,12 +9,12 @@ namespace ksobi::optimize {
 
 /// Why a run (or the whole optimization) ended. Criteria of docs/cmaes-reference.md 2.1.
 enum class TerminationReason {
-  kNone,               ///< still running
+  kNone,  ///< still running
   // global: end the optimization, no restart
-  kMaxGenerations,     ///< Options::max_generations reached (total over restarts)
-  kMaxEvaluations,     ///< Options::max_evaluations reached (failed and retried ones count)
-  kTargetFitness,      ///< a successful f reached Options::target_f
-  kAllFailed,          ///< Options::max_failed_generations generations in a row without any ranking
+  kMaxGenerations,  ///< Options::max_generations reached (total over restarts)
+  kMaxEvaluations,  ///< Options::max_evaluations reached (failed and retried ones count)
+  kTargetFitness,   ///< a successful f reached Options::target_f
+  kAllFailed,       ///< Options::max_failed_generations generations in a row without any ranking
   // run-local: end the current run; a restart strategy begins a new one
   kMaxRunGenerations,  ///< generations of this run reached Options::max_run_generations
   kTolFun,             ///< range of recent best f and this generation's f below tol_fun

@@ -1,5 +1,6 @@
 #include "ksobi/skill/skill.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -116,6 +117,32 @@ std::string Validate(const Skill& s, const robot::NaoDescription& robot) {
     }
   }
   return "";
+}
+
+int ClampToRanges(Skill* s, const robot::NaoDescription& robot) {
+  int changed = 0;
+  robot::JointArray<double> t = robot.StandingPose();
+  for (Keyframe& k : s->keyframes) {
+    for (int j = 0; j < robot.num_joints(); ++j) {
+      JointTarget& jt = k.joints[j];
+      const double lo = robot.joints[j].min_deg, hi = robot.joints[j].max_deg;
+      if (jt.mode == TargetMode::kAbsolute) {
+        const double c = std::clamp(jt.angle, lo, hi);
+        changed += c != jt.angle;
+        jt.angle = c;
+        t[j] = c;
+      } else if (jt.mode == TargetMode::kRelative) {
+        const double want = t[j] + jt.angle;
+        const double c = std::clamp(want, lo, hi);
+        if (c != want) {
+          jt.angle = c - t[j];
+          ++changed;
+        }
+        t[j] += jt.angle;
+      }
+    }
+  }
+  return changed;
 }
 
 robot::JointArray<double> DefaultResetPose() {

@@ -69,6 +69,11 @@ Keyframe Mirror(const Keyframe& k);
 /// if valid, else "keyframe K, joint NAME: what is wrong".
 std::string Validate(const Skill& s, const robot::NaoDescription& robot);
 
+/// Keeps every accumulated target inside the robot's joint ranges: absolute targets are
+/// clamped, relative ones shortened (a sampled seed can hold measured angles a little past
+/// a hard stop). Returns the number of targets changed.
+int ClampToRanges(Skill* s, const robot::NaoDescription& robot);
+
 /// The targets after each keyframe, accumulating relative ones from `start` (degrees).
 std::vector<robot::JointArray<double>> AccumulatedTargets(const Skill& s,
                                                           const robot::JointArray<double>& start);

@@ -10,7 +10,7 @@
 #include "ksobi/optimize/benchmark_functions.h"
 #include "ksobi/optimize/cmaes.h"
 
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 #define KSOBI_COUNT_MALLOC 0
 #else
 #define KSOBI_COUNT_MALLOC 1
@@ -48,7 +48,7 @@ TEST(Allocation, AskAndTellDoNotAllocate) {
 #if !KSOBI_COUNT_MALLOC
   GTEST_SKIP() << "malloc counting is unavailable under AddressSanitizer";
 #else
-  for (const auto& [n, lambda] : std::vector<std::pair<int, int>>{{62, 200}, {10, 10}}) {
+  for (const auto& [n, lambda] : std::vector<std::pair<int, int> >{{62, 200}, {10, 10}}) {
     Options o;
     o.n = n;
     o.lambda = lambda;

@@ -120,7 +120,7 @@ TEST(BoxTransform, CmaesReachesAnOptimumOnACorner) {
     SCOPED_TRACE(s.BriefReport());
     EXPECT_EQ(outside, 0);
     ASSERT_GT(hit, 0);
-    EXPECT_LE(hit, 2000);  // pycma BoundTransform: 1458-1677
+    EXPECT_LE(hit, 2000);               // pycma BoundTransform: 1458-1677
     EXPECT_TRUE(IsRunLocal(s.reason));  // converged (tolfun/tolx), not the budget
     EXPECT_LT((s.best_x - corner).cwiseAbs().maxCoeff(), 1e-12);
     EXPECT_LT(s.best_f - f_star, 1e-11);

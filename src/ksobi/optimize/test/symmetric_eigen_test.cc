@@ -1,3 +1,6 @@
+// GCC 12 reports false -Wmaybe-uninitialized inside Eigen's eigensolver
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
 #include "ksobi/optimize/symmetric_eigen.h"
 
 #include <gtest/gtest.h>
@@ -40,7 +43,7 @@ TEST(SymmetricEigen, MatchesSelfAdjointEigenSolver) {
   for (int n : {1, 2, 3, 10, 47, 48, 62, 100}) {
     SCOPED_TRACE("n=" + std::to_string(n));
     ExpectDecomposes(RandomSpd(n, n, 1e6));
-    ExpectDecomposes(RandomSpd(n, n + 1, 1.0) * 3.0);  // repeated eigenvalue
+    ExpectDecomposes(RandomSpd(n, n + 1, 1.0) * 3.0);   // repeated eigenvalue
     ExpectDecomposes(Eigen::MatrixXd::Identity(n, n));  // already tridiagonal
     Eigen::VectorXd d = Eigen::VectorXd::LinSpaced(n, 1e-3, 1e3);
     ExpectDecomposes(d.asDiagonal());

@@ -77,6 +77,26 @@ TEST(Skill, ValidateNamesKeyframeAndJoint) {
   EXPECT_EQ(Validate(s, nao), "keyframe 1, joint he1: angle is not a number");
 }
 
+TEST(Skill, ClampToRangesKeepsAccumulatedTargetsInRange) {
+  const auto nao = MakeNao(0);
+  Skill s;
+  s.name = "c";
+  Keyframe a;
+  a.Set(kLle4, 2.5);  // a measured knee 1.5 deg past its stop
+  Keyframe b;
+  b.Increment(kLle4, -0.5);
+  Keyframe c;
+  c.Increment(kLle4, -10);
+  s.keyframes = {a, b, c};
+  EXPECT_NE(Validate(s, nao), "");
+  EXPECT_EQ(ClampToRanges(&s, nao), 1);
+  EXPECT_EQ(Validate(s, nao), "");
+  const auto t = AccumulatedTargets(s, nao.StandingPose());
+  EXPECT_DOUBLE_EQ(t[0][kLle4], 1);
+  EXPECT_DOUBLE_EQ(t[1][kLle4], 0.5);
+  EXPECT_DOUBLE_EQ(t[2][kLle4], -9.5);
+}
+
 TEST(Skill, DefaultResetPoseIsMirrorSymmetric) {
   const auto q = DefaultResetPose();
   for (int j = 0; j < kNumBaseJoints; ++j) EXPECT_DOUBLE_EQ(q[MirrorJoint(j)], MirrorSign(j) * q[j]);

@@ -1,0 +1,334 @@
+// `ksobi demo`: the whole KS + O pipeline of the thesis on the embedded simulation:
+// observe the teacher into a seed, reduce it, optimize it with CMA-ES (initial, then the
+// accuracy and air-distance variants from the learned kick), evaluate every kick over 200
+// noisy trials, print Table 1 and write the report. Every step leaves its files in the run
+// directory; a resumed demo skips what is done and continues interrupted optimizations.
+
+#include <mujoco/mujoco.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "ksobi/common/error.h"
+#include "ksobi/common/format.h"
+#include "ksobi/eval/optimization_run.h"
+#include "ksobi/report/report.h"
+#include "ksobi/sampling/observation.h"
+#include "ksobi/sampling/sampler.h"
+#include "ksobi/skill/formats/skill_io.h"
+#include "verbs.h"
+
+namespace ksobi::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::atomic<bool> g_demo_stop{false};
+void OnDemoSignal(int) { g_demo_stop = true; }
+
+struct Budget {
+  int population = 32, generations_initial = 100, generations_variant = 50, trials_per_candidate = 1, eval_trials = 200;
+};
+
+Budget BudgetFor(const std::string& name) {
+  Budget b;
+  if (name == "full") {
+    b.population = 200;
+    b.generations_initial = 400;
+    b.generations_variant = 400;
+  } else if (name == "tiny") {  // tests
+    b.population = 6;
+    b.generations_initial = 3;
+    b.generations_variant = 2;
+    b.eval_trials = 4;
+  }
+  return b;
+}
+
+void WriteText(const std::string& path, const std::string& text) {
+  std::ofstream out(path + ".tmp", std::ios::binary | std::ios::trunc);
+  if (!out) throw InputError(path, 0, "cannot write");
+  out << text;
+  out.close();
+  if (!out || std::rename((path + ".tmp").c_str(), path.c_str()) != 0) throw InputError(path, 0, "write failed");
+}
+
+json RowJson(const std::string& name, const task::Evaluation& e) {
+  const int n = e.trials;
+  std::vector<double> d, a, air;
+  int falls = 0;
+  for (const auto& t : e.per_trial) {
+    d.push_back(t.result.ball_final.x());
+    a.push_back(t.result.angle_offset_deg);
+    air.push_back(t.result.air_distance);
+    falls += t.result.failure == task::Failure::kFell;
+  }
+  auto mean = [](const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += x;
+    return v.empty() ? 0.0 : s / v.size();
+  };
+  auto sd = [&](const std::vector<double>& v) {
+    if (v.size() < 2) return 0.0;
+    const double m = mean(v);
+    double s = 0;
+    for (double x : v) s += (x - m) * (x - m);
+    return std::sqrt(s / (v.size() - 1));
+  };
+  const double md = mean(d), se = n > 0 ? sd(d) / std::sqrt(static_cast<double>(n)) : 0.0;
+  return {{"name", name},
+          {"mean_distance", md},
+          {"stderr", se},
+          {"ci95", {md - 1.96 * se, md + 1.96 * se}},
+          {"fall_rate", n ? static_cast<double>(falls) / n : 0.0},
+          {"failure_rate", n ? static_cast<double>(e.failures) / n : 0.0},
+          {"trials", n},
+          {"fitness", e.fitness},
+          {"angle_error_deg", mean(a)},
+          {"angle_error_sd_deg", sd(a)},
+          {"air_distance", mean(air)},
+          {"air_distance_sd", sd(air)}};
+}
+
+json TrialsJson(const std::string& name, const task::Evaluation& e) {
+  json trials = json::array(), traj = json::array();
+  for (const auto& t : e.per_trial) {
+    const auto& r = t.result;
+    trials.push_back({{"ball_final", {r.ball_final.x(), r.ball_final.y()}},
+                      {"angle_offset_deg", r.angle_offset_deg},
+                      {"air_distance", r.air_distance},
+                      {"max_height", r.max_height},
+                      {"seed", t.seed},
+                      {"failure", r.failure == task::Failure::kNone ? json() : json(task::FailureName(r.failure))}});
+  }
+  // one representative flight: the first trial without failure (else the first)
+  const task::TrialOutcome* rep = e.per_trial.empty() ? nullptr : &e.per_trial.front();
+  for (const auto& t : e.per_trial) {
+    if (t.result.failure == task::Failure::kNone) {
+      rep = &t;
+      break;
+    }
+  }
+  if (rep) {
+    traj.push_back({rep->result.ball_start.x(), rep->result.ball_start.y(), rep->result.ball_start.z()});
+    for (const auto& p : rep->result.trajectory) traj.push_back({p.x(), p.y(), p.z()});
+  }
+  return {{"name", name}, {"trials", trials}, {"trajectory", traj}};
+}
+
+}  // namespace
+
+void RegisterDemo(CLI::App& app) {
+  struct Opts {
+    std::string out, budget = "quick", resume, teacher = std::string(KSOBI_DATA_DIR) + "/skills/teacher_kick.xml";
+    int threads = 0;
+    uint64_t seed = 1;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* cmd = app.add_subcommand("demo", "the thesis's KS + O pipeline end to end: Table 1 and an HTML report");
+  cmd->add_option("--out", o->out, "run directory (default runs/demo-<timestamp>)");
+  cmd->add_option("--budget", o->budget, "quick (minutes) | full (the thesis: 200 x 400 per optimization)")
+      ->check(CLI::IsMember({"quick", "full", "tiny"}));
+  cmd->add_option("--threads", o->threads, "worker threads (0: all cores)");
+  cmd->add_option("--seed", o->seed, "seed of everything random");
+  cmd->add_option("--resume", o->resume, "continue the demo in this directory");
+  cmd->add_option("--teacher", o->teacher, "teacher skill to observe");
+  cmd->callback([o] {
+    using Clock = std::chrono::steady_clock;
+    const auto t_start = Clock::now();
+    Opts opt = *o;
+    std::string dir = opt.resume.empty() ? opt.out : opt.resume;
+    if (dir.empty()) {
+      char stamp[32];
+      const std::time_t now = std::time(nullptr);
+      std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
+      dir = std::string("runs/demo-") + stamp;
+    }
+    if (!opt.resume.empty()) {
+      const json c = json::parse(skill::ReadTextFile(dir + "/config.json"));
+      opt.budget = c.at("budget");
+      opt.seed = c.at("seed");
+      opt.teacher = c.at("teacher");
+    }
+    fs::create_directories(dir + "/eval");
+    const Budget b = BudgetFor(opt.budget);
+    const int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    std::signal(SIGINT, OnDemoSignal);
+    std::signal(SIGTERM, OnDemoSignal);
+    auto say = [&](const char* fmt, auto... args) {
+      const double t = std::chrono::duration<double>(Clock::now() - t_start).count();
+      std::fprintf(stderr, "[%6.1fs] ", t);
+      std::fprintf(stderr, fmt, args...);
+      std::fprintf(stderr, "\n");
+    };
+    json config = {{"budget", opt.budget},
+                   {"seed", opt.seed},
+                   {"teacher", opt.teacher},
+                   {"threads", threads},
+                   {"population", b.population},
+                   {"generations_initial", b.generations_initial},
+                   {"generations_variants", b.generations_variant},
+                   {"trials_per_candidate", b.trials_per_candidate},
+                   {"evaluation_trials", b.eval_trials},
+                   {"sampling_every_cycles", 3},
+                   {"mujoco_version", mj_versionString()},
+                   {"ksobi_version", KSOBI_VERSION},
+                   {"cores", std::thread::hardware_concurrency()}};
+    WriteText(dir + "/config.json", config.dump(1) + "\n");
+
+    const auto model = sim::WorldModel::Create(sim::MakeScene(1, 0));
+    const auto& nao = model->description(0);
+    task::WorldFactory wf = [model] { return std::make_unique<sim::MujocoWorld>(model, 1); };
+
+    // 1. keyframe sampling: observe the teacher every 3 cycles
+    const skill::Skill teacher = skill::LoadSkill(opt.teacher);
+    const bool teacher_slot = skill::FormatOf(opt.teacher) == skill::Format::kFcpXml;
+    const task::StartPose start = task::SkillStartPose(teacher);
+    skill::Skill seed;
+    if (fs::exists(dir + "/seed.json")) {
+      seed = skill::LoadSkill(dir + "/seed.json");
+    } else {
+      sim::MujocoWorld w(model, opt.seed);
+      sampling::LiveTeacher source(w, 0, nao, teacher, start.dx, start.dy, start.yaw, 1.0, teacher_slot);
+      sampling::SamplerConfig sc;
+      sc.every = 3;
+      sc.name = "seed";
+      sampling::SampleResult res = sampling::SampleSkill(source, sc);
+      seed = res.skill;
+      const int clamped = skill::ClampToRanges(&seed, nao);
+      seed.metadata[skill::kMetaStartPose] = ShortestDouble(start.dx) + "," + ShortestDouble(start.dy) + "," + ShortestDouble(start.yaw);
+      skill::SaveSkills(dir + "/seed.json", {seed});
+      say("observed the teacher %s: %zu keyframes every 3 cycles, plant keyframe %d, kick keyframe %d (%d targets clamped to the joint ranges)",
+          teacher.name.c_str(), seed.keyframes.size(), res.plant_keyframe, res.kick_keyframe, clamped);
+    }
+    // 2. parameter reduction
+    const auto params = std::make_shared<const reduce::Parametrization>(reduce::Parametrization::Build(seed, nao, {}));
+    WriteText(dir + "/reduction.json", params->ToJson());
+    WriteText(dir + "/reduction.txt", params->summary().Report() + "\n");
+    say("reduced: %d keyframes x %d joints = %d angles -> %d parameters (+%d start pose)", params->summary().keyframes,
+        params->summary().joints, params->summary().total_angles, params->summary().angle_params,
+        params->summary().start_params);
+
+    // evaluations over the noisy trials (cached in eval/<row>.json and summary rows)
+    json summary = fs::exists(dir + "/summary.json") ? json::parse(skill::ReadTextFile(dir + "/summary.json")) : json::object();
+    auto evaluate = [&](const std::string& row, const skill::Skill& s, const task::StartPose& st, bool slot,
+                        const std::string& fitness) {
+      if (summary.contains(row)) return;
+      task::KickTaskConfig tc;
+      tc.slot_executor = slot;
+      task::FitnessConfig f;
+      f.name = fitness;
+      const task::Evaluation e =
+          task::EvaluateSkill(wf, task::KickTask(tc), f, s, st, b.eval_trials, task::TrialSeed(opt.seed, 1000 + static_cast<int>(summary.size())), threads, true);
+      summary[row] = RowJson(s.name, e);
+      WriteText(dir + "/eval/" + row + ".json", TrialsJson(s.name, e).dump() + "\n");
+      WriteText(dir + "/summary.json", summary.dump(1) + "\n");
+      say("%-8s %6.2f m +- %.2f, fall rate %.1f %% (%d trials)", row.c_str(), summary[row]["mean_distance"].get<double>(),
+          summary[row]["stderr"].get<double>(), 100 * summary[row]["fall_rate"].get<double>(), e.trials);
+    };
+    evaluate("teacher", teacher, start, teacher_slot, "initial");
+    evaluate("seed", seed, start, false, "initial");
+
+    // 3. optimizations
+    auto optimize = [&](const std::string& name, const skill::Skill& from, const std::string& fitness, int generations,
+                        uint64_t seed_offset) -> std::pair<skill::Skill, bool> {
+      const std::string run = dir + "/opt_" + name;
+      auto p = std::make_shared<const reduce::Parametrization>(reduce::Parametrization::Build(from, nao, {}));
+      eval::KickObjectiveConfig kc;
+      kc.fitness.name = fitness;
+      kc.trials = b.trials_per_candidate;
+      const eval::KickObjective objective(model, p, kc);
+      auto backend = eval::MakeThreadBackend(objective.Factory(), threads);
+      eval::OptimizeConfig oc;
+      oc.population = b.population;
+      oc.generations = generations;
+      oc.seed = opt.seed + seed_offset;
+      std::unique_ptr<eval::OptimizationRun> r;
+      if (fs::exists(run + "/checkpoint.json")) {
+        r = eval::OptimizationRun::Resume(objective, *backend, oc, run);
+      } else {
+        json rc = {{"fitness", fitness}, {"population", b.population}, {"generations", generations},
+                   {"seed", oc.seed},    {"parameters", p->size()},     {"from", from.name}};
+        r = std::make_unique<eval::OptimizationRun>(objective, *backend, oc, run, rc.dump(1) + "\n");
+      }
+      say("optimizing %s (fitness %s): %d parameters, population %d, %d generations", name.c_str(), fitness.c_str(), p->size(),
+          b.population, generations);
+      const auto t0 = Clock::now();
+      const eval::RunSummary s = r->Run(
+          [&](const eval::GenerationStats& st, int total) {
+            if (st.generation % 5 && st.generation != total) return;
+            const double el = std::chrono::duration<double>(Clock::now() - t0).count();
+            say("  %s gen %lld/%d best %.2f so far %.2f mean %.2f fail %d/%d %.0f evals/s ETA %.0fs", name.c_str(),
+                static_cast<long long>(st.generation), total, st.best, std::isfinite(st.best_so_far) ? st.best_so_far : -1.0,
+                st.mean, st.failures, b.population, st.evals_per_s, el / std::max<int64_t>(1, st.generation) * (total - st.generation));
+          },
+          &g_demo_stop);
+      if (s.interrupted) return {from, false};
+      if (!fs::exists(run + "/best.json")) return {from, true};  // nothing ever succeeded
+      return {skill::LoadSkill(run + "/best.json"), true};
+    };
+    auto [learned, ok1] = optimize("initial", seed, "initial", b.generations_initial, 0);
+    if (!ok1) {
+      say("interrupted: resume with  ksobi demo --resume %s", dir.c_str());
+      return;
+    }
+    learned.name = "learned";
+    evaluate("learned", learned, task::SkillStartPose(learned), false, "initial");
+    auto [accuracy, ok2] = optimize("accuracy", learned, "accuracy", b.generations_variant, 1);
+    if (!ok2) {
+      say("interrupted: resume with  ksobi demo --resume %s", dir.c_str());
+      return;
+    }
+    accuracy.name = "accuracy";
+    evaluate("accuracy", accuracy, task::SkillStartPose(accuracy), false, "accuracy");
+    auto [air, ok3] = optimize("air", learned, "air", b.generations_variant, 2);
+    if (!ok3) {
+      say("interrupted: resume with  ksobi demo --resume %s", dir.c_str());
+      return;
+    }
+    air.name = "air";
+    evaluate("air", air, task::SkillStartPose(air), false, "air");
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+
+    // 4. Table 1
+    std::printf("\nTable 1 (%s budget, seed %llu, %d trials each)\n", opt.budget.c_str(),
+                static_cast<unsigned long long>(opt.seed), b.eval_trials);
+    std::printf("%-9s %10s %8s %17s %9s  %s\n", "kick", "avg dist", "stderr", "95% CI", "fall rate", "notes");
+    for (const char* row : {"teacher", "seed", "learned", "accuracy", "air"}) {
+      if (!summary.contains(row)) continue;
+      const json& r = summary[row];
+      std::string notes;
+      char buf[128];
+      if (std::string(row) == "accuracy") {
+        std::snprintf(buf, sizeof buf, "angle error %.1f +- %.1f deg", r["angle_error_deg"].get<double>(),
+                      r["angle_error_sd_deg"].get<double>());
+        notes = buf;
+      }
+      if (std::string(row) == "air") {
+        std::snprintf(buf, sizeof buf, "air distance %.2f +- %.2f m", r["air_distance"].get<double>(),
+                      r["air_distance_sd"].get<double>());
+        notes = buf;
+      }
+      std::printf("%-9s %9.2fm %7.2fm  [%6.2f, %6.2f] %8.1f%%  %s\n", row, r["mean_distance"].get<double>(),
+                  r["stderr"].get<double>(), r["ci95"][0].get<double>(), r["ci95"][1].get<double>(),
+                  100 * r["fall_rate"].get<double>(), notes.c_str());
+    }
+    config["wall_seconds"] = std::chrono::duration<double>(Clock::now() - t_start).count();
+    WriteText(dir + "/config.json", config.dump(1) + "\n");
+    const std::string html = report::WriteReport(dir, dir + "/report.html");
+    std::printf("\nwrote %s (%.0f s)\n", html.c_str(), config["wall_seconds"].get<double>());
+  });
+}
+
+}  // namespace ksobi::app

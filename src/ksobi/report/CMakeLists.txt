@@ -1,0 +1,7 @@
+add_library(ksobi_report
+  svg.cc
+  report.cc
+)
+target_link_libraries(ksobi_report PUBLIC ksobi_common PRIVATE nlohmann_json::nlohmann_json)
+
+ksobi_add_test(ksobi_report_test SOURCES test/report_test.cc LIBS ksobi_report)
