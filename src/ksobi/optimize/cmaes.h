@@ -57,9 +57,10 @@
 /// 20 seeds, default lambda, x0 = 3, sigma0 = 2, 20 % random failures: left out (default)
 /// +13 % sphere-10, +13 % sphere-40, +20 % ellipsoid-10, +26 % ellipsoid-40; ranked last
 /// +21 / +18 / +36 / +38 %; kRetry +25 % everywhere (the evaluations lost). At 70 % random
-/// failures ranking them last stalls the run (C degenerates: condition 1e14 on the sphere),
-/// leaving them out still converges. Use kRetry for x-independent faults, kFailed with a
-/// graded penalty for x-dependent ones.
+/// failures ranked last, 0/20 runs reach 1e-8 on sphere-10, ellipsoid-10 and ellipsoid-40 (C
+/// degenerates towards condition 1e14); left out, 20/20 everywhere (sphere-10: 3.9 x the
+/// fault-free evaluations; kRetry 3.4 x = 1 / 0.3). Use kRetry for x-independent faults,
+/// kFailed with a graded penalty for x-dependent ones.
 ///
 /// Determinism: one ksobi::Rng seeded from Options::seed drives sampling and BIPOP; the same
 /// options give bit-identical results on the same build and machine (Eigen's products are
