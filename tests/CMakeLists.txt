@@ -1,5 +1,7 @@
 # integration tests of the command-line tool
+ksobi_add_test(ksobi_integration_test SOURCES teacher_test.cc LIBS ksobi_task ksobi_sampling ksobi_reduce ksobi_sim_mujoco)
 if(KSOBI_BUILD_TESTS)
+  target_compile_definitions(ksobi_integration_test PRIVATE KSOBI_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   add_test(NAME cli_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:ksobi> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 300)
 endif()
