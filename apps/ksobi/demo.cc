@@ -38,6 +38,7 @@ void OnDemoSignal(int) { g_demo_stop = true; }
 
 struct Budget {
   int population = 32, generations_initial = 100, generations_variant = 50, trials_per_candidate = 1, eval_trials = 200;
+  int validation_trials = 20;  ///< trials deciding between the best candidate and the final mean
 };
 
 Budget BudgetFor(const std::string& name) {
@@ -51,6 +52,7 @@ Budget BudgetFor(const std::string& name) {
     b.generations_initial = 3;
     b.generations_variant = 2;
     b.eval_trials = 4;
+    b.validation_trials = 2;
   }
   return b;
 }
@@ -180,6 +182,7 @@ void RegisterDemo(CLI::App& app) {
                    {"generations_variants", b.generations_variant},
                    {"trials_per_candidate", b.trials_per_candidate},
                    {"evaluation_trials", b.eval_trials},
+                   {"validation_trials", b.validation_trials},
                    {"sampling_every_cycles", 3},
                    {"mujoco_version", mj_versionString()},
                    {"ksobi_version", KSOBI_VERSION},
@@ -274,8 +277,40 @@ void RegisterDemo(CLI::App& app) {
           },
           &g_demo_stop);
       if (s.interrupted) return {from, false};
-      if (!fs::exists(run + "/best.json")) return {from, true};  // nothing ever succeeded
-      return {skill::LoadSkill(run + "/best.json"), true};
+      // with one noisy trial per candidate the best single evaluation is often a lucky one:
+      // pick between it and the final mean of the distribution on validation trials
+      std::vector<std::pair<std::string, skill::Skill>> options;
+      if (fs::exists(run + "/best.json")) options.push_back({"best", skill::LoadSkill(run + "/best.json")});
+      {
+        skill::Skill ms;
+        task::StartPose mp;
+        std::string error;
+        if (objective.Decode(s.mean_x, &ms, &mp, &error)) {
+          ms.metadata[skill::kMetaStartPose] = ShortestDouble(mp.dx) + "," + ShortestDouble(mp.dy) + "," + ShortestDouble(mp.yaw);
+          options.push_back({"mean", ms});
+        }
+      }
+      if (options.empty()) return {from, true};
+      task::FitnessConfig f;
+      f.name = fitness;
+      task::KickTaskConfig tc;
+      task::AdaptTaskToFitness(f, &tc);
+      double best_v = -1e300;
+      skill::Skill chosen = options.front().second;
+      std::string which;
+      for (auto& [label, sk] : options) {
+        const task::Evaluation v = task::EvaluateSkill(wf, task::KickTask(tc), f, sk, task::SkillStartPose(sk),
+                                                       b.validation_trials, task::TrialSeed(opt.seed, 5000 + static_cast<int>(seed_offset)), threads);
+        say("  %s: validation of the %s over %d trials: fitness %.2f", name.c_str(), label.c_str(), b.validation_trials, v.fitness);
+        if (v.fitness > best_v) {
+          best_v = v.fitness;
+          chosen = sk;
+          which = label;
+        }
+      }
+      chosen.metadata["chosen_from"] = which;
+      skill::SaveSkills(run + "/chosen.json", {chosen});
+      return {chosen, true};
     };
     auto [learned, ok1] = optimize("initial", seed, "initial", b.generations_initial, 0);
     if (!ok1) {

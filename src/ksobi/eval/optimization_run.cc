@@ -281,6 +281,7 @@ RunSummary OptimizationRun::Run(const ProgressFn& progress, const std::atomic<bo
   sum.generations = m.es->generation();
   sum.evaluations = m.es->evaluations();
   sum.best_fitness = m.has_best ? m.best_fitness : std::nan("");
+  sum.mean_x = m.Physical(m.es->Mean());
   if (sum.interrupted) sum.reason = "interrupted (resume with --resume " + m.dir + ")";
   else if (m.es->Done()) sum.reason = m.es->GetSummary().reason_text;
   else sum.reason = "generations done";

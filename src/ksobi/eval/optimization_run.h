@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "ksobi/eval/backend.h"
 #include "ksobi/eval/kick_objective.h"
@@ -43,6 +44,7 @@ struct RunSummary {
   int64_t evaluations = 0;
   double best_fitness = 0;
   std::string run_dir;
+  std::vector<double> mean_x;    ///< the final CMA-ES mean (physical units): the recommendation under noise
 };
 
 /// Called after every generation (progress output).
