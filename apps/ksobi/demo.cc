@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "ksobi/common/atomic_file.h"
 #include "ksobi/common/error.h"
 #include "ksobi/common/format.h"
 #include "ksobi/eval/optimization_run.h"
@@ -57,13 +58,7 @@ Budget BudgetFor(const std::string& name) {
   return b;
 }
 
-void WriteText(const std::string& path, const std::string& text) {
-  std::ofstream out(path + ".tmp", std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError(path, 0, "cannot write");
-  out << text;
-  out.close();
-  if (!out || std::rename((path + ".tmp").c_str(), path.c_str()) != 0) throw InputError(path, 0, "write failed");
-}
+void WriteText(const std::string& path, const std::string& text) { WriteFileAtomic(path, text); }
 
 json RowJson(const std::string& name, const task::Evaluation& e) {
   const int n = e.trials;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "ksobi/common/atomic_file.h"
 #include "ksobi/common/error.h"
 #include "ksobi/reduce/parametrization.h"
 #include "ksobi/skill/formats/skill_io.h"
@@ -45,11 +46,7 @@ void RegisterReduce(CLI::App& app) {
     c.optimize_start = !o->no_start;
     if (const auto e = c.Validate(); !e.empty()) throw InputError("reduce options", 0, e);
     const auto p = reduce::Parametrization::Build(s, robot::MakeNao(o->type), c);
-    std::ofstream out(o->out + ".tmp");
-    if (!out) throw InputError(o->out, 0, "cannot write");
-    out << p.ToJson();
-    out.close();
-    if (!out || std::rename((o->out + ".tmp").c_str(), o->out.c_str()) != 0) throw InputError(o->out, 0, "write failed");
+    WriteFileAtomic(o->out, p.ToJson());
     std::printf("%s: %s\n%s\nwrote %s (%d parameters)\n", o->file.c_str(), s.name.c_str(), p.summary().Report().c_str(),
                 o->out.c_str(), p.size());
   });

@@ -1,4 +1,5 @@
 add_library(ksobi_common
+  atomic_file.cc
   error.cc
   rng.cc
 )

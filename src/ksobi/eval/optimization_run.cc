@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "ksobi/common/atomic_file.h"
 #include "ksobi/common/error.h"
 #include "ksobi/common/format.h"
 #include "ksobi/optimize/cmaes.h"
@@ -43,18 +44,6 @@ double Scale(reduce::Parameter::Kind k) {
     default:
       return 1.0;
   }
-}
-
-void WriteAtomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path, 0, "cannot write");
-    out << text;
-    out.flush();
-    if (!out) throw InputError(path, 0, "write error");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError(path, 0, "cannot rename the temporary file");
 }
 
 const char* kCsvHeader = "generation,best,mean,median,best_so_far,sigma,condition,evaluations,failures,wall_s,evals_per_s\n";
@@ -141,8 +130,8 @@ OptimizationRun::OptimizationRun(const KickObjective& objective, Backend& backen
   if (fs::exists(impl_->dir + "/checkpoint.json")) {
     throw InputError(impl_->dir, 0, "holds a checkpoint already: use --resume, or another --out");
   }
-  WriteAtomic(impl_->dir + "/config.json", resolved_config_json);
-  WriteAtomic(impl_->dir + "/stats.csv", kCsvHeader);
+  WriteFileAtomic(impl_->dir + "/config.json", resolved_config_json);
+  WriteFileAtomic(impl_->dir + "/stats.csv", kCsvHeader);
   impl_->es = std::make_unique<optimize::Cmaes>(impl_->Options());
 }
 
@@ -166,7 +155,7 @@ std::unique_ptr<OptimizationRun> OptimizationRun::Resume(const KickObjective& ob
     if (line.empty()) continue;
     if (std::atoll(line.c_str()) <= g) kept += line + "\n";
   }
-  WriteAtomic(run_dir + "/stats.csv", kept);
+  WriteFileAtomic(run_dir + "/stats.csv", kept);
   const auto& s = r->impl_->es->state();
   if (s.has_best) r->impl_->best_so_far = -s.best_f;
   // the best candidate so far, from best.json's metadata

@@ -63,3 +63,27 @@ TEST(InputError, FormatsSourceAndLine) {
 
 }  // namespace
 }  // namespace ksobi
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "ksobi/common/atomic_file.h"
+
+namespace ksobi {
+namespace {
+
+TEST(AtomicFile, ReplacesTheFileAndLeavesNoTemporary) {
+  const std::string p = (std::filesystem::temp_directory_path() / "ksobi_atomic_test.txt").string();
+  WriteFileAtomic(p, "first");
+  WriteFileAtomic(p, "second\n");
+  std::ifstream in(p);
+  std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(s, "second\n");
+  EXPECT_FALSE(std::filesystem::exists(p + ".tmp"));
+  EXPECT_THROW(WriteFileAtomic("/nonexistent-dir/x.txt", "x"), InputError);
+  std::remove(p.c_str());
+}
+
+}  // namespace
+}  // namespace ksobi

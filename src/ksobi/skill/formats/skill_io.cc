@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "ksobi/common/atomic_file.h"
 #include "ksobi/common/error.h"
 #include "ksobi/skill/formats/fcp_xml.h"
 #include "ksobi/skill/formats/json_format.h"
@@ -67,15 +68,7 @@ void SaveSkills(const std::string& path, const std::vector<Skill>& skills) {
       text = WriteFcpXml(skills[0]);
       break;
   }
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path, 0, "cannot write file");
-    out << text;
-    out.flush();
-    if (!out) throw InputError(path, 0, "write error");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError(path, 0, "cannot rename the temporary file");
+  WriteFileAtomic(path, text);
 }
 
 }  // namespace ksobi::skill
