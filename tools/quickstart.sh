@@ -4,5 +4,5 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 tools/build.sh
-# the main job for now; later: build/ksobi demo
-build/ksobi bench sim
+# the main job: the thesis's KS + O pipeline, Table 1 and report.html in runs/demo-<timestamp>/
+build/ksobi demo "$@"
