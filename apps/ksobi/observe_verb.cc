@@ -61,13 +61,7 @@ void RegisterObserve(CLI::App& app) {
       res = sampling::SampleSkill(source, sc);
     } else {
       sampling::RecordingSource source(o->recording, nao.num_joints());
-      if (!o->start.empty()) {
-        char c1 = 0, c2 = 0;
-        std::istringstream is(o->start);
-        if (!(is >> start.dx >> c1 >> start.dy >> c2 >> start.yaw) || c1 != ',' || c2 != ',') {
-          throw InputError("--start", 0, "expected DX,DY,YAW");
-        }
-      }
+      if (!o->start.empty()) start = ParseStart(o->start);
       sc.name = "recording_seed";
       res = sampling::SampleSkill(source, sc);
     }

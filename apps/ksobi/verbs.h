@@ -2,8 +2,14 @@
 // each verb registers its CLI11 subcommand
 
 #include <CLI/CLI.hpp>
+#include <string>
+
+#include "ksobi/task/kick_task.h"
 
 namespace ksobi::app {
+
+/// "DX,DY,YAW" (m, m, deg) of a --start option; throws InputError naming --start.
+task::StartPose ParseStart(const std::string& text);
 
 void RegisterBenchSim(CLI::App& bench);
 void RegisterCalibrate(CLI::App& app);

@@ -207,17 +207,24 @@ void Cmaes::UpdateBd() {
   for (int j = 0; j < n; ++j) bd_.col(j) = state_.eigvec.col(j) * state_.axis_len[j];
 }
 
-void Cmaes::EndRun(TerminationReason reason) {
-  CmaesState& s = state_;
+RunRecord Cmaes::CurrentRun() const {
+  const CmaesState& s = state_;
   RunRecord r;
   r.lambda = s.lambda;
   r.sigma0 = s.run_sigma0;
   r.small_regime = s.small_regime;
   r.generations = s.run_generation;
   r.evaluations = s.evaluations - s.run_start_evaluations;
+  // +inf means the run had no successful evaluation yet
   if (std::isfinite(s.run_best_f) || s.run_best_f == -std::numeric_limits<double>::infinity()) {
     r.best_f = options_.maximize ? -s.run_best_f : s.run_best_f;
   }
+  return r;
+}
+
+void Cmaes::EndRun(TerminationReason reason) {
+  CmaesState& s = state_;
+  RunRecord r = CurrentRun();
   r.reason = reason;
   s.runs.push_back(r);
   if (s.small_regime) {
@@ -731,15 +738,7 @@ Summary Cmaes::GetSummary() const {
   out.axis_ratio = s.axis_len.maxCoeff() / s.axis_len.minCoeff();
   out.runs = s.runs;
   if (!Done()) {
-    RunRecord r;
-    r.lambda = s.lambda;
-    r.sigma0 = s.run_sigma0;
-    r.small_regime = s.small_regime;
-    r.generations = s.run_generation;
-    r.evaluations = s.evaluations - s.run_start_evaluations;
-    if (!std::isinf(s.run_best_f) || s.run_best_f < 0) {
-      r.best_f = options_.maximize ? -s.run_best_f : s.run_best_f;
-    }
+    RunRecord r = CurrentRun();
     out.runs.push_back(r);
   }
   return out;

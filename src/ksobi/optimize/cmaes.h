@@ -352,6 +352,7 @@ class Cmaes {
   TerminationReason CheckGlobal() const;
   TerminationReason CheckRun(int n_ok, double gen_lo, double gen_hi);
   void EndRun(TerminationReason reason);
+  RunRecord CurrentRun() const;  // the current run's record, without its reason
   void CheckInvariants() const;
   double Internal(double user_value) const { return options_.maximize ? -user_value : user_value; }
 
