@@ -93,6 +93,7 @@ json ConfigObject(const ReductionConfig& c) {
   o["fuse_threshold_deg"] = c.fuse_threshold_deg;
   o["drop_before_plant"] = c.drop_before_plant;
   o["plant_keyframe"] = c.plant_keyframe;
+  o["last_keyframe"] = c.last_keyframe;
   o["optimize_holds"] = c.optimize_holds;
   o["optimize_start"] = c.optimize_start;
   o["start_xy_range"] = c.start_xy_range;
@@ -118,6 +119,8 @@ ReductionConfig ConfigFrom(const json& o, const std::string& source, const std::
       c.drop_before_plant = Boolean(v, source, f);
     else if (key == "plant_keyframe")
       c.plant_keyframe = Integer(v, source, f);
+    else if (key == "last_keyframe")
+      c.last_keyframe = Integer(v, source, f);
     else if (key == "optimize_holds")
       c.optimize_holds = Boolean(v, source, f);
     else if (key == "optimize_start")
@@ -199,6 +202,10 @@ std::string ReductionConfig::Validate() const {
     return "plant_keyframe: must be a keyframe index or -1 (got " + std::to_string(plant_keyframe) +
            ")";
   }
+  if (last_keyframe < -1) {
+    return "last_keyframe: must be a keyframe index or -1 (got " + std::to_string(last_keyframe) +
+           ")";
+  }
   if (!std::isfinite(start_xy_range) || start_xy_range < 0) {
     return "start_xy_range: must be a finite number >= 0 (got " + ShortestDouble(start_xy_range) +
            ")";
@@ -239,6 +246,8 @@ std::string ReductionSummary::Report() const {
   } else {
     os << "  before plant keyframe: nothing frozen (no plant keyframe or not dropping)\n";
   }
+  if (last_keyframe >= 0)
+    os << "  after keyframe " << last_keyframe << " frozen: " << removed_after_last << '\n';
   if (fuse_threshold_deg >= 0) {
     os << "  fused (threshold " << ShortestDouble(fuse_threshold_deg) << " deg): " << removed_fused
        << '\n';
@@ -268,6 +277,17 @@ Parametrization Parametrization::Build(const skill::Skill& seed, const robot::Na
   const int nk = static_cast<int>(seed.keyframes.size());
   const int nj = p.num_joints_;
   const int plant = config.drop_before_plant ? PlantKeyframe(seed, config) : -1;
+  const int last = config.last_keyframe;
+  if (last >= nk) {
+    throw InputError("reduction config", 0,
+                     "last_keyframe: keyframe " + std::to_string(last) + " but the skill has " +
+                         std::to_string(nk) + " keyframes");
+  }
+  if (last >= 0 && last < plant) {
+    throw InputError("reduction config", 0,
+                     "last_keyframe: " + std::to_string(last) + " is before the plant keyframe " +
+                         std::to_string(plant));
+  }
   const auto acc = skill::AccumulatedTargets(seed, robot.StandingPose());
 
   ReductionSummary& sum = p.summary_;
@@ -276,6 +296,7 @@ Parametrization Parametrization::Build(const skill::Skill& seed, const robot::Na
   sum.total_angles = nk * nj;
   sum.head_frozen = config.freeze_head;
   sum.plant_keyframe = plant;
+  sum.last_keyframe = last;
   sum.fuse_threshold_deg = config.fuse ? config.fuse_threshold_deg : -1;
 
   // classify slots: missing, then head, then before plant; the rest are free
@@ -289,6 +310,8 @@ Parametrization Parametrization::Build(const skill::Skill& seed, const robot::Na
         ++sum.removed_head;
       else if (k < plant)
         ++sum.removed_before_plant;
+      else if (last >= 0 && k > last)
+        ++sum.removed_after_last;
       else
         free[k][j] = true;
     }
@@ -342,7 +365,7 @@ Parametrization Parametrization::Build(const skill::Skill& seed, const robot::Na
   // hold times, widened to include the seed's
   p.hold_owner_.assign(nk, -1);
   if (config.optimize_holds) {
-    for (int k = std::max(plant, 0); k < nk; ++k) {
+    for (int k = std::max(plant, 0); k < (last >= 0 ? last + 1 : nk); ++k) {
       Parameter h;
       h.name = "hold@" + std::to_string(k);
       h.kind = Kind::kHold;
@@ -374,7 +397,8 @@ Parametrization Parametrization::Build(const skill::Skill& seed, const robot::Na
     }
   }
   KSOBI_CHECK(sum.total_angles == sum.removed_missing + sum.removed_head +
-                                      sum.removed_before_plant + sum.removed_fused +
+                                      sum.removed_before_plant + sum.removed_after_last +
+                                      sum.removed_fused +
                                       sum.angle_params);
   return p;
 }
@@ -494,6 +518,7 @@ std::string Parametrization::ToJson() const {
       {"keyframes", s.keyframes},         {"joints", s.joints},
       {"total_angles", s.total_angles},   {"removed_missing", s.removed_missing},
       {"removed_head", s.removed_head},   {"removed_before_plant", s.removed_before_plant},
+      {"removed_after_last", s.removed_after_last},
       {"removed_fused", s.removed_fused}, {"angle_params", s.angle_params},
       {"hold_params", s.hold_params},     {"start_params", s.start_params},
       {"total_params", s.total_params()}};

@@ -29,6 +29,7 @@ struct ReductionConfig {
   double fuse_threshold_deg = 0.5;  ///< deg: "no change" between keyframes if |delta| <= this
   bool drop_before_plant = true;    ///< keyframes before the plant keyframe are frozen
   int plant_keyframe = -1;          ///< index; -1: metadata "plant_keyframe" (absent: no drop)
+  int last_keyframe = -1;  ///< keyframes after this index are frozen too; -1: none (to the end)
   bool optimize_holds = false;      ///< hold times are parameters too
   bool optimize_start = true;   ///< the 3 start-pose values (dx m, dy m, yaw deg) are parameters
   double start_xy_range = 0.1;  ///< m, half-width of the dx/dy bounds around the skill's start pose
@@ -63,8 +64,8 @@ struct Parameter {
 };
 
 /// What each heuristic removed, in the order they apply (thesis: 1958 -> 59 + 3).
-/// total_angles = removed_missing + removed_head + removed_before_plant + removed_fused +
-/// angle_params.
+/// total_angles = removed_missing + removed_head + removed_before_plant + removed_after_last +
+/// removed_fused + angle_params.
 struct ReductionSummary {
   int keyframes = 0;             ///< keyframes of the seed
   int joints = 0;                ///< joints of the robot (22, or 24 with toes)
@@ -72,12 +73,14 @@ struct ReductionSummary {
   int removed_missing = 0;       ///< keyframe-joint slots with no target at all
   int removed_head = 0;          ///< slots of he1/he2 (when freezing the head)
   int removed_before_plant = 0;  ///< further slots in keyframes before the plant keyframe
+  int removed_after_last = 0;    ///< further slots in keyframes after config.last_keyframe
   int removed_fused = 0;         ///< slots in fused runs minus the number of runs
   int angle_params = 0;
   int hold_params = 0;
   int start_params = 0;
   bool head_frozen = false;        ///< freeze_head applied
   int plant_keyframe = -1;         ///< the plant keyframe used for dropping, -1 if none
+  int last_keyframe = -1;          ///< the last optimized keyframe, -1 if not limited
   double fuse_threshold_deg = -1;  ///< deg, the threshold used for fusing, -1 if not fusing
 
   int total_params() const;

@@ -214,6 +214,25 @@ TEST(Parametrization, CountsOfEachHeuristic) {
   EXPECT_EQ(s.removed_fused, 18 * 4);
   EXPECT_EQ(s.angle_params, 18 + 2 * 5);
 
+  c = {};
+  c.last_keyframe = 6;  // keyframes 7, 8, 9 frozen: 3 x 20 slots (head counted first)
+  s = summary(c);
+  EXPECT_EQ(s.last_keyframe, 6);
+  EXPECT_EQ(s.removed_before_plant, 60);
+  EXPECT_EQ(s.removed_after_last, 60);
+  EXPECT_EQ(s.removed_fused, 18 * 3);
+  EXPECT_EQ(s.angle_params, 18 + 2 * 4);
+  const Parametrization limited = Parametrization::Build(seed, Nao(), c);
+  for (const auto& prm : limited.parameters()) {
+    if (prm.kind == Parameter::Kind::kAngle) {
+      EXPECT_LE(prm.last, 6) << prm.name;
+    }
+  }
+  c.last_keyframe = 2;  // before the plant keyframe 3
+  EXPECT_THROW(summary(c), ksobi::InputError);
+  c.last_keyframe = 10;  // past the end
+  EXPECT_THROW(summary(c), ksobi::InputError);
+
   Skill no_plant = seed;
   no_plant.metadata.erase(skill::kMetaPlantKeyframe);
   s = Parametrization::Build(no_plant, Nao(), {}).summary();
