@@ -83,7 +83,7 @@ void RegisterEvaluate(CLI::App& app) {
     if (const auto e = f.Validate(); !e.empty()) throw InputError("--fitness", 0, e);
     task::KickTaskConfig tc;
     tc.settle = o->settle;
-    tc.slot_executor = o->slot || skill::FormatOf(o->file) == skill::Format::kFcpXml;
+    tc.slot_executor = o->slot || skill::UsesSlotExecutor(o->file, s);
     task::AdaptTaskToFitness(f, &tc);
     if (const auto e = tc.Validate(); !e.empty()) throw InputError("task config", 0, e);
     const task::StartPose start = o->start.empty() ? task::SkillStartPose(s) : ParseStart(o->start);

@@ -53,7 +53,7 @@ void RegisterObserve(CLI::App& app) {
     sampling::SampleResult res;
     if (!o->teacher.empty()) {
       teacher = skill::LoadSkill(o->teacher, o->name, o->params);
-      slot = skill::FormatOf(o->teacher) == skill::Format::kFcpXml;
+      slot = skill::UsesSlotExecutor(o->teacher, teacher);
       start = task::SkillStartPose(teacher);
       sim::MujocoWorld w(model, 1);
       sampling::LiveTeacher source(w, 0, nao, teacher, start.dx, start.dy, start.yaw, o->settle, slot);

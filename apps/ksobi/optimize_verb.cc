@@ -111,7 +111,7 @@ void RegisterOptimize(CLI::App& app) {
     kc.fitness.name = opt.fitness;
     if (const auto e = kc.fitness.Validate(); !e.empty()) throw InputError("--fitness", 0, e);
     kc.task.settle = opt.settle;
-    kc.task.slot_executor = skill::FormatOf(opt.skill_file) == skill::Format::kFcpXml;
+    kc.task.slot_executor = skill::UsesSlotExecutor(opt.skill_file, seed);
     kc.trials = opt.trials;
     const eval::KickObjective objective(model, params, kc);
     eval::OptimizeConfig oc;

@@ -111,7 +111,7 @@ void RegisterSkill(CLI::App& app) {
   run->add_flag("--json", o->json, "print one JSON object");
   run->callback([o] {
     const auto s = skill::LoadSkill(o->in, o->name, o->params);
-    const bool slot = o->slot || skill::FormatOf(o->in) == skill::Format::kFcpXml;
+    const bool slot = o->slot || skill::UsesSlotExecutor(o->in, s);
     const skill::RunResult r = Run(s, o->type, o->settle, slot, o->record);
     nlohmann::json j = {{"skill", s.name},          {"fell", r.fell},
                         {"fell_at_s", r.fell_at},    {"ball_final", {r.ball.x(), r.ball.y()}},

@@ -114,6 +114,7 @@ struct OptimizationRun::Impl {
     best.metadata["optimized_trials"] = std::to_string(objective.config().trials);
     best.metadata["optimized_generation"] = std::to_string(best_generation);
     best.metadata["optimized_run_seed"] = std::to_string(config.seed);
+    if (objective.config().task.slot_executor) best.metadata[skill::kMetaExecutor] = "slot";
     skill::SaveSkills(dir + "/best.json", {best});
   }
 };

@@ -57,6 +57,7 @@ inline constexpr const char* kMetaKickKeyframe = "kick_keyframe";    ///< index 
 inline constexpr const char* kMetaPlantKeyframe = "plant_keyframe";  ///< index where the plant foot is set
 inline constexpr const char* kMetaStartPose = "start_pose";          ///< "dx,dy,yaw": torso offset from the ball, m, m, deg
 inline constexpr const char* kMetaRobotType = "robot_type";
+inline constexpr const char* kMetaExecutor = "executor";  ///< "slot": run with the FC Portugal slot executor
 
 /// Mirrors left and right (robot::MirrorJoint / MirrorSign; the league's REFLECTSKILL rule).
 /// Mirroring twice gives the original skill. The start pose's lateral offset dy and yaw flip too.

@@ -21,6 +21,12 @@ Format FormatOf(const std::string& path) {
   throw InputError(path, 0, "unknown skill format '" + ext + "' (expected .json, .skl or .xml)");
 }
 
+bool UsesSlotExecutor(const std::string& path, const Skill& s) {
+  if (FormatOf(path) == Format::kFcpXml) return true;
+  const auto it = s.metadata.find(kMetaExecutor);
+  return it != s.metadata.end() && it->second == "slot";
+}
+
 std::string ReadTextFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "cannot open file");

@@ -13,6 +13,9 @@ enum class Format { kJson, kSkl, kFcpXml };
 
 /// Throws InputError for an unknown extension.
 Format FormatOf(const std::string& path);
+/// True if `s` (loaded from `path`) is meant for the slot executor: an FC Portugal XML file, or
+/// metadata executor = "slot" (written e.g. by an optimization of a slot skill).
+bool UsesSlotExecutor(const std::string& path, const Skill& s);
 /// All skills of a file. `param_files` are used by .skl (later files override).
 std::vector<Skill> LoadSkills(const std::string& path, const std::vector<std::string>& param_files = {});
 /// One skill by name (empty: the first). Throws InputError if the name is not in the file.

@@ -24,6 +24,18 @@ TEST(SkillIo, JsonToSklToJsonKeepsEverything) {
   EXPECT_EQ(LoadSkill(Tmp("k.json")), s);
 }
 
+TEST(SkillIo, SlotExecutorFromTheFormatOrTheMetadata) {
+  Skill s = LoadSkill(Data("kick_short_left.json"));
+  EXPECT_FALSE(UsesSlotExecutor(Data("kick_short_left.json"), s));
+  EXPECT_TRUE(UsesSlotExecutor(Data("kick_short_left.xml"), s));
+  // an optimized slot skill saved as JSON keeps its executor in the metadata
+  s.metadata[kMetaExecutor] = "slot";
+  SaveSkills(Tmp("slot.json"), {s});
+  EXPECT_TRUE(UsesSlotExecutor(Tmp("slot.json"), LoadSkill(Tmp("slot.json"))));
+  s.metadata[kMetaExecutor] = "keyframe";
+  EXPECT_FALSE(UsesSlotExecutor(Tmp("slot.json"), s));
+}
+
 TEST(SkillIo, JsonToXmlToJsonKeepsAnglesHoldsAndMetadata) {
   const Skill s = LoadSkill(Data("kick_short_left.json"));
   SaveSkills(Tmp("k.xml"), {s});
