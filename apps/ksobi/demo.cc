@@ -21,6 +21,7 @@
 #include "ksobi/common/error.h"
 #include "ksobi/common/format.h"
 #include "ksobi/eval/optimization_run.h"
+#include "ksobi/eval/validation.h"
 #include "ksobi/report/report.h"
 #include "ksobi/sampling/observation.h"
 #include "ksobi/sampling/sampler.h"
@@ -38,8 +39,10 @@ std::atomic<bool> g_demo_stop{false};
 void OnDemoSignal(int) { g_demo_stop = true; }
 
 struct Budget {
-  int population = 32, generations_initial = 100, generations_variant = 50, trials_per_candidate = 1, eval_trials = 200;
-  int validation_trials = 20;  ///< trials deciding between the best candidate and the final mean
+  int population = 20, generations_initial = 100, generations_variant = 50, eval_trials = 200;
+  int trials_initial = 3, trials_variant = 2;  ///< noisy trials per candidate (mean fitness)
+  int validation_trials = 40;  ///< trials deciding between the best candidate and the final mean
+  double max_fall_rate = 0.05;  ///< a validated option above this fall rate is chosen only if all are
 };
 
 Budget BudgetFor(const std::string& name) {
@@ -52,6 +55,7 @@ Budget BudgetFor(const std::string& name) {
     b.population = 6;
     b.generations_initial = 3;
     b.generations_variant = 2;
+    b.trials_initial = b.trials_variant = 1;
     b.eval_trials = 4;
     b.validation_trials = 2;
   }
@@ -62,12 +66,10 @@ void WriteText(const std::string& path, const std::string& text) { WriteFileAtom
 
 json RowJson(const std::string& name, const task::Evaluation& e) {
   const int n = e.trials;
-  std::vector<double> d, a, air;
+  std::vector<double> d;
   int falls = 0;
   for (const auto& t : e.per_trial) {
     d.push_back(t.result.ball_final.x());
-    a.push_back(t.result.angle_offset_deg);
-    air.push_back(t.result.air_distance);
     falls += t.result.failure == task::Failure::kFell;
   }
   auto mean = [](const std::vector<double>& v) {
@@ -82,6 +84,13 @@ json RowJson(const std::string& name, const task::Evaluation& e) {
     for (double x : v) s += (x - m) * (x - m);
     return std::sqrt(s / (v.size() - 1));
   };
+  // angle and air distance of the kicks that did not fail (a failed trial has no direction)
+  std::vector<double> a_ok, air_ok;
+  for (const auto& t : e.per_trial) {
+    if (t.result.failure != task::Failure::kNone) continue;
+    a_ok.push_back(t.result.angle_offset_deg);
+    air_ok.push_back(t.result.air_distance);
+  }
   const double md = mean(d), se = n > 0 ? sd(d) / std::sqrt(static_cast<double>(n)) : 0.0;
   return {{"name", name},
           {"mean_distance", md},
@@ -91,10 +100,16 @@ json RowJson(const std::string& name, const task::Evaluation& e) {
           {"failure_rate", n ? static_cast<double>(e.failures) / n : 0.0},
           {"trials", n},
           {"fitness", e.fitness},
-          {"angle_error_deg", mean(a)},
-          {"angle_error_sd_deg", sd(a)},
-          {"air_distance", mean(air)},
-          {"air_distance_sd", sd(air)}};
+          {"angle_error_deg", mean(a_ok)},
+          {"angle_error_sd_deg", sd(a_ok)},
+          {"air_distance", mean(air_ok)},
+          {"air_distance_sd", sd(air_ok)},
+          {"kicks_without_failure", static_cast<int>(a_ok.size())},
+          {"max_height", [&] {
+             double h = 0;
+             for (const auto& t : e.per_trial) h += t.result.max_height;
+             return n ? h / n : 0.0;
+           }()}};
 }
 
 json TrialsJson(const std::string& name, const task::Evaluation& e) {
@@ -175,7 +190,9 @@ void RegisterDemo(CLI::App& app) {
                    {"population", b.population},
                    {"generations_initial", b.generations_initial},
                    {"generations_variants", b.generations_variant},
-                   {"trials_per_candidate", b.trials_per_candidate},
+                   {"trials_per_candidate_initial", b.trials_initial},
+                   {"trials_per_candidate_variants", b.trials_variant},
+                   {"max_fall_rate_of_chosen", b.max_fall_rate},
                    {"evaluation_trials", b.eval_trials},
                    {"validation_trials", b.validation_trials},
                    {"sampling_every_cycles", 3},
@@ -190,7 +207,7 @@ void RegisterDemo(CLI::App& app) {
 
     // 1. keyframe sampling: observe the teacher every 3 cycles
     const skill::Skill teacher = skill::LoadSkill(opt.teacher);
-    const bool teacher_slot = skill::FormatOf(opt.teacher) == skill::Format::kFcpXml;
+    const bool teacher_slot = skill::UsesSlotExecutor(opt.teacher, teacher);
     const task::StartPose start = task::SkillStartPose(teacher);
     skill::Skill seed;
     if (fs::exists(dir + "/seed.json")) {
@@ -244,7 +261,7 @@ void RegisterDemo(CLI::App& app) {
       auto p = std::make_shared<const reduce::Parametrization>(reduce::Parametrization::Build(from, nao, {}));
       eval::KickObjectiveConfig kc;
       kc.fitness.name = fitness;
-      kc.trials = b.trials_per_candidate;
+      kc.trials = fitness == "initial" ? b.trials_initial : b.trials_variant;
       const eval::KickObjective objective(model, p, kc);
       auto backend = eval::MakeThreadBackend(objective.Factory(), threads);
       eval::OptimizeConfig oc;
@@ -274,7 +291,7 @@ void RegisterDemo(CLI::App& app) {
       if (s.interrupted) return {from, false};
       // with one noisy trial per candidate the best single evaluation is often a lucky one:
       // pick between it and the final mean of the distribution on validation trials
-      std::vector<std::pair<std::string, skill::Skill>> options;
+      std::vector<eval::ValidationOption> options;
       if (fs::exists(run + "/best.json")) options.push_back({"best", skill::LoadSkill(run + "/best.json")});
       {
         skill::Skill ms;
@@ -290,19 +307,16 @@ void RegisterDemo(CLI::App& app) {
       f.name = fitness;
       task::KickTaskConfig tc;
       task::AdaptTaskToFitness(f, &tc);
-      double best_v = -1e300;
-      skill::Skill chosen = options.front().second;
-      std::string which;
-      for (auto& [label, sk] : options) {
-        const task::Evaluation v = task::EvaluateSkill(wf, task::KickTask(tc), f, sk, task::SkillStartPose(sk),
-                                                       b.validation_trials, task::TrialSeed(opt.seed, 5000 + static_cast<int>(seed_offset)), threads);
-        say("  %s: validation of the %s over %d trials: fitness %.2f", name.c_str(), label.c_str(), b.validation_trials, v.fitness);
-        if (v.fitness > best_v) {
-          best_v = v.fitness;
-          chosen = sk;
-          which = label;
-        }
+      const uint64_t vseed = task::TrialSeed(opt.seed, 5000 + static_cast<int>(seed_offset));
+      const eval::ValidationChoice choice =
+          eval::ChooseByValidation(wf, task::KickTask(tc), f, options, b.validation_trials, vseed, threads, b.max_fall_rate);
+      for (const auto& v : choice.results) {
+        say("  %s: validation of the %s over %d trials: fitness %.2f, fall rate %.1f %%", name.c_str(), v.label.c_str(),
+            v.trials, v.fitness, 100 * v.fall_rate);
       }
+      WriteText(run + "/validation.json", choice.ToJson(b.max_fall_rate, vseed));
+      skill::Skill chosen = options[choice.chosen].skill;
+      const std::string which = options[choice.chosen].label;
       chosen.metadata["chosen_from"] = which;
       skill::SaveSkills(run + "/chosen.json", {chosen});
       return {chosen, true};

@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   ksobi::app::RegisterDemo(app);
   ksobi::app::RegisterBenchCmaes(*bench);
   ksobi::app::RegisterBenchEvaluate(*bench);
+  ksobi::app::RegisterServe(app);
+  ksobi::app::RegisterBenchServe(*bench);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -8,11 +8,16 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "ksobi/common/error.h"
 #include "ksobi/eval/mpi/mpi_backend.h"
 #include "ksobi/eval/optimization_run.h"
+#include "ksobi/eval/validation.h"
+#include "ksobi/common/atomic_file.h"
+#include "ksobi/common/format.h"
 #include "ksobi/skill/formats/skill_io.h"
 #include "verbs.h"
 
@@ -26,8 +31,8 @@ void OnSignal(int) { g_stop = true; }
 struct OptimizeOpts {
   std::string skill_file, skill_name, reduced, fitness = "initial", out, resume, backend = "threads";
   std::vector<std::string> skill_params;
-  int population = 0, generations = 50, trials = 1, threads = 0, type = 0;
-  double sigma = 3.0, settle = 1.0;
+  int population = 0, generations = 50, trials = 1, threads = 0, type = 0, validate = 0;
+  double sigma = 3.0, settle = 1.0, max_fall_rate = 0.05;
   uint64_t seed = 1;
   std::string restarts = "none";
   bool json = false;
@@ -38,7 +43,7 @@ nlohmann::json ToJson(const OptimizeOpts& o) {
           {"reduced", o.reduced},      {"fitness", o.fitness},       {"population", o.population},
           {"generations", o.generations}, {"trials", o.trials},     {"seed", o.seed},
           {"sigma0", o.sigma},         {"settle", o.settle},         {"robot_type", o.type},
-          {"restarts", o.restarts}};
+          {"restarts", o.restarts},    {"validate", o.validate},     {"max_fall_rate", o.max_fall_rate}};
 }
 
 void FromJson(const nlohmann::json& j, OptimizeOpts* o) {
@@ -55,6 +60,8 @@ void FromJson(const nlohmann::json& j, OptimizeOpts* o) {
   o->settle = j.at("settle");
   o->type = j.at("robot_type");
   o->restarts = j.at("restarts");
+  o->validate = j.value("validate", 0);
+  o->max_fall_rate = j.value("max_fall_rate", 0.05);
 }
 
 std::string Duration(double s) {
@@ -87,6 +94,11 @@ void RegisterOptimize(CLI::App& app) {
   cmd->add_option("--backend", o->backend, "threads | mpi (run under mpirun)")->check(CLI::IsMember({"threads", "mpi"}));
   cmd->add_option("-o,--out", o->out, "run directory (default runs/optimize-<seed>)");
   cmd->add_option("--resume", o->resume, "continue the run in this directory");
+  cmd->add_option("--validate", o->validate,
+                  "after the run, evaluate the best candidate and the final mean on N fresh trials and write chosen.json")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-fall-rate", o->max_fall_rate, "with --validate: prefer options that fell in at most this fraction")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--json", o->json, "print one JSON object at the end");
   cmd->callback([o] {
     OptimizeOpts opt = *o;
@@ -173,6 +185,42 @@ void RegisterOptimize(CLI::App& app) {
     nlohmann::json j = {{"run_dir", dir},          {"generations", s.generations}, {"evaluations", s.evaluations},
                         {"best_fitness", s.best_fitness}, {"reason", s.reason},   {"interrupted", s.interrupted},
                         {"best_skill", dir + "/best.json"}, {"seed", opt.seed},    {"parameters", params->size()}};
+    if (opt.validate > 0 && !s.interrupted) {
+      // the best single evaluation vs the final mean, on fresh trials (eval/validation.h)
+      std::vector<eval::ValidationOption> options;
+      if (std::filesystem::exists(dir + "/best.json")) options.push_back({"best", skill::LoadSkill(dir + "/best.json")});
+      skill::Skill ms;
+      task::StartPose mp;
+      std::string error;
+      if (objective.Decode(s.mean_x, &ms, &mp, &error)) {
+        ms.metadata[skill::kMetaStartPose] = ShortestDouble(mp.dx) + "," + ShortestDouble(mp.dy) + "," + ShortestDouble(mp.yaw);
+        if (kc.task.slot_executor) ms.metadata[skill::kMetaExecutor] = "slot";
+        options.push_back({"mean", ms});
+      }
+      if (!options.empty()) {
+        task::KickTaskConfig tc = kc.task;
+        task::AdaptTaskToFitness(kc.fitness, &tc);
+        task::WorldFactory wf = [model] { return std::make_unique<sim::MujocoWorld>(model, 1); };
+        const uint64_t vseed = task::TrialSeed(opt.seed ^ 0x76616c6964ull, 0);  // independent of the run's trials
+        const int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+        const eval::ValidationChoice c =
+            eval::ChooseByValidation(wf, task::KickTask(tc), kc.fitness, options, opt.validate, vseed, threads, opt.max_fall_rate);
+        skill::Skill chosen = options[c.chosen].skill;
+        chosen.metadata["chosen_from"] = options[c.chosen].label;
+        skill::SaveSkills(dir + "/chosen.json", {chosen});
+        WriteFileAtomic(dir + "/validation.json", c.ToJson(opt.max_fall_rate, vseed));
+        j["chosen_skill"] = dir + "/chosen.json";
+        j["chosen_from"] = options[c.chosen].label;
+        j["validation"] = nlohmann::json::parse(c.ToJson(opt.max_fall_rate, vseed));
+        if (!opt.json) {
+          for (const auto& v : c.results) {
+            std::fprintf(stderr, "validation of the %s over %d trials: fitness %.3f, fall rate %.1f %%\n", v.label.c_str(),
+                         v.trials, v.fitness, 100 * v.fall_rate);
+          }
+          std::fprintf(stderr, "chosen: the %s, %s/chosen.json\n", options[c.chosen].label.c_str(), dir.c_str());
+        }
+      }
+    }
     if (opt.json) std::printf("%s\n", j.dump().c_str());
     else std::fprintf(stderr, "%s after %lld generations, %lld evaluations: best fitness %.3f, best skill %s/best.json\n",
                       s.reason.c_str(), static_cast<long long>(s.generations), static_cast<long long>(s.evaluations),

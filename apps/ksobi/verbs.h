@@ -22,5 +22,7 @@ void RegisterReport(CLI::App& app);
 void RegisterDemo(CLI::App& app);
 void RegisterBenchCmaes(CLI::App& bench);
 void RegisterBenchEvaluate(CLI::App& bench);
+void RegisterServe(CLI::App& app);
+void RegisterBenchServe(CLI::App& bench);
 
 }  // namespace ksobi::app

@@ -2,6 +2,7 @@ add_library(ksobi_eval
   backend.cc
   kick_objective.cc
   optimization_run.cc
+  validation.cc
   mpi/mpi_backend.cc
 )
 target_link_libraries(ksobi_eval PUBLIC ksobi_optimize ksobi_task ksobi_reduce ksobi_sim_mujoco Threads::Threads)

@@ -412,6 +412,56 @@ bool MujocoWorld::DetectFault() {
   return true;
 }
 
+int MujocoWorld::BodyId(int robot, std::string_view name) const {
+  KSOBI_CHECK(robot >= 0 && robot < num_robots());
+  const std::string full = RobotPrefix(robot) + std::string(name);
+  return mj_name2id(model_->mj(), mjOBJ_BODY, full.c_str());
+}
+
+void MujocoWorld::BodyPose(int body, Vec3* pos, Quat* rot) const {
+  KSOBI_CHECK(body >= 0 && body < model_->mj()->nbody);
+  const mjtNum* x = d_->xpos + 3 * body;
+  const mjtNum* q = d_->xquat + 4 * body;
+  *pos = Vec3(x[0], x[1], x[2]);
+  *rot = Quat(q[0], q[1], q[2], q[3]);
+}
+
+void MujocoWorld::CopyStateFrom(const MujocoWorld& from, std::span<const int> from_robot) {
+  KSOBI_CHECK(static_cast<int>(from_robot.size()) == num_robots());
+  const mjModel* m = model_->mj();
+  const WorldModel& fm = *from.model_;
+  // the ball
+  for (int i = 0; i < 7; ++i) d_->qpos[model_->ball_qpos() + i] = from.d_->qpos[fm.ball_qpos() + i];
+  for (int i = 0; i < 6; ++i) d_->qvel[model_->ball_dof() + i] = from.d_->qvel[fm.ball_dof() + i];
+  // the robots kept
+  for (int r = 0; r < num_robots(); ++r) {
+    const int f = from_robot[r];
+    if (f < 0) continue;
+    KSOBI_CHECK(f < from.num_robots() && from.num_joints(f) == num_joints(r));
+    const RobotIndex& ix = model_->index(r);
+    const RobotIndex& fx = fm.index(f);
+    for (int i = 0; i < 7; ++i) d_->qpos[ix.root_qpos + i] = from.d_->qpos[fx.root_qpos + i];
+    for (int i = 0; i < 6; ++i) d_->qvel[ix.root_dof + i] = from.d_->qvel[fx.root_dof + i];
+    for (int j = 0; j < num_joints(r); ++j) {
+      d_->qpos[ix.qpos[j]] = from.d_->qpos[fx.qpos[j]];
+      d_->qvel[ix.dof[j]] = from.d_->qvel[fx.dof[j]];
+    }
+    commanded_[r] = from.commanded_[f];
+    delayed_[r] = from.delayed_[f];
+    motor_vel_[r] = from.motor_vel_[f];
+    prev_torso_vel_[r] = from.prev_torso_vel_[f];
+    perceptions_[r] = from.perceptions_[f];
+  }
+  referee_ = from.referee_;
+  rng_ = from.rng_;
+  cycle_ = from.cycle_;
+  latency_ = from.latency_;
+  fault_ = from.fault_;
+  ball_on_ground_ = from.ball_on_ground_;
+  mj_forward(m, d_);
+  RefreshGameState();
+}
+
 void MujocoWorld::UpdatePerceptions() {
   const mjModel* m = model_->mj();
   const int n = num_robots();

@@ -6,7 +6,9 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ksobi/common/rng.h"
@@ -108,6 +110,23 @@ class MujocoWorld final : public Simulator {
   const WorldModel& model() const { return *model_; }
   /// For tests and benchmarks of the backend itself.
   mjData_* raw_data() { return d_; }
+
+  // additions for the server (ksobi serve)
+  /// The rules, writable (trainer time / score commands, carrying the game over to a new
+  /// world).
+  Referee& mutable_referee() { return referee_; }
+  /// MuJoCo id of the robot's body `name` ("head", "lfoot", ...; see robot/nao.h), -1 if
+  /// the robot has none. A lookup by name: cache it.
+  int BodyId(int robot, std::string_view name) const;
+  /// World pose of a body (an id of BodyId) as of the last physics sub-step: centre (m) and
+  /// orientation of its frame (the robot frame's axes in the construction pose).
+  void BodyPose(int body, Vec3* pos, Quat* rot) const;
+  /// Takes over the state of another world (of another model): the ball, time, rules,
+  /// generator, and for each robot r with from_robot[r] >= 0 the pose, velocities, motor
+  /// commands (latency queue included) and perception of `from`'s robot from_robot[r],
+  /// which must have the same number of joints. Robots with -1 keep their state. Used to
+  /// grow or shrink a world by robots without disturbing the others.
+  void CopyStateFrom(const MujocoWorld& from, std::span<const int> from_robot);
 
   static constexpr double kCycleSeconds = 0.02;
 

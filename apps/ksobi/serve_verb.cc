@@ -1,0 +1,88 @@
+// `ksobi serve`: the embedded world behind SimSpark's agent (3100) and monitor (3200)
+// protocols, until Ctrl-C or a trainer's (killsim).
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+
+#include "ksobi/server/server.h"
+#include "verbs.h"
+
+namespace ksobi::app {
+
+namespace {
+
+std::atomic<bool> g_serve_stop{false};
+
+void OnServeSignal(int) { g_serve_stop.store(true); }
+
+}  // namespace
+
+void RegisterServe(CLI::App& app) {
+  struct Opts {
+    server::ServerConfig config;
+    bool real_time = false;
+    double timeout = 10.0;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* cmd = app.add_subcommand(
+      "serve", "run the embedded world as a SimSpark-compatible server (agents, monitors)");
+  cmd->add_option("--host", o->config.host, "interface to bind (0.0.0.0 = all)")
+      ->capture_default_str();
+  cmd->add_option("--agent-port", o->config.agent_port, "agent port (0 = any free port)")
+      ->check(CLI::Range(0, 65535))
+      ->capture_default_str();
+  cmd->add_option("--monitor-port", o->config.monitor_port,
+                  "monitor / trainer port (0 = any free port)")
+      ->check(CLI::Range(0, 65535))
+      ->capture_default_str();
+  cmd->add_flag("--sync", o->config.sync_mode,
+                "sync mode: a cycle waits for (syn) from every agent; no real-time pacing "
+                "unless --real-time");
+  cmd->add_flag("--real-time", o->real_time,
+                "pace cycles to 20 ms of wall clock (the default without --sync)");
+  cmd->add_option("--max-agents", o->config.max_agents, "robots in the world at most")
+      ->check(CLI::Range(1, 22))
+      ->capture_default_str();
+  cmd->add_option("--seed", o->config.seed, "random seed (0 = a random one, printed)")
+      ->capture_default_str();
+  cmd->add_option("--silent-timeout", o->timeout,
+                  "s without a byte before a connection is dropped (0 = never; see docs/server.md)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--sync-wait-ms", o->config.sync_wait_ms,
+                  "sync mode: ms a cycle waits for missing syns before it runs anyway")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_flag(
+      "--quiet", [o](int64_t) { o->config.log_connections = false; },
+      "log only dropped connections");
+  cmd->callback([o] {
+    server::ServerConfig c = o->config;
+    c.real_time = !c.sync_mode || o->real_time;
+    c.silent_timeout_s = o->timeout;
+    server::Server s(c);
+    std::fprintf(stderr,
+                 "ksobi serve: agents on %s:%d, monitors on %s:%d, %s, %s, seed %llu, up to %d "
+                 "robots (Ctrl-C stops)\n",
+                 c.host.c_str(), s.agent_port(), c.host.c_str(), s.monitor_port(),
+                 c.sync_mode ? "sync mode" : "no sync",
+                 c.real_time ? "real time" : "as fast as possible",
+                 static_cast<unsigned long long>(s.seed()), c.max_agents);
+    g_serve_stop.store(false);
+    std::signal(SIGINT, OnServeSignal);
+    std::signal(SIGTERM, OnServeSignal);
+    const server::ServeSummary sum = s.Run(g_serve_stop);
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    std::fprintf(stderr,
+                 "ksobi serve: stopped (%s) after %lld cycles (%lld forced), %d agent and %d "
+                 "monitor connections, %d dropped\n",
+                 sum.reason.c_str(), static_cast<long long>(sum.cycles),
+                 static_cast<long long>(sum.forced_cycles), sum.agents_served, sum.monitors_served,
+                 sum.dropped);
+  });
+}
+
+}  // namespace ksobi::app

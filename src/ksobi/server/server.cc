@@ -1,0 +1,884 @@
+#include "ksobi/server/server.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <random>
+#include <variant>
+
+#include "ksobi/common/check.h"
+#include "ksobi/common/error.h"
+#include "ksobi/robot/joints.h"
+#include "ksobi/server/vision.h"
+#include "ksobi/sim/field.h"
+
+namespace ksobi::server {
+
+namespace {
+
+void Log(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+void Log(const char* fmt, ...) {
+  char line[512];
+  va_list args;
+  va_start(args, fmt);
+  std::vsnprintf(line, sizeof line, fmt, args);
+  va_end(args);
+  std::fprintf(stderr, "ksobi serve: %s\n", line);
+}
+
+constexpr double kHearDistance = 50.0;  // m
+constexpr int kHearCapacity = 2;        // a message costs 2, +1 per cycle
+
+// the HJ order of the server's perceptor message (right side before left)
+constexpr int kPerceptOrder[robot::kMaxJoints] = {
+    robot::kHe1,  robot::kHe2,  robot::kRae1, robot::kRae2, robot::kRae3, robot::kRae4,
+    robot::kLae1, robot::kLae2, robot::kLae3, robot::kLae4, robot::kRle1, robot::kRle2,
+    robot::kRle3, robot::kRle4, robot::kRle5, robot::kRle6, robot::kRle7, robot::kLle1,
+    robot::kLle2, robot::kLle3, robot::kLle4, robot::kLle5, robot::kLle6, robot::kLle7};
+
+// the parts of a robot that others see, as (vision name, body name)
+constexpr std::string_view kSeenParts[5] = {"head", "rlowerarm", "llowerarm", "rfoot", "lfoot"};
+
+int JointsOfType(int type) { return type == 4 ? robot::kMaxJoints : robot::kNumBaseJoints; }
+
+net::Side ToSide(sim::Team t) {
+  return t == sim::Team::kLeft ? net::Side::kLeft
+                               : (t == sim::Team::kRight ? net::Side::kRight : net::Side::kNone);
+}
+sim::Team ToTeam(net::Side s) {
+  return s == net::Side::kLeft ? sim::Team::kLeft
+                               : (s == net::Side::kRight ? sim::Team::kRight : sim::Team::kNone);
+}
+
+// SimSpark's automatic start slot of uniform number `unum`: columns of 16 from the corner
+void StartSlot(sim::Team team, int unum, double* x, double* y, double* heading) {
+  const int k = unum - 1;
+  *x = -sim::kHalfLength + 0.8 + 0.8 * (k / 16);
+  *y = 9.2 - 1.2 * (k % 16);
+  *heading = 0;
+  if (team == sim::Team::kRight) {
+    *x = -*x;
+    *heading = 180;
+  }
+}
+
+}  // namespace
+
+// one agent connection (port 3100)
+struct Server::Agent {
+  int id = 0;
+  net::Socket socket;
+  net::FrameDecoder decoder;
+  std::string out;  // framed bytes not yet sent
+  Clock::time_point last_rx;
+  bool drop = false;
+  std::string drop_reason;
+  bool quiet_drop = false;  // an orderly disconnect (logged only with log_connections)
+  // robot
+  bool has_scene = false;
+  int type = 0;
+  int robot = -1;  // index in the world, -1 = not built yet
+  int head_body = -1;
+  int part_body[5] = {-1, -1, -1, -1, -1};
+  Vec3 calibration = Vec3::Zero();
+  // team
+  sim::Team team = sim::Team::kNone;
+  int unum = 0;
+  bool announce = false;       // the next GS carries unum and team
+  bool place_at_slot = false;  // init accepted: move to the start slot
+  std::optional<net::BeamEffector> beam;
+  // cycle
+  bool syn = false;
+  robot::JointArray<double> command{};  // rad/s, the latest of each joint
+  int64_t percepts = 0;
+  int hear_capacity[2] = {kHearCapacity, kHearCapacity};  // teammates, opponents
+  net::PerceptorMessage percept;                          // reused
+
+  explicit Agent(size_t max_frame) : decoder(max_frame) {}
+};
+
+// one monitor / trainer connection (port 3200)
+struct Server::Monitor {
+  int id = 0;
+  net::Socket socket;
+  net::FrameDecoder decoder;
+  std::string out;
+  bool drop = false;
+  std::string drop_reason;
+  bool quiet_drop = false;
+  net::MonitorEncoder encoder;
+
+  explicit Monitor(size_t max_frame) : decoder(max_frame) {}
+};
+
+std::string ServerConfig::Validate() const {
+  if (agent_port < 0 || agent_port > 65535) return "agent_port must be 0..65535";
+  if (monitor_port < 0 || monitor_port > 65535) return "monitor_port must be 0..65535";
+  if (agent_port != 0 && agent_port == monitor_port) return "agent_port equals monitor_port";
+  if (max_agents < 1 || max_agents > 22) return "max_agents must be 1..22";
+  if (nao_types.empty()) return "nao_types is empty";
+  for (int t : nao_types)
+    if (t < 0 || t >= robot::kNumTypes) return "nao_types must be 0..4";
+  if (sync_wait_ms < 1) return "sync_wait_ms must be >= 1";
+  if (silent_timeout_s < 0) return "silent_timeout_s must be >= 0";
+  if (monitor_interval < 1) return "monitor_interval must be >= 1";
+  if (max_frame_bytes < 64) return "max_frame_bytes must be >= 64";
+  if (max_pending_bytes < 64 * 1024) return "max_pending_bytes must be >= 64 KiB";
+  sim::SceneConfig scene;
+  scene.robots.clear();
+  scene.physics = physics;
+  return scene.Validate();
+}
+
+Server::Server(ServerConfig config) : config_(std::move(config)) {
+  if (const std::string e = config_.Validate(); !e.empty()) throw InputError("server", 0, e);
+  seed_ = config_.seed;
+  if (seed_ == 0) seed_ = (uint64_t{std::random_device{}()} << 32) | std::random_device{}();
+  rng_ = Rng(seed_ ^ 0x9e3779b97f4a7c15ULL);  // a stream apart from the world's
+  sim::SceneConfig scene;
+  scene.robots.clear();
+  scene.physics = config_.physics;
+  world_ = std::make_unique<sim::MujocoWorld>(sim::WorldModel::Create(scene), seed_);
+  if (net::IoResult r = agent_listener_.Listen(config_.host, config_.agent_port, 64); !r.ok()) {
+    throw InputError(
+        "agent port", config_.agent_port,
+        r.Message() + " (" + config_.host + ":" + std::to_string(config_.agent_port) + ")");
+  }
+  if (net::IoResult r = monitor_listener_.Listen(config_.host, config_.monitor_port, 64); !r.ok()) {
+    throw InputError(
+        "monitor port", config_.monitor_port,
+        r.Message() + " (" + config_.host + ":" + std::to_string(config_.monitor_port) + ")");
+  }
+  next_tick_ = wait_start_ = Clock::now();
+}
+
+Server::~Server() = default;
+
+int Server::agent_port() const { return agent_listener_.port(); }
+int Server::monitor_port() const { return monitor_listener_.port(); }
+
+// ---- network ----
+
+void Server::Poll(int timeout_ms) {
+  poller_.Clear();
+  const int agent_l = poller_.Add(agent_listener_.fd());
+  const int monitor_l = poller_.Add(monitor_listener_.fd());
+  for (const auto& a : agents_) poller_.Add(a->socket.fd(), true, !a->out.empty());
+  for (const auto& m : monitors_) poller_.Add(m->socket.fd(), true, !m->out.empty());
+  poller_.Wait(timeout_ms);
+  // the clients polled (Accept below appends new ones)
+  const size_t na = agents_.size(), nm = monitors_.size();
+  for (size_t i = 0; i < na; ++i) {
+    const int k = 2 + static_cast<int>(i);
+    if (poller_.readable(k) || poller_.failed(k)) ReadAgent(*agents_[i]);
+  }
+  for (size_t i = 0; i < nm; ++i) {
+    const int k = 2 + static_cast<int>(na + i);
+    if (poller_.readable(k) || poller_.failed(k)) ReadMonitor(*monitors_[i]);
+  }
+  if (poller_.readable(agent_l) || poller_.readable(monitor_l)) Accept();
+  Flush();
+  RemoveDropped();
+}
+
+void Server::Accept() {
+  const auto now = Clock::now();
+  for (;;) {
+    net::Socket s;
+    const net::IoResult r = agent_listener_.Accept(&s);
+    if (r.status == net::IoStatus::kWouldBlock) break;
+    if (!r.ok()) {
+      Log("agent accept failed: %s", r.Message().c_str());
+      break;
+    }
+    auto a = std::make_unique<Agent>(config_.max_frame_bytes);
+    a->id = next_id_++;
+    a->socket = std::move(s);
+    a->last_rx = now;
+    if (config_.log_connections) Log("agent %d connected", a->id);
+    agents_.push_back(std::move(a));
+    ++summary_.agents_served;
+  }
+  for (;;) {
+    net::Socket s;
+    const net::IoResult r = monitor_listener_.Accept(&s);
+    if (r.status == net::IoStatus::kWouldBlock) break;
+    if (!r.ok()) {
+      Log("monitor accept failed: %s", r.Message().c_str());
+      break;
+    }
+    auto m = std::make_unique<Monitor>(config_.max_frame_bytes);
+    m->id = next_id_++;
+    m->socket = std::move(s);
+    if (config_.log_connections) Log("monitor %d connected", m->id);
+    // a full state right away, as SimSpark (also while a sync-mode server waits)
+    UpdateMonitorState();
+    const size_t begin = net::BeginFrame(&m->out);
+    m->encoder.AppendUpdate(monitor_state_, &m->out);
+    net::EndFrame(&m->out, begin);
+    monitors_.push_back(std::move(m));
+    ++summary_.monitors_served;
+  }
+}
+
+void Server::ReadAgent(Agent& a) {
+  if (a.drop) return;
+  for (;;) {
+    const net::IoResult r = net::Receive(a.socket, &a.decoder);
+    if (r.bytes > 0) a.last_rx = Clock::now();
+    std::string_view msg;
+    for (;;) {
+      const auto st = a.decoder.Next(&msg);
+      if (st == net::FrameDecoder::Status::kFrame) {
+        HandleAgentMessage(a, msg);
+        if (a.drop) return;
+        continue;
+      }
+      if (st == net::FrameDecoder::Status::kError) {
+        Drop(a, "bad frame: " + a.decoder.error());
+        return;
+      }
+      break;
+    }
+    if (r.status == net::IoStatus::kOk) continue;
+    if (r.status == net::IoStatus::kWouldBlock) return;
+    if (r.status == net::IoStatus::kClosed) {
+      if (a.decoder.buffered() > 0) {
+        Drop(a, "disconnected in the middle of a message");
+      } else {
+        Drop(a, "disconnected");
+        a.quiet_drop = true;
+      }
+      return;
+    }
+    Drop(a, r.Message());
+    return;
+  }
+}
+
+void Server::ReadMonitor(Monitor& m) {
+  if (m.drop) return;
+  for (;;) {
+    const net::IoResult r = net::Receive(m.socket, &m.decoder);
+    std::string_view msg;
+    for (;;) {
+      const auto st = m.decoder.Next(&msg);
+      if (st == net::FrameDecoder::Status::kFrame) {
+        HandleTrainerMessage(m, msg);
+        if (m.drop) return;
+        continue;
+      }
+      if (st == net::FrameDecoder::Status::kError) {
+        Drop(m, "bad frame: " + m.decoder.error());
+        return;
+      }
+      break;
+    }
+    if (r.status == net::IoStatus::kOk) continue;
+    if (r.status == net::IoStatus::kWouldBlock) return;
+    if (r.status == net::IoStatus::kClosed) {
+      if (m.decoder.buffered() > 0) {
+        Drop(m, "disconnected in the middle of a message");
+      } else {
+        Drop(m, "disconnected");
+        m.quiet_drop = true;
+      }
+      return;
+    }
+    Drop(m, r.Message());
+    return;
+  }
+}
+
+void Server::Drop(Agent& a, const std::string& why) {
+  if (a.drop) return;
+  a.drop = true;
+  a.drop_reason = why;
+}
+
+void Server::Drop(Monitor& m, const std::string& why) {
+  if (m.drop) return;
+  m.drop = true;
+  m.drop_reason = why;
+}
+
+void Server::RemoveDropped() {
+  for (auto it = agents_.begin(); it != agents_.end();) {
+    Agent& a = **it;
+    if (!a.drop) {
+      ++it;
+      continue;
+    }
+    if (!a.quiet_drop) {
+      ++summary_.dropped;
+      Log("agent %d dropped: %s", a.id, a.drop_reason.c_str());
+    } else if (config_.log_connections) {
+      Log("agent %d left", a.id);
+    }
+    if (a.has_scene) roster_dirty_ = true;
+    if (selected_agent_ == a.id) selected_agent_ = -1;
+    it = agents_.erase(it);
+  }
+  for (auto it = monitors_.begin(); it != monitors_.end();) {
+    Monitor& m = **it;
+    if (!m.drop) {
+      ++it;
+      continue;
+    }
+    if (!m.quiet_drop) {
+      ++summary_.dropped;
+      Log("monitor %d dropped: %s", m.id, m.drop_reason.c_str());
+    } else if (config_.log_connections) {
+      Log("monitor %d left", m.id);
+    }
+    it = monitors_.erase(it);
+  }
+}
+
+void Server::Flush() {
+  auto flush = [&](net::Socket& s, std::string& out, auto& client) {
+    if (out.empty() || client.drop) return;
+    const net::IoResult r = net::SendAll(s, out, 0);
+    out.erase(0, r.bytes);
+    if (r.status == net::IoStatus::kClosed || r.status == net::IoStatus::kError) {
+      Drop(client, r.Message());
+      client.quiet_drop = r.status == net::IoStatus::kClosed;
+    } else if (out.size() > config_.max_pending_bytes) {
+      Drop(client, "does not read (" + std::to_string(out.size()) + " bytes pending)");
+    }
+  };
+  for (auto& a : agents_) flush(a->socket, a->out, *a);
+  for (auto& m : monitors_) flush(m->socket, m->out, *m);
+}
+
+// ---- agent messages ----
+
+void Server::HandleAgentMessage(Agent& a, std::string_view payload) {
+  if (const net::ParseStatus st = net::ParseAgentMessage(payload, &parser_, &agent_message_);
+      !st.ok()) {
+    Drop(a, "bad message: " + st.ToString());
+    return;
+  }
+  const net::AgentMessage& msg = agent_message_;
+  if (msg.scene) {
+    const int type = msg.scene->robot_type < 0 ? 0 : msg.scene->robot_type;
+    int robots = 0;
+    for (const auto& o : agents_) robots += o->has_scene && !o->drop;
+    if (a.has_scene) {
+      Log("agent %d: second scene ignored", a.id);
+    } else if (std::find(config_.nao_types.begin(), config_.nao_types.end(), type) ==
+               config_.nao_types.end()) {
+      Drop(a, "robot type " + std::to_string(type) + " not allowed");
+      return;
+    } else if (robots >= config_.max_agents) {
+      Drop(a, "server full (" + std::to_string(config_.max_agents) + " robots)");
+      return;
+    } else {
+      a.has_scene = true;
+      a.type = type;
+      a.calibration = DrawCalibration(rng_);
+      roster_dirty_ = true;
+      if (config_.log_connections) Log("agent %d: robot of type %d", a.id, type);
+    }
+  }
+  if (msg.init) {
+    if (!a.has_scene) {
+      Log("agent %d: init before scene ignored", a.id);
+    } else if (a.team != sim::Team::kNone) {
+      Log("agent %d: second init ignored", a.id);
+    } else {
+      // the first team name seen is Left, the second Right, for the whole run
+      const std::string& name = msg.init->team_name;
+      sim::Team team = sim::Team::kNone;
+      for (sim::Team t : {sim::Team::kLeft, sim::Team::kRight}) {
+        std::string& known = team_names_[static_cast<int>(t)];
+        if (known == name || known.empty()) {
+          known = name;
+          team = t;
+          break;
+        }
+      }
+      if (team == sim::Team::kNone) {
+        Drop(a, "third team '" + name + "' refused");
+        return;
+      }
+      bool used[12] = {};
+      for (const auto& o : agents_)
+        if (o.get() != &a && !o->drop && o->team == team) used[o->unum] = true;
+      int unum = msg.init->unum;
+      if (unum == 0) {
+        for (int k = 1; k <= 11 && unum == 0; ++k)
+          if (!used[k]) unum = k;
+      }
+      if (unum < 1 || unum > 11 || used[unum]) {
+        Drop(a,
+             "uniform number " + std::to_string(msg.init->unum) + " not available in team " + name);
+        return;
+      }
+      a.team = team;
+      a.unum = unum;
+      a.announce = true;
+      a.place_at_slot = true;
+      roster_dirty_ = true;  // the world's scene carries team and number
+      if (config_.log_connections)
+        Log("agent %d: %s %d (%s)", a.id, name.c_str(), unum,
+            team == sim::Team::kLeft ? "left" : "right");
+    }
+  }
+  if (msg.beam) a.beam = *msg.beam;
+  const int nj = JointsOfType(a.type);
+  for (const auto& h : msg.hinges) {
+    const std::optional<int> j = robot::JointFromName(h.name);
+    if (j && *j < nj && std::isfinite(h.velocity)) a.command[*j] = h.velocity;
+  }
+  if (msg.say && a.has_scene && net::IsValidSayMessage(*msg.say)) says_.push_back({a.id, *msg.say});
+  if (msg.syn) a.syn = true;
+}
+
+// ---- trainer messages ----
+
+void Server::HandleTrainerMessage(Monitor& m, std::string_view payload) {
+  int unknown = 0;
+  if (const net::ParseStatus st =
+          net::ParseTrainerCommands(payload, &parser_, &trainer_commands_, &unknown);
+      !st.ok()) {
+    Drop(m, "bad trainer message: " + st.ToString());
+    return;
+  }
+  if (unknown > 0) Log("monitor %d: %d unknown command(s) ignored", m.id, unknown);
+  for (auto& c : trainer_commands_) {
+    if (std::holds_alternative<net::ReqFullStateCommand>(c)) {
+      m.encoder.RequestFullState();
+    } else if (std::holds_alternative<net::KillSimCommand>(c)) {
+      Log("monitor %d: killsim", m.id);
+      stopped_ = true;
+    } else {
+      pending_trainer_.push_back(std::move(c));
+    }
+  }
+}
+
+Server::Agent* Server::FindAgent(net::Side side, int unum) {
+  for (auto& a : agents_)
+    if (!a->drop && a->robot >= 0 && a->team == ToTeam(side) && a->unum == unum) return a.get();
+  return nullptr;
+}
+
+void Server::ApplyTrainerCommands() {
+  sim::MujocoWorld& w = *world_;
+  for (const auto& c : pending_trainer_) {
+    if (const auto* pm = std::get_if<net::PlayModeCommand>(&c)) {
+      if (const auto mode = sim::PlayModeFromName(pm->mode))
+        w.SetPlayMode(*mode);
+      else
+        Log("trainer: unknown play mode '%s'", pm->mode.c_str());
+    } else if (const auto* ko = std::get_if<net::KickOffCommand>(&c)) {
+      w.KickOff(ToTeam(ko->side));
+    } else if (std::holds_alternative<net::DropBallCommand>(c)) {
+      Vec3 pos;
+      Quat rot;
+      w.BodyPose(w.model().ball_body(), &pos, &rot);
+      pos.y() = std::clamp(pos.y(), -sim::kHalfWidth, sim::kHalfWidth);
+      pos.x() = std::clamp(pos.x(), -sim::kHalfLength, sim::kHalfLength);
+      w.PlaceBall(Vec3(pos.x(), pos.y(), sim::kBallRadius));
+      w.SetPlayMode(sim::PlayMode::kPlayOn);
+    } else if (const auto* b = std::get_if<net::BallCommand>(&c)) {
+      Vec3 pos;
+      Quat rot;
+      w.BodyPose(w.model().ball_body(), &pos, &rot);
+      Vec3 vel = w.num_robots() > 0 ? w.perception(0).ball_vel : Vec3::Zero();
+      if (b->pos) pos = Vec3((*b->pos)[0], (*b->pos)[1], (*b->pos)[2]);
+      if (b->vel) vel = Vec3((*b->vel)[0], (*b->vel)[1], (*b->vel)[2]);
+      w.PlaceBall(pos, vel);
+    } else if (const auto* ag = std::get_if<net::AgentCommand>(&c)) {
+      Agent* a = FindAgent(ag->team, ag->unum);
+      if (!a) {
+        Log("trainer: no agent %d of team %s", ag->unum,
+            std::string(net::SideName(ag->team)).c_str());
+        continue;
+      }
+      if (ag->move) {
+        // the trainer's angle is the model frame's yaw: 0 faces +y
+        w.PlaceRobot(a->robot, ag->move->x, ag->move->y, ag->move->rot_deg + 90.0);
+      } else if (ag->pos) {
+        w.PlaceRobot(a->robot, (*ag->pos)[0], (*ag->pos)[1],
+                     sim::Heading(w.perception(a->robot).torso_rot));
+      }
+    } else if (const auto* sel = std::get_if<net::SelectCommand>(&c)) {
+      if (sel->agent.unum && *sel->agent.unum < 0) {
+        selected_agent_ = -1;
+      } else if (sel->agent.unum) {
+        Agent* a = FindAgent(sel->agent.team, *sel->agent.unum);
+        selected_agent_ = a ? a->id : -1;
+      } else {
+        // the next agent after the selected one
+        int next = -1;
+        for (const auto& a : agents_)
+          if (a->robot >= 0 && a->id > selected_agent_) {
+            next = a->id;
+            break;
+          }
+        if (next < 0 && !agents_.empty()) next = agents_.front()->id;
+        selected_agent_ = next;
+      }
+    } else if (const auto* k = std::get_if<net::KillCommand>(&c)) {
+      Agent* a = nullptr;
+      if (k->agent.unum) {
+        a = FindAgent(k->agent.team, *k->agent.unum);
+      } else {
+        for (auto& o : agents_)
+          if (o->id == selected_agent_) a = o.get();
+      }
+      if (a) Drop(*a, "killed by the trainer");
+    } else if (std::holds_alternative<net::ReposCommand>(c)) {
+      Log("trainer: repos is not supported");
+    } else if (const auto* t = std::get_if<net::TimeCommand>(&c)) {
+      w.mutable_referee().SetGameTime(t->time);
+    } else if (const auto* s = std::get_if<net::ScoreCommand>(&c)) {
+      sim::Referee& ref = w.mutable_referee();
+      ref.SetScore(s->left.value_or(ref.score_left()), s->right.value_or(ref.score_right()));
+    }
+  }
+  pending_trainer_.clear();
+}
+
+// ---- the world ----
+
+void Server::RebuildWorld() {
+  roster_dirty_ = false;
+  std::vector<Agent*> order;
+  for (auto& a : agents_)
+    if (!a->drop && a->robot >= 0) order.push_back(a.get());
+  std::sort(order.begin(), order.end(), [](Agent* x, Agent* y) { return x->robot < y->robot; });
+  for (auto& a : agents_)
+    if (!a->drop && a->has_scene && a->robot < 0) order.push_back(a.get());
+  sim::SceneConfig scene;
+  scene.robots.clear();
+  scene.physics = config_.physics;
+  for (Agent* a : order) {
+    scene.robots.push_back({a->type, a->team == sim::Team::kNone ? sim::Team::kLeft : a->team,
+                            a->unum > 0 ? a->unum : 1});
+  }
+  auto w = std::make_unique<sim::MujocoWorld>(sim::WorldModel::Create(scene), seed_);
+  std::vector<int> from(order.size());
+  for (size_t i = 0; i < order.size(); ++i) from[i] = order[i]->robot;
+  w->CopyStateFrom(*world_, from);
+  world_ = std::move(w);
+  for (size_t i = 0; i < order.size(); ++i) {
+    Agent& a = *order[i];
+    a.robot = static_cast<int>(i);
+    a.head_body = world_->BodyId(a.robot, "head");
+    for (int p = 0; p < 5; ++p) a.part_body[p] = world_->BodyId(a.robot, kSeenParts[p]);
+    KSOBI_CHECK(a.head_body >= 0);
+  }
+}
+
+void Server::ApplyAgentActions() {
+  sim::MujocoWorld& w = *world_;
+  const sim::PlayMode pm = w.referee().play_mode();
+  const bool beam_ok = pm == sim::PlayMode::kBeforeKickOff || pm == sim::PlayMode::kGoalLeft ||
+                       pm == sim::PlayMode::kGoalRight;
+  for (auto& ap : agents_) {
+    Agent& a = *ap;
+    if (a.drop || a.robot < 0) continue;
+    if (a.place_at_slot) {
+      double x, y, h;
+      StartSlot(a.team, a.unum, &x, &y, &h);
+      w.PlaceRobot(a.robot, x, y, h);
+      a.place_at_slot = false;
+    }
+    if (a.beam) {
+      if (beam_ok) {
+        // own-team view, clamped to the own half; the right team is mirrored
+        double x = std::clamp(a.beam->x, -sim::kHalfLength, 0.0);
+        double y = std::clamp(a.beam->y, -sim::kHalfWidth, sim::kHalfWidth);
+        double h = a.beam->rot_deg;
+        if (a.team == sim::Team::kRight) {
+          x = -x;
+          y = -y;
+          h += 180.0;
+        }
+        w.PlaceRobot(a.robot, x, y, h, /*noise=*/true);
+      }
+      a.beam.reset();
+    }
+    for (int j = 0; j < w.num_joints(a.robot); ++j) w.SetJointVelocity(a.robot, j, a.command[j]);
+  }
+}
+
+bool Server::AllSynced(int* with_robot) const {
+  int n = 0;
+  bool all = true;
+  for (const auto& a : agents_) {
+    if (a->drop || !a->has_scene) continue;
+    ++n;
+    all = all && a->syn;
+  }
+  *with_robot = n;
+  return all;
+}
+
+bool Server::ReadyToStep() const {
+  if (stopped_) return false;
+  const bool due = !config_.real_time || Clock::now() >= next_tick_;
+  if (!config_.sync_mode) return due;
+  int n = 0;
+  const bool all = AllSynced(&n);
+  if (n == 0) return config_.real_time && due;
+  return due && all;
+}
+
+void Server::StepCycle() {
+  RemoveDropped();
+  if (roster_dirty_) RebuildWorld();
+  ApplyTrainerCommands();
+  ApplyAgentActions();
+  world_->Step();
+  if (world_->fault().active) {
+    Log("world fault: %s; the world is reset", world_->fault().what.c_str());
+    world_->Reset();
+  }
+  ++summary_.cycles;
+  for (auto& a : agents_) a->syn = false;
+  SendPercepts();
+  says_.clear();
+  if (!monitors_.empty() && summary_.cycles % config_.monitor_interval == 0) SendMonitorUpdates();
+  Flush();
+  const auto now = Clock::now();
+  if (config_.real_time) {
+    next_tick_ += std::chrono::milliseconds(20);
+    if (next_tick_ + std::chrono::milliseconds(20) < now) next_tick_ = now;  // drop lost time
+  }
+  wait_start_ = now;
+}
+
+void Server::SendPercepts() {
+  const sim::MujocoWorld& w = *world_;
+  const sim::Referee& ref = w.referee();
+  const std::string_view mode = sim::PlayModeName(ref.play_mode());
+  for (auto& ap : agents_) {
+    Agent& a = *ap;
+    if (a.drop || a.robot < 0) continue;
+    const sim::Perception& p = w.perception(a.robot);
+    net::PerceptorMessage& m = a.percept;
+    m.time = w.time();
+    m.has_game_state = true;
+    net::GameStatePerception& gs = m.game_state;
+    gs.time = ref.game_time();
+    gs.play_mode.assign(mode);
+    gs.unum.reset();
+    gs.team = net::Side::kNone;
+    if (a.announce) {
+      gs.unum = a.unum;
+      gs.team = ToSide(a.team);
+      a.announce = false;
+    }
+    gs.score_left = ref.score_left();
+    gs.score_right = ref.score_right();
+    // hear: own messages, and within 50 m one teammate and one opponent message per 2 cycles
+    m.hear.clear();
+    for (int& c : a.hear_capacity) c = std::min(kHearCapacity, c + 1);
+    for (const Say& s : says_) {
+      const Agent* sp = nullptr;
+      for (const auto& o : agents_)
+        if (o->id == s.speaker) sp = o.get();
+      if (!sp || sp->robot < 0) continue;
+      net::HearPerception h;
+      h.team = team_names_[static_cast<int>(sp->team)];
+      h.time = ref.game_time();
+      h.message = s.message;
+      if (sp == &a) {
+        h.self = true;
+      } else {
+        Vec3 d = w.perception(sp->robot).torso_pos - p.torso_pos;
+        if (d.head<2>().norm() > kHearDistance) continue;
+        int& cap = a.hear_capacity[sp->team == a.team ? 0 : 1];
+        if (cap < kHearCapacity) continue;
+        cap -= kHearCapacity;
+        if (a.team == sim::Team::kRight) d = -d;
+        h.direction_deg = RadToDeg(std::atan2(d.y(), d.x()));
+      }
+      m.hear.push_back(std::move(h));
+    }
+    if (!m.gyro) m.gyro.emplace();
+    if (!m.accelerometer) m.accelerometer.emplace();
+    m.gyro->rate_deg_s = {p.gyro.x(), p.gyro.y(), p.gyro.z()};
+    m.accelerometer->acceleration = {p.acc.x(), p.acc.y(), p.acc.z()};
+    const int nj = p.num_joints;
+    m.joints.resize(nj);
+    for (int i = 0, k = 0; i < robot::kMaxJoints; ++i) {
+      const int j = kPerceptOrder[i];
+      if (j >= nj) continue;
+      net::HingeJointPerception& hj = m.joints[k++];
+      if (hj.name.empty()) hj.name.assign(robot::PerceptorName(j));
+      hj.angle_deg = p.joint_deg[j];
+    }
+    m.force_resistance.clear();
+    static constexpr std::string_view kFrpNames[4] = {"lf", "rf", "lf1", "rf1"};
+    for (int f = 0; f < 4; ++f) {
+      const sim::ForceResistance& fr = p.frp[f];
+      if (!fr.contact) continue;
+      m.force_resistance.push_back({std::string(kFrpNames[f]),
+                                    {fr.point.x(), fr.point.y(), fr.point.z()},
+                                    {fr.force.x(), fr.force.y(), fr.force.z()}});
+    }
+    m.has_vision = a.percepts % 3 == 0;
+    ++a.percepts;
+    if (m.has_vision) {
+      net::VisionPerception& v = m.vision;
+      v.Clear();
+      Camera cam;
+      w.BodyPose(a.head_body, &cam.pos, &cam.rot);
+      cam.calibration = a.calibration;
+      auto see = [&](const Vec3& world_pos, net::Polar* out) {
+        *out = ToPolar(cam.ToCamera(world_pos));
+        if (!Visible(*out)) return false;
+        AddNoise(out, rng_);
+        return true;
+      };
+      for (const Landmark& l : Landmarks()) {
+        net::Polar pol;
+        if (see(l.pos, &pol)) v.landmarks.push_back({std::string(l.name), pol});
+      }
+      {
+        Vec3 ball;
+        Quat rot;
+        w.BodyPose(w.model().ball_body(), &ball, &rot);
+        net::Polar pol;
+        if (see(ball, &pol)) v.ball = pol;
+      }
+      for (const auto& op : agents_) {
+        const Agent& o = *op;
+        if (o.drop || o.robot < 0 || o.team == sim::Team::kNone) continue;
+        net::SeenPlayer player;
+        for (int k = 0; k < 5; ++k) {
+          if (o.part_body[k] < 0) continue;
+          Vec3 pos;
+          Quat rot;
+          w.BodyPose(o.part_body[k], &pos, &rot);
+          net::Polar pol;
+          if (see(pos, &pol)) player.parts.push_back({std::string(kSeenParts[k]), pol});
+        }
+        if (player.parts.empty()) continue;
+        player.team = team_names_[static_cast<int>(o.team)];
+        player.id = o.unum;
+        v.players.push_back(std::move(player));
+      }
+      for (const FieldLine& l : FieldLines()) {
+        Vec3 c0 = cam.ToCamera(l.a), c1 = cam.ToCamera(l.b);
+        if (!ClipToView(&c0, &c1)) continue;
+        net::SeenLine seen{ToPolar(c0), ToPolar(c1)};
+        AddNoise(&seen.begin, rng_);
+        AddNoise(&seen.end, rng_);
+        v.lines.push_back(seen);
+      }
+    }
+    const size_t begin = net::BeginFrame(&a.out);
+    net::AppendPerceptorMessage(m, &a.out, 2);
+    net::EndFrame(&a.out, begin);
+  }
+}
+
+void Server::SendMonitorUpdates() {
+  UpdateMonitorState();
+  for (auto& m : monitors_) {
+    if (m->drop) continue;
+    const size_t begin = net::BeginFrame(&m->out);
+    m->encoder.AppendUpdate(monitor_state_, &m->out);
+    net::EndFrame(&m->out, begin);
+  }
+}
+
+void Server::UpdateMonitorState() {
+  const sim::MujocoWorld& w = *world_;
+  const sim::Referee& ref = w.referee();
+  net::MonitorState& s = monitor_state_;
+  s.time = ref.game_time();
+  s.play_mode = static_cast<int>(ref.play_mode());
+  s.team_left = team_names_[1];
+  s.team_right = team_names_[2];
+  s.half = ref.half();
+  s.score_left = ref.score_left();
+  s.score_right = ref.score_right();
+  Vec3 ball;
+  Quat rot;
+  w.BodyPose(w.model().ball_body(), &ball, &rot);
+  s.ball = {ball.x(), ball.y(), ball.z()};
+  s.robots.clear();
+  std::vector<const Agent*> order;
+  for (const auto& a : agents_)
+    if (!a->drop && a->robot >= 0 && a->team != sim::Team::kNone) order.push_back(a.get());
+  std::sort(order.begin(), order.end(),
+            [](const Agent* x, const Agent* y) { return x->robot < y->robot; });
+  for (const Agent* a : order) {
+    const sim::Perception& p = w.perception(a->robot);
+    const Eigen::Matrix3d r = p.torso_rot.toRotationMatrix();
+    const std::array<double, 9> rows = {r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1),
+                                        r(1, 2), r(2, 0), r(2, 1), r(2, 2)};
+    s.robots.push_back(
+        {ToSide(a->team), a->unum,
+         net::PoseMatrix({p.torso_pos.x(), p.torso_pos.y(), p.torso_pos.z()}, rows)});
+  }
+}
+
+// ---- driving ----
+
+CycleStatus Server::RunCycle(int timeout_ms) {
+  const auto deadline = Clock::now() + std::chrono::milliseconds(std::max(timeout_ms, 0));
+  for (;;) {
+    if (stopped_) return CycleStatus::kStopped;
+    if (ReadyToStep()) {
+      StepCycle();
+      return CycleStatus::kStepped;
+    }
+    const auto now = Clock::now();
+    if (timeout_ms >= 0 && now >= deadline) return CycleStatus::kNotReady;
+    auto wait = timeout_ms >= 0 ? deadline - now : std::chrono::hours(1);
+    if (config_.real_time && next_tick_ > now)
+      wait = std::min<Clock::duration>(wait, next_tick_ - now);
+    const auto ms = std::chrono::ceil<std::chrono::milliseconds>(wait).count();
+    Poll(static_cast<int>(std::clamp<int64_t>(ms, 0, 3600 * 1000)));
+  }
+}
+
+void Server::CheckSilence() {
+  if (config_.silent_timeout_s <= 0) return;
+  const auto now = Clock::now();
+  const auto limit = std::chrono::duration<double>(config_.silent_timeout_s);
+  for (auto& a : agents_) {
+    if (a->drop || now - a->last_rx < limit) continue;
+    if (!a->has_scene)
+      Drop(*a, "sent no scene within " + std::to_string(config_.silent_timeout_s) + " s");
+    else if (config_.sync_mode)
+      Drop(*a, "silent for " + std::to_string(config_.silent_timeout_s) + " s in sync mode");
+  }
+  RemoveDropped();
+}
+
+ServeSummary Server::Run(const std::atomic<bool>& stop) {
+  while (!stop.load() && !stopped_) {
+    const CycleStatus s = RunCycle(50);  // slices, so that the stop flag is seen
+    if (s == CycleStatus::kStopped) break;
+    if (s == CycleStatus::kStepped) continue;
+    CheckSilence();
+    if (!config_.sync_mode) continue;
+    int n = 0;
+    AllSynced(&n);
+    const auto now = Clock::now();
+    if (n == 0) {
+      wait_start_ = now;
+      continue;
+    }
+    const bool due = !config_.real_time || now >= next_tick_;
+    if (due && now - wait_start_ >= std::chrono::milliseconds(config_.sync_wait_ms)) {
+      StepCycle();  // as SimSpark after its 1 s wait: run without the missing syns
+      ++summary_.forced_cycles;
+    }
+  }
+  summary_.reason = stopped_ ? "killsim" : "stop requested";
+  Flush();
+  return summary_;
+}
+
+}  // namespace ksobi::server

@@ -1,0 +1,504 @@
+// End to end over loopback: the server in-process, driven cycle by cycle from the test
+// thread; clients are plain net sockets. No timing assertions: every wait is a bound.
+
+#include "ksobi/server/server.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "ksobi/common/error.h"
+
+namespace ksobi::server {
+namespace {
+
+constexpr int kWaitMs = 3000;  // upper bound of every wait (loopback answers at once)
+
+ServerConfig TestConfig() {
+  ServerConfig c;
+  c.agent_port = 0;
+  c.monitor_port = 0;
+  c.sync_mode = true;
+  c.real_time = false;
+  c.seed = 11;
+  c.max_agents = 4;
+  c.monitor_interval = 1;
+  c.log_connections = false;
+  return c;
+}
+
+// a client on one of the server's ports
+class Client {
+ public:
+  explicit Client(int port) {
+    const net::IoResult r = net::Connect("127.0.0.1", port, kWaitMs, &socket_);
+    EXPECT_TRUE(r.ok()) << r.Message();
+  }
+  void Send(std::string_view payload) {
+    const net::IoResult r = net::SendFrame(socket_, payload, kWaitMs, &scratch_);
+    ASSERT_TRUE(r.ok()) << r.Message();
+  }
+  void SendRaw(std::string_view bytes) {
+    const net::IoResult r = net::SendAll(socket_, bytes, kWaitMs);
+    ASSERT_TRUE(r.ok()) << r.Message();
+  }
+  /// The next frame's payload ("" and false when none arrives).
+  bool Receive(std::string* payload, int timeout_ms = kWaitMs) {
+    std::string_view p;
+    const net::IoResult r = net::ReceiveFrame(socket_, &decoder_, timeout_ms, &p);
+    if (!r.ok()) return false;
+    payload->assign(p);
+    return true;
+  }
+  bool ReceivePercept(net::PerceptorMessage* m, std::string* raw = nullptr) {
+    std::string payload;
+    if (!Receive(&payload)) return false;
+    const net::ParseStatus st = net::ParsePerceptorMessage(payload, &parser_, m);
+    EXPECT_TRUE(st.ok()) << st.ToString() << " in " << payload;
+    if (raw) *raw = payload;
+    return st.ok();
+  }
+  /// True when the server closed the connection (within the wait).
+  bool Closed() {
+    std::string payload;
+    for (;;) {
+      std::string_view p;
+      const net::IoResult r = net::ReceiveFrame(socket_, &decoder_, kWaitMs, &p);
+      if (r.status == net::IoStatus::kClosed) return true;
+      if (!r.ok()) return false;
+    }
+  }
+  void Close() { socket_.Close(); }
+
+ private:
+  net::Socket socket_;
+  net::FrameDecoder decoder_;
+  net::SexpParser parser_;
+  std::string scratch_;
+};
+
+const net::HingeJointPerception* FindJoint(const net::PerceptorMessage& m, std::string_view name) {
+  for (const auto& j : m.joints)
+    if (j.name == name) return &j;
+  return nullptr;
+}
+
+// steps one cycle (the agents must have sent their syn) and checks it ran
+void Cycle(Server& s) { ASSERT_EQ(s.RunCycle(kWaitMs), CycleStatus::kStepped); }
+
+// an agent that has joined: scene, init, and its first percepts read
+void Join(Server& s, Client& a, const std::string& team, int unum = 0) {
+  a.Send("(scene rsg/agent/nao/nao_hetero.rsg 0)(syn)");
+  Cycle(s);
+  net::PerceptorMessage m;
+  ASSERT_TRUE(a.ReceivePercept(&m));
+  a.Send("(init (unum " + std::to_string(unum) + ")(teamname " + team + "))(syn)");
+  Cycle(s);
+  ASSERT_TRUE(a.ReceivePercept(&m));
+}
+
+TEST(ServerTest, BindsEphemeralPorts) {
+  Server s(TestConfig());
+  EXPECT_GT(s.agent_port(), 0);
+  EXPECT_GT(s.monitor_port(), 0);
+  EXPECT_NE(s.agent_port(), s.monitor_port());
+  EXPECT_EQ(s.num_robots(), 0);
+}
+
+TEST(ServerTest, RejectsBadConfig) {
+  ServerConfig c = TestConfig();
+  c.max_agents = 0;
+  EXPECT_THROW(Server{c}, InputError);
+  c = TestConfig();
+  c.nao_types = {7};
+  EXPECT_THROW(Server{c}, InputError);
+}
+
+TEST(ServerTest, AgentJoinsBeamsAndMovesAJoint) {
+  Server s(TestConfig());
+  Client a(s.agent_port());
+  a.Send("(scene rsg/agent/nao/nao_hetero.rsg 0)(syn)");
+  Cycle(s);
+  EXPECT_EQ(s.num_robots(), 1);
+  net::PerceptorMessage m;
+  ASSERT_TRUE(a.ReceivePercept(&m));
+  ASSERT_TRUE(m.time.has_value());
+  EXPECT_EQ(m.game_state.play_mode, "BeforeKickOff");
+  EXPECT_FALSE(m.game_state.unum.has_value());
+  EXPECT_EQ(m.joints.size(), 22u);
+  EXPECT_TRUE(m.has_vision);  // the first percept has a See
+
+  a.Send("(init (unum 7)(teamname ksobi))(syn)");
+  Cycle(s);
+  ASSERT_TRUE(a.ReceivePercept(&m));
+  ASSERT_TRUE(m.game_state.unum.has_value());
+  EXPECT_EQ(*m.game_state.unum, 7);
+  EXPECT_EQ(m.game_state.team, net::Side::kLeft);
+  a.Send("(syn)");
+  Cycle(s);
+  ASSERT_TRUE(a.ReceivePercept(&m));
+  EXPECT_FALSE(m.game_state.unum.has_value());  // only in the first GS after the init
+
+  a.Send("(beam -3 1 0)(syn)");
+  Cycle(s);
+  ASSERT_TRUE(a.ReceivePercept(&m));
+  const Vec3 torso = s.world().perception(0).torso_pos;
+  EXPECT_NEAR(torso.x(), -3.0, 0.1);  // beam noise is 0.05 m at most
+  EXPECT_NEAR(torso.y(), 1.0, 0.1);
+
+  // he1 at 1 rad/s: not applied in the next step (one cycle latency), then the head turns
+  a.Send("(he1 1.0)(syn)");
+  Cycle(s);
+  ASSERT_TRUE(a.ReceivePercept(&m));
+  ASSERT_NE(FindJoint(m, "hj1"), nullptr);
+  EXPECT_NEAR(FindJoint(m, "hj1")->angle_deg, 0.0, 0.3);
+  double last = 0;
+  for (int i = 0; i < 10; ++i) {
+    a.Send("(syn)");
+    Cycle(s);
+    ASSERT_TRUE(a.ReceivePercept(&m));
+    last = FindJoint(m, "hj1")->angle_deg;
+  }
+  // ten cycles at 1 rad/s = 11.5 deg, minus the motor's spin-up
+  EXPECT_GT(last, 8.0);
+  EXPECT_LT(last, 13.0);
+  EXPECT_NEAR(FindJoint(m, "hj2")->angle_deg, 0.0, 1.0);
+}
+
+TEST(ServerTest, TrainerPlacesBallAndChangesPlayMode) {
+  Server s(TestConfig());
+  Client a(s.agent_port());
+  Join(s, a, "ksobi");
+  Client t(s.monitor_port());
+  s.Poll(kWaitMs);  // accepted: a full state now, then an update every cycle
+  // the robot at (-1, 0) facing +x, the ball 2 m in front of it
+  a.Send("(beam -1 0 0)(syn)");
+  Cycle(s);
+  net::PerceptorMessage m;
+  ASSERT_TRUE(a.ReceivePercept(&m));
+  t.Send("(playMode PlayOn)(ball (pos 1 0 0.042)(vel 0 0 0))");
+  s.Poll(kWaitMs);  // the trainer's message arrives; applied with the next cycle
+  bool saw_ball = false, play_on = false;
+  for (int i = 0; i < 4; ++i) {
+    a.Send("(syn)");
+    Cycle(s);
+    ASSERT_TRUE(a.ReceivePercept(&m));
+    play_on = play_on || m.game_state.play_mode == "PlayOn";
+    if (m.has_vision && m.vision.ball) {
+      saw_ball = true;
+      EXPECT_NEAR(m.vision.ball->distance, 2.05, 0.2);
+      EXPECT_NEAR(m.vision.ball->azimuth_deg, 0.0, 12.0);  // beam noise: +/-10 deg
+      EXPECT_LT(m.vision.ball->elevation_deg, -5.0);       // the ball is below the head
+    }
+  }
+  EXPECT_TRUE(play_on);
+  EXPECT_TRUE(saw_ball);
+  // the monitor stream: a full state first, which shows the robot and the ball
+  net::MonitorDecoder dec;
+  std::string payload;
+  ASSERT_TRUE(t.Receive(&payload));
+  ASSERT_TRUE(dec.Parse(payload).ok());
+  EXPECT_TRUE(dec.last_was_full());
+  ASSERT_EQ(dec.state().robots.size(), 1u);
+  EXPECT_EQ(dec.state().team_left, "ksobi");
+  // the following deltas, one per cycle (the beam's and four more), up to the last cycle
+  for (int i = 0; i < 5; ++i) {
+    ASSERT_TRUE(t.Receive(&payload));
+    ASSERT_TRUE(dec.Parse(payload).ok());
+  }
+  EXPECT_FALSE(dec.last_was_full());
+  EXPECT_EQ(dec.play_mode_name(), "PlayOn");
+  EXPECT_NEAR(dec.state().ball[0], 1.0, 0.05);
+  EXPECT_NEAR(dec.state().robots[0].torso[12], -1.0, 0.15);
+  // reqfullstate: the next update is a full state
+  t.Send("(reqfullstate)");
+  s.Poll(kWaitMs);
+  a.Send("(syn)");
+  Cycle(s);
+  ASSERT_TRUE(t.Receive(&payload));
+  ASSERT_TRUE(dec.Parse(payload).ok());
+  EXPECT_TRUE(dec.last_was_full());
+}
+
+TEST(ServerTest, SyncModeWaitsForSyn) {
+  Server s(TestConfig());
+  Client a(s.agent_port());
+  a.Send("(scene rsg/agent/nao/nao_hetero.rsg 0)(syn)");
+  Cycle(s);
+  net::PerceptorMessage m;
+  ASSERT_TRUE(a.ReceivePercept(&m));
+  EXPECT_EQ(s.cycles(), 1);
+  // an effector without syn does not finish the agent's cycle
+  a.Send("(he1 0.5)");
+  EXPECT_EQ(s.RunCycle(100), CycleStatus::kNotReady);
+  EXPECT_EQ(s.cycles(), 1);
+  EXPECT_FALSE(s.ReadyToStep());
+  a.Send("(syn)");
+  Cycle(s);
+  EXPECT_EQ(s.cycles(), 2);
+  ASSERT_TRUE(a.ReceivePercept(&m));
+  // a second agent joins: now both syns are needed
+  Client b(s.agent_port());
+  b.Send("(scene rsg/agent/nao/nao_hetero.rsg 0)(syn)");
+  EXPECT_EQ(s.RunCycle(100), CycleStatus::kNotReady);
+  a.Send("(syn)");
+  Cycle(s);
+  EXPECT_EQ(s.num_robots(), 2);
+}
+
+TEST(ServerTest, PerceptorMessageHasTheServersPartsInOrder) {
+  Server s(TestConfig());
+  Client a(s.agent_port());
+  Join(s, a, "golden");
+  // stand for a while so that the feet touch the ground
+  net::PerceptorMessage m;
+  std::string raw;
+  for (int i = 0; i < 19; ++i) {
+    a.Send("(syn)");
+    Cycle(s);
+    ASSERT_TRUE(a.ReceivePercept(&m, &raw));
+  }
+  // the 22nd percept: (22 - 1) % 3 == 0, so it has a See
+  a.Send("(syn)");
+  Cycle(s);
+  ASSERT_TRUE(a.ReceivePercept(&m, &raw));
+  ASSERT_TRUE(m.has_vision) << raw;
+  ASSERT_EQ(raw.rfind("(time (now ", 0), 0u) << raw;
+  // the parts in the server's order
+  const std::vector<std::string> order = {
+      "(time ",       "(GS ",         "(GYR (n torso)", "(ACC (n torso)", "(HJ (n hj1)",
+      "(HJ (n hj2)",  "(See ",        "(HJ (n raj1)",   "(HJ (n raj4)",   "(HJ (n laj1)",
+      "(HJ (n rlj1)", "(HJ (n rlj5)", "(FRP (n rf)",    "(HJ (n rlj6)",   "(HJ (n llj1)",
+      "(HJ (n llj5)", "(FRP (n lf)",  "(HJ (n llj6)"};
+  size_t pos = 0;
+  for (const std::string& part : order) {
+    const size_t at = raw.find(part, pos);
+    ASSERT_NE(at, std::string::npos) << part << " missing or out of order in " << raw;
+    pos = at + part.size();
+  }
+  // 2-decimal numbers, scores and play mode
+  EXPECT_NE(raw.find("(sl 0) (sr 0)"), std::string::npos) << raw;
+  EXPECT_NE(raw.find("(pm BeforeKickOff)"), std::string::npos) << raw;
+  EXPECT_NE(raw.find("(now 0.44)"), std::string::npos) << raw;  // 22 cycles
+  // parsed: every joint, standing on both feet, the landmarks in view
+  ASSERT_EQ(m.joints.size(), 22u);
+  EXPECT_EQ(m.joints[2].name, "raj1");
+  EXPECT_EQ(m.joints[10].name, "rlj1");
+  EXPECT_EQ(m.joints[16].name, "llj1");
+  ASSERT_EQ(m.force_resistance.size(), 2u);
+  EXPECT_GT(m.force_resistance[0].force[2] + m.force_resistance[1].force[2], 30.0);
+  ASSERT_TRUE(m.accelerometer.has_value());
+  EXPECT_NEAR(m.accelerometer->acceleration[2], 9.81, 1.5);
+  // the robot at its start slot (-14.2, 9.2) looks along +x: F1R and F2R ahead, lines
+  bool f1r = false;
+  for (const auto& l : m.vision.landmarks) f1r = f1r || l.name == "F1R";
+  EXPECT_TRUE(f1r);
+  EXPECT_FALSE(m.vision.lines.empty());
+  for (const auto& l : m.vision.landmarks) {
+    EXPECT_LE(std::abs(l.pol.azimuth_deg), 61.0);
+    EXPECT_NE(l.name, "F1L");  // behind it
+  }
+  // the agent sees its own arms or feet
+  ASSERT_FALSE(m.vision.players.empty());
+  EXPECT_EQ(m.vision.players[0].team, "golden");
+}
+
+TEST(ServerTest, TeamsUniformsAndAThirdTeam) {
+  Server s(TestConfig());
+  Client a(s.agent_port()), b(s.agent_port()), c(s.agent_port());
+  a.Send("(scene rsg/agent/nao/nao_hetero.rsg 0)(init (unum 0)(teamname A))(syn)");
+  b.Send("(scene rsg/agent/nao/nao.rsg)(init (unum 0)(teamname B))(syn)");
+  c.Send("(scene rsg/agent/nao/nao_hetero.rsg 4)(init (unum 0)(teamname C))(syn)");
+  s.Poll(kWaitMs);
+  s.Poll(100);
+  // the third team is refused
+  EXPECT_TRUE(c.Closed());
+  for (int i = 0; i < 3 && s.num_agents() > 2; ++i) s.Poll(100);
+  EXPECT_EQ(s.num_agents(), 2);
+  Cycle(s);
+  net::PerceptorMessage ma, mb;
+  ASSERT_TRUE(a.ReceivePercept(&ma));
+  ASSERT_TRUE(b.ReceivePercept(&mb));
+  EXPECT_EQ(ma.game_state.team, net::Side::kLeft);
+  EXPECT_EQ(mb.game_state.team, net::Side::kRight);
+  EXPECT_EQ(*ma.game_state.unum, 1);
+  EXPECT_EQ(*mb.game_state.unum, 1);
+  // the right team's start slot is mirrored
+  EXPECT_GT(s.world().perception(1).torso_pos.x(), 10.0);
+  EXPECT_LT(s.world().perception(0).torso_pos.x(), -10.0);
+  // the right team beams in its own view: (-2, 1) is world (2, -1)
+  b.Send("(beam -2 1 0)(say hi_there)(syn)");
+  a.Send("(syn)");
+  Cycle(s);
+  ASSERT_TRUE(a.ReceivePercept(&ma));
+  ASSERT_TRUE(b.ReceivePercept(&mb));
+  EXPECT_NEAR(s.world().perception(1).torso_pos.x(), 2.0, 0.1);
+  EXPECT_NEAR(s.world().perception(1).torso_pos.y(), -1.0, 0.1);
+  // both hear the say: the speaker as self, the other with a direction
+  ASSERT_EQ(mb.hear.size(), 1u);
+  EXPECT_TRUE(mb.hear[0].self);
+  EXPECT_EQ(mb.hear[0].message, "hi_there");
+  ASSERT_EQ(ma.hear.size(), 1u);
+  EXPECT_FALSE(ma.hear[0].self);
+  EXPECT_EQ(ma.hear[0].team, "B");
+  // a leaves: the world keeps b where it was
+  a.Close();
+  for (int i = 0; i < 5 && s.num_agents() > 1; ++i) s.Poll(100);
+  ASSERT_EQ(s.num_agents(), 1);
+  b.Send("(syn)");
+  Cycle(s);
+  EXPECT_EQ(s.num_robots(), 1);
+  EXPECT_NEAR(s.world().perception(0).torso_pos.x(), 2.0, 0.1);
+}
+
+// ---- malformed input: the bad client is dropped, a good one is served ----
+
+struct BadInput {
+  const char* name;
+  std::string bytes;  // what the bad client sends (then it closes, unless `stay`)
+  bool stay = false;  // keep the connection open (silent client)
+  bool dropped = true;
+  friend void PrintTo(const BadInput& b, std::ostream* os) { *os << b.name; }
+};
+
+std::string Frame(std::string_view payload) {
+  std::string out;
+  net::AppendFrame(&out, payload);
+  return out;
+}
+
+std::vector<BadInput> BadInputs() {
+  std::string garbage = Frame(std::string("\x01\x02\xff\xfe\x00\x7f(syn)", 11));
+  std::string too_long("\x7f\xff\xff\xff", 4);
+  too_long += "(syn)";
+  return {
+      {"truncated_length_then_disconnect", std::string("\x00\x00", 2)},
+      {"payload_cut_then_disconnect", Frame("(scene rsg/agent/nao/nao.rsg)").substr(0, 12)},
+      {"length_over_limit", too_long, true},
+      {"unbalanced_open", Frame("(scene rsg/agent/nao/nao.rsg)(syn"), true},
+      {"unbalanced_close", Frame("(syn))"), true},
+      {"binary_garbage", garbage, true},
+      {"unframed_text", "(scene rsg/agent/nao/nao.rsg)(syn)", true},
+      {"silent", "", true, false},
+  };
+}
+
+class MalformedTest : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(MalformedTest, AgentPortKeepsServingAGoodClient) {
+  const BadInput& bad = GetParam();
+  Server s(TestConfig());
+  Client evil(s.agent_port());
+  if (!bad.bytes.empty()) evil.SendRaw(bad.bytes);
+  if (!bad.stay) evil.Close();
+  s.Poll(kWaitMs);
+  for (int i = 0; i < 5 && s.summary().dropped == 0 && bad.dropped; ++i) s.Poll(100);
+  EXPECT_EQ(s.summary().dropped, bad.dropped ? 1 : 0);
+  Client good(s.agent_port());
+  good.Send("(scene rsg/agent/nao/nao_hetero.rsg 0)(syn)");
+  for (int i = 0; i < 3; ++i) {
+    Cycle(s);
+    net::PerceptorMessage m;
+    ASSERT_TRUE(good.ReceivePercept(&m));
+    EXPECT_EQ(m.joints.size(), 22u);
+    good.Send("(he1 0.1)(syn)");
+  }
+  EXPECT_EQ(s.cycles(), 3);
+  EXPECT_EQ(s.num_robots(), 1);
+  EXPECT_EQ(s.num_agents(), bad.dropped ? 1 : 2);
+  if (bad.dropped && bad.stay) {
+    EXPECT_TRUE(evil.Closed());
+  }
+}
+
+TEST_P(MalformedTest, MonitorPortKeepsServingAGoodClient) {
+  const BadInput& bad = GetParam();
+  Server s(TestConfig());
+  Client evil(s.monitor_port());
+  if (!bad.bytes.empty()) evil.SendRaw(bad.bytes);
+  if (!bad.stay) evil.Close();
+  s.Poll(kWaitMs);
+  for (int i = 0; i < 5 && s.summary().dropped == 0 && bad.dropped; ++i) s.Poll(100);
+  EXPECT_EQ(s.summary().dropped, bad.dropped ? 1 : 0);
+  Client agent(s.agent_port());
+  Client trainer(s.monitor_port());
+  agent.Send("(scene rsg/agent/nao/nao_hetero.rsg 0)(init (unum 3)(teamname T))(syn)");
+  trainer.Send("(playMode PlayOn)");
+  s.Poll(kWaitMs);
+  Cycle(s);
+  net::PerceptorMessage m;
+  ASSERT_TRUE(agent.ReceivePercept(&m));
+  agent.Send("(syn)");
+  Cycle(s);
+  ASSERT_TRUE(agent.ReceivePercept(&m));
+  EXPECT_EQ(m.game_state.play_mode, "PlayOn");
+  std::string payload;
+  ASSERT_TRUE(trainer.Receive(&payload));
+  net::MonitorDecoder dec;
+  EXPECT_TRUE(dec.Parse(payload).ok());
+}
+
+INSTANTIATE_TEST_SUITE_P(BadClients, MalformedTest, ::testing::ValuesIn(BadInputs()),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(ServerTest, MonitorGetsAFullStateOnConnectAndMovesAnAgent) {
+  Server s(TestConfig());
+  Client t(s.monitor_port());
+  s.Poll(kWaitMs);
+  std::string payload;
+  ASSERT_TRUE(t.Receive(&payload));  // before any cycle: the server waits for agents
+  net::MonitorDecoder dec;
+  ASSERT_TRUE(dec.Parse(payload).ok());
+  EXPECT_TRUE(dec.last_was_full());
+  EXPECT_EQ(dec.play_mode_name(), "BeforeKickOff");
+  EXPECT_TRUE(dec.state().robots.empty());
+  Client a(s.agent_port());
+  Join(s, a, "movers", 5);
+  // the trainer's move: an absolute yaw of the model frame, -90 faces +x
+  t.Send("(agent (unum 5)(team Left)(move 3 2 0.4 -90))(time 42)(score (left 2))");
+  s.Poll(kWaitMs);
+  a.Send("(syn)");
+  Cycle(s);
+  net::PerceptorMessage m;
+  ASSERT_TRUE(a.ReceivePercept(&m));
+  const sim::Perception& p = s.world().perception(0);
+  EXPECT_NEAR(p.torso_pos.x(), 3.0, 0.05);
+  EXPECT_NEAR(p.torso_pos.y(), 2.0, 0.05);
+  EXPECT_NEAR(sim::Heading(p.torso_rot), 0.0, 2.0);
+  EXPECT_NEAR(m.game_state.time, 42.0, 0.05);
+  EXPECT_EQ(m.game_state.score_left.value_or(-1), 2);
+  EXPECT_EQ(m.game_state.score_right.value_or(-1), 0);
+}
+
+TEST(ServerTest, KillSimStops) {
+  Server s(TestConfig());
+  Client t(s.monitor_port());
+  t.Send("(killsim)");
+  std::atomic<bool> stop{false};
+  const ServeSummary sum = s.Run(stop);
+  EXPECT_TRUE(s.stopped());
+  EXPECT_EQ(sum.reason, "killsim");
+}
+
+TEST(ServerTest, ServerFullRefusesAgents) {
+  ServerConfig c = TestConfig();
+  c.max_agents = 1;
+  Server s(c);
+  Client a(s.agent_port()), b(s.agent_port());
+  a.Send("(scene rsg/agent/nao/nao_hetero.rsg 0)(syn)");
+  s.Poll(kWaitMs);
+  b.Send("(scene rsg/agent/nao/nao_hetero.rsg 0)(syn)");
+  EXPECT_TRUE([&] {
+    for (int i = 0; i < 10 && s.num_agents() > 1; ++i) s.Poll(100);
+    return s.num_agents() == 1;
+  }());
+  EXPECT_TRUE(b.Closed());
+  Cycle(s);
+  EXPECT_EQ(s.num_robots(), 1);
+}
+
+}  // namespace
+}  // namespace ksobi::server
