@@ -6,6 +6,12 @@ if(KSOBI_BUILD_TESTS)
   set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 300)
 endif()
 
+# the kick episode through the SimSpark protocols against the in-process server
+ksobi_add_test(ksobi_network_test SOURCES network_test.cc LIBS ksobi_server ksobi_sim_simspark ksobi_task ksobi_skill ksobi_sim_mujoco)
+if(KSOBI_BUILD_TESTS)
+  target_compile_definitions(ksobi_network_test PRIVATE KSOBI_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endif()
+
 # the MPI backend under mpirun (3 ranks on this machine's 2 cores)
 find_package(MPI COMPONENTS CXX QUIET)
 if(KSOBI_BUILD_TESTS AND MPI_CXX_FOUND AND KSOBI_WITH_MPI)

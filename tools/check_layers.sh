@@ -7,7 +7,8 @@
 #    or below <layer>;
 #  - net and optimize may include only common (and themselves);
 #  - sim/mujoco and sim/simspark are backends of sim: they may include sim, robot, common
-#    (and themselves); the sim core includes neither, and neither includes the other;
+#    (and themselves), sim/simspark also net (the protocol codecs); the sim core includes
+#    neither, and neither includes the other;
 #  - only src/ksobi/sim/mujoco (and apps/, bench/) may include <mujoco/...>;
 #  - only src/ksobi/eval/mpi (and apps/) may include <mpi.h>;
 #  - nothing under src/ includes anything from apps/.
@@ -33,6 +34,8 @@ BEGIN {
   # sim backends and what they may include (besides themselves)
   backend["sim/mujoco"] = 1; backend["sim/simspark"] = 1
   backend_may["sim"] = 1; backend_may["robot"] = 1; backend_may["common"] = 1
+  # sim/simspark speaks the SimSpark protocols through net (ranked above sim)
+  simspark_may["net"] = 1
   bad = 0; files = 0; lines = 0
 }
 
@@ -55,7 +58,7 @@ function layer_of(u) { sub(/\/.*/, "", u); return u }
 function allowed(from, to) {
   if (from == to) return 1
   if (from in only_common) return to == "common"
-  if (from in backend) return to in backend_may
+  if (from in backend) return (to in backend_may) || (from == "sim/simspark" && to in simspark_may)
   if (to in backend) return rank[layer_of(from)] > rank["sim"]
   return rank[layer_of(to)] <= rank[layer_of(from)]
 }

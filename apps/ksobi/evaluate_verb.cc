@@ -1,11 +1,13 @@
 // `ksobi evaluate SKILL ...`: the kick episode, its metrics, fitness and failure reasons
 
+#include <atomic>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "ksobi/common/error.h"
 #include "ksobi/sim/mujoco/mujoco_world.h"
+#include "ksobi/sim/simspark/simspark_world.h"
 #include "ksobi/skill/formats/skill_io.h"
 #include "ksobi/task/evaluate.h"
 #include "verbs.h"
@@ -43,6 +45,17 @@ nlohmann::json EvaluationJson(const task::Evaluation& e, const task::FitnessConf
           {"per_trial", per}};
 }
 
+task::WorldFactory SimsparkFactory(const std::vector<sim::SimsparkAddress>& servers, int type) {
+  // each call (one per worker) takes the next server
+  auto next = std::make_shared<std::atomic<size_t>>(0);
+  return [servers, type, next]() -> std::unique_ptr<sim::Simulator> {
+    sim::SimsparkConfig c;
+    c.address = servers[(*next)++ % servers.size()];
+    c.robot_type = type;
+    return std::make_unique<sim::SimsparkWorld>(c);
+  };
+}
+
 task::StartPose ParseStart(const std::string& text) {
   task::StartPose p;
   char c1 = 0, c2 = 0;
@@ -56,7 +69,7 @@ task::StartPose ParseStart(const std::string& text) {
 void RegisterEvaluate(CLI::App& app) {
   struct Opts {
     std::string file, name, start, fitness = "initial";
-    std::vector<std::string> params;
+    std::vector<std::string> params, sims;
     double settle = 1.0;
     int type = 0, trials = 1, threads = 1;
     uint64_t seed = 1;
@@ -76,7 +89,11 @@ void RegisterEvaluate(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "seed of the trial noise");
   cmd->add_flag("--slot", o->slot, "run with the slot executor (default for .xml)");
   cmd->add_flag("--json", o->json, "print one JSON object");
+  cmd->add_option("--sim", o->sims,
+                  "world: embedded (default) or simspark://HOST:PORT[,MONITOR_PORT] (a SimSpark-compatible "
+                  "server in sync mode); repeat for several servers: one worker per server");
   cmd->callback([o] {
+    const std::vector<sim::SimsparkAddress> servers = sim::ParseSimOption(o->sims, "--sim");
     const skill::Skill s = skill::LoadSkill(o->file, o->name, o->params);
     task::FitnessConfig f;
     f.name = o->fitness;
@@ -87,13 +104,27 @@ void RegisterEvaluate(CLI::App& app) {
     task::AdaptTaskToFitness(f, &tc);
     if (const auto e = tc.Validate(); !e.empty()) throw InputError("task config", 0, e);
     const task::StartPose start = o->start.empty() ? task::SkillStartPose(s) : ParseStart(o->start);
-    const auto model = sim::WorldModel::Create(sim::MakeScene(1, o->type));
-    task::WorldFactory factory = [model] { return std::make_unique<sim::MujocoWorld>(model, 1); };
-    const task::Evaluation e = task::EvaluateSkill(factory, task::KickTask(tc), f, s, start, o->trials, o->seed, o->threads);
+    task::WorldFactory factory;
+    int threads = o->threads;
+    if (servers.empty()) {
+      const auto model = sim::WorldModel::Create(sim::MakeScene(1, o->type));
+      factory = [model] { return std::make_unique<sim::MujocoWorld>(model, 1); };
+    } else {
+      factory = SimsparkFactory(servers, o->type);
+      // a server hosts one episode at a time: one worker per server
+      if (threads != static_cast<int>(servers.size()) && threads != 1 && !o->json) {
+        std::fprintf(stderr, "ksobi evaluate: --threads %d ignored: one worker per --sim server (%zu)\n", threads,
+                     servers.size());
+      }
+      threads = static_cast<int>(servers.size());
+    }
+    const task::Evaluation e = task::EvaluateSkill(factory, task::KickTask(tc), f, s, start, o->trials, o->seed, threads);
     nlohmann::json j = EvaluationJson(e, f);
     j["skill"] = s.name;
     j["start"] = {start.dx, start.dy, start.yaw};
     j["robot_type"] = o->type;
+    j["sim"] = servers.empty() ? nlohmann::json("embedded") : nlohmann::json::array();
+    for (const auto& a : servers) j["sim"].push_back(a.ToString());
     if (o->json) {
       std::printf("%s\n", j.dump().c_str());
       return;

@@ -18,19 +18,73 @@
 #include "ksobi/eval/validation.h"
 #include "ksobi/common/atomic_file.h"
 #include "ksobi/common/format.h"
+#include "ksobi/sim/simspark/simspark_world.h"
 #include "ksobi/skill/formats/skill_io.h"
 #include "verbs.h"
 
 namespace ksobi::app {
 
+/// One network world per call, taking the servers in turn (evaluate_verb.cc).
+task::WorldFactory SimsparkFactory(const std::vector<sim::SimsparkAddress>& servers, int type);
+
 namespace {
+
+/// The kick objective on a network world (the objective's own workers use the embedded one):
+/// the same decoding, trials and scoring as eval::KickObjective's workers.
+class SimsparkKickWorker final : public eval::Worker {
+ public:
+  SimsparkKickWorker(const eval::KickObjective* objective, std::unique_ptr<sim::Simulator> world)
+      : objective_(objective), world_(std::move(world)), task_(objective->config().task) {}
+
+  eval::EvalResult Evaluate(const std::vector<double>& x, uint64_t seed) override {
+    eval::EvalResult out;
+    skill::Skill s;
+    task::StartPose start;
+    std::string error;
+    const eval::KickObjectiveConfig& c = objective_->config();
+    if (!objective_->Decode(x, &s, &start, &error)) {
+      out.status = eval::EvalStatus::kFailed;
+      out.fitness = c.fitness.failure_value;
+      out.penalty = -1e9;
+      out.detail = error;
+      return out;
+    }
+    double sum = 0, survived = 0;
+    int failures = 0;
+    for (int i = 0; i < c.trials; ++i) {
+      const task::KickResult r = task_.RunTrial(*world_, s, start, task::TrialSeed(seed, i), false);
+      if (r.failure == task::Failure::kWorldFault) {  // a lost server: evaluate again
+        out.status = eval::EvalStatus::kRetry;
+        out.detail = "world fault: " + r.detail;
+        return out;
+      }
+      sum += task::Fitness(c.fitness, r);
+      if (r.failure != task::Failure::kNone) {
+        ++failures;
+        survived += r.duration;
+        if (out.detail.empty()) out.detail = std::string(task::FailureName(r.failure)) + ": " + r.detail;
+      }
+    }
+    out.fitness = sum / c.trials;
+    if (failures == c.trials) {
+      out.status = eval::EvalStatus::kFailed;
+      out.penalty = survived / c.trials;
+    }
+    return out;
+  }
+
+ private:
+  const eval::KickObjective* objective_;
+  std::unique_ptr<sim::Simulator> world_;
+  task::KickTask task_;
+};
 
 std::atomic<bool> g_stop{false};
 void OnSignal(int) { g_stop = true; }
 
 struct OptimizeOpts {
   std::string skill_file, skill_name, reduced, fitness = "initial", out, resume, backend = "threads";
-  std::vector<std::string> skill_params;
+  std::vector<std::string> skill_params, sims;
   int population = 0, generations = 50, trials = 1, threads = 0, type = 0, validate = 0;
   double sigma = 3.0, settle = 1.0, max_fall_rate = 0.05;
   uint64_t seed = 1;
@@ -43,7 +97,7 @@ nlohmann::json ToJson(const OptimizeOpts& o) {
           {"reduced", o.reduced},      {"fitness", o.fitness},       {"population", o.population},
           {"generations", o.generations}, {"trials", o.trials},     {"seed", o.seed},
           {"sigma0", o.sigma},         {"settle", o.settle},         {"robot_type", o.type},
-          {"restarts", o.restarts},    {"validate", o.validate},     {"max_fall_rate", o.max_fall_rate}};
+          {"restarts", o.restarts},    {"validate", o.validate},     {"max_fall_rate", o.max_fall_rate}, {"sim", o.sims}};
 }
 
 void FromJson(const nlohmann::json& j, OptimizeOpts* o) {
@@ -62,6 +116,7 @@ void FromJson(const nlohmann::json& j, OptimizeOpts* o) {
   o->restarts = j.at("restarts");
   o->validate = j.value("validate", 0);
   o->max_fall_rate = j.value("max_fall_rate", 0.05);
+  o->sims = j.value("sim", std::vector<std::string>{});
 }
 
 std::string Duration(double s) {
@@ -100,6 +155,9 @@ void RegisterOptimize(CLI::App& app) {
   cmd->add_option("--max-fall-rate", o->max_fall_rate, "with --validate: prefer options that fell in at most this fraction")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--json", o->json, "print one JSON object at the end");
+  cmd->add_option("--sim", o->sims,
+                  "world: embedded (default) or simspark://HOST:PORT[,MONITOR_PORT] (a SimSpark-compatible server "
+                  "in sync mode); repeat for several servers: one worker thread per server");
   cmd->callback([o] {
     OptimizeOpts opt = *o;
     std::string dir = opt.out;
@@ -126,6 +184,20 @@ void RegisterOptimize(CLI::App& app) {
     kc.task.slot_executor = skill::UsesSlotExecutor(opt.skill_file, seed);
     kc.trials = opt.trials;
     const eval::KickObjective objective(model, params, kc);
+    const std::vector<sim::SimsparkAddress> servers = sim::ParseSimOption(opt.sims, "--sim");
+    eval::WorkerFactory workers = objective.Factory();
+    if (!servers.empty()) {
+      if (opt.backend == "mpi") throw InputError("--sim", 0, "a simspark:// world runs with --backend threads");
+      // a server hosts one episode at a time: one worker thread per server
+      if (opt.threads != 0 && opt.threads != static_cast<int>(servers.size()) && !opt.json) {
+        std::fprintf(stderr, "ksobi optimize: --threads %d ignored: one worker per --sim server (%zu)\n", opt.threads,
+                     servers.size());
+      }
+      opt.threads = static_cast<int>(servers.size());
+      workers = [&objective, make_world = SimsparkFactory(servers, opt.type)] {
+        return std::make_unique<SimsparkKickWorker>(&objective, make_world());
+      };
+    }
     eval::OptimizeConfig oc;
     oc.population = opt.population;
     oc.generations = opt.generations;
@@ -144,7 +216,7 @@ void RegisterOptimize(CLI::App& app) {
       }
       backend = eval::MakeMpiBackend(objective.Factory());
     } else {
-      backend = eval::MakeThreadBackend(objective.Factory(), opt.threads);
+      backend = eval::MakeThreadBackend(workers, opt.threads);
     }
     nlohmann::json resolved = ToJson(opt);
     resolved["parameters"] = params->size();
@@ -187,6 +259,11 @@ void RegisterOptimize(CLI::App& app) {
                         {"best_skill", dir + "/best.json"}, {"seed", opt.seed},    {"parameters", params->size()}};
     if (opt.validate > 0 && !s.interrupted) {
       // the best single evaluation vs the final mean, on fresh trials (eval/validation.h)
+      // the run's network worlds hang up first: a server hosts one agent's episode at a time
+      if (!servers.empty()) {
+        run.reset();
+        backend.reset();
+      }
       std::vector<eval::ValidationOption> options;
       if (std::filesystem::exists(dir + "/best.json")) options.push_back({"best", skill::LoadSkill(dir + "/best.json")});
       skill::Skill ms;
@@ -201,6 +278,7 @@ void RegisterOptimize(CLI::App& app) {
         task::KickTaskConfig tc = kc.task;
         task::AdaptTaskToFitness(kc.fitness, &tc);
         task::WorldFactory wf = [model] { return std::make_unique<sim::MujocoWorld>(model, 1); };
+        if (!servers.empty()) wf = SimsparkFactory(servers, opt.type);
         const uint64_t vseed = task::TrialSeed(opt.seed ^ 0x76616c6964ull, 0);  // independent of the run's trials
         const int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
         const eval::ValidationChoice c =

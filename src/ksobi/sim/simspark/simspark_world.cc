@@ -1,0 +1,561 @@
+#include "ksobi/sim/simspark/simspark_world.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "ksobi/common/check.h"
+#include "ksobi/common/error.h"
+#include "ksobi/net/framing.h"
+#include "ksobi/net/messages.h"
+#include "ksobi/net/monitor.h"
+#include "ksobi/net/sexp.h"
+#include "ksobi/net/socket.h"
+#include "ksobi/sim/field.h"
+
+namespace ksobi::sim {
+
+namespace {
+
+constexpr std::string_view kPrefix = "simspark://";
+
+int ParsePort(std::string_view text, std::string_view option, std::string_view what,
+              std::string_view whole) {
+  if (text.empty() || text.size() > 5) {
+    throw InputError(std::string(option), 0,
+                     "bad " + std::string(what) + " '" + std::string(text) + "' in '" +
+                         std::string(whole) + "' (expected simspark://HOST:PORT[,MONITOR_PORT])");
+  }
+  int v = 0;
+  for (char c : text) {
+    if (c < '0' || c > '9') {
+      throw InputError(std::string(option), 0,
+                       "bad " + std::string(what) + " '" + std::string(text) + "' in '" +
+                           std::string(whole) + "' (expected simspark://HOST:PORT[,MONITOR_PORT])");
+    }
+    v = v * 10 + (c - '0');
+  }
+  if (v < 1 || v > 65535) {
+    throw InputError(std::string(option), 0,
+                     std::string(what) + " " + std::to_string(v) + " in '" + std::string(whole) +
+                         "' is outside 1..65535");
+  }
+  return v;
+}
+
+net::Side ToSide(Team t) {
+  return t == Team::kLeft ? net::Side::kLeft
+                          : (t == Team::kRight ? net::Side::kRight : net::Side::kNone);
+}
+
+int FootIndex(std::string_view name) {
+  if (name == "lf") return kLeftFoot;
+  if (name == "rf") return kRightFoot;
+  if (name == "lf1") return kLeftToe;
+  if (name == "rf1") return kRightToe;
+  return -1;
+}
+
+bool IsKickOff(PlayMode m) { return m == PlayMode::kKickOffLeft || m == PlayMode::kKickOffRight; }
+
+using Clock = std::chrono::steady_clock;
+
+int MsLeft(Clock::time_point deadline) {
+  const auto left =
+      std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+  return static_cast<int>(std::max<long long>(0, left));
+}
+
+}  // namespace
+
+// ---- address ----
+
+std::string SimsparkAddress::ToString() const {
+  return std::string(kPrefix) + host + ":" + std::to_string(agent_port) + "," +
+         std::to_string(monitor_port);
+}
+
+bool IsSimsparkAddress(std::string_view text) { return text.starts_with(kPrefix); }
+
+SimsparkAddress ParseSimsparkAddress(std::string_view text, std::string_view option) {
+  if (!IsSimsparkAddress(text)) {
+    throw InputError(
+        std::string(option), 0,
+        "expected simspark://HOST:PORT[,MONITOR_PORT], got '" + std::string(text) + "'");
+  }
+  SimsparkAddress a;
+  std::string_view rest = text.substr(kPrefix.size());
+  std::string_view ports;
+  if (const size_t colon = rest.find(':'); colon != std::string_view::npos) {
+    ports = rest.substr(colon + 1);
+    rest = rest.substr(0, colon);
+    if (ports.empty()) {
+      throw InputError(std::string(option), 0,
+                       "missing port after ':' in '" + std::string(text) + "'");
+    }
+  } else if (rest.find(',') != std::string_view::npos) {
+    throw InputError(std::string(option), 0,
+                     "a monitor port needs an agent port first (simspark://HOST:PORT,MONITOR_PORT)"
+                     ", got '" +
+                         std::string(text) + "'");
+  }
+  for (char c : rest) {
+    if (c == ' ' || c == '\t' || c == '/' || c == ',' || c == '@' ||
+        static_cast<unsigned char>(c) < 0x21) {
+      throw InputError(std::string(option), 0,
+                       "bad host '" + std::string(rest) + "' in '" + std::string(text) + "'");
+    }
+  }
+  if (!rest.empty()) a.host = std::string(rest);
+  if (!ports.empty()) {
+    std::string_view agent = ports, monitor;
+    if (const size_t comma = ports.find(','); comma != std::string_view::npos) {
+      agent = ports.substr(0, comma);
+      monitor = ports.substr(comma + 1);
+      if (monitor.empty()) {
+        throw InputError(std::string(option), 0,
+                         "missing monitor port after ',' in '" + std::string(text) + "'");
+      }
+    }
+    a.agent_port = ParsePort(agent, option, "agent port", text);
+    if (!monitor.empty()) a.monitor_port = ParsePort(monitor, option, "monitor port", text);
+  }
+  if (a.agent_port == a.monitor_port) {
+    throw InputError(std::string(option), 0,
+                     "agent and monitor port are the same in '" + std::string(text) + "'");
+  }
+  return a;
+}
+
+std::vector<SimsparkAddress> ParseSimOption(const std::vector<std::string>& values,
+                                            std::string_view option) {
+  std::vector<SimsparkAddress> out;
+  if (values.empty() || (values.size() == 1 && values[0] == "embedded")) return out;
+  for (const std::string& v : values) {
+    if (v == "embedded") {
+      throw InputError(std::string(option), 0,
+                       "'embedded' cannot be mixed with simspark:// addresses");
+    }
+    SimsparkAddress a = ParseSimsparkAddress(v, option);
+    for (const SimsparkAddress& b : out) {
+      if (b == a) {
+        throw InputError(std::string(option), 0,
+                         a.ToString() + " given twice (a server hosts one episode at a time)");
+      }
+    }
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
+std::string SimsparkConfig::Validate() const {
+  if (robot_type < 0 || robot_type >= robot::kNumTypes) return "robot_type must be 0..4";
+  if (unum < 0 || unum > 11) return "unum must be 0..11";
+  if (team_name.empty() || team_name.size() > 64 || !net::IsAtomText(team_name)) {
+    return "team_name must be a non-empty atom (no space or parenthesis)";
+  }
+  if (scene.empty() || !net::IsAtomText(scene)) return "scene must be an atom";
+  if (timeout_ms < 1) return "timeout_ms must be >= 1";
+  if (join_cycles < 1) return "join_cycles must be >= 1";
+  if (monitor_quiet_ms < 0) return "monitor_quiet_ms must be >= 0";
+  if (address.agent_port < 1 || address.agent_port > 65535 || address.monitor_port < 1 ||
+      address.monitor_port > 65535) {
+    return "address ports must be 1..65535";
+  }
+  return "";
+}
+
+// ---- the world ----
+
+struct SimsparkWorld::Link {
+  net::Socket agent, monitor;
+  net::FrameDecoder agent_decoder, monitor_decoder;
+  net::SexpParser parser;
+  net::PerceptorMessage percept;
+  net::MonitorDecoder monitor_state;
+  net::AgentMessage out;
+  std::string text, scratch;
+};
+
+SimsparkWorld::SimsparkWorld(SimsparkConfig config) : config_(std::move(config)) {
+  if (const std::string e = config_.Validate(); !e.empty()) {
+    throw InputError("simspark config", 0, e);
+  }
+  label_ = "simspark " + config_.address.host + ":" + std::to_string(config_.address.agent_port);
+  nao_ = robot::MakeNao(config_.robot_type);
+  perception_.num_joints = nao_.num_joints();
+  Connect();
+}
+
+SimsparkWorld::~SimsparkWorld() = default;
+
+int SimsparkWorld::num_joints(int robot) const {
+  KSOBI_CHECK(robot == 0);
+  return nao_.num_joints();
+}
+
+const robot::NaoDescription& SimsparkWorld::description(int robot) const {
+  KSOBI_CHECK(robot == 0);
+  return nao_;
+}
+
+const Perception& SimsparkWorld::perception(int robot) const {
+  KSOBI_CHECK(robot == 0);
+  return perception_;
+}
+
+bool SimsparkWorld::connected() const {
+  return link_ && link_->agent.valid() && link_->monitor.valid();
+}
+
+void SimsparkWorld::Fail(const std::string& what) {
+  if (!fault_.active) {
+    fault_.active = true;
+    fault_.what = label_ + ": " + what;
+    if (config_.log) std::fprintf(stderr, "%s\n", fault_.what.c_str());
+  }
+  Disconnect();
+}
+
+void SimsparkWorld::Disconnect() {
+  link_.reset();
+  team_ = Team::kNone;
+  trainer_pending_.clear();
+  beam_pending_.clear();
+}
+
+bool SimsparkWorld::Connect() {
+  Disconnect();
+  link_ = std::make_unique<Link>();
+  Link& l = *link_;
+  const SimsparkAddress& a = config_.address;
+  try {
+    // the monitor first, so that its full state arrives while the robot joins
+    if (net::IoResult r = net::Connect(a.host, a.monitor_port, config_.timeout_ms, &l.monitor);
+        !r.ok()) {
+      Fail("monitor port " + std::to_string(a.monitor_port) + ": " + r.Message());
+      return false;
+    }
+    if (net::IoResult r = net::Connect(a.host, a.agent_port, config_.timeout_ms, &l.agent);
+        !r.ok()) {
+      Fail(r.Message());
+      return false;
+    }
+  } catch (const InputError& e) {  // a host that does not resolve
+    Fail(e.what());
+    return false;
+  }
+  net::SetQuickAck(l.monitor, true);
+  unum_ = config_.unum;
+  team_ = Team::kNone;
+
+  // scene, with one unprompted (syn) (simspark-domain.md 5.4), then init
+  l.out.Clear();
+  l.out.scene = net::SceneEffector{config_.scene, config_.robot_type};
+  l.out.syn = true;
+  l.text.clear();
+  net::AppendAgentMessage(l.out, &l.text);
+  if (!Exchange(l.text)) return false;
+  l.out.Clear();
+  l.out.init = net::InitEffector{config_.unum, config_.team_name};
+  l.out.syn = config_.sync_mode;
+  l.text.clear();
+  net::AppendAgentMessage(l.out, &l.text);
+  if (!Exchange(l.text)) return false;
+  const std::string syn = config_.sync_mode ? "(syn)" : "";
+  for (int i = 0; i < config_.join_cycles && team_ == Team::kNone; ++i) {
+    if (!Exchange(syn)) return false;
+  }
+  if (team_ == Team::kNone) {
+    if (config_.unum == 0) {
+      Fail("the server did not confirm the init (no GS unum) within " +
+           std::to_string(config_.join_cycles) + " cycles");
+      return false;
+    }
+    team_ = Team::kLeft;  // assume the first team
+  }
+  bool got = false;
+  if (!DrainMonitor(false, &got)) return false;
+  if (got && link_->monitor_state.has_full_state()) TakeGroundTruth();
+  if (config_.log) {
+    std::fprintf(stderr, "%s: connected as %s %d\n", label_.c_str(),
+                 team_ == Team::kLeft ? "left" : "right", unum_);
+  }
+  return true;
+}
+
+bool SimsparkWorld::Exchange(const std::string& agent_text) {
+  Link& l = *link_;
+  if (!agent_text.empty()) {
+    if (net::IoResult r = net::SendFrame(l.agent, agent_text, config_.timeout_ms, &l.scratch);
+        !r.ok()) {
+      Fail(r.status == net::IoStatus::kClosed ? std::string("connection closed")
+           : r.status == net::IoStatus::kTimeout
+               ? "send timed out after " + std::to_string(config_.timeout_ms) + " ms"
+               : r.Message());
+      return false;
+    }
+  }
+  std::string_view payload;
+  const net::IoResult r =
+      net::ReceiveFrame(l.agent, &l.agent_decoder, config_.timeout_ms, &payload);
+  if (!r.ok()) {
+    if (r.status == net::IoStatus::kClosed) {
+      Fail("connection closed");
+    } else if (r.status == net::IoStatus::kTimeout) {
+      Fail("no perceptor message within " + std::to_string(config_.timeout_ms) + " ms");
+    } else {
+      Fail(r.Message());
+    }
+    return false;
+  }
+  return ApplyPerceptorMessage(payload);
+}
+
+bool SimsparkWorld::ApplyPerceptorMessage(std::string_view payload) {
+  Link& l = *link_;
+  net::PerceptorMessage& p = l.percept;
+  if (const net::ParseStatus st = net::ParsePerceptorMessage(payload, &l.parser, &p); !st.ok()) {
+    Fail("bad perceptor message: " + st.ToString());
+    return false;
+  }
+  ++messages_;
+  Perception& out = perception_;
+  if (p.time) out.time = *p.time;
+  const PlayMode before = out.play_mode;
+  if (p.has_game_state) {
+    const net::GameStatePerception& gs = p.game_state;
+    out.game_time = gs.time;
+    if (auto m = PlayModeFromName(gs.play_mode)) out.play_mode = *m;
+    if (gs.score_left) out.score_left = *gs.score_left;
+    if (gs.score_right) out.score_right = *gs.score_right;
+    if (gs.unum && gs.team != net::Side::kNone) {
+      unum_ = *gs.unum;
+      team_ = gs.team == net::Side::kLeft ? Team::kLeft : Team::kRight;
+    }
+  }
+  // the only touch the protocol reveals: the server's kick-off -> PlayOn on the first touch
+  out.touching_ball = IsKickOff(before) && out.play_mode == PlayMode::kPlayOn;
+  if (out.play_mode != referee_.play_mode()) referee_.SetPlayMode(out.play_mode);
+  referee_.SetGameTime(out.game_time);
+  referee_.SetScore(out.score_left, out.score_right);
+  if (p.gyro) out.gyro = Vec3(p.gyro->rate_deg_s[0], p.gyro->rate_deg_s[1], p.gyro->rate_deg_s[2]);
+  if (p.accelerometer) {
+    const auto& a = p.accelerometer->acceleration;
+    out.acc = Vec3(a[0], a[1], a[2]);
+  }
+  for (const auto& hj : p.joints) {
+    if (auto j = robot::JointFromName(hj.name); j && *j < nao_.num_joints()) {
+      out.joint_deg[*j] = hj.angle_deg;
+    }
+  }
+  for (auto& f : out.frp) f = ForceResistance{};
+  for (const auto& f : p.force_resistance) {
+    const int k = FootIndex(f.name);
+    if (k < 0) continue;
+    out.frp[k].contact = true;
+    out.frp[k].point = Vec3(f.contact[0], f.contact[1], f.contact[2]);
+    out.frp[k].force = Vec3(f.force[0], f.force[1], f.force[2]);
+  }
+  // See's ground-truth options (mypos, myorien, ballpos) stand in until the monitor has a
+  // full state
+  if (p.has_vision && !(link_->monitor_state.has_full_state())) {
+    const net::VisionPerception& v = p.vision;
+    if (v.my_pos) out.torso_pos = Vec3((*v.my_pos)[0], (*v.my_pos)[1], (*v.my_pos)[2]);
+    if (v.my_orien) {
+      out.torso_rot = Quat(Eigen::AngleAxisd(DegToRad(*v.my_orien - 90.0), Vec3::UnitZ()));
+    }
+    if (v.ball_pos) out.ball_pos = Vec3((*v.ball_pos)[0], (*v.ball_pos)[1], (*v.ball_pos)[2]);
+  }
+  return true;
+}
+
+bool SimsparkWorld::DrainMonitor(bool wait_quiet, bool* got) {
+  Link& l = *link_;
+  const auto deadline = Clock::now() + std::chrono::milliseconds(std::min(config_.timeout_ms, 100));
+  for (;;) {
+    if (wait_quiet) {
+      const int wait = std::min(config_.monitor_quiet_ms, MsLeft(deadline));
+      if (wait <= 0 || !net::WaitReadable(l.monitor, wait).ok()) return true;  // quiet
+    }
+    const net::IoResult r = net::Receive(l.monitor, &l.monitor_decoder);
+    net::SetQuickAck(l.monitor, true);
+    std::string_view payload;
+    while (l.monitor_decoder.Next(&payload) == net::FrameDecoder::Status::kFrame) {
+      const net::ParseStatus st = l.monitor_state.Parse(payload);
+      ++monitor_messages_;
+      if (st.ok()) {
+        *got = true;
+      } else if (!l.monitor_state.has_full_state()) {
+        // a delta that does not match our scene: ask for a full state
+        std::string cmd;
+        net::AppendTrainerCommand(net::ReqFullStateCommand{}, &cmd);
+        if (!net::SendFrame(l.monitor, cmd, config_.timeout_ms, &l.scratch).ok()) {
+          Fail("monitor connection closed");
+          return false;
+        }
+      }
+    }
+    if (l.monitor_decoder.failed()) {
+      Fail("monitor stream: " + l.monitor_decoder.error());
+      return false;
+    }
+    if (r.status == net::IoStatus::kClosed) {
+      Fail("monitor connection closed");
+      return false;
+    }
+    if (r.status == net::IoStatus::kError) {
+      Fail("monitor: " + r.Message());
+      return false;
+    }
+    if (r.status == net::IoStatus::kWouldBlock && !wait_quiet) return true;
+  }
+}
+
+void SimsparkWorld::TakeGroundTruth() {
+  const net::MonitorState& s = link_->monitor_state.state();
+  Perception& out = perception_;
+  const Vec3 ball(s.ball[0], s.ball[1], s.ball[2]);
+  if (truth_valid_ && out.time > last_ball_time_ + 1e-9) {
+    out.ball_vel = (ball - last_ball_) / (out.time - last_ball_time_);
+  }
+  out.ball_pos = ball;
+  last_ball_ = ball;
+  last_ball_time_ = out.time;
+  truth_valid_ = true;
+  const net::Side side = ToSide(team_);
+  for (const net::MonitorRobot& r : s.robots) {
+    if (r.team != side || r.unum != unum_) continue;
+    const net::Matrix4& m = r.torso;
+    out.torso_pos = Vec3(m[12], m[13], m[14]);
+    Eigen::Matrix3d rot;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) rot(i, j) = m[j * 4 + i];
+    }
+    out.torso_rot = Quat(rot).normalized();
+    break;
+  }
+}
+
+void SimsparkWorld::QueueTrainer(const std::string& text) { trainer_pending_ += text; }
+
+void SimsparkWorld::Reset() {
+  if (fault_.active || !connected()) {
+    fault_ = Fault{};
+    if (!Connect()) return;
+  }
+  command_.fill(0.0);
+  beam_pending_.clear();
+  referee_.Reset();
+  std::string t;
+  net::AppendTrainerCommand(net::PlayModeCommand{"BeforeKickOff"}, &t);
+  net::AppendTrainerCommand(net::TimeCommand{0.0}, &t);
+  net::AppendTrainerCommand(net::ScoreCommand{0, 0}, &t);
+  QueueTrainer(t);
+  // the init slot (simspark-domain.md 5.2), facing the opponent goal
+  const int k = std::max(0, unum_ - 1);
+  const double x = -14.2 + 0.8 * (k / 17), y = 9.2 - 1.2 * (k % 17);
+  if (team_ == Team::kRight)
+    PlaceRobot(0, -x, y, 180.0);
+  else
+    PlaceRobot(0, x, y, 0.0);
+  PlaceBall(Vec3(0, 0, kBallRadius));
+  perception_.play_mode = PlayMode::kBeforeKickOff;
+  perception_.game_time = 0;
+  perception_.score_left = perception_.score_right = 0;
+  perception_.touching_ball = false;
+}
+
+void SimsparkWorld::SetJointVelocity(int robot, int joint, double rad_per_s) {
+  KSOBI_CHECK(robot == 0);
+  KSOBI_CHECK(joint >= 0 && joint < nao_.num_joints());
+  if (!std::isfinite(rad_per_s)) return;  // dropped, as the embedded world does
+  command_[joint] = rad_per_s;
+}
+
+void SimsparkWorld::Step() {
+  if (fault_.active) return;
+  if (!connected()) {
+    Fail("not connected");
+    return;
+  }
+  Link& l = *link_;
+  if (!trainer_pending_.empty()) {
+    // what the monitor sent before these commands take effect is no ground truth any more
+    bool got = false;
+    if (!DrainMonitor(true, &got)) return;
+    if (net::IoResult r =
+            net::SendFrame(l.monitor, trainer_pending_, config_.timeout_ms, &l.scratch);
+        !r.ok()) {
+      Fail(r.status == net::IoStatus::kClosed ? std::string("monitor connection closed")
+                                              : "trainer: " + r.Message());
+      return;
+    }
+    trainer_pending_.clear();
+  }
+  l.out.Clear();
+  for (int j = 0; j < nao_.num_joints(); ++j) {
+    l.out.hinges.push_back(net::HingeEffector{std::string(robot::EffectorName(j)), command_[j]});
+  }
+  l.out.syn = config_.sync_mode;
+  l.text = beam_pending_;
+  beam_pending_.clear();
+  net::AppendAgentMessage(l.out, &l.text);
+  if (!Exchange(l.text)) return;
+  bool got = false;
+  if (!DrainMonitor(false, &got)) return;
+  if (got && link_->monitor_state.has_full_state()) TakeGroundTruth();
+}
+
+void SimsparkWorld::PlaceRobot(int robot, double x, double y, double heading_deg, bool noise) {
+  KSOBI_CHECK(robot == 0);
+  if (noise) {
+    // the server's own beam, in the team's view (mirrored for the right team)
+    net::AgentMessage m;
+    m.beam = team_ == Team::kRight ? net::BeamEffector{-x, -y, WrapDeg(heading_deg - 180.0)}
+                                   : net::BeamEffector{x, y, heading_deg};
+    net::AppendAgentMessage(m, &beam_pending_);
+  } else {
+    net::AgentCommand c;
+    c.unum = unum_;
+    c.team = team_ == Team::kRight ? net::Side::kRight : net::Side::kLeft;
+    c.move = net::AgentMove{x, y, nao_.SoleDepth() + 0.015, heading_deg - 90.0};
+    std::string t;
+    net::AppendTrainerCommand(c, &t);
+    QueueTrainer(t);
+  }
+  // until the monitor reports, the commanded pose stands for the ground truth
+  perception_.torso_pos = Vec3(x, y, nao_.SoleDepth() + 0.015);
+  perception_.torso_rot = Quat(Eigen::AngleAxisd(DegToRad(heading_deg - 90.0), Vec3::UnitZ()));
+}
+
+void SimsparkWorld::PlaceBall(const Vec3& pos, const Vec3& vel) {
+  net::BallCommand c;
+  c.pos = net::Vec3d{pos.x(), pos.y(), pos.z()};
+  c.vel = net::Vec3d{vel.x(), vel.y(), vel.z()};
+  std::string t;
+  net::AppendTrainerCommand(c, &t);
+  QueueTrainer(t);
+  perception_.ball_pos = pos;
+  perception_.ball_vel = vel;
+  last_ball_ = pos;
+  last_ball_time_ = perception_.time;
+  truth_valid_ = true;
+}
+
+bool SimsparkWorld::SetJointAngles(int, const robot::JointArray<double>&) { return false; }
+
+void SimsparkWorld::SetPlayMode(PlayMode mode) {
+  std::string t;
+  net::AppendTrainerCommand(net::PlayModeCommand{std::string(PlayModeName(mode))}, &t);
+  QueueTrainer(t);
+}
+
+void SimsparkWorld::KickOff(Team team) {
+  std::string t;
+  net::AppendTrainerCommand(net::KickOffCommand{ToSide(team)}, &t);
+  QueueTrainer(t);
+}
+
+}  // namespace ksobi::sim

@@ -1,0 +1,174 @@
+#pragma once
+/// The network world: a `sim::Simulator` that drives a SimSpark-compatible server
+/// (rcssserver3d, or `ksobi serve`) over its two protocols (simspark-domain.md 5-6):
+///
+///   - the agent connection (port 3100): (scene ...)(syn), (init ...), then each cycle the
+///     hinge velocity effectors (+ (syn) in sync mode); the perceptor messages (time, GS, GYR,
+///     ACC, HJ, FRP, See) fill sim::Perception;
+///   - the trainer connection (monitor port 3200): playMode, kickOff, ball, agent move,
+///     reqfullstate; its monitor state stream gives the ground truth (ball position, torso
+///     pose; the ball velocity is estimated from consecutive ball positions).
+///
+/// Network outcomes are never exceptions: a server that closes, stops answering for
+/// `timeout_ms`, or sends what does not parse sets fault() ("simspark 127.0.0.1:3100:
+/// connection closed"), drops both connections and turns Step() into a no-op, so that a
+/// task records a failed trial (task::Failure::kWorldFault). The next Reset() reconnects.
+/// Only a bad configuration (an address that does not parse) throws InputError.
+///
+/// One world per server: a server hosts one episode at a time (docs/simspark-client.md).
+///
+///   SimsparkConfig c;
+///   c.address = ParseSimsparkAddress("simspark://127.0.0.1:3100,3200", "--sim");
+///   SimsparkWorld world(c);   // connects (or records a fault)
+///   world.Reset();            // reconnects if needed; trainer: BeforeKickOff, ball, robot
+///   world.SetJointVelocity(0, robot::kHe1, 0.5);
+///   world.Step();             // effectors + syn out, the next perceptor message in
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ksobi/robot/nao.h"
+#include "ksobi/sim/simulator.h"
+
+namespace ksobi::sim {
+
+/// Where a SimSpark server listens.
+struct SimsparkAddress {
+  std::string host = "127.0.0.1";
+  int agent_port = 3100;
+  int monitor_port = 3200;
+
+  /// "simspark://HOST:PORT,MONITOR_PORT".
+  std::string ToString() const;
+  bool operator==(const SimsparkAddress&) const = default;
+};
+
+/// True when `text` starts with "simspark://" (the value names a network world).
+bool IsSimsparkAddress(std::string_view text);
+
+/// Parses "simspark://HOST:PORT[,MONITOR_PORT]", "simspark://HOST", "simspark://:PORT" or
+/// "simspark://" (defaults: host 127.0.0.1, ports 3100 and 3200). Ports 1..65535, host
+/// without spaces. Throws InputError naming `option` (e.g. "--sim") on anything else.
+SimsparkAddress ParseSimsparkAddress(std::string_view text, std::string_view option = "--sim");
+
+/// The values of a repeatable `--sim` option: empty or "embedded" alone -> {} (the embedded
+/// world); otherwise every value must be a simspark:// address (ParseSimsparkAddress), none
+/// twice (one server hosts one episode at a time). Throws InputError naming `option`.
+std::vector<SimsparkAddress> ParseSimOption(const std::vector<std::string>& values,
+                                            std::string_view option = "--sim");
+
+/// How the network world talks to its server.
+struct SimsparkConfig {
+  SimsparkAddress address;
+  int robot_type = 0;  ///< heterogeneous NAO type 0-4, sent with the scene
+  std::string scene = "rsg/agent/nao/nao_hetero.rsg";
+  int unum = 1;                     ///< uniform number asked for in init (1-11; 0 = any free)
+  std::string team_name = "KSOBI";  ///< an atom; the first team to join is Left
+  /// Send (syn) every cycle (the server's $agentSyncMode; required for repeatable results).
+  bool sync_mode = true;
+  /// ms every blocking wait (connect, send, the next perceptor message) may take before the
+  /// server counts as gone.
+  int timeout_ms = 2000;
+  /// Cycles to wait after init for the server to confirm the uniform number (GS unum).
+  int join_cycles = 100;
+  /// Before trainer commands are sent, the monitor stream is read until it has been quiet
+  /// this long (ms), so that no update from before the commands is taken as ground truth.
+  int monitor_quiet_ms = 3;
+  /// Write one line to stderr per connect / fault.
+  bool log = false;
+
+  /// "" when valid, else what is wrong (field named).
+  std::string Validate() const;
+};
+
+/// A Simulator over a SimSpark server: one robot (robot index 0).
+class SimsparkWorld final : public Simulator {
+ public:
+  /// Validates the configuration (InputError), builds the robot description and connects;
+  /// a connection failure is recorded in fault(), not thrown.
+  explicit SimsparkWorld(SimsparkConfig config);
+  ~SimsparkWorld() override;
+  SimsparkWorld(const SimsparkWorld&) = delete;
+  SimsparkWorld& operator=(const SimsparkWorld&) = delete;
+
+  int num_robots() const override { return 1; }
+  int num_joints(int robot) const override;
+  const robot::NaoDescription& description(int robot) const override;
+  /// Reconnects when disconnected (clearing the fault first), then through the trainer:
+  /// (playMode BeforeKickOff), ball at the centre at rest, the robot moved to its init slot,
+  /// game time 0, score 0:0. Joint commands are zeroed. Applied by the server in the next
+  /// cycle (with the next Step).
+  void Reset() override;
+  void SetJointVelocity(int robot, int joint, double rad_per_s) override;
+  /// Sends the queued trainer commands, the cycle's hinge effectors (and (syn)), then waits
+  /// for the next perceptor message and reads the monitor updates that came with it. A no-op
+  /// while fault() is active.
+  void Step() override;
+  const Perception& perception(int robot) const override;
+  const Fault& fault() const override { return fault_; }
+  double time() const override { return perception_.time; }
+
+  /// (agent (unum N)(team SIDE)(move X Y Z ROT)) with ROT = heading - 90 (noise = false);
+  /// with noise, a (beam ...) effector instead, with the server's own beam noise (honoured
+  /// only in BeforeKickOff and Goal_*).
+  void PlaceRobot(int robot, double x, double y, double heading_deg, bool noise = false) override;
+  /// (ball (pos X Y Z)(vel VX VY VZ)).
+  void PlaceBall(const Vec3& pos, const Vec3& vel = Vec3::Zero()) override;
+  /// A real server cannot set joint angles: returns false, does nothing.
+  bool SetJointAngles(int robot, const robot::JointArray<double>& deg) override;
+  /// (playMode NAME).
+  void SetPlayMode(PlayMode mode) override;
+  /// (kickOff Left|Right|None).
+  void KickOff(Team team) override;
+  /// A mirror of the server's referee: play mode, game time and score as last perceived
+  /// (the rules themselves run on the server).
+  const Referee& referee() const override { return referee_; }
+
+  /// True while both connections are up.
+  bool connected() const;
+  /// Our side as the server assigned it (kNone before the init was confirmed).
+  Team team() const { return team_; }
+  /// Our uniform number (the server's, once confirmed).
+  int unum() const { return unum_; }
+  /// Perceptor messages received since construction (all connections).
+  long long messages() const { return messages_; }
+  /// Monitor messages parsed since construction.
+  long long monitor_messages() const { return monitor_messages_; }
+  const SimsparkConfig& config() const { return config_; }
+
+ private:
+  struct Link;  // the two sockets and their codecs
+
+  bool Connect();
+  void Disconnect();
+  void Fail(const std::string& what);
+  // sends "(syn)"-style agent text, waits for one perceptor message and applies it
+  bool Exchange(const std::string& agent_text);
+  bool ApplyPerceptorMessage(std::string_view payload);
+  // reads what the monitor sent; wait_quiet: until quiet for monitor_quiet_ms (bounded)
+  bool DrainMonitor(bool wait_quiet, bool* got);
+  void TakeGroundTruth();
+  void QueueTrainer(const std::string& text);
+
+  SimsparkConfig config_;
+  std::string label_;  // "simspark HOST:PORT"
+  robot::NaoDescription nao_;
+  std::unique_ptr<Link> link_;
+  Fault fault_;
+  Perception perception_;
+  Referee referee_;
+  Team team_ = Team::kNone;
+  int unum_ = 0;
+  robot::JointArray<double> command_{};
+  std::string trainer_pending_;  // trainer commands for the next Step
+  std::string beam_pending_;     // a (beam ...) effector for the next Step
+  bool truth_valid_ = false;     // a ground-truth sample since the last placement
+  Vec3 last_ball_ = Vec3::Zero();
+  double last_ball_time_ = 0;
+  long long messages_ = 0;
+  long long monitor_messages_ = 0;
+};
+
+}  // namespace ksobi::sim

@@ -1,0 +1,114 @@
+// the kick episode through SimSpark's protocols against `ksobi serve` (in-process, loopback)
+// and directly on the embedded world (issue 8)
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdio>
+#include <thread>
+
+#include "ksobi/server/server.h"
+#include "ksobi/sim/mujoco/mujoco_world.h"
+#include "ksobi/sim/simspark/simspark_world.h"
+#include "ksobi/skill/formats/skill_io.h"
+#include "ksobi/task/kick_task.h"
+
+namespace ksobi {
+namespace {
+
+const std::string kSkill = std::string(KSOBI_DATA_DIR) + "/skills/kick_short_left.json";
+
+/// The embedded world as a real server sees it: joint angles cannot be set by a trainer.
+class NoJointSetting final : public sim::Simulator {
+ public:
+  explicit NoJointSetting(sim::Simulator& w) : w_(w) {}
+  int num_robots() const override { return w_.num_robots(); }
+  int num_joints(int r) const override { return w_.num_joints(r); }
+  const robot::NaoDescription& description(int r) const override { return w_.description(r); }
+  void Reset() override { w_.Reset(); }
+  void SetJointVelocity(int r, int j, double v) override { w_.SetJointVelocity(r, j, v); }
+  void Step() override { w_.Step(); }
+  const sim::Perception& perception(int r) const override { return w_.perception(r); }
+  const sim::Fault& fault() const override { return w_.fault(); }
+  double time() const override { return w_.time(); }
+  void PlaceRobot(int r, double x, double y, double h, bool noise) override { w_.PlaceRobot(r, x, y, h, noise); }
+  void PlaceBall(const Vec3& p, const Vec3& v) override { w_.PlaceBall(p, v); }
+  bool SetJointAngles(int, const robot::JointArray<double>&) override { return false; }
+  void SetPlayMode(sim::PlayMode m) override { w_.SetPlayMode(m); }
+  void KickOff(sim::Team t) override { w_.KickOff(t); }
+  const sim::Referee& referee() const override { return w_.referee(); }
+
+ private:
+  sim::Simulator& w_;
+};
+
+struct ServerThread {
+  explicit ServerThread(server::ServerConfig c) : server(c), thread([this] { server.Run(stop); }) {}
+  ~ServerThread() {
+    stop = true;
+    thread.join();
+  }
+  std::atomic<bool> stop{false};
+  server::Server server;
+  std::thread thread;
+};
+
+server::ServerConfig SyncLoopback() {
+  server::ServerConfig c;
+  c.agent_port = c.monitor_port = 0;
+  c.sync_mode = true;
+  c.real_time = false;
+  c.max_agents = 1;
+  c.seed = 7;
+  c.log_connections = false;
+  return c;
+}
+
+TEST(Network, KickEpisodeThroughServeMatchesTheEmbeddedWorld) {
+  const skill::Skill s = skill::LoadSkill(kSkill);
+  task::KickTaskConfig tc;
+  tc.noise = {};  // the same start in both worlds
+  tc.noise.start_xy = tc.noise.start_yaw = tc.noise.ball_xy = 0;
+  const task::KickTask task(tc);
+  const task::StartPose start = task::SkillStartPose(s);
+
+  const auto model = sim::WorldModel::Create(sim::MakeScene(1));
+  sim::MujocoWorld embedded(model, 1);
+  NoJointSetting direct(embedded);
+  const task::KickResult a = task.RunTrial(direct, s, start, 3);
+  ASSERT_EQ(a.failure, task::Failure::kNone) << a.detail;
+  ASSERT_GT(a.ball_final.x(), 0.5);  // the skill kicks
+
+  ServerThread srv(SyncLoopback());
+  sim::SimsparkConfig cc;
+  cc.address.host = "127.0.0.1";
+  cc.address.agent_port = srv.server.agent_port();
+  cc.address.monitor_port = srv.server.monitor_port();
+  sim::SimsparkWorld net(cc);
+  const task::KickResult b = task.RunTrial(net, s, start, 3);
+  ASSERT_FALSE(net.fault().active) << net.fault().what;
+  EXPECT_EQ(b.failure, task::Failure::kNone) << b.detail;
+  std::printf("embedded ball %.3f %.3f, network ball %.3f %.3f\n", a.ball_final.x(), a.ball_final.y(), b.ball_final.x(), b.ball_final.y());
+  // 2-decimal joint angles over the wire and the monitor's ground truth: close, not exact
+  EXPECT_NEAR(b.ball_final.x(), a.ball_final.x(), 0.25) << "network " << b.ball_final.transpose()
+                                                        << " embedded " << a.ball_final.transpose();
+  EXPECT_NEAR(b.ball_final.y(), a.ball_final.y(), 0.25);
+}
+
+TEST(Network, AServerThatStopsMakesTheTrialAWorldFaultNotAHang) {
+  const skill::Skill s = skill::LoadSkill(kSkill);
+  const task::KickTask task{task::KickTaskConfig{}};
+  sim::SimsparkConfig cc;
+  {
+    ServerThread srv(SyncLoopback());
+    cc.address.agent_port = srv.server.agent_port();
+    cc.address.monitor_port = srv.server.monitor_port();
+  }  // the server is gone before the episode
+  cc.timeout_ms = 300;
+  sim::SimsparkWorld net(cc);
+  const task::KickResult r = task.RunTrial(net, s, task::SkillStartPose(s), 1);
+  EXPECT_EQ(r.failure, task::Failure::kWorldFault);
+  EXPECT_FALSE(r.detail.empty());
+}
+
+}  // namespace
+}  // namespace ksobi
