@@ -25,6 +25,7 @@
 #include "ksobi/report/report.h"
 #include "ksobi/sampling/observation.h"
 #include "ksobi/sampling/sampler.h"
+#include "ksobi/task/start_search.h"
 #include "ksobi/skill/formats/skill_io.h"
 #include "verbs.h"
 
@@ -40,7 +41,10 @@ void OnDemoSignal(int) { g_demo_stop = true; }
 
 struct Budget {
   int population = 20, generations_initial = 100, generations_variant = 50, eval_trials = 200;
-  int trials_initial = 3, trials_variant = 2;  ///< noisy trials per candidate (mean fitness)
+  int trials_initial = 2, trials_variant = 2;  ///< noisy trials per candidate (mean fitness)
+  int keyframes_after_kick = 10;  ///< keyframes after the kick keyframe still optimized (the rest: recovery, frozen)
+  int start_search_trials = 6;    ///< trials per point of the start-pose grid search
+  double sigma0 = 2.0;            ///< initial CMA-ES step (deg for angles and yaw, cm for the start x/y)
   int validation_trials = 40;  ///< trials deciding between the best candidate and the final mean
   double max_fall_rate = 0.05;  ///< a validated option above this fall rate is chosen only if all are
 };
@@ -56,6 +60,7 @@ Budget BudgetFor(const std::string& name) {
     b.generations_initial = 3;
     b.generations_variant = 2;
     b.trials_initial = b.trials_variant = 1;
+    b.start_search_trials = 1;
     b.eval_trials = 4;
     b.validation_trials = 2;
   }
@@ -193,6 +198,9 @@ void RegisterDemo(CLI::App& app) {
                    {"trials_per_candidate_initial", b.trials_initial},
                    {"trials_per_candidate_variants", b.trials_variant},
                    {"max_fall_rate_of_chosen", b.max_fall_rate},
+                   {"keyframes_after_kick_optimized", b.keyframes_after_kick},
+                   {"start_search_trials", b.start_search_trials},
+                   {"sigma0", b.sigma0},
                    {"evaluation_trials", b.eval_trials},
                    {"validation_trials", b.validation_trials},
                    {"sampling_every_cycles", 3},
@@ -226,8 +234,16 @@ void RegisterDemo(CLI::App& app) {
       say("observed the teacher %s: %zu keyframes every 3 cycles, plant keyframe %d, kick keyframe %d (%d targets clamped to the joint ranges)",
           teacher.name.c_str(), seed.keyframes.size(), res.plant_keyframe, res.kick_keyframe, clamped);
     }
-    // 2. parameter reduction
-    const auto params = std::make_shared<const reduce::Parametrization>(reduce::Parametrization::Build(seed, nao, {}));
+    // 2. parameter reduction: the thesis's heuristics, and the recovery after the kick frozen
+    auto reduction_for = [&](const skill::Skill& s) {
+      reduce::ReductionConfig rc;
+      if (auto it = s.metadata.find(skill::kMetaKickKeyframe); it != s.metadata.end()) {
+        const int last = std::atoi(it->second.c_str()) + b.keyframes_after_kick;
+        if (last < static_cast<int>(s.keyframes.size())) rc.last_keyframe = last;
+      }
+      return rc;
+    };
+    const auto params = std::make_shared<const reduce::Parametrization>(reduce::Parametrization::Build(seed, nao, reduction_for(seed)));
     WriteText(dir + "/reduction.json", params->ToJson());
     WriteText(dir + "/reduction.txt", params->summary().Report() + "\n");
     say("reduced: %d keyframes x %d joints = %d angles -> %d parameters (+%d start pose)", params->summary().keyframes,
@@ -258,7 +274,7 @@ void RegisterDemo(CLI::App& app) {
     auto optimize = [&](const std::string& name, const skill::Skill& from, const std::string& fitness, int generations,
                         uint64_t seed_offset) -> std::pair<skill::Skill, bool> {
       const std::string run = dir + "/opt_" + name;
-      auto p = std::make_shared<const reduce::Parametrization>(reduce::Parametrization::Build(from, nao, {}));
+      auto p = std::make_shared<const reduce::Parametrization>(reduce::Parametrization::Build(from, nao, reduction_for(from)));
       eval::KickObjectiveConfig kc;
       kc.fitness.name = fitness;
       kc.trials = fitness == "initial" ? b.trials_initial : b.trials_variant;
@@ -268,6 +284,7 @@ void RegisterDemo(CLI::App& app) {
       oc.population = b.population;
       oc.generations = generations;
       oc.seed = opt.seed + seed_offset;
+      oc.sigma0 = b.sigma0;
       std::unique_ptr<eval::OptimizationRun> r;
       if (fs::exists(run + "/checkpoint.json")) {
         r = eval::OptimizationRun::Resume(objective, *backend, oc, run);
@@ -321,7 +338,27 @@ void RegisterDemo(CLI::App& app) {
       skill::SaveSkills(run + "/chosen.json", {chosen});
       return {chosen, true};
     };
-    auto [learned, ok1] = optimize("initial", seed, "initial", b.generations_initial, 0);
+    // the seed's start pose: a grid search around the teacher's (the sampled steps do not
+    // land exactly where the teacher's do); CMA-ES starts from the best point
+    skill::Skill aligned = seed;
+    {
+      task::StartSearchResult sr;
+      if (fs::exists(dir + "/start_search.json")) {
+        const json j = json::parse(skill::ReadTextFile(dir + "/start_search.json"));
+        sr.best = {j.at("best").at("dx"), j.at("best").at("dy"), j.at("best").at("yaw")};
+        sr.best_fitness = j.at("best_fitness");
+      } else {
+        task::StartSearchConfig sc;
+        sc.trials = b.start_search_trials;
+        sr = task::SearchStartPose(wf, task::KickTask({}), {}, seed, start, sc, task::TrialSeed(opt.seed, 3000), threads);
+        WriteText(dir + "/start_search.json", sr.ToJson());
+      }
+      aligned.metadata[skill::kMetaStartPose] =
+          ShortestDouble(sr.best.dx) + "," + ShortestDouble(sr.best.dy) + "," + ShortestDouble(sr.best.yaw);
+      say("start pose of the seed: dx %.3f dy %.3f yaw %.1f (teacher's dx %.3f dy %.3f): mean fitness %.2f", sr.best.dx,
+          sr.best.dy, sr.best.yaw, start.dx, start.dy, sr.best_fitness);
+    }
+    auto [learned, ok1] = optimize("initial", aligned, "initial", b.generations_initial, 0);
     if (!ok1) {
       say("interrupted: resume with  ksobi demo --resume %s", dir.c_str());
       return;
