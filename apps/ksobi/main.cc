@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   ksobi::app::RegisterBenchEvaluate(*bench);
   ksobi::app::RegisterServe(app);
   ksobi::app::RegisterBenchServe(*bench);
+  ksobi::app::RegisterKickoff(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -24,5 +24,6 @@ void RegisterBenchCmaes(CLI::App& bench);
 void RegisterBenchEvaluate(CLI::App& bench);
 void RegisterServe(CLI::App& app);
 void RegisterBenchServe(CLI::App& bench);
+void RegisterKickoff(CLI::App& app);
 
 }  // namespace ksobi::app

@@ -1,7 +1,9 @@
 add_library(ksobi_report
   svg.cc
   report.cc
+  kickoff_report.cc
 )
 target_link_libraries(ksobi_report PUBLIC ksobi_common PRIVATE nlohmann_json::nlohmann_json)
 
 ksobi_add_test(ksobi_report_test SOURCES test/report_test.cc LIBS ksobi_report)
+ksobi_add_test(ksobi_kickoff_report_test SOURCES test/kickoff_report_test.cc LIBS ksobi_report)

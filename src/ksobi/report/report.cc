@@ -1,5 +1,7 @@
 #include "ksobi/report/report.h"
 
+#include "ksobi/report/kickoff_report.h"
+
 #include <algorithm>
 #include <charconv>
 #include <chrono>
@@ -813,6 +815,9 @@ std::string RenderHtml(const RunData& run) {
   h += "</section>\n";
 
   // which inputs were found
+  // the two-agent kickoff (ksobi kickoff optimize/evaluate -o RUN_DIR/kickoff), when present
+  if (fs::is_directory(fs::path(run.dir) / "kickoff")) h += RenderKickoffSection((fs::path(run.dir) / "kickoff").string());
+
   h += "<section id=\"inputs\">\n<h2>Input files</h2>\n<ul class=\"inputs\">\n";
   auto item = [&](const std::string& file, bool found) {
     h += "<li><code>" + Esc(file) + "</code>: " +

@@ -222,21 +222,25 @@ void Server::Accept() {
   }
 }
 
-void Server::ReadAgent(Agent& a) {
-  if (a.drop) return;
+namespace {
+
+/// Reads what a client sent and hands each complete frame to `on_frame` (which returns false
+/// once the client is dropped); `drop(why, quiet)` ends the client on a bad frame, an error or
+/// a disconnect. Shared by the agent and the monitor connections.
+template <typename OnFrame, typename Drop>
+void ReadFrames(net::Socket& socket, net::FrameDecoder& decoder, bool* received, OnFrame on_frame, Drop drop) {
   for (;;) {
-    const net::IoResult r = net::Receive(a.socket, &a.decoder);
-    if (r.bytes > 0) a.last_rx = Clock::now();
+    const net::IoResult r = net::Receive(socket, &decoder);
+    if (r.bytes > 0 && received) *received = true;
     std::string_view msg;
     for (;;) {
-      const auto st = a.decoder.Next(&msg);
+      const auto st = decoder.Next(&msg);
       if (st == net::FrameDecoder::Status::kFrame) {
-        HandleAgentMessage(a, msg);
-        if (a.drop) return;
+        if (!on_frame(msg)) return;
         continue;
       }
       if (st == net::FrameDecoder::Status::kError) {
-        Drop(a, "bad frame: " + a.decoder.error());
+        drop("bad frame: " + decoder.error(), false);
         return;
       }
       break;
@@ -244,51 +248,46 @@ void Server::ReadAgent(Agent& a) {
     if (r.status == net::IoStatus::kOk) continue;
     if (r.status == net::IoStatus::kWouldBlock) return;
     if (r.status == net::IoStatus::kClosed) {
-      if (a.decoder.buffered() > 0) {
-        Drop(a, "disconnected in the middle of a message");
-      } else {
-        Drop(a, "disconnected");
-        a.quiet_drop = true;
-      }
+      if (decoder.buffered() > 0) drop("disconnected in the middle of a message", false);
+      else drop("disconnected", true);
       return;
     }
-    Drop(a, r.Message());
+    drop(r.Message(), false);
     return;
   }
 }
 
+}  // namespace
+
+void Server::ReadAgent(Agent& a) {
+  if (a.drop) return;
+  bool received = false;
+  ReadFrames(
+      a.socket, a.decoder, &received,
+      [&](std::string_view msg) {
+        a.last_rx = Clock::now();
+        HandleAgentMessage(a, msg);
+        return !a.drop;
+      },
+      [&](const std::string& why, bool quiet) {
+        Drop(a, why);
+        if (quiet) a.quiet_drop = true;
+      });
+  if (received) a.last_rx = Clock::now();
+}
+
 void Server::ReadMonitor(Monitor& m) {
   if (m.drop) return;
-  for (;;) {
-    const net::IoResult r = net::Receive(m.socket, &m.decoder);
-    std::string_view msg;
-    for (;;) {
-      const auto st = m.decoder.Next(&msg);
-      if (st == net::FrameDecoder::Status::kFrame) {
+  ReadFrames(
+      m.socket, m.decoder, nullptr,
+      [&](std::string_view msg) {
         HandleTrainerMessage(m, msg);
-        if (m.drop) return;
-        continue;
-      }
-      if (st == net::FrameDecoder::Status::kError) {
-        Drop(m, "bad frame: " + m.decoder.error());
-        return;
-      }
-      break;
-    }
-    if (r.status == net::IoStatus::kOk) continue;
-    if (r.status == net::IoStatus::kWouldBlock) return;
-    if (r.status == net::IoStatus::kClosed) {
-      if (m.decoder.buffered() > 0) {
-        Drop(m, "disconnected in the middle of a message");
-      } else {
-        Drop(m, "disconnected");
-        m.quiet_drop = true;
-      }
-      return;
-    }
-    Drop(m, r.Message());
-    return;
-  }
+        return !m.drop;
+      },
+      [&](const std::string& why, bool quiet) {
+        Drop(m, why);
+        if (quiet) m.quiet_drop = true;
+      });
 }
 
 void Server::Drop(Agent& a, const std::string& why) {

@@ -141,7 +141,8 @@ bool Referee::WasTouching(int robot) const {
 RefereeOutput Referee::Update(double dt, const Vec3& prev_ball, const Vec3& ball,
                               const std::vector<Touch>& touches, int num_agents) {
   RefereeOutput out;
-  const bool restrict = config_.enforce_kickoff_rules && num_agents > 2;
+  const bool restrict =
+      config_.enforce_kickoff_rules && num_agents >= std::max(2, config_.kickoff_rules_min_agents);
   if (!restrict) {
     kickoff_no_score_ = false;
     taker_may_not_touch_ = false;
@@ -240,7 +241,8 @@ void Referee::HandleTouches(const Vec3& ball, const std::vector<Touch>& touches,
     }
 
     if (kickoff_no_score_ &&
-        (t.team != kickoff_team_ || ball.head<2>().norm() > kCentreCircleRadius)) {
+        (t.team != kickoff_team_ || ball.head<2>().norm() > kCentreCircleRadius ||
+         (config_.second_touch_allows_goal && taker_ >= 0 && t.robot != taker_))) {
       kickoff_no_score_ = false;
     }
   }

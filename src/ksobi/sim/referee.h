@@ -21,6 +21,14 @@ struct RefereeConfig {
   double drop_ball_time = 15.0;     ///< s without a touch in a set piece -> drop ball
   /// The >2-agents rules of 7.4 and the set-piece taker rule of 7.5 (still need > 2 agents).
   bool enforce_kickoff_rules = true;
+  /// The restrictions apply from this many agents on (the server: 3). 2 lets a two-agent
+  /// training setup (toucher + kicker) play under the game's rules.
+  int kickoff_rules_min_agents = 3;
+  /// How the kick-off team's scoring restriction ends. false (the server): an opponent
+  /// touches the ball, or a kick-off-team robot touches it outside the centre circle.
+  /// true (the 2014 rule of the thesis, section 5.5): also any robot other than the
+  /// kick-off taker touches it (a second player's touch legalizes the goal).
+  bool second_touch_allows_goal = false;
 };
 
 /// A robot touching the ball in this cycle.
@@ -52,6 +60,9 @@ struct RefereeOutput {
 class Referee {
  public:
   explicit Referee(RefereeConfig config = {}) : config_(config) {}
+
+  /// Replaces the configuration (kept by Reset); takes effect from the next Update.
+  void set_config(const RefereeConfig& config) { config_ = config; }
 
   /// Back to the start of a game: BeforeKickOff, time 0, half 1, score 0:0, no touches.
   void Reset();

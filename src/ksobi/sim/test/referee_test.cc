@@ -446,6 +446,60 @@ TEST(Referee, DirectKickOffGoalCountsWithTwoAgents) {
   EXPECT_EQ(g.ref.score_left(), 1);
 }
 
+// two agents of one team (the kickoff training setup): the rules on from two agents
+RefereeConfig TwoAgentRules(bool second_touch) {
+  RefereeConfig c;
+  c.kickoff_rules_min_agents = 2;
+  c.second_touch_allows_goal = second_touch;
+  return c;
+}
+
+TEST(Referee, TwoAgentRulesDirectKickOffGoalDisallowed) {
+  Game g(2, TwoAgentRules(true));
+  g.ref.KickOff(Team::kLeft);
+  g.Stay({kLeft1});  // the kicker takes it alone
+  EXPECT_TRUE(g.ref.kickoff_team_cannot_score());
+  g.Step(Ground(14.9, 0.0));
+  const RefereeOutput out = g.Step(Ground(15.2, 0.0));
+  EXPECT_TRUE(Has(out, RefereeEvent::kGoalDisallowed));
+  EXPECT_EQ(g.ref.score_left(), 0);
+}
+
+TEST(Referee, TwoAgentRulesDoubleTouchIsFoul) {
+  Game g(2, TwoAgentRules(true));
+  g.ref.KickOff(Team::kLeft);
+  g.Stay({kLeft0});
+  g.Step(Ground(0.05, 0.0));
+  const RefereeOutput out = g.Step(Ground(0.06, 0.0), {kLeft0});
+  EXPECT_TRUE(Has(out, RefereeEvent::kDoubleTouchFoul));
+  EXPECT_EQ(g.ref.play_mode(), PlayMode::kFreeKickRight);
+}
+
+TEST(Referee, SecondTouchInsideCircleAllowsGoalUnder2014Rule) {
+  Game g(2, TwoAgentRules(true));
+  g.ref.KickOff(Team::kLeft);
+  g.Stay({kLeft0});                    // the toucher
+  g.Step(Ground(0.03, 0.0));
+  g.Step(Ground(0.05, 0.0), {kLeft1});  // the kicker, inside the circle
+  EXPECT_FALSE(g.ref.kickoff_team_cannot_score());
+  g.Step(Ground(14.9, 0.0));
+  const RefereeOutput out = g.Step(Ground(15.2, 0.0));
+  EXPECT_TRUE(Has(out, RefereeEvent::kGoalLeft));
+  EXPECT_EQ(g.ref.score_left(), 1);
+}
+
+TEST(Referee, SecondTouchInsideCircleIsNotEnoughUnderServerRule) {
+  Game g(2, TwoAgentRules(false));
+  g.ref.KickOff(Team::kLeft);
+  g.Stay({kLeft0});
+  g.Step(Ground(0.03, 0.0));
+  g.Step(Ground(0.05, 0.0), {kLeft1});
+  EXPECT_TRUE(g.ref.kickoff_team_cannot_score());
+  g.Step(Ground(14.9, 0.0));
+  const RefereeOutput out = g.Step(Ground(15.2, 0.0));
+  EXPECT_TRUE(Has(out, RefereeEvent::kGoalDisallowed));
+}
+
 TEST(Referee, KickOffRulesCanBeSwitchedOff) {
   RefereeConfig config;
   config.enforce_kickoff_rules = false;

@@ -1,0 +1,79 @@
+#include "ksobi/behavior/kickoff_objective.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "ksobi/common/error.h"
+#include "ksobi/skill/formats/skill_io.h"
+
+namespace ksobi::behavior {
+namespace {
+
+struct Fixture {
+  Fixture() {
+    const std::string d = std::string(KSOBI_DATA_DIR) + "/skills/";
+    model = sim::WorldModel::Create(task::KickoffScene(nullptr));
+    const auto& nao = model->description(0);
+    toucher = std::make_shared<const reduce::Parametrization>(
+        reduce::Parametrization::Build(skill::LoadSkill(d + "toucher.json"), nao, {}));
+    reduce::ReductionConfig rc;
+    rc.last_keyframe = 142;
+    kicker = std::make_shared<const reduce::Parametrization>(
+        reduce::Parametrization::Build(skill::LoadSkill(d + "learned_kick.json"), nao, rc));
+  }
+  std::shared_ptr<const sim::WorldModel> model;
+  std::shared_ptr<const reduce::Parametrization> toucher, kicker;
+};
+
+TEST(KickoffObjective, ConcatenatesBothParametrizationsAndTheDelay) {
+  Fixture f;
+  KickoffObjectiveConfig c;
+  c.delay0 = 0.5;
+  const KickoffObjective o(f.model, f.toucher, f.kicker, c);
+  ASSERT_EQ(o.size(), f.toucher->size() + f.kicker->size() + 1);
+  const auto x = o.initial();
+  EXPECT_EQ(x.back(), 0.5);
+  EXPECT_EQ(o.upper().back(), 3.0);
+  KickoffCandidate cand;
+  std::string error;
+  ASSERT_TRUE(o.Decode(x, &cand, &error)) << error;
+  EXPECT_EQ(cand.toucher.keyframes.size(), f.toucher->seed().keyframes.size());
+  EXPECT_EQ(cand.kicker.keyframes.size(), f.kicker->seed().keyframes.size());
+  EXPECT_DOUBLE_EQ(cand.kicker_delay, 0.5);
+  EXPECT_DOUBLE_EQ(cand.toucher_start.dy, f.toucher->seed_start()[1]);
+  std::vector<double> bad = x;
+  bad.pop_back();
+  EXPECT_FALSE(o.Decode(bad, &cand, &error));
+  bad = x;
+  bad[0] = std::nan("");
+  EXPECT_FALSE(o.Decode(bad, &cand, &error));
+  EXPECT_NE(error.find("not a number"), std::string::npos);
+}
+
+TEST(KickoffObjective, WorkerIsDeterministicAndRunResumes) {
+  Fixture f;
+  KickoffObjectiveConfig c;
+  const KickoffObjective o(f.model, f.toucher, f.kicker, c);
+  auto w = o.Factory()();
+  const eval::EvalResult a = w->Evaluate(o.initial(), 3), b = w->Evaluate(o.initial(), 3);
+  EXPECT_EQ(a.fitness, b.fitness);
+  EXPECT_TRUE(a.fitness == -1.0 || a.fitness >= 100.0);
+
+  const std::string dir = ::testing::TempDir() + "/kickoff_run";
+  std::filesystem::remove_all(dir);
+  auto backend = eval::MakeSerialBackend(o.Factory());
+  eval::OptimizeConfig oc;
+  oc.population = 4;
+  oc.generations = 1;
+  KickoffRun run(o, *backend, oc, dir, "{}\n");
+  EXPECT_EQ(run.Run().generations, 1);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/checkpoint.json"));
+  oc.generations = 2;
+  auto resumed = KickoffRun::Resume(o, *backend, oc, dir);
+  EXPECT_EQ(resumed->Run().generations, 2);
+  EXPECT_THROW(KickoffRun(o, *backend, oc, dir, "{}\n"), InputError);
+}
+
+}  // namespace
+}  // namespace ksobi::behavior

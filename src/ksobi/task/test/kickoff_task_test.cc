@@ -1,0 +1,202 @@
+#include "ksobi/task/kickoff_task.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ksobi/sim/field.h"
+#include "ksobi/sim/mujoco/mujoco_world.h"
+#include "ksobi/sim/referee.h"
+#include "ksobi/skill/formats/skill_io.h"
+
+namespace ksobi::task {
+namespace {
+
+Vec3 Ground(double x, double y) { return Vec3(x, y, sim::kBallRadius); }
+
+// drives a two-agent referee (the task's rules) and the judge with scripted cycles
+struct Script {
+  explicit Script(KickoffTaskConfig c = {}, int kick_keyframe = 5)
+      : config(c), judge(config, kick_keyframe, Ground(0, 0)) {
+    sim::RefereeConfig rc;
+    rc.kickoff_rules_min_agents = 2;
+    rc.second_touch_allows_goal = !c.server_rule;
+    ref = sim::Referee(rc);
+    ref.KickOff(sim::Team::kLeft);
+  }
+  // one cycle: the ball moves to `next`; touches by toucher / kicker
+  bool Step(const Vec3& next, bool toucher = false, bool kicker = false, int kicker_keyframe = 10) {
+    std::vector<sim::Touch> touches;
+    if (toucher) touches.push_back({kToucher, sim::Team::kLeft});
+    if (kicker) touches.push_back({kKicker, sim::Team::kLeft});
+    const sim::RefereeOutput out = ref.Update(sim::kCycle, ball, next, touches, 2);
+    ball = out.place_ball ? *out.place_ball : next;
+    KickoffCycle c;
+    c.touch[kToucher] = toucher;
+    c.touch[kKicker] = kicker;
+    c.kicker_keyframe = kicker_keyframe;
+    c.skills_done = true;
+    c.ball = ball;
+    c.mode = ref.play_mode();
+    return judge.Observe(c);
+  }
+  // a kick from the ball's position to (x, 0): up over 0.5 m for the first 60 % of the way
+  void Fly(double x, int cycles) {
+    const Vec3 from = ball;
+    for (int i = 1; i <= cycles; ++i) {
+      const double f = static_cast<double>(i) / cycles;
+      const double h = f < 0.6 ? 1.6 * std::sin(M_PI * f / 0.6) : 0.0;
+      if (Step(Vec3(from.x() + f * (x - from.x()), 0, sim::kBallRadius + h))) return;
+    }
+  }
+  KickoffTaskConfig config;
+  KickoffJudge judge;
+  sim::Referee ref;
+  Vec3 ball = Ground(0, 0);
+};
+
+TEST(KickoffJudge, KickerFirstScoresNoGoalAndFails) {
+  KickoffTaskConfig c;
+  c.stop_on_failure = false;  // follow the ball to the goal line
+  Script s(c);
+  s.Step(Ground(0.01, 0), false, true);  // the kicker takes the kick-off alone
+  s.Fly(15.3, 60);
+  const KickoffResult r = s.judge.Finish(false);
+  EXPECT_EQ(r.failure, KickoffFailure::kWrongOrder);
+  EXPECT_EQ(r.first_touch_robot, kKicker);
+  EXPECT_FALSE(r.goal);
+  EXPECT_TRUE(r.goal_disallowed);
+  EXPECT_EQ(KickoffFitness({}, r), -1.0);
+}
+
+TEST(KickoffJudge, ToucherTouchingTwiceFails) {
+  Script s;
+  s.Step(Ground(0.005, 0), true);
+  s.Step(Ground(0.01, 0));
+  s.Step(Ground(0.015, 0));
+  const bool over = s.Step(Ground(0.02, 0), true);  // a second, separate contact
+  EXPECT_TRUE(over);
+  const KickoffResult r = s.judge.Finish(false);
+  EXPECT_EQ(r.failure, KickoffFailure::kTouchedTwice);
+  EXPECT_EQ(r.failed_robot, kToucher);
+  EXPECT_EQ(KickoffFitness({}, r), -1.0);
+}
+
+TEST(KickoffJudge, OneLongContactIsOneTouch) {
+  Script s;
+  for (int i = 0; i < 4; ++i) s.Step(Ground(0.005 * i, 0), true);
+  EXPECT_EQ(s.judge.result().toucher_touches, 1);
+  EXPECT_EQ(s.judge.result().failure, KickoffFailure::kNone);
+}
+
+TEST(KickoffJudge, MissedTouchesFail) {
+  Script none;
+  for (int i = 0; i < 10; ++i) none.Step(Ground(0, 0));
+  EXPECT_EQ(none.judge.Finish(false).failure, KickoffFailure::kToucherMissed);
+
+  Script only_toucher;
+  only_toucher.Step(Ground(0.01, 0), true);
+  for (int i = 0; i < 10; ++i) only_toucher.Step(Ground(0.01, 0));
+  const KickoffResult r = only_toucher.judge.Finish(false);
+  EXPECT_EQ(r.failure, KickoffFailure::kKickerMissed);
+  EXPECT_EQ(KickoffFitness({}, r), -1.0);
+}
+
+TEST(KickoffJudge, KickerTouchBeforeKickKeyframeRanIntoBall) {
+  Script s(KickoffTaskConfig{}, 5);
+  s.Step(Ground(0.01, 0), true);
+  s.Step(Ground(0.02, 0));
+  s.Step(Ground(0.03, 0), false, true, 3);
+  EXPECT_EQ(s.judge.Finish(false).failure, KickoffFailure::kRanIntoBall);
+}
+
+TEST(KickoffJudge, CorrectSequenceGetsTheFormula) {
+  Script s;
+  s.Step(Ground(0.01, 0), true);
+  for (int i = 0; i < 20; ++i) s.Step(Ground(0.02, 0));
+  s.Step(Ground(0.03, 0), false, true);
+  s.Fly(8.0, 100);
+  for (int i = 0; i < 40; ++i) s.Step(Ground(8.0, 0));  // at rest
+  const KickoffResult r = s.judge.Finish(true);
+  ASSERT_EQ(r.failure, KickoffFailure::kNone) << r.detail;
+  EXPECT_EQ(r.end, "ball_stopped");
+  EXPECT_FALSE(r.goal);
+  EXPECT_NEAR(r.ball_final.x(), 8.0, 1e-9);
+  // the ball is above 0.5 m over most of the first 60 % of the flight
+  EXPECT_GT(r.air_distance, 3.0);
+  EXPECT_LT(r.air_distance, 4.9);
+  EXPECT_NEAR(r.air_distance, AirDistance(r.trajectory, 0.5), 1e-12);
+  EXPECT_NEAR(KickoffFitness({}, r), 100.0 + 8.0 + 2.0 * r.air_distance, 1e-9);
+  EXPECT_LT(r.toucher_touch_time, r.kicker_touch_time);
+}
+
+TEST(KickoffJudge, LegalGoalIsTimed) {
+  Script s;
+  for (int i = 0; i < 10; ++i) s.Step(Ground(0, 0));
+  s.Step(Ground(0.01, 0), true);  // first touch at 0.22 s
+  for (int i = 0; i < 9; ++i) s.Step(Ground(0.02, 0));
+  s.Step(Ground(0.03, 0), false, true);  // kick at 0.42 s
+  s.Fly(15.3, 75);
+  const KickoffResult r = s.judge.Finish(false);
+  ASSERT_EQ(r.failure, KickoffFailure::kNone) << r.detail;
+  EXPECT_TRUE(r.goal);
+  EXPECT_EQ(r.end, "goal");
+  EXPECT_GT(r.ball_final.x(), sim::kHalfLength);
+  EXPECT_NEAR(r.time_touch_to_goal, r.time_to_goal - 0.22, 1e-9);
+  EXPECT_GT(r.time_to_goal, 1.5);
+  EXPECT_EQ(s.ref.score_left(), 1);
+}
+
+TEST(KickoffJudge, ServerRuleDisallowsTheTwoTouchGoal) {
+  KickoffTaskConfig c;
+  c.server_rule = true;
+  Script s(c);
+  s.Step(Ground(0.01, 0), true);
+  s.Step(Ground(0.02, 0));
+  s.Step(Ground(0.03, 0), false, true);
+  s.Fly(15.3, 60);
+  const KickoffResult r = s.judge.Finish(false);
+  EXPECT_FALSE(r.goal);
+  EXPECT_TRUE(r.goal_disallowed);
+}
+
+TEST(KickoffTask, RealEpisodeWithTheShippedSkills) {
+  const auto model = sim::WorldModel::Create(KickoffScene(nullptr));
+  sim::MujocoWorld world(model, 1);
+  const skill::Skill toucher =
+      skill::LoadSkill(std::string(KSOBI_DATA_DIR) + "/skills/toucher.json");
+  const skill::Skill kicker =
+      skill::LoadSkill(std::string(KSOBI_DATA_DIR) + "/skills/learned_kick.json");
+  KickoffPlayers p;
+  p.toucher = &toucher;
+  p.toucher_start = SkillStartPose(toucher);
+  p.kicker = &kicker;
+  p.kicker_start = SkillStartPose(kicker);
+  const KickoffTask task({});
+  const KickoffResult a = task.RunTrial(world, p, nullptr, 7);
+  const KickoffResult b = task.RunTrial(world, p, nullptr, 7);
+  EXPECT_EQ(a.failure, b.failure);  // deterministic in the seed
+  EXPECT_EQ(a.ball_final, b.ball_final);
+  EXPECT_GT(a.duration, 0.0);
+  if (a.failure == KickoffFailure::kNone) {
+    EXPECT_LT(a.toucher_touch_time, a.kicker_touch_time);
+    EXPECT_GE(KickoffFitness({}, a), 100.0);
+  }
+}
+
+TEST(KickoffTask, InvalidSkillIsRejectedWithoutSimulating) {
+  const auto model = sim::WorldModel::Create(KickoffScene(nullptr));
+  sim::MujocoWorld world(model, 1);
+  skill::Skill bad;
+  bad.keyframes.resize(1);
+  bad.keyframes[0].Set(robot::kLle4, 500.0);  // beyond the knee's range
+  KickoffPlayers p;
+  p.toucher = &bad;
+  p.kicker = &bad;
+  const KickoffResult r = KickoffTask({}).RunTrial(world, p, nullptr, 1);
+  EXPECT_EQ(r.failure, KickoffFailure::kInvalid);
+  EXPECT_NE(r.detail.find("toucher"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ksobi::task
