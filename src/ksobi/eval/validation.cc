@@ -22,7 +22,14 @@ ValidationChoice ChooseByValidation(const task::WorldFactory& make_world, const 
     v.fall_rate = e.trials ? static_cast<double>(falls) / e.trials : 1.0;
     v.failure_rate = e.trials ? static_cast<double>(e.failures) / e.trials : 1.0;
     const bool safe = e.trials > 0 && v.fall_rate <= max_fall_rate;
-    if (c.chosen < 0 || (safe && !c.safe) || (safe == c.safe && v.fitness > best)) {
+    // safe options by fitness; if none is safe, the one that fell least (then by fitness)
+    const bool better =
+        c.chosen < 0 || (safe && !c.safe) ||
+        (safe && c.safe && v.fitness > best) ||
+        (!safe && !c.safe &&
+         (v.fall_rate < c.results[c.chosen].fall_rate ||
+          (v.fall_rate == c.results[c.chosen].fall_rate && v.fitness > best)));
+    if (better) {
       c.chosen = static_cast<int>(i);
       c.safe = safe;
       best = v.fitness;

@@ -3,7 +3,8 @@
 /// evaluation of a run is often a lucky one; the final CMA-ES mean is the recommendation
 /// under noise. Both (or any options) are evaluated again on fresh validation trials, and the
 /// option with the highest validated fitness among those that fell in at most
-/// `max_fall_rate` of them is chosen (if none is that safe, the highest of all).
+/// `max_fall_rate` of them is chosen; if none is that safe, the one that fell least (ties:
+/// the higher fitness). A kick that falls often is of no use in a game, however far it goes.
 
 #include <string>
 #include <vector>

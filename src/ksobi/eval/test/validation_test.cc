@@ -1,0 +1,57 @@
+#include "ksobi/eval/validation.h"
+
+#include <gtest/gtest.h>
+
+#include "ksobi/sim/mujoco/mujoco_world.h"
+#include "ksobi/skill/formats/skill_io.h"
+
+namespace ksobi::eval {
+namespace {
+
+std::string Data(const std::string& f) { return std::string(KSOBI_DATA_DIR) + "/skills/" + f; }
+
+struct Fixture : ::testing::Test {
+  std::shared_ptr<const sim::WorldModel> model = sim::WorldModel::Create(sim::MakeScene(1));
+  task::WorldFactory wf = [m = model] { return std::make_unique<sim::MujocoWorld>(m, 1); };
+  task::KickTask task{task::KickTaskConfig{}};
+  task::FitnessConfig initial;
+  skill::Skill stand = skill::LoadSkill(Data("stand.json"));
+  skill::Skill kick = skill::LoadSkill(Data("kick_short_left.json"));
+  skill::Skill falls = [this] {
+    skill::Skill s = stand;  // leaning far forward on the ankles topples the robot
+    skill::Keyframe lean;
+    lean.Set(robot::kLle5, -40);
+    lean.Set(robot::kRle5, -40);
+    lean.Set(robot::kLle3, 40);
+    lean.Set(robot::kRle3, 40);
+    lean.hold = 0.5;
+    s.keyframes.push_back(lean);
+    s.metadata[skill::kMetaStartPose] = "-0.5,0,0";
+    return s;
+  }();
+};
+
+TEST_F(Fixture, TheSafeOptionWithTheHighestFitnessIsChosen) {
+  const ValidationChoice c = ChooseByValidation(wf, task, initial, {{"stand", stand}, {"kick", kick}}, 3, 9, 2, 0.05);
+  ASSERT_EQ(c.results.size(), 2u);
+  EXPECT_EQ(c.chosen, 1);
+  EXPECT_TRUE(c.safe);
+  EXPECT_GT(c.results[1].fitness, c.results[0].fitness);
+  EXPECT_EQ(c.results[0].trials, 3);
+  EXPECT_NE(c.ToJson(0.05, 9).find("\"chosen\": \"kick\""), std::string::npos);
+}
+
+TEST_F(Fixture, AnOptionThatFallsLosesToOneThatDoesNot) {
+  const ValidationChoice c = ChooseByValidation(wf, task, initial, {{"falls", falls}, {"stand", stand}}, 2, 9, 2, 0.05);
+  EXPECT_EQ(c.chosen, 1);
+  EXPECT_DOUBLE_EQ(c.results[0].fall_rate, 1.0);
+  EXPECT_DOUBLE_EQ(c.results[1].fall_rate, 0.0);
+  // with only unsafe options, the one that fell least
+  const ValidationChoice only = ChooseByValidation(wf, task, initial, {{"falls", falls}}, 2, 9, 1, 0.05);
+  EXPECT_EQ(only.chosen, 0);
+  EXPECT_FALSE(only.safe);
+  EXPECT_EQ(ChooseByValidation(wf, task, initial, {}, 2, 9, 1, 0.05).chosen, -1);
+}
+
+}  // namespace
+}  // namespace ksobi::eval
