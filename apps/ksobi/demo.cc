@@ -45,6 +45,7 @@ struct Budget {
   int keyframes_after_kick = 10;  ///< keyframes after the kick keyframe still optimized (the rest: recovery, frozen)
   int start_search_trials = 6;    ///< trials per point of the start-pose grid search
   double sigma0 = 2.0;            ///< initial CMA-ES step (deg for angles and yaw, cm for the start x/y)
+  double sigma0_variant = 1.0;    ///< the variants refine the learned kick: a smaller step
   int validation_trials = 40;  ///< trials deciding between the best candidate and the final mean
   double max_fall_rate = 0.05;  ///< a validated option above this fall rate is chosen only if all are
 };
@@ -201,6 +202,7 @@ void RegisterDemo(CLI::App& app) {
                    {"keyframes_after_kick_optimized", b.keyframes_after_kick},
                    {"start_search_trials", b.start_search_trials},
                    {"sigma0", b.sigma0},
+                   {"sigma0_variants", b.sigma0_variant},
                    {"evaluation_trials", b.eval_trials},
                    {"validation_trials", b.validation_trials},
                    {"sampling_every_cycles", 3},
@@ -284,7 +286,7 @@ void RegisterDemo(CLI::App& app) {
       oc.population = b.population;
       oc.generations = generations;
       oc.seed = opt.seed + seed_offset;
-      oc.sigma0 = b.sigma0;
+      oc.sigma0 = fitness == "initial" ? b.sigma0 : b.sigma0_variant;
       std::unique_ptr<eval::OptimizationRun> r;
       if (fs::exists(run + "/checkpoint.json")) {
         r = eval::OptimizationRun::Resume(objective, *backend, oc, run);
