@@ -1,6 +1,6 @@
 // `ksobi demo`: the whole KS + O pipeline of the thesis on the embedded simulation:
 // observe the teacher into a seed, reduce it, optimize it with CMA-ES (initial, then the
-// accuracy and air-distance variants from the learned kick), evaluate every kick over 200
+// accuracy variant from the learned kick, the air-distance variant from the accuracy kick), evaluate every kick over 200
 // noisy trials, print Table 1 and write the report. Every step leaves its files in the run
 // directory; a resumed demo skips what is done and continues interrupted optimizations.
 
@@ -374,7 +374,7 @@ void RegisterDemo(CLI::App& app) {
     }
     accuracy.name = "accuracy";
     evaluate("accuracy", accuracy, task::SkillStartPose(accuracy), false, "accuracy");
-    auto [air, ok3] = optimize("air", learned, "air", b.generations_variant, 2);
+    auto [air, ok3] = optimize("air", accuracy, "air", b.generations_variant, 2);
     if (!ok3) {
       say("interrupted: resume with  ksobi demo --resume %s", dir.c_str());
       return;
