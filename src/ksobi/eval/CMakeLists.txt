@@ -16,4 +16,3 @@ else()
 endif()
 
 ksobi_add_test(ksobi_eval_test SOURCES test/backend_test.cc test/validation_test.cc LIBS ksobi_eval)
-target_compile_definitions(ksobi_eval_test PRIVATE KSOBI_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -4,4 +4,3 @@ target_link_libraries(ksobi_sampling PUBLIC ksobi_skill ksobi_sim)
 ksobi_add_test(ksobi_sampling_test
   SOURCES test/sampler_test.cc test/observation_test.cc
   LIBS ksobi_sampling ksobi_sim_mujoco)
-target_compile_definitions(ksobi_sampling_test PRIVATE KSOBI_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -14,4 +14,3 @@ ksobi_add_test(ksobi_skill_test
   SOURCES test/skill_test.cc test/executor_test.cc test/json_format_test.cc
           formats/test/skl_test.cc formats/test/fcp_xml_test.cc test/skill_sim_test.cc test/skill_io_test.cc
   LIBS ksobi_skill ksobi_sim_mujoco)
-target_compile_definitions(ksobi_skill_test PRIVATE KSOBI_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

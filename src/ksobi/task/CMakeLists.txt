@@ -12,9 +12,7 @@ target_link_libraries(ksobi_task PUBLIC ksobi_skill ksobi_sim ksobi_sim_mujoco T
 ksobi_add_test(ksobi_task_test
   SOURCES test/kick_task_test.cc test/fitness_test.cc test/start_search_test.cc
   LIBS ksobi_task ksobi_sim_mujoco)
-target_compile_definitions(ksobi_task_test PRIVATE KSOBI_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 ksobi_add_test(ksobi_kickoff_task_test
   SOURCES test/kickoff_task_test.cc test/formation_test.cc
   LIBS ksobi_task ksobi_sim_mujoco)
-target_compile_definitions(ksobi_kickoff_task_test PRIVATE KSOBI_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
