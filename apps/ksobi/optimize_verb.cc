@@ -29,56 +29,6 @@ task::WorldFactory SimsparkFactory(const std::vector<sim::SimsparkAddress>& serv
 
 namespace {
 
-/// The kick objective on a network world (the objective's own workers use the embedded one):
-/// the same decoding, trials and scoring as eval::KickObjective's workers.
-class SimsparkKickWorker final : public eval::Worker {
- public:
-  SimsparkKickWorker(const eval::KickObjective* objective, std::unique_ptr<sim::Simulator> world)
-      : objective_(objective), world_(std::move(world)), task_(objective->config().task) {}
-
-  eval::EvalResult Evaluate(const std::vector<double>& x, uint64_t seed) override {
-    eval::EvalResult out;
-    skill::Skill s;
-    task::StartPose start;
-    std::string error;
-    const eval::KickObjectiveConfig& c = objective_->config();
-    if (!objective_->Decode(x, &s, &start, &error)) {
-      out.status = eval::EvalStatus::kFailed;
-      out.fitness = c.fitness.failure_value;
-      out.penalty = -1e9;
-      out.detail = error;
-      return out;
-    }
-    double sum = 0, survived = 0;
-    int failures = 0;
-    for (int i = 0; i < c.trials; ++i) {
-      const task::KickResult r = task_.RunTrial(*world_, s, start, task::TrialSeed(seed, i), false);
-      if (r.failure == task::Failure::kWorldFault) {  // a lost server: evaluate again
-        out.status = eval::EvalStatus::kRetry;
-        out.detail = "world fault: " + r.detail;
-        return out;
-      }
-      sum += task::Fitness(c.fitness, r);
-      if (r.failure != task::Failure::kNone) {
-        ++failures;
-        survived += r.duration;
-        if (out.detail.empty()) out.detail = std::string(task::FailureName(r.failure)) + ": " + r.detail;
-      }
-    }
-    out.fitness = sum / c.trials;
-    if (failures == c.trials) {
-      out.status = eval::EvalStatus::kFailed;
-      out.penalty = survived / c.trials;
-    }
-    return out;
-  }
-
- private:
-  const eval::KickObjective* objective_;
-  std::unique_ptr<sim::Simulator> world_;
-  task::KickTask task_;
-};
-
 std::atomic<bool> g_stop{false};
 void OnSignal(int) { g_stop = true; }
 
@@ -194,9 +144,7 @@ void RegisterOptimize(CLI::App& app) {
                      servers.size());
       }
       opt.threads = static_cast<int>(servers.size());
-      workers = [&objective, make_world = SimsparkFactory(servers, opt.type)] {
-        return std::make_unique<SimsparkKickWorker>(&objective, make_world());
-      };
+      workers = objective.Factory(SimsparkFactory(servers, opt.type));
     }
     eval::OptimizeConfig oc;
     oc.population = opt.population;

@@ -6,8 +6,8 @@ namespace {
 
 class KickWorker final : public Worker {
  public:
-  KickWorker(const KickObjective* objective, std::shared_ptr<const sim::WorldModel> model)
-      : objective_(objective), world_(std::move(model), 1), task_(objective->config().task) {}
+  KickWorker(const KickObjective* objective, std::unique_ptr<sim::Simulator> world)
+      : objective_(objective), world_(std::move(world)), task_(objective->config().task) {}
 
   EvalResult Evaluate(const std::vector<double>& x, uint64_t seed) override {
     EvalResult out;
@@ -25,7 +25,7 @@ class KickWorker final : public Worker {
     double sum = 0, survived = 0;
     int failures = 0;
     for (int i = 0; i < c.trials; ++i) {
-      const task::KickResult r = task_.RunTrial(world_, s, start, task::TrialSeed(seed, i), false);
+      const task::KickResult r = task_.RunTrial(*world_, s, start, task::TrialSeed(seed, i), false);
       if (r.failure == task::Failure::kWorldFault) {
         out.status = EvalStatus::kRetry;
         out.detail = "world fault: " + r.detail;
@@ -49,7 +49,7 @@ class KickWorker final : public Worker {
 
  private:
   const KickObjective* objective_;
-  sim::MujocoWorld world_;
+  std::unique_ptr<sim::Simulator> world_;
   task::KickTask task_;
 };
 
@@ -62,7 +62,11 @@ KickObjective::KickObjective(std::shared_ptr<const sim::WorldModel> model,
 }
 
 WorkerFactory KickObjective::Factory() const {
-  return [this] { return std::make_unique<KickWorker>(this, model_); };
+  return [this] { return std::make_unique<KickWorker>(this, std::make_unique<sim::MujocoWorld>(model_, 1)); };
+}
+
+WorkerFactory KickObjective::Factory(task::WorldFactory make_world) const {
+  return [this, make_world = std::move(make_world)] { return std::make_unique<KickWorker>(this, make_world()); };
 }
 
 bool KickObjective::Decode(const std::vector<double>& x, skill::Skill* s, task::StartPose* start,

@@ -26,6 +26,8 @@ class KickObjective {
   /// x does not decode (NaN) or every trial failed (penalty = mean seconds before the
   /// failure, so later falls rank higher); kRetry if a trial hit a world fault.
   WorkerFactory Factory() const;
+  /// The same workers on worlds from `make_world` (e.g. a network world), one per worker.
+  WorkerFactory Factory(task::WorldFactory make_world) const;
   /// The skill and start pose a vector decodes to (for saving the best).
   bool Decode(const std::vector<double>& x, skill::Skill* s, task::StartPose* start, std::string* error) const;
   const KickObjectiveConfig& config() const { return config_; }
