@@ -85,6 +85,7 @@ void RegisterBenchSim(CLI::App& bench) {
     int type = 0;
     bool json = false;
     std::string solver = "Newton";
+    std::string cone = "elliptic";
   };
   auto opts = std::make_shared<Opts>();
   CLI::App* cmd =
@@ -97,10 +98,13 @@ void RegisterBenchSim(CLI::App& bench) {
   cmd->add_flag("--json", opts->json, "print one JSON object");
   cmd->add_option("--solver", opts->solver, "MuJoCo constraint solver")
       ->check(CLI::IsMember({"Newton", "CG", "PGS"}));
+  cmd->add_option("--cone", opts->cone, "MuJoCo friction cone")
+      ->check(CLI::IsMember({"elliptic", "pyramidal"}));
   cmd->callback([opts] {
     sim::SceneConfig scene1 = sim::MakeScene(1, opts->type),
                      scene22 = sim::MakeScene(22, opts->type);
     scene1.physics.solver = scene22.physics.solver = opts->solver;
+    scene1.physics.cone = scene22.physics.cone = opts->cone;
     const auto model1 = sim::WorldModel::Create(scene1);
     const auto model22 = sim::WorldModel::Create(scene22);
     if (!opts->json)
@@ -122,6 +126,7 @@ void RegisterBenchSim(CLI::App& bench) {
         {"timestep_s", model1->scene().physics.timestep},
         {"robot_type", opts->type},
         {"solver", opts->solver},
+        {"cone", opts->cone},
         {"mujoco_version", mj_versionString()},
     };
     if (opts->json) {

@@ -114,6 +114,9 @@ KickResult KickTask::RunTrial(sim::Simulator& w, const skill::Skill& s, const St
   w.PlaceRobot(0, ball.x() + r.start.dx, ball.y() + r.start.dy, r.start.yaw);
   w.PlaceBall(ball);
   w.SetPlayMode(sim::PlayMode::kPlayOn);
+  // "backward" is measured along the direction from the ball's start to the target
+  Eigen::Vector2d toward_target(c.target_x - ball.x(), c.target_y - ball.y());
+  toward_target = toward_target.norm() > 1e-9 ? Eigen::Vector2d(toward_target.normalized()) : Eigen::Vector2d(1, 0);
 
   auto fallen = [&](const sim::Perception& p) {
     return sim::TiltDeg(p.torso_rot) > c.fall_tilt_deg || p.torso_pos.z() < c.fall_height;
@@ -190,7 +193,8 @@ KickResult KickTask::RunTrial(sim::Simulator& w, const skill::Skill& s, const St
       if (c.single_touch && r.touches > 1) fail(Failure::kTouchedTwice, "touched the ball a second time");
     }
     prev_touch = p.touching_ball;
-    if (p.ball_pos.x() < c.backward_x) fail(Failure::kKickedBackward, "ball x < " + std::to_string(c.backward_x));
+    if ((p.ball_pos - ball).head<2>().dot(toward_target) < c.backward_x)
+      fail(Failure::kKickedBackward, "ball " + std::to_string(-c.backward_x) + " m behind its start (away from the target)");
     if (fallen(p)) fail(Failure::kFell, "fell " + std::to_string((cycles + 1) * sim::kCycle) + " s after the start");
     if (r.failure != Failure::kNone && c.stop_on_failure) {
       ++cycles;

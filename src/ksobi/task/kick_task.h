@@ -40,7 +40,7 @@ struct KickTaskConfig {
   double target_y = 0.0;
   double fall_tilt_deg = 50.0;     ///< torso tilt that counts as fallen
   double fall_height = 0.25;       ///< m, torso centre height that counts as fallen
-  double backward_x = -0.25;       ///< m, ball x that counts as a backward kick
+  double backward_x = -0.25;       ///< m: a ball this far along the target direction (negative: behind its start) is kicked backward
   double still_distance = 0.01;    ///< m: the ball has stopped when it moves less than this ...
   double still_time = 0.5;         ///< ... in this many seconds
   double air_height = 0.5;         ///< m, ball centre height for the air distance

@@ -66,7 +66,7 @@ std::string BuildMjcf(const SceneConfig& scene, const std::vector<robot::NaoDesc
      << "  <compiler angle=\"radian\" inertiafromgeom=\"true\" boundmass=\"0\" "
         "boundinertia=\"0\"/>\n"
      << "  <option timestep=\"" << Num(p.timestep) << "\" gravity=\"0 0 " << Num(-kGravity)
-     << "\" integrator=\"Euler\" cone=\"pyramidal\" solver=\"" << p.solver << "\" iterations=\""
+     << "\" integrator=\"Euler\" cone=\"" << p.cone << "\" solver=\"" << p.solver << "\" iterations=\""
      << p.solver_iterations << "\" tolerance=\"1e-8\"/>\n"
      << "  <size njmax=\"" << 300 + 120 * n << "\" nconmax=\"" << 60 + 40 * n << "\"/>\n"
      << "  <default>\n"

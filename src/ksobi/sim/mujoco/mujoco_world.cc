@@ -60,6 +60,9 @@ std::string SceneConfig::Validate() const {
   if (physics.solver != "Newton" && physics.solver != "CG" && physics.solver != "PGS") {
     return "physics.solver must be Newton, CG or PGS";
   }
+  if (physics.cone != "elliptic" && physics.cone != "pyramidal") {
+    return "physics.cone must be elliptic or pyramidal";
+  }
   if (!(physics.motor_kv > 0)) return "physics.motor_kv must be > 0";
   if (!(physics.motor_max_torque > 0)) return "physics.motor_max_torque must be > 0";
   if (physics.robot_solref_timeconst < 2 * physics.timestep ||

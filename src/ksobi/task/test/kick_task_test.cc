@@ -66,6 +66,31 @@ TEST_F(Fixture, KickingBackwardFails) {
   EXPECT_DOUBLE_EQ(Fitness(initial, r), -1);
 }
 
+// The world has no preferred horizontal direction (MuJoCo's elliptic friction cones; the
+// pyramidal ones made a kick fall or change direction when the whole scene was turned).
+TEST_F(Fixture, TurningTheWholeSceneTurnsTheKick) {
+  const skill::Skill s = skill::LoadSkill(Data("teacher_kick.xml"));
+  config.noise = NoiseConfig{0, 0, 0};
+  config.slot_executor = true;
+  const StartPose p = SkillStartPose(s);
+  const KickResult r0 = Run(s, p);
+  ASSERT_EQ(r0.failure, Failure::kNone) << r0.detail;
+  const double dist0 = (r0.ball_final - r0.ball_start).head<2>().norm();
+  ASSERT_GT(dist0, 4.0);
+  for (double turn : {30.0, 90.0}) {
+    const double t = turn * M_PI / 180;
+    // the target turns with the scene, so the kick is judged in the turned frame
+    config.target_x = 15 * std::cos(t);
+    config.target_y = 15 * std::sin(t);
+    const StartPose q{p.dx * std::cos(t) - p.dy * std::sin(t), p.dx * std::sin(t) + p.dy * std::cos(t),
+                      p.yaw + turn};
+    const KickResult r = Run(s, q);
+    ASSERT_EQ(r.failure, Failure::kNone) << turn << ": " << r.detail;
+    EXPECT_NEAR((r.ball_final - r.ball_start).head<2>().norm(), dist0, 0.05 * dist0) << turn;
+    EXPECT_NEAR(r.angle_offset_deg, r0.angle_offset_deg, 0.5) << turn;
+  }
+}
+
 TEST_F(Fixture, ASkillThatFallsFails) {
   skill::Skill s = skill::LoadSkill(Data("stand.json"));
   // leaning far forward on the ankles topples the robot

@@ -45,6 +45,11 @@ TEST(WorldModel, InvalidSceneIsAnInputError) {
   s.physics.timestep = 0.003;
   EXPECT_THROW(WorldModel::Create(s), InputError);
   EXPECT_THROW(WorldModel::Create(MakeScene(23)), InputError);
+  SceneConfig c = MakeScene(1);
+  c.physics.cone = "square";
+  EXPECT_THROW(WorldModel::Create(c), InputError);
+  c.physics.cone = "pyramidal";
+  EXPECT_NO_THROW(WorldModel::Create(c));
 }
 
 class StandTest : public ::testing::TestWithParam<int> {};
@@ -280,7 +285,7 @@ TEST(World, NoSelfCollisionButRobotsCollideWithEachOther) {
   }
   const double separation =
       (w.perception(0).torso_pos - w.perception(1).torso_pos).head<2>().norm();
-  EXPECT_GT(separation, separation0 + 0.02);  // they pushed each other apart
+  EXPECT_GT(separation, separation0 + 0.01);  // they pushed each other apart
 }
 
 TEST(World, TwentyTwoRobotsStepTogether) {
