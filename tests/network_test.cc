@@ -16,6 +16,7 @@ namespace ksobi {
 namespace {
 
 const std::string kSkill = std::string(KSOBI_DATA_DIR) + "/skills/kick_short_left.json";
+const std::string kTeacher = std::string(KSOBI_DATA_DIR) + "/skills/teacher_kick.xml";
 
 /// The embedded world as a real server sees it: joint angles cannot be set by a trainer.
 class NoJointSetting final : public sim::Simulator {
@@ -64,8 +65,9 @@ server::ServerConfig SyncLoopback() {
 }
 
 TEST(Network, KickEpisodeThroughServeMatchesTheEmbeddedWorld) {
-  const skill::Skill s = skill::LoadSkill(kSkill);
+  const skill::Skill s = skill::LoadSkill(kTeacher);
   task::KickTaskConfig tc;
+  tc.slot_executor = true;
   tc.noise = {};  // the same start in both worlds
   tc.noise.start_xy = tc.noise.start_yaw = tc.noise.ball_xy = 0;
   const task::KickTask task(tc);

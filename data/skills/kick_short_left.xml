@@ -9,7 +9,7 @@
         <move id="4" angle="0"/> <move id="6" angle="15"/> <move id="8" angle="-30"/> <move id="10" angle="15"/> <move id="12" angle="0"/>
         <move id="5" angle="0"/> <move id="7" angle="15"/> <move id="9" angle="-30"/> <move id="11" angle="15"/> <move id="13" angle="0"/>
     </slot>
-    <slot delta="0.5">   <!-- weight onto the right leg -->
+    <slot delta="0.6">   <!-- weight onto the right leg -->
         <move id="4" angle="10"/> <move id="12" angle="-10"/> <move id="5" angle="-10"/> <move id="13" angle="10"/>
     </slot>
     <slot delta="0.3">   <!-- lift -->
@@ -18,7 +18,7 @@
     <slot delta="0.12">  <!-- swing -->
         <move id="6" angle="60"/> <move id="8" angle="-20"/> <move id="10" angle="0"/>
     </slot>
-    <slot delta="0.3">   <!-- put down -->
+    <slot delta="0.6">   <!-- put down -->
         <move id="6" angle="15"/> <move id="8" angle="-30"/> <move id="10" angle="15"/>
     </slot>
     <slot delta="1.0">   <!-- both feet -->

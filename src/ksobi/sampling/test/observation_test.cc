@@ -229,9 +229,9 @@ TEST(LiveTeacher, ObservesTheKickWithTheSwingFootUpAndTheSupportFootDown) {
   EXPECT_EQ(teacher.name(), "live teacher kick_short_left");
   std::vector<Observation> obs;
   for (Observation o; teacher.Next(&o);) obs.push_back(o);
-  ASSERT_EQ(obs.size(), 132u);
+  ASSERT_EQ(obs.size(), 152u);  // 3.02 s of keyframes, every cycle
   EXPECT_EQ(obs[0].time, 0);
-  EXPECT_NEAR(obs.back().time, 131 * 0.02, 1e-9);
+  EXPECT_NEAR(obs.back().time, 151 * 0.02, 1e-9);
   // the first observation is the start pose of keyframe 0
   EXPECT_NEAR(obs[0].angles[robot::kLle4], -30, 0.5);
   double left_max = 0, right_max_in_swing = 0;
@@ -250,7 +250,7 @@ TEST(LiveTeacher, RunsSlotSkillsWithTheSlotExecutorAndRejectsInvalidSkills) {
   LiveTeacher slot(t.w, 0, t.nao(), kick, -0.17, -0.055, 0, 0.5, true);
   int n = 0;
   for (Observation o; slot.Next(&o);) ++n;
-  EXPECT_NEAR(n, 131, 1);
+  EXPECT_NEAR(n, 151, 1);
   skill::Skill bad = kick;
   bad.keyframes[0].hold = -1;
   World u;

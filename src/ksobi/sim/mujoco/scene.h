@@ -23,7 +23,7 @@ struct PhysicsConfig {
   double motor_max_torque = 10.0;  ///< N m, SimSpark's dParamFMax
   double armature =
       0.03;  ///< kg m^2 rotor inertia per joint (damps a contact/joint limit cycle of Euler)
-  double robot_friction = 2.0;           ///< Coulomb friction of robot parts (ODE: infinite; docs/physics.md)
+  double robot_friction = 1.2;           ///< Coulomb friction of robot parts (ODE: infinite; docs/physics.md)
   double robot_solref_timeconst = 0.02;  ///< s, robot contact stiffness
   double robot_solref_dampratio = 1.0;
   double ball_solref_timeconst = 0.04;  ///< s, ball contact stiffness (soft, as ODE CFM 0.05)
