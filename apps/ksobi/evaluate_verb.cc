@@ -70,7 +70,7 @@ void RegisterEvaluate(CLI::App& app) {
   struct Opts {
     std::string file, name, start, fitness = "initial";
     std::vector<std::string> params, sims;
-    double settle = 1.0;
+    double settle = 1.0, touch_weight = 1.0;
     int type = 0, trials = 1, threads = 1;
     uint64_t seed = 1;
     bool json = false, slot = false;
@@ -84,6 +84,7 @@ void RegisterEvaluate(CLI::App& app) {
   cmd->add_option("--settle", o->settle, "seconds standing before the skill (league optimizers: 3)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--type", o->type, "NAO type")->check(CLI::Range(0, 4));
   cmd->add_option("--fitness", o->fitness, "initial | accuracy | air | touch");
+  cmd->add_option("--touch-weight", o->touch_weight, "touch fitness: 10 - W x the distance the ball moved (default 1)");
   cmd->add_option("--trials", o->trials, "trials (mean fitness)")->check(CLI::PositiveNumber);
   cmd->add_option("--threads", o->threads, "worker threads")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", o->seed, "seed of the trial noise");
@@ -97,6 +98,7 @@ void RegisterEvaluate(CLI::App& app) {
     const skill::Skill s = skill::LoadSkill(o->file, o->name, o->params);
     task::FitnessConfig f;
     f.name = o->fitness;
+    f.touch_weight = o->touch_weight;
     if (const auto e = f.Validate(); !e.empty()) throw InputError("--fitness", 0, e);
     task::KickTaskConfig tc;
     tc.settle = o->settle;

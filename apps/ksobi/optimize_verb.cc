@@ -36,7 +36,7 @@ struct OptimizeOpts {
   std::string skill_file, skill_name, reduced, fitness = "initial", out, resume, backend = "threads";
   std::vector<std::string> skill_params, sims;
   int population = 0, generations = 50, trials = 1, threads = 0, type = 0, validate = 0;
-  double sigma = 3.0, settle = 1.0, max_fall_rate = 0.05;
+  double sigma = 3.0, settle = 1.0, max_fall_rate = 0.05, touch_weight = 1.0;
   uint64_t seed = 1;
   std::string restarts = "none";
   bool json = false;
@@ -47,7 +47,8 @@ nlohmann::json ToJson(const OptimizeOpts& o) {
           {"reduced", o.reduced},      {"fitness", o.fitness},       {"population", o.population},
           {"generations", o.generations}, {"trials", o.trials},     {"seed", o.seed},
           {"sigma0", o.sigma},         {"settle", o.settle},         {"robot_type", o.type},
-          {"restarts", o.restarts},    {"validate", o.validate},     {"max_fall_rate", o.max_fall_rate}, {"sim", o.sims}};
+          {"restarts", o.restarts},    {"validate", o.validate},     {"max_fall_rate", o.max_fall_rate}, {"sim", o.sims},
+          {"touch_weight", o.touch_weight}};
 }
 
 void FromJson(const nlohmann::json& j, OptimizeOpts* o) {
@@ -67,6 +68,7 @@ void FromJson(const nlohmann::json& j, OptimizeOpts* o) {
   o->validate = j.value("validate", 0);
   o->max_fall_rate = j.value("max_fall_rate", 0.05);
   o->sims = j.value("sim", std::vector<std::string>{});
+  o->touch_weight = j.value("touch_weight", 1.0);
 }
 
 std::string Duration(double s) {
@@ -87,6 +89,7 @@ void RegisterOptimize(CLI::App& app) {
   cmd->add_option("--params", o->skill_params, "parameter files for a .skl skill");
   cmd->add_option("--reduced", o->reduced, "parametrization from `ksobi reduce` (default: the default reduction)");
   cmd->add_option("--fitness", o->fitness, "initial | accuracy | air | touch");
+  cmd->add_option("--touch-weight", o->touch_weight, "touch fitness: 10 - W x the distance the ball moved (default 1)");
   cmd->add_option("--population", o->population, "lambda (0: CMA-ES default)");
   cmd->add_option("--generations", o->generations, "generations")->check(CLI::PositiveNumber);
   cmd->add_option("--trials", o->trials, "trials per candidate (mean fitness)")->check(CLI::PositiveNumber);
@@ -129,6 +132,7 @@ void RegisterOptimize(CLI::App& app) {
     }
     eval::KickObjectiveConfig kc;
     kc.fitness.name = opt.fitness;
+    kc.fitness.touch_weight = opt.touch_weight;
     if (const auto e = kc.fitness.Validate(); !e.empty()) throw InputError("--fitness", 0, e);
     kc.task.settle = opt.settle;
     kc.task.slot_executor = skill::UsesSlotExecutor(opt.skill_file, seed);

@@ -14,6 +14,7 @@ std::string FitnessConfig::Validate() const {
   if (!known) return "unknown fitness '" + name + "' (expected initial, accuracy, air or touch)";
   if (!(accuracy_width > 0)) return "accuracy_width must be > 0";
   if (!(goal_half_width > 0)) return "goal_half_width must be > 0";
+  if (!(touch_weight > 0) || !std::isfinite(touch_weight)) return "touch_weight must be a finite number > 0";
   return "";
 }
 
@@ -33,7 +34,7 @@ double Fitness(const FitnessConfig& c, const KickResult& r) {
     if (!r.goal_path) return 0.0;
     return c.air_base + x + c.air_weight * r.air_distance;
   }
-  if (c.name == "touch") return c.touch_base - (r.ball_final - r.ball_start).head<2>().norm();
+  if (c.name == "touch") return c.touch_base - c.touch_weight * (r.ball_final - r.ball_start).head<2>().norm();
   KSOBI_CHECK(false && "fitness not validated");
   return 0;
 }

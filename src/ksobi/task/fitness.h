@@ -16,7 +16,8 @@ struct FitnessConfig {
   double goal_height = 0.8;        ///< m, below the crossbar
   double air_base = 100.0;         ///< air = base + x + weight * air distance
   double air_weight = 2.0;
-  double touch_base = 10.0;        ///< touch = base - distance the ball moved
+  double touch_base = 10.0;        ///< touch = base - weight * distance the ball moved (m)
+  double touch_weight = 1.0;       ///< 1: the thesis's; larger asks for a smaller touch
   double failure_value = -1.0;
   std::string Validate() const;
 };

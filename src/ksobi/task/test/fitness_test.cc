@@ -49,6 +49,11 @@ TEST(Fitness, TouchRewardsSmallMoves) {
   f.name = "touch";
   KickResult r = Kick(0.3, 0.4);
   EXPECT_NEAR(Fitness(f, r), 10 - 0.5, 1e-12);
+  f.touch_weight = 10;  // a steeper penalty for the ball's move
+  EXPECT_NEAR(Fitness(f, r), 10 - 5, 1e-12);
+  f.touch_weight = 0;
+  EXPECT_NE(f.Validate(), "");
+  f.touch_weight = 10;
   KickTaskConfig t;
   AdaptTaskToFitness(f, &t);
   EXPECT_TRUE(t.require_touch);
