@@ -20,6 +20,7 @@
 #include "ksobi/common/atomic_file.h"
 #include "ksobi/common/error.h"
 #include "ksobi/common/format.h"
+#include "ksobi/eval/kick_objective.h"
 #include "ksobi/eval/optimization_run.h"
 #include "ksobi/eval/validation.h"
 #include "ksobi/report/report.h"

@@ -226,12 +226,12 @@ void RunOptimize(OptOpts o) {
   resolved["fitness"] = "kickoff";
   resolved["mujoco_version"] = mj_versionString();
   resolved["ksobi_version"] = KSOBI_VERSION;
-  std::unique_ptr<behavior::KickoffRun> run;
+  std::unique_ptr<eval::OptimizationRun> run;
   if (!o.resume.empty())
-    run = behavior::KickoffRun::Resume(objective, *backend, oc, dir);
+    run = eval::OptimizationRun::Resume(objective, *backend, oc, dir);
   else
-    run = std::make_unique<behavior::KickoffRun>(objective, *backend, oc, dir,
-                                                 resolved.dump(1) + "\n");
+    run = std::make_unique<eval::OptimizationRun>(objective, *backend, oc, dir,
+                                                  resolved.dump(1) + "\n");
   if (!o.json) {
     std::fprintf(stderr,
                  "ksobi kickoff optimize: %d parameters (toucher %d, kicker %d, delay 1), %d "
@@ -265,8 +265,12 @@ void RunOptimize(OptOpts o) {
   behavior::KickoffCandidate mean;
   std::string error;
   if (objective.Decode(s.mean_x, &mean, &error)) {
-    behavior::SaveCandidate(mean, dir + "/mean_toucher.json", dir + "/mean_kicker.json",
-                            std::nan(""), "final CMA-ES mean");
+    eval::BestCandidate rec;  // not scored: the mean is never evaluated by the run
+    rec.fitness = std::nan("");
+    rec.generation = s.generations;
+    rec.run_seed = o.seed;
+    behavior::SaveCandidate(mean, dir + "/mean_toucher.json", dir + "/mean_kicker.json", rec,
+                            o.trials, "final CMA-ES mean");
   }
   nlohmann::json j = {{"run_dir", dir},
                       {"generations", s.generations},

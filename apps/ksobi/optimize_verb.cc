@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "ksobi/common/error.h"
+#include "ksobi/eval/kick_objective.h"
 #include "ksobi/eval/mpi/mpi_backend.h"
 #include "ksobi/eval/optimization_run.h"
 #include "ksobi/eval/validation.h"

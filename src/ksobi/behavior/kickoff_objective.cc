@@ -20,22 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// the optimizer's units: deg for angles and yaw, cm for x/y, 10 ms for holds
-double Scale(reduce::Parameter::Kind k) {
-  switch (k) {
-    case reduce::Parameter::Kind::kStartX:
-    case reduce::Parameter::Kind::kStartY:
-    case reduce::Parameter::Kind::kHold:
-      return 0.01;
-    default:
-      return 1.0;
-  }
-}
 constexpr double kDelayScale = 0.1;  // the delay in units of 0.1 s
-
-const char* kCsvHeader =
-    "generation,best,mean,median,best_so_far,sigma,condition,evaluations,failures,wall_s,evals_per_"
-    "s\n";
 
 std::string PoseText(const task::StartPose& p) {
   return ShortestDouble(p.dx) + "," + ShortestDouble(p.dy) + "," + ShortestDouble(p.yaw);
@@ -136,31 +121,31 @@ KickoffObjective::KickoffObjective(std::shared_ptr<const sim::WorldModel> model,
 
 int KickoffObjective::size() const { return toucher_->size() + kicker_->size() + 1; }
 
-std::vector<double> KickoffObjective::initial() const {
+std::vector<double> KickoffObjective::Initial() const {
   std::vector<double> x = toucher_->initial();
   const auto k = kicker_->initial();
   x.insert(x.end(), k.begin(), k.end());
   x.push_back(config_.delay0);
   return x;
 }
-std::vector<double> KickoffObjective::lower() const {
+std::vector<double> KickoffObjective::Lower() const {
   std::vector<double> x = toucher_->lower();
   const auto k = kicker_->lower();
   x.insert(x.end(), k.begin(), k.end());
   x.push_back(config_.delay_min);
   return x;
 }
-std::vector<double> KickoffObjective::upper() const {
+std::vector<double> KickoffObjective::Upper() const {
   std::vector<double> x = toucher_->upper();
   const auto k = kicker_->upper();
   x.insert(x.end(), k.begin(), k.end());
   x.push_back(config_.delay_max);
   return x;
 }
-std::vector<double> KickoffObjective::scale() const {
+std::vector<double> KickoffObjective::Units() const {
   std::vector<double> s;
   for (const auto* p : {toucher_.get(), kicker_.get()}) {
-    for (const auto& q : p->parameters()) s.push_back(Scale(q.kind));
+    for (const auto& q : p->parameters()) s.push_back(eval::ParameterUnit(q.kind));
   }
   s.push_back(kDelayScale);
   return s;
@@ -197,228 +182,30 @@ eval::WorkerFactory KickoffObjective::Factory() const {
 }
 
 void SaveCandidate(const KickoffCandidate& c, const std::string& toucher_path,
-                   const std::string& kicker_path, double fitness, const std::string& note) {
+                   const std::string& kicker_path, const eval::BestCandidate& record, int trials,
+                   const std::string& note) {
   skill::Skill t = c.toucher, k = c.kicker;
   t.metadata[skill::kMetaStartPose] = PoseText(c.toucher_start);
   k.metadata[skill::kMetaStartPose] = PoseText(c.kicker_start);
   k.metadata[kMetaKickoffDelay] = ShortestDouble(c.kicker_delay);
   for (skill::Skill* s : {&t, &k}) {
-    s->metadata["optimized_fitness"] = ShortestDouble(fitness);
-    s->metadata["optimized_fitness_function"] = "kickoff";
+    eval::WriteBestMetadata(record, "kickoff", trials, s);
     if (!note.empty()) s->metadata["optimized_note"] = note;
   }
   skill::SaveSkills(toucher_path, {t});
   skill::SaveSkills(kicker_path, {k});
 }
 
-struct KickoffRun::Impl {
-  const KickoffObjective& objective;
-  eval::Backend& backend;
-  eval::OptimizeConfig config;
-  std::string dir;
-  std::vector<double> scale;
-  std::unique_ptr<optimize::Cmaes> es;
-  bool has_best = false;
-  double best_fitness = -std::numeric_limits<double>::infinity();
-
-  Impl(const KickoffObjective& o, eval::Backend& b, eval::OptimizeConfig c, std::string d)
-      : objective(o), backend(b), config(std::move(c)), dir(std::move(d)), scale(o.scale()) {}
-
-  optimize::Options Options() const {
-    const int n = objective.size();
-    optimize::Options o;
-    o.n = n;
-    o.lambda = config.population;
-    o.sigma0 = config.sigma0;
-    o.seed = config.seed;
-    o.maximize = true;
-    o.max_generations = 0;
-    o.x0.resize(n);
-    o.lower.resize(n);
-    o.upper.resize(n);
-    const auto x0 = objective.initial(), lo = objective.lower(), hi = objective.upper();
-    for (int i = 0; i < n; ++i) {
-      o.x0[i] = x0[i] / scale[i];
-      o.lower[i] = lo[i] / scale[i];
-      o.upper[i] = hi[i] / scale[i];
-    }
-    o.restarts = config.restarts == "ipop"    ? optimize::RestartStrategy::kIpop
-                 : config.restarts == "bipop" ? optimize::RestartStrategy::kBipop
-                                              : optimize::RestartStrategy::kNone;
-    return o;
-  }
-
-  std::vector<double> Physical(const Eigen::Ref<const Eigen::VectorXd>& g) const {
-    std::vector<double> x(g.size());
-    for (int i = 0; i < g.size(); ++i) x[i] = g[i] * scale[i];
-    return x;
-  }
-
-  void SaveBest(const std::vector<double>& x, uint64_t seed, int64_t generation) const {
-    KickoffCandidate c;
-    std::string error;
-    if (!objective.Decode(x, &c, &error)) return;
-    SaveCandidate(c, dir + "/best_toucher.json", dir + "/best_kicker.json", best_fitness,
-                  "generation " + std::to_string(generation) + ", trial seed " +
-                      std::to_string(seed) + ", " + std::to_string(objective.config().trials) +
-                      " trial(s), run seed " + std::to_string(config.seed));
-  }
-};
-
-KickoffRun::KickoffRun(const KickoffObjective& o, eval::Backend& b, eval::OptimizeConfig c,
-                       std::string d, NoFiles)
-    : impl_(std::make_unique<Impl>(o, b, std::move(c), std::move(d))) {}
-
-KickoffRun::KickoffRun(const KickoffObjective& o, eval::Backend& b, eval::OptimizeConfig c,
-                       std::string d, const std::string& resolved)
-    : KickoffRun(o, b, std::move(c), std::move(d), NoFiles{}) {
-  if (const auto e = impl_->config.Validate(); !e.empty())
-    throw InputError("kickoff optimize config", 0, e);
-  fs::create_directories(impl_->dir);
-  if (fs::exists(impl_->dir + "/checkpoint.json")) {
-    throw InputError(impl_->dir, 0, "holds a checkpoint already: use --resume, or another -o");
-  }
-  WriteFileAtomic(impl_->dir + "/config.json", resolved);
-  WriteFileAtomic(impl_->dir + "/stats.csv", kCsvHeader);
-  impl_->es = std::make_unique<optimize::Cmaes>(impl_->Options());
+void KickoffObjective::SaveBest(const std::string& dir, const std::vector<double>& x,
+                                const eval::BestCandidate& b) const {
+  KickoffCandidate c;
+  std::string error;
+  if (!Decode(x, &c, &error)) return;
+  SaveCandidate(c, dir + "/best_toucher.json", dir + "/best_kicker.json", b, config_.trials, "");
 }
 
-std::unique_ptr<KickoffRun> KickoffRun::Resume(const KickoffObjective& o, eval::Backend& b,
-                                               eval::OptimizeConfig c, std::string dir) {
-  std::unique_ptr<KickoffRun> r(new KickoffRun(o, b, std::move(c), dir, NoFiles{}));
-  const std::string ck = dir + "/checkpoint.json";
-  if (!fs::exists(ck)) throw InputError(dir, 0, "no checkpoint.json to resume from");
-  r->impl_->es = std::make_unique<optimize::Cmaes>(optimize::Cmaes::Load(ck));
-  if (r->impl_->es->options().n != o.size()) {
-    throw InputError(ck, 0,
-                     "the checkpoint is for " + std::to_string(r->impl_->es->options().n) +
-                         " parameters, the objective has " + std::to_string(o.size()));
-  }
-  const int64_t g = r->impl_->es->generation();
-  std::ifstream in(dir + "/stats.csv");
-  std::string line, kept = kCsvHeader;
-  std::getline(in, line);
-  double best = -std::numeric_limits<double>::infinity();
-  while (std::getline(in, line)) {
-    if (line.empty() || std::atoll(line.c_str()) > g) continue;
-    kept += line + "\n";
-    // best_so_far is the fifth column
-    size_t p = 0;
-    for (int k = 0; k < 4 && p != std::string::npos; ++k) p = line.find(',', p + 1);
-    if (p != std::string::npos) best = std::max(best, std::strtod(line.c_str() + p + 1, nullptr));
-  }
-  WriteFileAtomic(dir + "/stats.csv", kept);
-  if (std::isfinite(best)) {
-    r->impl_->has_best = true;
-    r->impl_->best_fitness = best;
-  }
-  return r;
-}
-
-KickoffRun::~KickoffRun() = default;
-
-eval::RunSummary KickoffRun::Run(const eval::ProgressFn& progress, const std::atomic<bool>* stop) {
-  Impl& m = *impl_;
-  eval::RunSummary sum;
-  sum.run_dir = m.dir;
-  std::ofstream csv(m.dir + "/stats.csv", std::ios::app);
-  while (!m.es->Done() && m.es->generation() < m.config.generations) {
-    if (stop && stop->load()) {
-      sum.interrupted = true;
-      break;
-    }
-    const auto t0 = std::chrono::steady_clock::now();
-    const int64_t gen = m.es->generation();
-    const Eigen::MatrixXd& X = m.es->Ask();
-    const int lambda = static_cast<int>(X.cols());
-    std::vector<eval::Job> jobs(lambda);
-    for (int k = 0; k < lambda; ++k) {
-      jobs[k] = {m.Physical(X.col(k)), eval::OptimizationRun::CandidateSeed(m.config.seed, gen, k)};
-    }
-    std::vector<double> values(lambda, 0.0), fitness(lambda, 0.0);
-    std::vector<optimize::EvalStatus> status(lambda, optimize::EvalStatus::kOk);
-    std::vector<int> todo(lambda);
-    for (int k = 0; k < lambda; ++k) todo[k] = k;
-    int64_t evals = 0;
-    while (true) {
-      std::vector<eval::Job> batch;
-      for (int k : todo) batch.push_back(jobs[k]);
-      const std::vector<eval::EvalResult> res = m.backend.EvaluateBatch(batch);
-      evals += static_cast<int64_t>(res.size());
-      for (size_t i = 0; i < todo.size(); ++i) {
-        const int k = todo[i];
-        fitness[k] = res[i].fitness;
-        switch (res[i].status) {
-          case eval::EvalStatus::kOk:
-            status[k] = optimize::EvalStatus::kOk;
-            values[k] = res[i].fitness;
-            break;
-          case eval::EvalStatus::kFailed:
-            status[k] = optimize::EvalStatus::kFailed;
-            values[k] = res[i].penalty;
-            break;
-          case eval::EvalStatus::kRetry:
-            status[k] = optimize::EvalStatus::kRetry;
-            values[k] = std::nan("");
-            break;
-        }
-      }
-      const optimize::TellResult tr = m.es->Tell(values, status);
-      if (tr.completed) break;
-      todo = tr.retry;
-    }
-    int failures = 0, best_k = -1;
-    for (int k = 0; k < lambda; ++k) {
-      failures += status[k] != optimize::EvalStatus::kOk;
-      if (status[k] == optimize::EvalStatus::kOk && std::isfinite(fitness[k]) &&
-          (!m.has_best || fitness[k] > m.best_fitness) &&
-          (best_k < 0 || fitness[k] > fitness[best_k])) {
-        best_k = k;
-      }
-    }
-    if (best_k >= 0) {
-      m.has_best = true;
-      m.best_fitness = fitness[best_k];
-      m.SaveBest(jobs[best_k].x, jobs[best_k].seed, gen + 1);
-    }
-    std::vector<double> f = fitness;
-    std::sort(f.begin(), f.end());
-    eval::GenerationStats st;
-    st.generation = m.es->generation();
-    st.best = f.back();
-    double sf = 0;
-    for (double v : f) sf += v;
-    st.mean = sf / lambda;
-    st.median = lambda % 2 ? f[lambda / 2] : 0.5 * (f[lambda / 2 - 1] + f[lambda / 2]);
-    const auto summary = m.es->GetSummary();
-    st.best_so_far = m.has_best ? m.best_fitness : -std::numeric_limits<double>::infinity();
-    st.sigma = m.es->sigma();
-    st.condition = summary.axis_ratio * summary.axis_ratio;
-    st.evaluations = m.es->evaluations();
-    st.failures = failures;
-    st.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    st.evals_per_s = evals / std::max(1e-9, st.wall_s);
-    char row[512];
-    std::snprintf(row, sizeof row, "%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%lld,%d,%.4f,%.2f\n",
-                  static_cast<long long>(st.generation), st.best, st.mean, st.median,
-                  st.best_so_far, st.sigma, st.condition, static_cast<long long>(st.evaluations),
-                  st.failures, st.wall_s, st.evals_per_s);
-    csv << row;
-    csv.flush();
-    m.es->Save(m.dir + "/checkpoint.json");
-    if (progress) progress(st, m.config.generations);
-  }
-  sum.generations = m.es->generation();
-  sum.evaluations = m.es->evaluations();
-  sum.best_fitness = m.has_best ? m.best_fitness : std::nan("");
-  sum.mean_x = m.Physical(m.es->Mean());
-  if (sum.interrupted)
-    sum.reason = "interrupted (resume with --resume " + m.dir + ")";
-  else if (m.es->Done())
-    sum.reason = m.es->GetSummary().reason_text;
-  else
-    sum.reason = "generations done";
-  return sum;
+bool KickoffObjective::LoadBest(const std::string& dir, eval::BestCandidate* b) const {
+  return eval::ReadBestMetadata(dir + "/best_kicker.json", b);
 }
 
 }  // namespace ksobi::behavior

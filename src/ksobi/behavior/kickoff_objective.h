@@ -3,11 +3,10 @@
 /// reduced parameters (two reduce::Parametrizations, start poses included) plus the
 /// kicker's start delay, concatenated into one vector, scored by the mean kickoff fitness
 /// over K seeded trials. KickoffObjective is immutable and shared; its workers
-/// (eval::Worker) each own a world, so the thread backend runs them. KickoffRun is the
-/// CMA-ES run over it, with the files of eval::OptimizationRun (config.json, stats.csv,
-/// checkpoint.json) and the best pair as best_toucher.json / best_kicker.json.
+/// (eval::Worker) each own a world, so the thread backend runs them. It is an
+/// eval::RunProblem, so eval::OptimizationRun optimizes it (config.json, stats.csv,
+/// checkpoint.json, resume) and keeps the best pair as best_toucher.json / best_kicker.json.
 
-#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -45,7 +44,7 @@ struct KickoffCandidate {
   task::KickoffPlayers players() const;
 };
 
-class KickoffObjective {
+class KickoffObjective final : public eval::RunProblem {
  public:
   /// `model` must hold task::KickoffRobots(nullptr) (the two players, no opponents).
   KickoffObjective(std::shared_ptr<const sim::WorldModel> model,
@@ -55,11 +54,15 @@ class KickoffObjective {
 
   /// toucher parameters, then kicker parameters, then the delay.
   int size() const;
-  std::vector<double> initial() const;
-  std::vector<double> lower() const;
-  std::vector<double> upper() const;
+  std::vector<double> Initial() const override;
+  std::vector<double> Lower() const override;
+  std::vector<double> Upper() const override;
   /// The optimizer's unit of each parameter (deg, cm, 10 ms, and 0.1 s for the delay).
-  std::vector<double> scale() const;
+  std::vector<double> Units() const override;
+  /// The best pair as DIR/best_toucher.json and DIR/best_kicker.json (the record in both).
+  void SaveBest(const std::string& dir, const std::vector<double>& x,
+                const eval::BestCandidate& b) const override;
+  bool LoadBest(const std::string& dir, eval::BestCandidate* b) const override;
   /// x -> candidate; false with `*error` on a wrong size or a NaN.
   bool Decode(const std::vector<double>& x, KickoffCandidate* out, std::string* error) const;
   /// Workers: kOk with the mean fitness; kFailed when every trial failed (penalty = mean
@@ -74,33 +77,10 @@ class KickoffObjective {
   KickoffObjectiveConfig config_;
 };
 
-/// One CMA-ES run of a kickoff objective in RUN_DIR; resumable from its checkpoint.
-class KickoffRun {
- public:
-  /// A new run (RUN_DIR created; must not hold a checkpoint); `resolved_config_json` is
-  /// written to config.json. Throws InputError on a bad configuration.
-  KickoffRun(const KickoffObjective& objective, eval::Backend& backend, eval::OptimizeConfig config,
-             std::string run_dir, const std::string& resolved_config_json);
-  /// Continues the run in RUN_DIR from checkpoint.json (drops later stats rows).
-  static std::unique_ptr<KickoffRun> Resume(const KickoffObjective& objective,
-                                            eval::Backend& backend, eval::OptimizeConfig config,
-                                            std::string run_dir);
-  ~KickoffRun();
-  /// Runs until config.generations are done, CMA-ES terminates or `stop` is set.
-  eval::RunSummary Run(const eval::ProgressFn& progress = {},
-                       const std::atomic<bool>* stop = nullptr);
-
- private:
-  struct NoFiles {};
-  KickoffRun(const KickoffObjective& objective, eval::Backend& backend, eval::OptimizeConfig config,
-             std::string run_dir, NoFiles);
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
-};
-
 /// Writes a candidate as two skill files (start_pose metadata; the kicker with
-/// kickoff_delay), tagged with `fitness` and `note` in their metadata.
+/// kickoff_delay), tagged with `record` (eval::WriteBestMetadata) and `note`.
 void SaveCandidate(const KickoffCandidate& c, const std::string& toucher_path,
-                   const std::string& kicker_path, double fitness, const std::string& note);
+                   const std::string& kicker_path, const eval::BestCandidate& record, int trials,
+                   const std::string& note);
 
 }  // namespace ksobi::behavior

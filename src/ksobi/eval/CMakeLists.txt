@@ -2,6 +2,7 @@ add_library(ksobi_eval
   backend.cc
   kick_objective.cc
   optimization_run.cc
+  run_problem.cc
   validation.cc
   mpi/mpi_backend.cc
 )

@@ -1,5 +1,8 @@
 #include "ksobi/eval/kick_objective.h"
 
+#include "ksobi/common/format.h"
+#include "ksobi/skill/formats/skill_io.h"
+
 namespace ksobi::eval {
 
 namespace {
@@ -67,6 +70,28 @@ WorkerFactory KickObjective::Factory() const {
 
 WorkerFactory KickObjective::Factory(task::WorldFactory make_world) const {
   return [this, make_world = std::move(make_world)] { return std::make_unique<KickWorker>(this, make_world()); };
+}
+
+std::vector<double> KickObjective::Units() const {
+  std::vector<double> u;
+  for (const auto& p : params_->parameters()) u.push_back(ParameterUnit(p.kind));
+  return u;
+}
+
+void KickObjective::SaveBest(const std::string& dir, const std::vector<double>& x, const BestCandidate& b) const {
+  skill::Skill best;
+  task::StartPose start;
+  std::string error;
+  if (!Decode(x, &best, &start, &error)) return;
+  best.metadata[skill::kMetaStartPose] =
+      ShortestDouble(start.dx) + "," + ShortestDouble(start.dy) + "," + ShortestDouble(start.yaw);
+  WriteBestMetadata(b, config_.fitness.name, config_.trials, &best);
+  if (config_.task.slot_executor) best.metadata[skill::kMetaExecutor] = "slot";
+  skill::SaveSkills(dir + "/best.json", {best});
+}
+
+bool KickObjective::LoadBest(const std::string& dir, BestCandidate* b) const {
+  return ReadBestMetadata(dir + "/best.json", b);
 }
 
 bool KickObjective::Decode(const std::vector<double>& x, skill::Skill* s, task::StartPose* start,

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "ksobi/eval/backend.h"
+#include "ksobi/eval/run_problem.h"
 #include "ksobi/reduce/parametrization.h"
 #include "ksobi/sim/mujoco/mujoco_world.h"
 #include "ksobi/task/evaluate.h"
@@ -18,7 +19,7 @@ struct KickObjectiveConfig {
   int trials = 1;  ///< trials per candidate (mean fitness)
 };
 
-class KickObjective {
+class KickObjective final : public RunProblem {
  public:
   KickObjective(std::shared_ptr<const sim::WorldModel> model, std::shared_ptr<const reduce::Parametrization> params,
                 KickObjectiveConfig config);
@@ -32,6 +33,15 @@ class KickObjective {
   bool Decode(const std::vector<double>& x, skill::Skill* s, task::StartPose* start, std::string* error) const;
   const KickObjectiveConfig& config() const { return config_; }
   const reduce::Parametrization& parametrization() const { return *params_; }
+
+  // RunProblem: the parametrization's vector; the best candidate is RUN_DIR/best.json, a
+  // skill whose metadata reproduce its fitness (ksobi evaluate best.json --seed S --trials K).
+  std::vector<double> Initial() const override { return params_->initial(); }
+  std::vector<double> Lower() const override { return params_->lower(); }
+  std::vector<double> Upper() const override { return params_->upper(); }
+  std::vector<double> Units() const override;
+  void SaveBest(const std::string& dir, const std::vector<double>& x, const BestCandidate& b) const override;
+  bool LoadBest(const std::string& dir, BestCandidate* b) const override;
 
  private:
   std::shared_ptr<const sim::WorldModel> model_;

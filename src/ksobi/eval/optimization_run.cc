@@ -33,45 +33,30 @@ uint64_t OptimizationRun::CandidateSeed(uint64_t seed, int64_t generation, int k
 
 namespace {
 
-// scale of each parameter kind: the optimizer works in deg, cm and 10 ms units
-double Scale(reduce::Parameter::Kind k) {
-  switch (k) {
-    case reduce::Parameter::Kind::kStartX:
-    case reduce::Parameter::Kind::kStartY:
-      return 0.01;
-    case reduce::Parameter::Kind::kHold:
-      return 0.01;
-    default:
-      return 1.0;
-  }
-}
-
 const char* kCsvHeader = "generation,best,mean,median,best_so_far,sigma,condition,evaluations,failures,wall_s,evals_per_s\n";
 
 }  // namespace
 
 struct OptimizationRun::Impl {
-  const KickObjective& objective;
+  const RunProblem& problem;
   Backend& backend;
   OptimizeConfig config;
   std::string dir;
   std::vector<double> scale;
   std::unique_ptr<optimize::Cmaes> es;
   double best_so_far = -std::numeric_limits<double>::infinity();
-  // the best successful candidate, tracked here so best.json can name its trial seed
+  // the best successful candidate, tracked here so its files can name its trial seed
   bool has_best = false;
-  double best_fitness = -std::numeric_limits<double>::infinity();
-  uint64_t best_seed = 0;
-  int64_t best_generation = 0;
+  BestCandidate best;
 
-  Impl(const KickObjective& o, Backend& b, OptimizeConfig c, std::string d)
-      : objective(o), backend(b), config(std::move(c)), dir(std::move(d)) {
-    for (const auto& p : objective.parametrization().parameters()) scale.push_back(Scale(p.kind));
+  Impl(const RunProblem& p, Backend& b, OptimizeConfig c, std::string d)
+      : problem(p), backend(b), config(std::move(c)), dir(std::move(d)), scale(p.Units()) {
+    best.fitness = -std::numeric_limits<double>::infinity();
+    best.run_seed = config.seed;
   }
 
   optimize::Options Options() const {
-    const auto& par = objective.parametrization();
-    const int n = par.size();
+    const int n = static_cast<int>(scale.size());
     optimize::Options o;
     o.n = n;
     o.lambda = config.population;
@@ -82,7 +67,10 @@ struct OptimizationRun::Impl {
     o.x0.resize(n);
     o.lower.resize(n);
     o.upper.resize(n);
-    const auto x0 = par.initial(), lo = par.lower(), hi = par.upper();
+    const auto x0 = problem.Initial(), lo = problem.Lower(), hi = problem.Upper();
+    if (static_cast<int>(x0.size()) != n || static_cast<int>(lo.size()) != n || static_cast<int>(hi.size()) != n) {
+      throw InputError("optimize problem", 0, "initial, bounds and units differ in size");
+    }
     for (int i = 0; i < n; ++i) {
       o.x0[i] = x0[i] / scale[i];
       o.lower[i] = lo[i] / scale[i];
@@ -99,33 +87,15 @@ struct OptimizationRun::Impl {
     for (int i = 0; i < g.size(); ++i) x[i] = g[i] * scale[i];
     return x;
   }
-
-  void SaveBest(const std::vector<double>& x) const {
-    skill::Skill best;
-    task::StartPose start;
-    std::string error;
-    if (!objective.Decode(x, &best, &start, &error)) return;
-    best.metadata[skill::kMetaStartPose] =
-        ShortestDouble(start.dx) + "," + ShortestDouble(start.dy) + "," + ShortestDouble(start.yaw);
-    // enough to reproduce the recorded fitness: ksobi evaluate best.json --seed S --trials K
-    best.metadata["optimized_fitness"] = ShortestDouble(best_fitness);
-    best.metadata["optimized_fitness_function"] = objective.config().fitness.name;
-    best.metadata["optimized_trial_seed"] = std::to_string(best_seed);
-    best.metadata["optimized_trials"] = std::to_string(objective.config().trials);
-    best.metadata["optimized_generation"] = std::to_string(best_generation);
-    best.metadata["optimized_run_seed"] = std::to_string(config.seed);
-    if (objective.config().task.slot_executor) best.metadata[skill::kMetaExecutor] = "slot";
-    skill::SaveSkills(dir + "/best.json", {best});
-  }
 };
 
-OptimizationRun::OptimizationRun(const KickObjective& objective, Backend& backend, OptimizeConfig config,
+OptimizationRun::OptimizationRun(const RunProblem& problem, Backend& backend, OptimizeConfig config,
                                  std::string run_dir)
-    : impl_(std::make_unique<Impl>(objective, backend, std::move(config), std::move(run_dir))) {}
+    : impl_(std::make_unique<Impl>(problem, backend, std::move(config), std::move(run_dir))) {}
 
-OptimizationRun::OptimizationRun(const KickObjective& objective, Backend& backend, OptimizeConfig config,
+OptimizationRun::OptimizationRun(const RunProblem& problem, Backend& backend, OptimizeConfig config,
                                  std::string run_dir, const std::string& resolved_config_json)
-    : OptimizationRun(objective, backend, std::move(config), std::move(run_dir)) {
+    : OptimizationRun(problem, backend, std::move(config), std::move(run_dir)) {
   if (const auto e = impl_->config.Validate(); !e.empty()) throw InputError("optimize config", 0, e);
   fs::create_directories(impl_->dir);
   if (fs::exists(impl_->dir + "/checkpoint.json")) {
@@ -136,16 +106,16 @@ OptimizationRun::OptimizationRun(const KickObjective& objective, Backend& backen
   impl_->es = std::make_unique<optimize::Cmaes>(impl_->Options());
 }
 
-std::unique_ptr<OptimizationRun> OptimizationRun::Resume(const KickObjective& objective, Backend& backend,
+std::unique_ptr<OptimizationRun> OptimizationRun::Resume(const RunProblem& problem, Backend& backend,
                                                          OptimizeConfig config, std::string run_dir) {
-  std::unique_ptr<OptimizationRun> r(new OptimizationRun(objective, backend, std::move(config), run_dir));
+  std::unique_ptr<OptimizationRun> r(new OptimizationRun(problem, backend, std::move(config), run_dir));
   const std::string ck = run_dir + "/checkpoint.json";
   if (!fs::exists(ck)) throw InputError(run_dir, 0, "no checkpoint.json to resume from");
   r->impl_->es = std::make_unique<optimize::Cmaes>(optimize::Cmaes::Load(ck));
-  if (r->impl_->es->options().n != objective.parametrization().size()) {
+  const size_t n = r->impl_->scale.size();
+  if (static_cast<size_t>(r->impl_->es->options().n) != n) {
     throw InputError(ck, 0, "the checkpoint is for " + std::to_string(r->impl_->es->options().n) +
-                                " parameters, the parametrization has " +
-                                std::to_string(objective.parametrization().size()));
+                                " parameters, the problem has " + std::to_string(n));
   }
   // drop statistics rows written after the checkpoint (a kill between the two writes)
   const int64_t g = r->impl_->es->generation();
@@ -159,16 +129,11 @@ std::unique_ptr<OptimizationRun> OptimizationRun::Resume(const KickObjective& ob
   WriteFileAtomic(run_dir + "/stats.csv", kept);
   const auto& s = r->impl_->es->state();
   if (s.has_best) r->impl_->best_so_far = -s.best_f;
-  // the best candidate so far, from best.json's metadata
-  if (fs::exists(run_dir + "/best.json")) {
-    const skill::Skill best = skill::LoadSkill(run_dir + "/best.json");
-    auto get = [&](const char* k) { auto it = best.metadata.find(k); return it == best.metadata.end() ? std::string() : it->second; };
-    if (!get("optimized_fitness").empty()) {
-      r->impl_->has_best = true;
-      r->impl_->best_fitness = std::strtod(get("optimized_fitness").c_str(), nullptr);
-      r->impl_->best_seed = std::strtoull(get("optimized_trial_seed").c_str(), nullptr, 10);
-      r->impl_->best_generation = std::atoll(get("optimized_generation").c_str());
-    }
+  // the best candidate so far, from its files
+  BestCandidate b;
+  if (problem.LoadBest(run_dir, &b)) {
+    r->impl_->has_best = true;
+    r->impl_->best = b;
   }
   return r;
 }
@@ -229,16 +194,16 @@ RunSummary OptimizationRun::Run(const ProgressFn& progress, const std::atomic<bo
     for (int k = 0; k < lambda; ++k) {
       failures += status[k] != optimize::EvalStatus::kOk;
       if (status[k] == optimize::EvalStatus::kOk && std::isfinite(fitness[k]) &&
-          (!m.has_best || fitness[k] > m.best_fitness) && (best_k < 0 || fitness[k] > fitness[best_k])) {
+          (!m.has_best || fitness[k] > m.best.fitness) && (best_k < 0 || fitness[k] > fitness[best_k])) {
         best_k = k;
       }
     }
     if (best_k >= 0) {
       m.has_best = true;
-      m.best_fitness = fitness[best_k];
-      m.best_seed = jobs[best_k].seed;
-      m.best_generation = gen + 1;
-      m.SaveBest(jobs[best_k].x);
+      m.best.fitness = fitness[best_k];
+      m.best.trial_seed = jobs[best_k].seed;
+      m.best.generation = gen + 1;
+      m.problem.SaveBest(m.dir, jobs[best_k].x, m.best);
     }
     // statistics of this generation (failures at their fitness value, -1)
     std::vector<double> f = fitness;
@@ -251,7 +216,7 @@ RunSummary OptimizationRun::Run(const ProgressFn& progress, const std::atomic<bo
     st.mean = sumf / lambda;
     st.median = lambda % 2 ? f[lambda / 2] : 0.5 * (f[lambda / 2 - 1] + f[lambda / 2]);
     const auto summary = m.es->GetSummary();
-    if (m.has_best) m.best_so_far = m.best_fitness;
+    if (m.has_best) m.best_so_far = m.best.fitness;
     st.best_so_far = m.best_so_far;
     st.sigma = m.es->sigma();
     st.condition = summary.axis_ratio * summary.axis_ratio;
@@ -270,7 +235,7 @@ RunSummary OptimizationRun::Run(const ProgressFn& progress, const std::atomic<bo
   }
   sum.generations = m.es->generation();
   sum.evaluations = m.es->evaluations();
-  sum.best_fitness = m.has_best ? m.best_fitness : std::nan("");
+  sum.best_fitness = m.has_best ? m.best.fitness : std::nan("");
   sum.mean_x = m.Physical(m.es->Mean());
   if (sum.interrupted) sum.reason = "interrupted (resume with --resume " + m.dir + ")";
   else if (m.es->Done()) sum.reason = m.es->GetSummary().reason_text;

@@ -1,9 +1,10 @@
 #pragma once
-/// One optimization of a parametrized kick with CMA-ES: generation by generation it asks
-/// the optimizer, evaluates the candidates on a backend (re-evaluating what must be
-/// retried), tells the results, appends the statistics to RUN_DIR/stats.csv, saves the best
-/// skill (RUN_DIR/best.json) and an atomic checkpoint (RUN_DIR/checkpoint.json). A run
-/// resumed from its directory produces exactly the generations an uninterrupted run would.
+/// One CMA-ES optimization of a RunProblem (a kick, a kickoff pair): generation by
+/// generation it asks the optimizer, evaluates the candidates on a backend (re-evaluating
+/// what must be retried), tells the results, appends the statistics to RUN_DIR/stats.csv,
+/// has the problem save its best candidate (RUN_DIR/best.json for a kick) and writes an
+/// atomic checkpoint (RUN_DIR/checkpoint.json). A run resumed from its directory produces
+/// exactly the generations an uninterrupted run would.
 
 #include <atomic>
 #include <functional>
@@ -12,7 +13,7 @@
 #include <vector>
 
 #include "ksobi/eval/backend.h"
-#include "ksobi/eval/kick_objective.h"
+#include "ksobi/eval/run_problem.h"
 
 namespace ksobi::eval {
 
@@ -54,11 +55,11 @@ class OptimizationRun {
  public:
   /// A new run in `run_dir` (created; must not contain a checkpoint). `resolved_config` is
   /// written to RUN_DIR/config.json as given (the caller's full configuration).
-  OptimizationRun(const KickObjective& objective, Backend& backend, OptimizeConfig config, std::string run_dir,
+  OptimizationRun(const RunProblem& problem, Backend& backend, OptimizeConfig config, std::string run_dir,
                   const std::string& resolved_config_json);
   /// Resumes the run in `run_dir` from its checkpoint (the objective and backend must be
   /// built from the same configuration; the caller reads config.json).
-  static std::unique_ptr<OptimizationRun> Resume(const KickObjective& objective, Backend& backend, OptimizeConfig config,
+  static std::unique_ptr<OptimizationRun> Resume(const RunProblem& problem, Backend& backend, OptimizeConfig config,
                                                  std::string run_dir);
   ~OptimizationRun();
 
@@ -70,7 +71,7 @@ class OptimizationRun {
   static uint64_t CandidateSeed(uint64_t seed, int64_t generation, int k);
 
  private:
-  OptimizationRun(const KickObjective& objective, Backend& backend, OptimizeConfig config, std::string run_dir);
+  OptimizationRun(const RunProblem& problem, Backend& backend, OptimizeConfig config, std::string run_dir);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

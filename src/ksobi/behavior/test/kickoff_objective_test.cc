@@ -32,9 +32,9 @@ TEST(KickoffObjective, ConcatenatesBothParametrizationsAndTheDelay) {
   c.delay0 = 0.5;
   const KickoffObjective o(f.model, f.toucher, f.kicker, c);
   ASSERT_EQ(o.size(), f.toucher->size() + f.kicker->size() + 1);
-  const auto x = o.initial();
+  const auto x = o.Initial();
   EXPECT_EQ(x.back(), 0.5);
-  EXPECT_EQ(o.upper().back(), 3.0);
+  EXPECT_EQ(o.Upper().back(), 3.0);
   KickoffCandidate cand;
   std::string error;
   ASSERT_TRUE(o.Decode(x, &cand, &error)) << error;
@@ -56,7 +56,7 @@ TEST(KickoffObjective, WorkerIsDeterministicAndRunResumes) {
   KickoffObjectiveConfig c;
   const KickoffObjective o(f.model, f.toucher, f.kicker, c);
   auto w = o.Factory()();
-  const eval::EvalResult a = w->Evaluate(o.initial(), 3), b = w->Evaluate(o.initial(), 3);
+  const eval::EvalResult a = w->Evaluate(o.Initial(), 3), b = w->Evaluate(o.Initial(), 3);
   EXPECT_EQ(a.fitness, b.fitness);
   EXPECT_TRUE(a.fitness == -1.0 || a.fitness >= 100.0);
 
@@ -66,13 +66,16 @@ TEST(KickoffObjective, WorkerIsDeterministicAndRunResumes) {
   eval::OptimizeConfig oc;
   oc.population = 4;
   oc.generations = 1;
-  KickoffRun run(o, *backend, oc, dir, "{}\n");
+  eval::OptimizationRun run(o, *backend, oc, dir, "{}\n");
   EXPECT_EQ(run.Run().generations, 1);
   EXPECT_TRUE(std::filesystem::exists(dir + "/checkpoint.json"));
   oc.generations = 2;
-  auto resumed = KickoffRun::Resume(o, *backend, oc, dir);
+  const bool had_best = std::filesystem::exists(dir + "/best_kicker.json");
+  eval::BestCandidate rec;
+  EXPECT_EQ(o.LoadBest(dir, &rec), had_best);
+  auto resumed = eval::OptimizationRun::Resume(o, *backend, oc, dir);
   EXPECT_EQ(resumed->Run().generations, 2);
-  EXPECT_THROW(KickoffRun(o, *backend, oc, dir, "{}\n"), InputError);
+  EXPECT_THROW(eval::OptimizationRun(o, *backend, oc, dir, "{}\n"), InputError);
 }
 
 }  // namespace

@@ -1,0 +1,48 @@
+#pragma once
+/// The interface between a CMA-ES run (eval::OptimizationRun) and what it optimizes: a kick
+/// (eval::KickObjective) or a kickoff pair (behavior::KickoffObjective).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ksobi/reduce/parametrization.h"
+#include "ksobi/skill/skill.h"
+
+namespace ksobi::eval {
+
+/// The best successful candidate of a run, as recorded with its files.
+struct BestCandidate {
+  double fitness = 0;
+  uint64_t trial_seed = 0;   ///< the trial noise it was scored on
+  int64_t generation = 0;    ///< 1-based generation that found it
+  uint64_t run_seed = 0;
+};
+
+/// What an OptimizationRun searches: the parameter vector's start, bounds and units, and
+/// how the best candidate is written to and read back from the run directory. CMA-ES works
+/// in units (x / unit), so the steps are comparable across kinds of parameters.
+class RunProblem {
+ public:
+  virtual ~RunProblem() = default;
+  virtual std::vector<double> Initial() const = 0;  ///< physical units
+  virtual std::vector<double> Lower() const = 0;
+  virtual std::vector<double> Upper() const = 0;
+  virtual std::vector<double> Units() const = 0;    ///< the optimizer's unit of each parameter
+  /// Writes the files of the best candidate `x` into `dir` (nothing if x does not decode).
+  virtual void SaveBest(const std::string& dir, const std::vector<double>& x, const BestCandidate& b) const = 0;
+  /// Reads back what SaveBest wrote; false if there is none.
+  virtual bool LoadBest(const std::string& dir, BestCandidate* b) const = 0;
+};
+
+/// The optimizer's unit of a reduced parameter: 1 deg for angles and yaw, 1 cm for the start
+/// x and y, 10 ms for holds.
+double ParameterUnit(reduce::Parameter::Kind k);
+
+/// The best candidate's record in a saved skill's metadata (optimized_fitness, ..._trial_seed,
+/// ..._trials, ..._generation, ..._run_seed, ..._fitness_function), and reading it back
+/// (false if the file is missing or holds no record).
+void WriteBestMetadata(const BestCandidate& b, const std::string& fitness_function, int trials, skill::Skill* s);
+bool ReadBestMetadata(const std::string& skill_file, BestCandidate* b);
+
+}  // namespace ksobi::eval
