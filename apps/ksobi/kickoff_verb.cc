@@ -165,7 +165,7 @@ void RunEvaluate(const EvalOpts& o) {
 struct OptOpts {
   std::string toucher, kicker, out, resume;
   int population = 8, generations = 5, trials = 1, threads = 1, last_frame = 142;
-  double sigma = 2.0, delay0 = 0.0, delay_max = 3.0;
+  double sigma = 2.0, delay0 = 0.0, delay_max = 3.0, toucher_step = 1.0;
   uint64_t seed = 1;
   bool json = false;
 };
@@ -175,7 +175,8 @@ nlohmann::json ToJson(const OptOpts& o) {
           {"population", o.population}, {"generations", o.generations},
           {"trials", o.trials},         {"seed", o.seed},
           {"sigma0", o.sigma},          {"delay0", o.delay0},
-          {"delay_max", o.delay_max},   {"kicker_last_frame", o.last_frame}};
+          {"delay_max", o.delay_max},   {"kicker_last_frame", o.last_frame},
+          {"toucher_step", o.toucher_step}};
 }
 
 void RunOptimize(OptOpts o) {
@@ -192,6 +193,7 @@ void RunOptimize(OptOpts o) {
     o.sigma = j.at("sigma0");
     o.delay0 = j.at("delay0");
     o.delay_max = j.at("delay_max");
+    o.toucher_step = j.value("toucher_step", 1.0);
     o.last_frame = j.at("kicker_last_frame");
     o.generations = std::max(generations, j.at("generations").get<int>());
   }
@@ -211,6 +213,7 @@ void RunOptimize(OptOpts o) {
   kc.trials = o.trials;
   kc.delay0 = o.delay0 >= 0 ? o.delay0 : behavior::SkillKickoffDelay(ks);
   kc.delay_max = o.delay_max;
+  kc.toucher_step = o.toucher_step;
   const behavior::KickoffObjective objective(model, tp, kp, kc);
   auto backend = eval::MakeThreadBackend(objective.Factory(), o.threads);
   eval::OptimizeConfig oc;
@@ -333,6 +336,9 @@ void RegisterKickoff(CLI::App& app) {
   op->add_option("--delay-max", o->delay_max, "upper bound of the kicker delay, s");
   op->add_option("--kicker-last-frame", o->last_frame,
                  "kicker keyframes after this one are frozen");
+  op->add_option("--toucher-step", o->toucher_step,
+                 "the toucher's step relative to the kicker's (default 1; e.g. 0.1 for a small graze)")
+      ->check(CLI::PositiveNumber);
   op->add_option("--threads", o->threads, "worker threads");
   op->add_option("-o,--out", o->out, "run directory (default runs/kickoff-<seed>)");
   op->add_option("--resume", o->resume, "continue the run in this directory");

@@ -89,6 +89,7 @@ double SkillKickoffDelay(const skill::Skill& kicker) {
 std::string KickoffObjectiveConfig::Validate() const {
   if (const std::string e = task.Validate(); !e.empty()) return e;
   if (trials < 1) return "trials must be >= 1";
+  if (!(toucher_step > 0) || !std::isfinite(toucher_step)) return "toucher_step must be a finite number > 0";
   if (!(delay_min >= 0 && delay_min <= delay0 && delay0 <= delay_max)) {
     return "the kicker delay must satisfy 0 <= delay_min <= delay0 <= delay_max";
   }
@@ -144,9 +145,8 @@ std::vector<double> KickoffObjective::Upper() const {
 }
 std::vector<double> KickoffObjective::Units() const {
   std::vector<double> s;
-  for (const auto* p : {toucher_.get(), kicker_.get()}) {
-    for (const auto& q : p->parameters()) s.push_back(eval::ParameterUnit(q.kind));
-  }
+  for (const auto& q : toucher_->parameters()) s.push_back(eval::ParameterUnit(q.kind) * config_.toucher_step);
+  for (const auto& q : kicker_->parameters()) s.push_back(eval::ParameterUnit(q.kind));
   s.push_back(kDelayScale);
   return s;
 }

@@ -32,6 +32,9 @@ struct KickoffObjectiveConfig {
   double delay0 = 0.0;     ///< s, the timing parameter's start value
   double delay_min = 0.0;  ///< s, its bounds
   double delay_max = 3.0;
+  /// The toucher's optimizer units are multiplied by this: a step smaller than the
+  /// kicker's, because a graze of a few centimetres turns into a miss at 0.3 deg.
+  double toucher_step = 1.0;
   std::string Validate() const;
 };
 

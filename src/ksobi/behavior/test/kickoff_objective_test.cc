@@ -42,6 +42,16 @@ TEST(KickoffObjective, ConcatenatesBothParametrizationsAndTheDelay) {
   EXPECT_EQ(cand.kicker.keyframes.size(), f.kicker->seed().keyframes.size());
   EXPECT_DOUBLE_EQ(cand.kicker_delay, 0.5);
   EXPECT_DOUBLE_EQ(cand.toucher_start.dy, f.toucher->seed_start()[1]);
+  // units: the toucher's scaled by toucher_step, the kicker's as they are, 0.1 s for the delay
+  KickoffObjectiveConfig small = c;
+  small.toucher_step = 0.1;
+  const auto u1 = o.Units(), u01 = KickoffObjective(f.model, f.toucher, f.kicker, small).Units();
+  ASSERT_EQ(u1.size(), x.size());
+  EXPECT_DOUBLE_EQ(u01[0], 0.1 * u1[0]);
+  EXPECT_DOUBLE_EQ(u01[f.toucher->size()], u1[f.toucher->size()]);
+  EXPECT_DOUBLE_EQ(u01.back(), 0.1);
+  small.toucher_step = 0;
+  EXPECT_THROW(KickoffObjective(f.model, f.toucher, f.kicker, small), InputError);
   std::vector<double> bad = x;
   bad.pop_back();
   EXPECT_FALSE(o.Decode(bad, &cand, &error));
