@@ -102,14 +102,14 @@ void LoadPlayers(const std::string& toucher, const std::string& kicker, double d
   p->view.kicker = &p->kicker;
   p->view.toucher_start = task::SkillStartPose(p->toucher);
   p->view.kicker_start = task::SkillStartPose(p->kicker);
-  p->view.kicker_delay = delay >= 0 ? delay : behavior::SkillKickoffDelay(p->kicker);
+  p->view.kicker_delay = std::isfinite(delay) ? delay : behavior::SkillKickoffDelay(p->kicker);
 }
 
 struct EvalOpts {
   std::string toucher, kicker, formation, out;
   int trials = 20, threads = 1;
   uint64_t seed = 1;
-  double delay = -1;
+  double delay = std::nan("");  ///< not given: the kicker's metadata
   bool server_rule = false, json = false;
 };
 
@@ -165,7 +165,7 @@ void RunEvaluate(const EvalOpts& o) {
 struct OptOpts {
   std::string toucher, kicker, out, resume;
   int population = 8, generations = 5, trials = 1, threads = 1, last_frame = 142;
-  double sigma = 2.0, delay0 = 0.0, delay_max = 3.0, toucher_step = 1.0;
+  double sigma = 2.0, delay0 = std::nan(""), delay_min = 0.0, delay_max = 3.0, toucher_step = 1.0;
   uint64_t seed = 1;
   bool json = false;
 };
@@ -174,8 +174,9 @@ nlohmann::json ToJson(const OptOpts& o) {
   return {{"toucher", o.toucher},       {"kicker", o.kicker},
           {"population", o.population}, {"generations", o.generations},
           {"trials", o.trials},         {"seed", o.seed},
-          {"sigma0", o.sigma},          {"delay0", o.delay0},
-          {"delay_max", o.delay_max},   {"kicker_last_frame", o.last_frame},
+          {"sigma0", o.sigma},          {"delay0", Num(o.delay0)},
+          {"delay_min", o.delay_min},   {"delay_max", o.delay_max},
+          {"kicker_last_frame", o.last_frame},
           {"toucher_step", o.toucher_step}};
 }
 
@@ -191,7 +192,8 @@ void RunOptimize(OptOpts o) {
     o.trials = j.at("trials");
     o.seed = j.at("seed");
     o.sigma = j.at("sigma0");
-    o.delay0 = j.at("delay0");
+    o.delay0 = j.at("delay0").is_null() ? std::nan("") : j.at("delay0").get<double>();
+    o.delay_min = j.value("delay_min", 0.0);
     o.delay_max = j.at("delay_max");
     o.toucher_step = j.value("toucher_step", 1.0);
     o.last_frame = j.at("kicker_last_frame");
@@ -211,7 +213,8 @@ void RunOptimize(OptOpts o) {
       std::make_shared<const reduce::Parametrization>(reduce::Parametrization::Build(ks, nao, kr));
   behavior::KickoffObjectiveConfig kc;
   kc.trials = o.trials;
-  kc.delay0 = o.delay0 >= 0 ? o.delay0 : behavior::SkillKickoffDelay(ks);
+  kc.delay0 = std::isfinite(o.delay0) ? o.delay0 : behavior::SkillKickoffDelay(ks);
+  kc.delay_min = std::min(o.delay_min, kc.delay0);
   kc.delay_max = o.delay_max;
   kc.toucher_step = o.toucher_step;
   const behavior::KickoffObjective objective(model, tp, kp, kc);
@@ -314,7 +317,8 @@ void RegisterKickoff(CLI::App& app) {
   ev->add_option("--seed", e->seed, "seed of the trial noise");
   ev->add_option("--threads", e->threads, "worker threads")->check(CLI::PositiveNumber);
   ev->add_option("--delay", e->delay,
-                 "kicker start delay after the kick-off, s (default: kicker metadata, else 0)");
+                 "kicker start delay after the kick-off, s; negative: it starts that long before, "
+                 "in BeforeKickOff (default: kicker metadata, else 0)");
   ev->add_flag("--server-rule", e->server_rule,
                "the current server's kick-off goal rule instead of the 2014 one");
   ev->add_option("-o,--out", e->out, "write DIR/kickoff_eval.json (for the report)");
@@ -332,7 +336,9 @@ void RegisterKickoff(CLI::App& app) {
   op->add_option("--seed", o->seed, "seed of CMA-ES and of the trial noise");
   op->add_option("--sigma", o->sigma, "initial step (deg, cm, 10 ms, 0.1 s for the delay)");
   op->add_option("--delay", o->delay0,
-                 "start value of the kicker delay, s (-1: the kicker's metadata)");
+                 "start value of the kicker delay, s; negative: before the kick-off (default: the "
+                 "kicker's metadata, else 0)");
+  op->add_option("--delay-min", o->delay_min, "lower bound of the kicker delay, s (at most the start value)");
   op->add_option("--delay-max", o->delay_max, "upper bound of the kicker delay, s");
   op->add_option("--kicker-last-frame", o->last_frame,
                  "kicker keyframes after this one are frozen");

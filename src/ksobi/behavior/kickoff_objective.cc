@@ -83,15 +83,15 @@ double SkillKickoffDelay(const skill::Skill& kicker) {
   if (it == kicker.metadata.end()) return 0.0;
   char* end = nullptr;
   const double d = std::strtod(it->second.c_str(), &end);
-  return end != it->second.c_str() && std::isfinite(d) && d >= 0 ? d : 0.0;
+  return end != it->second.c_str() && std::isfinite(d) && d >= -60 && d <= 60 ? d : 0.0;
 }
 
 std::string KickoffObjectiveConfig::Validate() const {
   if (const std::string e = task.Validate(); !e.empty()) return e;
   if (trials < 1) return "trials must be >= 1";
   if (!(toucher_step > 0) || !std::isfinite(toucher_step)) return "toucher_step must be a finite number > 0";
-  if (!(delay_min >= 0 && delay_min <= delay0 && delay0 <= delay_max)) {
-    return "the kicker delay must satisfy 0 <= delay_min <= delay0 <= delay_max";
+  if (!(delay_min >= -60 && delay_min <= delay0 && delay0 <= delay_max && delay_max <= 60)) {
+    return "the kicker delay must satisfy -60 <= delay_min <= delay0 <= delay_max <= 60 s";
   }
   return "";
 }

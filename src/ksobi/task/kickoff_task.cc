@@ -203,13 +203,37 @@ KickoffResult KickoffTask::RunTrial(sim::Simulator& w, const KickoffPlayers& pla
     if (r.failure != KickoffFailure::kNone && c.stop_on_failure) return r;
   }
 
+  // a negative delay: the kicker starts its skill before the kick-off (BeforeKickOff)
+  const int early_cycles = std::max(0, static_cast<int>(std::lround(-players.kicker_delay / sim::kCycle)));
+  bool kicker_started = false;
+  if (early_cycles > 0) {
+    ex[kKicker].Start(*players.kicker, w.perception(kKicker).joint_deg);
+    kicker_started = true;
+  }
+  for (int i = 0; i < early_cycles; ++i) {
+    for (int k = 0; k < n; ++k) drive(k);
+    w.Step();
+    if (w.fault().active) {
+      fail(KickoffFailure::kWorldFault, -1, w.fault().what);
+      return r;
+    }
+    for (int k = 0; k < 2; ++k) {
+      if (w.perception(k).touching_ball) {
+        fail(KickoffFailure::kRanIntoBall, k,
+             std::string(RobotName(k)) + " touched the ball before the kick-off");
+      }
+      if (fallen(w.perception(k)))
+        fail(KickoffFailure::kFell, k, std::string(RobotName(k)) + " fell before the kick-off");
+    }
+    if (r.failure != KickoffFailure::kNone && c.stop_on_failure) return r;
+  }
+
   // kick-off: the toucher starts now, the kicker after its delay
   w.KickOff(sim::Team::kLeft);
   ex[kToucher].Start(*players.toucher, w.perception(kToucher).joint_deg);
   const int kick_keyframe = KickKeyframe(*players.kicker);
   const int delay_cycles =
       std::max(0, static_cast<int>(std::lround(players.kicker_delay / sim::kCycle)));
-  bool kicker_started = false;
   const int max_cycles = static_cast<int>(std::lround(c.time_limit / sim::kCycle));
   KickoffJudge judge(c, kick_keyframe, ball);
   for (int cycles = 0; cycles < max_cycles; ++cycles) {

@@ -79,7 +79,10 @@ struct KickoffPlayers {
   StartPose toucher_start;  ///< relative to the ball, as the kick task's start pose
   const skill::Skill* kicker = nullptr;
   StartPose kicker_start;
-  double kicker_delay = 0.0;  ///< s after the kick-off at which the kicker's skill starts
+  /// s after the kick-off at which the kicker's skill starts; negative: that long before the
+  /// kick-off, during BeforeKickOff (after the settle), so its approach steps are done when
+  /// play starts (the ball is held at the centre until then; touching it is ran_into_ball)
+  double kicker_delay = 0.0;
 };
 
 struct KickoffResult {

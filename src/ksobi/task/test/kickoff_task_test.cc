@@ -184,6 +184,31 @@ TEST(KickoffTask, RealEpisodeWithTheShippedSkills) {
   }
 }
 
+TEST(KickoffTask, ANegativeDelayStartsTheKickerBeforeTheKickOff) {
+  const auto model = sim::WorldModel::Create(KickoffScene(nullptr));
+  sim::MujocoWorld world(model, 1);
+  const skill::Skill stand = skill::LoadSkill(std::string(KSOBI_DATA_DIR) + "/skills/stand.json");
+  const skill::Skill kick =
+      skill::LoadSkill(std::string(KSOBI_DATA_DIR) + "/skills/kick_short_left.json");
+  KickoffPlayers p;
+  p.toucher = &stand;  // never touches: the kicker's touch ends the trial (wrong order)
+  p.toucher_start = {0.0, 0.8, 0};
+  p.kicker = &kick;
+  p.kicker_start = SkillStartPose(kick);
+  const KickoffTask task({});
+  const KickoffResult at_kickoff = task.RunTrial(world, p, nullptr, 3);
+  p.kicker_delay = -0.5;
+  const KickoffResult early = task.RunTrial(world, p, nullptr, 3);
+  ASSERT_GT(at_kickoff.kicker_touch_time, 0.5) << at_kickoff.detail;
+  ASSERT_GT(early.kicker_touch_time, 0) << early.detail;
+  // times count from the kick-off: the early kicker reaches the ball half a second sooner
+  EXPECT_NEAR(at_kickoff.kicker_touch_time - early.kicker_touch_time, 0.5, 0.1);
+  EXPECT_EQ(early.failure, KickoffFailure::kWrongOrder);
+  // so early that it reaches the ball in BeforeKickOff: the ball is not in play yet
+  p.kicker_delay = -3;
+  EXPECT_EQ(task.RunTrial(world, p, nullptr, 3).failure, KickoffFailure::kRanIntoBall);
+}
+
 TEST(KickoffTask, InvalidSkillIsRejectedWithoutSimulating) {
   const auto model = sim::WorldModel::Create(KickoffScene(nullptr));
   sim::MujocoWorld world(model, 1);
