@@ -91,7 +91,8 @@ struct Players {
   task::KickoffPlayers view;
 };
 
-void LoadPlayers(const std::string& toucher, const std::string& kicker, double delay, Players* p) {
+void LoadPlayers(const std::string& toucher, const std::string& kicker, double delay,
+                 double toucher_delay, Players* p) {
   p->toucher = skill::LoadSkill(toucher);
   p->kicker = skill::LoadSkill(kicker);
   if (skill::UsesSlotExecutor(toucher, p->toucher) || skill::UsesSlotExecutor(kicker, p->kicker)) {
@@ -103,20 +104,23 @@ void LoadPlayers(const std::string& toucher, const std::string& kicker, double d
   p->view.toucher_start = task::SkillStartPose(p->toucher);
   p->view.kicker_start = task::SkillStartPose(p->kicker);
   p->view.kicker_delay = std::isfinite(delay) ? delay : behavior::SkillKickoffDelay(p->kicker);
+  p->view.toucher_delay =
+      std::isfinite(toucher_delay) ? toucher_delay : behavior::SkillKickoffDelay(p->toucher);
 }
 
 struct EvalOpts {
   std::string toucher, kicker, formation, out;
   int trials = 20, threads = 1;
   uint64_t seed = 1;
-  double delay = std::nan("");  ///< not given: the kicker's metadata
+  double delay = std::nan("");          ///< not given: the kicker's metadata
+  double toucher_delay = std::nan("");  ///< not given: the toucher's metadata
   bool server_rule = false, json = false;
 };
 
 void RunEvaluate(const EvalOpts& o) {
   Players p;
   LoadPlayers(o.toucher.empty() ? DefaultToucher() : o.toucher,
-              o.kicker.empty() ? DefaultKicker() : o.kicker, o.delay, &p);
+              o.kicker.empty() ? DefaultKicker() : o.kicker, o.delay, o.toucher_delay, &p);
   // "" = no opponents, "all" = every shipped formation, else a file
   std::vector<std::string> files;
   if (o.formation == "all")
@@ -154,6 +158,7 @@ void RunEvaluate(const EvalOpts& o) {
   j["toucher"] = o.toucher.empty() ? DefaultToucher() : o.toucher;
   j["kicker"] = o.kicker.empty() ? DefaultKicker() : o.kicker;
   j["kicker_delay_s"] = p.view.kicker_delay;
+  j["toucher_delay_s"] = p.view.toucher_delay;
   j["rule"] = o.server_rule ? "server" : "2014";
   if (!o.out.empty()) {
     std::filesystem::create_directories(o.out);
@@ -319,6 +324,9 @@ void RegisterKickoff(CLI::App& app) {
   ev->add_option("--delay", e->delay,
                  "kicker start delay after the kick-off, s; negative: it starts that long before, "
                  "in BeforeKickOff (default: kicker metadata, else 0)");
+  ev->add_option("--toucher-delay", e->toucher_delay,
+                 "toucher start delay after the kick-off, s; negative: before it (default: toucher "
+                 "metadata, else 0)");
   ev->add_flag("--server-rule", e->server_rule,
                "the current server's kick-off goal rule instead of the 2014 one");
   ev->add_option("-o,--out", e->out, "write DIR/kickoff_eval.json (for the report)");

@@ -103,6 +103,7 @@ task::KickoffPlayers KickoffCandidate::players() const {
   p.kicker = &kicker;
   p.kicker_start = kicker_start;
   p.kicker_delay = kicker_delay;
+  p.toucher_delay = SkillKickoffDelay(toucher);  // not optimized: the toucher's metadata
   return p;
 }
 

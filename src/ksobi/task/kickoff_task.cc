@@ -203,14 +203,25 @@ KickoffResult KickoffTask::RunTrial(sim::Simulator& w, const KickoffPlayers& pla
     if (r.failure != KickoffFailure::kNone && c.stop_on_failure) return r;
   }
 
-  // a negative delay: the kicker starts its skill before the kick-off (BeforeKickOff)
-  const int early_cycles = std::max(0, static_cast<int>(std::lround(-players.kicker_delay / sim::kCycle)));
-  bool kicker_started = false;
-  if (early_cycles > 0) {
-    ex[kKicker].Start(*players.kicker, w.perception(kKicker).joint_deg);
-    kicker_started = true;
-  }
+  // one timeline from the end of the settle: a player with a negative delay starts that long
+  // before the kick-off (BeforeKickOff), the others at the kick-off + their delay
+  const double lead = std::max({0.0, -players.kicker_delay, -players.toucher_delay});
+  const int early_cycles = static_cast<int>(std::lround(lead / sim::kCycle));
+  const int start_cycle[2] = {
+      early_cycles + static_cast<int>(std::lround(players.toucher_delay / sim::kCycle)),
+      early_cycles + static_cast<int>(std::lround(players.kicker_delay / sim::kCycle))};
+  const skill::Skill* skill_of[2] = {players.toucher, players.kicker};
+  bool started[2] = {false, false};
+  auto start_due = [&](int t) {
+    for (int k = 0; k < 2; ++k) {
+      if (!started[k] && t >= start_cycle[k]) {
+        ex[k].Start(*skill_of[k], w.perception(k).joint_deg);
+        started[k] = true;
+      }
+    }
+  };
   for (int i = 0; i < early_cycles; ++i) {
+    start_due(i);
     for (int k = 0; k < n; ++k) drive(k);
     w.Step();
     if (w.fault().active) {
@@ -228,19 +239,12 @@ KickoffResult KickoffTask::RunTrial(sim::Simulator& w, const KickoffPlayers& pla
     if (r.failure != KickoffFailure::kNone && c.stop_on_failure) return r;
   }
 
-  // kick-off: the toucher starts now, the kicker after its delay
   w.KickOff(sim::Team::kLeft);
-  ex[kToucher].Start(*players.toucher, w.perception(kToucher).joint_deg);
   const int kick_keyframe = KickKeyframe(*players.kicker);
-  const int delay_cycles =
-      std::max(0, static_cast<int>(std::lround(players.kicker_delay / sim::kCycle)));
   const int max_cycles = static_cast<int>(std::lround(c.time_limit / sim::kCycle));
   KickoffJudge judge(c, kick_keyframe, ball);
   for (int cycles = 0; cycles < max_cycles; ++cycles) {
-    if (!kicker_started && cycles >= delay_cycles) {
-      ex[kKicker].Start(*players.kicker, w.perception(kKicker).joint_deg);
-      kicker_started = true;
-    }
+    start_due(early_cycles + cycles);
     KickoffCycle obs;
     obs.kicker_keyframe = ex[kKicker].keyframe();
     for (int k = 0; k < n; ++k) drive(k);
@@ -266,7 +270,7 @@ KickoffResult KickoffTask::RunTrial(sim::Simulator& w, const KickoffPlayers& pla
       obs.fallen[k] = fallen(w.perception(k));
     }
     for (int i = kFirstOpponent; i < n; ++i) obs.opponent_touch |= w.perception(i).touching_ball;
-    obs.skills_done = kicker_started && ex[kToucher].done() && ex[kKicker].done();
+    obs.skills_done = started[kToucher] && started[kKicker] && ex[kToucher].done() && ex[kKicker].done();
     obs.ball = w.perception(kToucher).ball_pos;
     obs.mode = w.referee().play_mode();
     if (judge.Observe(obs)) break;

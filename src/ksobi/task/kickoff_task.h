@@ -83,6 +83,8 @@ struct KickoffPlayers {
   /// kick-off, during BeforeKickOff (after the settle), so its approach steps are done when
   /// play starts (the ball is held at the centre until then; touching it is ran_into_ball)
   double kicker_delay = 0.0;
+  /// The same for the toucher (0: it starts at the kick-off).
+  double toucher_delay = 0.0;
 };
 
 struct KickoffResult {

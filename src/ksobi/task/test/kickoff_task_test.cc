@@ -207,6 +207,19 @@ TEST(KickoffTask, ANegativeDelayStartsTheKickerBeforeTheKickOff) {
   // so early that it reaches the ball in BeforeKickOff: the ball is not in play yet
   p.kicker_delay = -3;
   EXPECT_EQ(task.RunTrial(world, p, nullptr, 3).failure, KickoffFailure::kRanIntoBall);
+  // the toucher's delay works the same way: the short kick as the toucher, the stand as
+  // the kicker (the kick's touch is then the legal first touch; the kicker never touches)
+  KickoffPlayers q;
+  q.toucher = &kick;
+  q.toucher_start = SkillStartPose(kick);
+  q.kicker = &stand;
+  q.kicker_start = {0.0, -0.8, 0};
+  const KickoffResult t0 = task.RunTrial(world, q, nullptr, 3);
+  q.toucher_delay = -0.5;
+  const KickoffResult t1 = task.RunTrial(world, q, nullptr, 3);
+  ASSERT_GT(t0.toucher_touch_time, 0.5) << t0.detail;
+  ASSERT_GT(t1.toucher_touch_time, 0) << t1.detail;
+  EXPECT_NEAR(t0.toucher_touch_time - t1.toucher_touch_time, 0.5, 0.1);
 }
 
 TEST(KickoffTask, InvalidSkillIsRejectedWithoutSimulating) {
