@@ -184,42 +184,44 @@ TEST(KickoffTask, RealEpisodeWithTheShippedSkills) {
   }
 }
 
-TEST(KickoffTask, ANegativeDelayStartsTheKickerBeforeTheKickOff) {
+TEST(KickoffTask, ANegativeDelayStartsAPlayerBeforeTheKickOff) {
   const auto model = sim::WorldModel::Create(KickoffScene(nullptr));
   sim::MujocoWorld world(model, 1);
   const skill::Skill stand = skill::LoadSkill(std::string(KSOBI_DATA_DIR) + "/skills/stand.json");
   const skill::Skill kick =
       skill::LoadSkill(std::string(KSOBI_DATA_DIR) + "/skills/kick_short_left.json");
+  const KickoffTask task({});
+  // the short kick as one player, the stand (which never touches) as the other, far away;
+  // returns the kick's touch time from the kick-off, its delay 0 and -0.5 s
+  auto touch_times = [&](bool kick_is_kicker, KickoffResult* early) {
+    KickoffPlayers p;
+    p.toucher = kick_is_kicker ? &stand : &kick;
+    p.kicker = kick_is_kicker ? &kick : &stand;
+    p.toucher_start = kick_is_kicker ? StartPose{0.0, 0.8, 0} : SkillStartPose(kick);
+    p.kicker_start = kick_is_kicker ? SkillStartPose(kick) : StartPose{0.0, -0.8, 0};
+    double& delay = kick_is_kicker ? p.kicker_delay : p.toucher_delay;
+    const KickoffResult a = task.RunTrial(world, p, nullptr, 3);
+    delay = -0.5;
+    *early = task.RunTrial(world, p, nullptr, 3);
+    const double ta = kick_is_kicker ? a.kicker_touch_time : a.toucher_touch_time;
+    const double tb = kick_is_kicker ? early->kicker_touch_time : early->toucher_touch_time;
+    EXPECT_GT(ta, 0.5) << a.detail;
+    EXPECT_GT(tb, 0) << early->detail;
+    return ta - tb;
+  };
+  // times count from the kick-off: the early player reaches the ball half a second sooner
+  KickoffResult early;
+  EXPECT_NEAR(touch_times(true, &early), 0.5, 0.1);
+  EXPECT_EQ(early.failure, KickoffFailure::kWrongOrder);  // the kicker touched first
+  EXPECT_NEAR(touch_times(false, &early), 0.5, 0.1);
+  // so early that the kick reaches the ball in BeforeKickOff: the ball is not in play yet
   KickoffPlayers p;
-  p.toucher = &stand;  // never touches: the kicker's touch ends the trial (wrong order)
+  p.toucher = &stand;
   p.toucher_start = {0.0, 0.8, 0};
   p.kicker = &kick;
   p.kicker_start = SkillStartPose(kick);
-  const KickoffTask task({});
-  const KickoffResult at_kickoff = task.RunTrial(world, p, nullptr, 3);
-  p.kicker_delay = -0.5;
-  const KickoffResult early = task.RunTrial(world, p, nullptr, 3);
-  ASSERT_GT(at_kickoff.kicker_touch_time, 0.5) << at_kickoff.detail;
-  ASSERT_GT(early.kicker_touch_time, 0) << early.detail;
-  // times count from the kick-off: the early kicker reaches the ball half a second sooner
-  EXPECT_NEAR(at_kickoff.kicker_touch_time - early.kicker_touch_time, 0.5, 0.1);
-  EXPECT_EQ(early.failure, KickoffFailure::kWrongOrder);
-  // so early that it reaches the ball in BeforeKickOff: the ball is not in play yet
   p.kicker_delay = -3;
   EXPECT_EQ(task.RunTrial(world, p, nullptr, 3).failure, KickoffFailure::kRanIntoBall);
-  // the toucher's delay works the same way: the short kick as the toucher, the stand as
-  // the kicker (the kick's touch is then the legal first touch; the kicker never touches)
-  KickoffPlayers q;
-  q.toucher = &kick;
-  q.toucher_start = SkillStartPose(kick);
-  q.kicker = &stand;
-  q.kicker_start = {0.0, -0.8, 0};
-  const KickoffResult t0 = task.RunTrial(world, q, nullptr, 3);
-  q.toucher_delay = -0.5;
-  const KickoffResult t1 = task.RunTrial(world, q, nullptr, 3);
-  ASSERT_GT(t0.toucher_touch_time, 0.5) << t0.detail;
-  ASSERT_GT(t1.toucher_touch_time, 0) << t1.detail;
-  EXPECT_NEAR(t0.toucher_touch_time - t1.toucher_touch_time, 0.5, 0.1);
 }
 
 TEST(KickoffTask, InvalidSkillIsRejectedWithoutSimulating) {
