@@ -710,33 +710,26 @@ int main() {
   fprintf(e, "\n== 3b. Strike summary: ratio = |v_ball(k0+3)| / vf ==\n"
              "cell: nominal-gap value | mean of the clean hits over %d start phases (n clean) "
              "[min..max over all phases]\n", kPhases);
-  for (Variant var : variants)
-    for (double h : hs) {
-      fprintf(e, "%s h=%.3f:", VariantName(var), h);
-      for (const auto& p : sweeps) {
-        if (p.variant != var || p.h != h) continue;
-        const StrikeResult* nom = nullptr;
-        for (const auto& r : strikes)
-          if (r.variant == var && r.h == h && r.vf == p.vf) nom = &r;
-        fprintf(e, "  vf%.0f %.2f|%.2f(%d)[%.2f..%.2f]", p.vf, nom->speed3 / p.vf, p.r3MeanClean, p.nClean,
-                p.r3Min, p.r3Max);
+  // one table per ratio: the nominal-gap run's speed and the sweep's statistics of it
+  auto table = [&](double StrikeResult::*speed, double PhaseSummary::*mean, double PhaseSummary::*lo,
+                   double PhaseSummary::*hi) {
+    for (Variant var : variants)
+      for (double h : hs) {
+        fprintf(e, "%s h=%.3f:", VariantName(var), h);
+        for (const auto& p : sweeps) {
+          if (p.variant != var || p.h != h) continue;
+          const StrikeResult* nom = nullptr;
+          for (const auto& r : strikes)
+            if (r.variant == var && r.h == h && r.vf == p.vf) nom = &r;
+          fprintf(e, "  vf%.0f %.2f|%.2f(%d)[%.2f..%.2f]", p.vf, nom->*speed / p.vf, p.*mean, p.nClean, p.*lo,
+                  p.*hi);
+        }
+        fprintf(e, "\n");
       }
-      fprintf(e, "\n");
-    }
+  };
+  table(&StrikeResult::speed3, &PhaseSummary::r3MeanClean, &PhaseSummary::r3Min, &PhaseSummary::r3Max);
   fprintf(e, "\nSame with the max ball speed over steps k0..k0+10 / vf:\n");
-  for (Variant var : variants)
-    for (double h : hs) {
-      fprintf(e, "%s h=%.3f:", VariantName(var), h);
-      for (const auto& p : sweeps) {
-        if (p.variant != var || p.h != h) continue;
-        const StrikeResult* nom = nullptr;
-        for (const auto& r : strikes)
-          if (r.variant == var && r.h == h && r.vf == p.vf) nom = &r;
-        fprintf(e, "  vf%.0f %.2f|%.2f(%d)[%.2f..%.2f]", p.vf, nom->maxSpeed / p.vf, p.rMaxMeanClean, p.nClean,
-                p.rMaxMin, p.rMaxMax);
-      }
-      fprintf(e, "\n");
-    }
+  table(&StrikeResult::maxSpeed, &PhaseSummary::rMaxMeanClean, &PhaseSummary::rMaxMin, &PhaseSummary::rMaxMax);
 
   fprintf(e, "\n== 4. Impact log, variant A, centre hit, vf = 3 (k0 = step %d) ==\n", impact.firstContactStep);
   fprintf(e, "%4s %4s %9s %8s %8s %9s %9s  contacts (pair: depth)\n", "step", "rel", "ball_x", "ball_vx",

@@ -123,26 +123,23 @@ KickoffObjective::KickoffObjective(std::shared_ptr<const sim::WorldModel> model,
 
 int KickoffObjective::size() const { return toucher_->size() + kicker_->size() + 1; }
 
+namespace {
+// toucher parameters, then kicker parameters, then the delay
+std::vector<double> Joined(std::vector<double> toucher, const std::vector<double>& kicker, double delay) {
+  toucher.insert(toucher.end(), kicker.begin(), kicker.end());
+  toucher.push_back(delay);
+  return toucher;
+}
+}  // namespace
+
 std::vector<double> KickoffObjective::Initial() const {
-  std::vector<double> x = toucher_->initial();
-  const auto k = kicker_->initial();
-  x.insert(x.end(), k.begin(), k.end());
-  x.push_back(config_.delay0);
-  return x;
+  return Joined(toucher_->initial(), kicker_->initial(), config_.delay0);
 }
 std::vector<double> KickoffObjective::Lower() const {
-  std::vector<double> x = toucher_->lower();
-  const auto k = kicker_->lower();
-  x.insert(x.end(), k.begin(), k.end());
-  x.push_back(config_.delay_min);
-  return x;
+  return Joined(toucher_->lower(), kicker_->lower(), config_.delay_min);
 }
 std::vector<double> KickoffObjective::Upper() const {
-  std::vector<double> x = toucher_->upper();
-  const auto k = kicker_->upper();
-  x.insert(x.end(), k.begin(), k.end());
-  x.push_back(config_.delay_max);
-  return x;
+  return Joined(toucher_->upper(), kicker_->upper(), config_.delay_max);
 }
 std::vector<double> KickoffObjective::Units() const {
   std::vector<double> s;

@@ -100,6 +100,19 @@ std::vector<sim::RobotSpec> KickoffRobots(const Formation* formation, int type) 
   return robots;
 }
 
+void PlaceFormation(sim::Simulator& w, const Formation& formation,
+                    std::vector<robot::JointArray<double>>* poses) {
+  if (poses) poses->clear();
+  for (size_t i = 0; i < formation.robots.size(); ++i) {
+    const FormationRobot& fr = formation.robots[i];
+    const int id = kFirstOpponent + static_cast<int>(i);
+    const robot::JointArray<double> pose = w.description(id).StandingPose();
+    w.SetJointAngles(id, pose);
+    w.PlaceRobot(id, fr.x, fr.y, fr.yaw);
+    if (poses) poses->push_back(pose);
+  }
+}
+
 sim::SceneConfig KickoffScene(const Formation* formation, int type) {
   sim::SceneConfig scene;
   scene.robots = KickoffRobots(formation, type);
@@ -156,14 +169,13 @@ KickoffResult KickoffTask::RunTrial(sim::Simulator& w, const KickoffPlayers& pla
     ex[k].SetTargets(pose);
   }
   int keeper = -1;
-  for (int i = 0; i < opponents; ++i) {
-    const FormationRobot& fr = formation->robots[i];
-    const int id = kFirstOpponent + i;
-    const robot::JointArray<double> pose = w.description(id).StandingPose();
-    w.SetJointAngles(id, pose);
-    w.PlaceRobot(id, fr.x, fr.y, fr.yaw);
-    ex[id].SetTargets(pose);
-    if (fr.goalkeeper && formation->keeper_tracks_ball) keeper = id;
+  if (opponents > 0) {
+    std::vector<robot::JointArray<double>> poses;
+    PlaceFormation(w, *formation, &poses);
+    for (int i = 0; i < opponents; ++i) {
+      ex[kFirstOpponent + i].SetTargets(poses[i]);
+      if (formation->robots[i].goalkeeper && formation->keeper_tracks_ball) keeper = kFirstOpponent + i;
+    }
   }
   w.PlaceBall(ball);
   w.SetPlayMode(sim::PlayMode::kBeforeKickOff);
@@ -184,32 +196,16 @@ KickoffResult KickoffTask::RunTrial(sim::Simulator& w, const KickoffPlayers& pla
     for (int j = 0; j < w.num_joints(i); ++j) w.SetJointVelocity(i, j, cmd[j]);
   };
 
+  // one timeline in BeforeKickOff: everybody holds for the settle, then a player with a
+  // negative delay starts that long before the kick-off; the others start at the kick-off
+  // plus their delay
   const int settle_cycles = static_cast<int>(std::lround(c.settle / sim::kCycle));
-  for (int i = 0; i < settle_cycles; ++i) {
-    for (int k = 0; k < n; ++k) drive(k);
-    w.Step();
-    if (w.fault().active) {
-      fail(KickoffFailure::kWorldFault, -1, w.fault().what);
-      return r;
-    }
-    for (int k = 0; k < 2; ++k) {
-      if (w.perception(k).touching_ball) {
-        fail(KickoffFailure::kRanIntoBall, k,
-             std::string(RobotName(k)) + " touched the ball while settling");
-      }
-      if (fallen(w.perception(k)))
-        fail(KickoffFailure::kFell, k, std::string(RobotName(k)) + " fell while settling");
-    }
-    if (r.failure != KickoffFailure::kNone && c.stop_on_failure) return r;
-  }
-
-  // one timeline from the end of the settle: a player with a negative delay starts that long
-  // before the kick-off (BeforeKickOff), the others at the kick-off + their delay
   const double lead = std::max({0.0, -players.kicker_delay, -players.toucher_delay});
   const int early_cycles = static_cast<int>(std::lround(lead / sim::kCycle));
+  const int kickoff_cycle = settle_cycles + early_cycles;
   const int start_cycle[2] = {
-      early_cycles + static_cast<int>(std::lround(players.toucher_delay / sim::kCycle)),
-      early_cycles + static_cast<int>(std::lround(players.kicker_delay / sim::kCycle))};
+      kickoff_cycle + static_cast<int>(std::lround(players.toucher_delay / sim::kCycle)),
+      kickoff_cycle + static_cast<int>(std::lround(players.kicker_delay / sim::kCycle))};
   const skill::Skill* skill_of[2] = {players.toucher, players.kicker};
   bool started[2] = {false, false};
   auto start_due = [&](int t) {
@@ -220,7 +216,7 @@ KickoffResult KickoffTask::RunTrial(sim::Simulator& w, const KickoffPlayers& pla
       }
     }
   };
-  for (int i = 0; i < early_cycles; ++i) {
+  for (int i = 0; i < kickoff_cycle; ++i) {
     start_due(i);
     for (int k = 0; k < n; ++k) drive(k);
     w.Step();
@@ -228,13 +224,12 @@ KickoffResult KickoffTask::RunTrial(sim::Simulator& w, const KickoffPlayers& pla
       fail(KickoffFailure::kWorldFault, -1, w.fault().what);
       return r;
     }
+    const char* when = i < settle_cycles ? " while settling" : " before the kick-off";
     for (int k = 0; k < 2; ++k) {
       if (w.perception(k).touching_ball) {
-        fail(KickoffFailure::kRanIntoBall, k,
-             std::string(RobotName(k)) + " touched the ball before the kick-off");
+        fail(KickoffFailure::kRanIntoBall, k, std::string(RobotName(k)) + " touched the ball" + when);
       }
-      if (fallen(w.perception(k)))
-        fail(KickoffFailure::kFell, k, std::string(RobotName(k)) + " fell before the kick-off");
+      if (fallen(w.perception(k))) fail(KickoffFailure::kFell, k, std::string(RobotName(k)) + " fell" + when);
     }
     if (r.failure != KickoffFailure::kNone && c.stop_on_failure) return r;
   }
@@ -244,7 +239,7 @@ KickoffResult KickoffTask::RunTrial(sim::Simulator& w, const KickoffPlayers& pla
   const int max_cycles = static_cast<int>(std::lround(c.time_limit / sim::kCycle));
   KickoffJudge judge(c, kick_keyframe, ball);
   for (int cycles = 0; cycles < max_cycles; ++cycles) {
-    start_due(early_cycles + cycles);
+    start_due(kickoff_cycle + cycles);
     KickoffCycle obs;
     obs.kicker_keyframe = ex[kKicker].keyframe();
     for (int k = 0; k < n; ++k) drive(k);

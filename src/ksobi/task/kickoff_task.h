@@ -158,6 +158,12 @@ class KickoffJudge {
 /// A scene of KickoffRobots(formation, type) with the default physics.
 sim::SceneConfig KickoffScene(const Formation* formation, int type = 0);
 
+/// Puts the opponents of `formation` (world robots kFirstOpponent..) at their spots in the
+/// standing pose, whose joint targets are written to `poses[i]` (i = formation robot) if
+/// given, so their motors can hold it.
+void PlaceFormation(sim::Simulator& w, const Formation& formation,
+                    std::vector<robot::JointArray<double>>* poses = nullptr);
+
 /// One kickoff task: immutable configuration; RunTrial uses the caller's world, whose robots
 /// must be KickoffRobots(formation) (one world per thread).
 class KickoffTask {

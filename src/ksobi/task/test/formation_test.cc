@@ -72,11 +72,7 @@ TEST(Formation, RobotsStandForThreeSeconds) {
     const auto model = sim::WorldModel::Create(KickoffScene(&fm));
     sim::MujocoWorld w(model, 1);
     w.Reset();
-    for (size_t i = 0; i < fm.robots.size(); ++i) {
-      const int id = kFirstOpponent + static_cast<int>(i);
-      w.SetJointAngles(id, w.description(id).StandingPose());
-      w.PlaceRobot(id, fm.robots[i].x, fm.robots[i].y, fm.robots[i].yaw);
-    }
+    PlaceFormation(w, fm);
     for (int k = 0; k < 2; ++k) w.PlaceRobot(k, -3.0 - k, 5.0, 0);
     w.SetPlayMode(sim::PlayMode::kPlayOn);
     for (int c = 0; c < 150; ++c) w.Step();  // 3 s, the motors hold the placed pose
@@ -93,11 +89,7 @@ TEST(Formation, GoalThroughAFormationIsDetected) {
   const auto model = sim::WorldModel::Create(KickoffScene(&fm));
   sim::MujocoWorld w(model, 1);
   w.Reset();
-  for (size_t i = 0; i < fm.robots.size(); ++i) {
-    const int id = kFirstOpponent + static_cast<int>(i);
-    w.SetJointAngles(id, w.description(id).StandingPose());
-    w.PlaceRobot(id, fm.robots[i].x, fm.robots[i].y, fm.robots[i].yaw);
-  }
+  PlaceFormation(w, fm);
   for (int k = 0; k < 2; ++k) w.PlaceRobot(k, -3.0 - k, 5.0, 0);
   w.SetPlayMode(sim::PlayMode::kPlayOn);
   // past the goalkeeper at y = 0, toward the goal at y = 0.7
