@@ -114,6 +114,7 @@ struct EvalOpts {
   uint64_t seed = 1;
   double delay = std::nan("");          ///< not given: the kicker's metadata
   double toucher_delay = std::nan("");  ///< not given: the toucher's metadata
+  double settle = task::KickoffTaskConfig{}.settle, goal_bonus = 0.0;
   bool server_rule = false, json = false;
 };
 
@@ -129,14 +130,18 @@ void RunEvaluate(const EvalOpts& o) {
     files = {o.formation};
   task::KickoffTaskConfig tc;
   tc.server_rule = o.server_rule;
+  tc.settle = o.settle;
+  if (const auto e = tc.Validate(); !e.empty()) throw InputError("ksobi kickoff evaluate", 0, e);
   const task::KickoffTask task(tc);
+  task::KickoffFitnessConfig fc;
+  fc.goal_bonus = o.goal_bonus;
   nlohmann::json j;
   auto run = [&](const task::Formation* f, const std::string& label) {
     const auto model = sim::WorldModel::Create(task::KickoffScene(f));
     task::WorldFactory wf = [model] { return std::make_unique<sim::MujocoWorld>(model, 1); };
     const auto t0 = std::chrono::steady_clock::now();
     const task::KickoffEvaluation e =
-        task::EvaluateKickoff(wf, task, {}, p.view, f, o.trials, o.seed, o.threads);
+        task::EvaluateKickoff(wf, task, fc, p.view, f, o.trials, o.seed, o.threads);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!o.json) {
       std::fprintf(stderr,
@@ -160,6 +165,8 @@ void RunEvaluate(const EvalOpts& o) {
   j["kicker_delay_s"] = p.view.kicker_delay;
   j["toucher_delay_s"] = p.view.toucher_delay;
   j["rule"] = o.server_rule ? "server" : "2014";
+  j["settle_s"] = o.settle;
+  j["goal_bonus"] = o.goal_bonus;
   if (!o.out.empty()) {
     std::filesystem::create_directories(o.out);
     WriteFileAtomic(o.out + "/kickoff_eval.json", j.dump(1) + "\n");
@@ -171,8 +178,9 @@ struct OptOpts {
   std::string toucher, kicker, out, resume;
   int population = 8, generations = 5, trials = 1, threads = 1, last_frame = 142;
   double sigma = 2.0, delay0 = std::nan(""), delay_min = 0.0, delay_max = 3.0, toucher_step = 1.0;
+  double settle = task::KickoffTaskConfig{}.settle, goal_bonus = 0.0;
   uint64_t seed = 1;
-  bool json = false;
+  bool fixed_toucher = false, json = false;
 };
 
 nlohmann::json ToJson(const OptOpts& o) {
@@ -182,7 +190,9 @@ nlohmann::json ToJson(const OptOpts& o) {
           {"sigma0", o.sigma},          {"delay0", Num(o.delay0)},
           {"delay_min", o.delay_min},   {"delay_max", o.delay_max},
           {"kicker_last_frame", o.last_frame},
-          {"toucher_step", o.toucher_step}};
+          {"toucher_step", o.toucher_step},
+          {"settle", o.settle},         {"goal_bonus", o.goal_bonus},
+          {"fixed_toucher", o.fixed_toucher}};
 }
 
 void RunOptimize(OptOpts o) {
@@ -201,6 +211,9 @@ void RunOptimize(OptOpts o) {
     o.delay_min = j.value("delay_min", 0.0);
     o.delay_max = j.at("delay_max");
     o.toucher_step = j.value("toucher_step", 1.0);
+    o.settle = j.value("settle", 1.0);  // runs before the setting existed used 1 s
+    o.goal_bonus = j.value("goal_bonus", 0.0);
+    o.fixed_toucher = j.value("fixed_toucher", false);
     o.last_frame = j.at("kicker_last_frame");
     o.generations = std::max(generations, j.at("generations").get<int>());
   }
@@ -222,6 +235,9 @@ void RunOptimize(OptOpts o) {
   kc.delay_min = std::min(o.delay_min, kc.delay0);
   kc.delay_max = o.delay_max;
   kc.toucher_step = o.toucher_step;
+  kc.optimize_toucher = !o.fixed_toucher;
+  kc.task.settle = o.settle;
+  kc.fitness.goal_bonus = o.goal_bonus;
   const behavior::KickoffObjective objective(model, tp, kp, kc);
   auto backend = eval::MakeThreadBackend(objective.Factory(), o.threads);
   eval::OptimizeConfig oc;
@@ -232,7 +248,7 @@ void RunOptimize(OptOpts o) {
   if (const auto e = oc.Validate(); !e.empty()) throw InputError("ksobi kickoff optimize", 0, e);
   nlohmann::json resolved = ToJson(o);
   resolved["parameters"] = objective.size();
-  resolved["toucher_parameters"] = tp->size();
+  resolved["toucher_parameters"] = objective.size() - kp->size() - 1;
   resolved["kicker_parameters"] = kp->size();
   resolved["fitness"] = "kickoff";
   resolved["mujoco_version"] = mj_versionString();
@@ -247,7 +263,8 @@ void RunOptimize(OptOpts o) {
     std::fprintf(stderr,
                  "ksobi kickoff optimize: %d parameters (toucher %d, kicker %d, delay 1), %d "
                  "trial(s), run %s\n",
-                 objective.size(), tp->size(), kp->size(), o.trials, dir.c_str());
+                 objective.size(), objective.size() - kp->size() - 1, kp->size(), o.trials,
+                 dir.c_str());
   }
   std::signal(SIGINT, OnKickoffSignal);
   std::signal(SIGTERM, OnKickoffSignal);
@@ -327,6 +344,10 @@ void RegisterKickoff(CLI::App& app) {
   ev->add_option("--toucher-delay", e->toucher_delay,
                  "toucher start delay after the kick-off, s; negative: before it (default: toucher "
                  "metadata, else 0)");
+  ev->add_option("--settle", e->settle,
+                 "s standing at the start poses before the kick-off (default 3)")
+      ->check(CLI::NonNegativeNumber);
+  ev->add_option("--goal-bonus", e->goal_bonus, "kickoff fitness: added for a legal goal (default 0)");
   ev->add_flag("--server-rule", e->server_rule,
                "the current server's kick-off goal rule instead of the 2014 one");
   ev->add_option("-o,--out", e->out, "write DIR/kickoff_eval.json (for the report)");
@@ -353,6 +374,13 @@ void RegisterKickoff(CLI::App& app) {
   op->add_option("--toucher-step", o->toucher_step,
                  "the toucher's step relative to the kicker's (default 1; e.g. 0.1 for a small graze)")
       ->check(CLI::PositiveNumber);
+  op->add_flag("--fixed-toucher", o->fixed_toucher,
+              "do not optimize the toucher: fit the kicker and the delay to it");
+  op->add_option("--settle", o->settle,
+                 "s standing at the start poses before the kick-off (default 3)")
+      ->check(CLI::NonNegativeNumber);
+  op->add_option("--goal-bonus", o->goal_bonus,
+                 "kickoff fitness: added for a legal goal (default 0, the thesis's formula)");
   op->add_option("--threads", o->threads, "worker threads");
   op->add_option("-o,--out", o->out, "run directory (default runs/kickoff-<seed>)");
   op->add_option("--resume", o->resume, "continue the run in this directory");

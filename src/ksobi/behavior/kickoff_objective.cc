@@ -121,16 +121,20 @@ KickoffObjective::KickoffObjective(std::shared_ptr<const sim::WorldModel> model,
     throw InputError("kickoff objective", 0, "the world must hold exactly the two players");
 }
 
-int KickoffObjective::size() const { return toucher_->size() + kicker_->size() + 1; }
-
-namespace {
-// toucher parameters, then kicker parameters, then the delay
-std::vector<double> Joined(std::vector<double> toucher, const std::vector<double>& kicker, double delay) {
-  toucher.insert(toucher.end(), kicker.begin(), kicker.end());
-  toucher.push_back(delay);
-  return toucher;
+int KickoffObjective::toucher_size() const {
+  return config_.optimize_toucher ? toucher_->size() : 0;
 }
-}  // namespace
+
+int KickoffObjective::size() const { return toucher_size() + kicker_->size() + 1; }
+
+std::vector<double> KickoffObjective::Joined(const std::vector<double>& toucher,
+                                             const std::vector<double>& kicker,
+                                             double delay) const {
+  std::vector<double> x(toucher.begin(), toucher.begin() + toucher_size());
+  x.insert(x.end(), kicker.begin(), kicker.end());
+  x.push_back(delay);
+  return x;
+}
 
 std::vector<double> KickoffObjective::Initial() const {
   return Joined(toucher_->initial(), kicker_->initial(), config_.delay0);
@@ -142,11 +146,10 @@ std::vector<double> KickoffObjective::Upper() const {
   return Joined(toucher_->upper(), kicker_->upper(), config_.delay_max);
 }
 std::vector<double> KickoffObjective::Units() const {
-  std::vector<double> s;
-  for (const auto& q : toucher_->parameters()) s.push_back(eval::ParameterUnit(q.kind) * config_.toucher_step);
-  for (const auto& q : kicker_->parameters()) s.push_back(eval::ParameterUnit(q.kind));
-  s.push_back(kDelayScale);
-  return s;
+  std::vector<double> t, k;
+  for (const auto& q : toucher_->parameters()) t.push_back(eval::ParameterUnit(q.kind) * config_.toucher_step);
+  for (const auto& q : kicker_->parameters()) k.push_back(eval::ParameterUnit(q.kind));
+  return Joined(t, k, kDelayScale);
 }
 
 bool KickoffObjective::Decode(const std::vector<double>& x, KickoffCandidate* out,
@@ -157,8 +160,11 @@ bool KickoffObjective::Decode(const std::vector<double>& x, KickoffCandidate* ou
           "expected " + std::to_string(size()) + " parameters, got " + std::to_string(x.size());
     return false;
   }
-  const int nt = toucher_->size();
-  const std::vector<double> xt(x.begin(), x.begin() + nt), xk(x.begin() + nt, x.end() - 1);
+  const int nt = toucher_size();
+  const std::vector<double> xt = config_.optimize_toucher
+                                     ? std::vector<double>(x.begin(), x.begin() + nt)
+                                     : toucher_->initial();
+  const std::vector<double> xk(x.begin() + nt, x.end() - 1);
   double st[3], sk[3];
   KickoffCandidate c;
   if (!toucher_->Decode(xt, &c.toucher, st, error)) return false;

@@ -35,6 +35,9 @@ struct KickoffObjectiveConfig {
   /// The toucher's optimizer units are multiplied by this: a step smaller than the
   /// kicker's, because a graze of a few centimetres turns into a miss at 0.3 deg.
   double toucher_step = 1.0;
+  /// false: the toucher is not optimized (its parameters stay at their start values and
+  /// are not part of x): the kicker and the delay are fitted to a given toucher.
+  bool optimize_toucher = true;
   std::string Validate() const;
 };
 
@@ -55,7 +58,7 @@ class KickoffObjective final : public eval::RunProblem {
                    std::shared_ptr<const reduce::Parametrization> kicker,
                    KickoffObjectiveConfig config);
 
-  /// toucher parameters, then kicker parameters, then the delay.
+  /// toucher parameters (unless the toucher is fixed), then kicker parameters, then the delay.
   int size() const;
   std::vector<double> Initial() const override;
   std::vector<double> Lower() const override;
@@ -75,6 +78,11 @@ class KickoffObjective final : public eval::RunProblem {
   const std::shared_ptr<const sim::WorldModel>& model() const { return model_; }
 
  private:
+  int toucher_size() const;  ///< the toucher's share of x (0 when it is fixed)
+  /// toucher, kicker and delay entries in the order of x (the toucher's dropped when fixed)
+  std::vector<double> Joined(const std::vector<double>& toucher, const std::vector<double>& kicker,
+                             double delay) const;
+
   std::shared_ptr<const sim::WorldModel> model_;
   std::shared_ptr<const reduce::Parametrization> toucher_, kicker_;
   KickoffObjectiveConfig config_;

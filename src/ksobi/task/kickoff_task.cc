@@ -86,7 +86,7 @@ std::string KickoffTaskConfig::Validate() const {
 
 double KickoffFitness(const KickoffFitnessConfig& c, const KickoffResult& r) {
   if (r.failure != KickoffFailure::kNone) return c.failure_value;
-  return c.base + r.ball_final.x() + c.air_weight * r.air_distance;
+  return c.base + r.ball_final.x() + c.air_weight * r.air_distance + (r.goal ? c.goal_bonus : 0.0);
 }
 
 std::vector<sim::RobotSpec> KickoffRobots(const Formation* formation, int type) {

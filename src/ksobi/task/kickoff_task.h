@@ -44,7 +44,10 @@ enum class KickoffFailure {
 std::string_view KickoffFailureName(KickoffFailure f);
 
 struct KickoffTaskConfig {
-  double settle = 1.0;           ///< s standing at the start poses before the kick-off
+  /// s standing at the start poses before the kick-off (or before an early start). A
+  /// placed robot rocks on its feet for about 2 s (docs/kickoff.md), so a skill started
+  /// earlier depends on the rocking phase; 3 s is the league's kick optimizers' value.
+  double settle = 3.0;
   double time_limit = 20.0;      ///< s after the kick-off
   double fall_tilt_deg = 50.0;   ///< torso tilt that counts as fallen
   double fall_height = 0.25;     ///< m, torso centre height that counts as fallen
@@ -66,11 +69,14 @@ struct KickoffTaskConfig {
 };
 
 /// The kickoff fitness (thesis section 5.5): -1 for any failure, wrong touch order or a
-/// missed ball, else base + final ball x + weight * air distance.
+/// missed ball, else base + final ball x + weight * air distance (+ goal_bonus for a goal).
 struct KickoffFitnessConfig {
   double base = 100.0;
   double air_weight = 2.0;
   double failure_value = -1.0;
+  /// added for a legal goal (0: the thesis's formula, where a ball that goes out over the
+  /// goal line beside the goal scores about the same as a goal)
+  double goal_bonus = 0.0;
 };
 
 /// The two players of a kickoff candidate (skills kept by reference).

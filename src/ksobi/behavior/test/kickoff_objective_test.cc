@@ -61,6 +61,40 @@ TEST(KickoffObjective, ConcatenatesBothParametrizationsAndTheDelay) {
   EXPECT_NE(error.find("not a number"), std::string::npos);
 }
 
+TEST(KickoffObjective, AFixedToucherIsNotPartOfTheParameters) {
+  Fixture f;
+  KickoffObjectiveConfig c;
+  c.optimize_toucher = false;
+  c.delay0 = -2.0;
+  c.delay_min = -3.0;
+  const KickoffObjective o(f.model, f.toucher, f.kicker, c);
+  ASSERT_EQ(o.size(), f.kicker->size() + 1);
+  const auto x = o.Initial();
+  ASSERT_EQ(static_cast<int>(x.size()), o.size());
+  EXPECT_EQ(o.Lower().size(), x.size());
+  EXPECT_EQ(o.Upper().size(), x.size());
+  EXPECT_EQ(o.Units().size(), x.size());
+  EXPECT_EQ(x.front(), f.kicker->initial().front());
+  EXPECT_EQ(x.back(), -2.0);
+  EXPECT_EQ(o.Lower().back(), -3.0);
+  // any x decodes to the toucher's start values
+  skill::Skill toucher0;
+  double st[3];
+  std::string error;
+  ASSERT_TRUE(f.toucher->Decode(f.toucher->initial(), &toucher0, st, &error)) << error;
+  std::vector<double> moved = x;
+  for (double& v : moved) v += 0.5;
+  KickoffCandidate cand;
+  ASSERT_TRUE(o.Decode(moved, &cand, &error)) << error;
+  EXPECT_EQ(cand.toucher.keyframes, toucher0.keyframes);
+  EXPECT_DOUBLE_EQ(cand.toucher_start.dx, st[0]);
+  EXPECT_DOUBLE_EQ(cand.kicker_delay, -1.5);
+  // ... while the kicker moved with x
+  KickoffCandidate at0;
+  ASSERT_TRUE(o.Decode(x, &at0, &error)) << error;
+  EXPECT_NE(cand.kicker.keyframes, at0.kicker.keyframes);
+}
+
 TEST(KickoffObjective, WorkerIsDeterministicAndRunResumes) {
   Fixture f;
   KickoffObjectiveConfig c;

@@ -127,6 +127,9 @@ TEST(KickoffJudge, CorrectSequenceGetsTheFormula) {
   EXPECT_LT(r.air_distance, 4.9);
   EXPECT_NEAR(r.air_distance, AirDistance(r.trajectory, 0.5), 1e-12);
   EXPECT_NEAR(KickoffFitness({}, r), 100.0 + 8.0 + 2.0 * r.air_distance, 1e-9);
+  KickoffFitnessConfig bonus;
+  bonus.goal_bonus = 50;
+  EXPECT_EQ(KickoffFitness(bonus, r), KickoffFitness({}, r));  // no goal, no bonus
   EXPECT_LT(r.toucher_touch_time, r.kicker_touch_time);
 }
 
@@ -145,6 +148,9 @@ TEST(KickoffJudge, LegalGoalIsTimed) {
   EXPECT_NEAR(r.time_touch_to_goal, r.time_to_goal - 0.22, 1e-9);
   EXPECT_GT(r.time_to_goal, 1.5);
   EXPECT_EQ(s.ref.score_left(), 1);
+  KickoffFitnessConfig bonus;
+  bonus.goal_bonus = 50;
+  EXPECT_NEAR(KickoffFitness(bonus, r), KickoffFitness({}, r) + 50, 1e-9);
 }
 
 TEST(KickoffJudge, ServerRuleDisallowsTheTwoTouchGoal) {
@@ -222,6 +228,43 @@ TEST(KickoffTask, ANegativeDelayStartsAPlayerBeforeTheKickOff) {
   p.kicker_start = SkillStartPose(kick);
   p.kicker_delay = -3;
   EXPECT_EQ(task.RunTrial(world, p, nullptr, 3).failure, KickoffFailure::kRanIntoBall);
+}
+
+// A placed robot rocks on its feet for about 2 s; after the task's settle it stands still,
+// so when a player starts no longer changes what its skill does (it did with a 1 s settle).
+TEST(KickoffTask, AfterTheSettleAPlayerStartsFromRest) {
+  const auto model = sim::WorldModel::Create(KickoffScene(nullptr));
+  sim::MujocoWorld world(model, 1);
+  const skill::Skill stand = skill::LoadSkill(std::string(KSOBI_DATA_DIR) + "/skills/stand.json");
+  const skill::Skill toucher =
+      skill::LoadSkill(std::string(KSOBI_DATA_DIR) + "/skills/toucher.json");
+  KickoffPlayers p;
+  p.toucher = &toucher;
+  p.toucher_start = SkillStartPose(toucher);
+  p.kicker = &stand;
+  p.kicker_start = {-1.0, -0.8, 0};
+  const KickoffTask task({});
+  ASSERT_GE(task.config().settle, 2.5);
+  auto run = [&](double delay) {
+    p.toucher_delay = delay;
+    return task.RunTrial(world, p, nullptr, 5);
+  };
+  const KickoffResult a = run(0), later = run(0.4), early = run(-0.3);
+  ASSERT_GT(a.toucher_touch_time, 0) << a.detail;
+  EXPECT_NEAR(later.toucher_touch_time - a.toucher_touch_time, 0.4, 0.021);
+  EXPECT_NEAR(a.toucher_touch_time - early.toucher_touch_time, 0.3, 0.021);
+  EXPECT_NEAR((later.ball_final - a.ball_final).norm(), 0.0, 0.005);
+  EXPECT_NEAR((early.ball_final - a.ball_final).norm(), 0.0, 0.005);
+  // the same start with a 1 s settle catches the robot mid-rock: a different touch
+  KickoffTaskConfig short_settle;
+  short_settle.settle = 1.0;
+  const KickoffTask rocking(short_settle);
+  p.toucher_delay = 0;
+  const KickoffResult r1 = rocking.RunTrial(world, p, nullptr, 5);
+  p.toucher_delay = 0.4;
+  const KickoffResult r2 = rocking.RunTrial(world, p, nullptr, 5);
+  EXPECT_TRUE(r1.failure != r2.failure || (r1.ball_final - r2.ball_final).norm() > 0.005 ||
+              std::abs(r2.toucher_touch_time - r1.toucher_touch_time - 0.4) > 0.021);
 }
 
 TEST(KickoffTask, InvalidSkillIsRejectedWithoutSimulating) {
