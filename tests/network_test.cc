@@ -16,7 +16,9 @@ namespace ksobi {
 namespace {
 
 const std::string kSkill = std::string(KSOBI_DATA_DIR) + "/skills/kick_short_left.json";
-const std::string kTeacher = std::string(KSOBI_DATA_DIR) + "/skills/teacher_kick.xml";
+// the short kick in the slot format: from rest (3 s settle) its outcome is stable to the
+// 2-decimal angles of the wire; the long teacher kick is not (4.2-6.8 m for settles of 1-4 s)
+const std::string kSlotKick = std::string(KSOBI_DATA_DIR) + "/skills/kick_short_left.xml";
 
 /// The embedded world as a real server sees it: joint angles cannot be set by a trainer.
 class NoJointSetting final : public sim::Simulator {
@@ -65,7 +67,7 @@ server::ServerConfig SyncLoopback() {
 }
 
 TEST(Network, KickEpisodeThroughServeMatchesTheEmbeddedWorld) {
-  const skill::Skill s = skill::LoadSkill(kTeacher);
+  const skill::Skill s = skill::LoadSkill(kSlotKick);
   task::KickTaskConfig tc;
   tc.slot_executor = true;
   tc.noise = {};  // the same start in both worlds

@@ -11,6 +11,7 @@
 #include "ksobi/sim/mujoco/mujoco_world.h"
 #include "ksobi/skill/formats/skill_io.h"
 #include "ksobi/task/evaluate.h"
+#include "ksobi/skill/runner.h"
 #include "verbs.h"
 
 namespace ksobi::app {
@@ -41,7 +42,7 @@ void RegisterBenchEvaluate(CLI::App& bench) {
   struct Opts {
     std::string skill = std::string(KSOBI_DATA_DIR) + "/skills/kick_short_left.json";
     int episodes = 10, trials = 20, threads = 0;
-    double settle = 1.0;
+    double settle = skill::kDefaultSettle;
     bool json = false;
   };
   auto o = std::make_shared<Opts>();

@@ -10,6 +10,7 @@
 #include "ksobi/sim/simspark/simspark_world.h"
 #include "ksobi/skill/formats/skill_io.h"
 #include "ksobi/task/evaluate.h"
+#include "ksobi/skill/runner.h"
 #include "verbs.h"
 
 namespace ksobi::app {
@@ -70,7 +71,7 @@ void RegisterEvaluate(CLI::App& app) {
   struct Opts {
     std::string file, name, start, fitness = "initial";
     std::vector<std::string> params, sims;
-    double settle = 1.0, touch_weight = 1.0;
+    double settle = skill::kDefaultSettle, touch_weight = 1.0;
     int type = 0, trials = 1, threads = 1;
     uint64_t seed = 1;
     bool json = false, slot = false;

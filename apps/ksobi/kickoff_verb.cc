@@ -16,6 +16,7 @@
 #include "ksobi/common/atomic_file.h"
 #include "ksobi/common/error.h"
 #include "ksobi/skill/formats/skill_io.h"
+#include "ksobi/skill/runner.h"
 #include "verbs.h"
 
 namespace ksobi::app {

@@ -12,6 +12,7 @@
 #include "ksobi/sim/mujoco/mujoco_world.h"
 #include "ksobi/skill/formats/skill_io.h"
 #include "ksobi/task/evaluate.h"
+#include "ksobi/skill/runner.h"
 #include "verbs.h"
 
 namespace ksobi::app {
@@ -21,7 +22,7 @@ void RegisterObserve(CLI::App& app) {
     std::string teacher, recording, name, out, start;
     std::vector<std::string> params;
     int every = 3, type = 0, trials = 1;
-    double settle = 1.0;
+    double settle = skill::kDefaultSettle;
     bool absolute = false, json = false;
     uint64_t seed = 1;
   };

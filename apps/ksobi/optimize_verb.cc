@@ -21,6 +21,7 @@
 #include "ksobi/common/format.h"
 #include "ksobi/sim/simspark/simspark_world.h"
 #include "ksobi/skill/formats/skill_io.h"
+#include "ksobi/skill/runner.h"
 #include "verbs.h"
 
 namespace ksobi::app {
@@ -37,7 +38,7 @@ struct OptimizeOpts {
   std::string skill_file, skill_name, reduced, fitness = "initial", out, resume, backend = "threads";
   std::vector<std::string> skill_params, sims;
   int population = 0, generations = 50, trials = 1, threads = 0, type = 0, validate = 0;
-  double sigma = 3.0, settle = 1.0, max_fall_rate = 0.05, touch_weight = 1.0;
+  double sigma = 3.0, settle = skill::kDefaultSettle, max_fall_rate = 0.05, touch_weight = 1.0;
   uint64_t seed = 1;
   std::string restarts = "none";
   bool json = false;

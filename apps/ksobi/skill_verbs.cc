@@ -46,7 +46,7 @@ void RegisterSkill(CLI::App& app) {
     std::string name;
     std::string out;
     int type = 0;
-    double settle = 1.0;
+    double settle = skill::kDefaultSettle;
     std::string record;
     bool json = false;
     bool slot = false;

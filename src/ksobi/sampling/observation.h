@@ -13,6 +13,7 @@
 #include "ksobi/sim/simulator.h"
 #include "ksobi/skill/executor.h"
 #include "ksobi/skill/skill.h"
+#include "ksobi/skill/runner.h"
 
 namespace ksobi::sampling {
 
@@ -62,7 +63,7 @@ class LiveTeacher final : public ObservationSource {
   /// Throws InputError if the skill does not validate for the robot. The skill is copied;
   /// the world and description must outlive the teacher.
   LiveTeacher(sim::Simulator& world, int robot, const robot::NaoDescription& nao, const skill::Skill& skill,
-              double dx, double dy, double yaw_deg, double settle = 1.0, bool slot = false);
+              double dx, double dy, double yaw_deg, double settle = skill::kDefaultSettle, bool slot = false);
   LiveTeacher(const LiveTeacher&) = delete;
   LiveTeacher& operator=(const LiveTeacher&) = delete;
 

@@ -11,8 +11,15 @@
 
 namespace ksobi::skill {
 
+/// s a placed robot stands before its skill starts, by default everywhere (runs, kick and
+/// kickoff episodes, observation). A robot placed by the trainer rocks on its feet for
+/// about 2 s; a skill started sooner depends on the rocking phase (a kick optimized after
+/// a 1 s settle fell in every trial when started 0.2 s later). 3 s is also the league's
+/// kick optimizers' value. See docs/physics.md.
+inline constexpr double kDefaultSettle = 3.0;
+
 struct RunOptions {
-  double settle = 1.0;        ///< s standing in the start pose before the skill
+  double settle = kDefaultSettle;  ///< s standing in the start pose before the skill
   bool slot = false;          ///< FC Portugal slot executor instead of the keyframe executor
   double max_time = 15.0;     ///< s after the skill starts
   bool use_metadata_start = true;  ///< start pose from the skill's "start_pose" metadata

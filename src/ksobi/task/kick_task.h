@@ -10,6 +10,7 @@
 
 #include "ksobi/sim/simulator.h"
 #include "ksobi/skill/skill.h"
+#include "ksobi/skill/runner.h"
 
 namespace ksobi::task {
 
@@ -34,7 +35,7 @@ struct NoiseConfig {
 };
 
 struct KickTaskConfig {
-  double settle = 1.0;             ///< s standing in the start pose before the skill (league kick optimizers: 3)
+  double settle = skill::kDefaultSettle;  ///< s standing in the start pose before the skill
   double time_limit = 15.0;        ///< s after the skill starts
   double target_x = 15.0;          ///< m, the target point (the opponent goal centre)
   double target_y = 0.0;

@@ -20,6 +20,7 @@
 #include "ksobi/task/evaluate.h"
 #include "ksobi/task/formation.h"
 #include "ksobi/task/kick_task.h"
+#include "ksobi/skill/runner.h"
 
 namespace ksobi::task {
 
@@ -44,10 +45,8 @@ enum class KickoffFailure {
 std::string_view KickoffFailureName(KickoffFailure f);
 
 struct KickoffTaskConfig {
-  /// s standing at the start poses before the kick-off (or before an early start). A
-  /// placed robot rocks on its feet for about 2 s (docs/kickoff.md), so a skill started
-  /// earlier depends on the rocking phase; 3 s is the league's kick optimizers' value.
-  double settle = 3.0;
+  /// s standing at the start poses before the kick-off (or before an early start)
+  double settle = skill::kDefaultSettle;
   double time_limit = 20.0;      ///< s after the kick-off
   double fall_tilt_deg = 50.0;   ///< torso tilt that counts as fallen
   double fall_height = 0.25;     ///< m, torso centre height that counts as fallen
