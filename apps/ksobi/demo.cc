@@ -49,6 +49,7 @@ struct Budget {
   double sigma0_variant = 1.0;    ///< the variants refine the learned kick: a smaller step
   int validation_trials = 40;  ///< trials deciding between the best candidate and the final mean
   double max_fall_rate = 0.05;  ///< a validated option above this fall rate is chosen only if all are
+  int kickoff_trials = 200;     ///< kickoffs of the shipped pair per formation (the Table 3 analogue)
 };
 
 Budget BudgetFor(const std::string& name) {
@@ -65,6 +66,7 @@ Budget BudgetFor(const std::string& name) {
     b.start_search_trials = 1;
     b.eval_trials = 4;
     b.validation_trials = 2;
+    b.kickoff_trials = 2;
   }
   return b;
 }
@@ -205,6 +207,7 @@ void RegisterDemo(CLI::App& app) {
                    {"sigma0", b.sigma0},
                    {"sigma0_variants", b.sigma0_variant},
                    {"evaluation_trials", b.eval_trials},
+                   {"kickoff_trials", b.kickoff_trials},
                    {"validation_trials", b.validation_trials},
                    {"sampling_every_cycles", 3},
                    {"mujoco_version", mj_versionString()},
@@ -225,7 +228,7 @@ void RegisterDemo(CLI::App& app) {
       seed = skill::LoadSkill(dir + "/seed.json");
     } else {
       sim::MujocoWorld w(model, opt.seed);
-      sampling::LiveTeacher source(w, 0, nao, teacher, start.dx, start.dy, start.yaw, 1.0, teacher_slot);
+      sampling::LiveTeacher source(w, 0, nao, teacher, start.dx, start.dy, start.yaw, skill::kDefaultSettle, teacher_slot);
       sampling::SamplerConfig sc;
       sc.every = 3;
       sc.name = "seed";
@@ -407,6 +410,42 @@ void RegisterDemo(CLI::App& app) {
       std::printf("%-9s %9.2fm %7.2fm  [%6.2f, %6.2f] %8.1f%%  %s\n", row, r["mean_distance"].get<double>(),
                   r["stderr"].get<double>(), r["ci95"][0].get<double>(), r["ci95"][1].get<double>(),
                   100 * r["fall_rate"].get<double>(), notes.c_str());
+    }
+
+    // 5. behaviour integration: the shipped toucher + kicker pair's kick-offs, without
+    // opponents and against every shipped formation (the Table 3 analogue), and the learning
+    // curve of the joint optimization that made the pair, for the report's kickoff section
+    const std::string kdir = dir + "/kickoff";
+    json kick_off;
+    if (fs::exists(kdir + "/kickoff_eval.json")) {
+      kick_off = json::parse(skill::ReadTextFile(kdir + "/kickoff_eval.json"));
+    } else {
+      say("kick-offs of the shipped toucher + kicker: %d trials without opponents and per formation", b.kickoff_trials);
+      KickoffEvalOptions ko;
+      ko.formation = "all";
+      ko.trials = b.kickoff_trials;
+      ko.seed = opt.seed;
+      ko.threads = threads;
+      ko.json = true;
+      ko.out = kdir;
+      kick_off = EvaluateKickoffTable(ko);
+    }
+    const std::string curve = std::string(KSOBI_DATA_DIR) + "/skills/kickoff_optimization.csv";
+    if (fs::exists(curve) && !fs::exists(kdir + "/stats.csv")) fs::copy_file(curve, kdir + "/stats.csv");
+    std::printf("\nKick-offs (the Table 3 analogue; %d trials each, toucher + kicker shipped in data/skills)\n",
+                kick_off.at("trials").get<int>());
+    std::printf("%-16s %8s %9s %15s %17s\n", "opponents", "goals", "failures", "kick-off->goal", "1st touch->goal");
+    std::vector<json> rows = {kick_off};
+    if (kick_off.contains("formations")) for (const auto& f : kick_off["formations"]) rows.push_back(f);
+    for (const json& r : rows) {
+      auto secs = [](const json& v) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.2f s", v.is_null() ? 0.0 : v.get<double>());
+        return v.is_null() ? std::string("-") : std::string(buf);
+      };
+      std::printf("%-16s %7.1f%% %9d %15s %17s\n", r.at("formation").get<std::string>().c_str(),
+                  100 * r.at("goal_rate").get<double>(), r.at("failures").get<int>(),
+                  secs(r.at("mean_time_to_goal_s")).c_str(), secs(r.at("mean_time_touch_to_goal_s")).c_str());
     }
     config["wall_seconds"] = std::chrono::duration<double>(Clock::now() - t_start).count();
     WriteText(dir + "/config.json", config.dump(1) + "\n");

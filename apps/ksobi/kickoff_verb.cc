@@ -109,17 +109,9 @@ void LoadPlayers(const std::string& toucher, const std::string& kicker, double d
       std::isfinite(toucher_delay) ? toucher_delay : behavior::SkillKickoffDelay(p->toucher);
 }
 
-struct EvalOpts {
-  std::string toucher, kicker, formation, out;
-  int trials = 20, threads = 1;
-  uint64_t seed = 1;
-  double delay = std::nan("");          ///< not given: the kicker's metadata
-  double toucher_delay = std::nan("");  ///< not given: the toucher's metadata
-  double settle = task::KickoffTaskConfig{}.settle, goal_bonus = 0.0;
-  bool server_rule = false, json = false;
-};
+}  // namespace
 
-void RunEvaluate(const EvalOpts& o) {
+nlohmann::json EvaluateKickoffTable(const KickoffEvalOptions& o) {
   Players p;
   LoadPlayers(o.toucher.empty() ? DefaultToucher() : o.toucher,
               o.kicker.empty() ? DefaultKicker() : o.kicker, o.delay, o.toucher_delay, &p);
@@ -172,11 +164,13 @@ void RunEvaluate(const EvalOpts& o) {
     std::filesystem::create_directories(o.out);
     WriteFileAtomic(o.out + "/kickoff_eval.json", j.dump(1) + "\n");
   }
-  if (o.json) std::printf("%s\n", j.dump().c_str());
+  return j;
 }
 
+namespace {
+
 struct OptOpts {
-  std::string toucher, kicker, out, resume;
+  std::string toucher, kicker, kicker_reduced, out, resume;
   int population = 8, generations = 5, trials = 1, threads = 1, last_frame = 142;
   double sigma = 2.0, delay0 = std::nan(""), delay_min = 0.0, delay_max = 3.0, toucher_step = 1.0;
   double settle = task::KickoffTaskConfig{}.settle, goal_bonus = 0.0;
@@ -191,6 +185,7 @@ nlohmann::json ToJson(const OptOpts& o) {
           {"sigma0", o.sigma},          {"delay0", Num(o.delay0)},
           {"delay_min", o.delay_min},   {"delay_max", o.delay_max},
           {"kicker_last_frame", o.last_frame},
+          {"kicker_reduced", o.kicker_reduced},
           {"toucher_step", o.toucher_step},
           {"settle", o.settle},         {"goal_bonus", o.goal_bonus},
           {"fixed_toucher", o.fixed_toucher}};
@@ -216,6 +211,7 @@ void RunOptimize(OptOpts o) {
     o.goal_bonus = j.value("goal_bonus", 0.0);
     o.fixed_toucher = j.value("fixed_toucher", false);
     o.last_frame = j.at("kicker_last_frame");
+    o.kicker_reduced = j.value("kicker_reduced", std::string());
     o.generations = std::max(generations, j.at("generations").get<int>());
   }
   if (o.toucher.empty()) o.toucher = kData + "/skills/toucher.json";
@@ -228,8 +224,11 @@ void RunOptimize(OptOpts o) {
   kr.last_keyframe = o.last_frame;
   auto tp =
       std::make_shared<const reduce::Parametrization>(reduce::Parametrization::Build(ts, nao, {}));
-  auto kp =
-      std::make_shared<const reduce::Parametrization>(reduce::Parametrization::Build(ks, nao, kr));
+  auto kp = std::make_shared<const reduce::Parametrization>(
+      o.kicker_reduced.empty()
+          ? reduce::Parametrization::Build(ks, nao, kr)
+          : reduce::Parametrization::FromJson(skill::ReadTextFile(o.kicker_reduced),
+                                              o.kicker_reduced, ks, nao));
   behavior::KickoffObjectiveConfig kc;
   kc.trials = o.trials;
   kc.delay0 = std::isfinite(o.delay0) ? o.delay0 : behavior::SkillKickoffDelay(ks);
@@ -327,7 +326,7 @@ void RegisterKickoff(CLI::App& app) {
       "kickoff", "the two-agent kick-off: joint optimization and goal rates vs formations");
   cmd->require_subcommand(1);
 
-  auto e = std::make_shared<EvalOpts>();
+  auto e = std::make_shared<KickoffEvalOptions>();
   CLI::App* ev = cmd->add_subcommand(
       "evaluate", "goal rate of a toucher + kicker pair, alone and against formations");
   ev->add_option("--toucher", e->toucher,
@@ -353,7 +352,10 @@ void RegisterKickoff(CLI::App& app) {
                "the current server's kick-off goal rule instead of the 2014 one");
   ev->add_option("-o,--out", e->out, "write DIR/kickoff_eval.json (for the report)");
   ev->add_flag("--json", e->json, "print one JSON object");
-  ev->callback([e] { RunEvaluate(*e); });
+  ev->callback([e] {
+    const nlohmann::json j = EvaluateKickoffTable(*e);
+    if (e->json) std::printf("%s\n", j.dump().c_str());
+  });
 
   auto o = std::make_shared<OptOpts>();
   CLI::App* op = cmd->add_subcommand(
@@ -372,6 +374,9 @@ void RegisterKickoff(CLI::App& app) {
   op->add_option("--delay-max", o->delay_max, "upper bound of the kicker delay, s");
   op->add_option("--kicker-last-frame", o->last_frame,
                  "kicker keyframes after this one are frozen");
+  op->add_option("--kicker-reduced", o->kicker_reduced,
+                 "the kicker's parametrization from `ksobi reduce` (instead of the default "
+                 "reduction with --kicker-last-frame)");
   op->add_option("--toucher-step", o->toucher_step,
                  "the toucher's step relative to the kicker's (default 1; e.g. 0.1 for a small graze)")
       ->check(CLI::PositiveNumber);

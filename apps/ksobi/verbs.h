@@ -2,7 +2,11 @@
 // each verb registers its CLI11 subcommand
 
 #include <CLI/CLI.hpp>
+#include <cmath>
+#include <nlohmann/json.hpp>
 #include <string>
+
+#include "ksobi/skill/runner.h"
 
 #include "ksobi/task/kick_task.h"
 
@@ -25,5 +29,22 @@ void RegisterBenchEvaluate(CLI::App& bench);
 void RegisterServe(CLI::App& app);
 void RegisterBenchServe(CLI::App& bench);
 void RegisterKickoff(CLI::App& app);
+
+/// `ksobi kickoff evaluate`'s options (also the demo's kickoff step).
+struct KickoffEvalOptions {
+  std::string toucher, kicker;  ///< "": the shipped defaults
+  std::string formation;        ///< "": no opponents only; "all": then every shipped formation; else a file
+  std::string out;              ///< "" or a directory for kickoff_eval.json
+  int trials = 20, threads = 1;
+  uint64_t seed = 1;
+  double delay = std::nan("");          ///< not given: the kicker's metadata
+  double toucher_delay = std::nan("");  ///< not given: the toucher's metadata
+  double settle = skill::kDefaultSettle, goal_bonus = 0.0;
+  bool server_rule = false;
+  bool json = false;  ///< quiet: no progress lines on stderr
+};
+/// The goal rate of a toucher + kicker pair without opponents, then against the formations:
+/// the JSON of `ksobi kickoff evaluate --json` (also written to out/kickoff_eval.json).
+nlohmann::json EvaluateKickoffTable(const KickoffEvalOptions& o);
 
 }  // namespace ksobi::app

@@ -68,14 +68,20 @@ Detection Detect(const std::vector<Observation>& obs, const SamplerConfig& c) {
     auto loaded = [&](int i) {
       return obs[i].foot_force[support] > 0.5 * w && obs[i].foot_height[support] < c.foot_down_height;
     };
+    // the end of the last step before the swing: the last run of at least
+    // min_unloaded_cycles unloaded observations (a shorter one is a wobble, not a step)
     int last_unloaded = -1;
-    for (int i = 0; i <= d.swing; ++i) {
-      if (unloaded(i)) last_unloaded = i;
+    for (int i = 0, run = 0; i <= d.swing; ++i) {
+      run = unloaded(i) ? run + 1 : 0;
+      if (run >= std::max(1, c.min_unloaded_cycles)) last_unloaded = i;
     }
     if (last_unloaded >= 0) {
-      for (int i = last_unloaded + 1; i <= d.swing; ++i) {
-        if (loaded(i)) {
-          d.plant = i;
+      // then the first run of min_loaded_cycles loaded observations: the foot carries the
+      // weight (its force sensor flickers to 0 for single cycles while the weight shifts)
+      for (int i = last_unloaded + 1, run = 0; i <= d.swing; ++i) {
+        run = loaded(i) ? run + 1 : 0;
+        if (run >= std::max(1, c.min_loaded_cycles)) {
+          d.plant = i - run + 1;
           d.method = "landing";
           break;
         }

@@ -14,9 +14,12 @@
 ///  2. Plant, with foot data: the support foot is the other one; W = body_mass x 9.81 N.
 ///     It is unloaded when its force is below 0.1 W or its centre is above
 ///     foot_down_height, loaded when the force exceeds W / 2 with the centre below
-///     foot_down_height. The plant is the first loaded observation after the last unloaded
-///     one before the swing start ("landing"); if the support foot is never unloaded before
-///     the swing, the first observation at which it carries more than 0.8 W ("load").
+///     foot_down_height. After the last step before the swing start (a run of at least
+///     min_unloaded_cycles unloaded observations; a shorter run is the force sensor
+///     flickering or a wobble), the plant is the first of min_loaded_cycles consecutive loaded
+///     observations ("landing": the foot has landed and carries the weight); if the support
+///     foot never steps before the swing, the first observation at which it carries more
+///     than 0.8 W ("load").
 ///  3. Plant, without foot data (or if 2 finds nothing): the start of the kicking leg's
 ///     wind-up, the last minimum of its hip pitch before the swing ("wind-up"): walking
 ///     back from the swing start keeping the running minimum m until the angle rises more
@@ -42,6 +45,10 @@ struct SamplerConfig {
   std::string name = "sampled";  ///< the sampled skill's name
   double body_mass = 4.6071;  ///< kg, the observed robot's mass (type 0 NAO), for the foot load thresholds
   double foot_down_height = 0.02;  ///< m, foot centre height below which a foot is down (the sole is 0.01 below the centre)
+  /// consecutive unloaded observations that make a step (fewer: the foot only wobbled)
+  int min_unloaded_cycles = 5;
+  /// consecutive loaded observations from which the plant foot carries the weight
+  int min_loaded_cycles = 5;
 };
 
 struct SampleResult {

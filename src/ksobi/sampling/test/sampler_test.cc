@@ -106,7 +106,8 @@ TEST(Sampler, RejectsBadInput) {
 // down at 15 (loaded from then on)
 class SyntheticKick : public ObservationSource {
  public:
-  SyntheticKick(int leg, bool feet, bool lift_support) : leg_(leg), feet_(feet), lift_(lift_support) {}
+  SyntheticKick(int leg, bool feet, bool lift_support, bool flicker = false)
+      : leg_(leg), feet_(feet), lift_(lift_support), flicker_(flicker) {}
   bool Next(Observation* out) override {
     if (i_ >= 60) return false;
     const int i = i_++;
@@ -124,6 +125,10 @@ class SyntheticKick : public ObservationSource {
     const bool up = lift_ && i >= 5 && i < 15;
     if (lift_) out->foot_force[support] = up ? 0 : (i >= 15 ? w : w / 2);
     else out->foot_force[support] = i >= 13 ? w : w / 2 + 0.1 * i;
+    // a real foot sensor: the weight shifts in over 15..16, and the force reads 0 for
+    // single cycles (18, 27) while the foot stays down
+    if (flicker_ && (i == 15 || i == 16)) out->foot_force[support] = 0.3 * w;
+    if (flicker_ && (i == 18 || i == 27)) out->foot_force[support] = 0;
     out->foot_height[support] = up ? 0.05 : 0.01;
     out->foot_force[leg_] = std::max(0.0, w - out->foot_force[support]);
     out->foot_height[leg_] = i >= 20 ? 0.05 : 0.01;
@@ -133,7 +138,7 @@ class SyntheticKick : public ObservationSource {
 
  private:
   int leg_;
-  bool feet_, lift_;
+  bool feet_, lift_, flicker_;
   int i_ = 0;
 };
 
@@ -154,6 +159,16 @@ TEST(PlantDetection, SyntheticKickWithFootData) {
     EXPECT_EQ(r.skill.metadata.at("kick_keyframe"), "10");
     EXPECT_EQ(r.skill.metadata.at("kicking_leg"), leg == 0 ? "left" : "right");
   }
+}
+
+TEST(PlantDetection, SensorFlickersAfterTheLandingAreNotSteps) {
+  SyntheticKick kick(0, true, true, true);
+  const SampleResult r = SampleSkill(kick);
+  EXPECT_EQ(r.plant_method, "landing");
+  // loaded at 17, a flicker at 18, loaded 19..26: the first 5 loaded in a row start at 19
+  // (the flicker at 27 is not the last step: that would put the plant at 28)
+  EXPECT_DOUBLE_EQ(r.plant_time, 19 * 0.02);
+  EXPECT_EQ(r.plant_keyframe, 6);
 }
 
 TEST(PlantDetection, SupportFootNeverUnloadedUsesTheFirstFullLoad) {
