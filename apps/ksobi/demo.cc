@@ -233,12 +233,24 @@ void RegisterDemo(CLI::App& app) {
       sc.every = 3;
       sc.name = "seed";
       sampling::SampleResult res = sampling::SampleSkill(source, sc);
-      seed = res.skill;
-      const int clamped = skill::ClampToRanges(&seed, nao);
-      seed.metadata[skill::kMetaStartPose] = ShortestDouble(start.dx) + "," + ShortestDouble(start.dy) + "," + ShortestDouble(start.yaw);
-      skill::SaveSkills(dir + "/seed.json", {seed});
+      skill::Skill full = res.skill;
+      const int clamped = skill::ClampToRanges(&full, nao);
+      full.metadata[skill::kMetaStartPose] = ShortestDouble(start.dx) + "," + ShortestDouble(start.dy) + "," + ShortestDouble(start.yaw);
+      skill::SaveSkills(dir + "/seed_full.json", {full});
       say("observed the teacher %s: %zu keyframes every 3 cycles, plant keyframe %d, kick keyframe %d (%d targets clamped to the joint ranges)",
-          teacher.name.c_str(), seed.keyframes.size(), res.plant_keyframe, res.kick_keyframe, clamped);
+          teacher.name.c_str(), full.keyframes.size(), res.plant_keyframe, res.kick_keyframe, clamped);
+      // the keyframes before the plant foot removed (the thesis): the seed starts where the
+      // teacher stood at its plant keyframe, in that pose
+      seed = full;
+      if (res.plant_keyframe > 0 && res.has_plant_pose) {
+        seed = skill::TrimBefore(full, res.plant_keyframe, nao, nao.StandingPose());
+        seed.metadata[skill::kMetaStartPose] = ShortestDouble(res.plant_dx) + "," + ShortestDouble(res.plant_dy) + "," +
+                                               ShortestDouble(res.plant_yaw);
+        say("seed: the %zu keyframes from the plant on, starting at the teacher's plant pose dx %.3f dy %.3f yaw %.1f",
+            seed.keyframes.size(), res.plant_dx, res.plant_dy, res.plant_yaw);
+      }
+      seed.name = "seed";
+      skill::SaveSkills(dir + "/seed.json", {seed});
     }
     // 2. parameter reduction: the thesis's heuristics, and the recovery after the kick frozen
     auto reduction_for = [&](const skill::Skill& s) {
@@ -274,7 +286,8 @@ void RegisterDemo(CLI::App& app) {
           summary[row]["stderr"].get<double>(), 100 * summary[row]["fall_rate"].get<double>(), e.trials);
     };
     evaluate("teacher", teacher, start, teacher_slot, "initial");
-    evaluate("seed", seed, start, false, "initial");
+    const task::StartPose seed_start = task::SkillStartPose(seed);
+    evaluate("seed", seed, seed_start, false, "initial");
 
     // 3. optimizations
     auto optimize = [&](const std::string& name, const skill::Skill& from, const std::string& fitness, int generations,
@@ -356,13 +369,13 @@ void RegisterDemo(CLI::App& app) {
       } else {
         task::StartSearchConfig sc;
         sc.trials = b.start_search_trials;
-        sr = task::SearchStartPose(wf, task::KickTask({}), {}, seed, start, sc, task::TrialSeed(opt.seed, 3000), threads);
+        sr = task::SearchStartPose(wf, task::KickTask({}), {}, seed, seed_start, sc, task::TrialSeed(opt.seed, 3000), threads);
         WriteText(dir + "/start_search.json", sr.ToJson());
       }
       aligned.metadata[skill::kMetaStartPose] =
           ShortestDouble(sr.best.dx) + "," + ShortestDouble(sr.best.dy) + "," + ShortestDouble(sr.best.yaw);
-      say("start pose of the seed: dx %.3f dy %.3f yaw %.1f (teacher's dx %.3f dy %.3f): mean fitness %.2f", sr.best.dx,
-          sr.best.dy, sr.best.yaw, start.dx, start.dy, sr.best_fitness);
+      say("start pose of the seed: dx %.3f dy %.3f yaw %.1f (the teacher's at the plant: dx %.3f dy %.3f): mean fitness %.2f",
+          sr.best.dx, sr.best.dy, sr.best.yaw, seed_start.dx, seed_start.dy, sr.best_fitness);
     }
     auto [learned, ok1] = optimize("initial", aligned, "initial", b.generations_initial, 0);
     if (!ok1) {

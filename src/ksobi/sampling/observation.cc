@@ -47,6 +47,10 @@ void ObservationFromPerception(const robot::NaoDescription& nao, const sim::Perc
   out->angles = p.joint_deg;
   out->has_feet = true;
   FootData(nao, p, out->foot_force, out->foot_height);
+  out->has_pose = true;
+  out->torso_dx = p.torso_pos.x() - p.ball_pos.x();
+  out->torso_dy = p.torso_pos.y() - p.ball_pos.y();
+  out->heading_deg = sim::Heading(p.torso_rot);
 }
 
 // ---------------------------------------------------------------------------------------

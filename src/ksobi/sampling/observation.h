@@ -26,6 +26,10 @@ struct Observation {
   bool has_feet = false;
   double foot_force[2] = {0, 0};   ///< N, vertical contact force on the left/right foot (sim::kLeftFoot/kRightFoot)
   double foot_height[2] = {0, 0};  ///< m, height of the left/right foot centre above the ground
+  /// ground truth of a live teacher (a recording has none): the torso relative to the ball,
+  /// world frame, as a kick's start pose (m, m; heading in deg, 0 = facing +x)
+  bool has_pose = false;
+  double torso_dx = 0, torso_dy = 0, heading_deg = 0;
 };
 
 /// Anything that can be watched, one cycle at a time.

@@ -173,6 +173,12 @@ SampleResult SampleSkill(ObservationSource& source, const SamplerConfig& config)
       r.plant_time = obs[d.plant].time;
       r.swing_peak_speed = d.peak;
       r.plant_method = d.method;
+      if (const Observation& o = obs[r.plant_keyframe * k]; o.has_pose) {
+        r.has_plant_pose = true;
+        r.plant_dx = o.torso_dx;
+        r.plant_dy = o.torso_dy;
+        r.plant_yaw = o.heading_deg;
+      }
       s.metadata[skill::kMetaKickKeyframe] = std::to_string(r.kick_keyframe);
       s.metadata[skill::kMetaPlantKeyframe] = std::to_string(r.plant_keyframe);
       s.metadata["kicking_leg"] = d.leg == 0 ? "left" : "right";

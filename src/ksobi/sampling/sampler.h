@@ -62,6 +62,10 @@ struct SampleResult {
   double swing_time = -1;   ///< s, observation time of the swing start (-1 if not detected)
   double swing_peak_speed = 0;  ///< deg/s, the kicking hip's peak forward speed
   std::string plant_method;     ///< "landing", "load", "wind-up", or empty
+  /// where the teacher's torso was relative to the ball at the plant keyframe's sample (a
+  /// live teacher only): the start pose of the seed trimmed there (skill::TrimBefore)
+  bool has_plant_pose = false;
+  double plant_dx = 0, plant_dy = 0, plant_yaw = 0;
 };
 
 /// Samples `source` until it ends. The first keyframe sets every joint absolutely with

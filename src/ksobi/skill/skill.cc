@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "ksobi/common/format.h"
 
@@ -89,6 +90,38 @@ std::vector<robot::JointArray<double>> AccumulatedTargets(const Skill& s,
     }
     out.push_back(t);
   }
+  return out;
+}
+
+Skill TrimBefore(const Skill& s, int first, const robot::NaoDescription& robot,
+                 const robot::JointArray<double>& start) {
+  if (first < 0 || first >= static_cast<int>(s.keyframes.size()))
+    throw std::invalid_argument("TrimBefore: keyframe " + std::to_string(first) + " of " +
+                                std::to_string(s.keyframes.size()));
+  Skill out = s;
+  if (first == 0) return out;
+  const robot::JointArray<double> targets = AccumulatedTargets(s, start)[first];
+  out.keyframes.assign(s.keyframes.begin() + first, s.keyframes.end());
+  Keyframe& k0 = out.keyframes.front();
+  for (int j = 0; j < robot.num_joints(); ++j) {
+    std::optional<double> scale;  // the last one set up to `first`
+    for (int i = 0; i <= first; ++i) {
+      if (s.keyframes[i].joints[j].scale) scale = s.keyframes[i].joints[j].scale;
+    }
+    k0.joints[j] = {TargetMode::kAbsolute, targets[j], scale};
+  }
+  auto shift = [&](const char* key) {
+    auto it = out.metadata.find(key);
+    if (it == out.metadata.end()) return;
+    const int v = std::atoi(it->second.c_str()) - first;
+    it->second = std::to_string(std::max(0, v));
+  };
+  shift(kMetaKickKeyframe);
+  shift(kMetaPlantKeyframe);
+  int before = 0;
+  if (auto it = out.metadata.find("trimmed_before"); it != out.metadata.end()) before = std::atoi(it->second.c_str());
+  out.metadata["trimmed_before"] = std::to_string(before + first);
+  out.metadata.erase(kMetaStartPose);
   return out;
 }
 

@@ -79,6 +79,16 @@ int ClampToRanges(Skill* s, const robot::NaoDescription& robot);
 std::vector<robot::JointArray<double>> AccumulatedTargets(const Skill& s,
                                                           const robot::JointArray<double>& start);
 
+/// The skill from keyframe `first` on (the thesis's "keyframes before the plant foot
+/// removed"): keyframe `first` becomes absolute for every joint of `robot`, with the targets
+/// and scales accumulated up to it (relative targets from `start`), so the trimmed skill
+/// drives the same targets from there. The kick and plant keyframe metadata move with it
+/// (the plant to 0 if it was earlier), "trimmed_before" counts the keyframes removed, and
+/// the start pose metadata is removed (the robot is elsewhere at `first`). Throws
+/// std::invalid_argument if `first` is not a keyframe.
+Skill TrimBefore(const Skill& s, int first, const robot::NaoDescription& robot,
+                 const robot::JointArray<double>& start);
+
 /// The default pose the league's `reset` puts a body part into (UT's defaults): arms
 /// -50/30/0/-50 (sign-mirrored on the right), legs 0/6/18/-30/18/-6 (mirrored), head 0.
 robot::JointArray<double> DefaultResetPose();
