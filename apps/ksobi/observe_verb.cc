@@ -23,7 +23,7 @@ void RegisterObserve(CLI::App& app) {
     std::vector<std::string> params;
     int every = 3, type = 0, trials = 1;
     double settle = skill::kDefaultSettle;
-    bool absolute = false, json = false;
+    bool absolute = false, trim = false, json = false;
     uint64_t seed = 1;
   };
   auto o = std::make_shared<Opts>();
@@ -35,6 +35,9 @@ void RegisterObserve(CLI::App& app) {
   cmd->add_option("--params", o->params, "parameter files for a .skl teacher");
   cmd->add_option("--every", o->every, "sample every K cycles (3: 16.67 Hz, as the thesis)")->check(CLI::PositiveNumber);
   cmd->add_flag("--absolute", o->absolute, "all keyframes absolute (the thesis's footnote)");
+  cmd->add_flag("--trim", o->trim,
+                "remove the keyframes before the plant; the seed starts at the teacher's plant pose "
+                "(live teacher only)");
   cmd->add_option("--start", o->start, "seed start pose DX,DY,YAW for a recording (default: -0.2,0,0)");
   cmd->add_option("--type", o->type, "NAO type")->check(CLI::Range(0, 4));
   cmd->add_option("--trials", o->trials, "trials when comparing the kicks")->check(CLI::PositiveNumber);
@@ -67,7 +70,14 @@ void RegisterObserve(CLI::App& app) {
       res = sampling::SampleSkill(source, sc);
     }
     skill::Skill& seed = res.skill;
+    const task::StartPose teacher_start = start;
     const int clamped = skill::ClampToRanges(&seed, nao);
+    if (o->trim) {
+      if (!res.has_plant_pose || res.plant_keyframe < 1)
+        throw InputError("ksobi observe --trim", 0, "no plant keyframe with a teacher pose (a live teacher is needed)");
+      seed = skill::TrimBefore(seed, res.plant_keyframe, nao, nao.StandingPose());
+      start = {res.plant_dx, res.plant_dy, res.plant_yaw};
+    }
     seed.metadata[skill::kMetaStartPose] =
         std::to_string(start.dx) + "," + std::to_string(start.dy) + "," + std::to_string(start.yaw);
     seed.metadata[skill::kMetaRobotType] = std::to_string(o->type);
@@ -86,6 +96,8 @@ void RegisterObserve(CLI::App& app) {
     nlohmann::json j = {{"keyframes", seed.keyframes.size()},
                         {"plant_keyframe", res.plant_keyframe},
                         {"kick_keyframe", res.kick_keyframe},
+                        {"trimmed", o->trim},
+                        {"start", {start.dx, start.dy, start.yaw}},
                         {"kicking_leg", res.kicking_leg},
                         {"observations", res.observations},
                         {"every", o->every},
@@ -100,7 +112,7 @@ void RegisterObserve(CLI::App& app) {
     if (!o->teacher.empty()) {
       task::KickTaskConfig tt = tc;
       tt.slot_executor = slot;
-      const task::Evaluation et = task::EvaluateSkill(wf, task::KickTask(tt), f, teacher, start, o->trials, o->seed, 2);
+      const task::Evaluation et = task::EvaluateSkill(wf, task::KickTask(tt), f, teacher, teacher_start, o->trials, o->seed, 2);
       j["teacher_distance"] = et.ball_x;
       j["teacher_failure"] = et.failures ? nlohmann::json(task::FailureName(et.first_failure)) : nlohmann::json();
     } else {

@@ -246,6 +246,12 @@ TEST(LiveTeacher, KickShortLeftPlantAndKickKeyframes) {
   EXPECT_GE(r.plant_time, plant_start);
   EXPECT_EQ(r.skill.metadata.at("source"), "live teacher kick_short_left");
   EXPECT_EQ(r.skill.metadata.at("kicking_leg"), "left");
+  // where the torso stood at the plant: behind the ball, at most a step from the start
+  ASSERT_TRUE(r.has_plant_pose);
+  EXPECT_LT(r.plant_dx, 0);
+  EXPECT_NEAR(r.plant_dx, dx, 0.15);
+  EXPECT_NEAR(r.plant_dy, dy, 0.15);
+  EXPECT_NEAR(r.plant_yaw, yaw, 20);
 }
 
 TEST(LiveTeacher, MirroredKickKicksWithTheRightLeg) {

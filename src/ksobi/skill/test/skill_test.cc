@@ -59,6 +59,44 @@ TEST(Skill, RelativeAndAbsoluteKeyframes) {
   EXPECT_DOUBLE_EQ(acc[1][kHe1], 10);
 }
 
+TEST(Skill, TrimBeforeDrivesTheSameTargetsFromThere) {
+  Skill s = Sample();
+  Keyframe c;
+  c.Increment(kLle3, -3, 0.5);
+  c.Increment(kRle6, 2);
+  c.hold = 0.2;
+  s.keyframes.push_back(c);
+  s.metadata[kMetaKickKeyframe] = "2";
+  s.metadata[kMetaPlantKeyframe] = "0";
+  const NaoDescription nao = MakeNao(0);
+  const JointArray<double> start = nao.StandingPose();
+  const Skill t = TrimBefore(s, 1, nao, start);
+  ASSERT_EQ(t.keyframes.size(), 2u);
+  EXPECT_TRUE(t.keyframes[0].IsAbsolute());
+  EXPECT_EQ(t.keyframes[0].NumTargets(), nao.num_joints());
+  EXPECT_EQ(t.keyframes[1], s.keyframes[2]);
+  EXPECT_DOUBLE_EQ(t.keyframes[0].hold, s.keyframes[1].hold);
+  // the same targets after every remaining keyframe, whatever the trimmed skill starts from
+  const auto full = AccumulatedTargets(s, start), trimmed = AccumulatedTargets(t, JointArray<double>{});
+  for (int j = 0; j < nao.num_joints(); ++j) {
+    EXPECT_DOUBLE_EQ(trimmed[0][j], full[1][j]) << j;
+    EXPECT_DOUBLE_EQ(trimmed[1][j], full[2][j]) << j;
+  }
+  EXPECT_DOUBLE_EQ(trimmed[0][kLle3], 25);
+  EXPECT_DOUBLE_EQ(trimmed[0][kLae1], start[kLae1]);  // never set: the start's
+  // scales persist: the one set in keyframe 0 now in the first keyframe
+  EXPECT_EQ(t.keyframes[0].joints[kLle3].scale, std::optional<double>(1.5));
+  EXPECT_FALSE(t.keyframes[0].joints[kHe1].scale.has_value());
+  EXPECT_EQ(t.metadata.at(kMetaKickKeyframe), "1");
+  EXPECT_EQ(t.metadata.at(kMetaPlantKeyframe), "0");
+  EXPECT_EQ(t.metadata.at("trimmed_before"), "1");
+  EXPECT_EQ(t.metadata.count(kMetaStartPose), 0u);
+  EXPECT_EQ(TrimBefore(t, 1, nao, start).metadata.at("trimmed_before"), "2");  // counts on
+  EXPECT_EQ(TrimBefore(s, 0, nao, start), s);
+  EXPECT_THROW(TrimBefore(s, 3, nao, start), std::invalid_argument);
+  EXPECT_THROW(TrimBefore(s, -1, nao, start), std::invalid_argument);
+}
+
 TEST(Skill, ValidateNamesKeyframeAndJoint) {
   const auto nao = MakeNao(0);
   EXPECT_EQ(Validate(Sample(), nao), "");
