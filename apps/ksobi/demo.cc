@@ -42,10 +42,10 @@ void OnDemoSignal(int) { g_demo_stop = true; }
 
 struct Budget {
   int population = 20, generations_initial = 100, generations_variant = 50, eval_trials = 200;
-  int trials_initial = 2, trials_variant = 2;  ///< noisy trials per candidate (mean fitness)
+  int trials_initial = 3, trials_variant = 3;  ///< noisy trials per candidate (mean fitness)
   int keyframes_after_kick = 10;  ///< keyframes after the kick keyframe still optimized (the rest: recovery, frozen)
   int start_search_trials = 6;    ///< trials per point of the start-pose grid search
-  double sigma0 = 2.0;            ///< initial CMA-ES step (deg for angles and yaw, cm for the start x/y)
+  double sigma0 = 1.0;            ///< initial CMA-ES step (deg for angles and yaw, cm for the start x/y)
   double sigma0_variant = 1.0;    ///< the variants refine the learned kick: a smaller step
   int validation_trials = 40;  ///< trials deciding between the best candidate and the final mean
   double max_fall_rate = 0.05;  ///< a validated option above this fall rate is chosen only if all are
@@ -335,10 +335,13 @@ void RegisterDemo(CLI::App& app) {
         std::string error;
         if (objective.Decode(s.mean_x, &ms, &mp, &error)) {
           ms.metadata[skill::kMetaStartPose] = ShortestDouble(mp.dx) + "," + ShortestDouble(mp.dy) + "," + ShortestDouble(mp.yaw);
+          eval::MarkAsFinalMean(fitness, s.generations, oc.seed, &ms);
           options.push_back({"mean", ms});
         }
       }
-      if (options.empty()) return {from, true};
+      // and the skill the run started from: an optimization that only found lucky candidates
+      // (fitness on 2-3 noisy trials) must not make the kick worse than its start
+      options.push_back({"start", from});
       task::FitnessConfig f;
       f.name = fitness;
       task::KickTaskConfig tc;

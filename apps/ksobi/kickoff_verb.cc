@@ -171,7 +171,7 @@ namespace {
 
 struct OptOpts {
   std::string toucher, kicker, kicker_reduced, out, resume;
-  int population = 8, generations = 5, trials = 1, threads = 1, last_frame = 142;
+  int population = 8, generations = 5, trials = 1, threads = 1, last_frame = -1;
   double sigma = 2.0, delay0 = std::nan(""), delay_min = 0.0, delay_max = 3.0, toucher_step = 1.0;
   double settle = task::KickoffTaskConfig{}.settle, goal_bonus = 0.0;
   uint64_t seed = 1;
@@ -221,7 +221,14 @@ void RunOptimize(OptOpts o) {
   const auto& nao = model->description(0);
   const skill::Skill ts = skill::LoadSkill(o.toucher), ks = skill::LoadSkill(o.kicker);
   reduce::ReductionConfig kr;
+  // default: the kicker's kick keyframe + 10 (the recovery frozen, as in the demo)
   kr.last_keyframe = o.last_frame;
+  if (kr.last_keyframe < 0) {
+    if (auto it = ks.metadata.find(skill::kMetaKickKeyframe); it != ks.metadata.end()) {
+      const int last = std::atoi(it->second.c_str()) + 10;
+      if (last < static_cast<int>(ks.keyframes.size())) kr.last_keyframe = last;
+    }
+  }
   auto tp =
       std::make_shared<const reduce::Parametrization>(reduce::Parametrization::Build(ts, nao, {}));
   auto kp = std::make_shared<const reduce::Parametrization>(
@@ -373,7 +380,7 @@ void RegisterKickoff(CLI::App& app) {
   op->add_option("--delay-min", o->delay_min, "lower bound of the kicker delay, s (at most the start value)");
   op->add_option("--delay-max", o->delay_max, "upper bound of the kicker delay, s");
   op->add_option("--kicker-last-frame", o->last_frame,
-                 "kicker keyframes after this one are frozen");
+                 "kicker keyframes after this one are frozen (default: its kick keyframe + 10)");
   op->add_option("--kicker-reduced", o->kicker_reduced,
                  "the kicker's parametrization from `ksobi reduce` (instead of the default "
                  "reduction with --kicker-last-frame)");

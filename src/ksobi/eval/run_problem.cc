@@ -28,6 +28,14 @@ void WriteBestMetadata(const BestCandidate& b, const std::string& fitness_functi
   s->metadata["optimized_run_seed"] = std::to_string(b.run_seed);
 }
 
+void MarkAsFinalMean(const std::string& fitness_function, int64_t generation, uint64_t run_seed, skill::Skill* s) {
+  for (const char* k : {"optimized_fitness", "optimized_trial_seed", "optimized_trials"}) s->metadata.erase(k);
+  s->metadata["optimized_fitness_function"] = fitness_function;
+  s->metadata["optimized_generation"] = std::to_string(generation);
+  s->metadata["optimized_run_seed"] = std::to_string(run_seed);
+  s->metadata["optimized_from"] = "final CMA-ES mean (not scored by the run)";
+}
+
 bool ReadBestMetadata(const std::string& skill_file, BestCandidate* b) {
   if (!std::filesystem::exists(skill_file)) return false;
   const skill::Skill s = skill::LoadSkill(skill_file);

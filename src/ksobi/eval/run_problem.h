@@ -44,5 +44,8 @@ double ParameterUnit(reduce::Parameter::Kind k);
 /// (false if the file is missing or holds no record).
 void WriteBestMetadata(const BestCandidate& b, const std::string& fitness_function, int trials, skill::Skill* s);
 bool ReadBestMetadata(const std::string& skill_file, BestCandidate* b);
+/// Marks a skill decoded from a run's final mean: the best-candidate record it inherited
+/// from its seed is removed (the mean was never scored) and "optimized_from" says so.
+void MarkAsFinalMean(const std::string& fitness_function, int64_t generation, uint64_t run_seed, skill::Skill* s);
 
 }  // namespace ksobi::eval

@@ -18,7 +18,7 @@ struct Fixture {
     toucher = std::make_shared<const reduce::Parametrization>(
         reduce::Parametrization::Build(skill::LoadSkill(d + "toucher.json"), nao, {}));
     reduce::ReductionConfig rc;
-    rc.last_keyframe = 142;
+    rc.last_keyframe = 28;  // the kick keyframe + 10: the recovery frozen
     kicker = std::make_shared<const reduce::Parametrization>(
         reduce::Parametrization::Build(skill::LoadSkill(d + "learned_kick.json"), nao, rc));
   }

@@ -1,4 +1,5 @@
 #include "ksobi/eval/validation.h"
+#include "ksobi/eval/run_problem.h"
 
 #include <gtest/gtest.h>
 
@@ -51,6 +52,31 @@ TEST_F(Fixture, AnOptionThatFallsLosesToOneThatDoesNot) {
   EXPECT_EQ(only.chosen, 0);
   EXPECT_FALSE(only.safe);
   EXPECT_EQ(ChooseByValidation(wf, task, initial, {}, 2, 9, 1, 0.05).chosen, -1);
+}
+
+}  // namespace
+}  // namespace ksobi::eval
+
+namespace ksobi::eval {
+namespace {
+
+TEST(RunMetadata, AFinalMeanKeepsNoInheritedRecord) {
+  skill::Skill s = skill::LoadSkill(Data("kick_short_left.json"));
+  BestCandidate b;
+  b.fitness = 9.5;
+  b.generation = 12;
+  b.run_seed = 3;
+  WriteBestMetadata(b, "initial", 2, &s);  // the seed's record, as a chosen best carries it
+  MarkAsFinalMean("accuracy", 50, 4, &s);
+  EXPECT_EQ(s.metadata.count("optimized_fitness"), 0u);
+  EXPECT_EQ(s.metadata.at("optimized_fitness_function"), "accuracy");
+  EXPECT_EQ(s.metadata.at("optimized_generation"), "50");
+  EXPECT_EQ(s.metadata.at("optimized_run_seed"), "4");
+  EXPECT_NE(s.metadata.at("optimized_from").find("mean"), std::string::npos);
+  const std::string f = ::testing::TempDir() + "/mean_meta.json";
+  skill::SaveSkills(f, {s});
+  BestCandidate back;
+  EXPECT_FALSE(ReadBestMetadata(f, &back));  // not a scored best candidate
 }
 
 }  // namespace

@@ -172,7 +172,7 @@ TEST(KickoffTask, RealEpisodeWithTheShippedSkills) {
   const skill::Skill toucher =
       skill::LoadSkill(std::string(KSOBI_DATA_DIR) + "/skills/toucher.json");
   const skill::Skill kicker =
-      skill::LoadSkill(std::string(KSOBI_DATA_DIR) + "/skills/learned_kick.json");
+      skill::LoadSkill(std::string(KSOBI_DATA_DIR) + "/skills/kickoff_kicker.json");
   KickoffPlayers p;
   p.toucher = &toucher;
   p.toucher_start = SkillStartPose(toucher);
