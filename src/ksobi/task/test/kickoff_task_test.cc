@@ -12,6 +12,17 @@
 namespace ksobi::task {
 namespace {
 
+skill::Skill Shipped(const std::string& file) {
+  return skill::LoadSkill(std::string(KSOBI_DATA_DIR) + "/skills/" + file);
+}
+
+// the two players' world, no opponents
+struct PlayersWorld {
+  std::shared_ptr<const sim::WorldModel> model = sim::WorldModel::Create(KickoffScene(nullptr));
+  sim::MujocoWorld world{model, 1};
+  skill::Skill stand = Shipped("stand.json");  ///< never touches the ball
+};
+
 Vec3 Ground(double x, double y) { return Vec3(x, y, sim::kBallRadius); }
 
 // drives a two-agent referee (the task's rules) and the judge with scripted cycles
@@ -167,12 +178,12 @@ TEST(KickoffJudge, ServerRuleDisallowsTheTwoTouchGoal) {
 }
 
 TEST(KickoffTask, RealEpisodeWithTheShippedSkills) {
-  const auto model = sim::WorldModel::Create(KickoffScene(nullptr));
-  sim::MujocoWorld world(model, 1);
+  PlayersWorld pw;
+  sim::MujocoWorld& world = pw.world;
   const skill::Skill toucher =
-      skill::LoadSkill(std::string(KSOBI_DATA_DIR) + "/skills/toucher.json");
+      Shipped("toucher.json");
   const skill::Skill kicker =
-      skill::LoadSkill(std::string(KSOBI_DATA_DIR) + "/skills/kickoff_kicker.json");
+      Shipped("kickoff_kicker.json");
   KickoffPlayers p;
   p.toucher = &toucher;
   p.toucher_start = SkillStartPose(toucher);
@@ -191,11 +202,10 @@ TEST(KickoffTask, RealEpisodeWithTheShippedSkills) {
 }
 
 TEST(KickoffTask, ANegativeDelayStartsAPlayerBeforeTheKickOff) {
-  const auto model = sim::WorldModel::Create(KickoffScene(nullptr));
-  sim::MujocoWorld world(model, 1);
-  const skill::Skill stand = skill::LoadSkill(std::string(KSOBI_DATA_DIR) + "/skills/stand.json");
-  const skill::Skill kick =
-      skill::LoadSkill(std::string(KSOBI_DATA_DIR) + "/skills/kick_short_left.json");
+  PlayersWorld pw;
+  sim::MujocoWorld& world = pw.world;
+  const skill::Skill& stand = pw.stand;
+  const skill::Skill kick = Shipped("kick_short_left.json");
   const KickoffTask task({});
   // the short kick as one player, the stand (which never touches) as the other, far away;
   // returns the kick's touch time from the kick-off, its delay 0 and -0.5 s
@@ -233,21 +243,18 @@ TEST(KickoffTask, ANegativeDelayStartsAPlayerBeforeTheKickOff) {
 // A placed robot rocks on its feet for about 2 s; after the task's settle it stands still,
 // so when a player starts no longer changes what its skill does (it did with a 1 s settle).
 TEST(KickoffTask, AfterTheSettleAPlayerStartsFromRest) {
-  const auto model = sim::WorldModel::Create(KickoffScene(nullptr));
-  sim::MujocoWorld world(model, 1);
-  const skill::Skill stand = skill::LoadSkill(std::string(KSOBI_DATA_DIR) + "/skills/stand.json");
-  const skill::Skill toucher =
-      skill::LoadSkill(std::string(KSOBI_DATA_DIR) + "/skills/toucher.json");
+  PlayersWorld pw;
+  const skill::Skill toucher = Shipped("toucher.json");
   KickoffPlayers p;
   p.toucher = &toucher;
   p.toucher_start = SkillStartPose(toucher);
-  p.kicker = &stand;
+  p.kicker = &pw.stand;
   p.kicker_start = {-1.0, -0.8, 0};
   const KickoffTask task({});
   ASSERT_GE(task.config().settle, 2.5);
   auto run = [&](double delay) {
     p.toucher_delay = delay;
-    return task.RunTrial(world, p, nullptr, 5);
+    return task.RunTrial(pw.world, p, nullptr, 5);
   };
   const KickoffResult a = run(0), later = run(0.4), early = run(-0.3);
   ASSERT_GT(a.toucher_touch_time, 0) << a.detail;
@@ -260,16 +267,16 @@ TEST(KickoffTask, AfterTheSettleAPlayerStartsFromRest) {
   short_settle.settle = 1.0;
   const KickoffTask rocking(short_settle);
   p.toucher_delay = 0;
-  const KickoffResult r1 = rocking.RunTrial(world, p, nullptr, 5);
+  const KickoffResult r1 = rocking.RunTrial(pw.world, p, nullptr, 5);
   p.toucher_delay = 0.4;
-  const KickoffResult r2 = rocking.RunTrial(world, p, nullptr, 5);
+  const KickoffResult r2 = rocking.RunTrial(pw.world, p, nullptr, 5);
   EXPECT_TRUE(r1.failure != r2.failure || (r1.ball_final - r2.ball_final).norm() > 0.005 ||
               std::abs(r2.toucher_touch_time - r1.toucher_touch_time - 0.4) > 0.021);
 }
 
 TEST(KickoffTask, InvalidSkillIsRejectedWithoutSimulating) {
-  const auto model = sim::WorldModel::Create(KickoffScene(nullptr));
-  sim::MujocoWorld world(model, 1);
+  PlayersWorld pw;
+  sim::MujocoWorld& world = pw.world;
   skill::Skill bad;
   bad.keyframes.resize(1);
   bad.keyframes[0].Set(robot::kLle4, 500.0);  // beyond the knee's range
