@@ -1,7 +1,8 @@
 // `ksobi demo`: the whole KS + O pipeline of the thesis on the embedded simulation:
-// observe the teacher into a seed, reduce it, optimize it with CMA-ES (initial, then the
+// observe the teacher into a seed (from its plant keyframe on), reduce it, optimize it with CMA-ES (initial, then the
 // accuracy variant from the learned kick, the air-distance variant from the accuracy kick), evaluate every kick over 200
-// noisy trials, print Table 1 and write the report. Every step leaves its files in the run
+// noisy trials, print Table 1, evaluate the shipped kick-off pair against the formations (the
+// Table 3 analogue) and write the report. Every step leaves its files in the run
 // directory; a resumed demo skips what is done and continues interrupted optimizations.
 
 #include <mujoco/mujoco.h>
@@ -47,7 +48,7 @@ struct Budget {
   int start_search_trials = 6;    ///< trials per point of the start-pose grid search
   double sigma0 = 1.0;            ///< initial CMA-ES step (deg for angles and yaw, cm for the start x/y)
   double sigma0_variant = 1.0;    ///< the variants refine the learned kick: a smaller step
-  int validation_trials = 40;  ///< trials deciding between the best candidate and the final mean
+  int validation_trials = 40;  ///< trials deciding among the best candidate, the final mean and the run's start
   double max_fall_rate = 0.05;  ///< a validated option above this fall rate is chosen only if all are
   int kickoff_trials = 200;     ///< kickoffs of the shipped pair per formation (the Table 3 analogue)
 };
