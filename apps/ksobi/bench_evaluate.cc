@@ -10,8 +10,8 @@
 #include "ksobi/common/error.h"
 #include "ksobi/sim/mujoco/mujoco_world.h"
 #include "ksobi/skill/formats/skill_io.h"
-#include "ksobi/task/evaluate.h"
 #include "ksobi/skill/runner.h"
+#include "ksobi/task/evaluate.h"
 #include "verbs.h"
 
 namespace ksobi::app {

@@ -256,10 +256,7 @@ void RegisterDemo(CLI::App& app) {
     // 2. parameter reduction: the thesis's heuristics, and the recovery after the kick frozen
     auto reduction_for = [&](const skill::Skill& s) {
       reduce::ReductionConfig rc;
-      if (auto it = s.metadata.find(skill::kMetaKickKeyframe); it != s.metadata.end()) {
-        const int last = std::atoi(it->second.c_str()) + b.keyframes_after_kick;
-        if (last < static_cast<int>(s.keyframes.size())) rc.last_keyframe = last;
-      }
+      rc.last_keyframe = reduce::LastKeyframeAfterKick(s, b.keyframes_after_kick);
       return rc;
     };
     const auto params = std::make_shared<const reduce::Parametrization>(reduce::Parametrization::Build(seed, nao, reduction_for(seed)));

@@ -9,8 +9,8 @@
 #include "ksobi/sim/mujoco/mujoco_world.h"
 #include "ksobi/sim/simspark/simspark_world.h"
 #include "ksobi/skill/formats/skill_io.h"
-#include "ksobi/task/evaluate.h"
 #include "ksobi/skill/runner.h"
+#include "ksobi/task/evaluate.h"
 #include "verbs.h"
 
 namespace ksobi::app {

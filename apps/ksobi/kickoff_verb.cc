@@ -25,6 +25,14 @@ namespace {
 std::atomic<bool> g_kickoff_stop{false};
 void OnKickoffSignal(int) { g_kickoff_stop = true; }
 
+// the kick-off episode's settle and the fitness's goal bonus, as both verbs take them
+void AddEpisodeOptions(CLI::App* cmd, double* settle, double* goal_bonus) {
+  cmd->add_option("--settle", *settle, "s standing at the start poses before the kick-off (default 3)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--goal-bonus", *goal_bonus,
+                  "kickoff fitness: added for a legal goal (default 0, the thesis's formula)");
+}
+
 const std::string kData = KSOBI_DATA_DIR;
 
 // the default players: optimized kickoff skills if shipped, else toucher + learned kick
@@ -222,13 +230,7 @@ void RunOptimize(OptOpts o) {
   const skill::Skill ts = skill::LoadSkill(o.toucher), ks = skill::LoadSkill(o.kicker);
   reduce::ReductionConfig kr;
   // default: the kicker's kick keyframe + 10 (the recovery frozen, as in the demo)
-  kr.last_keyframe = o.last_frame;
-  if (kr.last_keyframe < 0) {
-    if (auto it = ks.metadata.find(skill::kMetaKickKeyframe); it != ks.metadata.end()) {
-      const int last = std::atoi(it->second.c_str()) + 10;
-      if (last < static_cast<int>(ks.keyframes.size())) kr.last_keyframe = last;
-    }
-  }
+  kr.last_keyframe = o.last_frame >= 0 ? o.last_frame : reduce::LastKeyframeAfterKick(ks, 10);
   auto tp =
       std::make_shared<const reduce::Parametrization>(reduce::Parametrization::Build(ts, nao, {}));
   auto kp = std::make_shared<const reduce::Parametrization>(
@@ -255,7 +257,7 @@ void RunOptimize(OptOpts o) {
   if (const auto e = oc.Validate(); !e.empty()) throw InputError("ksobi kickoff optimize", 0, e);
   nlohmann::json resolved = ToJson(o);
   resolved["parameters"] = objective.size();
-  resolved["toucher_parameters"] = objective.size() - kp->size() - 1;
+  resolved["toucher_parameters"] = objective.toucher_size();
   resolved["kicker_parameters"] = kp->size();
   resolved["fitness"] = "kickoff";
   resolved["mujoco_version"] = mj_versionString();
@@ -270,8 +272,7 @@ void RunOptimize(OptOpts o) {
     std::fprintf(stderr,
                  "ksobi kickoff optimize: %d parameters (toucher %d, kicker %d, delay 1), %d "
                  "trial(s), run %s\n",
-                 objective.size(), objective.size() - kp->size() - 1, kp->size(), o.trials,
-                 dir.c_str());
+                 objective.size(), objective.toucher_size(), kp->size(), o.trials, dir.c_str());
   }
   std::signal(SIGINT, OnKickoffSignal);
   std::signal(SIGTERM, OnKickoffSignal);
@@ -300,12 +301,8 @@ void RunOptimize(OptOpts o) {
   behavior::KickoffCandidate mean;
   std::string error;
   if (objective.Decode(s.mean_x, &mean, &error)) {
-    eval::BestCandidate rec;  // not scored: the mean is never evaluated by the run
-    rec.fitness = std::nan("");
-    rec.generation = s.generations;
-    rec.run_seed = o.seed;
-    behavior::SaveCandidate(mean, dir + "/mean_toucher.json", dir + "/mean_kicker.json", rec,
-                            o.trials, "final CMA-ES mean");
+    behavior::SaveCandidate(mean, dir + "/mean_toucher.json", dir + "/mean_kicker.json",
+                            [&](skill::Skill* sk) { eval::MarkAsFinalMean("kickoff", s.generations, o.seed, sk); });
   }
   nlohmann::json j = {{"run_dir", dir},
                       {"generations", s.generations},
@@ -351,10 +348,7 @@ void RegisterKickoff(CLI::App& app) {
   ev->add_option("--toucher-delay", e->toucher_delay,
                  "toucher start delay after the kick-off, s; negative: before it (default: toucher "
                  "metadata, else 0)");
-  ev->add_option("--settle", e->settle,
-                 "s standing at the start poses before the kick-off (default 3)")
-      ->check(CLI::NonNegativeNumber);
-  ev->add_option("--goal-bonus", e->goal_bonus, "kickoff fitness: added for a legal goal (default 0)");
+  AddEpisodeOptions(ev, &e->settle, &e->goal_bonus);
   ev->add_flag("--server-rule", e->server_rule,
                "the current server's kick-off goal rule instead of the 2014 one");
   ev->add_option("-o,--out", e->out, "write DIR/kickoff_eval.json (for the report)");
@@ -389,11 +383,7 @@ void RegisterKickoff(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   op->add_flag("--fixed-toucher", o->fixed_toucher,
               "do not optimize the toucher: fit the kicker and the delay to it");
-  op->add_option("--settle", o->settle,
-                 "s standing at the start poses before the kick-off (default 3)")
-      ->check(CLI::NonNegativeNumber);
-  op->add_option("--goal-bonus", o->goal_bonus,
-                 "kickoff fitness: added for a legal goal (default 0, the thesis's formula)");
+  AddEpisodeOptions(op, &o->settle, &o->goal_bonus);
   op->add_option("--threads", o->threads, "worker threads");
   op->add_option("-o,--out", o->out, "run directory (default runs/kickoff-<seed>)");
   op->add_option("--resume", o->resume, "continue the run in this directory");

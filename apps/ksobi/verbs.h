@@ -7,7 +7,6 @@
 #include <string>
 
 #include "ksobi/skill/runner.h"
-
 #include "ksobi/task/kick_task.h"
 
 namespace ksobi::app {

@@ -186,16 +186,12 @@ eval::WorkerFactory KickoffObjective::Factory() const {
 }
 
 void SaveCandidate(const KickoffCandidate& c, const std::string& toucher_path,
-                   const std::string& kicker_path, const eval::BestCandidate& record, int trials,
-                   const std::string& note) {
+                   const std::string& kicker_path, const std::function<void(skill::Skill*)>& tag) {
   skill::Skill t = c.toucher, k = c.kicker;
   t.metadata[skill::kMetaStartPose] = PoseText(c.toucher_start);
   k.metadata[skill::kMetaStartPose] = PoseText(c.kicker_start);
   k.metadata[kMetaKickoffDelay] = ShortestDouble(c.kicker_delay);
-  for (skill::Skill* s : {&t, &k}) {
-    eval::WriteBestMetadata(record, "kickoff", trials, s);
-    if (!note.empty()) s->metadata["optimized_note"] = note;
-  }
+  for (skill::Skill* s : {&t, &k}) tag(s);
   skill::SaveSkills(toucher_path, {t});
   skill::SaveSkills(kicker_path, {k});
 }
@@ -205,7 +201,8 @@ void KickoffObjective::SaveBest(const std::string& dir, const std::vector<double
   KickoffCandidate c;
   std::string error;
   if (!Decode(x, &c, &error)) return;
-  SaveCandidate(c, dir + "/best_toucher.json", dir + "/best_kicker.json", b, config_.trials, "");
+  SaveCandidate(c, dir + "/best_toucher.json", dir + "/best_kicker.json",
+                [&](skill::Skill* s) { eval::WriteBestMetadata(b, "kickoff", config_.trials, s); });
 }
 
 bool KickoffObjective::LoadBest(const std::string& dir, eval::BestCandidate* b) const {

@@ -7,6 +7,7 @@
 /// eval::RunProblem, so eval::OptimizationRun optimizes it (config.json, stats.csv,
 /// checkpoint.json, resume) and keeps the best pair as best_toucher.json / best_kicker.json.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -60,6 +61,7 @@ class KickoffObjective final : public eval::RunProblem {
 
   /// toucher parameters (unless the toucher is fixed), then kicker parameters, then the delay.
   int size() const;
+  int toucher_size() const;  ///< the toucher's share of x (0 when it is fixed)
   std::vector<double> Initial() const override;
   std::vector<double> Lower() const override;
   std::vector<double> Upper() const override;
@@ -78,7 +80,6 @@ class KickoffObjective final : public eval::RunProblem {
   const std::shared_ptr<const sim::WorldModel>& model() const { return model_; }
 
  private:
-  int toucher_size() const;  ///< the toucher's share of x (0 when it is fixed)
   /// toucher, kicker and delay entries in the order of x (the toucher's dropped when fixed)
   std::vector<double> Joined(const std::vector<double>& toucher, const std::vector<double>& kicker,
                              double delay) const;
@@ -89,9 +90,9 @@ class KickoffObjective final : public eval::RunProblem {
 };
 
 /// Writes a candidate as two skill files (start_pose metadata; the kicker with
-/// kickoff_delay), tagged with `record` (eval::WriteBestMetadata) and `note`.
+/// kickoff_delay), each tagged by `tag` (eval::WriteBestMetadata for a scored candidate,
+/// eval::MarkAsFinalMean for the final mean).
 void SaveCandidate(const KickoffCandidate& c, const std::string& toucher_path,
-                   const std::string& kicker_path, const eval::BestCandidate& record, int trials,
-                   const std::string& note);
+                   const std::string& kicker_path, const std::function<void(skill::Skill*)>& tag);
 
 }  // namespace ksobi::behavior

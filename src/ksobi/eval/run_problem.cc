@@ -20,6 +20,7 @@ double ParameterUnit(reduce::Parameter::Kind k) {
 }
 
 void WriteBestMetadata(const BestCandidate& b, const std::string& fitness_function, int trials, skill::Skill* s) {
+  s->metadata.erase("chosen_from");  // the seed's validation label, not this candidate's
   s->metadata["optimized_fitness"] = ShortestDouble(b.fitness);
   s->metadata["optimized_fitness_function"] = fitness_function;
   s->metadata["optimized_trial_seed"] = std::to_string(b.trial_seed);
@@ -29,7 +30,7 @@ void WriteBestMetadata(const BestCandidate& b, const std::string& fitness_functi
 }
 
 void MarkAsFinalMean(const std::string& fitness_function, int64_t generation, uint64_t run_seed, skill::Skill* s) {
-  for (const char* k : {"optimized_fitness", "optimized_trial_seed", "optimized_trials"}) s->metadata.erase(k);
+  for (const char* k : {"optimized_fitness", "optimized_trial_seed", "optimized_trials", "chosen_from"}) s->metadata.erase(k);
   s->metadata["optimized_fitness_function"] = fitness_function;
   s->metadata["optimized_generation"] = std::to_string(generation);
   s->metadata["optimized_run_seed"] = std::to_string(run_seed);

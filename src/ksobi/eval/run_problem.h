@@ -41,11 +41,13 @@ double ParameterUnit(reduce::Parameter::Kind k);
 
 /// The best candidate's record in a saved skill's metadata (optimized_fitness, ..._trial_seed,
 /// ..._trials, ..._generation, ..._run_seed, ..._fitness_function), and reading it back
-/// (false if the file is missing or holds no record).
+/// (false if the file is missing or holds no record). A "chosen_from" label inherited from
+/// the seed is removed.
 void WriteBestMetadata(const BestCandidate& b, const std::string& fitness_function, int trials, skill::Skill* s);
 bool ReadBestMetadata(const std::string& skill_file, BestCandidate* b);
 /// Marks a skill decoded from a run's final mean: the best-candidate record it inherited
-/// from its seed is removed (the mean was never scored) and "optimized_from" says so.
+/// from its seed (and its "chosen_from") is removed, the mean was never scored, and
+/// "optimized_from" says so.
 void MarkAsFinalMean(const std::string& fitness_function, int64_t generation, uint64_t run_seed, skill::Skill* s);
 
 }  // namespace ksobi::eval

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <tuple>
@@ -12,6 +13,13 @@
 #include "ksobi/common/format.h"
 
 namespace ksobi::reduce {
+
+int LastKeyframeAfterKick(const skill::Skill& s, int after) {
+  const auto it = s.metadata.find(skill::kMetaKickKeyframe);
+  if (it == s.metadata.end()) return -1;
+  const int last = std::atoi(it->second.c_str()) + after;
+  return last < static_cast<int>(s.keyframes.size()) ? last : -1;
+}
 
 namespace {
 

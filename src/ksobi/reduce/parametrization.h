@@ -41,6 +41,10 @@ struct ReductionConfig {
   std::string Validate() const;
 };
 
+/// The `last_keyframe` that freezes the recovery: the skill's kick keyframe (metadata) +
+/// `after`, or -1 (no limit) when it has none or that lies past its last keyframe.
+int LastKeyframeAfterKick(const skill::Skill& s, int after);
+
 /// The configuration as JSON text (every field), and back. Missing fields keep their
 /// defaults; unknown fields, wrong types and an invalid result throw InputError naming
 /// `source` and the field.

@@ -12,8 +12,8 @@
 #include "ksobi/robot/nao.h"
 #include "ksobi/sim/simulator.h"
 #include "ksobi/skill/executor.h"
-#include "ksobi/skill/skill.h"
 #include "ksobi/skill/runner.h"
+#include "ksobi/skill/skill.h"
 
 namespace ksobi::sampling {
 

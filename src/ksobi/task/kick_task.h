@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "ksobi/sim/simulator.h"
-#include "ksobi/skill/skill.h"
 #include "ksobi/skill/runner.h"
+#include "ksobi/skill/skill.h"
 
 namespace ksobi::task {
 

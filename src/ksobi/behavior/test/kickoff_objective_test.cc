@@ -69,6 +69,7 @@ TEST(KickoffObjective, AFixedToucherIsNotPartOfTheParameters) {
   c.delay_min = -3.0;
   const KickoffObjective o(f.model, f.toucher, f.kicker, c);
   ASSERT_EQ(o.size(), f.kicker->size() + 1);
+  EXPECT_EQ(o.toucher_size(), 0);
   const auto x = o.Initial();
   ASSERT_EQ(static_cast<int>(x.size()), o.size());
   EXPECT_EQ(o.Lower().size(), x.size());

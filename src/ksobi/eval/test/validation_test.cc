@@ -67,7 +67,13 @@ TEST(RunMetadata, AFinalMeanKeepsNoInheritedRecord) {
   b.generation = 12;
   b.run_seed = 3;
   WriteBestMetadata(b, "initial", 2, &s);  // the seed's record, as a chosen best carries it
+  s.metadata["chosen_from"] = "best";     // and the seed's validation label
+  skill::Skill scored = s;
+  WriteBestMetadata(b, "accuracy", 3, &scored);  // a new best candidate decoded from the seed
+  EXPECT_EQ(scored.metadata.count("chosen_from"), 0u);
+  EXPECT_EQ(scored.metadata.at("optimized_trials"), "3");
   MarkAsFinalMean("accuracy", 50, 4, &s);
+  EXPECT_EQ(s.metadata.count("chosen_from"), 0u);
   EXPECT_EQ(s.metadata.count("optimized_fitness"), 0u);
   EXPECT_EQ(s.metadata.at("optimized_fitness_function"), "accuracy");
   EXPECT_EQ(s.metadata.at("optimized_generation"), "50");

@@ -121,6 +121,16 @@ std::string ThrownMessage(const std::function<void()>& f) {
 }
 
 // (1) decoding the seed's own values gives the seed back, bit for bit
+TEST(Parametrization, LastKeyframeAfterKickFreezesTheRecovery) {
+  skill::Skill s;
+  s.keyframes.resize(30);
+  EXPECT_EQ(LastKeyframeAfterKick(s, 10), -1);  // no kick keyframe: no limit
+  s.metadata[skill::kMetaKickKeyframe] = "18";
+  EXPECT_EQ(LastKeyframeAfterKick(s, 10), 28);
+  EXPECT_EQ(LastKeyframeAfterKick(s, 11), 29);
+  EXPECT_EQ(LastKeyframeAfterKick(s, 12), -1);  // past the last keyframe: no limit
+}
+
 TEST(Parametrization, DecodeOfInitialIsTheSeed) {
   ReductionConfig with_holds;
   with_holds.optimize_holds = true;
