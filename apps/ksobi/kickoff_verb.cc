@@ -26,11 +26,15 @@ std::atomic<bool> g_kickoff_stop{false};
 void OnKickoffSignal(int) { g_kickoff_stop = true; }
 
 // the kick-off episode's settle and the fitness's goal bonus, as both verbs take them
-void AddEpisodeOptions(CLI::App* cmd, double* settle, double* goal_bonus) {
+void AddEpisodeOptions(CLI::App* cmd, double* settle, double* goal_bonus, double* goal_time_weight) {
   cmd->add_option("--settle", *settle, "s standing at the start poses before the kick-off (default 3)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--goal-bonus", *goal_bonus,
                   "kickoff fitness: added for a legal goal (default 0, the thesis's formula)");
+  cmd->add_option("--goal-time-weight", *goal_time_weight,
+                  "kickoff fitness: subtracted from a legal goal's fitness per s from the first "
+                  "touch to the goal (default 0, the thesis's formula)")
+      ->check(CLI::NonNegativeNumber);
 }
 
 const std::string kData = KSOBI_DATA_DIR;
@@ -136,6 +140,7 @@ nlohmann::json EvaluateKickoffTable(const KickoffEvalOptions& o) {
   const task::KickoffTask task(tc);
   task::KickoffFitnessConfig fc;
   fc.goal_bonus = o.goal_bonus;
+  fc.goal_time_weight = o.goal_time_weight;
   nlohmann::json j;
   auto run = [&](const task::Formation* f, const std::string& label) {
     const auto model = sim::WorldModel::Create(task::KickoffScene(f));
@@ -168,6 +173,7 @@ nlohmann::json EvaluateKickoffTable(const KickoffEvalOptions& o) {
   j["rule"] = o.server_rule ? "server" : "2014";
   j["settle_s"] = o.settle;
   j["goal_bonus"] = o.goal_bonus;
+  j["goal_time_weight"] = o.goal_time_weight;
   if (!o.out.empty()) {
     std::filesystem::create_directories(o.out);
     WriteFileAtomic(o.out + "/kickoff_eval.json", j.dump(1) + "\n");
@@ -181,7 +187,7 @@ struct OptOpts {
   std::string toucher, kicker, kicker_reduced, out, resume;
   int population = 8, generations = 5, trials = 1, threads = 1, last_frame = -1;
   double sigma = 2.0, delay0 = std::nan(""), delay_min = 0.0, delay_max = 3.0, toucher_step = 1.0;
-  double settle = task::KickoffTaskConfig{}.settle, goal_bonus = 0.0;
+  double settle = task::KickoffTaskConfig{}.settle, goal_bonus = 0.0, goal_time_weight = 0.0;
   uint64_t seed = 1;
   bool fixed_toucher = false, json = false;
 };
@@ -196,6 +202,7 @@ nlohmann::json ToJson(const OptOpts& o) {
           {"kicker_reduced", o.kicker_reduced},
           {"toucher_step", o.toucher_step},
           {"settle", o.settle},         {"goal_bonus", o.goal_bonus},
+          {"goal_time_weight", o.goal_time_weight},
           {"fixed_toucher", o.fixed_toucher}};
 }
 
@@ -217,6 +224,7 @@ void RunOptimize(OptOpts o) {
     o.toucher_step = j.value("toucher_step", 1.0);
     o.settle = j.value("settle", 1.0);  // runs before the setting existed used 1 s
     o.goal_bonus = j.value("goal_bonus", 0.0);
+    o.goal_time_weight = j.value("goal_time_weight", 0.0);
     o.fixed_toucher = j.value("fixed_toucher", false);
     o.last_frame = j.at("kicker_last_frame");
     o.kicker_reduced = j.value("kicker_reduced", std::string());
@@ -247,6 +255,7 @@ void RunOptimize(OptOpts o) {
   kc.optimize_toucher = !o.fixed_toucher;
   kc.task.settle = o.settle;
   kc.fitness.goal_bonus = o.goal_bonus;
+  kc.fitness.goal_time_weight = o.goal_time_weight;
   const behavior::KickoffObjective objective(model, tp, kp, kc);
   auto backend = eval::MakeThreadBackend(objective.Factory(), o.threads);
   eval::OptimizeConfig oc;
@@ -348,7 +357,7 @@ void RegisterKickoff(CLI::App& app) {
   ev->add_option("--toucher-delay", e->toucher_delay,
                  "toucher start delay after the kick-off, s; negative: before it (default: toucher "
                  "metadata, else 0)");
-  AddEpisodeOptions(ev, &e->settle, &e->goal_bonus);
+  AddEpisodeOptions(ev, &e->settle, &e->goal_bonus, &e->goal_time_weight);
   ev->add_flag("--server-rule", e->server_rule,
                "the current server's kick-off goal rule instead of the 2014 one");
   ev->add_option("-o,--out", e->out, "write DIR/kickoff_eval.json (for the report)");
@@ -383,7 +392,7 @@ void RegisterKickoff(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   op->add_flag("--fixed-toucher", o->fixed_toucher,
               "do not optimize the toucher: fit the kicker and the delay to it");
-  AddEpisodeOptions(op, &o->settle, &o->goal_bonus);
+  AddEpisodeOptions(op, &o->settle, &o->goal_bonus, &o->goal_time_weight);
   op->add_option("--threads", o->threads, "worker threads");
   op->add_option("-o,--out", o->out, "run directory (default runs/kickoff-<seed>)");
   op->add_option("--resume", o->resume, "continue the run in this directory");

@@ -38,7 +38,7 @@ struct KickoffEvalOptions {
   uint64_t seed = 1;
   double delay = std::nan("");          ///< not given: the kicker's metadata
   double toucher_delay = std::nan("");  ///< not given: the toucher's metadata
-  double settle = skill::kDefaultSettle, goal_bonus = 0.0;
+  double settle = skill::kDefaultSettle, goal_bonus = 0.0, goal_time_weight = 0.0;
   bool server_rule = false;
   bool json = false;  ///< quiet: no progress lines on stderr
 };

@@ -86,7 +86,8 @@ std::string KickoffTaskConfig::Validate() const {
 
 double KickoffFitness(const KickoffFitnessConfig& c, const KickoffResult& r) {
   if (r.failure != KickoffFailure::kNone) return c.failure_value;
-  return c.base + r.ball_final.x() + c.air_weight * r.air_distance + (r.goal ? c.goal_bonus : 0.0);
+  const double goal = r.goal ? c.goal_bonus - c.goal_time_weight * r.time_touch_to_goal : 0.0;
+  return c.base + r.ball_final.x() + c.air_weight * r.air_distance + goal;
 }
 
 std::vector<sim::RobotSpec> KickoffRobots(const Formation* formation, int type) {

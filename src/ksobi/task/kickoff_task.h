@@ -68,7 +68,8 @@ struct KickoffTaskConfig {
 };
 
 /// The kickoff fitness (thesis section 5.5): -1 for any failure, wrong touch order or a
-/// missed ball, else base + final ball x + weight * air distance (+ goal_bonus for a goal).
+/// missed ball, else base + final ball x + weight * air distance (+ goal_bonus -
+/// goal_time_weight * time from the first touch to the goal, for a legal goal).
 struct KickoffFitnessConfig {
   double base = 100.0;
   double air_weight = 2.0;
@@ -76,6 +77,9 @@ struct KickoffFitnessConfig {
   /// added for a legal goal (0: the thesis's formula, where a ball that goes out over the
   /// goal line beside the goal scores about the same as a goal)
   double goal_bonus = 0.0;
+  /// for a legal goal, subtracted per second from the first touch to the goal (0: the
+  /// thesis's formula; > 0 rewards the quick kick-off the thesis reports, <= 3 s)
+  double goal_time_weight = 0.0;
 };
 
 /// The two players of a kickoff candidate (skills kept by reference).

@@ -162,6 +162,12 @@ TEST(KickoffJudge, LegalGoalIsTimed) {
   KickoffFitnessConfig bonus;
   bonus.goal_bonus = 50;
   EXPECT_NEAR(KickoffFitness(bonus, r), KickoffFitness({}, r) + 50, 1e-9);
+  // the time weight charges each second from the first touch to the goal
+  bonus.goal_time_weight = 4;
+  EXPECT_NEAR(KickoffFitness(bonus, r), KickoffFitness({}, r) + 50 - 4 * r.time_touch_to_goal, 1e-9);
+  KickoffResult failed = r;
+  failed.failure = KickoffFailure::kFell;
+  EXPECT_EQ(KickoffFitness(bonus, failed), -1.0);
 }
 
 TEST(KickoffJudge, ServerRuleDisallowsTheTwoTouchGoal) {
