@@ -56,6 +56,18 @@ check "evaluate reports ran_into_ball" grep -q '"failure":"ran_into_ball"' "$tmp
 check "reduce prints the summary" grep -q "start pose parameters: 3" "$tmp/reduce.out"
 check "reduce writes the parametrization" python3 -c "import json,sys; r=json.load(open('$tmp/params.json')); sys.exit(0 if len(r['parameters'])==20 else 1)"
 
+# observe --trim: the reported keyframes are the written seed's, the observation's kept apart
+"$ksobi" observe --teacher "$root/data/skills/teacher_kick.xml" --trim --trials 1 -o "$tmp/obs.json" --json > "$tmp/obs.out"
+check "observe --trim reports the trimmed seed's keyframes" python3 - "$tmp/obs.out" "$tmp/obs.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+meta = json.load(open(sys.argv[2]))["metadata"]
+ok = (r["trimmed"] and r["plant_keyframe"] == 0 and r["observed_plant_keyframe"] > 0
+      and r["kick_keyframe"] == r["observed_kick_keyframe"] - r["observed_plant_keyframe"]
+      and str(r["kick_keyframe"]) == meta["kick_keyframe"] and meta["plant_keyframe"] == "0")
+sys.exit(0 if ok else 1)
+PY
+
 # optimize: resume after SIGKILL in the middle of a run gives the uninterrupted run's generations
 kick="$root/data/skills/kick_short_left.json"
 "$ksobi" optimize "$kick" --population 8 --generations 8 --threads 2 --out "$tmp/opt_a" --json > "$tmp/opt_a.json" 2> /dev/null

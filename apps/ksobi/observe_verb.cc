@@ -93,9 +93,16 @@ void RegisterObserve(CLI::App& app) {
     task::KickTaskConfig tc;
     tc.settle = o->settle;
     const task::Evaluation es = task::EvaluateSkill(wf, task::KickTask(tc), f, seed, start, o->trials, o->seed, 2);
+    // keyframe indices of the written seed (with --trim: counted from its plant keyframe),
+    // and of the observation before any trim
+    const int removed = o->trim ? res.plant_keyframe : 0;
+    const int seed_plant = res.plant_keyframe < 0 ? -1 : res.plant_keyframe - removed;
+    const int seed_kick = res.kick_keyframe < 0 ? -1 : res.kick_keyframe - removed;
     nlohmann::json j = {{"keyframes", seed.keyframes.size()},
-                        {"plant_keyframe", res.plant_keyframe},
-                        {"kick_keyframe", res.kick_keyframe},
+                        {"plant_keyframe", seed_plant},
+                        {"kick_keyframe", seed_kick},
+                        {"observed_plant_keyframe", res.plant_keyframe},
+                        {"observed_kick_keyframe", res.kick_keyframe},
                         {"trimmed", o->trim},
                         {"start", {start.dx, start.dy, start.yaw}},
                         {"kicking_leg", res.kicking_leg},
@@ -122,9 +129,9 @@ void RegisterObserve(CLI::App& app) {
       std::printf("%s\n", j.dump().c_str());
       return;
     }
-    std::printf("observed %d cycles, sampled every %d: %zu keyframes (%s), plant keyframe %d, kick keyframe %d\n",
-                res.observations, o->every, seed.keyframes.size(), o->absolute ? "absolute" : "relative", res.plant_keyframe,
-                res.kick_keyframe);
+    std::printf("observed %d cycles, sampled every %d: %zu keyframes (%s), plant keyframe %d, kick keyframe %d%s\n",
+                res.observations, o->every, seed.keyframes.size(), o->absolute ? "absolute" : "relative", seed_plant,
+                seed_kick, o->trim ? " (after the trim)" : "");
     std::printf("%s\n", params.summary().Report().c_str());
     std::printf("%-10s %10s  %s\n", "kick", "distance", "failure");
     if (!o->teacher.empty()) {
