@@ -236,7 +236,7 @@ void RegisterDemo(CLI::App& app) {
       sampling::SampleResult res = sampling::SampleSkill(source, sc);
       skill::Skill full = res.skill;
       const int clamped = skill::ClampToRanges(&full, nao);
-      full.metadata[skill::kMetaStartPose] = ShortestDouble(start.dx) + "," + ShortestDouble(start.dy) + "," + ShortestDouble(start.yaw);
+      skill::SetStartPose(&full, start.dx, start.dy, start.yaw);
       skill::SaveSkills(dir + "/seed_full.json", {full});
       say("observed the teacher %s: %zu keyframes every 3 cycles, plant keyframe %d, kick keyframe %d (%d targets clamped to the joint ranges)",
           teacher.name.c_str(), full.keyframes.size(), res.plant_keyframe, res.kick_keyframe, clamped);
@@ -245,8 +245,7 @@ void RegisterDemo(CLI::App& app) {
       seed = full;
       if (res.plant_keyframe > 0 && res.has_plant_pose) {
         seed = skill::TrimBefore(full, res.plant_keyframe, nao, nao.StandingPose());
-        seed.metadata[skill::kMetaStartPose] = ShortestDouble(res.plant_dx) + "," + ShortestDouble(res.plant_dy) + "," +
-                                               ShortestDouble(res.plant_yaw);
+        skill::SetStartPose(&seed, res.plant_dx, res.plant_dy, res.plant_yaw);
         say("seed: the %zu keyframes from the plant on, starting at the teacher's plant pose dx %.3f dy %.3f yaw %.1f",
             seed.keyframes.size(), res.plant_dx, res.plant_dy, res.plant_yaw);
       }
@@ -332,7 +331,7 @@ void RegisterDemo(CLI::App& app) {
         task::StartPose mp;
         std::string error;
         if (objective.Decode(s.mean_x, &ms, &mp, &error)) {
-          ms.metadata[skill::kMetaStartPose] = ShortestDouble(mp.dx) + "," + ShortestDouble(mp.dy) + "," + ShortestDouble(mp.yaw);
+          skill::SetStartPose(&ms, mp.dx, mp.dy, mp.yaw);
           eval::MarkAsFinalMean(fitness, s.generations, oc.seed, &ms);
           options.push_back({"mean", ms});
         }
@@ -373,8 +372,7 @@ void RegisterDemo(CLI::App& app) {
         sr = task::SearchStartPose(wf, task::KickTask({}), {}, seed, seed_start, sc, task::TrialSeed(opt.seed, 3000), threads);
         WriteText(dir + "/start_search.json", sr.ToJson());
       }
-      aligned.metadata[skill::kMetaStartPose] =
-          ShortestDouble(sr.best.dx) + "," + ShortestDouble(sr.best.dy) + "," + ShortestDouble(sr.best.yaw);
+      skill::SetStartPose(&aligned, sr.best.dx, sr.best.dy, sr.best.yaw);
       say("start pose of the seed: dx %.3f dy %.3f yaw %.1f (the teacher's at the plant: dx %.3f dy %.3f): mean fitness %.2f",
           sr.best.dx, sr.best.dy, sr.best.yaw, seed_start.dx, seed_start.dy, sr.best_fitness);
     }

@@ -78,8 +78,7 @@ void RegisterObserve(CLI::App& app) {
       seed = skill::TrimBefore(seed, res.plant_keyframe, nao, nao.StandingPose());
       start = {res.plant_dx, res.plant_dy, res.plant_yaw};
     }
-    seed.metadata[skill::kMetaStartPose] =
-        std::to_string(start.dx) + "," + std::to_string(start.dy) + "," + std::to_string(start.yaw);
+    skill::SetStartPose(&seed, start.dx, start.dy, start.yaw);
     seed.metadata[skill::kMetaRobotType] = std::to_string(o->type);
     skill::SaveSkills(o->out, {seed});
 

@@ -224,7 +224,7 @@ void RegisterOptimize(CLI::App& app) {
       task::StartPose mp;
       std::string error;
       if (objective.Decode(s.mean_x, &ms, &mp, &error)) {
-        ms.metadata[skill::kMetaStartPose] = ShortestDouble(mp.dx) + "," + ShortestDouble(mp.dy) + "," + ShortestDouble(mp.yaw);
+        skill::SetStartPose(&ms, mp.dx, mp.dy, mp.yaw);
         if (kc.task.slot_executor) ms.metadata[skill::kMetaExecutor] = "slot";
         eval::MarkAsFinalMean(opt.fitness, s.generations, opt.seed, &ms);
         options.push_back({"mean", ms});

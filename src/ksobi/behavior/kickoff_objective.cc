@@ -22,10 +22,6 @@ namespace {
 
 constexpr double kDelayScale = 0.1;  // the delay in units of 0.1 s
 
-std::string PoseText(const task::StartPose& p) {
-  return ShortestDouble(p.dx) + "," + ShortestDouble(p.dy) + "," + ShortestDouble(p.yaw);
-}
-
 class KickoffWorker final : public eval::Worker {
  public:
   KickoffWorker(const KickoffObjective* o)
@@ -188,8 +184,8 @@ eval::WorkerFactory KickoffObjective::Factory() const {
 void SaveCandidate(const KickoffCandidate& c, const std::string& toucher_path,
                    const std::string& kicker_path, const std::function<void(skill::Skill*)>& tag) {
   skill::Skill t = c.toucher, k = c.kicker;
-  t.metadata[skill::kMetaStartPose] = PoseText(c.toucher_start);
-  k.metadata[skill::kMetaStartPose] = PoseText(c.kicker_start);
+  skill::SetStartPose(&t, c.toucher_start.dx, c.toucher_start.dy, c.toucher_start.yaw);
+  skill::SetStartPose(&k, c.kicker_start.dx, c.kicker_start.dy, c.kicker_start.yaw);
   k.metadata[kMetaKickoffDelay] = ShortestDouble(c.kicker_delay);
   for (skill::Skill* s : {&t, &k}) tag(s);
   skill::SaveSkills(toucher_path, {t});

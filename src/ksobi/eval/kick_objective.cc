@@ -83,8 +83,7 @@ void KickObjective::SaveBest(const std::string& dir, const std::vector<double>& 
   task::StartPose start;
   std::string error;
   if (!Decode(x, &best, &start, &error)) return;
-  best.metadata[skill::kMetaStartPose] =
-      ShortestDouble(start.dx) + "," + ShortestDouble(start.dy) + "," + ShortestDouble(start.yaw);
+  skill::SetStartPose(&best, start.dx, start.dy, start.yaw);
   WriteBestMetadata(b, config_.fitness.name, config_.trials, &best);
   if (config_.task.slot_executor) best.metadata[skill::kMetaExecutor] = "slot";
   skill::SaveSkills(dir + "/best.json", {best});

@@ -151,22 +151,7 @@ ReductionConfig ConfigFrom(const json& o, const std::string& source, const std::
 }
 
 // the seed's start pose "dx,dy,yaw" (m, m, deg); the default if absent
-void SeedStart(const skill::Skill& s, double out[3]) {
-  const auto it = s.metadata.find(skill::kMetaStartPose);
-  if (it == s.metadata.end()) return;
-  std::istringstream is(it->second);
-  double a = 0, b = 0, c = 0;
-  char c1 = 0, c2 = 0;
-  if (!(is >> a >> c1 >> b >> c2 >> c) || c1 != ',' || c2 != ',' || !(is >> std::ws).eof() ||
-      !std::isfinite(a) || !std::isfinite(b) || !std::isfinite(c)) {
-    throw InputError("skill " + s.name, 0,
-                     std::string("metadata ") + skill::kMetaStartPose +
-                         ": expected \"dx,dy,yaw\", got \"" + it->second + "\"");
-  }
-  out[0] = a;
-  out[1] = b;
-  out[2] = c;
-}
+void SeedStart(const skill::Skill& s, double out[3]) { skill::StartPoseOf(s, &out[0], &out[1], &out[2]); }
 
 // the plant keyframe to drop before, -1 if none
 int PlantKeyframe(const skill::Skill& s, const ReductionConfig& c) {
@@ -490,8 +475,7 @@ bool Parametrization::Decode(const std::vector<double>& x, skill::Skill* out, do
   if (start_index_ >= 0) {
     for (int i = 0; i < 3; ++i) s[i] = value(start_index_ + i);
     if (s[0] != seed_start_[0] || s[1] != seed_start_[1] || s[2] != seed_start_[2]) {
-      out->metadata[skill::kMetaStartPose] =
-          ShortestDouble(s[0]) + ',' + ShortestDouble(s[1]) + ',' + ShortestDouble(s[2]);
+      skill::SetStartPose(out, s[0], s[1], s[2]);
     }
   }
   if (start) std::copy(s, s + 3, start);

@@ -7,21 +7,6 @@
 
 namespace ksobi::skill {
 
-bool StartPoseOf(const Skill& s, double* dx, double* dy, double* yaw) {
-  auto it = s.metadata.find(kMetaStartPose);
-  if (it == s.metadata.end()) return false;
-  char c1 = 0, c2 = 0;
-  std::istringstream is(it->second);
-  double a, b, c;
-  if (!(is >> a >> c1 >> b >> c2 >> c) || c1 != ',' || c2 != ',' || !std::isfinite(a + b + c)) {
-    throw InputError("skill " + s.name, 0, "metadata start_pose: expected \"dx,dy,yaw\", got \"" + it->second + "\"");
-  }
-  *dx = a;
-  *dy = b;
-  *yaw = c;
-  return true;
-}
-
 RunResult RunSkill(sim::Simulator& w, int r, const robot::NaoDescription& nao, const Skill& s, const RunOptions& opt) {
   if (const std::string e = Validate(s, nao); !e.empty()) throw InputError("skill " + s.name, 0, e);
   double dx = opt.dx, dy = opt.dy, yaw = opt.yaw;

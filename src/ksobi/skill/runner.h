@@ -41,9 +41,6 @@ struct RunResult {
 inline constexpr double kFallTiltDeg = 50.0;
 inline constexpr double kFallTorsoHeight = 0.25;
 
-/// Parses metadata "dx,dy,yaw"; returns false if absent, throws InputError if malformed.
-bool StartPoseOf(const Skill& s, double* dx, double* dy, double* yaw);
-
 /// Runs `s` on robot `robot` of `world` with the ball at the centre spot. The robot starts
 /// in the skill's first absolute pose (standing pose elsewhere). Throws InputError if the
 /// skill does not validate for the robot.

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "ksobi/common/error.h"
 #include "ksobi/common/format.h"
 
 namespace ksobi::skill {
@@ -67,16 +68,30 @@ Skill Mirror(const Skill& s, const std::string& new_name) {
   m.name = new_name.empty() ? s.name + "_mirrored" : new_name;
   m.metadata = s.metadata;
   for (const auto& k : s.keyframes) m.keyframes.push_back(Mirror(k));
-  if (auto it = s.metadata.find(kMetaStartPose); it != s.metadata.end()) {
-    double dx = 0, dy = 0, yaw = 0;
-    char c1 = 0, c2 = 0;
-    std::istringstream is(it->second);
-    if (is >> dx >> c1 >> dy >> c2 >> yaw && c1 == ',' && c2 == ',') {
-      m.metadata[kMetaStartPose] = ShortestDouble(dx) + ',' + ShortestDouble(dy == 0 ? 0.0 : -dy) + ',' +
-                                   ShortestDouble(yaw == 0 ? 0.0 : -yaw);
-    }
-  }
+  double dx = 0, dy = 0, yaw = 0;
+  if (StartPoseOf(s, &dx, &dy, &yaw)) SetStartPose(&m, dx, dy == 0 ? 0.0 : -dy, yaw == 0 ? 0.0 : -yaw);
   return m;
+}
+
+bool StartPoseOf(const Skill& s, double* dx, double* dy, double* yaw) {
+  const auto it = s.metadata.find(kMetaStartPose);
+  if (it == s.metadata.end()) return false;
+  std::istringstream is(it->second);
+  double a = 0, b = 0, c = 0;
+  char c1 = 0, c2 = 0;
+  if (!(is >> a >> c1 >> b >> c2 >> c) || c1 != ',' || c2 != ',' || !(is >> std::ws).eof() ||
+      !std::isfinite(a) || !std::isfinite(b) || !std::isfinite(c)) {
+    throw InputError("skill " + s.name, 0,
+                     std::string("metadata ") + kMetaStartPose + ": expected \"dx,dy,yaw\", got \"" + it->second + "\"");
+  }
+  *dx = a;
+  *dy = b;
+  *yaw = c;
+  return true;
+}
+
+void SetStartPose(Skill* s, double dx, double dy, double yaw) {
+  s->metadata[kMetaStartPose] = ShortestDouble(dx) + ',' + ShortestDouble(dy) + ',' + ShortestDouble(yaw);
 }
 
 std::vector<robot::JointArray<double>> AccumulatedTargets(const Skill& s,

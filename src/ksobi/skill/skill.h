@@ -62,6 +62,13 @@ inline constexpr const char* kMetaExecutor = "executor";  ///< "slot": run with 
 /// Mirrors left and right (robot::MirrorJoint / MirrorSign; the league's REFLECTSKILL rule).
 /// Mirroring twice gives the original skill. The start pose's lateral offset dy and yaw flip too.
 Skill Mirror(const Skill& s, const std::string& new_name = "");
+
+/// The start pose of metadata "start_pose" ("dx,dy,yaw": torso offset from the ball, m, m,
+/// deg): false if absent; throws InputError naming the skill if it is not three finite
+/// comma-separated numbers.
+bool StartPoseOf(const Skill& s, double* dx, double* dy, double* yaw);
+/// Writes metadata "start_pose" (shortest round-trip decimals).
+void SetStartPose(Skill* s, double dx, double dy, double yaw);
 Keyframe Mirror(const Keyframe& k);
 
 /// Checks a skill against a robot: hold times > 0 and finite, angles and scales finite,

@@ -36,12 +36,7 @@ std::string KickTaskConfig::Validate() const {
 
 StartPose SkillStartPose(const skill::Skill& s) {
   StartPose p;
-  auto it = s.metadata.find(skill::kMetaStartPose);
-  if (it == s.metadata.end()) return p;
-  char c1 = 0, c2 = 0;
-  std::istringstream is(it->second);
-  StartPose q;
-  if (is >> q.dx >> c1 >> q.dy >> c2 >> q.yaw && c1 == ',' && c2 == ',' && std::isfinite(q.dx + q.dy + q.yaw)) return q;
+  skill::StartPoseOf(s, &p.dx, &p.dy, &p.yaw);
   return p;
 }
 

@@ -58,7 +58,7 @@ struct KickTaskConfig {
 struct StartPose {
   double dx = -0.2, dy = 0.0, yaw = 0.0;
 };
-/// From the skill's metadata "start_pose", else the default.
+/// From the skill's metadata "start_pose", else the default; throws InputError if malformed.
 StartPose SkillStartPose(const skill::Skill& s);
 
 struct KickResult {

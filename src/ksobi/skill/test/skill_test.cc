@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "ksobi/common/error.h"
+
 namespace ksobi::skill {
 namespace {
 
@@ -45,6 +47,34 @@ TEST(Skill, MirrorTwiceIsTheIdentity) {
   Skill twice = Mirror(Mirror(s), s.name);
   EXPECT_EQ(twice.keyframes, s.keyframes);
   EXPECT_EQ(twice.metadata.at(kMetaStartPose), "-0.2,0.05,10");
+}
+
+TEST(Skill, StartPoseMetadataRoundTripsAndRejectsMalformedText) {
+  Skill s;
+  s.name = "kick";
+  double dx = 1, dy = 2, yaw = 3;
+  EXPECT_FALSE(StartPoseOf(s, &dx, &dy, &yaw));
+  EXPECT_EQ(dx, 1);  // untouched when absent
+  SetStartPose(&s, -0.1234567890123, 0.05, -13.6);
+  ASSERT_TRUE(StartPoseOf(s, &dx, &dy, &yaw));
+  EXPECT_EQ(dx, -0.1234567890123);  // shortest round-trip text: exact
+  EXPECT_EQ(dy, 0.05);
+  EXPECT_EQ(yaw, -13.6);
+  // the mirror flips dy and yaw through the same text
+  const Skill m = Mirror(s);
+  ASSERT_TRUE(StartPoseOf(m, &dx, &dy, &yaw));
+  EXPECT_EQ(dy, -0.05);
+  EXPECT_EQ(yaw, 13.6);
+  for (const char* bad : {"-0.2,0", "-0.2;0;0", "-0.2,0,0 x", "nan,0,0", "a,b,c"}) {
+    s.metadata[kMetaStartPose] = bad;
+    try {
+      StartPoseOf(s, &dx, &dy, &yaw);
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("kick"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("start_pose"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Skill, RelativeAndAbsoluteKeyframes) {
