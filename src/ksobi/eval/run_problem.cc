@@ -20,7 +20,8 @@ double ParameterUnit(reduce::Parameter::Kind k) {
 }
 
 void WriteBestMetadata(const BestCandidate& b, const std::string& fitness_function, int trials, skill::Skill* s) {
-  s->metadata.erase("chosen_from");  // the seed's validation label, not this candidate's
+  // the seed's validation label and final-mean mark, not this candidate's
+  for (const char* k : {"chosen_from", "optimized_from"}) s->metadata.erase(k);
   s->metadata["optimized_fitness"] = ShortestDouble(b.fitness);
   s->metadata["optimized_fitness_function"] = fitness_function;
   s->metadata["optimized_trial_seed"] = std::to_string(b.trial_seed);

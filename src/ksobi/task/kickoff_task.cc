@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "ksobi/common/check.h"
+#include "ksobi/common/format.h"
 #include "ksobi/common/rng.h"
 #include "ksobi/sim/field.h"
 #include "ksobi/sim/mujoco/mujoco_world.h"
@@ -61,6 +62,8 @@ std::string_view KickoffFailureName(KickoffFailure f) {
       return "kicker_missed";
     case KickoffFailure::kKickedBackward:
       return "kicked_backward";
+    case KickoffFailure::kOpponentHalf:
+      return "in_opponent_half";
     case KickoffFailure::kWorldFault:
       return "world_fault";
     case KickoffFailure::kInvalid:
@@ -231,6 +234,12 @@ KickoffResult KickoffTask::RunTrial(sim::Simulator& w, const KickoffPlayers& pla
         fail(KickoffFailure::kRanIntoBall, k, std::string(RobotName(k)) + " touched the ball" + when);
       }
       if (fallen(w.perception(k))) fail(KickoffFailure::kFell, k, std::string(RobotName(k)) + " fell" + when);
+      // the server's BeforeKickOff rule: a Left player at x >= 0 is pushed back 2.5 m
+      if (const double x = w.perception(k).torso_pos.x(); x >= 0) {
+        fail(KickoffFailure::kOpponentHalf, k,
+             std::string(RobotName(k)) + " in the opponent half" + when + " (torso x " + ShortestDouble(x) +
+                 " m): the server would push it 2.5 m back");
+      }
     }
     if (r.failure != KickoffFailure::kNone && c.stop_on_failure) return r;
   }

@@ -39,6 +39,9 @@ enum class KickoffFailure {
   kToucherMissed,   ///< the toucher never touched the ball
   kKickerMissed,    ///< the kicker never touched the ball
   kKickedBackward,  ///< ball x below backward_x
+  /// toucher or kicker with its torso at x >= 0 in BeforeKickOff: the server pushes a player
+  /// out of the opponent half then (domain notes 7.3), so that kick-off could not be played
+  kOpponentHalf,
   kWorldFault,      ///< physics blow-up: not the candidate's fault, evaluate again
   kInvalid,         ///< a skill does not validate; nothing simulated
 };

@@ -79,6 +79,11 @@ TEST(RunMetadata, AFinalMeanKeepsNoInheritedRecord) {
   EXPECT_EQ(s.metadata.at("optimized_generation"), "50");
   EXPECT_EQ(s.metadata.at("optimized_run_seed"), "4");
   EXPECT_NE(s.metadata.at("optimized_from").find("mean"), std::string::npos);
+  // a best candidate decoded from a final mean is not a final mean
+  skill::Skill from_mean = s;
+  WriteBestMetadata(b, "kickoff", 3, &from_mean);
+  EXPECT_EQ(from_mean.metadata.count("optimized_from"), 0u);
+  EXPECT_EQ(from_mean.metadata.at("optimized_fitness"), "9.5");
   const std::string f = ::testing::TempDir() + "/mean_meta.json";
   skill::SaveSkills(f, {s});
   BestCandidate back;

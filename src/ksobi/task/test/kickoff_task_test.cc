@@ -186,10 +186,8 @@ TEST(KickoffJudge, ServerRuleDisallowsTheTwoTouchGoal) {
 TEST(KickoffTask, RealEpisodeWithTheShippedSkills) {
   PlayersWorld pw;
   sim::MujocoWorld& world = pw.world;
-  const skill::Skill toucher =
-      Shipped("toucher.json");
-  const skill::Skill kicker =
-      Shipped("kickoff_kicker.json");
+  const skill::Skill toucher = Shipped("kickoff_toucher.json");
+  const skill::Skill kicker = Shipped("kickoff_kicker.json");
   KickoffPlayers p;
   p.toucher = &toucher;
   p.toucher_start = SkillStartPose(toucher);
@@ -219,8 +217,8 @@ TEST(KickoffTask, ANegativeDelayStartsAPlayerBeforeTheKickOff) {
     KickoffPlayers p;
     p.toucher = kick_is_kicker ? &stand : &kick;
     p.kicker = kick_is_kicker ? &kick : &stand;
-    p.toucher_start = kick_is_kicker ? StartPose{0.0, 0.8, 0} : SkillStartPose(kick);
-    p.kicker_start = kick_is_kicker ? SkillStartPose(kick) : StartPose{0.0, -0.8, 0};
+    p.toucher_start = kick_is_kicker ? StartPose{-0.3, 0.8, 0} : SkillStartPose(kick);
+    p.kicker_start = kick_is_kicker ? SkillStartPose(kick) : StartPose{-0.3, -0.8, 0};
     double& delay = kick_is_kicker ? p.kicker_delay : p.toucher_delay;
     const KickoffResult a = task.RunTrial(world, p, nullptr, 3);
     delay = -0.5;
@@ -239,11 +237,39 @@ TEST(KickoffTask, ANegativeDelayStartsAPlayerBeforeTheKickOff) {
   // so early that the kick reaches the ball in BeforeKickOff: the ball is not in play yet
   KickoffPlayers p;
   p.toucher = &stand;
-  p.toucher_start = {0.0, 0.8, 0};
+  p.toucher_start = {-0.3, 0.8, 0};
   p.kicker = &kick;
   p.kicker_start = SkillStartPose(kick);
   p.kicker_delay = -3;
   EXPECT_EQ(task.RunTrial(world, p, nullptr, 3).failure, KickoffFailure::kRanIntoBall);
+}
+
+// The server pushes a kick-off-team player out of the opponent half in BeforeKickOff
+// (domain notes 7.3), so a start with the torso at x >= 0 fails before the kick-off.
+TEST(KickoffTask, APlayerInTheOpponentHalfBeforeTheKickOffFails) {
+  PlayersWorld pw;
+  KickoffPlayers p;
+  p.toucher = &pw.stand;
+  p.kicker = &pw.stand;
+  p.kicker_start = {-0.5, -0.8, 0};
+  KickoffTaskConfig c;
+  c.noise = {0, 0, 0};  // exact start poses
+  const KickoffTask task(c);
+  p.toucher_start = {0.05, 0.5, 0};
+  KickoffResult r = task.RunTrial(pw.world, p, nullptr, 3);
+  EXPECT_EQ(r.failure, KickoffFailure::kOpponentHalf) << r.detail;
+  EXPECT_EQ(r.failed_robot, kToucher);
+  EXPECT_NE(r.detail.find("opponent half"), std::string::npos) << r.detail;
+  EXPECT_EQ(KickoffFitness({}, r), -1.0);
+  // just behind the halfway line the same player only fails for never touching the ball
+  p.toucher_start = {-0.05, 0.5, 0};
+  r = task.RunTrial(pw.world, p, nullptr, 3);
+  EXPECT_NE(r.failure, KickoffFailure::kOpponentHalf) << r.detail;
+  p.toucher_start = {-0.5, 0.5, 0};
+  p.kicker_start = {0.3, -0.8, 0};
+  r = task.RunTrial(pw.world, p, nullptr, 3);
+  EXPECT_EQ(r.failure, KickoffFailure::kOpponentHalf) << r.detail;
+  EXPECT_EQ(r.failed_robot, kKicker);
 }
 
 // A placed robot rocks on its feet for about 2 s; after the task's settle it stands still,
