@@ -188,6 +188,7 @@ struct OptOpts {
   int population = 8, generations = 5, trials = 1, threads = 1, last_frame = -1;
   double sigma = 2.0, delay0 = std::nan(""), delay_min = 0.0, delay_max = 3.0, toucher_step = 1.0;
   double settle = task::KickoffTaskConfig{}.settle, goal_bonus = 0.0, goal_time_weight = 0.0;
+  double halfway_margin = 0.0;
   uint64_t seed = 1;
   bool fixed_toucher = false, json = false;
 };
@@ -203,6 +204,7 @@ nlohmann::json ToJson(const OptOpts& o) {
           {"toucher_step", o.toucher_step},
           {"settle", o.settle},         {"goal_bonus", o.goal_bonus},
           {"goal_time_weight", o.goal_time_weight},
+          {"halfway_margin", o.halfway_margin},
           {"fixed_toucher", o.fixed_toucher}};
 }
 
@@ -225,6 +227,7 @@ void RunOptimize(OptOpts o) {
     o.settle = j.value("settle", 1.0);  // runs before the setting existed used 1 s
     o.goal_bonus = j.value("goal_bonus", 0.0);
     o.goal_time_weight = j.value("goal_time_weight", 0.0);
+    o.halfway_margin = j.value("halfway_margin", 0.0);
     o.fixed_toucher = j.value("fixed_toucher", false);
     o.last_frame = j.at("kicker_last_frame");
     o.kicker_reduced = j.value("kicker_reduced", std::string());
@@ -254,6 +257,7 @@ void RunOptimize(OptOpts o) {
   kc.toucher_step = o.toucher_step;
   kc.optimize_toucher = !o.fixed_toucher;
   kc.task.settle = o.settle;
+  kc.task.halfway_margin = o.halfway_margin;
   kc.fitness.goal_bonus = o.goal_bonus;
   kc.fitness.goal_time_weight = o.goal_time_weight;
   const behavior::KickoffObjective objective(model, tp, kp, kc);
@@ -393,6 +397,10 @@ void RegisterKickoff(CLI::App& app) {
   op->add_flag("--fixed-toucher", o->fixed_toucher,
               "do not optimize the toucher: fit the kicker and the delay to it");
   AddEpisodeOptions(op, &o->settle, &o->goal_bonus, &o->goal_time_weight);
+  op->add_option("--halfway-margin", o->halfway_margin,
+                 "m: a player counts as in the opponent half already this far behind the halfway "
+                 "line while the candidates are scored (default 0, the server's line)")
+      ->check(CLI::NonNegativeNumber);
   op->add_option("--threads", o->threads, "worker threads");
   op->add_option("-o,--out", o->out, "run directory (default runs/kickoff-<seed>)");
   op->add_option("--resume", o->resume, "continue the run in this directory");

@@ -74,6 +74,7 @@ std::string_view KickoffFailureName(KickoffFailure f) {
 
 std::string KickoffTaskConfig::Validate() const {
   if (!(settle >= 0)) return "settle must be >= 0 s";
+  if (!(halfway_margin >= 0)) return "halfway_margin must be >= 0 m";
   if (!(time_limit > 0)) return "time_limit must be > 0 s";
   if (!(fall_tilt_deg > 0 && fall_tilt_deg <= 180)) return "fall_tilt_deg must be in (0, 180]";
   if (!(after_skills >= 0) || !(goal_margin >= 0))
@@ -235,7 +236,7 @@ KickoffResult KickoffTask::RunTrial(sim::Simulator& w, const KickoffPlayers& pla
       }
       if (fallen(w.perception(k))) fail(KickoffFailure::kFell, k, std::string(RobotName(k)) + " fell" + when);
       // the server's BeforeKickOff rule: a Left player at x >= 0 is pushed back 2.5 m
-      if (const double x = w.perception(k).torso_pos.x(); x >= 0) {
+      if (const double x = w.perception(k).torso_pos.x(); x >= -c.halfway_margin) {
         fail(KickoffFailure::kOpponentHalf, k,
              std::string(RobotName(k)) + " in the opponent half" + when + " (torso x " + ShortestDouble(x) +
                  " m): the server would push it 2.5 m back");

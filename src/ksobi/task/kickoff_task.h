@@ -60,6 +60,10 @@ struct KickoffTaskConfig {
   double after_skills = 1.0;     ///< s simulated at least after both skills ended
   double goal_margin = 0.2;      ///< s simulated after a goal or a stop of play
   bool stop_on_failure = true;   ///< end at the first failure (the fitness is -1 anyway)
+  /// m: in_opponent_half already at torso x >= -halfway_margin (0: the server's line). An
+  /// optimization can keep its players this far behind the line, so that the start noise
+  /// and the settling do not carry them over it.
+  double halfway_margin = 0.0;
   /// false: the 2014 rule of the thesis (the second player's touch legalizes a goal);
   /// true: the current server's (a goal needs an opponent's touch or a touch outside the
   /// centre circle, so a toucher + kicker kick-off at the centre spot cannot score).

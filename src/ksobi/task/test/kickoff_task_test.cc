@@ -265,6 +265,10 @@ TEST(KickoffTask, APlayerInTheOpponentHalfBeforeTheKickOffFails) {
   p.toucher_start = {-0.05, 0.5, 0};
   r = task.RunTrial(pw.world, p, nullptr, 3);
   EXPECT_NE(r.failure, KickoffFailure::kOpponentHalf) << r.detail;
+  // with a margin the same start is already too close to the line
+  KickoffTaskConfig m = c;
+  m.halfway_margin = 0.1;
+  EXPECT_EQ(KickoffTask(m).RunTrial(pw.world, p, nullptr, 3).failure, KickoffFailure::kOpponentHalf);
   p.toucher_start = {-0.5, 0.5, 0};
   p.kicker_start = {0.3, -0.8, 0};
   r = task.RunTrial(pw.world, p, nullptr, 3);
