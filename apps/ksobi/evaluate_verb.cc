@@ -38,6 +38,7 @@ nlohmann::json EvaluationJson(const task::Evaluation& e, const task::FitnessConf
           {"failures", e.failures},
           {"failure_rate", e.trials ? static_cast<double>(e.failures) / e.trials : 0.0},
           {"ball_final", {e.ball_x, e.ball_y}},
+          {"distance", e.distance},
           {"air_distance", e.air_distance},
           {"angle_offset_deg", e.angle_offset_deg},
           {"max_height", e.max_height},
@@ -71,7 +72,7 @@ void RegisterEvaluate(CLI::App& app) {
   struct Opts {
     std::string file, name, start, fitness = "initial";
     std::vector<std::string> params, sims;
-    double settle = skill::kDefaultSettle, touch_weight = 1.0;
+    double settle = skill::kDefaultSettle, touch_weight = 1.0, ball_x = 0.0;
     int type = 0, trials = 1, threads = 1;
     uint64_t seed = 1;
     bool json = false, slot = false;
@@ -84,6 +85,9 @@ void RegisterEvaluate(CLI::App& app) {
   cmd->add_option("--start", o->start, "torso offset from the ball DX,DY,YAW (m, m, deg); default: the skill's metadata");
   cmd->add_option("--settle", o->settle, "seconds standing before the skill (league optimizers: 3)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--type", o->type, "NAO type")->check(CLI::Range(0, 4));
+  cmd->add_option("--ball-x", o->ball_x,
+                  "x of the ball's spot (default 0, the centre spot; e.g. -10 so that no goal net stops a long kick); "
+                  "the fitness measures from it");
   cmd->add_option("--fitness", o->fitness, "initial | accuracy | air | touch");
   cmd->add_option("--touch-weight", o->touch_weight, "touch fitness: 10 - W x the distance the ball moved (default 1)");
   cmd->add_option("--trials", o->trials, "trials (mean fitness)")->check(CLI::PositiveNumber);
@@ -103,6 +107,7 @@ void RegisterEvaluate(CLI::App& app) {
     if (const auto e = f.Validate(); !e.empty()) throw InputError("--fitness", 0, e);
     task::KickTaskConfig tc;
     tc.settle = o->settle;
+    tc.ball_x = o->ball_x;
     tc.slot_executor = o->slot || skill::UsesSlotExecutor(o->file, s);
     task::AdaptTaskToFitness(f, &tc);
     if (const auto e = tc.Validate(); !e.empty()) throw InputError("task config", 0, e);
@@ -134,8 +139,8 @@ void RegisterEvaluate(CLI::App& app) {
     }
     std::printf("%s: %s fitness %.3f over %d trial(s) (seed %llu), failures %d\n", s.name.c_str(), f.name.c_str(), e.fitness,
                 e.trials, static_cast<unsigned long long>(e.seed), e.failures);
-    std::printf("  ball at (%.2f, %.2f), angle offset %.1f deg, air distance %.2f m, max height %.2f m\n", e.ball_x, e.ball_y,
-                e.angle_offset_deg, e.air_distance, e.max_height);
+    std::printf("  ball at (%.2f, %.2f), %.2f m from its spot, angle offset %.1f deg, air distance %.2f m, max height %.2f m\n",
+                e.ball_x, e.ball_y, e.distance, e.angle_offset_deg, e.air_distance, e.max_height);
     for (size_t i = 0; i < e.per_trial.size() && e.per_trial.size() > 1; ++i) {
       const auto& t = e.per_trial[i];
       std::printf("  trial %zu: fitness %.3f ball (%.2f, %.2f)%s%s\n", i, t.fitness, t.result.ball_final.x(),

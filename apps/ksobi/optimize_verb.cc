@@ -38,7 +38,7 @@ struct OptimizeOpts {
   std::string skill_file, skill_name, reduced, fitness = "initial", out, resume, backend = "threads";
   std::vector<std::string> skill_params, sims;
   int population = 0, generations = 50, trials = 1, threads = 0, type = 0, validate = 0;
-  double sigma = 3.0, settle = skill::kDefaultSettle, max_fall_rate = 0.05, touch_weight = 1.0;
+  double sigma = 3.0, settle = skill::kDefaultSettle, max_fall_rate = 0.05, touch_weight = 1.0, ball_x = 0.0;
   uint64_t seed = 1;
   std::string restarts = "none";
   bool json = false;
@@ -50,7 +50,7 @@ nlohmann::json ToJson(const OptimizeOpts& o) {
           {"generations", o.generations}, {"trials", o.trials},     {"seed", o.seed},
           {"sigma0", o.sigma},         {"settle", o.settle},         {"robot_type", o.type},
           {"restarts", o.restarts},    {"validate", o.validate},     {"max_fall_rate", o.max_fall_rate}, {"sim", o.sims},
-          {"touch_weight", o.touch_weight}};
+          {"touch_weight", o.touch_weight}, {"ball_x", o.ball_x}};
 }
 
 void FromJson(const nlohmann::json& j, OptimizeOpts* o) {
@@ -71,6 +71,7 @@ void FromJson(const nlohmann::json& j, OptimizeOpts* o) {
   o->max_fall_rate = j.value("max_fall_rate", 0.05);
   o->sims = j.value("sim", std::vector<std::string>{});
   o->touch_weight = j.value("touch_weight", 1.0);
+  o->ball_x = j.value("ball_x", 0.0);
 }
 
 std::string Duration(double s) {
@@ -99,6 +100,9 @@ void RegisterOptimize(CLI::App& app) {
   cmd->add_option("--sigma", o->sigma, "initial step (deg for angles and yaw, cm for x/y, 10 ms for holds)");
   cmd->add_option("--settle", o->settle, "seconds standing before the skill");
   cmd->add_option("--type", o->type, "NAO type")->check(CLI::Range(0, 4));
+  cmd->add_option("--ball-x", o->ball_x,
+                  "x of the ball's spot (default 0, the centre spot; e.g. -10 so that no goal net stops a long kick); "
+                  "the fitness measures from it");
   cmd->add_option("--restarts", o->restarts, "none | ipop | bipop");
   cmd->add_option("--threads", o->threads, "worker threads (0: all cores)");
   cmd->add_option("--backend", o->backend, "threads | mpi (run under mpirun)")->check(CLI::IsMember({"threads", "mpi"}));
@@ -137,6 +141,8 @@ void RegisterOptimize(CLI::App& app) {
     kc.fitness.touch_weight = opt.touch_weight;
     if (const auto e = kc.fitness.Validate(); !e.empty()) throw InputError("--fitness", 0, e);
     kc.task.settle = opt.settle;
+    kc.task.ball_x = opt.ball_x;
+    if (const auto e = kc.task.Validate(); !e.empty()) throw InputError("--ball-x", 0, e);
     kc.task.slot_executor = skill::UsesSlotExecutor(opt.skill_file, seed);
     kc.trials = opt.trials;
     const eval::KickObjective objective(model, params, kc);

@@ -29,6 +29,7 @@ struct Evaluation {
   int failures = 0;               ///< trials with a failure
   Failure first_failure = Failure::kNone;
   double ball_x = 0, ball_y = 0;  ///< mean final ball position
+  double distance = 0;            ///< mean final ball x minus the spot's x (KickTaskConfig::ball_x)
   double air_distance = 0, angle_offset_deg = 0, max_height = 0;
   uint64_t seed = 0;
   std::vector<TrialOutcome> per_trial;

@@ -31,6 +31,7 @@ std::string KickTaskConfig::Validate() const {
   if (!(still_time > 0) || !(still_distance > 0)) return "still_time and still_distance must be > 0";
   if (!(noise.start_xy >= 0 && noise.start_yaw >= 0 && noise.ball_xy >= 0)) return "noise half-widths must be >= 0";
   if (!std::isfinite(target_x) || !std::isfinite(target_y)) return "target must be finite";
+  if (!(std::abs(ball_x) <= sim::kFieldLength / 2 - 1)) return "ball_x must be within 1 m of the field's ends (|x| <= 14 m)";
   return "";
 }
 
@@ -95,7 +96,9 @@ KickResult KickTask::RunTrial(sim::Simulator& w, const skill::Skill& s, const St
   r.start.dx += rng.Uniform(-1, 1) * c.noise.start_xy;
   r.start.dy += rng.Uniform(-1, 1) * c.noise.start_xy;
   r.start.yaw += rng.Uniform(-1, 1) * c.noise.start_yaw;
-  const Vec3 ball(rng.Uniform(-1, 1) * c.noise.ball_xy, rng.Uniform(-1, 1) * c.noise.ball_xy, sim::kBallRadius);
+  const Vec3 ball(c.ball_x + rng.Uniform(-1, 1) * c.noise.ball_xy, rng.Uniform(-1, 1) * c.noise.ball_xy,
+                  sim::kBallRadius);
+  r.spot_x = c.ball_x;
   r.ball_start = ball;
 
   // stand in the skill's first absolute pose

@@ -37,6 +37,7 @@ struct NoiseConfig {
 struct KickTaskConfig {
   double settle = skill::kDefaultSettle;  ///< s standing in the start pose before the skill
   double time_limit = 15.0;        ///< s after the skill starts
+  double ball_x = 0.0;             ///< m, x of the ball's spot (0: the centre spot); distances are measured from it
   double target_x = 15.0;          ///< m, the target point (the opponent goal centre)
   double target_y = 0.0;
   double fall_tilt_deg = 50.0;     ///< torso tilt that counts as fallen
@@ -64,6 +65,7 @@ StartPose SkillStartPose(const skill::Skill& s);
 struct KickResult {
   Failure failure = Failure::kNone;
   std::string detail;              ///< human-readable detail of the failure
+  double spot_x = 0;               ///< x of the ball's spot before the noise (KickTaskConfig::ball_x)
   Vec3 ball_start = Vec3::Zero();
   Vec3 ball_final = Vec3::Zero();
   double angle_offset_deg = 0;     ///< between the kick direction and the target direction

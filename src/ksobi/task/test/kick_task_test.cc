@@ -46,6 +46,26 @@ TEST_F(Fixture, AKickGetsItsFinalX) {
   EXPECT_FALSE(r.trajectory.empty());
 }
 
+TEST_F(Fixture, AKickFromAnotherSpotIsMeasuredFromThatSpot) {
+  const skill::Skill s = skill::LoadSkill(Data("kick_short_left.json"));
+  const KickResult centre = Run(s, SkillStartPose(s));
+  ASSERT_EQ(centre.failure, Failure::kNone) << centre.detail;
+  config.ball_x = -10;
+  const KickResult r = Run(s, SkillStartPose(s));
+  ASSERT_EQ(r.failure, Failure::kNone) << r.detail;
+  EXPECT_NEAR(r.ball_start.x(), -10, config.noise.ball_xy + 1e-12);
+  EXPECT_DOUBLE_EQ(r.spot_x, -10);
+  EXPECT_DOUBLE_EQ(Fitness(initial, r), r.ball_final.x() + 10);
+  // the same kick, 10 m further back: the same distance (the same noise, the same physics)
+  EXPECT_NEAR(Fitness(initial, r), Fitness(initial, centre), 0.05 * Fitness(initial, centre));
+  const Evaluation e = EvaluateSkill(factory, KickTask(config), initial, s, SkillStartPose(s), 2, 3, 1);
+  EXPECT_NEAR(e.distance, e.ball_x + 10, 1e-9);
+  config.ball_x = 14.5;
+  EXPECT_NE(config.Validate(), "");
+  config.ball_x = std::nan("");
+  EXPECT_NE(config.Validate(), "");
+}
+
 TEST_F(Fixture, WalkingIntoTheBallIsARanIntoBallFailure) {
   skill::Skill s = skill::LoadSkill(Data("kick_short_left.json"));
   // the swing (keyframe 3) hits the ball, but the kick is declared to be keyframe 5

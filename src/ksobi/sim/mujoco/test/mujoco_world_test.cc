@@ -280,7 +280,9 @@ TEST(World, NoSelfCollisionButRobotsCollideWithEachOther) {
     for (int c = 0; c < d->ncon; ++c) {
       const int r1 = model->geom_robot(d->contact[c].geom1),
                 r2 = model->geom_robot(d->contact[c].geom2);
-      if (r1 >= 0 && r2 >= 0) EXPECT_NE(r1, r2) << "self-collision in robot " << r1;
+      if (r1 >= 0 && r2 >= 0) {
+        EXPECT_NE(r1, r2) << "self-collision in robot " << r1;
+      }
     }
   }
   const double separation =
