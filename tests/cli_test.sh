@@ -85,6 +85,8 @@ kill -9 $pid 2> /dev/null
 wait $pid 2> /dev/null
 "$ksobi" optimize --resume "$tmp/opt_b" --threads 2 > /dev/null 2>&1
 check "resume after SIGKILL reproduces the run" bash -c "cut -d, -f1-9 '$tmp/opt_a/stats.csv' > '$tmp/sa' && cut -d, -f1-9 '$tmp/opt_b/stats.csv' > '$tmp/sb' && cmp -s '$tmp/sa' '$tmp/sb' && cmp -s '$tmp/opt_a/best.json' '$tmp/opt_b/best.json'"
+"$ksobi" optimize --resume "$tmp/opt_b" --generations 9 --threads 2 > /dev/null 2>&1
+check "resume --generations extends a finished run" bash -c "test \$(wc -l < '$tmp/opt_b/stats.csv') -eq 10 && grep -q '\"skill_copy\": \"seed.json\"' '$tmp/opt_b/config.json' && test -s '$tmp/opt_b/seed.json'"
 "$ksobi" evaluate "$tmp/opt_a/best.json" --json > "$tmp/best_eval.json"
 check "the best skill reloads and evaluates" python3 -c "import json,sys; r=json.load(open('$tmp/best_eval.json')); sys.exit(0 if r['trials']==1 else 1)"
 
@@ -96,6 +98,15 @@ out = subprocess.run([ksobi, "evaluate", best, "--seed", meta["optimized_trial_s
                      capture_output=True, text=True, check=True).stdout
 sys.exit(0 if json.loads(out)["fitness"] == float(meta["optimized_fitness"]) else 1)
 PY
+
+# kickoff optimize: --resume reads the run's own copies of its seeds, not the paths given at the start
+cp "$root/data/skills/kickoff_toucher.json" "$tmp/kt.json"
+cp "$root/data/skills/kickoff_kicker.json" "$tmp/kk.json"
+"$ksobi" kickoff optimize --toucher "$tmp/kt.json" --kicker "$tmp/kk.json" --population 4 --generations 1 \
+  --trials 1 --seed 3 --threads 2 -o "$tmp/ko" --json > /dev/null 2>&1
+cp "$root/data/skills/toucher.json" "$tmp/kt.json"  # the seed's path now holds another skill
+"$ksobi" kickoff optimize --resume "$tmp/ko" --generations 2 --threads 2 --json > "$tmp/ko.out" 2>&1
+check "kickoff optimize resumes from its seed copies" bash -c "test -s '$tmp/ko/seed_toucher.json' && test -s '$tmp/ko/seed_kicker.json' && test \$(wc -l < '$tmp/ko/stats.csv') -eq 3 && python3 -c \"import json,os,sys; r=json.load(open('$tmp/ko.out')); sys.exit(0 if r['generations'] == 2 and (r['best_kicker'] is None) == (not os.path.exists('$tmp/ko/best_kicker.json')) else 1)\""
 
 # the demo at a tiny budget: every artifact, the report, and resume after an interruption
 teacher="$root/data/skills/teacher_kick.xml"

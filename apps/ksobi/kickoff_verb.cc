@@ -191,6 +191,7 @@ struct OptOpts {
   double halfway_margin = 0.0;
   uint64_t seed = 1;
   bool fixed_toucher = false, json = false;
+  bool generations_given = false;  ///< --generations on the command line (with --resume: extend the run to it)
 };
 
 nlohmann::json ToJson(const OptOpts& o) {
@@ -214,8 +215,14 @@ void RunOptimize(OptOpts o) {
     dir = o.resume;
     const auto j = nlohmann::json::parse(eval::ReadRunConfig(dir));
     const int generations = o.generations;
-    o.toucher = j.at("toucher");
-    o.kicker = j.at("kicker");
+    // the run's own copies of its seeds (since session 6): the recorded paths may have been
+    // overwritten since, e.g. by shipping the run's best under the seed's name
+    auto seed_file = [&](const char* copy_key, const char* path_key) {
+      if (j.contains(copy_key)) return dir + "/" + j.at(copy_key).get<std::string>();
+      return j.at(path_key).get<std::string>();
+    };
+    o.toucher = seed_file("toucher_copy", "toucher");
+    o.kicker = seed_file("kicker_copy", "kicker");
     o.population = j.at("population");
     o.trials = j.at("trials");
     o.seed = j.at("seed");
@@ -230,8 +237,10 @@ void RunOptimize(OptOpts o) {
     o.halfway_margin = j.value("halfway_margin", 0.0);
     o.fixed_toucher = j.value("fixed_toucher", false);
     o.last_frame = j.at("kicker_last_frame");
-    o.kicker_reduced = j.value("kicker_reduced", std::string());
-    o.generations = std::max(generations, j.at("generations").get<int>());
+    o.kicker_reduced = j.contains("kicker_reduced_copy") ? seed_file("kicker_reduced_copy", "kicker_reduced")
+                                                         : j.value("kicker_reduced", std::string());
+    // --resume alone finishes the run as configured; with --generations N it runs to N
+    o.generations = o.generations_given ? generations : j.at("generations").get<int>();
   }
   if (o.toucher.empty()) o.toucher = kData + "/skills/toucher.json";
   if (o.kicker.empty()) o.kicker = kData + "/skills/learned_kick.json";
@@ -276,11 +285,21 @@ void RunOptimize(OptOpts o) {
   resolved["mujoco_version"] = mj_versionString();
   resolved["ksobi_version"] = KSOBI_VERSION;
   std::unique_ptr<eval::OptimizationRun> run;
-  if (!o.resume.empty())
+  if (!o.resume.empty()) {
     run = eval::OptimizationRun::Resume(objective, *backend, oc, dir);
-  else
+  } else {
+    // copies of the seeds as the run saw them, read back by --resume
+    resolved["toucher_copy"] = "seed_toucher.json";
+    resolved["kicker_copy"] = "seed_kicker.json";
+    if (!o.kicker_reduced.empty()) resolved["kicker_reduced_copy"] = "seed_kicker_reduced.json";
     run = std::make_unique<eval::OptimizationRun>(objective, *backend, oc, dir,
                                                   resolved.dump(1) + "\n");
+    skill::SaveSkills(dir + "/seed_toucher.json", {ts});
+    skill::SaveSkills(dir + "/seed_kicker.json", {ks});
+    if (!o.kicker_reduced.empty()) {
+      WriteFileAtomic(dir + "/seed_kicker_reduced.json", skill::ReadTextFile(o.kicker_reduced));
+    }
+  }
   if (!o.json) {
     std::fprintf(stderr,
                  "ksobi kickoff optimize: %d parameters (toucher %d, kicker %d, delay 1), %d "
@@ -327,8 +346,14 @@ void RunOptimize(OptOpts o) {
                       {"best_kicker", dir + "/best_kicker.json"},
                       {"seed", o.seed},
                       {"parameters", objective.size()}};
+  // every evaluation failed: there is no best candidate (and no best_*.json)
+  const bool has_best = std::isfinite(s.best_fitness);
+  if (!has_best) j["best_toucher"] = j["best_kicker"] = nullptr;
   if (o.json)
     std::printf("%s\n", j.dump().c_str());
+  else if (!has_best)
+    std::fprintf(stderr, "%s after %lld generations: every candidate failed, no best pair (the final mean: %s/mean_*.json)\n",
+                 s.reason.c_str(), static_cast<long long>(s.generations), dir.c_str());
   else
     std::fprintf(
         stderr,
@@ -403,9 +428,13 @@ void RegisterKickoff(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   op->add_option("--threads", o->threads, "worker threads");
   op->add_option("-o,--out", o->out, "run directory (default runs/kickoff-<seed>)");
-  op->add_option("--resume", o->resume, "continue the run in this directory");
+  op->add_option("--resume", o->resume, "continue the run in this directory (its seeds are the run's copies; with --generations N: up to N)");
   op->add_flag("--json", o->json, "print one JSON object at the end");
-  op->callback([o] { RunOptimize(*o); });
+  op->callback([o, op] {
+    OptOpts run = *o;
+    run.generations_given = op->count("--generations") > 0;
+    RunOptimize(run);
+  });
 }
 
 }  // namespace ksobi::app

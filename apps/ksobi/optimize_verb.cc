@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
 #include "ksobi/common/error.h"
@@ -107,7 +108,7 @@ void RegisterOptimize(CLI::App& app) {
   cmd->add_option("--threads", o->threads, "worker threads (0: all cores)");
   cmd->add_option("--backend", o->backend, "threads | mpi (run under mpirun)")->check(CLI::IsMember({"threads", "mpi"}));
   cmd->add_option("-o,--out", o->out, "run directory (default runs/optimize-<seed>)");
-  cmd->add_option("--resume", o->resume, "continue the run in this directory");
+  cmd->add_option("--resume", o->resume, "continue the run in this directory (its seeds are the run's copies; with --generations N: up to N)");
   cmd->add_option("--validate", o->validate,
                   "after the run, evaluate the best candidate and the final mean on N fresh trials and write chosen.json")
       ->check(CLI::NonNegativeNumber);
@@ -117,12 +118,25 @@ void RegisterOptimize(CLI::App& app) {
   cmd->add_option("--sim", o->sims,
                   "world: embedded (default) or simspark://HOST:PORT[,MONITOR_PORT] (a SimSpark-compatible server "
                   "in sync mode); repeat for several servers: one worker thread per server");
-  cmd->callback([o] {
+  cmd->callback([o, cmd] {
     OptimizeOpts opt = *o;
     std::string dir = opt.out;
+    std::optional<bool> slot_executor;  // recorded by the run (resume)
     if (!opt.resume.empty()) {
       dir = opt.resume;
-      FromJson(nlohmann::json::parse(eval::ReadRunConfig(dir)), &opt);
+      const auto cfg = nlohmann::json::parse(eval::ReadRunConfig(dir));
+      FromJson(cfg, &opt);
+      // --resume alone finishes the run as configured; with --generations N it runs to N
+      if (cmd->count("--generations") > 0) opt.generations = o->generations;
+      // the run's own copies of its seed (since session 6): the recorded path may have been
+      // overwritten since, e.g. by shipping the run's best under the seed's name
+      if (cfg.contains("skill_copy")) {
+        opt.skill_file = dir + "/" + cfg.at("skill_copy").get<std::string>();
+        opt.skill_name.clear();
+        opt.skill_params.clear();
+        slot_executor = cfg.at("slot_executor").get<bool>();
+      }
+      if (cfg.contains("reduced_copy")) opt.reduced = dir + "/" + cfg.at("reduced_copy").get<std::string>();
     }
     if (opt.skill_file.empty()) throw InputError("ksobi optimize", 0, "a seed skill is required (or --resume RUN_DIR)");
     if (dir.empty()) dir = "runs/optimize-" + std::to_string(opt.seed);
@@ -143,7 +157,7 @@ void RegisterOptimize(CLI::App& app) {
     kc.task.settle = opt.settle;
     kc.task.ball_x = opt.ball_x;
     if (const auto e = kc.task.Validate(); !e.empty()) throw InputError("--ball-x", 0, e);
-    kc.task.slot_executor = skill::UsesSlotExecutor(opt.skill_file, seed);
+    kc.task.slot_executor = slot_executor ? *slot_executor : skill::UsesSlotExecutor(opt.skill_file, seed);
     kc.trials = opt.trials;
     const eval::KickObjective objective(model, params, kc);
     const std::vector<sim::SimsparkAddress> servers = sim::ParseSimOption(opt.sims, "--sim");
@@ -188,7 +202,13 @@ void RegisterOptimize(CLI::App& app) {
     if (!opt.resume.empty()) {
       run = eval::OptimizationRun::Resume(objective, *backend, oc, dir);
     } else {
+      // copies of the seed (and its reduction) as the run saw them, read back by --resume
+      resolved["skill_copy"] = "seed.json";
+      resolved["slot_executor"] = kc.task.slot_executor;
+      if (!opt.reduced.empty()) resolved["reduced_copy"] = "seed_reduced.json";
       run = std::make_unique<eval::OptimizationRun>(objective, *backend, oc, dir, resolved.dump(1) + "\n");
+      skill::SaveSkills(dir + "/seed.json", {seed});
+      if (!opt.reduced.empty()) WriteFileAtomic(dir + "/seed_reduced.json", skill::ReadTextFile(opt.reduced));
     }
     std::signal(SIGINT, OnSignal);
     std::signal(SIGTERM, OnSignal);
@@ -217,6 +237,9 @@ void RegisterOptimize(CLI::App& app) {
     nlohmann::json j = {{"run_dir", dir},          {"generations", s.generations}, {"evaluations", s.evaluations},
                         {"best_fitness", s.best_fitness}, {"reason", s.reason},   {"interrupted", s.interrupted},
                         {"best_skill", dir + "/best.json"}, {"seed", opt.seed},    {"parameters", params->size()}};
+    // every evaluation failed: there is no best candidate (and no best.json)
+    const bool has_best = std::isfinite(s.best_fitness);
+    if (!has_best) j["best_skill"] = nullptr;
     if (opt.validate > 0 && !s.interrupted) {
       // the best single evaluation vs the final mean, on fresh trials (eval/validation.h)
       // the run's network worlds hang up first: a server hosts one agent's episode at a time
@@ -261,6 +284,8 @@ void RegisterOptimize(CLI::App& app) {
       }
     }
     if (opt.json) std::printf("%s\n", j.dump().c_str());
+    else if (!has_best) std::fprintf(stderr, "%s after %lld generations, %lld evaluations: every candidate failed, no best skill\n",
+                      s.reason.c_str(), static_cast<long long>(s.generations), static_cast<long long>(s.evaluations));
     else std::fprintf(stderr, "%s after %lld generations, %lld evaluations: best fitness %.3f, best skill %s/best.json\n",
                       s.reason.c_str(), static_cast<long long>(s.generations), static_cast<long long>(s.evaluations),
                       s.best_fitness, dir.c_str());

@@ -115,7 +115,8 @@ std::unique_ptr<OptimizationRun> OptimizationRun::Resume(const RunProblem& probl
   const size_t n = r->impl_->scale.size();
   if (static_cast<size_t>(r->impl_->es->options().n) != n) {
     throw InputError(ck, 0, "the checkpoint is for " + std::to_string(r->impl_->es->options().n) +
-                                " parameters, the problem has " + std::to_string(n));
+                                " parameters, the problem has " + std::to_string(n) +
+                                " (did a seed skill or reduction named in config.json change since the run began?)");
   }
   // drop statistics rows written after the checkpoint (a kill between the two writes)
   const int64_t g = r->impl_->es->generation();
