@@ -215,14 +215,8 @@ void RunOptimize(OptOpts o) {
     dir = o.resume;
     const auto j = nlohmann::json::parse(eval::ReadRunConfig(dir));
     const int generations = o.generations;
-    // the run's own copies of its seeds (since session 6): the recorded paths may have been
-    // overwritten since, e.g. by shipping the run's best under the seed's name
-    auto seed_file = [&](const char* copy_key, const char* path_key) {
-      if (j.contains(copy_key)) return dir + "/" + j.at(copy_key).get<std::string>();
-      return j.at(path_key).get<std::string>();
-    };
-    o.toucher = seed_file("toucher_copy", "toucher");
-    o.kicker = seed_file("kicker_copy", "kicker");
+    o.toucher = RunSeedFile(j, dir, "toucher_copy", j.at("toucher").get<std::string>());
+    o.kicker = RunSeedFile(j, dir, "kicker_copy", j.at("kicker").get<std::string>());
     o.population = j.at("population");
     o.trials = j.at("trials");
     o.seed = j.at("seed");
@@ -237,8 +231,7 @@ void RunOptimize(OptOpts o) {
     o.halfway_margin = j.value("halfway_margin", 0.0);
     o.fixed_toucher = j.value("fixed_toucher", false);
     o.last_frame = j.at("kicker_last_frame");
-    o.kicker_reduced = j.contains("kicker_reduced_copy") ? seed_file("kicker_reduced_copy", "kicker_reduced")
-                                                         : j.value("kicker_reduced", std::string());
+    o.kicker_reduced = RunSeedFile(j, dir, "kicker_reduced_copy", j.value("kicker_reduced", std::string()));
     // --resume alone finishes the run as configured; with --generations N it runs to N
     o.generations = o.generations_given ? generations : j.at("generations").get<int>();
   }

@@ -75,6 +75,15 @@ void FromJson(const nlohmann::json& j, OptimizeOpts* o) {
   o->ball_x = j.value("ball_x", 0.0);
 }
 
+}  // namespace
+
+std::string RunSeedFile(const nlohmann::json& config, const std::string& run_dir, const char* copy_key,
+                        const std::string& recorded) {
+  return config.contains(copy_key) ? run_dir + "/" + config.at(copy_key).get<std::string>() : recorded;
+}
+
+namespace {
+
 std::string Duration(double s) {
   char b[64];
   if (s < 120) std::snprintf(b, sizeof b, "%.0fs", s);
@@ -128,15 +137,13 @@ void RegisterOptimize(CLI::App& app) {
       FromJson(cfg, &opt);
       // --resume alone finishes the run as configured; with --generations N it runs to N
       if (cmd->count("--generations") > 0) opt.generations = o->generations;
-      // the run's own copies of its seed (since session 6): the recorded path may have been
-      // overwritten since, e.g. by shipping the run's best under the seed's name
-      if (cfg.contains("skill_copy")) {
-        opt.skill_file = dir + "/" + cfg.at("skill_copy").get<std::string>();
+      if (cfg.contains("skill_copy")) {  // the copy is one ksobi JSON skill: no name, no parameter files
+        opt.skill_file = RunSeedFile(cfg, dir, "skill_copy", opt.skill_file);
         opt.skill_name.clear();
         opt.skill_params.clear();
         slot_executor = cfg.at("slot_executor").get<bool>();
       }
-      if (cfg.contains("reduced_copy")) opt.reduced = dir + "/" + cfg.at("reduced_copy").get<std::string>();
+      opt.reduced = RunSeedFile(cfg, dir, "reduced_copy", opt.reduced);
     }
     if (opt.skill_file.empty()) throw InputError("ksobi optimize", 0, "a seed skill is required (or --resume RUN_DIR)");
     if (dir.empty()) dir = "runs/optimize-" + std::to_string(opt.seed);

@@ -14,6 +14,13 @@ namespace ksobi::app {
 /// "DX,DY,YAW" (m, m, deg) of a --start option; throws InputError naming --start.
 task::StartPose ParseStart(const std::string& text);
 
+/// A seed file of the run in `run_dir` on --resume: the run's own copy, if its config.json
+/// records one under `copy_key` (since session 6: the path the run was started with may have
+/// been overwritten since, e.g. by shipping the run's best under the seed's name), else
+/// `recorded`, the path in config.json.
+std::string RunSeedFile(const nlohmann::json& config, const std::string& run_dir, const char* copy_key,
+                        const std::string& recorded);
+
 void RegisterBenchSim(CLI::App& bench);
 void RegisterCalibrate(CLI::App& app);
 void RegisterSkill(CLI::App& app);

@@ -13,7 +13,7 @@ Evaluation Aggregate(std::vector<TrialOutcome> trials, uint64_t seed) {
   for (const auto& t : trials) {
     e.fitness += t.fitness;
     e.ball_x += t.result.ball_final.x();
-    e.distance += t.result.ball_final.x() - t.result.spot_x;
+    e.distance += t.result.distance();
     e.ball_y += t.result.ball_final.y();
     e.air_distance += t.result.air_distance;
     e.angle_offset_deg += t.result.angle_offset_deg;

@@ -27,7 +27,7 @@ void AdaptTaskToFitness(const FitnessConfig& f, KickTaskConfig* t) {
 
 double Fitness(const FitnessConfig& c, const KickResult& r) {
   if (r.failure != Failure::kNone) return c.failure_value;
-  const double x = r.ball_final.x() - r.spot_x;  // from the ball's spot (the centre spot by default)
+  const double x = r.distance();  // from the ball's spot (the centre spot by default)
   if (c.name == "initial") return x;
   if (c.name == "accuracy") return x * std::exp(-r.angle_offset_deg * r.angle_offset_deg / c.accuracy_width);
   if (c.name == "air") {

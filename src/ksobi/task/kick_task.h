@@ -79,6 +79,9 @@ struct KickResult {
   double duration = 0;             ///< s simulated after the skill started
   StartPose start;                 ///< the start pose actually used (noise included)
   std::vector<Vec3> trajectory;    ///< ball centre each cycle from the skill's start
+
+  /// Final ball x measured from the ball's spot: the fitness's "final ball x".
+  double distance() const { return ball_final.x() - spot_x; }
 };
 
 /// Air distance of a trajectory: the x where the ball first descends below `height` after
