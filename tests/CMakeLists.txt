@@ -21,3 +21,9 @@ if(KSOBI_BUILD_TESTS AND MPI_CXX_FOUND AND KSOBI_WITH_MPI)
   set_tests_properties(mpi_backend PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "MPI CHECK OK"
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 endif()
+
+# against the league's real server, rcssserver3d (tools/rcss.sh; skipped with the reason when not installed)
+if(KSOBI_BUILD_TESTS)
+  add_test(NAME real_server COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/real_server_test.sh $<TARGET_FILE:ksobi> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(real_server PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+endif()

@@ -1,12 +1,16 @@
 // `ksobi calibrate`: the embedded world's figures next to the real server's measurements
 // (domain spec section 10), so a user can see what transfers.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "ksobi/common/error.h"
 #include "ksobi/sim/field.h"
 #include "ksobi/sim/mujoco/mujoco_world.h"
+#include "ksobi/sim/trace.h"
 #include "verbs.h"
 
 namespace ksobi::app {
@@ -94,16 +98,102 @@ nlohmann::json Measure(int type) {
   return out;
 }
 
+nlohmann::json StatJson(const sim::ErrorStat& e) {
+  return {{"rms", e.rms}, {"worst", e.worst}, {"worst_cycle", e.worst_cycle}};
+}
+
+/// The trace files named by `paths` (a directory stands for its *.csv files, sorted).
+std::vector<std::string> TraceFiles(const std::vector<std::string>& paths) {
+  std::vector<std::string> files;
+  for (const std::string& p : paths) {
+    if (std::filesystem::is_directory(p)) {
+      std::vector<std::string> in_dir;
+      for (const auto& e : std::filesystem::directory_iterator(p)) {
+        if (e.path().extension() == ".csv") in_dir.push_back(e.path().string());
+      }
+      std::sort(in_dir.begin(), in_dir.end());
+      if (in_dir.empty()) throw InputError(p, 0, "no trace (*.csv) in this directory");
+      files.insert(files.end(), in_dir.begin(), in_dir.end());
+    } else {
+      files.push_back(p);
+    }
+  }
+  return files;
+}
+
+/// Each trace replayed open loop in the embedded world and compared cycle by cycle.
+nlohmann::json CompareWithTraces(const std::vector<std::string>& paths) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const std::string& f : TraceFiles(paths)) {
+    const sim::Trace t = sim::ReadTrace(f);
+    MujocoWorld w(sim::WorldModel::Create(sim::MakeScene(1, t.robot_type)), 1);
+    const sim::Trace r = sim::ReplayTrace(t, w);
+    const sim::TraceComparison c = sim::CompareTraces(t, r);
+    nlohmann::json joints = nlohmann::json::object();
+    for (size_t j = 0; j < c.joint_rms_deg.size(); ++j) {
+      joints[std::string(robot::PerceptorName(static_cast<int>(j)))] = c.joint_rms_deg[j];
+    }
+    rows.push_back(
+        {{"file", f},
+         {"world", t.world},
+         {"note", t.note},
+         {"cycles", c.cycles},
+         {"replay_fault", w.fault().active ? nlohmann::json(w.fault().what) : nlohmann::json()},
+         {"joint_deg", StatJson(c.joint_deg)},
+         {"joint_rms_deg", joints},
+         {"torso_height", StatJson(c.torso_height)},
+         {"torso_tilt_deg", StatJson(c.torso_tilt_deg)},
+         {"torso_xy", StatJson(c.torso_xy)},
+         {"foot_force_z", StatJson(c.foot_force_z)},
+         {"foot_contact_agreement", c.foot_contact_agreement},
+         {"gyro", StatJson(c.gyro)},
+         {"acc", StatJson(c.acc)},
+         {"ball", StatJson(c.ball)}});
+  }
+  return rows;
+}
+
 }  // namespace
 
 void RegisterCalibrate(CLI::App& app) {
   auto type = std::make_shared<int>(0);
   auto json = std::make_shared<bool>(false);
+  auto traces = std::make_shared<std::vector<std::string>>();
   CLI::App* cmd = app.add_subcommand(
       "calibrate", "the embedded world's figures next to the real server's (spec section 10)");
   cmd->add_option("--type", *type, "NAO type 0..4")->check(CLI::Range(0, 4));
   cmd->add_flag("--json", *json, "print one JSON object");
-  cmd->callback([type, json] {
+  cmd->add_option("--trace", *traces,
+                  "per-cycle traces (files or directories of *.csv, from `ksobi trace`) to replay "
+                  "open loop in the "
+                  "embedded world: RMS and worst error per quantity");
+  cmd->callback([type, json, traces] {
+    if (!traces->empty()) {
+      const nlohmann::json rows = CompareWithTraces(*traces);
+      if (*json) {
+        std::printf("%s\n", nlohmann::json({{"traces", rows}}).dump().c_str());
+        return;
+      }
+      std::printf("%-34s %6s %14s %14s %12s %12s %8s %12s\n", "trace (replayed embedded)", "cycles",
+                  "joints deg", "torso z m", "tilt deg", "foot fz N", "contact", "ball m");
+      for (const auto& r : rows) {
+        auto cell = [&](const char* k) {
+          char b[64];
+          std::snprintf(b, sizeof b, "%.3g/%.3g", r[k]["rms"].get<double>(),
+                        r[k]["worst"].get<double>());
+          return std::string(b);
+        };
+        std::printf("%-34s %6d %14s %14s %12s %12s %7.1f%% %12s\n",
+                    std::filesystem::path(r["file"].get<std::string>()).filename().string().c_str(),
+                    r["cycles"].get<int>(), cell("joint_deg").c_str(), cell("torso_height").c_str(),
+                    cell("torso_tilt_deg").c_str(), cell("foot_force_z").c_str(),
+                    100 * r["foot_contact_agreement"].get<double>(), cell("ball").c_str());
+      }
+      std::printf(
+          "(RMS/worst over every cycle; goals: joints 1 deg RMS, torso height 1 cm, contact 95 "
+          "%%)\n");
+      return;
+    }
     nlohmann::json m = Measure(*type);
     const nlohmann::json real = {{"stand_torso_z", "0.381-0.384"},
                                  {"stand_foot_fz", 22.59},

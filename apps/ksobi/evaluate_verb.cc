@@ -47,17 +47,6 @@ nlohmann::json EvaluationJson(const task::Evaluation& e, const task::FitnessConf
           {"per_trial", per}};
 }
 
-task::WorldFactory SimsparkFactory(const std::vector<sim::SimsparkAddress>& servers, int type) {
-  // each call (one per worker) takes the next server
-  auto next = std::make_shared<std::atomic<size_t>>(0);
-  return [servers, type, next]() -> std::unique_ptr<sim::Simulator> {
-    sim::SimsparkConfig c;
-    c.address = servers[(*next)++ % servers.size()];
-    c.robot_type = type;
-    return std::make_unique<sim::SimsparkWorld>(c);
-  };
-}
-
 task::StartPose ParseStart(const std::string& text) {
   task::StartPose p;
   char c1 = 0, c2 = 0;
@@ -71,7 +60,8 @@ task::StartPose ParseStart(const std::string& text) {
 void RegisterEvaluate(CLI::App& app) {
   struct Opts {
     std::string file, name, start, fitness = "initial";
-    std::vector<std::string> params, sims;
+    std::vector<std::string> params;
+    SimOptions sim;
     double settle = skill::kDefaultSettle, touch_weight = 1.0, ball_x = 0.0;
     int type = 0, trials = 1, threads = 1;
     uint64_t seed = 1;
@@ -95,11 +85,9 @@ void RegisterEvaluate(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "seed of the trial noise");
   cmd->add_flag("--slot", o->slot, "run with the slot executor (default for .xml)");
   cmd->add_flag("--json", o->json, "print one JSON object");
-  cmd->add_option("--sim", o->sims,
-                  "world: embedded (default) or simspark://HOST:PORT[,MONITOR_PORT] (a SimSpark-compatible "
-                  "server in sync mode); repeat for several servers: one worker per server");
+  AddSimOptions(cmd, &o->sim);
   cmd->callback([o] {
-    const std::vector<sim::SimsparkAddress> servers = sim::ParseSimOption(o->sims, "--sim");
+    const std::vector<sim::SimsparkAddress> servers = o->sim.Servers();
     const skill::Skill s = skill::LoadSkill(o->file, o->name, o->params);
     task::FitnessConfig f;
     f.name = o->fitness;
@@ -118,7 +106,7 @@ void RegisterEvaluate(CLI::App& app) {
       const auto model = sim::WorldModel::Create(sim::MakeScene(1, o->type));
       factory = [model] { return std::make_unique<sim::MujocoWorld>(model, 1); };
     } else {
-      factory = SimsparkFactory(servers, o->type);
+      factory = o->sim.NetworkFactory(o->type);
       // a server hosts one episode at a time: one worker per server
       if (threads != static_cast<int>(servers.size()) && threads != 1 && !o->json) {
         std::fprintf(stderr, "ksobi evaluate: --threads %d ignored: one worker per --sim server (%zu)\n", threads,

@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   ksobi::app::RegisterServe(app);
   ksobi::app::RegisterBenchServe(*bench);
   ksobi::app::RegisterKickoff(app);
+  ksobi::app::RegisterTrace(app);
+  ksobi::app::RegisterTransfer(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

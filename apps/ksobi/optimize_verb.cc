@@ -27,9 +27,6 @@
 
 namespace ksobi::app {
 
-/// One network world per call, taking the servers in turn (evaluate_verb.cc).
-task::WorldFactory SimsparkFactory(const std::vector<sim::SimsparkAddress>& servers, int type);
-
 namespace {
 
 std::atomic<bool> g_stop{false};
@@ -37,7 +34,8 @@ void OnSignal(int) { g_stop = true; }
 
 struct OptimizeOpts {
   std::string skill_file, skill_name, reduced, fitness = "initial", out, resume, backend = "threads";
-  std::vector<std::string> skill_params, sims;
+  std::vector<std::string> skill_params;
+  SimOptions sim;
   int population = 0, generations = 50, trials = 1, threads = 0, type = 0, validate = 0;
   double sigma = 3.0, settle = skill::kDefaultSettle, max_fall_rate = 0.05, touch_weight = 1.0, ball_x = 0.0;
   uint64_t seed = 1;
@@ -46,12 +44,14 @@ struct OptimizeOpts {
 };
 
 nlohmann::json ToJson(const OptimizeOpts& o) {
-  return {{"skill", o.skill_file},     {"skill_name", o.skill_name}, {"skill_params", o.skill_params},
+  nlohmann::json j = {{"skill", o.skill_file},     {"skill_name", o.skill_name}, {"skill_params", o.skill_params},
           {"reduced", o.reduced},      {"fitness", o.fitness},       {"population", o.population},
           {"generations", o.generations}, {"trials", o.trials},     {"seed", o.seed},
           {"sigma0", o.sigma},         {"settle", o.settle},         {"robot_type", o.type},
-          {"restarts", o.restarts},    {"validate", o.validate},     {"max_fall_rate", o.max_fall_rate}, {"sim", o.sims},
+          {"restarts", o.restarts},    {"validate", o.validate},     {"max_fall_rate", o.max_fall_rate},
           {"touch_weight", o.touch_weight}, {"ball_x", o.ball_x}};
+  j.update(o.sim.ToJson());
+  return j;
 }
 
 void FromJson(const nlohmann::json& j, OptimizeOpts* o) {
@@ -70,7 +70,7 @@ void FromJson(const nlohmann::json& j, OptimizeOpts* o) {
   o->restarts = j.at("restarts");
   o->validate = j.value("validate", 0);
   o->max_fall_rate = j.value("max_fall_rate", 0.05);
-  o->sims = j.value("sim", std::vector<std::string>{});
+  o->sim.FromJson(j);
   o->touch_weight = j.value("touch_weight", 1.0);
   o->ball_x = j.value("ball_x", 0.0);
 }
@@ -124,9 +124,7 @@ void RegisterOptimize(CLI::App& app) {
   cmd->add_option("--max-fall-rate", o->max_fall_rate, "with --validate: prefer options that fell in at most this fraction")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--json", o->json, "print one JSON object at the end");
-  cmd->add_option("--sim", o->sims,
-                  "world: embedded (default) or simspark://HOST:PORT[,MONITOR_PORT] (a SimSpark-compatible server "
-                  "in sync mode); repeat for several servers: one worker thread per server");
+  AddSimOptions(cmd, &o->sim, "worker thread");
   cmd->callback([o, cmd] {
     OptimizeOpts opt = *o;
     std::string dir = opt.out;
@@ -167,7 +165,7 @@ void RegisterOptimize(CLI::App& app) {
     kc.task.slot_executor = slot_executor ? *slot_executor : skill::UsesSlotExecutor(opt.skill_file, seed);
     kc.trials = opt.trials;
     const eval::KickObjective objective(model, params, kc);
-    const std::vector<sim::SimsparkAddress> servers = sim::ParseSimOption(opt.sims, "--sim");
+    const std::vector<sim::SimsparkAddress> servers = opt.sim.Servers();
     eval::WorkerFactory workers = objective.Factory();
     if (!servers.empty()) {
       if (opt.backend == "mpi") throw InputError("--sim", 0, "a simspark:// world runs with --backend threads");
@@ -177,7 +175,7 @@ void RegisterOptimize(CLI::App& app) {
                      servers.size());
       }
       opt.threads = static_cast<int>(servers.size());
-      workers = objective.Factory(SimsparkFactory(servers, opt.type));
+      workers = objective.Factory(opt.sim.NetworkFactory(opt.type));
     }
     eval::OptimizeConfig oc;
     oc.population = opt.population;
@@ -269,7 +267,7 @@ void RegisterOptimize(CLI::App& app) {
         task::KickTaskConfig tc = kc.task;
         task::AdaptTaskToFitness(kc.fitness, &tc);
         task::WorldFactory wf = [model] { return std::make_unique<sim::MujocoWorld>(model, 1); };
-        if (!servers.empty()) wf = SimsparkFactory(servers, opt.type);
+        if (!servers.empty()) wf = opt.sim.NetworkFactory(opt.type);
         const uint64_t vseed = task::TrialSeed(opt.seed ^ 0x76616c6964ull, 0);  // independent of the run's trials
         const int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
         const eval::ValidationChoice c =

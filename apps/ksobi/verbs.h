@@ -6,7 +6,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "ksobi/sim/simspark/simspark_world.h"
 #include "ksobi/skill/runner.h"
+#include "ksobi/task/evaluate.h"
 #include "ksobi/task/kick_task.h"
 
 namespace ksobi::app {
@@ -18,8 +20,27 @@ task::StartPose ParseStart(const std::string& text);
 /// records one under `copy_key` (since session 6: the path the run was started with may have
 /// been overwritten since, e.g. by shipping the run's best under the seed's name), else
 /// `recorded`, the path in config.json.
-std::string RunSeedFile(const nlohmann::json& config, const std::string& run_dir, const char* copy_key,
-                        const std::string& recorded);
+std::string RunSeedFile(const nlohmann::json& config, const std::string& run_dir,
+                        const char* copy_key, const std::string& recorded);
+
+/// The world options of a verb that runs episodes: --sim (repeatable), --connect-timeout,
+/// --cycle-timeout (sim_options.cc).
+struct SimOptions {
+  std::vector<std::string> sims;
+  int connect_timeout_ms = sim::kDefaultConnectTimeoutMs;
+  int cycle_timeout_ms = sim::kDefaultCycleTimeoutMs;
+
+  /// The --sim servers (empty: the embedded world); InputError naming --sim.
+  std::vector<sim::SimsparkAddress> Servers() const;
+  /// One network world per call, the servers in turn, with the timeouts.
+  task::WorldFactory NetworkFactory(int type) const;
+  /// For a run's config.json (--resume reads them back; a config without them keeps the defaults).
+  nlohmann::json ToJson() const;
+  void FromJson(const nlohmann::json& j);
+};
+/// Registers --sim, --connect-timeout and --cycle-timeout; `what` is the unit per server
+/// ("worker", "worker thread").
+void AddSimOptions(CLI::App* cmd, SimOptions* o, const char* what = "worker");
 
 void RegisterBenchSim(CLI::App& bench);
 void RegisterCalibrate(CLI::App& app);
@@ -35,12 +56,15 @@ void RegisterBenchEvaluate(CLI::App& bench);
 void RegisterServe(CLI::App& app);
 void RegisterBenchServe(CLI::App& bench);
 void RegisterKickoff(CLI::App& app);
+void RegisterTrace(CLI::App& app);
+void RegisterTransfer(CLI::App& app);
 
 /// `ksobi kickoff evaluate`'s options (also the demo's kickoff step).
 struct KickoffEvalOptions {
   std::string toucher, kicker;  ///< "": the shipped defaults
-  std::string formation;        ///< "": no opponents only; "all": then every shipped formation; else a file
-  std::string out;              ///< "" or a directory for kickoff_eval.json
+  std::string
+      formation;    ///< "": no opponents only; "all": then every shipped formation; else a file
+  std::string out;  ///< "" or a directory for kickoff_eval.json
   int trials = 20, threads = 1;
   uint64_t seed = 1;
   double delay = std::nan("");          ///< not given: the kicker's metadata

@@ -2,6 +2,7 @@ add_library(ksobi_sim
   perception.cc
   play_mode.cc
   referee.cc
+  trace.cc
 )
 target_link_libraries(ksobi_sim PUBLIC ksobi_robot)
 
@@ -13,5 +14,5 @@ target_link_libraries(ksobi_sim_mujoco PUBLIC ksobi_sim PRIVATE ksobi::mujoco)
 
 ksobi_add_test(ksobi_sim_test SOURCES test/referee_test.cc LIBS ksobi_sim)
 ksobi_add_test(ksobi_sim_mujoco_test
-  SOURCES mujoco/test/mujoco_world_test.cc mujoco/test/calibration_test.cc
+  SOURCES mujoco/test/mujoco_world_test.cc mujoco/test/calibration_test.cc mujoco/test/trace_test.cc
   LIBS ksobi_sim_mujoco ksobi::mujoco Threads::Threads)

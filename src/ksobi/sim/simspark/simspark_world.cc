@@ -1,6 +1,7 @@
 #include "ksobi/sim/simspark/simspark_world.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -157,6 +158,7 @@ std::string SimsparkConfig::Validate() const {
   }
   if (scene.empty() || !net::IsAtomText(scene)) return "scene must be an atom";
   if (timeout_ms < 1) return "timeout_ms must be >= 1";
+  if (connect_timeout_ms < 1) return "connect_timeout_ms must be >= 1";
   if (join_cycles < 1) return "join_cycles must be >= 1";
   if (monitor_quiet_ms < 0) return "monitor_quiet_ms must be >= 0";
   if (address.agent_port < 1 || address.agent_port > 65535 || address.monitor_port < 1 ||
@@ -220,6 +222,7 @@ void SimsparkWorld::Fail(const std::string& what) {
 
 void SimsparkWorld::Disconnect() {
   link_.reset();
+  joining_ = false;
   team_ = Team::kNone;
   trainer_pending_.clear();
   beam_pending_.clear();
@@ -230,15 +233,16 @@ bool SimsparkWorld::Connect() {
   link_ = std::make_unique<Link>();
   Link& l = *link_;
   const SimsparkAddress& a = config_.address;
+  // one budget from the TCP connect to the confirmed init (the server builds the scene first)
+  const auto deadline = Clock::now() + std::chrono::milliseconds(config_.connect_timeout_ms);
+  auto budget = [&] { return std::max(1, MsLeft(deadline)); };
   try {
     // the monitor first, so that its full state arrives while the robot joins
-    if (net::IoResult r = net::Connect(a.host, a.monitor_port, config_.timeout_ms, &l.monitor);
-        !r.ok()) {
+    if (net::IoResult r = net::Connect(a.host, a.monitor_port, budget(), &l.monitor); !r.ok()) {
       Fail("monitor port " + std::to_string(a.monitor_port) + ": " + r.Message());
       return false;
     }
-    if (net::IoResult r = net::Connect(a.host, a.agent_port, config_.timeout_ms, &l.agent);
-        !r.ok()) {
+    if (net::IoResult r = net::Connect(a.host, a.agent_port, budget(), &l.agent); !r.ok()) {
       Fail(r.Message());
       return false;
     }
@@ -249,6 +253,7 @@ bool SimsparkWorld::Connect() {
   net::SetQuickAck(l.monitor, true);
   unum_ = config_.unum;
   team_ = Team::kNone;
+  joining_ = true;
 
   // scene, with one unprompted (syn) (simspark-domain.md 5.4), then init
   l.out.Clear();
@@ -256,17 +261,22 @@ bool SimsparkWorld::Connect() {
   l.out.syn = true;
   l.text.clear();
   net::AppendAgentMessage(l.out, &l.text);
-  if (!Exchange(l.text)) return false;
+  if (!Exchange(l.text, budget())) return false;
   l.out.Clear();
   l.out.init = net::InitEffector{config_.unum, config_.team_name};
   l.out.syn = config_.sync_mode;
   l.text.clear();
   net::AppendAgentMessage(l.out, &l.text);
-  if (!Exchange(l.text)) return false;
+  if (!Exchange(l.text, budget())) return false;
   const std::string syn = config_.sync_mode ? "(syn)" : "";
   for (int i = 0; i < config_.join_cycles && team_ == Team::kNone; ++i) {
-    if (!Exchange(syn)) return false;
+    // the monitor is read meanwhile: a trainer connection left unread fills the server's
+    // socket and the server drops frames
+    bool got = false;
+    if (!DrainMonitor(false, &got)) return false;
+    if (!Exchange(syn, budget())) return false;
   }
+  joining_ = false;
   if (team_ == Team::kNone) {
     if (config_.unum == 0) {
       Fail("the server did not confirm the init (no GS unum) within " +
@@ -285,26 +295,26 @@ bool SimsparkWorld::Connect() {
   return true;
 }
 
-bool SimsparkWorld::Exchange(const std::string& agent_text) {
+bool SimsparkWorld::Exchange(const std::string& agent_text, int timeout_ms) {
   Link& l = *link_;
   if (!agent_text.empty()) {
-    if (net::IoResult r = net::SendFrame(l.agent, agent_text, config_.timeout_ms, &l.scratch);
-        !r.ok()) {
+    if (net::IoResult r = net::SendFrame(l.agent, agent_text, timeout_ms, &l.scratch); !r.ok()) {
       Fail(r.status == net::IoStatus::kClosed ? std::string("connection closed")
            : r.status == net::IoStatus::kTimeout
-               ? "send timed out after " + std::to_string(config_.timeout_ms) + " ms"
+               ? "send timed out after " + std::to_string(timeout_ms) + " ms"
                : r.Message());
       return false;
     }
   }
   std::string_view payload;
-  const net::IoResult r =
-      net::ReceiveFrame(l.agent, &l.agent_decoder, config_.timeout_ms, &payload);
+  const net::IoResult r = net::ReceiveFrame(l.agent, &l.agent_decoder, timeout_ms, &payload);
   if (!r.ok()) {
     if (r.status == net::IoStatus::kClosed) {
       Fail("connection closed");
     } else if (r.status == net::IoStatus::kTimeout) {
-      Fail("no perceptor message within " + std::to_string(config_.timeout_ms) + " ms");
+      Fail("no perceptor message within " + std::to_string(timeout_ms) + " ms" +
+           (joining_ ? " of connecting (the scene and the init: the connect timeout)"
+                     : " (the cycle timeout)"));
     } else {
       Fail(r.Message());
     }
@@ -502,7 +512,7 @@ void SimsparkWorld::Step() {
   l.text = beam_pending_;
   beam_pending_.clear();
   net::AppendAgentMessage(l.out, &l.text);
-  if (!Exchange(l.text)) return;
+  if (!Exchange(l.text, config_.timeout_ms)) return;
   bool got = false;
   if (!DrainMonitor(false, &got)) return;
   if (got && link_->monitor_state.has_full_state()) TakeGroundTruth();
@@ -556,6 +566,19 @@ void SimsparkWorld::KickOff(Team team) {
   std::string t;
   net::AppendTrainerCommand(net::KickOffCommand{ToSide(team)}, &t);
   QueueTrainer(t);
+}
+
+std::function<std::unique_ptr<Simulator>()> MakeSimsparkFactory(
+    std::vector<SimsparkAddress> servers, SimsparkConfig base) {
+  KSOBI_CHECK(!servers.empty());
+  if (const std::string e = base.Validate(); !e.empty()) throw InputError("simspark config", 0, e);
+  auto next = std::make_shared<std::atomic<size_t>>(0);
+  return
+      [servers = std::move(servers), base = std::move(base), next]() -> std::unique_ptr<Simulator> {
+        SimsparkConfig c = base;
+        c.address = servers[(*next)++ % servers.size()];
+        return std::make_unique<SimsparkWorld>(c);
+      };
 }
 
 }  // namespace ksobi::sim

@@ -24,6 +24,7 @@
 ///   world.SetJointVelocity(0, robot::kHe1, 0.5);
 ///   world.Step();             // effectors + syn out, the next perceptor message in
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -59,6 +60,10 @@ SimsparkAddress ParseSimsparkAddress(std::string_view text, std::string_view opt
 std::vector<SimsparkAddress> ParseSimOption(const std::vector<std::string>& values,
                                             std::string_view option = "--sim");
 
+/// The default budgets of SimsparkConfig (ms).
+inline constexpr int kDefaultCycleTimeoutMs = 5000;
+inline constexpr int kDefaultConnectTimeoutMs = 30000;
+
 /// How the network world talks to its server.
 struct SimsparkConfig {
   SimsparkAddress address;
@@ -68,9 +73,15 @@ struct SimsparkConfig {
   std::string team_name = "KSOBI";  ///< an atom; the first team to join is Left
   /// Send (syn) every cycle (the server's $agentSyncMode; required for repeatable results).
   bool sync_mode = true;
-  /// ms every blocking wait (connect, send, the next perceptor message) may take before the
-  /// server counts as gone.
-  int timeout_ms = 2000;
+  /// ms every blocking wait of a running episode (send, the next perceptor message) may take
+  /// before the server counts as gone. rcssserver3d answers a sync-mode cycle in well under
+  /// a millisecond; the default leaves room for a loaded 2-core machine.
+  int timeout_ms = kDefaultCycleTimeoutMs;
+  /// ms the connection may take from the TCP connect to the confirmed init: rcssserver3d
+  /// builds the robot's scene before its first percept, which takes 2-3 s on an idle 2-core
+  /// machine and longer on a loaded one. A connection given up inside this budget would
+  /// leave a half-created agent on the server, so the budget is generous.
+  int connect_timeout_ms = kDefaultConnectTimeoutMs;
   /// Cycles to wait after init for the server to confirm the uniform number (GS unum).
   int join_cycles = 100;
   /// Before trainer commands are sent, the monitor stream is read until it has been quiet
@@ -145,7 +156,7 @@ class SimsparkWorld final : public Simulator {
   void Disconnect();
   void Fail(const std::string& what);
   // sends "(syn)"-style agent text, waits for one perceptor message and applies it
-  bool Exchange(const std::string& agent_text);
+  bool Exchange(const std::string& agent_text, int timeout_ms);
   bool ApplyPerceptorMessage(std::string_view payload);
   // reads what the monitor sent; wait_quiet: until quiet for monitor_quiet_ms (bounded)
   bool DrainMonitor(bool wait_quiet, bool* got);
@@ -164,11 +175,17 @@ class SimsparkWorld final : public Simulator {
   robot::JointArray<double> command_{};
   std::string trainer_pending_;  // trainer commands for the next Step
   std::string beam_pending_;     // a (beam ...) effector for the next Step
+  bool joining_ = false;         // between the TCP connect and the confirmed init
   bool truth_valid_ = false;     // a ground-truth sample since the last placement
   Vec3 last_ball_ = Vec3::Zero();
   double last_ball_time_ = 0;
   long long messages_ = 0;
   long long monitor_messages_ = 0;
 };
+
+/// One network world per call, taking `servers` in turn (one worker per server): each world
+/// has `base`'s settings with the next address. `servers` must not be empty.
+std::function<std::unique_ptr<Simulator>()> MakeSimsparkFactory(
+    std::vector<SimsparkAddress> servers, SimsparkConfig base);
 
 }  // namespace ksobi::sim

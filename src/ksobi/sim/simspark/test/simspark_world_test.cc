@@ -28,8 +28,10 @@ class FakeServer {
  public:
   enum class Mode { kNormal, kSilent };
 
-  explicit FakeServer(Mode mode = Mode::kNormal, int close_after = -1)
-      : mode_(mode), close_after_(close_after) {
+  /// scene_delay_ms: the first percept of a connection comes that late (rcssserver3d builds
+  /// the robot's scene first: 2-3 s).
+  explicit FakeServer(Mode mode = Mode::kNormal, int close_after = -1, int scene_delay_ms = 0)
+      : mode_(mode), close_after_(close_after), scene_delay_ms_(scene_delay_ms) {
     EXPECT_TRUE(agent_listener_.Listen("127.0.0.1", 0).ok());
     EXPECT_TRUE(monitor_listener_.Listen("127.0.0.1", 0).ok());
     thread_ = std::thread([this] { Loop(); });
@@ -39,11 +41,12 @@ class FakeServer {
     thread_.join();
   }
 
-  SimsparkConfig Config(int timeout_ms = 2000) const {
+  SimsparkConfig Config(int timeout_ms = 2000, int connect_timeout_ms = 3000) const {
     SimsparkConfig c;
     c.address.agent_port = agent_listener_.port();
     c.address.monitor_port = monitor_listener_.port();
     c.timeout_ms = timeout_ms;
+    c.connect_timeout_ms = connect_timeout_ms;
     return c;
   }
 
@@ -80,6 +83,7 @@ class FakeServer {
         std::lock_guard<std::mutex> lock(mu_);
         ++record_.connections;
         init_seen_ = sent_unum_ = false;
+        answered_ = 0;
       }
       if (monitor_listener_.Accept(&s).ok()) {
         monitor_ = std::move(s);
@@ -124,6 +128,9 @@ class FakeServer {
         record_.agent.push_back(m);
       }
       if (mode_ == Mode::kSilent) continue;
+      if (answered_++ == 0 && scene_delay_ms_ > 0) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(scene_delay_ms_));
+      }
       ++cycle_;
       if (close_after_ >= 0 && cycle_ > close_after_) {
         close_after_ = -1;  // once
@@ -187,6 +194,8 @@ class FakeServer {
 
   Mode mode_;
   int close_after_;
+  int scene_delay_ms_;
+  int answered_ = 0;  // agent messages answered on this connection
   net::TcpListener agent_listener_, monitor_listener_;
   net::Socket agent_, monitor_;
   net::FrameDecoder agent_decoder_, monitor_decoder_;
@@ -371,11 +380,35 @@ TEST(SimsparkWorld, ServerClosingMidEpisodeIsAFaultAndResetReconnects) {
   EXPECT_EQ(fake.record().connections, 2);
 }
 
+TEST(SimsparkWorld, ASlowSceneCreationFitsTheConnectBudgetNotTheCycleTimeout) {
+  // the first percept takes 600 ms (the scene), each later one much less than the 200 ms
+  // cycle timeout: the connect budget covers the first
+  FakeServer fake(FakeServer::Mode::kNormal, -1, /*scene_delay_ms=*/600);
+  SimsparkWorld w(fake.Config(/*timeout_ms=*/200, /*connect_timeout_ms=*/3000));
+  ASSERT_FALSE(w.fault().active) << w.fault().what;
+  w.Reset();
+  for (int i = 0; i < 10; ++i) w.Step();
+  EXPECT_FALSE(w.fault().active) << w.fault().what;
+  EXPECT_EQ(fake.record().connections, 1);  // nothing abandoned, nothing reconnected
+}
+
+TEST(SimsparkWorld, ASceneSlowerThanTheConnectBudgetIsAFaultNamingIt) {
+  FakeServer fake(FakeServer::Mode::kNormal, -1, /*scene_delay_ms=*/800);
+  const auto t0 = std::chrono::steady_clock::now();
+  SimsparkWorld w(fake.Config(/*timeout_ms=*/5000, /*connect_timeout_ms=*/300));
+  const double waited_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_TRUE(w.fault().active);
+  EXPECT_NE(w.fault().what.find("of connecting"), std::string::npos) << w.fault().what;
+  EXPECT_NE(w.fault().what.find("connect timeout"), std::string::npos) << w.fault().what;
+  EXPECT_LT(waited_ms, 3000);  // the connect budget, not the 5 s cycle timeout
+}
+
 TEST(SimsparkWorld, ServerThatNeverAnswersTimesOut) {
   FakeServer fake(FakeServer::Mode::kSilent);
-  SimsparkWorld w(fake.Config(/*timeout_ms=*/200));
+  SimsparkWorld w(fake.Config(/*timeout_ms=*/200, /*connect_timeout_ms=*/200));
   ASSERT_TRUE(w.fault().active);
-  EXPECT_NE(w.fault().what.find("no perceptor message within 200 ms"), std::string::npos)
+  EXPECT_NE(w.fault().what.find("no perceptor message within"), std::string::npos)
       << w.fault().what;
   w.Step();
   EXPECT_TRUE(w.fault().active);

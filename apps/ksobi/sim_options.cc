@@ -1,0 +1,54 @@
+// the --sim, --connect-timeout and --cycle-timeout options of every verb that runs episodes
+
+#include "ksobi/common/error.h"
+#include "verbs.h"
+
+namespace ksobi::app {
+
+void AddSimOptions(CLI::App* cmd, SimOptions* o, const char* what) {
+  cmd->add_option(
+      "--sim", o->sims,
+      std::string(
+          "world: embedded (default) or simspark://HOST:PORT[,MONITOR_PORT] (rcssserver3d or "
+          "`ksobi serve` in sync mode); repeat for several servers: one ") +
+          what + " per server");
+  cmd->add_option("--connect-timeout", o->connect_timeout_ms,
+                  "ms a network world may take from the connect to the confirmed init "
+                  "(rcssserver3d builds the "
+                  "scene first: 2-3 s idle) (default " +
+                      std::to_string(sim::kDefaultConnectTimeoutMs) + ")")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--cycle-timeout", o->cycle_timeout_ms,
+                  "ms a network world waits for each cycle's percept before the trial is a world "
+                  "fault (default " +
+                      std::to_string(sim::kDefaultCycleTimeoutMs) + ")")
+      ->check(CLI::PositiveNumber);
+}
+
+std::vector<sim::SimsparkAddress> SimOptions::Servers() const {
+  return sim::ParseSimOption(sims, "--sim");
+}
+
+task::WorldFactory SimOptions::NetworkFactory(int type) const {
+  const auto servers = Servers();
+  if (servers.empty()) throw InputError("--sim", 0, "no simspark:// server given");
+  sim::SimsparkConfig base;
+  base.robot_type = type;
+  base.connect_timeout_ms = connect_timeout_ms;
+  base.timeout_ms = cycle_timeout_ms;
+  return sim::MakeSimsparkFactory(servers, base);
+}
+
+nlohmann::json SimOptions::ToJson() const {
+  return {{"sim", sims},
+          {"connect_timeout_ms", connect_timeout_ms},
+          {"cycle_timeout_ms", cycle_timeout_ms}};
+}
+
+void SimOptions::FromJson(const nlohmann::json& j) {
+  sims = j.value("sim", std::vector<std::string>{});
+  connect_timeout_ms = j.value("connect_timeout_ms", connect_timeout_ms);
+  cycle_timeout_ms = j.value("cycle_timeout_ms", cycle_timeout_ms);
+}
+
+}  // namespace ksobi::app

@@ -1,0 +1,154 @@
+// `ksobi transfer --sim simspark://...`: every shipped kick on the embedded world and on a
+// SimSpark server (rcssserver3d), over the same seeded trials, side by side
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "ksobi/common/error.h"
+#include "ksobi/sim/mujoco/mujoco_world.h"
+#include "ksobi/skill/formats/skill_io.h"
+#include "verbs.h"
+
+namespace ksobi::app {
+
+namespace {
+
+/// The shipped kicks, as `ksobi transfer` compares them by default.
+const std::vector<std::pair<std::string, std::string>>& ShippedKicks() {
+  static const std::vector<std::pair<std::string, std::string>> k = {
+      {"teacher", "teacher_kick.xml"},
+      {"learned", "learned_kick.json"},
+      {"short", "kick_short_left.json"},
+      {"kickoff_kicker_alone", "kickoff_kicker.json"},
+      {"kickoff_corner_kicker_alone", "kickoff_corner_kicker.json"},
+      {"stand", "stand.json"},
+  };
+  return k;
+}
+
+nlohmann::json Summary(const task::Evaluation& e, double seconds) {
+  int falls = 0, faults = 0;
+  for (const auto& t : e.per_trial) {
+    if (t.result.failure == task::Failure::kFell) ++falls;
+    if (t.result.failure == task::Failure::kWorldFault) ++faults;
+  }
+  return {{"distance", e.distance},
+          {"ball_final", {e.ball_x, e.ball_y}},
+          {"angle_offset_deg", e.angle_offset_deg},
+          {"air_distance", e.air_distance},
+          {"fall_rate", e.trials ? static_cast<double>(falls) / e.trials : 0.0},
+          {"failure_rate", e.trials ? static_cast<double>(e.failures) / e.trials : 0.0},
+          {"failure",
+           e.failures ? nlohmann::json(task::FailureName(e.first_failure)) : nlohmann::json()},
+          {"world_faults", faults},
+          {"wall_s_per_trial", e.trials ? seconds / e.trials : 0.0}};
+}
+
+}  // namespace
+
+void RegisterTransfer(CLI::App& app) {
+  struct Opts {
+    std::vector<std::string> skills;
+    SimOptions sim;
+    int trials = 10, threads = 2, type = 0;
+    uint64_t seed = 1;
+    double settle = skill::kDefaultSettle;
+    bool json = false;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* cmd = app.add_subcommand(
+      "transfer",
+      "every shipped kick on the embedded world and on a SimSpark server, the same seeded trials");
+  cmd->add_option("skills", o->skills, "skill files (default: the shipped kicks)");
+  cmd->add_option("--trials", o->trials, "trials per kick and world")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", o->seed, "seed of the trial noise (the same trials on both worlds)");
+  cmd->add_option("--threads", o->threads, "embedded worker threads")->check(CLI::PositiveNumber);
+  cmd->add_option("--settle", o->settle, "seconds standing before the skill")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--type", o->type, "NAO type")->check(CLI::Range(0, 4));
+  cmd->add_flag("--json", o->json, "print one JSON object");
+  AddSimOptions(cmd, &o->sim);
+  cmd->callback([o] {
+    const auto servers = o->sim.Servers();
+    if (servers.empty())
+      throw InputError("--sim", 0,
+                       "give the server to compare with: --sim simspark://HOST:PORT,MPORT");
+    std::vector<std::pair<std::string, std::string>> kicks;
+    if (o->skills.empty()) {
+      for (const auto& [name, file] : ShippedKicks())
+        kicks.push_back({name, std::string(KSOBI_DATA_DIR) + "/skills/" + file});
+    } else {
+      for (const auto& f : o->skills) kicks.push_back({f, f});
+    }
+    const auto model = sim::WorldModel::Create(sim::MakeScene(1, o->type));
+    const task::WorldFactory embedded = [model] {
+      return std::make_unique<sim::MujocoWorld>(model, 1);
+    };
+    const task::WorldFactory network = o->sim.NetworkFactory(o->type);
+    task::FitnessConfig f;
+    nlohmann::json rows = nlohmann::json::array();
+    for (const auto& [name, file] : kicks) {
+      const skill::Skill s = skill::LoadSkill(file, "", {});
+      task::KickTaskConfig tc;
+      tc.settle = o->settle;
+      tc.slot_executor = skill::UsesSlotExecutor(file, s);
+      const task::KickTask task(tc);
+      const task::StartPose start = task::SkillStartPose(s);
+      auto run = [&](const task::WorldFactory& wf, int threads) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const task::Evaluation e =
+            task::EvaluateSkill(wf, task, f, s, start, o->trials, o->seed, threads);
+        return Summary(
+            e, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      };
+      nlohmann::json row = {{"kick", name}, {"file", file}};
+      row["embedded"] = run(embedded, o->threads);
+      row["server"] = run(network, static_cast<int>(servers.size()));
+      const double de = row["embedded"]["distance"], ds = row["server"]["distance"];
+      row["distance_ratio"] = std::abs(de) > 1e-9 ? nlohmann::json(ds / de) : nlohmann::json();
+      row["same_failures"] = (row["embedded"]["fall_rate"].get<double>() > 0.5) ==
+                             (row["server"]["fall_rate"].get<double>() > 0.5);
+      if (!o->json) {
+        std::fprintf(stderr, "transfer: %s done (embedded %.2f m, server %.2f m)\n", name.c_str(),
+                     de, ds);
+      }
+      rows.push_back(row);
+    }
+    nlohmann::json j = {{"kicks", rows},
+                        {"trials", o->trials},
+                        {"seed", o->seed},
+                        {"sim", o->sim.sims},
+                        {"robot_type", o->type}};
+    if (o->json) {
+      std::printf("%s\n", j.dump().c_str());
+      return;
+    }
+    std::printf(
+        "| kick | embedded distance (m) | server distance (m) | ratio | embedded falls | server "
+        "falls | "
+        "angle error emb/srv (deg) | air emb/srv (m) | wall s/trial emb/srv |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|\n");
+    for (const auto& r : rows) {
+      const auto& e = r["embedded"];
+      const auto& v = r["server"];
+      std::printf(
+          "| %s | %.2f | %.2f | %s | %.0f %% | %.0f %% | %.1f / %.1f | %.2f / %.2f | %.2f / %.2f "
+          "|\n",
+          r["kick"].get<std::string>().c_str(), e["distance"].get<double>(),
+          v["distance"].get<double>(),
+          r["distance_ratio"].is_null()
+              ? "-"
+              : std::to_string(r["distance_ratio"].get<double>()).substr(0, 5).c_str(),
+          100 * e["fall_rate"].get<double>(), 100 * v["fall_rate"].get<double>(),
+          e["angle_offset_deg"].get<double>(), v["angle_offset_deg"].get<double>(),
+          e["air_distance"].get<double>(), v["air_distance"].get<double>(),
+          e["wall_s_per_trial"].get<double>(), v["wall_s_per_trial"].get<double>());
+    }
+    std::printf("(%d trials per kick and world, seed %llu; the server: %s)\n", o->trials,
+                static_cast<unsigned long long>(o->seed), servers[0].ToString().c_str());
+  });
+}
+
+}  // namespace ksobi::app

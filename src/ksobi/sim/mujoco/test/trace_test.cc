@@ -1,0 +1,129 @@
+// Traces on the embedded world: recording, replay, comparison and the text format.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "ksobi/common/error.h"
+#include "ksobi/sim/mujoco/mujoco_world.h"
+#include "ksobi/sim/trace.h"
+
+namespace ksobi::sim {
+namespace {
+
+// a short episode: reset, place, swing the right knee and hip, then a ball placement
+Trace RecordSwing(MujocoWorld& w, double amplitude = 2.0) {
+  TracingWorld rec(w, "embedded");
+  rec.Reset();
+  rec.SetJointAngles(0, w.description(0).StandingPose());
+  rec.PlaceRobot(0, -1.0, 0.5, 10.0);
+  rec.PlaceBall(Vec3(0, 0, 0.042));
+  for (int k = 0; k < 60; ++k) {
+    rec.SetJointVelocity(0, robot::kRle4, amplitude * std::sin(0.2 * k));
+    rec.SetJointVelocity(0, robot::kRle3, -0.5 * amplitude * std::sin(0.2 * k));
+    if (k == 30) rec.PlaceBall(Vec3(0.5, 0, 0.3), Vec3(1, 0, 0));
+    rec.Step();
+  }
+  return rec.TakeTrace();
+}
+
+TEST(Trace, RecordsCallsAndCycles) {
+  const auto model = WorldModel::Create(MakeScene(1));
+  MujocoWorld w(model, 1);
+  const Trace t = RecordSwing(w);
+  ASSERT_EQ(t.cycles.size(), 60u);
+  ASSERT_EQ(t.events.size(), 5u);
+  EXPECT_EQ(t.events[0].kind, TraceEvent::Kind::kReset);
+  EXPECT_EQ(t.events[2].kind, TraceEvent::Kind::kPlaceRobot);
+  EXPECT_DOUBLE_EQ(t.events[2].heading_deg, 10.0);
+  EXPECT_EQ(t.events[4].kind, TraceEvent::Kind::kPlaceBall);
+  EXPECT_EQ(t.events[4].cycle, 30);
+  EXPECT_DOUBLE_EQ(t.cycles[5].command[robot::kRle4], 2.0 * std::sin(1.0));
+  EXPECT_DOUBLE_EQ(t.cycles[5].command[robot::kHe1], 0.0);
+  // the knee moved: the perceived angle is recorded per cycle
+  EXPECT_GT(std::abs(t.cycles[20].perception.joint_deg[robot::kRle4] -
+                     t.cycles[0].perception.joint_deg[robot::kRle4]),
+            1.0);
+}
+
+TEST(Trace, ReplayOnTheSameWorldReproducesTheTrace) {
+  const auto model = WorldModel::Create(MakeScene(1));
+  MujocoWorld a(model, 1), b(model, 1);
+  const Trace t = RecordSwing(a);
+  const Trace r = ReplayTrace(t, b);
+  ASSERT_EQ(r.cycles.size(), t.cycles.size());
+  const TraceComparison c = CompareTraces(t, r);
+  EXPECT_EQ(c.cycles, 60);
+  EXPECT_LT(c.joint_deg.worst, 1e-6);
+  EXPECT_LT(c.torso_height.worst, 1e-9);
+  EXPECT_LT(c.ball.worst, 1e-9);
+  EXPECT_DOUBLE_EQ(c.foot_contact_agreement, 1.0);
+}
+
+TEST(Trace, ComparisonSeesADifferentMotion) {
+  const auto model = WorldModel::Create(MakeScene(1));
+  MujocoWorld a(model, 1), b(model, 1);
+  const Trace t = RecordSwing(a, 2.0);
+  const Trace u = RecordSwing(b, 3.0);
+  const TraceComparison c = CompareTraces(t, u);
+  EXPECT_GT(c.joint_deg.rms, 0.5);
+  EXPECT_GT(c.joint_rms_deg[robot::kRle4], c.joint_rms_deg[robot::kHe1]);
+  EXPECT_GE(c.joint_deg.worst, c.joint_deg.rms);
+  EXPECT_GE(c.joint_deg.worst_cycle, 0);
+}
+
+TEST(Trace, TextRoundTrip) {
+  const auto model = WorldModel::Create(MakeScene(1));
+  MujocoWorld w(model, 1);
+  Trace t = RecordSwing(w);
+  t.note = "swing\nwith a newline";
+  std::stringstream ss;
+  WriteTrace(t, ss);
+  const Trace back = ReadTrace(ss, "mem");
+  EXPECT_EQ(back.world, "embedded");
+  EXPECT_EQ(back.note, "swing with a newline");
+  ASSERT_EQ(back.events.size(), t.events.size());
+  ASSERT_EQ(back.cycles.size(), t.cycles.size());
+  EXPECT_EQ(back.events[4].cycle, 30);
+  EXPECT_NEAR(back.events[4].vel.x(), 1.0, 1e-12);
+  const TraceComparison c = CompareTraces(t, back);
+  EXPECT_LT(c.joint_deg.worst, 1e-6);
+  EXPECT_LT(c.torso_height.worst, 1e-8);
+  EXPECT_NEAR(back.cycles[7].command[robot::kRle4], t.cycles[7].command[robot::kRle4], 1e-8);
+}
+
+std::string MessageOf(const std::string& text) {
+  std::istringstream in(text);
+  try {
+    ReadTrace(in, "t.csv");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Trace, BadFilesNameFileAndLine) {
+  const auto model = WorldModel::Create(MakeScene(1));
+  MujocoWorld w(model, 1);
+  std::stringstream ss;
+  WriteTrace(RecordSwing(w), ss);
+  const std::string good = ss.str();
+  EXPECT_NE(MessageOf("hello\n").find("t.csv:1: not a ksobi trace"), std::string::npos);
+  // a truncated row
+  const std::string cut = good.substr(0, good.size() - 40);
+  EXPECT_NE(MessageOf(cut).find("values, expected"), std::string::npos) << MessageOf(cut);
+  // a NaN in a row
+  std::string nan = good;
+  const size_t row = nan.find("\n", nan.find("time,")) + 1;
+  nan.replace(row, nan.find(',', row) - row, "nan");
+  EXPECT_NE(MessageOf(nan).find("not finite"), std::string::npos) << MessageOf(nan);
+  // an unknown event
+  std::string ev = good;
+  ev.replace(ev.find("place_ball"), 10, "teleport_x");
+  EXPECT_NE(MessageOf(ev).find("unknown event 'teleport_x'"), std::string::npos);
+  // no header row
+  EXPECT_NE(MessageOf(good.substr(0, good.find("time,"))).find("truncated"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ksobi::sim

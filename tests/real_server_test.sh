@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# ksobi against the league's real server, rcssserver3d 0.7.3 (tools/rcss.sh), on loopback:
+# every --sim simspark:// verb connects, runs its episodes without a world fault, and reads
+# the real server's ground truth. ksobi binary as $1, repo root as $2.
+# Exit 77 (ctest: skipped) with the reason only where the server is not installed.
+set -u
+ksobi=$1
+root=$2
+tmp=$(mktemp -d)
+servers=()
+cleanup() {
+  for m in "${servers[@]}"; do "$root/tools/rcss.sh" stop "$m"; done
+  rm -rf "$tmp"
+}
+trap cleanup EXIT
+if ! "$root/tools/rcss.sh" check; then
+  echo "SKIP: rcssserver3d is not installed (tools/rcss.sh install; .ci/run installs it from ../shared/peers)"
+  exit 77
+fi
+fail=0
+check() {  # check NAME CONDITION...
+  local name=$1
+  shift
+  if "$@"; then echo "ok   $name"; else echo "FAIL $name"; fail=1; fi
+}
+start() {  # start [rcss-start options]: sets sim=simspark://127.0.0.1:A,M
+  local r
+  r=$("$root/tools/rcss.sh" start "$@") || { echo "FAIL could not start rcssserver3d"; exit 1; }
+  read -r a m pid <<< "$r"
+  servers+=("$m")
+  sim="simspark://127.0.0.1:$a,$m"
+  echo "rcssserver3d $pid at $sim ($*)"
+}
+
+start --config sync
+# every shipped kick, one trial each: the episode runs to its end on the real server
+for s in kick_short_left.json learned_kick.json teacher_kick.xml kickoff_kicker.json stand.json; do
+  "$ksobi" evaluate "$root/data/skills/$s" --sim "$sim" --trials 1 --seed 3 --json > "$tmp/$s.out" 2> "$tmp/$s.err"
+  code=$?
+  check "evaluate $s on rcssserver3d exits 0" test $code -eq 0
+  check "evaluate $s on rcssserver3d: no world fault" python3 -c "
+import json, sys
+r = json.load(open('$tmp/$s.out'))
+bad = [t for t in r['per_trial'] if t['failure'] == 'world_fault']
+print('   ', '$s', 'failure', r['failure'], 'ball', r['ball_final'], bad[0]['detail'] if bad else '')
+sys.exit(1 if bad or r['trials'] != 1 else 0)"
+done
+# the short kick moves the ball forward there too (the real server's ground truth)
+check "the short kick moves the ball on rcssserver3d" python3 -c "
+import json, sys
+r = json.load(open('$tmp/kick_short_left.json.out'))
+sys.exit(0 if r['failure'] is None and r['ball_final'][0] > 0.5 else 1)"
+# standing moves nothing
+check "standing leaves the ball at the centre on rcssserver3d" python3 -c "
+import json, sys
+r = json.load(open('$tmp/stand.json.out'))
+sys.exit(0 if abs(r['ball_final'][0]) < 0.05 and abs(r['ball_final'][1]) < 0.05 else 1)"
+
+# two trials in one connection: Reset() between them keeps the agent (one scene per run)
+"$ksobi" evaluate "$root/data/skills/kick_short_left.json" --sim "$sim" --trials 3 --seed 5 --json > "$tmp/three.json" 2>&1
+check "three trials on rcssserver3d without a fault" python3 -c "
+import json, sys
+r = json.load(open('$tmp/three.json'))
+sys.exit(0 if r['trials'] == 3 and all(t['failure'] != 'world_fault' for t in r['per_trial']) else 1)"
+
+# a connect budget below the scene creation is a clear world fault, and the server goes on
+"$ksobi" evaluate "$root/data/skills/stand.json" --sim "$sim" --trials 1 --connect-timeout 50 --json > "$tmp/short.json" 2>&1
+check "a 50 ms connect budget is a world fault naming it" grep -q "of connecting" "$tmp/short.json"
+"$ksobi" evaluate "$root/data/skills/kick_short_left.json" --sim "$sim" --trials 1 --seed 3 --json > "$tmp/after.json" 2>&1
+check "after an abandoned connection the server still serves" python3 -c "
+import json, sys
+r = json.load(open('$tmp/after.json'))
+sys.exit(0 if r['failure'] is None else 1)"
+
+exit $fail
