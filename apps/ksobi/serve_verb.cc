@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstdio>
 #include <memory>
+#include <string>
 
 #include "ksobi/server/server.h"
 #include "verbs.h"
@@ -24,6 +25,7 @@ void RegisterServe(CLI::App& app) {
     server::ServerConfig config;
     bool real_time = false;
     double timeout = 10.0;
+    std::string beam_noise = "on";
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand(
@@ -42,6 +44,15 @@ void RegisterServe(CLI::App& app) {
                 "unless --real-time");
   cmd->add_flag("--real-time", o->real_time,
                 "pace cycles to 20 ms of wall clock (the default without --sync)");
+  cmd->add_flag("--ground-truth", o->config.ground_truth,
+                "every See also carries (mypos X Y Z)(myorien DEG)(ballpos X Y Z), as "
+                "rcssserver3d with setSenseMyPos/MyOrien/BallPos (kick optimizers need them)");
+  cmd->add_option("--beam-noise", o->beam_noise,
+                  "on: beams land within +/-0.05 m, +/-10 deg (rcssserver3d's default); off: "
+                  "exactly (rcssserver3d's kick-optimization set-up, BeamNoiseXY = "
+                  "BeamNoiseAngle = 0)")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
   cmd->add_option("--max-agents", o->config.max_agents, "robots in the world at most")
       ->check(CLI::Range(1, 22))
       ->capture_default_str();
@@ -62,13 +73,16 @@ void RegisterServe(CLI::App& app) {
     server::ServerConfig c = o->config;
     c.real_time = !c.sync_mode || o->real_time;
     c.silent_timeout_s = o->timeout;
+    c.beam_noise = o->beam_noise == "on";
     server::Server s(c);
     std::fprintf(stderr,
-                 "ksobi serve: agents on %s:%d, monitors on %s:%d, %s, %s, seed %llu, up to %d "
-                 "robots (Ctrl-C stops)\n",
+                 "ksobi serve: agents on %s:%d, monitors on %s:%d, %s, %s, %s, %s, seed %llu, up "
+                 "to %d robots (Ctrl-C stops)\n",
                  c.host.c_str(), s.agent_port(), c.host.c_str(), s.monitor_port(),
                  c.sync_mode ? "sync mode" : "no sync",
                  c.real_time ? "real time" : "as fast as possible",
+                 c.ground_truth ? "ground truth in See" : "no ground truth",
+                 c.beam_noise ? "beam noise on" : "beam noise off",
                  static_cast<unsigned long long>(s.seed()), c.max_agents);
     g_serve_stop.store(false);
     std::signal(SIGINT, OnServeSignal);

@@ -205,7 +205,14 @@ void WriteGameState(SexpWriter& w, const GameStatePerception& gs, int d) {
   w.Close();
 }
 
-void WriteVision(SexpWriter& w, const VisionPerception& v, int d) {
+// (mypos X Y Z) (myorien DEG) (ballpos X Y Z), those present
+void WriteGroundTruth(SexpWriter& w, const VisionPerception& v, int d) {
+  if (v.my_pos) WriteVec3(w, "mypos", *v.my_pos, d);
+  if (v.my_orien) w.FixedList("myorien", *v.my_orien, d);
+  if (v.ball_pos) WriteVec3(w, "ballpos", *v.ball_pos, d);
+}
+
+void WriteVision(SexpWriter& w, const VisionPerception& v, int d, GroundTruthOrder order) {
   w.Open("See");
   for (const SeenObject& o : v.landmarks) {
     w.Open(o.name);
@@ -228,15 +235,14 @@ void WriteVision(SexpWriter& w, const VisionPerception& v, int d) {
     }
     w.Close();
   }
+  if (order == GroundTruthOrder::kBeforeLines) WriteGroundTruth(w, v, d);
   for (const SeenLine& l : v.lines) {
     w.Open("L");
     WritePolar(w, l.begin, d);
     WritePolar(w, l.end, d);
     w.Close();
   }
-  if (v.my_pos) WriteVec3(w, "mypos", *v.my_pos, d);
-  if (v.my_orien) w.FixedList("myorien", *v.my_orien, d);
-  if (v.ball_pos) WriteVec3(w, "ballpos", *v.ball_pos, d);
+  if (order == GroundTruthOrder::kAfterLines) WriteGroundTruth(w, v, d);
   w.Close();
 }
 
@@ -258,7 +264,8 @@ std::string_view FrpAnchor(std::string_view frp) {
 
 }  // namespace
 
-void AppendPerceptorMessage(const PerceptorMessage& m, std::string* out, int decimals) {
+void AppendPerceptorMessage(const PerceptorMessage& m, std::string* out, int decimals,
+                            GroundTruthOrder ground_truth_order) {
   SexpWriter w(out);
   const int d = decimals;
   if (m.time) w.Open("time").FixedList("now", *m.time, d).Close();
@@ -292,7 +299,7 @@ void AppendPerceptorMessage(const PerceptorMessage& m, std::string* out, int dec
   for (const HingeJointPerception& j : m.joints) {
     w.Open("HJ").AtomList("n", j.name).FixedList("ax", j.angle_deg, d).Close();
     if (!vision_done && j.name == "hj2") {
-      WriteVision(w, m.vision, d);
+      WriteVision(w, m.vision, d, ground_truth_order);
       vision_done = true;
     }
     for (size_t k = 0; k < num_frp && k < 64; ++k) {
@@ -304,7 +311,7 @@ void AppendPerceptorMessage(const PerceptorMessage& m, std::string* out, int dec
       }
     }
   }
-  if (!vision_done) WriteVision(w, m.vision, d);
+  if (!vision_done) WriteVision(w, m.vision, d, ground_truth_order);
   for (size_t k = 0; k < num_frp; ++k)
     if (k >= 64 || !((frp_done >> k) & 1)) WriteForceResistance(w, m.force_resistance[k], d);
 }

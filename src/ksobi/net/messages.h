@@ -203,8 +203,8 @@ struct SeenLine {
   bool operator==(const SeenLine&) const = default;
 };
 
-/// (See ...). Formatted as landmarks, B, players, lines, then mypos, myorien, ballpos;
-/// parsed in any order.
+/// (See ...). Formatted as landmarks, B, players, lines, then mypos, myorien, ballpos (or
+/// the ground truth before the lines, see GroundTruthOrder); parsed in any order.
 struct VisionPerception {
   std::vector<SeenObject> landmarks;  ///< flags and goal posts, in message order
   std::optional<Polar> ball;          ///< B
@@ -248,11 +248,18 @@ struct PerceptorMessage {
   void Clear();
 };
 
+/// Where the See's ground-truth items (mypos, myorien, ballpos) are written.
+enum class GroundTruthOrder : uint8_t {
+  kAfterLines,   ///< after the field lines, last in the See
+  kBeforeLines,  ///< rcssserver3d 0.7.3 (measured): after B and the players, before the lines
+};
+
 /// Appends the message in the server's order: time, GS, hear, GYR, ACC, then the joints in
 /// vector order, with See right after hj2, FRP rf after rlj5, rf1 after rlj6, lf after
 /// llj5, lf1 after llj6 (those missing at the end); every number fixed with `decimals`
 /// (the server: 2), integers as integers. Names must be atoms.
-void AppendPerceptorMessage(const PerceptorMessage& message, std::string* out, int decimals = 2);
+void AppendPerceptorMessage(const PerceptorMessage& message, std::string* out, int decimals = 2,
+                            GroundTruthOrder ground_truth_order = GroundTruthOrder::kAfterLines);
 
 /// Parses a perceptor message (client side) into *out (cleared first).
 ParseStatus ParsePerceptorMessage(std::string_view text, SexpParser* parser, PerceptorMessage* out);

@@ -228,7 +228,8 @@ namespace {
 /// once the client is dropped); `drop(why, quiet)` ends the client on a bad frame, an error or
 /// a disconnect. Shared by the agent and the monitor connections.
 template <typename OnFrame, typename Drop>
-void ReadFrames(net::Socket& socket, net::FrameDecoder& decoder, bool* received, OnFrame on_frame, Drop drop) {
+void ReadFrames(net::Socket& socket, net::FrameDecoder& decoder, bool* received, OnFrame on_frame,
+                Drop drop) {
   for (;;) {
     const net::IoResult r = net::Receive(socket, &decoder);
     if (r.bytes > 0 && received) *received = true;
@@ -248,8 +249,10 @@ void ReadFrames(net::Socket& socket, net::FrameDecoder& decoder, bool* received,
     if (r.status == net::IoStatus::kOk) continue;
     if (r.status == net::IoStatus::kWouldBlock) return;
     if (r.status == net::IoStatus::kClosed) {
-      if (decoder.buffered() > 0) drop("disconnected in the middle of a message", false);
-      else drop("disconnected", true);
+      if (decoder.buffered() > 0)
+        drop("disconnected in the middle of a message", false);
+      else
+        drop("disconnected", true);
       return;
     }
     drop(r.Message(), false);
@@ -598,7 +601,7 @@ void Server::ApplyAgentActions() {
           y = -y;
           h += 180.0;
         }
-        w.PlaceRobot(a.robot, x, y, h, /*noise=*/true);
+        w.PlaceRobot(a.robot, x, y, h, config_.beam_noise);
       }
       a.beam.reset();
     }
@@ -764,6 +767,12 @@ void Server::SendPercepts() {
         player.id = o.unum;
         v.players.push_back(std::move(player));
       }
+      if (config_.ground_truth) {
+        Vec3 ball;
+        Quat rot;
+        w.BodyPose(w.model().ball_body(), &ball, &rot);
+        SenseGroundTruth(cam, ball, a.team == sim::Team::kRight, &v);
+      }
       for (const FieldLine& l : FieldLines()) {
         Vec3 c0 = cam.ToCamera(l.a), c1 = cam.ToCamera(l.b);
         if (!ClipToView(&c0, &c1)) continue;
@@ -774,7 +783,7 @@ void Server::SendPercepts() {
       }
     }
     const size_t begin = net::BeginFrame(&a.out);
-    net::AppendPerceptorMessage(m, &a.out, 2);
+    net::AppendPerceptorMessage(m, &a.out, 2, net::GroundTruthOrder::kBeforeLines);
     net::EndFrame(&a.out, begin);
   }
 }

@@ -44,6 +44,13 @@ struct ServerConfig {
   /// Cycles paced to 20 ms of wall clock (missing time dropped, as SimSpark).
   bool real_time = true;
   int max_agents = 22;  ///< robots in the world at most (1..22); more agents are refused
+  /// Every See also carries (mypos X Y Z)(myorien DEG)(ballpos X Y Z), as rcssserver3d's
+  /// setSenseMyPos / setSenseMyOrien / setSenseBallPos (naoneckhead.rsg): the head centre,
+  /// the head's heading and the ball centre, without noise, in the agent's team view.
+  bool ground_truth = false;
+  /// Beams land within +/-0.05 m and +/-10 deg (rcssserver3d's BeamNoiseXY, BeamNoiseAngle,
+  /// taken from `physics`); false = exactly (the league's kick-optimization set-ups).
+  bool beam_noise = true;
   /// Seeds vision noise, beam noise and the coin toss; 0 = a random seed (see Server::seed).
   uint64_t seed = 0;
   std::vector<int> nao_types = {0, 1, 2, 3, 4};  ///< robot types a scene may ask for

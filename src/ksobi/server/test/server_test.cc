@@ -6,8 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstring>
+#include <regex>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "ksobi/common/error.h"
@@ -498,6 +501,208 @@ TEST(ServerTest, ServerFullRefusesAgents) {
   EXPECT_TRUE(b.Closed());
   Cycle(s);
   EXPECT_EQ(s.num_robots(), 1);
+}
+
+// ---- the league's kick-optimization set-up (rcssserver3d's kickopt configuration with the
+// ground-truth perceptors; UT Austin Villa's fixedKickAgent, skill-formats.md 2) ----
+
+ServerConfig KickOptConfig() {
+  ServerConfig c = TestConfig();
+  c.ground_truth = true;
+  c.beam_noise = false;
+  return c;
+}
+
+// what the agent last read from a See's ground-truth items
+struct Truth {
+  Vec3 me = Vec3::Zero();
+  double orien = 0;
+  Vec3 ball = Vec3::Zero();
+  int sees = 0;  // See percepts read
+};
+
+// records the ground truth of a percept with a See (every See must carry it)
+void RecordTruth(const net::PerceptorMessage& m, Truth* truth) {
+  if (!m.has_vision) return;
+  const net::VisionPerception& v = m.vision;
+  ASSERT_TRUE(v.my_pos && v.my_orien && v.ball_pos);
+  truth->me = Vec3((*v.my_pos)[0], (*v.my_pos)[1], (*v.my_pos)[2]);
+  truth->orien = *v.my_orien;
+  truth->ball = Vec3((*v.ball_pos)[0], (*v.ball_pos)[1], (*v.ball_pos)[2]);
+  ++truth->sees;
+}
+
+// one cycle of a scripted agent: sends `actions` and (syn), steps, reads the percept and
+// records its ground truth; *raw is the payload
+void AgentCycle(Server& s, Client& a, const std::string& actions, Truth* truth,
+                net::PerceptorMessage* m, std::string* raw = nullptr) {
+  a.Send(actions + "(syn)");
+  Cycle(s);
+  std::string payload;
+  ASSERT_TRUE(a.ReceivePercept(m, &payload));
+  if (raw) *raw = payload;
+  RecordTruth(*m, truth);
+}
+
+// hinge velocities that bring every joint of the last percept back to 0 (a crude stand)
+std::string StandCommand(const net::PerceptorMessage& m) {
+  std::string out;
+  for (const auto& j : m.joints) {
+    std::string effector = j.name;
+    effector[effector.find('j')] = 'e';  // hj1 -> he1, rlj3 -> rle3
+    out += "(" + effector + " " + std::to_string(-10.0 * DegToRad(j.angle_deg)) + ")";
+  }
+  return out;
+}
+
+// UT's beam check after the 3 s wait: own position within 0.1 m of the beam point, heading
+// within 3 deg, the ball within 0.1 m of the centre
+bool UtBeamCheckPasses(const Truth& t, double x, double y, double deg) {
+  return std::hypot(t.me.x() - x, t.me.y() - y) < 0.1 && std::abs(WrapDeg(t.orien - deg)) < 3 &&
+         t.ball.head<2>().norm() < 0.1;
+}
+
+TEST(KickOptTest, GroundTruthExactBeamsAKickAndTheTrialReset) {
+  Server s(KickOptConfig());
+  Client a(s.agent_port());
+  Join(s, a, "UTAustinVilla", 2);
+  Client t(s.monitor_port());
+  s.Poll(kWaitMs);
+  net::PerceptorMessage m;
+  Truth truth;
+  std::string raw;
+
+  // trial 1: beam to the kick's offset from the ball, stand 3 s (UT's INIT_WAIT_TIME)
+  AgentCycle(s, a, "(beam -0.2 0.05 10)", &truth, &m);
+  for (int i = 0; i < 150; ++i) AgentCycle(s, a, "", &truth, &m, &raw);
+  ASSERT_GT(truth.sees, 45);
+  EXPECT_TRUE(UtBeamCheckPasses(truth, -0.2, 0.05, 10))
+      << truth.me.transpose() << " " << truth.orien << " " << truth.ball.transpose();
+  // no beam noise: far inside UT's tolerances
+  // (the embedded robot, standing with every joint at 0, leans and creeps ~2 cm in 3 s;
+  // rcssserver3d's stays at the beam point to the printed centimetre)
+  EXPECT_NEAR(truth.me.x(), -0.2, 0.03);
+  EXPECT_NEAR(truth.me.y(), 0.05, 0.03);
+  EXPECT_NEAR(truth.orien, 10.0, 1.0);
+  // mypos is the head centre (0.155 m above the standing torso's), ballpos the ball centre
+  const Vec3 torso = s.world().perception(0).torso_pos;
+  EXPECT_NEAR(truth.me.x(), torso.x(), 0.02);
+  EXPECT_NEAR(truth.me.z() - torso.z(), 0.155, 0.01);
+  EXPECT_NEAR(truth.ball.z(), 0.042, 0.006);
+  // the items as rcssserver3d 0.7.3 writes them: after the players, before the lines
+  // (the See of the last percept: 151 percepts since the init, 151 % 3 != 0, so find one)
+  while (!m.has_vision) AgentCycle(s, a, "", &truth, &m, &raw);
+  const std::regex items(
+      R"(\) \(mypos -?\d+\.\d\d -?\d+\.\d\d \d+\.\d\d\) \(myorien -?\d+\.\d\d\) )"
+      R"(\(ballpos -?\d+\.\d\d -?\d+\.\d\d \d+\.\d\d\) \(L \(pol )");
+  EXPECT_TRUE(std::regex_search(raw, items)) << raw;
+  EXPECT_LT(raw.find("(P (team UTAustinVilla) (id 2)"), raw.find("(mypos "));
+
+  // the kick-off, then the right leg swings through the ball (hip pitch forward)
+  t.Send("(playMode KickOff_Left)");
+  s.Poll(kWaitMs);
+  AgentCycle(s, a, "", &truth, &m);
+  EXPECT_EQ(m.game_state.play_mode, "KickOff_Left");
+  const double ball_x0 = truth.ball.x();
+  for (int i = 0; i < 10; ++i) AgentCycle(s, a, "(rle3 7)(rle4 -2)", &truth, &m);
+  for (int i = 0; i < 60; ++i) AgentCycle(s, a, "(rle3 0)(rle4 0)", &truth, &m);
+  EXPECT_GT(truth.ball.x() - ball_x0, 0.2) << truth.ball.transpose();
+  EXPECT_EQ(m.game_state.play_mode, "PlayOn");  // the kick-off was taken
+  Vec3 ball;
+  Quat rot;
+  s.world().BodyPose(s.world().model().ball_body(), &ball, &rot);
+  EXPECT_NEAR(truth.ball.x(), ball.x(), 0.05);  // the last See is up to 2 cycles old
+
+  // trial 2: BeforeKickOff puts the ball back at the centre and the beam re-places the robot
+  t.Send("(playMode BeforeKickOff)");
+  s.Poll(kWaitMs);
+  for (int i = 0; i < 4; ++i) AgentCycle(s, a, StandCommand(m), &truth, &m);
+  EXPECT_EQ(m.game_state.play_mode, "BeforeKickOff");
+  EXPECT_LT(truth.ball.head<2>().norm(), 0.01) << truth.ball.transpose();
+  for (int i = 0; i < 50; ++i) AgentCycle(s, a, StandCommand(m), &truth, &m);
+  AgentCycle(s, a, "(beam -0.3 -0.1 -20)", &truth, &m);
+  for (int i = 0; i < 150; ++i) AgentCycle(s, a, StandCommand(m), &truth, &m);
+  EXPECT_TRUE(UtBeamCheckPasses(truth, -0.3, -0.1, -20))
+      << truth.me.transpose() << " " << truth.orien << " " << truth.ball.transpose();
+}
+
+TEST(KickOptTest, GroundTruthIsInEachTeamsView) {
+  Server s(KickOptConfig());
+  Client l(s.agent_port()), r(s.agent_port());
+  l.Send("(scene rsg/agent/nao/nao_hetero.rsg 0)(init (unum 1)(teamname left))(syn)");
+  s.Poll(kWaitMs);  // the first team name is Left
+  r.Send("(scene rsg/agent/nao/nao_hetero.rsg 0)(init (unum 1)(teamname right))(syn)");
+  s.Poll(kWaitMs);
+  Client t(s.monitor_port());
+  s.Poll(kWaitMs);
+  net::PerceptorMessage ml, mr;
+  Cycle(s);
+  ASSERT_TRUE(l.ReceivePercept(&ml));
+  ASSERT_TRUE(r.ReceivePercept(&mr));
+  ASSERT_EQ(mr.game_state.team, net::Side::kRight);
+  Truth tl, tr;
+  auto both = [&](const std::string& al, const std::string& ar) {
+    l.Send(al + "(syn)");
+    r.Send(ar + "(syn)");
+    Cycle(s);
+    for (auto [c, m, tt] : {std::tuple{&l, &ml, &tl}, std::tuple{&r, &mr, &tr}}) {
+      ASSERT_TRUE(c->ReceivePercept(m));
+      RecordTruth(*m, tt);
+    }
+  };
+  // the same beam for both: each at its own (-1, 2) facing 30 deg from its attack direction
+  both("(beam -1 2 30)", "(beam -1 2 30)");
+  t.Send("(playMode PlayOn)(ball (pos 1 2 0.042))");
+  s.Poll(kWaitMs);
+  for (int i = 0; i < 6; ++i) both("", "");
+  ASSERT_GT(tl.sees, 0);
+  ASSERT_GT(tr.sees, 0);
+  for (const Truth* tt : {&tl, &tr}) {
+    EXPECT_NEAR(tt->me.x(), -1.0, 0.02);
+    EXPECT_NEAR(tt->me.y(), 2.0, 0.02);
+    EXPECT_NEAR(tt->orien, 30.0, 0.5);
+  }
+  EXPECT_NEAR(tl.ball.x(), 1.0, 0.01);
+  EXPECT_NEAR(tl.ball.y(), 2.0, 0.01);
+  EXPECT_NEAR(tr.ball.x(), -1.0, 0.01);
+  EXPECT_NEAR(tr.ball.y(), -2.0, 0.01);
+  EXPECT_NEAR(tr.ball.z(), tl.ball.z(), 1e-9);
+  // in the world the right robot stands at (1, -2)
+  EXPECT_NEAR(s.world().perception(1).torso_pos.x(), 1.0, 0.02);
+  EXPECT_NEAR(s.world().perception(1).torso_pos.y(), -2.0, 0.02);
+}
+
+TEST(KickOptTest, BeamNoiseIsOnByDefaultAndOffOnRequest) {
+  EXPECT_TRUE(ServerConfig{}.beam_noise);
+  EXPECT_FALSE(ServerConfig{}.ground_truth);
+  EXPECT_EQ(TestConfig().beam_noise, ServerConfig{}.beam_noise);
+  // the largest miss of five beams to (-2, 0, 0), read from the ground truth right after
+  auto worst_miss = [](bool noise, double* worst_m, double* worst_deg) {
+    ServerConfig c = KickOptConfig();
+    c.beam_noise = noise;
+    Server s(c);
+    Client a(s.agent_port());
+    Join(s, a, "ksobi");
+    net::PerceptorMessage m;
+    Truth truth;
+    *worst_m = *worst_deg = 0;
+    for (int k = 0; k < 5; ++k) {
+      AgentCycle(s, a, "(beam -2 0 0)", &truth, &m);
+      const int sees = truth.sees;
+      while (truth.sees == sees) AgentCycle(s, a, "", &truth, &m);
+      *worst_m = std::max(*worst_m, std::hypot(truth.me.x() + 2, truth.me.y()));
+      *worst_deg = std::max(*worst_deg, std::abs(truth.orien));
+    }
+  };
+  double m_on, deg_on, m_off, deg_off;
+  worst_miss(true, &m_on, &deg_on);
+  worst_miss(false, &m_off, &deg_off);
+  EXPECT_LT(m_off, 0.005);
+  EXPECT_LT(deg_off, 0.1);
+  EXPECT_GT(m_on, 0.01);   // U(-1, 1) x 0.05 m per axis, five times
+  EXPECT_GT(deg_on, 2.0);  // U(-1, 1) x 10 deg
+  EXPECT_LT(m_on, 0.05 * std::sqrt(2.0) + 0.005);
+  EXPECT_LT(deg_on, 10.5);
 }
 
 }  // namespace
