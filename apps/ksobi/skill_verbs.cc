@@ -50,6 +50,7 @@ void RegisterSkill(CLI::App& app) {
     std::string record;
     bool json = false;
     bool slot = false;
+    bool strict = false;
   };
   auto o = std::make_shared<Common>();
 
@@ -57,15 +58,28 @@ void RegisterSkill(CLI::App& app) {
   validate->add_option("files", o->files, "skill files (.json, .skl, .xml)")->required();
   validate->add_option("--params", o->params, "parameter files for .skl (later override)");
   validate->add_option("--type", o->type, "NAO type the skills are for")->check(CLI::Range(0, 4));
+  validate->add_flag(
+      "--strict", o->strict,
+      "refuse targets outside the joint ranges in .skl and .xml files (default: clamp them as "
+      "the league's agents do, with a warning each)");
   validate->callback([o] {
     int bad = 0;
     const auto robot = robot::MakeNao(o->type);
     for (const auto& f : o->files) {
       try {
-        const auto skills = skill::LoadSkills(f, o->params);
+        std::vector<std::string> warnings;
+        const auto skills =
+            skill::LoadSkills(f, o->params, {.strict = o->strict, .warnings = &warnings});
+        for (const auto& w : warnings) std::fprintf(stderr, "%s\n", w.c_str());
         for (const auto& s : skills) {
           if (const std::string e = skill::Validate(s, robot); !e.empty()) throw InputError(f, 0, "skill " + s.name + ": " + e);
           std::printf("%s: %s ok (%zu keyframes, %.2f s)\n", f.c_str(), s.name.c_str(), s.keyframes.size(), s.Duration());
+        }
+        if (!warnings.empty()) {
+          std::printf(
+              "%s: %zu target(s) clamped to the joint ranges, as the league's agents do (--strict "
+              "refuses them)\n",
+              f.c_str(), warnings.size());
         }
       } catch (const InputError& e) {
         std::fprintf(stderr, "%s\n", e.what());

@@ -36,7 +36,7 @@ void KeyframeExecutor::Start(const Skill& skill, const robot::JointArray<double>
 
 void KeyframeExecutor::SetTargets(const robot::JointArray<double>& deg) {
   for (int j = 0; j < robot_->num_joints(); ++j) {
-    target_[j] = std::clamp(deg[j], robot_->joints[j].min_deg, robot_->joints[j].max_deg);
+    target_[j] = ClampToRange(robot_->joints[j], deg[j]);
   }
   have_targets_ = true;
 }
@@ -46,7 +46,7 @@ void KeyframeExecutor::Apply(const Keyframe& k) {
     const JointTarget& t = k.joints[j];
     if (t.mode == TargetMode::kAbsolute) target_[j] = t.angle;
     if (t.mode == TargetMode::kRelative) target_[j] += t.angle;
-    target_[j] = std::clamp(target_[j], robot_->joints[j].min_deg, robot_->joints[j].max_deg);
+    target_[j] = ClampToRange(robot_->joints[j], target_[j]);
     if (t.scale) scale_[j] = *t.scale;
   }
 }
@@ -106,7 +106,7 @@ void SlotExecutor::BeginSlot(const robot::JointArray<double>& measured) {
     const bool listed = t.mode != TargetMode::kNone;
     if (t.mode == TargetMode::kAbsolute) goal_[j] = t.angle;
     if (t.mode == TargetMode::kRelative) goal_[j] = (listed_[j] ? goal_[j] : measured[j]) + t.angle;
-    if (listed) goal_[j] = std::clamp(goal_[j], robot_->joints[j].min_deg, robot_->joints[j].max_deg);
+    if (listed) goal_[j] = ClampToRange(robot_->joints[j], goal_[j]);
     listed_[j] = listed;
   }
   slot_cycle_ = 0;

@@ -157,7 +157,7 @@ std::string Validate(const Skill& s, const robot::NaoDescription& robot) {
       if (jt.mode == TargetMode::kAbsolute) t[j] = jt.angle;
       if (jt.mode == TargetMode::kRelative) t[j] += jt.angle;
       const auto& spec = robot.joints[j];
-      if (jt.mode != TargetMode::kNone && (t[j] < spec.min_deg - 1e-9 || t[j] > spec.max_deg + 1e-9)) {
+      if (jt.mode != TargetMode::kNone && OutsideRange(spec, t[j])) {
         std::ostringstream os;
         os << jw << ": target " << t[j] << " deg outside the range " << spec.min_deg << " .. " << spec.max_deg;
         return os.str();
@@ -167,21 +167,38 @@ std::string Validate(const Skill& s, const robot::NaoDescription& robot) {
   return "";
 }
 
+bool OutsideRange(const robot::JointSpec& spec, double deg) {
+  constexpr double kTolerance = 1e-9;
+  return deg < spec.min_deg - kTolerance || deg > spec.max_deg + kTolerance;
+}
+
+double ClampToRange(const robot::JointSpec& spec, double deg) {
+  return std::clamp(deg, spec.min_deg, spec.max_deg);
+}
+
+void RangePolicy::Clamped(const std::string& source, int line, const std::string& outside,
+                          const std::string& used) const {
+  if (strict) throw InputError(source, line, outside);
+  if (warnings)
+    warnings->push_back(
+        InputError(source, line, "warning: " + outside + ", clamped to " + used).what());
+}
+
 int ClampToRanges(Skill* s, const robot::NaoDescription& robot) {
   int changed = 0;
   robot::JointArray<double> t = robot.StandingPose();
   for (Keyframe& k : s->keyframes) {
     for (int j = 0; j < robot.num_joints(); ++j) {
       JointTarget& jt = k.joints[j];
-      const double lo = robot.joints[j].min_deg, hi = robot.joints[j].max_deg;
+      const robot::JointSpec& spec = robot.joints[j];
       if (jt.mode == TargetMode::kAbsolute) {
-        const double c = std::clamp(jt.angle, lo, hi);
+        const double c = ClampToRange(spec, jt.angle);
         changed += c != jt.angle;
         jt.angle = c;
         t[j] = c;
       } else if (jt.mode == TargetMode::kRelative) {
         const double want = t[j] + jt.angle;
-        const double c = std::clamp(want, lo, hi);
+        const double c = ClampToRange(spec, want);
         if (c != want) {
           jt.angle = c - t[j];
           ++changed;

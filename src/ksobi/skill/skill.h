@@ -77,6 +77,31 @@ Keyframe Mirror(const Keyframe& k);
 /// if valid, else "keyframe K, joint NAME: what is wrong".
 std::string Validate(const Skill& s, const robot::NaoDescription& robot);
 
+/// True if `deg` lies outside the joint's range by more than 1e-9 deg (the tolerance of
+/// every range check on skills).
+bool OutsideRange(const robot::JointSpec& spec, double deg);
+/// `deg` held inside the joint's range: what the league's agents do with a target past a
+/// stop (UT's executor when it sets a target, FC Portugal's per-step joint limits). The one
+/// clamp of targets that readers, executors and ClampToRanges share.
+double ClampToRange(const robot::JointSpec& spec, double deg);
+
+/// What the readers of the league's files (.skl, FC Portugal slot XML) do with a finite
+/// target outside its joint's range (docs/skill-format.md, "League files: out-of-range
+/// targets"). NaN, infinities and non-numbers are errors either way.
+struct RangePolicy {
+  /// true: refuse it (InputError "file:line: angle V of JOINT outside the range LO .. HI");
+  /// false: clamp it as the league's agents do and report it.
+  bool strict = false;
+  /// Where clamps are reported, one "file:line: warning: ... clamped to C" line each; nullptr
+  /// drops them (skill_io's loader writes them to stderr instead).
+  std::vector<std::string>* warnings = nullptr;
+
+  /// For a reader that met a target outside its range: throws InputError(source, line,
+  /// outside) if strict, else appends "source:line: warning: OUTSIDE, clamped to USED".
+  void Clamped(const std::string& source, int line, const std::string& outside,
+               const std::string& used) const;
+};
+
 /// Keeps every accumulated target inside the robot's joint ranges: absolute targets are
 /// clamped, relative ones shortened (a sampled seed can hold measured angles a little past
 /// a hard stop). Returns the number of targets changed.

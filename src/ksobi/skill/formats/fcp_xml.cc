@@ -119,7 +119,8 @@ std::optional<std::string> DecodeKey(std::string_view encoded) {
 // parses one document; errors carry source:line
 class Parser {
  public:
-  Parser(const std::string& text, const std::string& source) : text_(text), source_(source) {
+  Parser(const std::string& text, const std::string& source, const RangePolicy& range)
+      : text_(text), source_(source), range_(range) {
     for (size_t i = 0; i < text_.size(); ++i) {
       if (text_[i] == '\n') newlines_.push_back(i);
     }
@@ -341,7 +342,9 @@ class Parser {
 
     static const NaoDescription kNao = MakeNao(4);
     const JointSpec& spec = kNao.joints[joint];
-    if (deg < spec.min_deg - 1e-9 || deg > spec.max_deg + 1e-9) {
+    if (OutsideRange(spec, deg)) {
+      // the server's hinge stops (and FCP's joint limits) hold the joint at the range's end
+      const double used = ClampToRange(spec, deg);
       // the range as written in the file's convention, and ksobi's if that differs
       const double lo = sign > 0 ? spec.min_deg : -spec.max_deg;
       const double hi = sign > 0 ? spec.max_deg : -spec.min_deg;
@@ -351,13 +354,15 @@ class Parser {
         what += " (ksobi convention: " + FormatNumber(deg) + " outside " +
                 FormatNumber(spec.min_deg) + " .. " + FormatNumber(spec.max_deg) + ")";
       }
-      Fail(Line(move, angle), what);
+      range_.Clamped(source_, Line(move, angle), what, FormatNumber(sign * used));
+      deg = used;
     }
     k->Set(joint, deg);
   }
 
   const std::string& text_;
   const std::string& source_;
+  const RangePolicy& range_;
   std::vector<size_t> newlines_;
 };
 
@@ -390,11 +395,12 @@ double FcpSign(int joint) {
   }
 }
 
-Skill ParseFcpXml(const std::string& text, const std::string& source, const std::string& name) {
-  return Parser(text, source).Parse(name);
+Skill ParseFcpXml(const std::string& text, const std::string& source, const std::string& name,
+                  const RangePolicy& range) {
+  return Parser(text, source, range).Parse(name);
 }
 
-Skill ReadFcpXml(const std::string& path) {
+Skill ReadFcpXml(const std::string& path, const RangePolicy& range) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "is a directory");
   std::ifstream in(path, std::ios::binary);
@@ -402,7 +408,7 @@ Skill ReadFcpXml(const std::string& path) {
   std::ostringstream buf;
   buf << in.rdbuf();
   if (in.bad()) throw InputError(path, 0, "cannot read file");
-  return ParseFcpXml(buf.str(), path, std::filesystem::path(path).stem().string());
+  return ParseFcpXml(buf.str(), path, std::filesystem::path(path).stem().string(), range);
 }
 
 std::string WriteFcpXml(const Skill& s) {

@@ -36,12 +36,16 @@ inline constexpr const char* kFcpMetaPrefix = "ksobi_";
 /// move, in ksobi's sign convention; an empty slot is a pause. description and auto_head
 /// (when present) and the ksobi_KEY attributes WriteFcpXml writes go into the metadata.
 /// Throws InputError("source:line: what") on malformed XML, unknown elements or
-/// attributes, bad or missing delta / id / angle, a joint index set twice in a slot,
-/// angles outside the joint's range (robot::MakeNao(4)), or a behavior without slots.
-Skill ParseFcpXml(const std::string& text, const std::string& source, const std::string& name);
+/// attributes, bad or missing delta / id / angle (NaN, infinities and non-numbers
+/// included), a joint index set twice in a slot, or a behavior without slots.
+/// A finite angle outside the joint's range (robot::MakeNao(4)) becomes the range's end,
+/// where the server's hinge stop holds the joint (as the slot executor clamps goals), and
+/// is reported through `range` in the file's convention; refused if range.strict.
+Skill ParseFcpXml(const std::string& text, const std::string& source, const std::string& name,
+                  const RangePolicy& range = {});
 
 /// Reads and parses a file; the skill is named after the file's stem (FCP's rule).
-Skill ReadFcpXml(const std::string& path);
+Skill ReadFcpXml(const std::string& path, const RangePolicy& range = {});
 
 /// Writes a skill as slot XML. Relative targets become absolute ones, accumulated from the
 /// previous target of the joint (0 for a joint never set before); only the joints a

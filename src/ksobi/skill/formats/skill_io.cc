@@ -36,20 +36,30 @@ std::string ReadTextFile(const std::string& path) {
   return os.str();
 }
 
-std::vector<Skill> LoadSkills(const std::string& path, const std::vector<std::string>& param_files) {
+std::vector<Skill> LoadSkills(const std::string& path, const std::vector<std::string>& param_files,
+                              const RangePolicy& range) {
+  std::vector<std::string> to_stderr;
+  RangePolicy policy = range;
+  if (!policy.warnings) policy.warnings = &to_stderr;
+  std::vector<Skill> skills;
   switch (FormatOf(path)) {
     case Format::kJson:
-      return ParseSkillJson(ReadTextFile(path), path);
+      skills = ParseSkillJson(ReadTextFile(path), path);
+      break;
     case Format::kSkl:
-      return ReadSkl(path, param_files);
+      skills = ReadSkl(path, param_files, policy);
+      break;
     case Format::kFcpXml:
-      return {ReadFcpXml(path)};
+      skills = {ReadFcpXml(path, policy)};
+      break;
   }
-  return {};
+  for (const std::string& w : to_stderr) std::fprintf(stderr, "%s\n", w.c_str());
+  return skills;
 }
 
-Skill LoadSkill(const std::string& path, const std::string& name, const std::vector<std::string>& param_files) {
-  std::vector<Skill> all = LoadSkills(path, param_files);
+Skill LoadSkill(const std::string& path, const std::string& name,
+                const std::vector<std::string>& param_files, const RangePolicy& range) {
+  std::vector<Skill> all = LoadSkills(path, param_files, range);
   if (all.empty()) throw InputError(path, 0, "no skill in file");
   if (name.empty()) return all.front();
   std::string names;

@@ -17,10 +17,17 @@ Format FormatOf(const std::string& path);
 /// metadata executor = "slot" (written e.g. by an optimization of a slot skill).
 bool UsesSlotExecutor(const std::string& path, const Skill& s);
 /// All skills of a file. `param_files` are used by .skl (later files override).
-std::vector<Skill> LoadSkills(const std::string& path, const std::vector<std::string>& param_files = {});
+/// League files (.skl, .xml) with finite targets outside the joint ranges load as the
+/// league's agents run them, clamped (ParseSkl, ParseFcpXml); `range` decides whether they
+/// are refused (strict) and where the "file:line: warning: ..." lines go: into
+/// range.warnings, or, if that is nullptr, to stderr, one line each. JSON (ksobi's own
+/// format) always refuses targets outside the ranges.
+std::vector<Skill> LoadSkills(const std::string& path,
+                              const std::vector<std::string>& param_files = {},
+                              const RangePolicy& range = {});
 /// One skill by name (empty: the first). Throws InputError if the name is not in the file.
 Skill LoadSkill(const std::string& path, const std::string& name = "",
-                const std::vector<std::string>& param_files = {});
+                const std::vector<std::string>& param_files = {}, const RangePolicy& range = {});
 /// Writes atomically (temporary file, then rename). Slot XML holds one skill.
 void SaveSkills(const std::string& path, const std::vector<Skill>& skills);
 /// Whole file as a string; throws InputError naming the file if unreadable.

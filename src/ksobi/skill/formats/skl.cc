@@ -28,7 +28,6 @@ constexpr std::array<std::string_view, robot::kMaxJoints> kUtNames = {
 
 constexpr std::string_view kMetaTag = "ksobi-meta";
 constexpr int kMaxExprDepth = 200;
-constexpr double kRangeTolerance = 1e-9;  // as skill::Validate
 
 std::optional<int> JointFromSklName(std::string_view name) {
   for (int j = 0; j < robot::kMaxJoints; ++j) {
@@ -165,8 +164,8 @@ struct StateBuild {
 class Parser {
  public:
   Parser(const std::string& text, const std::string& source,
-         const std::map<std::string, std::string>& params)
-      : source_(source), robot_(robot::MakeNao(4)) {
+         const std::map<std::string, std::string>& params, const RangePolicy& range)
+      : source_(source), robot_(robot::MakeNao(4)), range_(range) {
     std::vector<std::string> raw = SplitLines(text);
     last_line_ = static_cast<int>(raw.size());
     for (size_t i = 0; i < raw.size(); ++i) {
@@ -341,6 +340,7 @@ class Parser {
     const int name_line = Line();
     s.name = ReadSkillName("STARTSKILL");
     CheckNewName(s.name, name_line);
+    target_ = {};  // a skill starts from targets it does not know
     while (true) {
       if (AtEnd()) {
         Fail(Line(), "missing ENDSKILL of skill " + Quote(s.name) + " (started at line " +
@@ -369,6 +369,7 @@ class Parser {
 
   Keyframe ParseState(int start_line) {
     StateBuild st;
+    state_start_ = target_;
     while (true) {
       if (AtEnd()) {
         Fail(Line(), "missing ENDSTATE (state started at line " + std::to_string(start_line) + ")");
@@ -417,12 +418,40 @@ class Parser {
     return w;
   }
 
-  void CheckRange(int joint, const std::string& name, double deg, int line) const {
+  // the target `deg` the file sets for `joint` as UT's executor sets it: clamped to the
+  // joint's range (reported through range_), or refused if range_ is strict; `how` tells
+  // how an increment made it
+  double Limit(int joint, const std::string& name, double deg, int line,
+               const std::string& how = "") const {
     const auto& spec = robot_.joints[joint];
-    if (deg < spec.min_deg - kRangeTolerance || deg > spec.max_deg + kRangeTolerance) {
-      Fail(line, "angle " + FormatNumber(deg) + " of " + name + " outside the range " +
-                     FormatNumber(spec.min_deg) + " .. " + FormatNumber(spec.max_deg));
+    if (!OutsideRange(spec, deg)) return deg;
+    const double used = ClampToRange(spec, deg);
+    range_.Clamped(source_, line,
+                   "angle " + FormatNumber(deg) + how + " of " + name + " outside the range " +
+                       FormatNumber(spec.min_deg) + " .. " + FormatNumber(spec.max_deg),
+                   FormatNumber(used));
+    return used;
+  }
+
+  // inctar `inc` on `joint`, whose target UT's executor knows (the skill has set it): the
+  // increment adds to the clamped target and the sum is clamped again
+  void Increment(int joint, const std::string& name, double inc, int line, JointTarget& t) {
+    std::optional<double>& target = target_[joint];
+    const double want = *target + inc;
+    const double used =
+        Limit(joint, name, want, line,
+              " (inctar " + FormatNumber(inc) + " on " + FormatNumber(*target) + ")");
+    if (t.mode == TargetMode::kAbsolute) {
+      t.angle = used;
+    } else if (used != want) {
+      // relative to the state's start, which is known too: the target was set before it
+      t.mode = TargetMode::kRelative;
+      t.angle = used - *state_start_[joint];
+    } else {
+      t.angle = t.mode == TargetMode::kNone ? inc : t.angle + inc;
+      t.mode = TargetMode::kRelative;
     }
+    target = used;
   }
 
   void ParseTargets(const std::string& macro, int macro_line, StateBuild& st) {
@@ -436,17 +465,19 @@ class Parser {
       const double v = ParseExpression();
       JointTarget& t = st.keyframe.joints[*joint];
       if (macro == "settar") {
-        CheckRange(*joint, name, v, line);
         t.mode = TargetMode::kAbsolute;
-        t.angle = v;
+        t.angle = Limit(*joint, name, v, line);
+        target_[*joint] = t.angle;
       } else if (macro == "inctar") {
-        if (t.mode == TargetMode::kNone) {
+        if (target_[*joint]) {
+          Increment(*joint, name, v, line, t);
+        } else if (t.mode == TargetMode::kNone) {
+          // on a target the skill has not set: the executor clamps it when it runs
           t.mode = TargetMode::kRelative;
           t.angle = v;
         } else {
           const double sum = t.angle + v;
           if (!std::isfinite(sum)) Fail(line, "target of " + name + " is not finite");
-          if (t.mode == TargetMode::kAbsolute) CheckRange(*joint, name, sum, line);
           t.angle = sum;
         }
       } else {
@@ -482,6 +513,7 @@ class Parser {
       for (int j = first; j <= last; ++j) {
         st.keyframe.joints[j].mode = TargetMode::kAbsolute;
         st.keyframe.joints[j].angle = kPose[j];
+        target_[j] = kPose[j];
       }
       ++count;
     }
@@ -621,6 +653,10 @@ class Parser {
 
   std::string source_;
   robot::NaoDescription robot_;
+  RangePolicy range_;
+  // UT's target of each joint during the current skill where the skill has set it (clamped),
+  // and as it was when the current state started
+  robot::JointArray<std::optional<double>> target_{}, state_start_{};
   std::vector<std::string> lines_;  // code after substitution, comments removed
   int last_line_ = 0;
   size_t li_ = 0, col_ = 0;
@@ -659,13 +695,15 @@ std::map<std::string, std::string> ReadParamFiles(const std::vector<std::string>
 }
 
 std::vector<Skill> ParseSkl(const std::string& text, const std::string& source,
-                            const std::map<std::string, std::string>& params) {
-  return Parser(text, source, params).Run();
+                            const std::map<std::string, std::string>& params,
+                            const RangePolicy& range) {
+  return Parser(text, source, params, range).Run();
 }
 
-std::vector<Skill> ReadSkl(const std::string& path, const std::vector<std::string>& param_files) {
+std::vector<Skill> ReadSkl(const std::string& path, const std::vector<std::string>& param_files,
+                           const RangePolicy& range) {
   const auto params = ReadParamFiles(param_files);
-  return ParseSkl(ReadWholeFile(path), path, params);
+  return ParseSkl(ReadWholeFile(path), path, params, range);
 }
 
 std::string WriteSkl(const std::vector<Skill>& skills) {

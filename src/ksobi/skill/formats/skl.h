@@ -29,13 +29,22 @@ std::map<std::string, std::string> ReadParamFiles(const std::vector<std::string>
 
 /// Parses .skl text; `source` names the file in errors. Returns every skill in file order,
 /// REFLECTSKILL ones included (skill::Mirror of the named earlier skill, with the new name).
-/// Accepts UT effector names (EFF_LL3) and SimSpark ones (lle3); absolute targets must lie
-/// in the joint ranges of robot::MakeNao(4).
+/// Accepts UT effector names (EFF_LL3) and SimSpark ones (lle3).
+///
+/// Targets outside the joint ranges of robot::MakeNao(4) follow UT's executor, which clamps
+/// a target whenever it sets one: settar stores the clamped angle; an inctar on a target the
+/// skill has set (by settar or reset, in this state or an earlier one) adds to the clamped
+/// target and clamps the sum, stored as an absolute target in a state that set the joint
+/// and as the increment that reaches the clamped sum otherwise. An inctar on a target the
+/// skill never set stays as written (the executor clamps it when it runs). Each clamp is
+/// reported through `range` ("file:line: warning: ..."), or refused if range.strict.
 std::vector<Skill> ParseSkl(const std::string& text, const std::string& source,
-                            const std::map<std::string, std::string>& params);
+                            const std::map<std::string, std::string>& params,
+                            const RangePolicy& range = {});
 
 /// Reads the parameter files (in order) and parses the .skl file at `path`.
-std::vector<Skill> ReadSkl(const std::string& path, const std::vector<std::string>& param_files);
+std::vector<Skill> ReadSkl(const std::string& path, const std::vector<std::string>& param_files,
+                           const RangePolicy& range = {});
 
 /// Writes skills as .skl: per keyframe STARTSTATE, settar for absolute joints, inctar for
 /// relative ones, setscale for joints with a scale, wait HOLD end, ENDSTATE. Numbers are

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "ksobi/common/error.h"
 
@@ -59,6 +60,54 @@ TEST(SkillIo, SklWithParamsAndReflect) {
   EXPECT_EQ(all[1], Mirror(all[0], "kick_short_right"));
   EXPECT_EQ(LoadSkill(Data("kick_short_left.skl"), "kick_short_right", {Data("kick_short_left_params.txt")}).name,
             "kick_short_right");
+}
+
+TEST(SkillIo, LeagueFilesLoadClampedWithWarnings) {
+  const std::string skl = Tmp("league.skl");
+  {
+    std::ofstream(skl)
+        << "STARTSKILL get_up\nSTARTSTATE\nsettar EFF_LL4 -211.33 end\nwait 0.5 end\n"
+           "ENDSTATE\nENDSKILL\n";
+  }
+  const std::string xml = Tmp("league.xml");
+  {
+    std::ofstream(xml) << "<behavior>\n<slot delta=\"0.5\"><move id=\"9\" angle=\"5\"/></slot>\n"
+                          "</behavior>\n";
+  }
+  std::vector<std::string> warnings;
+  EXPECT_EQ(LoadSkill(skl, "", {}, {.warnings = &warnings}).keyframes[0].joints[kLle4].angle, -130);
+  EXPECT_EQ(LoadSkill(xml, "", {}, {.warnings = &warnings}).keyframes[0].joints[kRle4].angle, 1);
+  EXPECT_EQ(
+      warnings,
+      (std::vector<std::string>{
+          skl +
+              ":3: warning: angle -211.33 of EFF_LL4 outside the range -130 .. 1, clamped to -130",
+          xml + ":2: warning: angle 5 of joint rle4 (id 9) outside its range -130 .. 1, clamped to "
+                "1"}));
+
+  // without a list the loader writes them to stderr, one line each
+  testing::internal::CaptureStderr();
+  const auto all = LoadSkills(skl);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), warnings[0] + "\n");
+  ASSERT_EQ(all.size(), 1u);
+  EXPECT_EQ(Validate(all[0], MakeNao(0)), "");
+
+  // strict: refused, naming file, line and joint
+  for (const std::string& f : {skl, xml}) {
+    try {
+      LoadSkills(f, {}, {.strict = true});
+      FAIL() << f << ": no error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(f + ":", 0), 0u) << e.what();
+      EXPECT_NE(std::string(e.what()).find("outside"), std::string::npos) << e.what();
+    }
+  }
+
+  // ksobi's own JSON keeps refusing them
+  Skill s = LoadSkill(Data("stand.json"));
+  s.keyframes[0].Set(kLle4, 5);
+  SaveSkills(Tmp("out_of_range.json"), {s});
+  EXPECT_THROW(LoadSkill(Tmp("out_of_range.json"), "", {}, {.warnings = &warnings}), InputError);
 }
 
 TEST(SkillIo, ErrorsNameTheFile) {

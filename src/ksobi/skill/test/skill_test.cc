@@ -165,6 +165,30 @@ TEST(Skill, ClampToRangesKeepsAccumulatedTargetsInRange) {
   EXPECT_DOUBLE_EQ(t[2][kLle4], -9.5);
 }
 
+TEST(Skill, OneClampForTargetsPastTheStops) {
+  const auto nao = MakeNao(0);
+  const robot::JointSpec& knee = nao.joints[kLle4];  // -130 .. 1
+  EXPECT_EQ(ClampToRange(knee, -211.33), -130);
+  EXPECT_EQ(ClampToRange(knee, 5), 1);
+  EXPECT_EQ(ClampToRange(knee, -20), -20);
+  EXPECT_FALSE(OutsideRange(knee, 1 + 1e-10));  // Validate's tolerance
+  EXPECT_TRUE(OutsideRange(knee, 1 + 1e-8));
+  std::vector<std::string> warnings;
+  RangePolicy{.warnings = &warnings}.Clamped("f.skl", 4, "angle 5 of EFF_LL4 outside", "1");
+  RangePolicy{}.Clamped("f.skl", 4, "dropped", "1");
+  EXPECT_EQ(
+      warnings,
+      (std::vector<std::string>{"f.skl:4: warning: angle 5 of EFF_LL4 outside, clamped to 1"}));
+  try {
+    RangePolicy{.strict = true, .warnings = &warnings}.Clamped("f.skl", 4,
+                                                               "angle 5 of EFF_LL4 outside", "1");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "f.skl:4: angle 5 of EFF_LL4 outside");
+  }
+  EXPECT_EQ(warnings.size(), 1u);
+}
+
 TEST(Skill, DefaultResetPoseIsMirrorSymmetric) {
   const auto q = DefaultResetPose();
   for (int j = 0; j < kNumBaseJoints; ++j) EXPECT_DOUBLE_EQ(q[MirrorJoint(j)], MirrorSign(j) * q[j]);

@@ -11,6 +11,8 @@
 #include <string>
 
 #include "ksobi/common/error.h"
+#include "ksobi/skill/executor.h"
+#include "ksobi/skill/test/lockstep.h"
 
 namespace ksobi::skill {
 
@@ -119,14 +121,15 @@ constexpr const char* kKickXml = R"(<?xml version="1.0" encoding="utf-8"?>
 </behavior>
 )";
 
-Skill Parse(const std::string& text, const std::string& name = "test") {
-  return ParseFcpXml(text, "test.xml", name);
+Skill Parse(const std::string& text, const std::string& name = "test",
+            const RangePolicy& range = {}) {
+  return ParseFcpXml(text, "test.xml", name, range);
 }
 
 // the message of the InputError the text raises, or a marker if it parses
-std::string ErrorOf(const std::string& text) {
+std::string ErrorOf(const std::string& text, const RangePolicy& range = {}) {
   try {
-    Parse(text);
+    Parse(text, "test", range);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -503,16 +506,6 @@ INSTANTIATE_TEST_SUITE_P(
             "<behavior>\n  <slot delta=\"0.1\">\n    <move id=\"6\" angle=\"30deg\"/>\n  </slot>\n"
             "</behavior>",
             "test.xml:3: angle \"30deg\" of joint lle3 (id 6) is not a number"},
-        BadCase{
-            "<behavior>\n  <slot delta=\"0.1\">\n    <move id=\"6\" angle=\"120\"/>\n  </slot>\n"
-            "</behavior>",
-            "test.xml:3: angle 120 of joint lle3 (id 6) outside its range -25 .. 100"},
-        // rlj2 is flipped: FCP's range of id 5 is ksobi's rle2 range negated
-        BadCase{
-            "<behavior>\n  <slot delta=\"0.1\">\n    <move id=\"5\" angle=\"-30\"/>\n  </slot>\n"
-            "</behavior>",
-            "test.xml:3: angle -30 of joint rle2 (id 5) outside its range -25 .. 45 "
-            "(ksobi convention: 30 outside -45 .. 25)"},
         BadCase{"<behavior>\n  <slot delta=\"0.1\">\n    <move id=\"6\" angle=\"1\"/>\n"
                 "    <move id=\"6\" angle=\"2\"/>\n  </slot>\n</behavior>",
                 "test.xml:4: joint index 6 appears twice in one slot"},
@@ -536,6 +529,68 @@ INSTANTIATE_TEST_SUITE_P(
                 "test.xml:2: duplicate attribute \"delta\" on <slot>"},
         BadCase{"<behavior ksobi_a.zz=\"1\">\n  <slot delta=\"0.1\"/>\n</behavior>",
                 "test.xml:1: bad metadata attribute name \"ksobi_a.zz\""}));
+
+// a slot past the knee's and the hip roll's stops (id 5 is rlj2, negated in FCP's convention)
+constexpr const char* kOutOfRangeXml =
+    "<behavior>\n"
+    "  <slot delta=\"0.1\">\n"
+    "    <move id=\"8\" angle=\"-211.33\"/>\n"
+    "    <move id=\"6\" angle=\"120\"/> <move id=\"10\" angle=\"20\"/>\n"
+    "    <move id=\"5\"\n"
+    "          angle=\"-30\"/>\n"
+    "  </slot>\n"
+    "</behavior>\n";
+
+TEST(FcpXml, AnglesOutsideTheRangesBecomeTheRangesEnds) {
+  std::vector<std::string> warnings;
+  const Skill s = Parse(kOutOfRangeXml, "test", {.warnings = &warnings});
+  ASSERT_EQ(s.keyframes.size(), 1u);
+  const Keyframe& k = s.keyframes[0];
+  EXPECT_EQ(k.joints[kLle4].mode, TargetMode::kAbsolute);
+  EXPECT_EQ(k.joints[kLle4].angle, -130);
+  EXPECT_EQ(k.joints[kLle3].angle, 100);
+  EXPECT_EQ(k.joints[kLle5].angle, 20);
+  EXPECT_EQ(k.joints[kRle2].angle, 25);  // FCP's -30 is ksobi's 30, past rle2's 25
+  EXPECT_EQ(Validate(s, MakeNao(4)), "");
+  EXPECT_EQ(warnings,
+            (std::vector<std::string>{
+                "test.xml:3: warning: angle -211.33 of joint lle4 (id 8) outside its range -130 .. "
+                "1, clamped to -130",
+                "test.xml:4: warning: angle 120 of joint lle3 (id 6) outside its range -25 .. 100, "
+                "clamped to 100",
+                "test.xml:6: warning: angle -30 of joint rle2 (id 5) outside its range -25 .. 45 "
+                "(ksobi convention: 30 outside -45 .. 25), clamped to -25"}));
+
+  // the slot executor drives the same targets from the raw goals (it clamps goals too)
+  Skill raw = s;
+  raw.keyframes[0].joints[kLle4].angle = -211.33;
+  raw.keyframes[0].joints[kLle3].angle = 120;
+  raw.keyframes[0].joints[kRle2].angle = 30;
+  const auto targets = RunInLockstep<SlotExecutor>(MakeNao(4), raw, s);
+  ASSERT_FALSE(targets.empty());
+  EXPECT_EQ(targets.back()[kLle4], -130);
+}
+
+TEST(FcpXml, StrictRefusesAnglesOutsideTheRanges) {
+  const RangePolicy strict{.strict = true};
+  EXPECT_EQ(ErrorOf(kOutOfRangeXml, strict),
+            "test.xml:3: angle -211.33 of joint lle4 (id 8) outside its range -130 .. 1");
+  EXPECT_EQ(ErrorOf("<behavior>\n  <slot delta=\"0.1\">\n    <move id=\"6\" angle=\"120\"/>\n"
+                    "  </slot>\n</behavior>",
+                    strict),
+            "test.xml:3: angle 120 of joint lle3 (id 6) outside its range -25 .. 100");
+  // rlj2 is flipped: FCP's range of id 5 is ksobi's rle2 range negated
+  EXPECT_EQ(ErrorOf("<behavior>\n  <slot delta=\"0.1\">\n    <move id=\"5\" angle=\"-30\"/>\n"
+                    "  </slot>\n</behavior>",
+                    strict),
+            "test.xml:3: angle -30 of joint rle2 (id 5) outside its range -25 .. 45 "
+            "(ksobi convention: 30 outside -45 .. 25)");
+  EXPECT_EQ(ErrorOf(kOutOfRangeXml), "<no error>");
+  // not finite: an error either way
+  EXPECT_EQ(ErrorOf("<behavior>\n  <slot delta=\"0.1\">\n    <move id=\"6\" angle=\"-inf\"/>\n"
+                    "  </slot>\n</behavior>"),
+            "test.xml:3: angle \"-inf\" of joint lle3 (id 6) is not a finite number");
+}
 
 TEST(FcpXml, TruncatedFilesNeverCrash) {
   // every prefix of a valid file either parses or raises InputError naming the source

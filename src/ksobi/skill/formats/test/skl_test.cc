@@ -10,6 +10,8 @@
 
 #include "ksobi/common/error.h"
 #include "ksobi/robot/joints.h"
+#include "ksobi/skill/executor.h"
+#include "ksobi/skill/test/lockstep.h"
 
 namespace ksobi::skill {
 namespace {
@@ -32,10 +34,10 @@ std::string WriteTemp(const std::string& name, const std::string& text) {
 }
 
 // the message of the InputError that parsing throws, or "no error"
-std::string ErrorOf(const std::string& text,
-                    const std::map<std::string, std::string>& params = {}) {
+std::string ErrorOf(const std::string& text, const std::map<std::string, std::string>& params = {},
+                    const RangePolicy& range = {}) {
   try {
-    ParseSkl(text, "bad.skl", params);
+    ParseSkl(text, "bad.skl", params, range);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -334,10 +336,6 @@ TEST(SklRead, MalformedInputs) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {Wrap("settar EFF_XX3 1 end\nwait 1 end"), "bad.skl:3: unknown joint 'EFF_XX3'"},
       {Wrap("settar llj3 1 end\nwait 1 end"), "bad.skl:3: unknown joint 'llj3'"},
-      {Wrap("wait 1 end\nsettar EFF_LL3 120 end"),
-       "bad.skl:4: angle 120 of EFF_LL3 outside the range -25 .. 100"},
-      {Wrap("settar rle2 20 end\ninctar lle3 500 end\ninctar rle2 -70 end\nwait 1 end"),
-       "bad.skl:5: angle -50 of rle2 outside the range -45 .. 25"},
       {Wrap("inctar EFF_LL3 1e308 * 10 end"), "bad.skl:3: expression result is not finite"},
       {Wrap("inctar EFF_LL3 1e999 end"), "bad.skl:3: number out of range '1e999'"},
       {Wrap("inctar EFF_LL3 $x end"), "bad.skl:3: expected a number, found 'nan'"},
@@ -399,6 +397,139 @@ TEST(SklRead, MalformedInputs) {
   for (const auto& [text, expected] : cases) {
     EXPECT_EQ(ErrorOf(text, {{"x", "nan"}}), expected) << text.substr(0, 200);
   }
+}
+
+// targets outside the joint ranges, as UT's executor runs them: clamped whenever a target is
+// set, increments added to the clamped target and the sum clamped again
+constexpr const char* kOutOfRange =
+    "STARTSKILL A\n"
+    "STARTSTATE\n"
+    "settar EFF_LL4 -211.33 EFF_LL3 120 EFF_LL5 10 end\n"  // 3: below and above the ranges
+    "wait 0.1 end\n"
+    "ENDSTATE\n"
+    "STARTSTATE\n"
+    "inctar EFF_LL4 10 EFF_LL3 -5 end\n"  // 7: -130 + 10 = -120, 100 - 5 = 95
+    "wait 0.1 end\n"
+    "ENDSTATE\n"
+    "STARTSTATE\n"
+    "inctar EFF_LL4 -20 end\n"             // 11: -120 - 20 = -140 -> -130
+    "inctar EFF_LL5 70 EFF_LL6 -50 end\n"  // 12: 10 + 70 = 80 -> 75; lle6 never set: as written
+    "wait 0.1 end\n"
+    "ENDSTATE\n"
+    "STARTSTATE\n"
+    "settar EFF_LL4 -211.33 end\n"  // 16: -130
+    "inctar EFF_LL4 100 end\n"      // 17: -130 + 100 = -30 (not -211.33 + 100)
+    "wait 0.1 end\n"
+    "ENDSTATE\n"
+    "ENDSKILL\n"
+    "REFLECTSKILL A B\n";
+
+TEST(SklRead, TargetsOutsideTheRangesAreClampedAsUtRunsThem) {
+  std::vector<std::string> warnings;
+  const auto skills = ParseSkl(kOutOfRange, "league.skl", {}, {.warnings = &warnings});
+  ASSERT_EQ(skills.size(), 2u);
+  const Skill& a = skills[0];
+  ASSERT_EQ(a.keyframes.size(), 4u);
+  auto expect = [&](int k, int j, TargetMode mode, double angle) {
+    EXPECT_EQ(a.keyframes[k].joints[j].mode, mode) << k << " " << EffectorName(j);
+    EXPECT_DOUBLE_EQ(a.keyframes[k].joints[j].angle, angle) << k << " " << EffectorName(j);
+  };
+  expect(0, kLle4, TargetMode::kAbsolute, -130);
+  expect(0, kLle3, TargetMode::kAbsolute, 100);
+  expect(0, kLle5, TargetMode::kAbsolute, 10);
+  expect(1, kLle4, TargetMode::kRelative, 10);  // adds to the clamped -130
+  expect(1, kLle3, TargetMode::kRelative, -5);
+  expect(2, kLle4, TargetMode::kRelative, -10);  // shortened to reach -130
+  expect(2, kLle5, TargetMode::kRelative, 65);
+  expect(2, kLle6, TargetMode::kRelative, -50);  // the executor clamps it from where it stands
+  expect(3, kLle4, TargetMode::kAbsolute, -30);
+
+  const auto targets = AccumulatedTargets(a, MakeNao(4).StandingPose());
+  EXPECT_DOUBLE_EQ(targets[0][kLle4], -130);
+  EXPECT_DOUBLE_EQ(targets[1][kLle4], -120);
+  EXPECT_DOUBLE_EQ(targets[1][kLle3], 95);
+  EXPECT_DOUBLE_EQ(targets[2][kLle4], -130);
+  EXPECT_DOUBLE_EQ(targets[2][kLle5], 75);
+  EXPECT_DOUBLE_EQ(targets[3][kLle4], -30);
+
+  EXPECT_EQ(warnings,
+            (std::vector<std::string>{
+                "league.skl:3: warning: angle -211.33 of EFF_LL4 outside the range -130 .. 1, "
+                "clamped to -130",
+                "league.skl:3: warning: angle 120 of EFF_LL3 outside the range -25 .. 100, "
+                "clamped to 100",
+                "league.skl:11: warning: angle -140 (inctar -20 on -120) of EFF_LL4 outside the "
+                "range -130 .. 1, clamped to -130",
+                "league.skl:12: warning: angle 80 (inctar 70 on 10) of EFF_LL5 outside the range "
+                "-45 .. 75, clamped to 75",
+                "league.skl:16: warning: angle -211.33 of EFF_LL4 outside the range -130 .. 1, "
+                "clamped to -130"}));
+
+  // the reflected skill mirrors the clamped one, which is what UT's reflection runs (the
+  // right leg's ranges mirror the left's)
+  EXPECT_EQ(skills[1], Mirror(a, "B"));
+  // lle6 -50 from standing leaves the range: Validate still says so, as before
+  EXPECT_NE(Validate(a, MakeNao(4)), "");
+  Skill without_lle6 = a;
+  without_lle6.keyframes[2].joints[kLle6] = {};
+  EXPECT_EQ(Validate(without_lle6, MakeNao(4)), "");
+  EXPECT_EQ(Validate(Mirror(without_lle6), MakeNao(4)), "");
+
+  // no list: clamped all the same, nothing reported
+  EXPECT_EQ(ParseSkl(kOutOfRange, "league.skl", {}), skills);
+}
+
+TEST(SklRead, ClampedSkillDrivesTheTargetsUtsExecutorDrives) {
+  // the same skill in memory, unclamped: KeyframeExecutor clamps when it sets targets, as UT
+  Skill raw;
+  raw.keyframes.resize(3);
+  raw.keyframes[0].Set(kLle4, -211.33);
+  raw.keyframes[1].Increment(kLle4, 10);
+  raw.keyframes[2].Increment(kLle4, -20);
+  for (auto& k : raw.keyframes) k.hold = 0.1;
+  const Skill parsed = ParseSkl(Wrap("settar EFF_LL4 -211.33 end\nwait 0.1 end\nENDSTATE\n"
+                                     "STARTSTATE\ninctar EFF_LL4 10 end\nwait 0.1 end\nENDSTATE\n"
+                                     "STARTSTATE\ninctar EFF_LL4 -20 end\nwait 0.1 end"),
+                                "t.skl", {})
+                           .at(0);
+  std::vector<double> seen;
+  for (const auto& t : RunInLockstep<KeyframeExecutor>(MakeNao(4), raw, parsed)) {
+    if (seen.empty() || seen.back() != t[kLle4]) seen.push_back(t[kLle4]);
+  }
+  EXPECT_EQ(seen, (std::vector<double>{-130, -120, -130}));
+}
+
+TEST(SklRead, StrictRefusesTargetsOutsideTheRanges) {
+  const RangePolicy strict{.strict = true};
+  EXPECT_EQ(ErrorOf(Wrap("wait 1 end\nsettar EFF_LL3 120 end"), {}, strict),
+            "bad.skl:4: angle 120 of EFF_LL3 outside the range -25 .. 100");
+  EXPECT_EQ(
+      ErrorOf(Wrap("settar rle2 20 end\ninctar lle3 500 end\ninctar rle2 -70 end\nwait 1 end"), {},
+              strict),
+      "bad.skl:5: angle -50 (inctar -70 on 20) of rle2 outside the range -45 .. 25");
+  EXPECT_EQ(ErrorOf(kOutOfRange, {}, strict),
+            "bad.skl:3: angle -211.33 of EFF_LL4 outside the range -130 .. 1");
+  // an increment across states, on a target the skill set
+  EXPECT_EQ(ErrorOf("STARTSKILL A\nSTARTSTATE\nsettar EFF_LL4 -125 end wait 1 end\nENDSTATE\n"
+                    "STARTSTATE\ninctar EFF_LL4 -10 end wait 1 end\nENDSTATE\nENDSKILL\n",
+                    {}, strict),
+            "bad.skl:6: angle -135 (inctar -10 on -125) of EFF_LL4 outside the range -130 .. 1");
+  // the default clamps them
+  EXPECT_EQ(ErrorOf(Wrap("wait 1 end\nsettar EFF_LL3 120 end")), "no error");
+  const auto s =
+      ParseSkl(Wrap("settar rle2 20 end\ninctar lle3 500 end\ninctar rle2 -70 end\nwait 1 end"),
+               "t.skl", {});
+  EXPECT_EQ(s.at(0).keyframes.at(0).joints[kRle2].angle, -45);
+  EXPECT_EQ(s.at(0).keyframes.at(0).joints[kRle2].mode, TargetMode::kAbsolute);
+  EXPECT_EQ(s.at(0).keyframes.at(0).joints[kLle3].angle, 500);  // never set: left to the executor
+  // what is not a finite number is an error either way
+  for (const std::string& text :
+       {Wrap("settar EFF_LL3 $x end\nwait 1 end"), Wrap("settar EFF_LL3 1e999 end\nwait 1 end")}) {
+    EXPECT_NE(ErrorOf(text, {{"x", "nan"}}), "no error") << text;
+    EXPECT_NE(ErrorOf(text, {{"x", "inf"}}), "no error") << text;
+  }
+  EXPECT_EQ(ErrorOf(Wrap("settar EFF_LL3 1e999 end\nwait 1 end")),
+            "bad.skl:3: number out of range '1e999'");
 }
 
 TEST(SklRead, SubstitutionKeepsLineNumbersAndSkipsComments) {
