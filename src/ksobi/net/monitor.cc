@@ -10,7 +10,16 @@ namespace ksobi::net {
 namespace {
 
 constexpr std::string_view kBallModel = "models/soccerball.obj";
-constexpr std::string_view kTorsoModel = "models/naobodyT.obj";
+// rcssserver3d 0.7.3 loads the torso mesh models/naobody<type>.obj (nao_hetero.rsg); older
+// ksobi servers sent models/naobodyT.obj: any models/naobody*.obj is a torso
+constexpr std::string_view kTorsoModelPrefix = "models/naobody";
+constexpr std::string_view kTorsoModelSuffix = ".obj";
+
+bool IsTorsoModel(std::string_view m) {
+  return m.size() >= kTorsoModelPrefix.size() + kTorsoModelSuffix.size() &&
+         m.substr(0, kTorsoModelPrefix.size()) == kTorsoModelPrefix &&
+         m.substr(m.size() - kTorsoModelSuffix.size()) == kTorsoModelSuffix;
+}
 constexpr double kDeltaThreshold = 0.005;  // a transform entry must move more to be resent
 constexpr int kSignificant = 6;            // digits of the stream's numbers
 
@@ -115,7 +124,14 @@ std::string_view MeshModel(Sexp nd) {
   return model.is_atom() ? model.text() : std::string_view();
 }
 
-// team and number from the materials matLeft / matRight / matNumN
+// "matNum7" -> 7 for prefix "matNum"; false when `t` is not prefix + a number
+bool NumberAfter(std::string_view t, std::string_view prefix, int* n) {
+  if (t.size() <= prefix.size() || t.substr(0, prefix.size()) != prefix) return false;
+  const auto r = std::from_chars(t.data() + prefix.size(), t.data() + t.size(), *n);
+  return r.ec == std::errc() && r.ptr == t.data() + t.size();
+}
+
+// team, number and type from the materials matLeft / matRight / matNumN / matTypeN
 void ReadRobotMaterials(Sexp nd, MonitorRobot* robot) {
   for (Sexp c : nd.children()) {
     if (c.head() != "resetMaterials" && c.head() != "sMat") continue;
@@ -123,12 +139,9 @@ void ReadRobotMaterials(Sexp nd, MonitorRobot* robot) {
       const std::string_view t = a.text();
       if (t == "matLeft") robot->team = Side::kLeft;
       if (t == "matRight") robot->team = Side::kRight;
-      constexpr std::string_view kNum = "matNum";
-      if (t.size() > kNum.size() && t.substr(0, kNum.size()) == kNum) {
-        int n = 0;
-        const auto r = std::from_chars(t.data() + kNum.size(), t.data() + t.size(), n);
-        if (r.ec == std::errc() && r.ptr == t.data() + t.size()) robot->unum = n;
-      }
+      int n = 0;
+      if (NumberAfter(t, "matNum", &n)) robot->unum = n;
+      if (NumberAfter(t, "matType", &n)) robot->type = n;
     }
   }
 }
@@ -396,13 +409,17 @@ void MonitorEncoder::AppendFullState(const MonitorState& s, std::string* out) {
     WriteSlt(w, kIdentityMatrix);
     w.Open("nd").Atom("StaticMesh");
     WriteVisible(w);
-    w.AtomList("load", kTorsoModel);
-    w.Open("sSc").Int(1).Int(1).Int(1).Close();
+    // as rcssserver3d 0.7.3: (load models/naobody0.obj) (sSc 0.1 0.1 0.1)
+    // (resetMaterials matNum1 matLeft matType0 naowhite)
+    const std::string model = std::string(kTorsoModelPrefix) + std::to_string(robot.type) +
+                              std::string(kTorsoModelSuffix);
+    w.AtomList("load", model);
+    w.Open("sSc").General(0.1).General(0.1).General(0.1).Close();
     w.Open("resetMaterials");
+    w.Atom("matNum" + std::to_string(robot.unum));
     if (robot.team != Side::kNone) w.Atom(robot.team == Side::kLeft ? "matLeft" : "matRight");
-    char num[32] = "matNum";
-    const auto end = std::to_chars(num + 6, num + sizeof num, robot.unum).ptr;
-    w.Atom(std::string_view(num, end - num));
+    w.Atom("matType" + std::to_string(robot.type));
+    w.Atom("naowhite");
     w.Close();
     w.Close().Close().Close();
   }
@@ -573,7 +590,7 @@ ParseStatus MonitorDecoder::WalkFull(Sexp nd, int parent) {
     const std::string_view model = MeshModel(nd);
     if (model == kBallModel) {
       ball_node_ = TransformAncestor(index);
-    } else if (model == kTorsoModel) {
+    } else if (IsTorsoModel(model)) {
       // the torso holds the mesh through an inner fixed rotation node
       const int inner = TransformAncestor(index);
       const int outer = inner >= 0 ? TransformAncestor(inner) : -1;

@@ -181,6 +181,7 @@ struct MonitorRobot {
   Side team = Side::kNone;
   int unum = 0;
   Matrix4 torso = kIdentityMatrix;  ///< torso pose in the world frame
+  int type = 0;  ///< heterogeneous type (material matTypeN, mesh models/naobodyN.obj)
 
   bool operator==(const MonitorRobot&) const = default;
 };

@@ -188,11 +188,11 @@ const char* const kGoldenFull =
     "((nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 1.5 -2.25 0.042 1) (nd SMN (setVisible 1) "
     "(load models/soccerball.obj) (sSc 0.042 0.042 0.042))) "
     "(nd TRF (SLT 0 1 0 0 -1 0 0 0 0 0 1 0 -3 1 0.35 1) (nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 "
-    "0 0 0 1) (nd StaticMesh (setVisible 1) (load models/naobodyT.obj) (sSc 1 1 1) "
-    "(resetMaterials matLeft matNum7)))) "
+    "0 0 0 1) (nd StaticMesh (setVisible 1) (load models/naobody0.obj) (sSc 0.1 0.1 0.1) "
+    "(resetMaterials matNum7 matLeft matType0 naowhite)))) "
     "(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 4 -1 0.3 1) (nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 0 "
-    "0 0 1) (nd StaticMesh (setVisible 1) (load models/naobodyT.obj) (sSc 1 1 1) "
-    "(resetMaterials matRight matNum11)))))";
+    "0 0 1) (nd StaticMesh (setVisible 1) (load models/naobody0.obj) (sSc 0.1 0.1 0.1) "
+    "(resetMaterials matNum11 matRight matType0 naowhite)))))";
 
 TEST(MonitorEncoder, FullStateGolden) {
   MonitorEncoder enc;
@@ -341,6 +341,36 @@ TEST(MonitorDecoder, ComposesNestedTransformsAndSkipsOtherNodes) {
   ASSERT_TRUE(st.ok()) << st.ToString();
   EXPECT_EQ(dec.state().play_mode, 3);
   EXPECT_NEAR(dec.state().time, 0.12, 1e-12);
+}
+
+// a robot as rcssserver3d 0.7.3 sends it (type 3 here): an identity node around the torso
+// transform, the mesh models/naobody<type>.obj, the materials matNumN matSIDE matTypeN
+TEST(MonitorDecoder, ReadsRcssserver3dRobots) {
+  const std::string msg =
+      "((FieldLength 30)(time 0)(team_left KSOBI)(half 1)(score_left 0)(score_right 0)"
+      "(play_mode 0))(RSG 0 1)("
+      "(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0.0417605 1)(nd StaticMesh (setVisible 1) "
+      "(load models/soccerball.obj) (sSc 0.042 0.042 0.042)(resetMaterials "
+      "soccerball_rcs-soccerball.png)))"
+      "(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1)(nd TRF (SLT -3.37596e-08 -1 6.35012e-09 0 1 "
+      "-3.37596e-08 9.93346e-08 0 -9.93346e-08 6.35013e-09 1 0 -14.2 9.2 0.388233 1)(nd TRF (SLT "
+      "-1 3.82137e-15 8.74228e-08 -0 8.74228e-08 4.37114e-08 1 0 0 1 -4.37114e-08 0 0 0 0 1)(nd "
+      "StaticMesh (setVisible 1) (load models/naobody3.obj) (sSc 0.1 0.1 0.1)(resetMaterials "
+      "matNum1 matLeft matType3 naowhite)))(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1)(nd SMN "
+      "(setVisible 0) (setTransparent) (load StdUnitCylinder 1 1) (sSc 0.2 0.2 0.02) (sMat "
+      "matSelect))))))";
+  MonitorDecoder dec;
+  const ParseStatus st = dec.Parse(msg);
+  ASSERT_TRUE(st.ok()) << st.ToString();
+  ASSERT_EQ(dec.state().robots.size(), 1u);
+  const MonitorRobot& r = dec.state().robots[0];
+  EXPECT_EQ(r.team, Side::kLeft);
+  EXPECT_EQ(r.unum, 1);
+  EXPECT_EQ(r.type, 3);
+  EXPECT_NEAR(r.torso[12], -14.2, 1e-9);
+  EXPECT_NEAR(r.torso[13], 9.2, 1e-9);
+  EXPECT_NEAR(r.torso[14], 0.388233, 1e-9);
+  EXPECT_NEAR(dec.state().ball[2], 0.0417605, 1e-9);
 }
 
 TEST(MonitorDecoder, MalformedMessagesFail) {
