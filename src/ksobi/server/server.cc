@@ -826,7 +826,7 @@ void Server::UpdateMonitorState() {
                                         r(1, 2), r(2, 0), r(2, 1), r(2, 2)};
     s.robots.push_back(
         {ToSide(a->team), a->unum,
-         net::PoseMatrix({p.torso_pos.x(), p.torso_pos.y(), p.torso_pos.z()}, rows)});
+         net::PoseMatrix({p.torso_pos.x(), p.torso_pos.y(), p.torso_pos.z()}, rows), a->type});
   }
 }
 
