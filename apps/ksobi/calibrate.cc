@@ -122,12 +122,18 @@ std::vector<std::string> TraceFiles(const std::vector<std::string>& paths) {
 }
 
 /// Each trace replayed open loop in the embedded world and compared cycle by cycle.
-nlohmann::json CompareWithTraces(const std::vector<std::string>& paths) {
+nlohmann::json CompareWithTraces(const std::vector<std::string>& paths,
+                                 const std::string& replay_dir) {
   nlohmann::json rows = nlohmann::json::array();
   for (const std::string& f : TraceFiles(paths)) {
     const sim::Trace t = sim::ReadTrace(f);
     MujocoWorld w(sim::WorldModel::Create(sim::MakeScene(1, t.robot_type)), 1);
     const sim::Trace r = sim::ReplayTrace(t, w);
+    if (!replay_dir.empty()) {
+      std::filesystem::create_directories(replay_dir);
+      sim::WriteTrace(
+          r, (std::filesystem::path(replay_dir) / std::filesystem::path(f).filename()).string());
+    }
     const sim::TraceComparison c = sim::CompareTraces(t, r);
     nlohmann::json joints = nlohmann::json::object();
     for (size_t j = 0; j < c.joint_rms_deg.size(); ++j) {
@@ -159,6 +165,7 @@ void RegisterCalibrate(CLI::App& app) {
   auto type = std::make_shared<int>(0);
   auto json = std::make_shared<bool>(false);
   auto traces = std::make_shared<std::vector<std::string>>();
+  auto replay_dir = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand(
       "calibrate", "the embedded world's figures next to the real server's (spec section 10)");
   cmd->add_option("--type", *type, "NAO type 0..4")->check(CLI::Range(0, 4));
@@ -167,9 +174,11 @@ void RegisterCalibrate(CLI::App& app) {
                   "per-cycle traces (files or directories of *.csv, from `ksobi trace`) to replay "
                   "open loop in the "
                   "embedded world: RMS and worst error per quantity");
-  cmd->callback([type, json, traces] {
+  cmd->add_option("--replay-out", *replay_dir,
+                  "with --trace: write each embedded replay there (same file names)");
+  cmd->callback([type, json, traces, replay_dir] {
     if (!traces->empty()) {
-      const nlohmann::json rows = CompareWithTraces(*traces);
+      const nlohmann::json rows = CompareWithTraces(*traces, *replay_dir);
       if (*json) {
         std::printf("%s\n", nlohmann::json({{"traces", rows}}).dump().c_str());
         return;

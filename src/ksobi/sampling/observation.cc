@@ -61,15 +61,8 @@ LiveTeacher::LiveTeacher(sim::Simulator& world, int robot, const robot::NaoDescr
     : world_(&world), robot_(robot), nao_(&nao), skill_(skill), slot_(slot), key_ex_(nao), slot_ex_(nao) {
   if (const std::string e = skill::Validate(skill_, nao); !e.empty()) throw InputError("skill " + skill_.name, 0, e);
   // the same set-up as skill::RunSkill
-  robot::JointArray<double> pose = nao.StandingPose();
-  if (!skill_.keyframes.empty()) {
-    for (int j = 0; j < nao.num_joints(); ++j) {
-      const skill::JointTarget& t = skill_.keyframes[0].joints[j];
-      if (t.mode == skill::TargetMode::kAbsolute) pose[j] = t.angle;
-    }
-  }
-  world.SetJointAngles(robot, pose);
-  world.PlaceRobot(robot, dx, dy, yaw_deg);
+  const robot::JointArray<double> pose = skill::FirstPose(skill_, nao);
+  skill::PlaceInPose(world, robot, pose, dx, dy, yaw_deg);
   world.PlaceBall(Vec3(0, 0, 0.042));
   skill::KeyframeExecutor hold(nao);
   hold.SetTargets(pose);

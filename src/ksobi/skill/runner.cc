@@ -4,21 +4,50 @@
 #include <sstream>
 
 #include "ksobi/common/error.h"
+#include "ksobi/sim/field.h"
 
 namespace ksobi::skill {
 
-RunResult RunSkill(sim::Simulator& w, int r, const robot::NaoDescription& nao, const Skill& s, const RunOptions& opt) {
-  if (const std::string e = Validate(s, nao); !e.empty()) throw InputError("skill " + s.name, 0, e);
-  double dx = opt.dx, dy = opt.dy, yaw = opt.yaw;
-  if (opt.use_metadata_start) StartPoseOf(s, &dx, &dy, &yaw);
+robot::JointArray<double> FirstPose(const Skill& s, const robot::NaoDescription& nao) {
   robot::JointArray<double> pose = nao.StandingPose();
   if (!s.keyframes.empty()) {
     for (int j = 0; j < nao.num_joints(); ++j) {
-      if (s.keyframes[0].joints[j].mode == TargetMode::kAbsolute) pose[j] = s.keyframes[0].joints[j].angle;
+      if (s.keyframes[0].joints[j].mode == TargetMode::kAbsolute)
+        pose[j] = s.keyframes[0].joints[j].angle;
     }
   }
-  w.SetJointAngles(r, pose);
-  w.PlaceRobot(r, dx, dy, yaw);
+  return pose;
+}
+
+int PlaceInPose(sim::Simulator& w, int robot, const robot::JointArray<double>& pose, double x,
+                double y, double yaw_deg) {
+  if (w.SetJointAngles(robot, pose)) {
+    w.PlaceRobot(robot, x, y, yaw_deg);
+    return 0;
+  }
+  // the real server: take the pose away from the ball, then be moved to the start
+  const robot::NaoDescription& nao = w.description(robot);
+  w.PlaceRobot(robot, x - kPoseDistance, y, yaw_deg);
+  KeyframeExecutor hold(nao);
+  hold.SetTargets(pose);
+  robot::JointArray<double> cmd{};
+  const int n = static_cast<int>(std::lround(kPoseTime / sim::kCycle));
+  for (int i = 0; i < n && !w.fault().active; ++i) {
+    hold.Cycle(w.perception(robot).joint_deg, &cmd);
+    for (int j = 0; j < nao.num_joints(); ++j) w.SetJointVelocity(robot, j, cmd[j]);
+    w.Step();
+  }
+  w.PlaceRobot(robot, x, y, yaw_deg);
+  return n;
+}
+
+RunResult RunSkill(sim::Simulator& w, int r, const robot::NaoDescription& nao, const Skill& s,
+                   const RunOptions& opt) {
+  if (const std::string e = Validate(s, nao); !e.empty()) throw InputError("skill " + s.name, 0, e);
+  double dx = opt.dx, dy = opt.dy, yaw = opt.yaw;
+  if (opt.use_metadata_start) StartPoseOf(s, &dx, &dy, &yaw);
+  const robot::JointArray<double> pose = FirstPose(s, nao);
+  PlaceInPose(w, r, pose, dx, dy, yaw);
   w.PlaceBall(Vec3(0, 0, 0.042));
   KeyframeExecutor hold(nao);
   hold.SetTargets(pose);
@@ -35,13 +64,17 @@ RunResult RunSkill(sim::Simulator& w, int r, const robot::NaoDescription& nao, c
   KeyframeExecutor kex(nao);
   SlotExecutor sex(nao);
   kex.SetTargets(hold.targets());
-  if (opt.slot) sex.Start(s, w.perception(r).joint_deg);
-  else kex.Start(s, w.perception(r).joint_deg);
+  if (opt.slot)
+    sex.Start(s, w.perception(r).joint_deg);
+  else
+    kex.Start(s, w.perception(r).joint_deg);
   if (opt.record) {
     *opt.record << "time";
     for (int j = 0; j < nao.num_joints(); ++j) *opt.record << ',' << robot::PerceptorName(j);
-    for (int j = 0; j < nao.num_joints(); ++j) *opt.record << ',' << robot::EffectorName(j) << "_target";
-    for (int j = 0; j < nao.num_joints(); ++j) *opt.record << ',' << robot::EffectorName(j) << "_command";
+    for (int j = 0; j < nao.num_joints(); ++j)
+      *opt.record << ',' << robot::EffectorName(j) << "_target";
+    for (int j = 0; j < nao.num_joints(); ++j)
+      *opt.record << ',' << robot::EffectorName(j) << "_command";
     *opt.record << '\n';
     opt.record->precision(10);
   }
@@ -53,8 +86,10 @@ RunResult RunSkill(sim::Simulator& w, int r, const robot::NaoDescription& nao, c
   for (int i = 0; i < max_cycles; ++i) {
     const sim::Perception& p = w.perception(r);
     const bool running = opt.slot ? !sex.done() : !kex.done();
-    if (opt.slot) sex.Cycle(p.joint_deg, &cmd);
-    else kex.Cycle(p.joint_deg, &cmd);
+    if (opt.slot)
+      sex.Cycle(p.joint_deg, &cmd);
+    else
+      kex.Cycle(p.joint_deg, &cmd);
     if (opt.record && running) {
       const auto& tg = opt.slot ? sex.targets() : kex.targets();
       *opt.record << p.time - t0;
@@ -71,7 +106,8 @@ RunResult RunSkill(sim::Simulator& w, int r, const robot::NaoDescription& nao, c
     }
     const sim::Perception& q = w.perception(r);
     res.ball_max_height = std::max(res.ball_max_height, q.ball_pos.z() - 0.042);
-    if (!res.fell && (sim::TiltDeg(q.torso_rot) > kFallTiltDeg || q.torso_pos.z() < kFallTorsoHeight)) {
+    if (!res.fell &&
+        (sim::TiltDeg(q.torso_rot) > kFallTiltDeg || q.torso_pos.z() < kFallTorsoHeight)) {
       res.fell = true;
       res.fell_at = q.time - t0;
     }

@@ -102,14 +102,8 @@ KickResult KickTask::RunTrial(sim::Simulator& w, const skill::Skill& s, const St
   r.ball_start = ball;
 
   // stand in the skill's first absolute pose
-  robot::JointArray<double> pose = nao.StandingPose();
-  if (!s.keyframes.empty()) {
-    for (int j = 0; j < nao.num_joints(); ++j) {
-      if (s.keyframes[0].joints[j].mode == skill::TargetMode::kAbsolute) pose[j] = s.keyframes[0].joints[j].angle;
-    }
-  }
-  w.SetJointAngles(0, pose);
-  w.PlaceRobot(0, ball.x() + r.start.dx, ball.y() + r.start.dy, r.start.yaw);
+  const robot::JointArray<double> pose = skill::FirstPose(s, nao);
+  skill::PlaceInPose(w, 0, pose, ball.x() + r.start.dx, ball.y() + r.start.dy, r.start.yaw);
   w.PlaceBall(ball);
   w.SetPlayMode(sim::PlayMode::kPlayOn);
   // "backward" is measured along the direction from the ball's start to the target

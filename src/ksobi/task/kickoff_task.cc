@@ -14,21 +14,10 @@
 #include "ksobi/sim/field.h"
 #include "ksobi/sim/mujoco/mujoco_world.h"
 #include "ksobi/skill/executor.h"
+#include "ksobi/skill/runner.h"
 
 namespace ksobi::task {
 namespace {
-
-// the skill's first absolute targets over the standing pose
-robot::JointArray<double> FirstPose(const skill::Skill& s, const robot::NaoDescription& nao) {
-  robot::JointArray<double> pose = nao.StandingPose();
-  if (!s.keyframes.empty()) {
-    for (int j = 0; j < nao.num_joints(); ++j) {
-      if (s.keyframes[0].joints[j].mode == skill::TargetMode::kAbsolute)
-        pose[j] = s.keyframes[0].joints[j].angle;
-    }
-  }
-  return pose;
-}
 
 int KickKeyframe(const skill::Skill& s) {
   auto it = s.metadata.find(skill::kMetaKickKeyframe);
@@ -168,9 +157,8 @@ KickoffResult KickoffTask::RunTrial(sim::Simulator& w, const KickoffPlayers& pla
   ex.reserve(n);
   for (int i = 0; i < n; ++i) ex.emplace_back(w.description(i));
   for (int k = 0; k < 2; ++k) {
-    const robot::JointArray<double> pose = FirstPose(*skills[k], w.description(k));
-    w.SetJointAngles(k, pose);
-    w.PlaceRobot(k, ball.x() + start[k].dx, ball.y() + start[k].dy, start[k].yaw);
+    const robot::JointArray<double> pose = skill::FirstPose(*skills[k], w.description(k));
+    skill::PlaceInPose(w, k, pose, ball.x() + start[k].dx, ball.y() + start[k].dy, start[k].yaw);
     ex[k].SetTargets(pose);
   }
   int keeper = -1;
