@@ -72,4 +72,45 @@ import json, sys
 r = json.load(open('$tmp/after.json'))
 sys.exit(0 if r['failure'] is None else 1)"
 
+# an embedded optimization's choice validated on the real server
+"$ksobi" optimize "$root/data/skills/kick_short_left.json" --population 4 --generations 1 --threads 2 --validate 2 \
+  --validate-sim "$sim" --out "$tmp/vsim" --json > "$tmp/vsim.json" 2> "$tmp/vsim.err"
+check "optimize --validate-sim validates on rcssserver3d" python3 -c "
+import json, sys
+r = json.load(open('$tmp/vsim.json'))
+v = json.load(open('$tmp/vsim/validation.json'))
+print('    validation on rcssserver3d:', [(o['option'], round(o['fitness'], 2), o['failure_rate']) for o in v['options']])
+ok = r['validation_sim'] == ['$sim'] and len(v['options']) >= 1 and all(o['trials'] == 2 for o in v['options'])
+sys.exit(0 if ok else 1)"
+
+# the transfer table: one kick on both worlds, the same trials
+"$ksobi" transfer "$root/data/skills/kick_short_left.json" --sim "$sim" --trials 2 --json > "$tmp/transfer.json" 2>&1
+check "transfer compares the worlds" python3 -c "
+import json, sys
+r = json.load(open('$tmp/transfer.json'))['kicks'][0]
+e, s = r['embedded'], r['server']
+print('    short kick: embedded %.2f m, rcssserver3d %.2f m' % (e['distance'], s['distance']))
+sys.exit(0 if s['world_faults'] == 0 and e['distance'] > 1 and s['distance'] > 1 and r['distance_ratio'] > 0 else 1)"
+
+# a per-cycle trace on the lab configuration (a monitor frame every cycle), replayed embedded
+start --config kicklab
+"$ksobi" trace "$root/data/skills/kick_short_left.json" --sim "$sim" -o "$tmp/short.csv" --json > "$tmp/trace.json" 2>&1
+check "trace records a kick on rcssserver3d" python3 -c "
+import json, sys
+r = json.load(open('$tmp/trace.json'))
+sys.exit(0 if r['cycles'] > 300 and r['ball_final'][0] > 0.5 else 1)"
+"$ksobi" calibrate --trace "$tmp/short.csv" --json > "$tmp/cal.json" 2>&1
+check "calibrate --trace compares the real trace with its embedded replay" python3 -c "
+import json, sys
+r = json.load(open('$tmp/cal.json'))['traces'][0]
+print('    joints %.2f deg RMS, torso height %.4f m RMS, contact %.1f %%' % (r['joint_deg']['rms'], r['torso_height']['rms'], 100 * r['foot_contact_agreement']))
+# the real server's ground truth moves (the torso was once stuck at its placement)
+sys.exit(0 if r['cycles'] > 300 and r['joint_deg']['rms'] < 5 and r['foot_contact_agreement'] > 0.5 else 1)"
+python3 - "$tmp/short.csv" <<'PY' || { echo "FAIL the trace's torso ground truth moves"; fail=1; }
+import csv, sys
+rows = list(csv.DictReader(l for l in open(sys.argv[1]) if not l.startswith('#')))
+z = [float(r['torso_z']) for r in rows]
+sys.exit(0 if max(z) - min(z) > 0.005 and len(set(z)) > 20 else 1)
+PY
+
 exit $fail

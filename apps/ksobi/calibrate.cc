@@ -123,11 +123,22 @@ std::vector<std::string> TraceFiles(const std::vector<std::string>& paths) {
 
 /// Each trace replayed open loop in the embedded world and compared cycle by cycle.
 nlohmann::json CompareWithTraces(const std::vector<std::string>& paths,
-                                 const std::string& replay_dir) {
+                                 const std::string& replay_dir,
+                                 const std::vector<std::string>& physics) {
   nlohmann::json rows = nlohmann::json::array();
   for (const std::string& f : TraceFiles(paths)) {
     const sim::Trace t = sim::ReadTrace(f);
-    MujocoWorld w(sim::WorldModel::Create(sim::MakeScene(1, t.robot_type)), 1);
+    sim::SceneConfig scene = sim::MakeScene(1, t.robot_type);
+    for (const std::string& kv : physics) {
+      const size_t eq = kv.find('=');
+      const std::string e =
+          eq == std::string::npos
+              ? "expected KEY=VALUE, got '" + kv + "'"
+              : sim::SetPhysicsParameter(&scene.physics, kv.substr(0, eq), kv.substr(eq + 1));
+      if (!e.empty()) throw InputError("--physics", 0, e);
+    }
+    if (const std::string e = scene.Validate(); !e.empty()) throw InputError("--physics", 0, e);
+    MujocoWorld w(sim::WorldModel::Create(scene), 1);
     const sim::Trace r = sim::ReplayTrace(t, w);
     if (!replay_dir.empty()) {
       std::filesystem::create_directories(replay_dir);
@@ -166,6 +177,7 @@ void RegisterCalibrate(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
   auto traces = std::make_shared<std::vector<std::string>>();
   auto replay_dir = std::make_shared<std::string>();
+  auto physics = std::make_shared<std::vector<std::string>>();
   CLI::App* cmd = app.add_subcommand(
       "calibrate", "the embedded world's figures next to the real server's (spec section 10)");
   cmd->add_option("--type", *type, "NAO type 0..4")->check(CLI::Range(0, 4));
@@ -176,9 +188,13 @@ void RegisterCalibrate(CLI::App& app) {
                   "embedded world: RMS and worst error per quantity");
   cmd->add_option("--replay-out", *replay_dir,
                   "with --trace: write each embedded replay there (same file names)");
-  cmd->callback([type, json, traces, replay_dir] {
+  cmd->add_option("--physics", *physics,
+                  "with --trace: replay on a changed embedded physics, KEY=VALUE "
+                  "(sim::PhysicsConfig fields, e.g. "
+                  "motor_kv=300); repeatable");
+  cmd->callback([type, json, traces, replay_dir, physics] {
     if (!traces->empty()) {
-      const nlohmann::json rows = CompareWithTraces(*traces, *replay_dir);
+      const nlohmann::json rows = CompareWithTraces(*traces, *replay_dir, *physics);
       if (*json) {
         std::printf("%s\n", nlohmann::json({{"traces", rows}}).dump().c_str());
         return;

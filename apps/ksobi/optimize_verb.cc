@@ -34,7 +34,7 @@ void OnSignal(int) { g_stop = true; }
 
 struct OptimizeOpts {
   std::string skill_file, skill_name, reduced, fitness = "initial", out, resume, backend = "threads";
-  std::vector<std::string> skill_params;
+  std::vector<std::string> skill_params, validate_sims;
   SimOptions sim;
   int population = 0, generations = 50, trials = 1, threads = 0, type = 0, validate = 0;
   double sigma = 3.0, settle = skill::kDefaultSettle, max_fall_rate = 0.05, touch_weight = 1.0, ball_x = 0.0;
@@ -51,6 +51,7 @@ nlohmann::json ToJson(const OptimizeOpts& o) {
           {"restarts", o.restarts},    {"validate", o.validate},     {"max_fall_rate", o.max_fall_rate},
           {"touch_weight", o.touch_weight}, {"ball_x", o.ball_x}};
   j.update(o.sim.ToJson());
+  j["validate_sim"] = o.validate_sims;
   return j;
 }
 
@@ -71,6 +72,7 @@ void FromJson(const nlohmann::json& j, OptimizeOpts* o) {
   o->validate = j.value("validate", 0);
   o->max_fall_rate = j.value("max_fall_rate", 0.05);
   o->sim.FromJson(j);
+  o->validate_sims = j.value("validate_sim", std::vector<std::string>{});
   o->touch_weight = j.value("touch_weight", 1.0);
   o->ball_x = j.value("ball_x", 0.0);
 }
@@ -125,6 +127,9 @@ void RegisterOptimize(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--json", o->json, "print one JSON object at the end");
   AddSimOptions(cmd, &o->sim, "worker thread");
+  cmd->add_option("--validate-sim", o->validate_sims,
+                  "with --validate: validate on this simspark:// server instead of the run's world (e.g. an embedded "
+                  "run's choice on rcssserver3d); repeat for several servers");
   cmd->callback([o, cmd] {
     OptimizeOpts opt = *o;
     std::string dir = opt.out;
@@ -166,6 +171,12 @@ void RegisterOptimize(CLI::App& app) {
     kc.trials = opt.trials;
     const eval::KickObjective objective(model, params, kc);
     const std::vector<sim::SimsparkAddress> servers = opt.sim.Servers();
+    if (!opt.validate_sims.empty()) {  // checked before the run, not after it
+      if (sim::ParseSimOption(opt.validate_sims, "--validate-sim").empty()) {
+        throw InputError("--validate-sim", 0, "expected simspark://HOST:PORT[,MONITOR_PORT]");
+      }
+      if (opt.validate == 0) throw InputError("--validate-sim", 0, "needs --validate N (the validation trials)");
+    }
     eval::WorkerFactory workers = objective.Factory();
     if (!servers.empty()) {
       if (opt.backend == "mpi") throw InputError("--sim", 0, "a simspark:// world runs with --backend threads");
@@ -269,7 +280,14 @@ void RegisterOptimize(CLI::App& app) {
         task::WorldFactory wf = [model] { return std::make_unique<sim::MujocoWorld>(model, 1); };
         if (!servers.empty()) wf = opt.sim.NetworkFactory(opt.type);
         const uint64_t vseed = task::TrialSeed(opt.seed ^ 0x76616c6964ull, 0);  // independent of the run's trials
-        const int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+        int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+        if (!opt.validate_sims.empty()) {  // one worker per validation server
+          SimOptions vs = opt.sim;
+          vs.sims = opt.validate_sims;
+          threads = static_cast<int>(vs.Servers().size());
+          wf = vs.NetworkFactory(opt.type);
+          j["validation_sim"] = opt.validate_sims;
+        }
         const eval::ValidationChoice c =
             eval::ChooseByValidation(wf, task::KickTask(tc), kc.fitness, options, opt.validate, vseed, threads, opt.max_fall_rate);
         skill::Skill chosen = options[c.chosen].skill;

@@ -258,7 +258,7 @@ int RowWidth(int nj) { return 1 + nj + nj + 3 + 3 + 4 * 7 + 3 + 4 + 3; }
 }  // namespace
 
 void WriteTrace(const Trace& t, std::ostream& out) {
-  out << std::setprecision(9);
+  out << std::setprecision(7);  // the wire has 2 decimals; 7 digits keep commands to 1e-6 relative
   out << kMagic << "\n";
   out << "# world " << t.world << "\n";
   std::string note = t.note;

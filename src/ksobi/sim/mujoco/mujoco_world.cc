@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 
@@ -70,6 +71,54 @@ std::string SceneConfig::Validate() const {
     return "contact time constants must be at least twice the timestep";
   }
   return "";
+}
+
+std::string SetPhysicsParameter(PhysicsConfig* p, const std::string& name,
+                                const std::string& value) {
+  struct Field {
+    const char* name;
+    double PhysicsConfig::*field;
+  };
+  static constexpr Field kFields[] = {
+      {"timestep", &PhysicsConfig::timestep},
+      {"motor_kv", &PhysicsConfig::motor_kv},
+      {"motor_max_torque", &PhysicsConfig::motor_max_torque},
+      {"motor_cycle_impulse", &PhysicsConfig::motor_cycle_impulse},
+      {"armature", &PhysicsConfig::armature},
+      {"robot_friction", &PhysicsConfig::robot_friction},
+      {"robot_solref_timeconst", &PhysicsConfig::robot_solref_timeconst},
+      {"robot_solref_dampratio", &PhysicsConfig::robot_solref_dampratio},
+      {"ball_solref_timeconst", &PhysicsConfig::ball_solref_timeconst},
+      {"ball_solref_dampratio", &PhysicsConfig::ball_solref_dampratio},
+      {"ball_friction", &PhysicsConfig::ball_friction},
+      {"ball_rolling_damping", &PhysicsConfig::ball_rolling_damping},
+      {"joint_limit_timeconst", &PhysicsConfig::joint_limit_timeconst},
+  };
+  if (name == "solver") {
+    p->solver = value;
+    return "";
+  }
+  if (name == "cone") {
+    p->cone = value;
+    return "";
+  }
+  char* end = nullptr;
+  const double v = std::strtod(value.c_str(), &end);
+  if (value.empty() || end != value.c_str() + value.size() || !std::isfinite(v)) {
+    return "physics." + name + ": '" + value + "' is not a finite number";
+  }
+  if (name == "solver_iterations") {
+    if (v < 1 || v != std::floor(v)) return "physics.solver_iterations must be a positive integer";
+    p->solver_iterations = static_cast<int>(v);
+    return "";
+  }
+  for (const Field& f : kFields) {
+    if (name == f.name) {
+      p->*f.field = v;
+      return "";
+    }
+  }
+  return "unknown physics parameter '" + name + "'";
 }
 
 SceneConfig MakeScene(int num_robots, int type) {
@@ -152,6 +201,7 @@ MujocoWorld::MujocoWorld(std::shared_ptr<const WorldModel> model, uint64_t seed)
   commanded_.assign(n, {});
   delayed_.assign(n, {});
   motor_vel_.assign(n, {});
+  motor_budget_.assign(n, {});
   perceptions_.assign(n, {});
   prev_torso_vel_.assign(n, Vec3::Zero());
   touching_.assign(n, 0);
@@ -282,6 +332,8 @@ void MujocoWorld::Step() {
       }
     }
     if (latency_) delayed_[r] = commanded_[r];
+    // the cycle's motor impulse (N m s) per joint, spent over the sub-steps
+    motor_budget_[r].fill(model_->scene().physics.motor_max_torque * kCycle);
   }
   std::fill(touching_.begin(), touching_.end(), 0);
   const Vec3 prev_ball(d_->qpos[model_->ball_qpos()], d_->qpos[model_->ball_qpos() + 1],
@@ -347,12 +399,15 @@ void MujocoWorld::SubStep() {
       const int dof = ix.dof[j];
       const double qv = d_->qvel[dof];
       const double inertia = d_->qM[m->dof_Madr[dof]];
-      const double dv_max = h * tmax / inertia;
+      const bool cycle_impulse = p.motor_cycle_impulse > 0.5;
+      const double dv_max = (cycle_impulse ? motor_budget_[r][j] : h * tmax) / inertia;
       // at a stop the motor does not push further into it (ODE's stops are nearly rigid)
       double target = motor_vel_[r][j];
       const double q = d_->qpos[ix.qpos[j]];
       if ((q >= ix.hi[j] && target > 0) || (q <= ix.lo[j] && target < 0)) target = 0;
       const double dv = std::clamp(target - qv, -dv_max, dv_max);
+      if (cycle_impulse)
+        motor_budget_[r][j] = std::max(0.0, motor_budget_[r][j] - std::abs(dv) * inertia);
       d_->ctrl[ix.actuator[j]] = kv * qv + (inertia / h + kv) * dv;
     }
     // drag on every robot body: -c v and -c omega at the body's centre of mass

@@ -21,6 +21,12 @@ struct PhysicsConfig {
   double timestep = 0.005;         ///< s per MuJoCo sub-step; the 0.02 s cycle must be a multiple
   double motor_kv = 100.0;         ///< N m s / rad, velocity-servo gain (implicit joint damping)
   double motor_max_torque = 10.0;  ///< N m, SimSpark's dParamFMax
+  /// 0: the torque limit bounds each sub-step's velocity change (h x 10 N m of impulse).
+  /// 1: as ODE's single 0.02 s step, a joint may spend its whole cycle's impulse (0.02 s x
+  /// 10 N m) in the cycle's first sub-step, so a reachable target velocity is reached at once
+  /// (rcssserver3d moves a joint commanded v by exactly v x 0.02 in the first cycle; see
+  /// docs/calibration.md). Off by default: the shipped skills were optimized without it.
+  double motor_cycle_impulse = 0.0;
   double armature =
       0.03;  ///< kg m^2 rotor inertia per joint (damps a contact/joint limit cycle of Euler)
   double robot_friction = 1.2;           ///< Coulomb friction of robot parts (ODE: infinite; docs/physics.md)
@@ -47,6 +53,11 @@ struct SceneConfig {
   /// Returns an empty string if valid, else what is wrong.
   std::string Validate() const;
 };
+
+/// Sets one numeric PhysicsConfig field by name ("motor_kv", "robot_friction", ...; the
+/// field names above) from text, for calibration sweeps (`ksobi calibrate --physics K=V`).
+/// Returns "" on success, else what is wrong (unknown name, not a finite number).
+std::string SetPhysicsParameter(PhysicsConfig* physics, const std::string& name, const std::string& value);
 
 /// A scene of `n` robots of `type`, split between the two teams (first half Left).
 SceneConfig MakeScene(int num_robots, int type = 0);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "ksobi/common/error.h"
+#include "ksobi/sim/field.h"
 #include "ksobi/sim/mujoco/mujoco_world.h"
 #include "ksobi/sim/trace.h"
 
@@ -20,7 +21,7 @@ Trace RecordSwing(MujocoWorld& w, double amplitude = 2.0) {
   rec.PlaceBall(Vec3(0, 0, 0.042));
   for (int k = 0; k < 60; ++k) {
     rec.SetJointVelocity(0, robot::kRle4, amplitude * std::sin(0.2 * k));
-    rec.SetJointVelocity(0, robot::kRle3, -0.5 * amplitude * std::sin(0.2 * k));
+    rec.SetJointVelocity(0, robot::kLae1, -0.5 * amplitude * std::sin(0.2 * k));
     if (k == 30) rec.PlaceBall(Vec3(0.5, 0, 0.3), Vec3(1, 0, 0));
     rec.Step();
   }
@@ -87,9 +88,9 @@ TEST(Trace, TextRoundTrip) {
   EXPECT_EQ(back.events[4].cycle, 30);
   EXPECT_NEAR(back.events[4].vel.x(), 1.0, 1e-12);
   const TraceComparison c = CompareTraces(t, back);
-  EXPECT_LT(c.joint_deg.worst, 1e-6);
-  EXPECT_LT(c.torso_height.worst, 1e-8);
-  EXPECT_NEAR(back.cycles[7].command[robot::kRle4], t.cycles[7].command[robot::kRle4], 1e-8);
+  EXPECT_LT(c.joint_deg.worst, 1e-4);  // 7 significant digits
+  EXPECT_LT(c.torso_height.worst, 1e-6);
+  EXPECT_NEAR(back.cycles[7].command[robot::kRle4], t.cycles[7].command[robot::kRle4], 1e-6);
 }
 
 std::string MessageOf(const std::string& text) {
@@ -123,6 +124,53 @@ TEST(Trace, BadFilesNameFileAndLine) {
   EXPECT_NE(MessageOf(ev).find("unknown event 'teleport_x'"), std::string::npos);
   // no header row
   EXPECT_NE(MessageOf(good.substr(0, good.find("time,"))).find("truncated"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ksobi::sim
+
+namespace ksobi::sim {
+namespace {
+
+// rcssserver3d (data/traces/crouch.csv): an arm at rest commanded 4.8 rad/s turns by exactly
+// 4.8 x 0.02 rad = 5.50 deg in the cycle the command acts. With motor_cycle_impulse the
+// embedded motor does too; per sub-step impulses reach the speed only after a few sub-steps.
+double FirstCycleTurnDeg(double cycle_impulse) {
+  SceneConfig scene = MakeScene(1);
+  EXPECT_EQ(
+      SetPhysicsParameter(&scene.physics, "motor_cycle_impulse", cycle_impulse > 0 ? "1" : "0"),
+      "");
+  MujocoWorld w(WorldModel::Create(scene), 1);
+  w.SetJointAngles(0, w.description(0).StandingPose());
+  w.PlaceRobot(0, -2, 1, 0);
+  for (int i = 0; i < 100; ++i) w.Step();
+  const double before = w.perception(0).joint_deg[robot::kLae1];
+  w.SetJointVelocity(0, robot::kLae1, 4.8);
+  w.Step();  // the command acts in the next cycle (latency)
+  const double mid = w.perception(0).joint_deg[robot::kLae1];
+  w.Step();
+  EXPECT_NEAR(mid, before, 0.05);
+  return w.perception(0).joint_deg[robot::kLae1] - mid;
+}
+
+TEST(Motor, CycleImpulseReachesTheCommandedSpeedInTheFirstCycleAsOde) {
+  const double expected = 4.8 * kCycle * 180.0 / M_PI;  // 5.50 deg
+  EXPECT_NEAR(FirstCycleTurnDeg(1), expected, 0.15);
+  EXPECT_LT(FirstCycleTurnDeg(0), expected - 0.5);  // the default lags
+}
+
+TEST(Physics, SetPhysicsParameterNamesWhatIsWrong) {
+  PhysicsConfig p;
+  EXPECT_EQ(SetPhysicsParameter(&p, "motor_kv", "250"), "");
+  EXPECT_DOUBLE_EQ(p.motor_kv, 250);
+  EXPECT_EQ(SetPhysicsParameter(&p, "solver_iterations", "20"), "");
+  EXPECT_EQ(p.solver_iterations, 20);
+  EXPECT_NE(SetPhysicsParameter(&p, "motor_kv", "nan").find("not a finite number"),
+            std::string::npos);
+  EXPECT_NE(SetPhysicsParameter(&p, "motor_kv", "12x").find("not a finite number"),
+            std::string::npos);
+  EXPECT_NE(SetPhysicsParameter(&p, "gravity", "1").find("unknown physics parameter 'gravity'"),
+            std::string::npos);
 }
 
 }  // namespace
