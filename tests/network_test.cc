@@ -33,7 +33,9 @@ class NoJointSetting final : public sim::Simulator {
   const sim::Perception& perception(int r) const override { return w_.perception(r); }
   const sim::Fault& fault() const override { return w_.fault(); }
   double time() const override { return w_.time(); }
-  void PlaceRobot(int r, double x, double y, double h, bool noise) override { w_.PlaceRobot(r, x, y, h, noise); }
+  void PlaceRobot(int r, double x, double y, double h, bool noise) override {
+    w_.PlaceRobot(r, x, y, h, noise);
+  }
   void PlaceBall(const Vec3& p, const Vec3& v) override { w_.PlaceBall(p, v); }
   bool SetJointAngles(int, const robot::JointArray<double>&) override { return false; }
   void SetPlayMode(sim::PlayMode m) override { w_.SetPlayMode(m); }
@@ -91,10 +93,11 @@ TEST(Network, KickEpisodeThroughServeMatchesTheEmbeddedWorld) {
   const task::KickResult b = task.RunTrial(net, s, start, 3);
   ASSERT_FALSE(net.fault().active) << net.fault().what;
   EXPECT_EQ(b.failure, task::Failure::kNone) << b.detail;
-  std::printf("embedded ball %.3f %.3f, network ball %.3f %.3f\n", a.ball_final.x(), a.ball_final.y(), b.ball_final.x(), b.ball_final.y());
+  std::printf("embedded ball %.3f %.3f, network ball %.3f %.3f\n", a.ball_final.x(),
+              a.ball_final.y(), b.ball_final.x(), b.ball_final.y());
   // 2-decimal joint angles over the wire and the monitor's ground truth: close, not exact
-  EXPECT_NEAR(b.ball_final.x(), a.ball_final.x(), 0.25) << "network " << b.ball_final.transpose()
-                                                        << " embedded " << a.ball_final.transpose();
+  EXPECT_NEAR(b.ball_final.x(), a.ball_final.x(), 0.25)
+      << "network " << b.ball_final.transpose() << " embedded " << a.ball_final.transpose();
   EXPECT_NEAR(b.ball_final.y(), a.ball_final.y(), 0.25);
 }
 
@@ -112,6 +115,42 @@ TEST(Network, AServerThatStopsMakesTheTrialAWorldFaultNotAHang) {
   const task::KickResult r = task.RunTrial(net, s, task::SkillStartPose(s), 1);
   EXPECT_EQ(r.failure, task::Failure::kWorldFault);
   EXPECT_FALSE(r.detail.empty());
+}
+
+// two agents on one server, each with its own connection, in lockstep
+TEST(Network, TwoAgentsJoinAndAreTrackedApart) {
+  server::ServerConfig sc = SyncLoopback();
+  sc.max_agents = 2;
+  ServerThread srv(sc);
+  sim::SimsparkConfig cc;
+  cc.address.agent_port = srv.server.agent_port();
+  cc.address.monitor_port = srv.server.monitor_port();
+  cc.agents = {{0, 1, "KSOBI"}, {0, 2, "KSOBI"}};
+  sim::SimsparkWorld net(cc);
+  ASSERT_FALSE(net.fault().active) << net.fault().what;
+  ASSERT_EQ(net.num_robots(), 2);
+  EXPECT_EQ(net.team(0), sim::Team::kLeft);
+  EXPECT_EQ(net.team(1), sim::Team::kLeft);
+  EXPECT_EQ(net.unum(0), 1);
+  EXPECT_EQ(net.unum(1), 2);
+  net.Reset();
+  net.PlaceRobot(0, -1.0, 0.5, 0);
+  net.PlaceRobot(1, -3.0, -2.0, 90);
+  net.KickOff(sim::Team::kLeft);
+  // set through the trainer, seen at once, and not undone by the percepts from before it
+  EXPECT_EQ(net.perception(1).play_mode, sim::PlayMode::kKickOffLeft);
+  const double t0 = net.time();
+  for (int i = 0; i < 50; ++i) {
+    net.Step();
+    ASSERT_FALSE(net.fault().active) << net.fault().what;
+    EXPECT_EQ(net.perception(0).play_mode, sim::PlayMode::kKickOffLeft) << "cycle " << i;
+  }
+  EXPECT_NEAR(net.time() - t0, 50 * 0.02, 1e-3);  // one cycle per Step, both agents in lockstep
+  EXPECT_NEAR(net.perception(0).torso_pos.x(), -1.0, 0.1);
+  EXPECT_NEAR(net.perception(0).torso_pos.y(), 0.5, 0.1);
+  EXPECT_NEAR(net.perception(1).torso_pos.x(), -3.0, 0.1);
+  EXPECT_NEAR(net.perception(1).torso_pos.y(), -2.0, 0.1);
+  EXPECT_NEAR(net.perception(0).time, net.perception(1).time, 1e-9);
 }
 
 }  // namespace

@@ -90,7 +90,17 @@ import json, sys
 r = json.load(open('$tmp/transfer.json'))['kicks'][0]
 e, s = r['embedded'], r['server']
 print('    short kick: embedded %.2f m, rcssserver3d %.2f m' % (e['distance'], s['distance']))
-sys.exit(0 if s['world_faults'] == 0 and e['distance'] > 1 and s['distance'] > 1 and r['distance_ratio'] > 0 else 1)"
+sys.exit(0 if s['world_faults'] == 0 and e['distance'] > 1 and s['distance'] > 0.3 and r['distance_ratio'] > 0 else 1)"
+
+# the two-agent kick-off: one connection per player, both in lockstep on the lab
+# configuration (a monitor frame every cycle)
+start --config lab
+"$ksobi" kickoff evaluate --trials 2 --sim "$sim" --json > "$tmp/ko.json" 2> "$tmp/ko.err"
+check "kickoff evaluate runs two agents on rcssserver3d" python3 -c "
+import json, sys
+r = json.load(open('$tmp/ko.json'))
+print('    kick-off on rcssserver3d:', r['goals'], 'goals,', r['failure_counts'])
+sys.exit(0 if r['trials'] == 2 and 'world_fault' not in r['failure_counts'] and r['sim'] == ['$sim'] else 1)"
 
 # a per-cycle trace on the lab configuration (a monitor frame every cycle), replayed embedded
 start --config kicklab

@@ -26,8 +26,10 @@ std::atomic<bool> g_kickoff_stop{false};
 void OnKickoffSignal(int) { g_kickoff_stop = true; }
 
 // the kick-off episode's settle and the fitness's goal bonus, as both verbs take them
-void AddEpisodeOptions(CLI::App* cmd, double* settle, double* goal_bonus, double* goal_time_weight) {
-  cmd->add_option("--settle", *settle, "s standing at the start poses before the kick-off (default 3)")
+void AddEpisodeOptions(CLI::App* cmd, double* settle, double* goal_bonus,
+                       double* goal_time_weight) {
+  cmd->add_option("--settle", *settle,
+                  "s standing at the start poses before the kick-off (default 3)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--goal-bonus", *goal_bonus,
                   "kickoff fitness: added for a legal goal (default 0, the thesis's formula)");
@@ -143,11 +145,21 @@ nlohmann::json EvaluateKickoffTable(const KickoffEvalOptions& o) {
   fc.goal_time_weight = o.goal_time_weight;
   nlohmann::json j;
   auto run = [&](const task::Formation* f, const std::string& label) {
-    const auto model = sim::WorldModel::Create(task::KickoffScene(f));
+    const sim::SceneConfig scene = task::KickoffScene(f);
+    const auto model = sim::WorldModel::Create(scene);
     task::WorldFactory wf = [model] { return std::make_unique<sim::MujocoWorld>(model, 1); };
+    int threads = o.threads;
+    if (!o.sim.Servers().empty()) {  // one agent connection per player, one worker per server
+      std::vector<sim::SimsparkAgent> agents;
+      for (const auto& r : scene.robots) {
+        agents.push_back({r.type, r.unum, r.team == sim::Team::kRight ? "OPPONENT" : "KSOBI"});
+      }
+      wf = o.sim.NetworkFactory(agents);
+      threads = static_cast<int>(o.sim.Servers().size());
+    }
     const auto t0 = std::chrono::steady_clock::now();
     const task::KickoffEvaluation e =
-        task::EvaluateKickoff(wf, task, fc, p.view, f, o.trials, o.seed, o.threads);
+        task::EvaluateKickoff(wf, task, fc, p.view, f, o.trials, o.seed, threads);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!o.json) {
       std::fprintf(stderr,
@@ -174,6 +186,7 @@ nlohmann::json EvaluateKickoffTable(const KickoffEvalOptions& o) {
   j["settle_s"] = o.settle;
   j["goal_bonus"] = o.goal_bonus;
   j["goal_time_weight"] = o.goal_time_weight;
+  j["sim"] = o.sim.Servers().empty() ? nlohmann::json("embedded") : nlohmann::json(o.sim.sims);
   if (!o.out.empty()) {
     std::filesystem::create_directories(o.out);
     WriteFileAtomic(o.out + "/kickoff_eval.json", j.dump(1) + "\n");
@@ -191,19 +204,26 @@ struct OptOpts {
   double halfway_margin = 0.0;
   uint64_t seed = 1;
   bool fixed_toucher = false, json = false;
-  bool generations_given = false;  ///< --generations on the command line (with --resume: extend the run to it)
+  bool generations_given =
+      false;  ///< --generations on the command line (with --resume: extend the run to it)
 };
 
 nlohmann::json ToJson(const OptOpts& o) {
-  return {{"toucher", o.toucher},       {"kicker", o.kicker},
-          {"population", o.population}, {"generations", o.generations},
-          {"trials", o.trials},         {"seed", o.seed},
-          {"sigma0", o.sigma},          {"delay0", Num(o.delay0)},
-          {"delay_min", o.delay_min},   {"delay_max", o.delay_max},
+  return {{"toucher", o.toucher},
+          {"kicker", o.kicker},
+          {"population", o.population},
+          {"generations", o.generations},
+          {"trials", o.trials},
+          {"seed", o.seed},
+          {"sigma0", o.sigma},
+          {"delay0", Num(o.delay0)},
+          {"delay_min", o.delay_min},
+          {"delay_max", o.delay_max},
           {"kicker_last_frame", o.last_frame},
           {"kicker_reduced", o.kicker_reduced},
           {"toucher_step", o.toucher_step},
-          {"settle", o.settle},         {"goal_bonus", o.goal_bonus},
+          {"settle", o.settle},
+          {"goal_bonus", o.goal_bonus},
           {"goal_time_weight", o.goal_time_weight},
           {"halfway_margin", o.halfway_margin},
           {"fixed_toucher", o.fixed_toucher}};
@@ -231,7 +251,8 @@ void RunOptimize(OptOpts o) {
     o.halfway_margin = j.value("halfway_margin", 0.0);
     o.fixed_toucher = j.value("fixed_toucher", false);
     o.last_frame = j.at("kicker_last_frame");
-    o.kicker_reduced = RunSeedFile(j, dir, "kicker_reduced_copy", j.value("kicker_reduced", std::string()));
+    o.kicker_reduced =
+        RunSeedFile(j, dir, "kicker_reduced_copy", j.value("kicker_reduced", std::string()));
     // --resume alone finishes the run as configured; with --generations N it runs to N
     o.generations = o.generations_given ? generations : j.at("generations").get<int>();
   }
@@ -326,8 +347,9 @@ void RunOptimize(OptOpts o) {
   behavior::KickoffCandidate mean;
   std::string error;
   if (objective.Decode(s.mean_x, &mean, &error)) {
-    behavior::SaveCandidate(mean, dir + "/mean_toucher.json", dir + "/mean_kicker.json",
-                            [&](skill::Skill* sk) { eval::MarkAsFinalMean("kickoff", s.generations, o.seed, sk); });
+    behavior::SaveCandidate(
+        mean, dir + "/mean_toucher.json", dir + "/mean_kicker.json",
+        [&](skill::Skill* sk) { eval::MarkAsFinalMean("kickoff", s.generations, o.seed, sk); });
   }
   nlohmann::json j = {{"run_dir", dir},
                       {"generations", s.generations},
@@ -345,7 +367,9 @@ void RunOptimize(OptOpts o) {
   if (o.json)
     std::printf("%s\n", j.dump().c_str());
   else if (!has_best)
-    std::fprintf(stderr, "%s after %lld generations: every candidate failed, no best pair (the final mean: %s/mean_*.json)\n",
+    std::fprintf(stderr,
+                 "%s after %lld generations: every candidate failed, no best pair (the final mean: "
+                 "%s/mean_*.json)\n",
                  s.reason.c_str(), static_cast<long long>(s.generations), dir.c_str());
   else
     std::fprintf(
@@ -384,6 +408,7 @@ void RegisterKickoff(CLI::App& app) {
                "the current server's kick-off goal rule instead of the 2014 one");
   ev->add_option("-o,--out", e->out, "write DIR/kickoff_eval.json (for the report)");
   ev->add_flag("--json", e->json, "print one JSON object");
+  AddSimOptions(ev, &e->sim);
   ev->callback([e] {
     const nlohmann::json j = EvaluateKickoffTable(*e);
     if (e->json) std::printf("%s\n", j.dump().c_str());
@@ -402,18 +427,20 @@ void RegisterKickoff(CLI::App& app) {
   op->add_option("--delay", o->delay0,
                  "start value of the kicker delay, s; negative: before the kick-off (default: the "
                  "kicker's metadata, else 0)");
-  op->add_option("--delay-min", o->delay_min, "lower bound of the kicker delay, s (at most the start value)");
+  op->add_option("--delay-min", o->delay_min,
+                 "lower bound of the kicker delay, s (at most the start value)");
   op->add_option("--delay-max", o->delay_max, "upper bound of the kicker delay, s");
   op->add_option("--kicker-last-frame", o->last_frame,
                  "kicker keyframes after this one are frozen (default: its kick keyframe + 10)");
   op->add_option("--kicker-reduced", o->kicker_reduced,
                  "the kicker's parametrization from `ksobi reduce` (instead of the default "
                  "reduction with --kicker-last-frame)");
-  op->add_option("--toucher-step", o->toucher_step,
-                 "the toucher's step relative to the kicker's (default 1; e.g. 0.1 for a small graze)")
+  op->add_option(
+        "--toucher-step", o->toucher_step,
+        "the toucher's step relative to the kicker's (default 1; e.g. 0.1 for a small graze)")
       ->check(CLI::PositiveNumber);
   op->add_flag("--fixed-toucher", o->fixed_toucher,
-              "do not optimize the toucher: fit the kicker and the delay to it");
+               "do not optimize the toucher: fit the kicker and the delay to it");
   AddEpisodeOptions(op, &o->settle, &o->goal_bonus, &o->goal_time_weight);
   op->add_option("--halfway-margin", o->halfway_margin,
                  "m: a player counts as in the opponent half already this far behind the halfway "
@@ -421,7 +448,9 @@ void RegisterKickoff(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   op->add_option("--threads", o->threads, "worker threads");
   op->add_option("-o,--out", o->out, "run directory (default runs/kickoff-<seed>)");
-  op->add_option("--resume", o->resume, "continue the run in this directory (its seeds are the run's copies; with --generations N: up to N)");
+  op->add_option("--resume", o->resume,
+                 "continue the run in this directory (its seeds are the run's copies; with "
+                 "--generations N: up to N)");
   op->add_flag("--json", o->json, "print one JSON object at the end");
   op->callback([o, op] {
     OptOpts run = *o;

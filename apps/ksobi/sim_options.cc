@@ -30,10 +30,14 @@ std::vector<sim::SimsparkAddress> SimOptions::Servers() const {
 }
 
 task::WorldFactory SimOptions::NetworkFactory(int type) const {
+  return NetworkFactory(std::vector<sim::SimsparkAgent>{sim::SimsparkAgent{type, 1, "KSOBI"}});
+}
+
+task::WorldFactory SimOptions::NetworkFactory(const std::vector<sim::SimsparkAgent>& agents) const {
   const auto servers = Servers();
   if (servers.empty()) throw InputError("--sim", 0, "no simspark:// server given");
   sim::SimsparkConfig base;
-  base.robot_type = type;
+  base.agents = agents;
   base.connect_timeout_ms = connect_timeout_ms;
   base.timeout_ms = cycle_timeout_ms;
   return sim::MakeSimsparkFactory(servers, base);

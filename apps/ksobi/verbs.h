@@ -32,8 +32,10 @@ struct SimOptions {
 
   /// The --sim servers (empty: the embedded world); InputError naming --sim.
   std::vector<sim::SimsparkAddress> Servers() const;
-  /// One network world per call, the servers in turn, with the timeouts.
+  /// One network world per call, the servers in turn, with the timeouts: one agent of
+  /// `type`, or the given agents (robot i = agents[i]).
   task::WorldFactory NetworkFactory(int type) const;
+  task::WorldFactory NetworkFactory(const std::vector<sim::SimsparkAgent>& agents) const;
   /// For a run's config.json (--resume reads them back; a config without them keeps the defaults).
   nlohmann::json ToJson() const;
   void FromJson(const nlohmann::json& j);
@@ -72,6 +74,7 @@ struct KickoffEvalOptions {
   double settle = skill::kDefaultSettle, goal_bonus = 0.0, goal_time_weight = 0.0;
   bool server_rule = false;
   bool json = false;  ///< quiet: no progress lines on stderr
+  SimOptions sim;     ///< --sim: the kick-offs on a SimSpark server (one agent per player)
 };
 /// The goal rate of a toucher + kicker pair without opponents, then against the formations:
 /// the JSON of `ksobi kickoff evaluate --json` (also written to out/kickoff_eval.json).

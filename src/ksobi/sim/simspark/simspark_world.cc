@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "ksobi/common/check.h"
 #include "ksobi/common/error.h"
@@ -150,11 +151,28 @@ std::vector<SimsparkAddress> ParseSimOption(const std::vector<std::string>& valu
   return out;
 }
 
+std::vector<SimsparkAgent> SimsparkConfig::Agents() const {
+  if (!agents.empty()) return agents;
+  return {SimsparkAgent{robot_type, unum, team_name}};
+}
+
 std::string SimsparkConfig::Validate() const {
-  if (robot_type < 0 || robot_type >= robot::kNumTypes) return "robot_type must be 0..4";
-  if (unum < 0 || unum > 11) return "unum must be 0..11";
-  if (team_name.empty() || team_name.size() > 64 || !net::IsAtomText(team_name)) {
-    return "team_name must be a non-empty atom (no space or parenthesis)";
+  const std::vector<SimsparkAgent> all = Agents();
+  if (all.size() > 22) return "at most 22 agents";
+  for (size_t i = 0; i < all.size(); ++i) {
+    const SimsparkAgent& a = all[i];
+    const std::string who = all.size() > 1 ? "agents[" + std::to_string(i) + "]." : "";
+    if (a.robot_type < 0 || a.robot_type >= robot::kNumTypes)
+      return who + "robot_type must be 0..4";
+    if (a.unum < 0 || a.unum > 11) return who + "unum must be 0..11";
+    if (a.team_name.empty() || a.team_name.size() > 64 || !net::IsAtomText(a.team_name)) {
+      return who + "team_name must be a non-empty atom (no space or parenthesis)";
+    }
+    for (size_t j = 0; j < i; ++j) {
+      if (a.unum != 0 && all[j].unum == a.unum && all[j].team_name == a.team_name) {
+        return who + "unum " + std::to_string(a.unum) + " twice in team " + a.team_name;
+      }
+    }
   }
   if (scene.empty() || !net::IsAtomText(scene)) return "scene must be an atom";
   if (timeout_ms < 1) return "timeout_ms must be >= 1";
@@ -171,8 +189,10 @@ std::string SimsparkConfig::Validate() const {
 // ---- the world ----
 
 struct SimsparkWorld::Link {
-  net::Socket agent, monitor;
-  net::FrameDecoder agent_decoder, monitor_decoder;
+  net::Socket monitor;
+  std::vector<net::Socket> agent;
+  std::vector<net::FrameDecoder> agent_decoder;
+  net::FrameDecoder monitor_decoder;
   net::SexpParser parser;
   net::PerceptorMessage percept;
   net::MonitorDecoder monitor_state;
@@ -185,30 +205,51 @@ SimsparkWorld::SimsparkWorld(SimsparkConfig config) : config_(std::move(config))
     throw InputError("simspark config", 0, e);
   }
   label_ = "simspark " + config_.address.host + ":" + std::to_string(config_.address.agent_port);
-  nao_ = robot::MakeNao(config_.robot_type);
-  perception_.num_joints = nao_.num_joints();
+  for (const SimsparkAgent& spec : config_.Agents()) {
+    Agent a;
+    a.spec = spec;
+    a.nao = robot::MakeNao(spec.robot_type);
+    a.perception.num_joints = a.nao.num_joints();
+    a.unum = spec.unum;
+    agents_.push_back(std::move(a));
+  }
   Connect();
 }
 
 SimsparkWorld::~SimsparkWorld() = default;
 
 int SimsparkWorld::num_joints(int robot) const {
-  KSOBI_CHECK(robot == 0);
-  return nao_.num_joints();
+  KSOBI_CHECK(robot >= 0 && robot < num_robots());
+  return agents_[robot].nao.num_joints();
 }
 
 const robot::NaoDescription& SimsparkWorld::description(int robot) const {
-  KSOBI_CHECK(robot == 0);
-  return nao_;
+  KSOBI_CHECK(robot >= 0 && robot < num_robots());
+  return agents_[robot].nao;
 }
 
 const Perception& SimsparkWorld::perception(int robot) const {
-  KSOBI_CHECK(robot == 0);
-  return perception_;
+  KSOBI_CHECK(robot >= 0 && robot < num_robots());
+  return agents_[robot].perception;
+}
+
+double SimsparkWorld::time() const { return agents_[0].perception.time; }
+
+Team SimsparkWorld::team(int robot) const {
+  KSOBI_CHECK(robot >= 0 && robot < num_robots());
+  return agents_[robot].team;
+}
+
+int SimsparkWorld::unum(int robot) const {
+  KSOBI_CHECK(robot >= 0 && robot < num_robots());
+  return agents_[robot].unum;
 }
 
 bool SimsparkWorld::connected() const {
-  return link_ && link_->agent.valid() && link_->monitor.valid();
+  if (!link_ || !link_->monitor.valid()) return false;
+  for (const net::Socket& s : link_->agent)
+    if (!s.valid()) return false;
+  return true;
 }
 
 void SimsparkWorld::Fail(const std::string& what) {
@@ -223,9 +264,11 @@ void SimsparkWorld::Fail(const std::string& what) {
 void SimsparkWorld::Disconnect() {
   link_.reset();
   joining_ = false;
-  team_ = Team::kNone;
+  for (Agent& a : agents_) {
+    a.team = Team::kNone;
+    a.beam_pending.clear();
+  }
   trainer_pending_.clear();
-  beam_pending_.clear();
 }
 
 bool SimsparkWorld::Connect() {
@@ -233,81 +276,148 @@ bool SimsparkWorld::Connect() {
   link_ = std::make_unique<Link>();
   Link& l = *link_;
   const SimsparkAddress& a = config_.address;
-  // one budget from the TCP connect to the confirmed init (the server builds the scene first)
+  const int n = num_robots();
+  l.agent.resize(n);
+  l.agent_decoder.resize(n);
+  // one budget from the TCP connects to the confirmed inits (the server builds the scenes)
   const auto deadline = Clock::now() + std::chrono::milliseconds(config_.connect_timeout_ms);
   auto budget = [&] { return std::max(1, MsLeft(deadline)); };
   try {
-    // the monitor first, so that its full state arrives while the robot joins
+    // the monitor first, so that its full state arrives while the robots join
     if (net::IoResult r = net::Connect(a.host, a.monitor_port, budget(), &l.monitor); !r.ok()) {
       Fail("monitor port " + std::to_string(a.monitor_port) + ": " + r.Message());
       return false;
     }
-    if (net::IoResult r = net::Connect(a.host, a.agent_port, budget(), &l.agent); !r.ok()) {
-      Fail(r.Message());
-      return false;
+    for (int i = 0; i < n; ++i) {
+      if (net::IoResult r = net::Connect(a.host, a.agent_port, budget(), &l.agent[i]); !r.ok()) {
+        Fail(r.Message());
+        return false;
+      }
     }
   } catch (const InputError& e) {  // a host that does not resolve
     Fail(e.what());
     return false;
   }
   net::SetQuickAck(l.monitor, true);
-  unum_ = config_.unum;
-  team_ = Team::kNone;
   joining_ = true;
-
-  // scene, with one unprompted (syn) (simspark-domain.md 5.4), then init
-  l.out.Clear();
-  l.out.scene = net::SceneEffector{config_.scene, config_.robot_type};
-  l.out.syn = true;
-  l.text.clear();
-  net::AppendAgentMessage(l.out, &l.text);
-  if (!Exchange(l.text, budget())) return false;
-  l.out.Clear();
-  l.out.init = net::InitEffector{config_.unum, config_.team_name};
-  l.out.syn = config_.sync_mode;
-  l.text.clear();
-  net::AppendAgentMessage(l.out, &l.text);
-  if (!Exchange(l.text, budget())) return false;
+  for (Agent& ag : agents_) {
+    ag.unum = ag.spec.unum;
+    ag.team = Team::kNone;
+  }
+  // every scene, each with one unprompted (syn) (simspark-domain.md 5.4)
+  for (int i = 0; i < n; ++i) {
+    l.out.Clear();
+    l.out.scene = net::SceneEffector{config_.scene, agents_[i].spec.robot_type};
+    l.out.syn = true;
+    l.text.clear();
+    net::AppendAgentMessage(l.out, &l.text);
+    if (!Send(i, l.text, budget())) return false;
+  }
+  // then each agent in lockstep: its first percept -> init, later ones -> (syn) until the
+  // server confirms its number; a joined agent answers (syn) so that the server steps on
+  enum class Stage { kScene, kInit, kJoined };
+  std::vector<Stage> stage(n, Stage::kScene);
+  std::vector<int> waited(n, 0);
   const std::string syn = config_.sync_mode ? "(syn)" : "";
-  for (int i = 0; i < config_.join_cycles && team_ == Team::kNone; ++i) {
-    // the monitor is read meanwhile: a trainer connection left unread fills the server's
-    // socket and the server drops frames
+  auto all_joined = [&] {
+    return std::all_of(stage.begin(), stage.end(), [](Stage s) { return s == Stage::kJoined; });
+  };
+  while (!all_joined()) {
+    bool progressed = false;
+    for (int i = 0; i < n; ++i) {
+      // a short look at each connection in turn (the scenes come at the server's pace)
+      std::string_view payload;
+      const net::IoResult r =
+          net::ReceiveFrame(l.agent[i], &l.agent_decoder[i], n > 1 ? 5 : budget(), &payload);
+      if (r.status == net::IoStatus::kTimeout) {
+        if (MsLeft(deadline) <= 0) {
+          Fail("no perceptor message within " + std::to_string(config_.connect_timeout_ms) +
+               " ms of connecting (the scene and the init: the connect timeout)");
+          return false;
+        }
+        continue;
+      }
+      if (!r.ok()) {
+        Fail(r.status == net::IoStatus::kClosed ? std::string("connection closed") : r.Message());
+        return false;
+      }
+      if (!ApplyPerceptorMessage(i, payload)) return false;
+      progressed = true;
+      std::string reply = syn;
+      if (stage[i] == Stage::kScene) {
+        l.out.Clear();
+        l.out.init = net::InitEffector{agents_[i].spec.unum, agents_[i].spec.team_name};
+        l.out.syn = config_.sync_mode;
+        reply.clear();
+        net::AppendAgentMessage(l.out, &reply);
+        stage[i] = Stage::kInit;
+      } else if (stage[i] == Stage::kInit) {
+        if (agents_[i].team != Team::kNone) {
+          stage[i] = Stage::kJoined;
+        } else if (++waited[i] >= config_.join_cycles) {
+          if (agents_[i].spec.unum == 0) {
+            Fail("the server did not confirm the init (no GS unum) within " +
+                 std::to_string(config_.join_cycles) + " cycles");
+            return false;
+          }
+          agents_[i].team = Team::kLeft;  // assume the first team
+          stage[i] = Stage::kJoined;
+        }
+      }
+      if (!reply.empty() && !Send(i, reply, budget())) return false;
+    }
     bool got = false;
     if (!DrainMonitor(false, &got)) return false;
-    if (!Exchange(syn, budget())) return false;
-  }
-  joining_ = false;
-  if (team_ == Team::kNone) {
-    if (config_.unum == 0) {
-      Fail("the server did not confirm the init (no GS unum) within " +
-           std::to_string(config_.join_cycles) + " cycles");
+    if (!progressed && MsLeft(deadline) <= 0) {
+      Fail("no perceptor message within " + std::to_string(config_.connect_timeout_ms) +
+           " ms of connecting (the scene and the init: the connect timeout)");
       return false;
     }
-    team_ = Team::kLeft;  // assume the first team
   }
+  // every agent answered its last percept; one whose percept of the newest cycle is still
+  // unread is brought up to it (the server waits for its answer), then the next percept of
+  // each is taken unanswered, so that each Step sends first and then reads one per agent
+  double newest = 0;
+  for (const Agent& ag : agents_) newest = std::max(newest, ag.perception.time);
+  for (int i = 0; i < n; ++i) {
+    while (agents_[i].perception.time < newest - 0.005) {
+      if (!Receive(i, budget()) || !Send(i, syn, budget())) return false;
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    if (!Receive(i, budget())) return false;
+  }
+  joining_ = false;
   bool got = false;
   if (!DrainMonitor(false, &got)) return false;
   if (got && link_->monitor_state.has_full_state()) TakeGroundTruth();
   if (config_.log) {
-    std::fprintf(stderr, "%s: connected as %s %d\n", label_.c_str(),
-                 team_ == Team::kLeft ? "left" : "right", unum_);
+    for (const Agent& ag : agents_) {
+      std::fprintf(stderr, "%s: connected as %s %d\n", label_.c_str(),
+                   ag.team == Team::kLeft ? "left" : "right", ag.unum);
+    }
   }
   return true;
 }
 
-bool SimsparkWorld::Exchange(const std::string& agent_text, int timeout_ms) {
+bool SimsparkWorld::Send(int agent, const std::string& text, int timeout_ms) {
+  if (text.empty()) return true;
   Link& l = *link_;
-  if (!agent_text.empty()) {
-    if (net::IoResult r = net::SendFrame(l.agent, agent_text, timeout_ms, &l.scratch); !r.ok()) {
-      Fail(r.status == net::IoStatus::kClosed ? std::string("connection closed")
-           : r.status == net::IoStatus::kTimeout
-               ? "send timed out after " + std::to_string(timeout_ms) + " ms"
-               : r.Message());
-      return false;
-    }
+  if (net::IoResult r = net::SendFrame(l.agent[agent], text, timeout_ms, &l.scratch); !r.ok()) {
+    Fail(r.status == net::IoStatus::kClosed ? std::string("connection closed")
+         : r.status == net::IoStatus::kTimeout
+             ? "send timed out after " + std::to_string(timeout_ms) + " ms"
+             : r.Message());
+    return false;
   }
+  return true;
+}
+
+bool SimsparkWorld::Receive(int agent, int timeout_ms) {
+  Link& l = *link_;
   std::string_view payload;
-  const net::IoResult r = net::ReceiveFrame(l.agent, &l.agent_decoder, timeout_ms, &payload);
+  const net::IoResult r =
+      net::ReceiveFrame(l.agent[agent], &l.agent_decoder[agent], timeout_ms, &payload);
   if (!r.ok()) {
     if (r.status == net::IoStatus::kClosed) {
       Fail("connection closed");
@@ -320,10 +430,10 @@ bool SimsparkWorld::Exchange(const std::string& agent_text, int timeout_ms) {
     }
     return false;
   }
-  return ApplyPerceptorMessage(payload);
+  return ApplyPerceptorMessage(agent, payload);
 }
 
-bool SimsparkWorld::ApplyPerceptorMessage(std::string_view payload) {
+bool SimsparkWorld::ApplyPerceptorMessage(int agent, std::string_view payload) {
   Link& l = *link_;
   net::PerceptorMessage& p = l.percept;
   if (const net::ParseStatus st = net::ParsePerceptorMessage(payload, &l.parser, &p); !st.ok()) {
@@ -331,32 +441,42 @@ bool SimsparkWorld::ApplyPerceptorMessage(std::string_view payload) {
     return false;
   }
   ++messages_;
-  Perception& out = perception_;
+  Agent& ag = agents_[agent];
+  Perception& out = ag.perception;
   if (p.time) out.time = *p.time;
-  const PlayMode before = out.play_mode;
+  const PlayMode before = ag.server_play_mode;
   if (p.has_game_state) {
     const net::GameStatePerception& gs = p.game_state;
     out.game_time = gs.time;
-    if (auto m = PlayModeFromName(gs.play_mode)) out.play_mode = *m;
+    if (auto m = PlayModeFromName(gs.play_mode)) {
+      ag.server_play_mode = *m;
+      // a percept from before a play mode we set still shows the old mode: keep ours
+      if (pending_mode_ && *m == *pending_mode_) pending_confirmed_ = true;
+      if (!pending_mode_ || pending_confirmed_ || *m == *pending_mode_) out.play_mode = *m;
+    }
     if (gs.score_left) out.score_left = *gs.score_left;
     if (gs.score_right) out.score_right = *gs.score_right;
     if (gs.unum && gs.team != net::Side::kNone) {
-      unum_ = *gs.unum;
-      team_ = gs.team == net::Side::kLeft ? Team::kLeft : Team::kRight;
+      ag.unum = *gs.unum;
+      ag.team = gs.team == net::Side::kLeft ? Team::kLeft : Team::kRight;
     }
   }
   // the only touch the protocol reveals: the server's kick-off -> PlayOn on the first touch
-  out.touching_ball = IsKickOff(before) && out.play_mode == PlayMode::kPlayOn;
-  if (out.play_mode != referee_.play_mode()) referee_.SetPlayMode(out.play_mode);
-  referee_.SetGameTime(out.game_time);
-  referee_.SetScore(out.score_left, out.score_right);
+  // (which robot touched is not said: every robot sees it)
+  // (the server's own modes: not a mode we set and the server has not shown yet)
+  out.touching_ball = IsKickOff(before) && ag.server_play_mode == PlayMode::kPlayOn;
+  if (agent == 0) {
+    if (out.play_mode != referee_.play_mode()) referee_.SetPlayMode(out.play_mode);
+    referee_.SetGameTime(out.game_time);
+    referee_.SetScore(out.score_left, out.score_right);
+  }
   if (p.gyro) out.gyro = Vec3(p.gyro->rate_deg_s[0], p.gyro->rate_deg_s[1], p.gyro->rate_deg_s[2]);
   if (p.accelerometer) {
-    const auto& a = p.accelerometer->acceleration;
-    out.acc = Vec3(a[0], a[1], a[2]);
+    const auto& acc = p.accelerometer->acceleration;
+    out.acc = Vec3(acc[0], acc[1], acc[2]);
   }
   for (const auto& hj : p.joints) {
-    if (auto j = robot::JointFromName(hj.name); j && *j < nao_.num_joints()) {
+    if (auto j = robot::JointFromName(hj.name); j && *j < ag.nao.num_joints()) {
       out.joint_deg[*j] = hj.angle_deg;
     }
   }
@@ -425,26 +545,30 @@ bool SimsparkWorld::DrainMonitor(bool wait_quiet, bool* got) {
 
 void SimsparkWorld::TakeGroundTruth() {
   const net::MonitorState& s = link_->monitor_state.state();
-  Perception& out = perception_;
   const Vec3 ball(s.ball[0], s.ball[1], s.ball[2]);
-  if (truth_valid_ && out.time > last_ball_time_ + 1e-9) {
-    out.ball_vel = (ball - last_ball_) / (out.time - last_ball_time_);
-  }
-  out.ball_pos = ball;
+  const double now = time();
+  Vec3 vel = agents_[0].perception.ball_vel;
+  if (truth_valid_ && now > last_ball_time_ + 1e-9)
+    vel = (ball - last_ball_) / (now - last_ball_time_);
   last_ball_ = ball;
-  last_ball_time_ = out.time;
+  last_ball_time_ = now;
   truth_valid_ = true;
-  const net::Side side = ToSide(team_);
-  for (const net::MonitorRobot& r : s.robots) {
-    if (r.team != side || r.unum != unum_) continue;
-    const net::Matrix4& m = r.torso;
-    out.torso_pos = Vec3(m[12], m[13], m[14]);
-    Eigen::Matrix3d rot;
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) rot(i, j) = m[j * 4 + i];
+  for (Agent& ag : agents_) {
+    Perception& out = ag.perception;
+    out.ball_pos = ball;
+    out.ball_vel = vel;
+    const net::Side side = ToSide(ag.team);
+    for (const net::MonitorRobot& r : s.robots) {
+      if (r.team != side || r.unum != ag.unum) continue;
+      const net::Matrix4& m = r.torso;
+      out.torso_pos = Vec3(m[12], m[13], m[14]);
+      Eigen::Matrix3d rot;
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) rot(i, j) = m[j * 4 + i];
+      }
+      out.torso_rot = Quat(rot).normalized();
+      break;
     }
-    out.torso_rot = Quat(rot).normalized();
-    break;
   }
 }
 
@@ -455,33 +579,39 @@ void SimsparkWorld::Reset() {
     fault_ = Fault{};
     if (!Connect()) return;
   }
-  command_.fill(0.0);
-  beam_pending_.clear();
+  for (Agent& ag : agents_) {
+    ag.command.fill(0.0);
+    ag.beam_pending.clear();
+  }
   referee_.Reset();
   std::string t;
   net::AppendTrainerCommand(net::PlayModeCommand{"BeforeKickOff"}, &t);
   net::AppendTrainerCommand(net::TimeCommand{0.0}, &t);
   net::AppendTrainerCommand(net::ScoreCommand{0, 0}, &t);
   QueueTrainer(t);
-  // the init slot (simspark-domain.md 5.2), facing the opponent goal
-  const int k = std::max(0, unum_ - 1);
-  const double x = -14.2 + 0.8 * (k / 17), y = 9.2 - 1.2 * (k % 17);
-  if (team_ == Team::kRight)
-    PlaceRobot(0, -x, y, 180.0);
-  else
-    PlaceRobot(0, x, y, 0.0);
+  ExpectPlayMode(PlayMode::kBeforeKickOff);
+  // the init slots (simspark-domain.md 5.2), facing the opponent goal
+  for (int i = 0; i < num_robots(); ++i) {
+    const int k = std::max(0, agents_[i].unum - 1);
+    const double x = -14.2 + 0.8 * (k / 17), y = 9.2 - 1.2 * (k % 17);
+    if (agents_[i].team == Team::kRight)
+      PlaceRobot(i, -x, y, 180.0);
+    else
+      PlaceRobot(i, x, y, 0.0);
+  }
   PlaceBall(Vec3(0, 0, kBallRadius));
-  perception_.play_mode = PlayMode::kBeforeKickOff;
-  perception_.game_time = 0;
-  perception_.score_left = perception_.score_right = 0;
-  perception_.touching_ball = false;
+  for (Agent& ag : agents_) {
+    ag.perception.game_time = 0;
+    ag.perception.score_left = ag.perception.score_right = 0;
+    ag.perception.touching_ball = false;
+  }
 }
 
 void SimsparkWorld::SetJointVelocity(int robot, int joint, double rad_per_s) {
-  KSOBI_CHECK(robot == 0);
-  KSOBI_CHECK(joint >= 0 && joint < nao_.num_joints());
+  KSOBI_CHECK(robot >= 0 && robot < num_robots());
+  KSOBI_CHECK(joint >= 0 && joint < agents_[robot].nao.num_joints());
   if (!std::isfinite(rad_per_s)) return;  // dropped, as the embedded world does
-  command_[joint] = rad_per_s;
+  agents_[robot].command[joint] = rad_per_s;
 }
 
 void SimsparkWorld::Step() {
@@ -504,40 +634,75 @@ void SimsparkWorld::Step() {
     }
     trainer_pending_.clear();
   }
-  l.out.Clear();
-  for (int j = 0; j < nao_.num_joints(); ++j) {
-    l.out.hinges.push_back(net::HingeEffector{std::string(robot::EffectorName(j)), command_[j]});
+  for (int i = 0; i < num_robots(); ++i) {
+    Agent& ag = agents_[i];
+    l.out.Clear();
+    for (int j = 0; j < ag.nao.num_joints(); ++j) {
+      l.out.hinges.push_back(
+          net::HingeEffector{std::string(robot::EffectorName(j)), ag.command[j]});
+    }
+    l.out.syn = config_.sync_mode;
+    l.text = ag.beam_pending;
+    ag.beam_pending.clear();
+    net::AppendAgentMessage(l.out, &l.text);
+    if (!Send(i, l.text, config_.timeout_ms)) return;
   }
-  l.out.syn = config_.sync_mode;
-  l.text = beam_pending_;
-  beam_pending_.clear();
-  net::AppendAgentMessage(l.out, &l.text);
-  if (!Exchange(l.text, config_.timeout_ms)) return;
+  for (int i = 0; i < num_robots(); ++i) {
+    if (!Receive(i, config_.timeout_ms)) return;
+  }
+  if (pending_mode_ && (pending_confirmed_ || --pending_cycles_ <= 0)) pending_mode_.reset();
   bool got = false;
   if (!DrainMonitor(false, &got)) return;
-  if (got && link_->monitor_state.has_full_state()) TakeGroundTruth();
+  const Vec3 vel_before = agents_[0].perception.ball_vel;
+  const bool fresh = got && link_->monitor_state.has_full_state();
+  if (fresh) TakeGroundTruth();
+  InferTouches(fresh, vel_before);
+}
+
+void SimsparkWorld::InferTouches(bool fresh, const Vec3& vel_before) {
+  // the robots by horizontal torso distance to the ball
+  const Vec3 ball = agents_[0].perception.ball_pos;
+  int nearest = -1;
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < num_robots(); ++i) {
+    const double d = (agents_[i].perception.torso_pos - ball).head<2>().norm();
+    if (d < best) {
+      best = d;
+      nearest = i;
+    }
+  }
+  // the kick-off's first touch (every robot saw the play mode change): somebody touched the
+  // ball, the nearest robot is the best guess
+  const bool kickoff_touch = agents_[0].perception.touching_ball;
+  // a later touch: the ball's velocity jumped near a robot while low (not a bounce in flight)
+  const bool jump = fresh && truth_valid_ && best < kTouchReach && ball.z() < kTouchMaxHeight &&
+                    (agents_[0].perception.ball_vel - vel_before).norm() > kTouchVelocityJump;
+  for (int i = 0; i < num_robots(); ++i) {
+    agents_[i].perception.touching_ball = (kickoff_touch || jump) && i == nearest;
+  }
 }
 
 void SimsparkWorld::PlaceRobot(int robot, double x, double y, double heading_deg, bool noise) {
-  KSOBI_CHECK(robot == 0);
+  KSOBI_CHECK(robot >= 0 && robot < num_robots());
+  Agent& ag = agents_[robot];
   if (noise) {
     // the server's own beam, in the team's view (mirrored for the right team)
     net::AgentMessage m;
-    m.beam = team_ == Team::kRight ? net::BeamEffector{-x, -y, WrapDeg(heading_deg - 180.0)}
-                                   : net::BeamEffector{x, y, heading_deg};
-    net::AppendAgentMessage(m, &beam_pending_);
+    m.beam = ag.team == Team::kRight ? net::BeamEffector{-x, -y, WrapDeg(heading_deg - 180.0)}
+                                     : net::BeamEffector{x, y, heading_deg};
+    net::AppendAgentMessage(m, &ag.beam_pending);
   } else {
     net::AgentCommand c;
-    c.unum = unum_;
-    c.team = team_ == Team::kRight ? net::Side::kRight : net::Side::kLeft;
-    c.move = net::AgentMove{x, y, nao_.SoleDepth() + 0.015, heading_deg - 90.0};
+    c.unum = ag.unum;
+    c.team = ag.team == Team::kRight ? net::Side::kRight : net::Side::kLeft;
+    c.move = net::AgentMove{x, y, ag.nao.SoleDepth() + 0.015, heading_deg - 90.0};
     std::string t;
     net::AppendTrainerCommand(c, &t);
     QueueTrainer(t);
   }
   // until the monitor reports, the commanded pose stands for the ground truth
-  perception_.torso_pos = Vec3(x, y, nao_.SoleDepth() + 0.015);
-  perception_.torso_rot = Quat(Eigen::AngleAxisd(DegToRad(heading_deg - 90.0), Vec3::UnitZ()));
+  ag.perception.torso_pos = Vec3(x, y, ag.nao.SoleDepth() + 0.015);
+  ag.perception.torso_rot = Quat(Eigen::AngleAxisd(DegToRad(heading_deg - 90.0), Vec3::UnitZ()));
 }
 
 void SimsparkWorld::PlaceBall(const Vec3& pos, const Vec3& vel) {
@@ -547,25 +712,38 @@ void SimsparkWorld::PlaceBall(const Vec3& pos, const Vec3& vel) {
   std::string t;
   net::AppendTrainerCommand(c, &t);
   QueueTrainer(t);
-  perception_.ball_pos = pos;
-  perception_.ball_vel = vel;
+  for (Agent& ag : agents_) {
+    ag.perception.ball_pos = pos;
+    ag.perception.ball_vel = vel;
+  }
   last_ball_ = pos;
-  last_ball_time_ = perception_.time;
+  last_ball_time_ = time();
   truth_valid_ = true;
 }
 
 bool SimsparkWorld::SetJointAngles(int, const robot::JointArray<double>&) { return false; }
 
+void SimsparkWorld::ExpectPlayMode(PlayMode mode) {
+  pending_mode_ = mode;
+  pending_confirmed_ = false;
+  pending_cycles_ = kPendingPlayModeCycles;
+  for (Agent& ag : agents_) ag.perception.play_mode = mode;
+  referee_.SetPlayMode(mode);
+}
+
 void SimsparkWorld::SetPlayMode(PlayMode mode) {
   std::string t;
   net::AppendTrainerCommand(net::PlayModeCommand{std::string(PlayModeName(mode))}, &t);
   QueueTrainer(t);
+  ExpectPlayMode(mode);
 }
 
 void SimsparkWorld::KickOff(Team team) {
   std::string t;
   net::AppendTrainerCommand(net::KickOffCommand{ToSide(team)}, &t);
   QueueTrainer(t);
+  if (team != Team::kNone)
+    ExpectPlayMode(team == Team::kLeft ? PlayMode::kKickOffLeft : PlayMode::kKickOffRight);
 }
 
 std::function<std::unique_ptr<Simulator>()> MakeSimsparkFactory(

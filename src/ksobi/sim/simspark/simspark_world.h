@@ -26,6 +26,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -64,23 +65,33 @@ std::vector<SimsparkAddress> ParseSimOption(const std::vector<std::string>& valu
 inline constexpr int kDefaultCycleTimeoutMs = 5000;
 inline constexpr int kDefaultConnectTimeoutMs = 30000;
 
+/// One agent of a network world: robot index i of the world is agents[i].
+struct SimsparkAgent {
+  int robot_type = 0;               ///< heterogeneous NAO type 0-4, sent with the scene
+  int unum = 1;                     ///< uniform number asked for in init (1-11; 0 = any free)
+  std::string team_name = "KSOBI";  ///< an atom; the first team to join is Left
+};
+
 /// How the network world talks to its server.
 struct SimsparkConfig {
   SimsparkAddress address;
-  int robot_type = 0;  ///< heterogeneous NAO type 0-4, sent with the scene
+  int robot_type = 0;  ///< the one agent's type when `agents` is empty
   std::string scene = "rsg/agent/nao/nao_hetero.rsg";
-  int unum = 1;                     ///< uniform number asked for in init (1-11; 0 = any free)
-  std::string team_name = "KSOBI";  ///< an atom; the first team to join is Left
+  int unum = 1;                     ///< the one agent's number when `agents` is empty
+  std::string team_name = "KSOBI";  ///< the one agent's team when `agents` is empty
+  /// Several agents, one connection each (robot i = agents[i]); empty: one agent from
+  /// robot_type, unum and team_name.
+  std::vector<SimsparkAgent> agents;
   /// Send (syn) every cycle (the server's $agentSyncMode; required for repeatable results).
   bool sync_mode = true;
   /// ms every blocking wait of a running episode (send, the next perceptor message) may take
   /// before the server counts as gone. rcssserver3d answers a sync-mode cycle in well under
   /// a millisecond; the default leaves room for a loaded 2-core machine.
   int timeout_ms = kDefaultCycleTimeoutMs;
-  /// ms the connection may take from the TCP connect to the confirmed init: rcssserver3d
-  /// builds the robot's scene before its first percept, which takes 2-3 s on an idle 2-core
-  /// machine and longer on a loaded one. A connection given up inside this budget would
-  /// leave a half-created agent on the server, so the budget is generous.
+  /// ms the connection may take from the TCP connect to the confirmed init of every agent:
+  /// rcssserver3d builds the robot's scene before its first percept, which takes 2-3 s on
+  /// an idle 2-core machine and longer on a loaded one. A connection given up inside this
+  /// budget would leave a half-created agent on the server, so the budget is generous.
   int connect_timeout_ms = kDefaultConnectTimeoutMs;
   /// Cycles to wait after init for the server to confirm the uniform number (GS unum).
   int join_cycles = 100;
@@ -90,36 +101,49 @@ struct SimsparkConfig {
   /// Write one line to stderr per connect / fault.
   bool log = false;
 
+  /// The agents: `agents`, or the one from robot_type, unum and team_name.
+  std::vector<SimsparkAgent> Agents() const;
   /// "" when valid, else what is wrong (field named).
   std::string Validate() const;
 };
 
-/// A Simulator over a SimSpark server: one robot (robot index 0).
+/// Touches a network world infers (the protocol reports none but the kick-off's first):
+/// a touch is given to the robot whose torso is nearest the ball horizontally when the play
+/// mode goes from a kick-off to PlayOn, or when the ball, below kTouchMaxHeight and within
+/// kTouchReach of that robot, changes its velocity by more than kTouchVelocityJump between
+/// two monitor samples (a kick; a graze that moves the ball a few cm is not seen). A
+/// heuristic: on rcssserver3d the ball is held at the centre until the kick-off's first
+/// touch, and two robots next to the ball are told apart only by distance.
+inline constexpr double kTouchReach = 0.45;        ///< m
+inline constexpr double kTouchMaxHeight = 0.25;    ///< m, ball centre
+inline constexpr double kTouchVelocityJump = 0.5;  ///< m/s
+
+/// A Simulator over a SimSpark server: one agent connection per robot, one trainer.
 class SimsparkWorld final : public Simulator {
  public:
-  /// Validates the configuration (InputError), builds the robot description and connects;
+  /// Validates the configuration (InputError), builds the robot descriptions and connects;
   /// a connection failure is recorded in fault(), not thrown.
   explicit SimsparkWorld(SimsparkConfig config);
   ~SimsparkWorld() override;
   SimsparkWorld(const SimsparkWorld&) = delete;
   SimsparkWorld& operator=(const SimsparkWorld&) = delete;
 
-  int num_robots() const override { return 1; }
+  int num_robots() const override { return static_cast<int>(agents_.size()); }
   int num_joints(int robot) const override;
   const robot::NaoDescription& description(int robot) const override;
   /// Reconnects when disconnected (clearing the fault first), then through the trainer:
-  /// (playMode BeforeKickOff), ball at the centre at rest, the robot moved to its init slot,
-  /// game time 0, score 0:0. Joint commands are zeroed. Applied by the server in the next
-  /// cycle (with the next Step).
+  /// (playMode BeforeKickOff), ball at the centre at rest, every robot moved to its init
+  /// slot, game time 0, score 0:0. Joint commands are zeroed. Applied by the server in the
+  /// next cycle (with the next Step).
   void Reset() override;
   void SetJointVelocity(int robot, int joint, double rad_per_s) override;
-  /// Sends the queued trainer commands, the cycle's hinge effectors (and (syn)), then waits
-  /// for the next perceptor message and reads the monitor updates that came with it. A no-op
-  /// while fault() is active.
+  /// Sends the queued trainer commands, every agent's hinge effectors (and (syn)), then
+  /// waits for every agent's next perceptor message and reads the monitor updates that came
+  /// with them. A no-op while fault() is active.
   void Step() override;
   const Perception& perception(int robot) const override;
   const Fault& fault() const override { return fault_; }
-  double time() const override { return perception_.time; }
+  double time() const override;
 
   /// (agent (unum N)(team SIDE)(move X Y Z ROT)) with ROT = heading - 90 (noise = false);
   /// with noise, a (beam ...) effector instead, with the server's own beam noise (honoured
@@ -137,12 +161,12 @@ class SimsparkWorld final : public Simulator {
   /// (the rules themselves run on the server).
   const Referee& referee() const override { return referee_; }
 
-  /// True while both connections are up.
+  /// True while every connection is up.
   bool connected() const;
-  /// Our side as the server assigned it (kNone before the init was confirmed).
-  Team team() const { return team_; }
-  /// Our uniform number (the server's, once confirmed).
-  int unum() const { return unum_; }
+  /// Robot `robot`'s side as the server assigned it (kNone before the init was confirmed).
+  Team team(int robot = 0) const;
+  /// Robot `robot`'s uniform number (the server's, once confirmed).
+  int unum(int robot = 0) const;
   /// Perceptor messages received since construction (all connections).
   long long messages() const { return messages_; }
   /// Monitor messages parsed since construction.
@@ -150,32 +174,50 @@ class SimsparkWorld final : public Simulator {
   const SimsparkConfig& config() const { return config_; }
 
  private:
-  struct Link;  // the two sockets and their codecs
+  struct Link;  // the sockets and their codecs
+  struct Agent {
+    SimsparkAgent spec;
+    robot::NaoDescription nao;
+    Perception perception;
+    Team team = Team::kNone;
+    int unum = 0;
+    robot::JointArray<double> command{};
+    std::string beam_pending;  // a (beam ...) effector for the next Step
+    PlayMode server_play_mode = PlayMode::kBeforeKickOff;  // as its last percept said
+  };
 
   bool Connect();
   void Disconnect();
   void Fail(const std::string& what);
-  // sends "(syn)"-style agent text, waits for one perceptor message and applies it
-  bool Exchange(const std::string& agent_text, int timeout_ms);
-  bool ApplyPerceptorMessage(std::string_view payload);
+  bool Send(int agent, const std::string& text, int timeout_ms);
+  // waits for agent's next perceptor message and applies it
+  bool Receive(int agent, int timeout_ms);
+  bool ApplyPerceptorMessage(int agent, std::string_view payload);
   // reads what the monitor sent; wait_quiet: until quiet for monitor_quiet_ms (bounded)
   bool DrainMonitor(bool wait_quiet, bool* got);
   void TakeGroundTruth();
   void QueueTrainer(const std::string& text);
+  // Perception::touching_ball from what the protocol shows: the kick-off's first touch and
+  // later velocity jumps of a low ball, each given to the nearest robot within reach
+  void InferTouches(bool fresh_ground_truth, const Vec3& ball_vel_before);
+  // a play mode set through the trainer shows in the percepts only some cycles later (on
+  // rcssserver3d's single-threaded loop the trainer is read sporadically): until the server
+  // confirms it (at most kPendingPlayModeCycles), older percepts do not undo it in
+  // perception() and referee()
+  void ExpectPlayMode(PlayMode mode);
+  static constexpr int kPendingPlayModeCycles = 50;
+  std::optional<PlayMode> pending_mode_;
+  bool pending_confirmed_ = false;
+  int pending_cycles_ = 0;
 
   SimsparkConfig config_;
   std::string label_;  // "simspark HOST:PORT"
-  robot::NaoDescription nao_;
+  std::vector<Agent> agents_;
   std::unique_ptr<Link> link_;
   Fault fault_;
-  Perception perception_;
   Referee referee_;
-  Team team_ = Team::kNone;
-  int unum_ = 0;
-  robot::JointArray<double> command_{};
   std::string trainer_pending_;  // trainer commands for the next Step
-  std::string beam_pending_;     // a (beam ...) effector for the next Step
-  bool joining_ = false;         // between the TCP connect and the confirmed init
+  bool joining_ = false;         // between the TCP connect and the confirmed inits
   bool truth_valid_ = false;     // a ground-truth sample since the last placement
   Vec3 last_ball_ = Vec3::Zero();
   double last_ball_time_ = 0;
