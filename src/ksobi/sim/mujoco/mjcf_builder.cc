@@ -61,6 +61,9 @@ std::string RobotPrefix(int robot) { return "r" + std::to_string(robot) + "_"; }
 std::string BuildMjcf(const SceneConfig& scene, const std::vector<robot::NaoDescription>& robots) {
   const PhysicsConfig& p = scene.physics;
   const int n = static_cast<int>(robots.size());
+  const bool constraint_motor = p.motor_constraint > 0.5;
+  const bool ball_pairs = p.ball_robot_solref_timeconst > 0 || p.ball_robot_solref_dampratio > 0 ||
+                          p.ball_robot_friction > 0;
   std::ostringstream os;
   os << "<mujoco model=\"ksobi\">\n"
      << "  <compiler angle=\"radian\" inertiafromgeom=\"true\" boundmass=\"0\" "
@@ -70,18 +73,22 @@ std::string BuildMjcf(const SceneConfig& scene, const std::vector<robot::NaoDesc
      << p.solver_iterations << "\" tolerance=\"1e-8\"/>\n"
      << "  <size njmax=\"" << 300 + 120 * n << "\" nconmax=\"" << 60 + 40 * n << "\"/>\n"
      << "  <default>\n"
-     << "    <joint limited=\"true\" damping=\"" << Num(p.motor_kv) << "\" armature=\""
+     << "    <joint limited=\"true\" damping=\"" << Num(constraint_motor ? 0.0 : p.motor_kv) << "\" armature=\""
      << Num(p.armature) << "\" solreflimit=\"" << Num(p.joint_limit_timeconst) << " 1\"/>\n"
      << "    <motor ctrllimited=\"false\" gear=\"1\"/>\n"
      << "    <default class=\"robot\"><geom contype=\"1\" conaffinity=\"1\" condim=\"3\" "
         "friction=\""
      << Num(p.robot_friction) << " 0.005 0.0001\" solref=\"" << Num(p.robot_solref_timeconst) << " "
-     << Num(p.robot_solref_dampratio) << "\"/></default>\n"
+     << Num(p.robot_solref_dampratio) << "\""
+     << (p.robot_margin != 0 ? " margin=\"" + Num(p.robot_margin) + "\"" : std::string())
+     << "/></default>\n"
      << "    <default class=\"massonly\"><geom contype=\"0\" conaffinity=\"0\" "
         "group=\"3\"/></default>\n"
      << "    <default class=\"static\"><geom contype=\"" << kStaticBit << "\" conaffinity=\""
      << kBallBit << "\" condim=\"3\" friction=\"1 0.005 0.0001\" solref=\""
-     << Num(p.robot_solref_timeconst) << " 1\"/></default>\n"
+     << Num(p.robot_solref_timeconst) << " 1\""
+     << (p.robot_margin != 0 ? " margin=\"" + Num(p.robot_margin) + "\"" : std::string())
+     << "/></default>\n"
      << "  </default>\n"
      << "  <worldbody>\n"
      << "    <geom name=\"ground\" class=\"static\" type=\"plane\" size=\"0 0 1\"/>\n";
@@ -139,7 +146,14 @@ std::string BuildMjcf(const SceneConfig& scene, const std::vector<robot::NaoDesc
         const auto& j = d.joints[joint_of[b]];
         os << "<joint name=\"" << pre << robot::EffectorName(j.id) << "\" type=\"hinge\" pos=\""
            << V3(j.anchor - body.pos) << "\" axis=\"" << V3(j.axis) << "\" range=\""
-           << Num(DegToRad(j.min_deg)) << " " << Num(DegToRad(j.max_deg)) << "\"/>";
+           << Num(DegToRad(j.min_deg)) << " " << Num(DegToRad(j.max_deg)) << "\"";
+        if (constraint_motor) {
+          // the ODE-like motor: a dof-friction row whose reference the world sets each sub-step
+          os << " frictionloss=\"" << Num(p.motor_max_torque) << "\" solimpfriction=\""
+             << Num(p.motor_constraint_solimp) << " " << Num(p.motor_constraint_solimp)
+             << " 0.001 0.5 2\"";
+        }
+        os << "/>";
       }
       Geom(os, pre + body.name, body, r, n);
       os << "\n";
@@ -148,7 +162,28 @@ std::string BuildMjcf(const SceneConfig& scene, const std::vector<robot::NaoDesc
     };
     emit(emit, 0, 0);
   }
-  os << "  </worldbody>\n  <actuator>\n";
+  os << "  </worldbody>\n";
+  if (ball_pairs) {
+    // robot-ball contacts with their own parameters: explicit pairs, the dynamic ones excluded
+    const double tc = p.ball_robot_solref_timeconst > 0 ? p.ball_robot_solref_timeconst
+                                                        : p.ball_solref_timeconst;
+    const double dr = p.ball_robot_solref_dampratio > 0 ? p.ball_robot_solref_dampratio
+                                                        : p.ball_solref_dampratio;
+    const double mu = p.ball_robot_friction > 0 ? p.ball_robot_friction : p.ball_friction;
+    os << "  <contact>\n";
+    for (int r = 0; r < n; ++r) {
+      const std::string pre = RobotPrefix(r);
+      for (const auto& b : robots[r].bodies) {
+        if (!b.collider) continue;
+        os << "    <exclude body1=\"ball\" body2=\"" << pre << b.name << "\"/>\n"
+           << "    <pair geom1=\"ball\" geom2=\"" << pre << b.name << "\" condim=\"3\" friction=\""
+           << Num(mu) << " " << Num(mu) << " 0.005 0.0001 0.0001\" solref=\"" << Num(tc) << " "
+           << Num(dr) << "\"/>\n";
+      }
+    }
+    os << "  </contact>\n";
+  }
+  os << "  <actuator>\n";
   for (int r = 0; r < n; ++r) {
     for (const auto& j : robots[r].joints) {
       const std::string name = RobotPrefix(r) + std::string(robot::EffectorName(j.id));

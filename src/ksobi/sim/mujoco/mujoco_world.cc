@@ -84,10 +84,16 @@ std::string SetPhysicsParameter(PhysicsConfig* p, const std::string& name,
       {"motor_kv", &PhysicsConfig::motor_kv},
       {"motor_max_torque", &PhysicsConfig::motor_max_torque},
       {"motor_cycle_impulse", &PhysicsConfig::motor_cycle_impulse},
+      {"motor_constraint", &PhysicsConfig::motor_constraint},
+      {"motor_constraint_solimp", &PhysicsConfig::motor_constraint_solimp},
+      {"ball_robot_solref_timeconst", &PhysicsConfig::ball_robot_solref_timeconst},
+      {"ball_robot_solref_dampratio", &PhysicsConfig::ball_robot_solref_dampratio},
+      {"ball_robot_friction", &PhysicsConfig::ball_robot_friction},
       {"armature", &PhysicsConfig::armature},
       {"robot_friction", &PhysicsConfig::robot_friction},
       {"robot_solref_timeconst", &PhysicsConfig::robot_solref_timeconst},
       {"robot_solref_dampratio", &PhysicsConfig::robot_solref_dampratio},
+      {"robot_margin", &PhysicsConfig::robot_margin},
       {"ball_solref_timeconst", &PhysicsConfig::ball_solref_timeconst},
       {"ball_solref_dampratio", &PhysicsConfig::ball_solref_dampratio},
       {"ball_friction", &PhysicsConfig::ball_friction},
@@ -207,6 +213,10 @@ MujocoWorld::MujocoWorld(std::shared_ptr<const WorldModel> model, uint64_t seed)
   touching_.assign(n, 0);
   touches_.reserve(n);
   frp_weight_.assign(n, {});
+  dof_motor_.assign(model_->mj()->nv, -1);
+  for (int r = 0; r < n; ++r) {
+    for (int j = 0; j < num_joints(r); ++j) dof_motor_[model_->index(r).dof[j]] = r * 64 + j;
+  }
   Reset();
 }
 
@@ -393,9 +403,31 @@ void MujocoWorld::SubStep() {
   // velocity change dv for the joint's own inertia M (diagonal of the mass matrix), with dv
   // limited to what the torque limit allows in one sub-step (h tmax / M)
   const double kv = p.motor_kv, tmax = p.motor_max_torque, h = p.timestep;
+  const bool motor_constraint = p.motor_constraint > 0.5;
+  motor_rows_.clear();
+  if (motor_constraint) {
+    mju_zero(d_->ctrl, m->nu);
+    // ODE-like motor: each joint's dof-friction row (frictionloss = the torque limit) gets the
+    // reference acceleration that reaches the target velocity in this sub-step; the solver
+    // finds the torques together with the contacts, each within its bound
+    for (int i = 0; i < d_->nefc; ++i) {
+      if (d_->efc_type[i] != mjCNSTR_FRICTION_DOF) continue;
+      const int dof = d_->efc_id[i];
+      const int k = dof_motor_[dof];
+      if (k < 0) continue;
+      const int r = k / 64, j = k % 64;
+      const RobotIndex& ix = model_->index(r);
+      double target = motor_vel_[r][j];
+      const double q = d_->qpos[ix.qpos[j]];
+      if ((q >= ix.hi[j] && target > 0) || (q <= ix.lo[j] && target < 0)) target = 0;
+      d_->efc_aref[i] = (target - d_->qvel[dof]) / h;
+      if (p.motor_cycle_impulse > 0.5) d_->efc_frictionloss[i] = motor_budget_[r][j] / h;
+      motor_rows_.push_back(i);
+    }
+  }
   for (int r = 0; r < num_robots(); ++r) {
     const RobotIndex& ix = model_->index(r);
-    for (int j = 0; j < num_joints(r); ++j) {
+    for (int j = 0; j < num_joints(r) && !motor_constraint; ++j) {
       const int dof = ix.dof[j];
       const double qv = d_->qvel[dof];
       const double inertia = d_->qM[m->dof_Madr[dof]];
@@ -439,6 +471,13 @@ void MujocoWorld::SubStep() {
     }
   }
   mj_step2(m, d_);
+  if (motor_constraint && p.motor_cycle_impulse > 0.5) {
+    for (int i : motor_rows_) {
+      const int k = dof_motor_[d_->efc_id[i]];
+      double& budget = motor_budget_[k / 64][k % 64];
+      budget = std::max(0.0, budget - std::abs(d_->efc_force[i]) * h);
+    }
+  }
 }
 
 bool MujocoWorld::DetectFault() {

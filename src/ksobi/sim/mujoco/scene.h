@@ -27,14 +27,29 @@ struct PhysicsConfig {
   /// (rcssserver3d moves a joint commanded v by exactly v x 0.02 in the first cycle; see
   /// docs/calibration.md). Off by default: the shipped skills were optimized without it.
   double motor_cycle_impulse = 0.0;
+  /// 0: the motor is the velocity servo above (ctrl plus implicit joint damping motor_kv).
+  /// 1: an ODE-like velocity motor: a MuJoCo dof-friction constraint whose reference is the
+  /// target velocity, bounded by motor_max_torque and solved together with the contacts
+  /// (as ODE's dParamVel / dParamFMax in one LCP). motor_kv is then unused (no damping).
+  /// Combined with motor_cycle_impulse the bound is the cycle's impulse left / h.
+  double motor_constraint = 0.0;
+  double motor_constraint_solimp = 0.9999;  ///< impedance of that constraint (hard as ODE's CFM 1e-8)
   double armature =
       0.03;  ///< kg m^2 rotor inertia per joint (damps a contact/joint limit cycle of Euler)
   double robot_friction = 1.2;           ///< Coulomb friction of robot parts (ODE: infinite; docs/physics.md)
   double robot_solref_timeconst = 0.02;  ///< s, robot contact stiffness
   double robot_solref_dampratio = 1.0;
+  /// m, MuJoCo geom margin of robot parts; negative: a contact acts only past that depth, as
+  /// ODE's contact surface layer (0.001 m on the real server). 0: as before.
+  double robot_margin = 0.0;
   double ball_solref_timeconst = 0.04;  ///< s, ball contact stiffness (soft, as ODE CFM 0.05)
   double ball_solref_dampratio = 0.15;  ///< < 1 gives the ball its bounce (apex 0.39 m from 1 m)
   double ball_friction = 1.0;
+  /// Robot-ball contacts with their own parameters (MuJoCo contact pairs); <= 0: as the ball's
+  /// (ball_solref_*, ball_friction). ODE: soft ERP 0.55, soft CFM 0.025, slip 0.3025.
+  double ball_robot_solref_timeconst = 0.0;
+  double ball_robot_solref_dampratio = 0.0;
+  double ball_robot_friction = 0.0;
   double ball_rolling_damping =
       0.004;  ///< N per m/s, horizontal force while on the ground (rolls 0.677 m per m/s)
   double joint_limit_timeconst = 0.01;  ///< s, hard stops

@@ -159,6 +159,65 @@ TEST(Motor, CycleImpulseReachesTheCommandedSpeedInTheFirstCycleAsOde) {
   EXPECT_LT(FirstCycleTurnDeg(0), expected - 0.5);  // the default lags
 }
 
+// The ODE-like motor (motor_constraint): a dof-friction constraint solved with the contacts.
+SceneConfig ConstraintMotorScene() {
+  SceneConfig scene = MakeScene(1);
+  for (const auto& [k, v] : {std::pair<const char*, const char*>{"motor_constraint", "1"},
+                             {"motor_cycle_impulse", "1"},
+                             {"armature", "0.003"}}) {
+    EXPECT_EQ(SetPhysicsParameter(&scene.physics, k, v), "");
+  }
+  return scene;
+}
+
+TEST(Motor, ConstraintMotorReachesTheCommandedSpeedInTheFirstCycleAsOde) {
+  MujocoWorld w(WorldModel::Create(ConstraintMotorScene()), 1);
+  w.SetJointAngles(0, w.description(0).StandingPose());
+  w.PlaceRobot(0, -2, 1, 0);
+  for (int i = 0; i < 100; ++i) w.Step();
+  const double before = w.perception(0).joint_deg[robot::kLae1];
+  w.SetJointVelocity(0, robot::kLae1, 4.8);
+  w.Step();
+  const double mid = w.perception(0).joint_deg[robot::kLae1];
+  w.Step();
+  EXPECT_NEAR(mid, before, 0.05);
+  EXPECT_NEAR(w.perception(0).joint_deg[robot::kLae1] - mid, 4.8 * kCycle * 180.0 / M_PI, 0.1);
+  // 1 rad/s shows as 1.146 deg per cycle
+  w.SetJointVelocity(0, robot::kLae1, 1.0);
+  w.Step();
+  w.Step();
+  const double a = w.perception(0).joint_deg[robot::kLae1];
+  w.Step();
+  EXPECT_NEAR(w.perception(0).joint_deg[robot::kLae1] - a, 1.146, 0.02);
+}
+
+TEST(Motor, ConstraintMotorHoldsAStandingRobotWithoutCreep) {
+  // the velocity servo lets a loaded knee creep 0.0015 deg per cycle (docs/calibration.md);
+  // the constraint motor holds it as ODE's motor does (the real knee holds to 0.01 deg)
+  MujocoWorld w(WorldModel::Create(ConstraintMotorScene()), 1);
+  w.SetJointAngles(0, w.description(0).StandingPose());
+  w.PlaceRobot(0, -2, 1, 0);
+  for (int i = 0; i < 150; ++i) w.Step();
+  const double knee = w.perception(0).joint_deg[robot::kLle4];
+  for (int i = 0; i < 200; ++i) w.Step();
+  EXPECT_NEAR(w.perception(0).joint_deg[robot::kLle4], knee, 0.02);
+  EXPECT_FALSE(w.fault().active);
+}
+
+TEST(Physics, NewModelOptionsLeaveTheDefaultSceneAsItWas) {
+  const SceneConfig def = MakeScene(1);
+  const std::string mjcf = WorldModel::Create(def)->mjcf();
+  EXPECT_EQ(mjcf.find("frictionloss"), std::string::npos);
+  EXPECT_EQ(mjcf.find("<pair"), std::string::npos);
+  EXPECT_EQ(mjcf.find("margin"), std::string::npos);
+  SceneConfig s = MakeScene(1);
+  EXPECT_EQ(SetPhysicsParameter(&s.physics, "ball_robot_friction", "0.2"), "");
+  EXPECT_EQ(SetPhysicsParameter(&s.physics, "robot_margin", "-0.002"), "");
+  const std::string pairs = WorldModel::Create(s)->mjcf();
+  EXPECT_NE(pairs.find("<pair geom1=\"ball\""), std::string::npos);
+  EXPECT_NE(pairs.find("margin=\"-0.002\""), std::string::npos);
+}
+
 TEST(Physics, SetPhysicsParameterNamesWhatIsWrong) {
   PhysicsConfig p;
   EXPECT_EQ(SetPhysicsParameter(&p, "motor_kv", "250"), "");
