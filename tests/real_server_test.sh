@@ -24,7 +24,11 @@ check() {  # check NAME CONDITION...
   if "$@"; then echo "ok   $name"; else echo "FAIL $name"; fail=1; fi
 }
 start() {  # start [rcss-start options]: sets sim=simspark://127.0.0.1:A,M
-  local r
+  # one server at a time: a sync server left without agents spins at full CPU, and two of
+  # them starve the one under test on a 2-core machine
+  local r m0
+  for m0 in "${servers[@]}"; do "$root/tools/rcss.sh" stop "$m0"; done
+  servers=()
   r=$("$root/tools/rcss.sh" start "$@") || { echo "FAIL could not start rcssserver3d"; exit 1; }
   read -r a m pid <<< "$r"
   servers+=("$m")
@@ -108,6 +112,7 @@ start --config kicklab
 check "trace records a kick on rcssserver3d" python3 -c "
 import json, sys
 r = json.load(open('$tmp/trace.json'))
+print('    trace:', r['cycles'], 'cycles, ball', r['ball_final'], r['failure'], r['detail'])
 sys.exit(0 if r['cycles'] > 300 and r['ball_final'][0] > 0.5 else 1)"
 "$ksobi" calibrate --trace "$tmp/short.csv" --json > "$tmp/cal.json" 2>&1
 check "calibrate --trace compares the real trace with its embedded replay" python3 -c "
