@@ -6,7 +6,6 @@
 #include <sstream>
 
 #include "ksobi/common/error.h"
-#include "ksobi/sim/mujoco/mujoco_world.h"
 #include "ksobi/sim/simspark/simspark_world.h"
 #include "ksobi/skill/formats/skill_io.h"
 #include "ksobi/skill/runner.h"
@@ -100,13 +99,9 @@ void RegisterEvaluate(CLI::App& app) {
     task::AdaptTaskToFitness(f, &tc);
     if (const auto e = tc.Validate(); !e.empty()) throw InputError("task config", 0, e);
     const task::StartPose start = o->start.empty() ? task::SkillStartPose(s) : ParseStart(o->start);
-    task::WorldFactory factory;
+    const task::WorldFactory factory = o->sim.Factory(o->type);
     int threads = o->threads;
-    if (servers.empty()) {
-      const auto model = sim::WorldModel::Create(sim::MakeScene(1, o->type));
-      factory = [model] { return std::make_unique<sim::MujocoWorld>(model, 1); };
-    } else {
-      factory = o->sim.NetworkFactory(o->type);
+    if (!servers.empty()) {
       // a server hosts one episode at a time: one worker per server
       if (threads != static_cast<int>(servers.size()) && threads != 1 && !o->json) {
         std::fprintf(stderr, "ksobi evaluate: --threads %d ignored: one worker per --sim server (%zu)\n", threads,
@@ -135,7 +130,9 @@ void RegisterEvaluate(CLI::App& app) {
                   t.result.ball_final.y(), t.result.failure == task::Failure::kNone ? "" : " failure: ",
                   t.result.failure == task::Failure::kNone ? "" : (std::string(task::FailureName(t.result.failure)) + " (" + t.result.detail + ")").c_str());
     }
-    if (e.trials == 1 && e.failures) std::printf("  failure: %s (%s)\n", std::string(task::FailureName(e.first_failure)).c_str(), e.per_trial[0].result.detail.c_str());
+    if (e.trials == 1 && e.failures)
+      std::printf("  failure: %s (%s)\n", std::string(task::FailureName(e.first_failure)).c_str(),
+                  e.per_trial[0].result.detail.c_str());
   });
 }
 

@@ -1,6 +1,7 @@
 // the --sim, --connect-timeout and --cycle-timeout options of every verb that runs episodes
 
 #include "ksobi/common/error.h"
+#include "ksobi/sim/mujoco/mujoco_world.h"
 #include "verbs.h"
 
 namespace ksobi::app {
@@ -27,6 +28,12 @@ void AddSimOptions(CLI::App* cmd, SimOptions* o, const char* what) {
 
 std::vector<sim::SimsparkAddress> SimOptions::Servers() const {
   return sim::ParseSimOption(sims, "--sim");
+}
+
+task::WorldFactory SimOptions::Factory(int type) const {
+  if (!Servers().empty()) return NetworkFactory(type);
+  const auto model = sim::WorldModel::Create(sim::MakeScene(1, type));
+  return [model] { return std::make_unique<sim::MujocoWorld>(model, 1); };
 }
 
 task::WorldFactory SimOptions::NetworkFactory(int type) const {

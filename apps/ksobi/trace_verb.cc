@@ -5,7 +5,6 @@
 #include <nlohmann/json.hpp>
 
 #include "ksobi/common/error.h"
-#include "ksobi/sim/mujoco/mujoco_world.h"
 #include "ksobi/sim/trace.h"
 #include "ksobi/skill/formats/skill_io.h"
 #include "verbs.h"
@@ -47,15 +46,8 @@ void RegisterTrace(CLI::App& app) {
     tc.slot_executor = o->slot || skill::UsesSlotExecutor(o->file, s);
     tc.stop_on_failure = false;  // the whole episode: a fall is part of what is compared
     const task::StartPose start = o->start.empty() ? task::SkillStartPose(s) : ParseStart(o->start);
-    std::unique_ptr<sim::Simulator> world;
-    std::string label = "embedded";
-    if (servers.empty()) {
-      world = std::make_unique<sim::MujocoWorld>(
-          sim::WorldModel::Create(sim::MakeScene(1, o->type)), 1);
-    } else {
-      world = o->sim.NetworkFactory(o->type)();
-      label = servers[0].ToString();
-    }
+    const std::unique_ptr<sim::Simulator> world = o->sim.Factory(o->type)();
+    const std::string label = servers.empty() ? "embedded" : servers[0].ToString();
     sim::TracingWorld rec(*world, label);
     const task::KickResult r =
         task::KickTask(tc).RunTrial(rec, s, start, task::TrialSeed(o->seed, 0), false);

@@ -32,6 +32,9 @@ struct SimOptions {
 
   /// The --sim servers (empty: the embedded world); InputError naming --sim.
   std::vector<sim::SimsparkAddress> Servers() const;
+  /// One world per call: the embedded world (one shared model of one robot of `type`) without
+  /// --sim servers, else NetworkFactory(type).
+  task::WorldFactory Factory(int type) const;
   /// One network world per call, the servers in turn, with the timeouts: one agent of
   /// `type`, or the given agents (robot i = agents[i]).
   task::WorldFactory NetworkFactory(int type) const;

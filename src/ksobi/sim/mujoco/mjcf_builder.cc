@@ -69,12 +69,13 @@ std::string BuildMjcf(const SceneConfig& scene, const std::vector<robot::NaoDesc
      << "  <compiler angle=\"radian\" inertiafromgeom=\"true\" boundmass=\"0\" "
         "boundinertia=\"0\"/>\n"
      << "  <option timestep=\"" << Num(p.timestep) << "\" gravity=\"0 0 " << Num(-kGravity)
-     << "\" integrator=\"Euler\" cone=\"" << p.cone << "\" solver=\"" << p.solver << "\" iterations=\""
-     << p.solver_iterations << "\" tolerance=\"1e-8\"/>\n"
+     << "\" integrator=\"Euler\" cone=\"" << p.cone << "\" solver=\"" << p.solver
+     << "\" iterations=\"" << p.solver_iterations << "\" tolerance=\"1e-8\"/>\n"
      << "  <size njmax=\"" << 300 + 120 * n << "\" nconmax=\"" << 60 + 40 * n << "\"/>\n"
      << "  <default>\n"
-     << "    <joint limited=\"true\" damping=\"" << Num(constraint_motor ? 0.0 : p.motor_kv) << "\" armature=\""
-     << Num(p.armature) << "\" solreflimit=\"" << Num(p.joint_limit_timeconst) << " 1\"/>\n"
+     << "    <joint limited=\"true\" damping=\"" << Num(constraint_motor ? 0.0 : p.motor_kv)
+     << "\" armature=\"" << Num(p.armature) << "\" solreflimit=\"" << Num(p.joint_limit_timeconst)
+     << " 1\"/>\n"
      << "    <motor ctrllimited=\"false\" gear=\"1\"/>\n"
      << "    <default class=\"robot\"><geom contype=\"1\" conaffinity=\"1\" condim=\"3\" "
         "friction=\""
@@ -165,10 +166,10 @@ std::string BuildMjcf(const SceneConfig& scene, const std::vector<robot::NaoDesc
   os << "  </worldbody>\n";
   if (ball_pairs) {
     // robot-ball contacts with their own parameters: explicit pairs, the dynamic ones excluded
-    const double tc = p.ball_robot_solref_timeconst > 0 ? p.ball_robot_solref_timeconst
-                                                        : p.ball_solref_timeconst;
-    const double dr = p.ball_robot_solref_dampratio > 0 ? p.ball_robot_solref_dampratio
-                                                        : p.ball_solref_dampratio;
+    const double tc =
+        p.ball_robot_solref_timeconst > 0 ? p.ball_robot_solref_timeconst : p.ball_solref_timeconst;
+    const double dr =
+        p.ball_robot_solref_dampratio > 0 ? p.ball_robot_solref_dampratio : p.ball_solref_dampratio;
     const double mu = p.ball_robot_friction > 0 ? p.ball_robot_friction : p.ball_friction;
     os << "  <contact>\n";
     for (int r = 0; r < n; ++r) {

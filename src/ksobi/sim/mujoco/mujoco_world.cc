@@ -213,9 +213,9 @@ MujocoWorld::MujocoWorld(std::shared_ptr<const WorldModel> model, uint64_t seed)
   touching_.assign(n, 0);
   touches_.reserve(n);
   frp_weight_.assign(n, {});
-  dof_motor_.assign(model_->mj()->nv, -1);
+  dof_motor_.assign(model_->mj()->nv, DofMotor{});
   for (int r = 0; r < n; ++r) {
-    for (int j = 0; j < num_joints(r); ++j) dof_motor_[model_->index(r).dof[j]] = r * 64 + j;
+    for (int j = 0; j < num_joints(r); ++j) dof_motor_[model_->index(r).dof[j]] = {r, j};
   }
   Reset();
 }
@@ -413,9 +413,8 @@ void MujocoWorld::SubStep() {
     for (int i = 0; i < d_->nefc; ++i) {
       if (d_->efc_type[i] != mjCNSTR_FRICTION_DOF) continue;
       const int dof = d_->efc_id[i];
-      const int k = dof_motor_[dof];
-      if (k < 0) continue;
-      const int r = k / 64, j = k % 64;
+      const auto [r, j] = dof_motor_[dof];
+      if (r < 0) continue;
       const RobotIndex& ix = model_->index(r);
       double target = motor_vel_[r][j];
       const double q = d_->qpos[ix.qpos[j]];
@@ -473,8 +472,8 @@ void MujocoWorld::SubStep() {
   mj_step2(m, d_);
   if (motor_constraint && p.motor_cycle_impulse > 0.5) {
     for (int i : motor_rows_) {
-      const int k = dof_motor_[d_->efc_id[i]];
-      double& budget = motor_budget_[k / 64][k % 64];
+      const DofMotor& k = dof_motor_[d_->efc_id[i]];
+      double& budget = motor_budget_[k.robot][k.joint];
       budget = std::max(0.0, budget - std::abs(d_->efc_force[i]) * h);
     }
   }

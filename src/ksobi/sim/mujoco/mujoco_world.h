@@ -147,9 +147,13 @@ class MujocoWorld final : public Simulator {
   std::vector<robot::JointArray<double>> commanded_;  ///< the agents' latest commands, rad/s
   std::vector<robot::JointArray<double>> delayed_;    ///< queued for the next cycle (latency)
   std::vector<robot::JointArray<double>> motor_vel_;  ///< what the motors are driving now
-  std::vector<int> dof_motor_;   ///< per dof: robot * 64 + joint, or -1 (motor_constraint)
-  std::vector<int> motor_rows_;  ///< this sub-step's motor constraint rows (motor_constraint)
-  std::vector<robot::JointArray<double>> motor_budget_;  ///< impulse left this cycle (motor_cycle_impulse)
+  struct DofMotor {
+    int robot = -1, joint = -1;  ///< -1: no robot joint (the ball, the free torsos)
+  };
+  std::vector<DofMotor> dof_motor_;  ///< per dof, for motor_constraint
+  std::vector<int> motor_rows_;      ///< this sub-step's motor constraint rows (motor_constraint)
+  std::vector<robot::JointArray<double>>
+      motor_budget_;  ///< impulse left this cycle (motor_cycle_impulse)
   std::vector<Perception> perceptions_;
   std::vector<Vec3> prev_torso_vel_;
   std::vector<uint8_t> touching_;

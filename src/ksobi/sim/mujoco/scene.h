@@ -33,7 +33,8 @@ struct PhysicsConfig {
   /// (as ODE's dParamVel / dParamFMax in one LCP). motor_kv is then unused (no damping).
   /// Combined with motor_cycle_impulse the bound is the cycle's impulse left / h.
   double motor_constraint = 0.0;
-  double motor_constraint_solimp = 0.9999;  ///< impedance of that constraint (hard as ODE's CFM 1e-8)
+  double motor_constraint_solimp =
+      0.9999;  ///< impedance of that constraint (hard as ODE's CFM 1e-8)
   double armature =
       0.03;  ///< kg m^2 rotor inertia per joint (damps a contact/joint limit cycle of Euler)
   double robot_friction = 1.2;           ///< Coulomb friction of robot parts (ODE: infinite; docs/physics.md)
@@ -72,7 +73,8 @@ struct SceneConfig {
 /// Sets one numeric PhysicsConfig field by name ("motor_kv", "robot_friction", ...; the
 /// field names above) from text, for calibration sweeps (`ksobi calibrate --physics K=V`).
 /// Returns "" on success, else what is wrong (unknown name, not a finite number).
-std::string SetPhysicsParameter(PhysicsConfig* physics, const std::string& name, const std::string& value);
+std::string SetPhysicsParameter(PhysicsConfig* physics, const std::string& name,
+                                const std::string& value);
 
 /// A scene of `n` robots of `type`, split between the two teams (first half Left).
 SceneConfig MakeScene(int num_robots, int type = 0);

@@ -323,26 +323,17 @@ bool SimsparkWorld::Connect() {
     return std::all_of(stage.begin(), stage.end(), [](Stage s) { return s == Stage::kJoined; });
   };
   while (!all_joined()) {
-    bool progressed = false;
     for (int i = 0; i < n; ++i) {
       // a short look at each connection in turn (the scenes come at the server's pace)
-      std::string_view payload;
-      const net::IoResult r =
-          net::ReceiveFrame(l.agent[i], &l.agent_decoder[i], n > 1 ? 5 : budget(), &payload);
-      if (r.status == net::IoStatus::kTimeout) {
+      bool timed_out = false;
+      if (!Receive(i, n > 1 ? 5 : budget(), &timed_out)) {
+        if (!timed_out) return false;
         if (MsLeft(deadline) <= 0) {
-          Fail("no perceptor message within " + std::to_string(config_.connect_timeout_ms) +
-               " ms of connecting (the scene and the init: the connect timeout)");
+          FailNoPercept(config_.connect_timeout_ms);
           return false;
         }
         continue;
       }
-      if (!r.ok()) {
-        Fail(r.status == net::IoStatus::kClosed ? std::string("connection closed") : r.Message());
-        return false;
-      }
-      if (!ApplyPerceptorMessage(i, payload)) return false;
-      progressed = true;
       std::string reply = syn;
       if (stage[i] == Stage::kScene) {
         l.out.Clear();
@@ -368,11 +359,6 @@ bool SimsparkWorld::Connect() {
     }
     bool got = false;
     if (!DrainMonitor(false, &got)) return false;
-    if (!progressed && MsLeft(deadline) <= 0) {
-      Fail("no perceptor message within " + std::to_string(config_.connect_timeout_ms) +
-           " ms of connecting (the scene and the init: the connect timeout)");
-      return false;
-    }
   }
   // every agent answered its last percept; one whose percept of the newest cycle is still
   // unread is brought up to it (the server waits for its answer), then the next percept of
@@ -413,18 +399,25 @@ bool SimsparkWorld::Send(int agent, const std::string& text, int timeout_ms) {
   return true;
 }
 
-bool SimsparkWorld::Receive(int agent, int timeout_ms) {
+void SimsparkWorld::FailNoPercept(int timeout_ms) {
+  Fail(joining_ ? "no perceptor message within " + std::to_string(config_.connect_timeout_ms) +
+                      " ms of connecting (the scene and the init: the connect timeout)"
+                : "no perceptor message within " + std::to_string(timeout_ms) +
+                      " ms (the cycle timeout)");
+}
+
+bool SimsparkWorld::Receive(int agent, int timeout_ms, bool* timed_out) {
   Link& l = *link_;
   std::string_view payload;
   const net::IoResult r =
       net::ReceiveFrame(l.agent[agent], &l.agent_decoder[agent], timeout_ms, &payload);
   if (!r.ok()) {
-    if (r.status == net::IoStatus::kClosed) {
+    if (r.status == net::IoStatus::kTimeout && timed_out) {
+      *timed_out = true;  // the caller's to judge
+    } else if (r.status == net::IoStatus::kClosed) {
       Fail("connection closed");
     } else if (r.status == net::IoStatus::kTimeout) {
-      Fail("no perceptor message within " + std::to_string(timeout_ms) + " ms" +
-           (joining_ ? " of connecting (the scene and the init: the connect timeout)"
-                     : " (the cycle timeout)"));
+      FailNoPercept(timeout_ms);
     } else {
       Fail(r.Message());
     }
@@ -461,9 +454,8 @@ bool SimsparkWorld::ApplyPerceptorMessage(int agent, std::string_view payload) {
       ag.team = gs.team == net::Side::kLeft ? Team::kLeft : Team::kRight;
     }
   }
-  // the only touch the protocol reveals: the server's kick-off -> PlayOn on the first touch
-  // (which robot touched is not said: every robot sees it)
-  // (the server's own modes: not a mode we set and the server has not shown yet)
+  // the only touch the protocol reveals: the server's own kick-off -> PlayOn (not a mode we
+  // set and the server has not shown yet); which robot touched is not said (InferTouches)
   out.touching_ball = IsKickOff(before) && ag.server_play_mode == PlayMode::kPlayOn;
   if (agent == 0) {
     if (out.play_mode != referee_.play_mode()) referee_.SetPlayMode(out.play_mode);

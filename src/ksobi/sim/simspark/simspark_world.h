@@ -190,8 +190,11 @@ class SimsparkWorld final : public Simulator {
   void Disconnect();
   void Fail(const std::string& what);
   bool Send(int agent, const std::string& text, int timeout_ms);
-  // waits for agent's next perceptor message and applies it
-  bool Receive(int agent, int timeout_ms);
+  // waits for agent's next perceptor message and applies it; a timeout is a fault unless
+  // `timed_out` is given (then *timed_out is set and false returned, no fault)
+  bool Receive(int agent, int timeout_ms, bool* timed_out = nullptr);
+  // the fault of a missing percept: the connect budget while joining, else the cycle's
+  void FailNoPercept(int timeout_ms);
   bool ApplyPerceptorMessage(int agent, std::string_view payload);
   // reads what the monitor sent; wait_quiet: until quiet for monitor_quiet_ms (bounded)
   bool DrainMonitor(bool wait_quiet, bool* got);
