@@ -20,6 +20,24 @@ bool ReadPolar(Sexp list, Polar* p) {
   return true;
 }
 
+// "(pol D T P)" with numbers of which one at least is nan or inf
+bool IsNonFinitePolar(Sexp list) {
+  if (list.head() != "pol" || !list.is_list() || list.size() != 4) return false;
+  bool non_finite = false;
+  for (int i = 1; i < 4; ++i) {
+    const Sexp a = list.child(i);
+    if (!a.is_atom()) return false;
+    std::string_view t = a.text();
+    if (!t.empty() && (t[0] == '-' || t[0] == '+')) t.remove_prefix(1);
+    if (t == "nan" || t == "inf" || t == "-nan(ind)") {
+      non_finite = true;
+    } else if (double d; !a.ToDouble(&d)) {
+      return false;
+    }
+  }
+  return non_finite;
+}
+
 // "(NAME (pol ...))" as written for landmarks, the ball and body parts
 bool ReadSeenPolar(Sexp item, Polar* p) { return item.size() == 2 && ReadPolar(item.child(1), p); }
 
@@ -160,6 +178,7 @@ void VisionPerception::Clear() {
   ball.reset();
   players.clear();
   lines.clear();
+  skipped_lines = 0;
   my_pos.reset();
   my_orien.reset();
   ball_pos.reset();
@@ -418,9 +437,16 @@ ParseStatus ParseVision(Sexp e, VisionPerception* v) {
       ++num_players;
     } else if (h == "L") {
       SeenLine l;
-      if (c.size() != 3 || !ReadPolar(c.child(1), &l.begin) || !ReadPolar(c.child(2), &l.end))
+      if (c.size() == 3 && ReadPolar(c.child(1), &l.begin) && ReadPolar(c.child(2), &l.end)) {
+        v->lines.push_back(l);
+      } else if (const bool nan_begin = c.size() == 3 && IsNonFinitePolar(c.child(1)),
+                 nan_end = c.size() == 3 && IsNonFinitePolar(c.child(2));
+                 (nan_begin || nan_end) && (nan_begin || ReadPolar(c.child(1), &l.begin)) &&
+                 (nan_end || ReadPolar(c.child(2), &l.end))) {
+        ++v->skipped_lines;  // rcssserver3d sends nan for some line ends; agents drop them
+      } else {
         return Bad(c, "See: expected (L (pol D T P) (pol D T P))");
-      v->lines.push_back(l);
+      }
     } else if (h == "mypos" || h == "ballpos") {
       Vec3d p;
       if (!ReadVec3(c, &p)) return Bad(c, "See: expected (mypos X Y Z) / (ballpos X Y Z)");

@@ -210,6 +210,7 @@ struct VisionPerception {
   std::optional<Polar> ball;          ///< B
   std::vector<SeenPlayer> players;
   std::vector<SeenLine> lines;
+  int skipped_lines = 0;           ///< lines with a nan or inf end, dropped as league agents do
   std::optional<Vec3d> my_pos;     ///< (mypos X Y Z), m (self-position sensor option)
   std::optional<double> my_orien;  ///< (myorien DEG)
   std::optional<Vec3d> ball_pos;   ///< (ballpos X Y Z), m

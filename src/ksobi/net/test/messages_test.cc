@@ -188,6 +188,21 @@ TEST(Perceptors, UnknownPerceptorsAndFieldsAreSkipped) {
   EXPECT_TRUE(m.vision.landmarks.empty());
 }
 
+// rcssserver3d sent a line end of nan in CI (the kickoff kicker's trial failed as a world
+// fault): such a line is dropped and counted, the message stands
+TEST(Perceptors, ALineWithANanEndIsDroppedNotAFault) {
+  SexpParser parser;
+  PerceptorMessage m;
+  ASSERT_TRUE(
+      ParsePerceptorMessage("(See (L (pol 1 2 3) (pol nan -nan 4)) (L (pol 5 6 7) (pol 8 9 10)))",
+                            &parser, &m)
+          .ok());
+  EXPECT_EQ(m.vision.lines.size(), 1u);
+  EXPECT_EQ(m.vision.skipped_lines, 1);
+  EXPECT_FALSE(ParsePerceptorMessage("(See (L (pol 1 2 3) (pol nan x 4)))", &parser, &m).ok());
+  EXPECT_FALSE(ParsePerceptorMessage("(See (L (pol nan 2 3)))", &parser, &m).ok());
+}
+
 TEST(Perceptors, MalformedKnownPerceptorsFailWithTheirOffset) {
   const std::vector<std::string> bad = {
       "(HJ (n hj1))",
