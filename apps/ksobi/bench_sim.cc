@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "ksobi/common/error.h"
 #include "ksobi/sim/mujoco/mujoco_world.h"
 #include "verbs.h"
 
@@ -86,6 +87,7 @@ void RegisterBenchSim(CLI::App& bench) {
     bool json = false;
     std::string solver = "Newton";
     std::string cone = "elliptic";
+    std::vector<std::string> physics;
   };
   auto opts = std::make_shared<Opts>();
   CLI::App* cmd =
@@ -100,11 +102,18 @@ void RegisterBenchSim(CLI::App& bench) {
       ->check(CLI::IsMember({"Newton", "CG", "PGS"}));
   cmd->add_option("--cone", opts->cone, "MuJoCo friction cone")
       ->check(CLI::IsMember({"elliptic", "pyramidal"}));
+  cmd->add_option("--physics", opts->physics,
+                  "a changed embedded physics, KEY=VALUE (a PhysicsConfig field, as `ksobi "
+                  "calibrate --physics`); repeatable");
   cmd->callback([opts] {
     sim::SceneConfig scene1 = sim::MakeScene(1, opts->type),
                      scene22 = sim::MakeScene(22, opts->type);
     scene1.physics.solver = scene22.physics.solver = opts->solver;
     scene1.physics.cone = scene22.physics.cone = opts->cone;
+    for (sim::SceneConfig* s : {&scene1, &scene22}) {
+      if (const std::string e = sim::ApplyPhysicsSettings(&s->physics, opts->physics); !e.empty())
+        throw InputError("--physics", 0, e);
+    }
     const auto model1 = sim::WorldModel::Create(scene1);
     const auto model22 = sim::WorldModel::Create(scene22);
     if (!opts->json)
@@ -127,6 +136,7 @@ void RegisterBenchSim(CLI::App& bench) {
         {"robot_type", opts->type},
         {"solver", opts->solver},
         {"cone", opts->cone},
+        {"physics", opts->physics},
         {"mujoco_version", mj_versionString()},
     };
     if (opts->json) {

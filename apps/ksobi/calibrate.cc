@@ -129,15 +129,8 @@ nlohmann::json CompareWithTraces(const std::vector<std::string>& paths,
   for (const std::string& f : TraceFiles(paths)) {
     const sim::Trace t = sim::ReadTrace(f);
     sim::SceneConfig scene = sim::MakeScene(1, t.robot_type);
-    for (const std::string& kv : physics) {
-      const size_t eq = kv.find('=');
-      const std::string e =
-          eq == std::string::npos
-              ? "expected KEY=VALUE, got '" + kv + "'"
-              : sim::SetPhysicsParameter(&scene.physics, kv.substr(0, eq), kv.substr(eq + 1));
-      if (!e.empty()) throw InputError("--physics", 0, e);
-    }
-    if (const std::string e = scene.Validate(); !e.empty()) throw InputError("--physics", 0, e);
+    if (const std::string e = sim::ApplyPhysicsSettings(&scene.physics, physics); !e.empty())
+      throw InputError("--physics", 0, e);
     MujocoWorld w(sim::WorldModel::Create(scene), 1);
     const sim::Trace r = sim::ReplayTrace(t, w);
     if (!replay_dir.empty()) {

@@ -127,6 +127,22 @@ std::string SetPhysicsParameter(PhysicsConfig* p, const std::string& name,
   return "unknown physics parameter '" + name + "'";
 }
 
+std::string ApplyPhysicsSettings(PhysicsConfig* p, const std::vector<std::string>& settings) {
+  for (const std::string& kv : settings) {
+    const size_t eq = kv.find('=');
+    if (eq == std::string::npos) return "expected KEY=VALUE, got '" + kv + "'";
+    if (std::string e = SetPhysicsParameter(p, kv.substr(0, eq), kv.substr(eq + 1)); !e.empty())
+      return e;
+  }
+  SceneConfig check;
+  check.physics = *p;
+  return check.Validate();
+}
+
+std::vector<std::string> PreCalibrationPhysicsSettings() {
+  return {"motor_constraint=0", "motor_cycle_impulse=0", "armature=0.03", "robot_margin=0"};
+}
+
 SceneConfig MakeScene(int num_robots, int type) {
   SceneConfig s;
   s.robots.clear();

@@ -25,24 +25,26 @@ struct PhysicsConfig {
   /// 1: as ODE's single 0.02 s step, a joint may spend its whole cycle's impulse (0.02 s x
   /// 10 N m) in the cycle's first sub-step, so a reachable target velocity is reached at once
   /// (rcssserver3d moves a joint commanded v by exactly v x 0.02 in the first cycle; see
-  /// docs/calibration.md). Off by default: the shipped skills were optimized without it.
-  double motor_cycle_impulse = 0.0;
+  /// docs/calibration.md). On by default since the per-cycle calibration (session 8).
+  double motor_cycle_impulse = 1.0;
   /// 0: the motor is the velocity servo above (ctrl plus implicit joint damping motor_kv).
   /// 1: an ODE-like velocity motor: a MuJoCo dof-friction constraint whose reference is the
   /// target velocity, bounded by motor_max_torque and solved together with the contacts
   /// (as ODE's dParamVel / dParamFMax in one LCP). motor_kv is then unused (no damping).
-  /// Combined with motor_cycle_impulse the bound is the cycle's impulse left / h.
-  double motor_constraint = 0.0;
+  /// Combined with motor_cycle_impulse the bound is the cycle's impulse left / h. On by
+  /// default: it follows rcssserver3d's joints per cycle (docs/calibration.md).
+  double motor_constraint = 1.0;
   double motor_constraint_solimp =
       0.9999;  ///< impedance of that constraint (hard as ODE's CFM 1e-8)
-  double armature =
-      0.03;  ///< kg m^2 rotor inertia per joint (damps a contact/joint limit cycle of Euler)
+  /// kg m^2 rotor inertia per joint; 0.003 lets a hip swing a leg at 6 rad/s within one cycle's
+  /// motor impulse as on rcssserver3d (0.03 before the calibration ate it all)
+  double armature = 0.003;
   double robot_friction = 1.2;           ///< Coulomb friction of robot parts (ODE: infinite; docs/physics.md)
   double robot_solref_timeconst = 0.02;  ///< s, robot contact stiffness
   double robot_solref_dampratio = 1.0;
   /// m, MuJoCo geom margin of robot parts; negative: a contact acts only past that depth, as
-  /// ODE's contact surface layer (0.001 m on the real server). 0: as before.
-  double robot_margin = 0.0;
+  /// ODE's contact surface layer (0.001 m on the real server). 0: contacts act at touch.
+  double robot_margin = -0.002;
   double ball_solref_timeconst = 0.04;  ///< s, ball contact stiffness (soft, as ODE CFM 0.05)
   double ball_solref_dampratio = 0.15;  ///< < 1 gives the ball its bounce (apex 0.39 m from 1 m)
   double ball_friction = 1.0;
@@ -75,6 +77,13 @@ struct SceneConfig {
 /// Returns "" on success, else what is wrong (unknown name, not a finite number).
 std::string SetPhysicsParameter(PhysicsConfig* physics, const std::string& name,
                                 const std::string& value);
+/// Applies "KEY=VALUE" settings in order (SetPhysicsParameter each), then validates the
+/// physics. Returns "" on success, else what is wrong, naming the setting.
+std::string ApplyPhysicsSettings(PhysicsConfig* physics, const std::vector<std::string>& settings);
+/// The settings that give back the embedded physics before the per-cycle calibration against
+/// rcssserver3d (the velocity-servo motor; every skill shipped before session 8 was optimized on
+/// it): motor_constraint=0, motor_cycle_impulse=0, armature=0.03, robot_margin=0.
+std::vector<std::string> PreCalibrationPhysicsSettings();
 
 /// A scene of `n` robots of `type`, split between the two teams (first half Left).
 SceneConfig MakeScene(int num_robots, int type = 0);

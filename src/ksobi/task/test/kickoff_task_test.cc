@@ -276,8 +276,9 @@ TEST(KickoffTask, APlayerInTheOpponentHalfBeforeTheKickOffFails) {
   EXPECT_EQ(r.failed_robot, kKicker);
 }
 
-// A placed robot rocks on its feet for about 2 s; after the task's settle it stands still,
-// so when a player starts no longer changes what its skill does (it did with a 1 s settle).
+// A placed robot drops onto its feet and rocks; after the task's settle it stands still,
+// so when a player starts no longer changes what its skill does (it does with a short settle:
+// 1 s with the velocity-servo motor before the calibration).
 TEST(KickoffTask, AfterTheSettleAPlayerStartsFromRest) {
   PlayersWorld pw;
   const skill::Skill toucher = Shipped("toucher.json");
@@ -298,14 +299,18 @@ TEST(KickoffTask, AfterTheSettleAPlayerStartsFromRest) {
   EXPECT_NEAR(a.toucher_touch_time - early.toucher_touch_time, 0.3, 0.021);
   EXPECT_NEAR((later.ball_final - a.ball_final).norm(), 0.0, 0.005);
   EXPECT_NEAR((early.ball_final - a.ball_final).norm(), 0.0, 0.005);
-  // the same start with a 1 s settle catches the robot mid-rock: a different touch
+  // the same start with a 1 s settle catches the robot mid-rock on the velocity-servo motor of
+  // before the calibration (the constraint motor is at rest within 0.1 s): a different touch
+  sim::SceneConfig servo = KickoffScene(nullptr);
+  ASSERT_EQ(sim::ApplyPhysicsSettings(&servo.physics, sim::PreCalibrationPhysicsSettings()), "");
+  sim::MujocoWorld rocking_world(sim::WorldModel::Create(servo), 1);
   KickoffTaskConfig short_settle;
   short_settle.settle = 1.0;
   const KickoffTask rocking(short_settle);
   p.toucher_delay = 0;
-  const KickoffResult r1 = rocking.RunTrial(pw.world, p, nullptr, 5);
+  const KickoffResult r1 = rocking.RunTrial(rocking_world, p, nullptr, 5);
   p.toucher_delay = 0.4;
-  const KickoffResult r2 = rocking.RunTrial(pw.world, p, nullptr, 5);
+  const KickoffResult r2 = rocking.RunTrial(rocking_world, p, nullptr, 5);
   EXPECT_TRUE(r1.failure != r2.failure || (r1.ball_final - r2.ball_final).norm() > 0.005 ||
               std::abs(r2.toucher_touch_time - r1.toucher_touch_time - 0.4) > 0.021);
 }

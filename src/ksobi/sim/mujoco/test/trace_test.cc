@@ -135,11 +135,9 @@ namespace {
 // rcssserver3d (data/traces/crouch.csv): an arm at rest commanded 4.8 rad/s turns by exactly
 // 4.8 x 0.02 rad = 5.50 deg in the cycle the command acts. With motor_cycle_impulse the
 // embedded motor does too; per sub-step impulses reach the speed only after a few sub-steps.
-double FirstCycleTurnDeg(double cycle_impulse) {
+double FirstCycleTurnDeg(const std::vector<std::string>& physics) {
   SceneConfig scene = MakeScene(1);
-  EXPECT_EQ(
-      SetPhysicsParameter(&scene.physics, "motor_cycle_impulse", cycle_impulse > 0 ? "1" : "0"),
-      "");
+  EXPECT_EQ(ApplyPhysicsSettings(&scene.physics, physics), "");
   MujocoWorld w(WorldModel::Create(scene), 1);
   w.SetJointAngles(0, w.description(0).StandingPose());
   w.PlaceRobot(0, -2, 1, 0);
@@ -155,18 +153,18 @@ double FirstCycleTurnDeg(double cycle_impulse) {
 
 TEST(Motor, CycleImpulseReachesTheCommandedSpeedInTheFirstCycleAsOde) {
   const double expected = 4.8 * kCycle * 180.0 / M_PI;  // 5.50 deg
-  EXPECT_NEAR(FirstCycleTurnDeg(1), expected, 0.15);
-  EXPECT_LT(FirstCycleTurnDeg(0), expected - 0.5);  // the default lags
+  std::vector<std::string> servo = PreCalibrationPhysicsSettings();
+  EXPECT_LT(FirstCycleTurnDeg(servo), expected - 0.5);  // the velocity servo lags
+  servo.push_back("motor_cycle_impulse=1");
+  EXPECT_NEAR(FirstCycleTurnDeg(servo), expected, 0.15);
+  EXPECT_NEAR(FirstCycleTurnDeg({}), expected, 0.15);  // the default motor
 }
 
 // The ODE-like motor (motor_constraint): a dof-friction constraint solved with the contacts.
 SceneConfig ConstraintMotorScene() {
-  SceneConfig scene = MakeScene(1);
-  for (const auto& [k, v] : {std::pair<const char*, const char*>{"motor_constraint", "1"},
-                             {"motor_cycle_impulse", "1"},
-                             {"armature", "0.003"}}) {
-    EXPECT_EQ(SetPhysicsParameter(&scene.physics, k, v), "");
-  }
+  SceneConfig scene = MakeScene(1);  // the default since the calibration
+  EXPECT_EQ(scene.physics.motor_constraint, 1.0);
+  EXPECT_EQ(scene.physics.motor_cycle_impulse, 1.0);
   return scene;
 }
 
@@ -204,18 +202,33 @@ TEST(Motor, ConstraintMotorHoldsAStandingRobotWithoutCreep) {
   EXPECT_FALSE(w.fault().active);
 }
 
-TEST(Physics, NewModelOptionsLeaveTheDefaultSceneAsItWas) {
-  const SceneConfig def = MakeScene(1);
-  const std::string mjcf = WorldModel::Create(def)->mjcf();
+TEST(Physics, PreCalibrationSettingsGiveBackTheOldModel) {
+  SceneConfig old = MakeScene(1);
+  ASSERT_EQ(ApplyPhysicsSettings(&old.physics, PreCalibrationPhysicsSettings()), "");
+  const std::string mjcf = WorldModel::Create(old)->mjcf();
   EXPECT_EQ(mjcf.find("frictionloss"), std::string::npos);
   EXPECT_EQ(mjcf.find("<pair"), std::string::npos);
   EXPECT_EQ(mjcf.find("margin"), std::string::npos);
+  EXPECT_NE(mjcf.find("damping=\"100\""), std::string::npos);  // the servo's implicit damping
+  // the calibrated default: the constraint motor's friction rows and the negative margin
+  const std::string def = WorldModel::Create(MakeScene(1))->mjcf();
+  EXPECT_NE(def.find("frictionloss"), std::string::npos);
+  EXPECT_NE(def.find("margin=\"-0.002\""), std::string::npos);
   SceneConfig s = MakeScene(1);
   EXPECT_EQ(SetPhysicsParameter(&s.physics, "ball_robot_friction", "0.2"), "");
-  EXPECT_EQ(SetPhysicsParameter(&s.physics, "robot_margin", "-0.002"), "");
   const std::string pairs = WorldModel::Create(s)->mjcf();
   EXPECT_NE(pairs.find("<pair geom1=\"ball\""), std::string::npos);
-  EXPECT_NE(pairs.find("margin=\"-0.002\""), std::string::npos);
+}
+
+TEST(Physics, ApplyPhysicsSettingsNamesTheBadSetting) {
+  PhysicsConfig p;
+  EXPECT_EQ(ApplyPhysicsSettings(&p, {"motor_kv=250", "solver=CG"}), "");
+  EXPECT_DOUBLE_EQ(p.motor_kv, 250);
+  EXPECT_EQ(p.solver, "CG");
+  EXPECT_NE(ApplyPhysicsSettings(&p, {"motor_kv"}).find("expected KEY=VALUE, got 'motor_kv'"),
+            std::string::npos);
+  EXPECT_NE(ApplyPhysicsSettings(&p, {"armature=x"}).find("physics.armature"), std::string::npos);
+  EXPECT_NE(ApplyPhysicsSettings(&p, {"solver=Euler"}).find("physics.solver"), std::string::npos);
 }
 
 TEST(Physics, SetPhysicsParameterNamesWhatIsWrong) {
