@@ -52,6 +52,10 @@ check "evaluate json keys" python3 -c "import json,sys; r=json.load(open('$tmp/e
 check "evaluate is deterministic across thread counts" python3 -c "import json,sys; a=json.load(open('$tmp/ev.json')); b=json.load(open('$tmp/ev1.json')); sys.exit(0 if a['fitness']==b['fitness'] else 1)"
 "$ksobi" evaluate "$root/data/skills/kick_short_left.json" --trials 2 --threads 2 --seed 4 --ball-x -10 --json > "$tmp/evb.json"
 check "evaluate --ball-x measures from the spot" python3 -c "import json,sys; a=json.load(open('$tmp/ev.json')); b=json.load(open('$tmp/evb.json')); sys.exit(0 if b['ball_final'][0] < -7 and abs(b['distance'] - b['ball_final'][0] - 10) < 1e-9 and abs(b['fitness'] - a['fitness']) < 0.05 * a['fitness'] else 1)"
+# --physics: the embedded world's physics changed per run, recorded, and checked
+"$ksobi" evaluate "$root/data/skills/kick_short_left.json" --trials 2 --seed 4 --json --physics motor_constraint=0 --physics motor_cycle_impulse=0 --physics armature=0.03 --physics robot_margin=0 > "$tmp/evp.json"
+check "evaluate --physics changes the world and records it" python3 -c "import json,sys; a=json.load(open('$tmp/ev.json')); b=json.load(open('$tmp/evp.json')); sys.exit(0 if b['physics']==['motor_constraint=0','motor_cycle_impulse=0','armature=0.03','robot_margin=0'] and a['physics']==[] and a['fitness']!=b['fitness'] else 1)"
+check "evaluate --physics names a bad setting" bash -c "'$ksobi' evaluate '$root/data/skills/stand.json' --physics gravity=1 2>&1 | grep -q \"unknown physics parameter 'gravity'\""
 check "evaluate rejects a ball spot off the field" bash -c "'$ksobi' evaluate '$root/data/skills/stand.json' --ball-x 20 2>&1 | grep -q 'ball_x must be within'"
 "$ksobi" evaluate "$root/data/skills/stand.json" --start -0.12,-0.055,0 --json > "$tmp/ran.json"
 check "evaluate reports ran_into_ball" grep -q '"failure":"ran_into_ball"' "$tmp/ran.json"

@@ -116,6 +116,7 @@ void RegisterEvaluate(CLI::App& app) {
     j["robot_type"] = o->type;
     j["sim"] = servers.empty() ? nlohmann::json("embedded") : nlohmann::json::array();
     for (const auto& a : servers) j["sim"].push_back(a.ToString());
+    j["physics"] = o->sim.physics;
     if (o->json) {
       std::printf("%s\n", j.dump().c_str());
       return;

@@ -145,7 +145,7 @@ nlohmann::json EvaluateKickoffTable(const KickoffEvalOptions& o) {
   fc.goal_time_weight = o.goal_time_weight;
   nlohmann::json j;
   auto run = [&](const task::Formation* f, const std::string& label) {
-    const sim::SceneConfig scene = task::KickoffScene(f);
+    const sim::SceneConfig scene = o.sim.Scene(task::KickoffScene(f));
     const auto model = sim::WorldModel::Create(scene);
     task::WorldFactory wf = [model] { return std::make_unique<sim::MujocoWorld>(model, 1); };
     int threads = o.threads;
@@ -187,6 +187,7 @@ nlohmann::json EvaluateKickoffTable(const KickoffEvalOptions& o) {
   j["goal_bonus"] = o.goal_bonus;
   j["goal_time_weight"] = o.goal_time_weight;
   j["sim"] = o.sim.Servers().empty() ? nlohmann::json("embedded") : nlohmann::json(o.sim.sims);
+  j["physics"] = o.sim.physics;
   if (!o.out.empty()) {
     std::filesystem::create_directories(o.out);
     WriteFileAtomic(o.out + "/kickoff_eval.json", j.dump(1) + "\n");

@@ -151,7 +151,7 @@ void RegisterOptimize(CLI::App& app) {
     if (opt.skill_file.empty()) throw InputError("ksobi optimize", 0, "a seed skill is required (or --resume RUN_DIR)");
     if (dir.empty()) dir = "runs/optimize-" + std::to_string(opt.seed);
     const skill::Skill seed = skill::LoadSkill(opt.skill_file, opt.skill_name, opt.skill_params);
-    const auto model = sim::WorldModel::Create(sim::MakeScene(1, opt.type));
+    const auto model = sim::WorldModel::Create(opt.sim.Scene(sim::MakeScene(1, opt.type)));
     const auto& nao = model->description(0);
     std::shared_ptr<const reduce::Parametrization> params;
     if (opt.reduced.empty()) {

@@ -1,4 +1,4 @@
-// the --sim, --connect-timeout and --cycle-timeout options of every verb that runs episodes
+// the --sim, --physics, --connect-timeout and --cycle-timeout options of every verb that runs episodes
 
 #include "ksobi/common/error.h"
 #include "ksobi/sim/mujoco/mujoco_world.h"
@@ -13,6 +13,11 @@ void AddSimOptions(CLI::App* cmd, SimOptions* o, const char* what) {
           "world: embedded (default) or simspark://HOST:PORT[,MONITOR_PORT] (rcssserver3d or "
           "`ksobi serve` in sync mode); repeat for several servers: one ") +
           what + " per server");
+  cmd->add_option("--physics", o->physics,
+                  "the embedded world's physics changed, KEY=VALUE (a sim::PhysicsConfig field: "
+                  "motor_constraint, armature, robot_margin, ...); repeatable. The physics before "
+                  "the calibration: motor_constraint=0 motor_cycle_impulse=0 armature=0.03 "
+                  "robot_margin=0");
   cmd->add_option("--connect-timeout", o->connect_timeout_ms,
                   "ms a network world may take from the connect to the confirmed init "
                   "(rcssserver3d builds the "
@@ -30,9 +35,15 @@ std::vector<sim::SimsparkAddress> SimOptions::Servers() const {
   return sim::ParseSimOption(sims, "--sim");
 }
 
+sim::SceneConfig SimOptions::Scene(sim::SceneConfig scene) const {
+  if (const std::string e = sim::ApplyPhysicsSettings(&scene.physics, physics); !e.empty())
+    throw InputError("--physics", 0, e);
+  return scene;
+}
+
 task::WorldFactory SimOptions::Factory(int type) const {
   if (!Servers().empty()) return NetworkFactory(type);
-  const auto model = sim::WorldModel::Create(sim::MakeScene(1, type));
+  const auto model = sim::WorldModel::Create(Scene(sim::MakeScene(1, type)));
   return [model] { return std::make_unique<sim::MujocoWorld>(model, 1); };
 }
 
@@ -52,12 +63,14 @@ task::WorldFactory SimOptions::NetworkFactory(const std::vector<sim::SimsparkAge
 
 nlohmann::json SimOptions::ToJson() const {
   return {{"sim", sims},
+          {"physics", physics},
           {"connect_timeout_ms", connect_timeout_ms},
           {"cycle_timeout_ms", cycle_timeout_ms}};
 }
 
 void SimOptions::FromJson(const nlohmann::json& j) {
   sims = j.value("sim", std::vector<std::string>{});
+  physics = j.value("physics", std::vector<std::string>{});
   connect_timeout_ms = j.value("connect_timeout_ms", connect_timeout_ms);
   cycle_timeout_ms = j.value("cycle_timeout_ms", cycle_timeout_ms);
 }

@@ -19,7 +19,10 @@ namespace {
 const std::vector<std::pair<std::string, std::string>>& ShippedKicks() {
   static const std::vector<std::pair<std::string, std::string>> k = {
       {"teacher", "teacher_kick.xml"},
+      {"seed", "seed_kick.json"},
       {"learned", "learned_kick.json"},
+      {"accuracy", "accuracy_kick.json"},
+      {"air", "air_kick.json"},
       {"short", "kick_short_left.json"},
       {"kickoff_kicker_alone", "kickoff_kicker.json"},
       {"kickoff_corner_kicker_alone", "kickoff_corner_kicker.json"},
@@ -82,7 +85,7 @@ void RegisterTransfer(CLI::App& app) {
     } else {
       for (const auto& f : o->skills) kicks.push_back({f, f});
     }
-    const auto model = sim::WorldModel::Create(sim::MakeScene(1, o->type));
+    const auto model = sim::WorldModel::Create(o->sim.Scene(sim::MakeScene(1, o->type)));
     const task::WorldFactory embedded = [model] {
       return std::make_unique<sim::MujocoWorld>(model, 1);
     };
@@ -120,6 +123,7 @@ void RegisterTransfer(CLI::App& app) {
                         {"trials", o->trials},
                         {"seed", o->seed},
                         {"sim", o->sim.sims},
+                        {"physics", o->sim.physics},
                         {"robot_type", o->type}};
     if (o->json) {
       std::printf("%s\n", j.dump().c_str());

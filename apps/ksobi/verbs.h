@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "ksobi/sim/mujoco/scene.h"
 #include "ksobi/sim/simspark/simspark_world.h"
 #include "ksobi/skill/runner.h"
 #include "ksobi/task/evaluate.h"
@@ -27,11 +28,14 @@ std::string RunSeedFile(const nlohmann::json& config, const std::string& run_dir
 /// --cycle-timeout (sim_options.cc).
 struct SimOptions {
   std::vector<std::string> sims;
+  std::vector<std::string> physics;  ///< --physics KEY=VALUE: the embedded world's physics
   int connect_timeout_ms = sim::kDefaultConnectTimeoutMs;
   int cycle_timeout_ms = sim::kDefaultCycleTimeoutMs;
 
   /// The --sim servers (empty: the embedded world); InputError naming --sim.
   std::vector<sim::SimsparkAddress> Servers() const;
+  /// `scene` with the --physics settings applied; InputError naming --physics.
+  sim::SceneConfig Scene(sim::SceneConfig scene) const;
   /// One world per call: the embedded world (one shared model of one robot of `type`) without
   /// --sim servers, else NetworkFactory(type).
   task::WorldFactory Factory(int type) const;
@@ -43,7 +47,7 @@ struct SimOptions {
   nlohmann::json ToJson() const;
   void FromJson(const nlohmann::json& j);
 };
-/// Registers --sim, --connect-timeout and --cycle-timeout; `what` is the unit per server
+/// Registers --sim, --physics, --connect-timeout and --cycle-timeout; `what` is the unit per server
 /// ("worker", "worker thread").
 void AddSimOptions(CLI::App* cmd, SimOptions* o, const char* what = "worker");
 
