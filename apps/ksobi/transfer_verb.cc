@@ -110,7 +110,11 @@ void RegisterTransfer(CLI::App& app) {
       row["embedded"] = run(embedded, o->threads);
       row["server"] = run(network, static_cast<int>(servers.size()));
       const double de = row["embedded"]["distance"], ds = row["server"]["distance"];
-      row["distance_ratio"] = std::abs(de) > 1e-9 ? nlohmann::json(ds / de) : nlohmann::json();
+      // a "kick" that moves the ball less than this (standing) has no ratio
+      constexpr double kMinKick = 0.1;
+      const bool kick = de >= kMinKick;
+      row["distance_ratio"] = kick ? nlohmann::json(ds / de) : nlohmann::json();
+      row["within_15_percent"] = kick ? nlohmann::json(std::abs(ds / de - 1) <= 0.15) : nlohmann::json();
       row["same_failures"] = (row["embedded"]["fall_rate"].get<double>() > 0.5) ==
                              (row["server"]["fall_rate"].get<double>() > 0.5);
       if (!o->json) {
@@ -137,6 +141,14 @@ void RegisterTransfer(CLI::App& app) {
     for (const auto& r : rows) {
       const auto& e = r["embedded"];
       const auto& v = r["server"];
+      if (r["distance_ratio"].is_null()) {  // no kick: no ratio, no direction
+        std::printf("| %s | %.2f | %.2f | - | %.0f %% | %.0f %% | - | - | %.2f / %.2f |\n",
+                    r["kick"].get<std::string>().c_str(), e["distance"].get<double>(),
+                    v["distance"].get<double>(), 100 * e["fall_rate"].get<double>(),
+                    100 * v["fall_rate"].get<double>(), e["wall_s_per_trial"].get<double>(),
+                    v["wall_s_per_trial"].get<double>());
+        continue;
+      }
       std::printf(
           "| %s | %.2f | %.2f | %s | %.0f %% | %.0f %% | %.1f / %.1f | %.2f / %.2f | %.2f / %.2f "
           "|\n",
