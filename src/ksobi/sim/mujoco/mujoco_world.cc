@@ -97,6 +97,7 @@ std::string SetPhysicsParameter(PhysicsConfig* p, const std::string& name,
       {"ball_solref_timeconst", &PhysicsConfig::ball_solref_timeconst},
       {"ball_solref_dampratio", &PhysicsConfig::ball_solref_dampratio},
       {"ball_friction", &PhysicsConfig::ball_friction},
+      {"ball_margin", &PhysicsConfig::ball_margin},
       {"ball_rolling_damping", &PhysicsConfig::ball_rolling_damping},
       {"joint_limit_timeconst", &PhysicsConfig::joint_limit_timeconst},
   };

@@ -48,6 +48,10 @@ struct PhysicsConfig {
   double ball_solref_timeconst = 0.04;  ///< s, ball contact stiffness (soft, as ODE CFM 0.05)
   double ball_solref_dampratio = 0.15;  ///< < 1 gives the ball its bounce (apex 0.39 m from 1 m)
   double ball_friction = 1.0;
+  /// m, MuJoCo geom margin of the ball (the larger margin of a pair wins, so with the robot
+  /// margin below it this is the ball-ground and ball-robot margin); negative: the ball rests
+  /// that far in the ground, as rcssserver3d's does (centre at 0.04028, 1.7 mm in). 0: at touch.
+  double ball_margin = 0.0;
   /// Robot-ball contacts with their own parameters (MuJoCo contact pairs); <= 0: as the ball's
   /// (ball_solref_*, ball_friction). ODE: soft ERP 0.55, soft CFM 0.025, slip 0.3025.
   double ball_robot_solref_timeconst = 0.0;

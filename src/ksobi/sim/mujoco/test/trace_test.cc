@@ -220,6 +220,24 @@ TEST(Physics, PreCalibrationSettingsGiveBackTheOldModel) {
   EXPECT_NE(pairs.find("<pair geom1=\"ball\""), std::string::npos);
 }
 
+// rcssserver3d's resting ball sits 1.7 mm in the ground (centre z 0.04028); the embedded one
+// at touch (0.042) unless the ball's margin says otherwise
+double RestingBallZ(const std::vector<std::string>& physics) {
+  SceneConfig scene = MakeScene(1);
+  EXPECT_EQ(ApplyPhysicsSettings(&scene.physics, physics), "");
+  MujocoWorld w(WorldModel::Create(scene), 1);
+  w.PlaceRobot(0, -3, 2, 0);
+  w.SetPlayMode(PlayMode::kPlayOn);  // BeforeKickOff holds the ball
+  w.PlaceBall(Vec3(1, 1, kBallRadius));
+  for (int i = 0; i < 100; ++i) w.Step();
+  return w.perception(0).ball_pos.z();
+}
+
+TEST(Physics, BallMarginLetsTheBallRestInTheGroundAsOnTheServer) {
+  EXPECT_NEAR(RestingBallZ({}), 0.042, 0.0003);
+  EXPECT_NEAR(RestingBallZ({"ball_margin=-0.0017"}), 0.04028, 0.0003);
+}
+
 TEST(Physics, ApplyPhysicsSettingsNamesTheBadSetting) {
   PhysicsConfig p;
   EXPECT_EQ(ApplyPhysicsSettings(&p, {"motor_kv=250", "solver=CG"}), "");
