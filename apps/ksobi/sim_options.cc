@@ -1,4 +1,5 @@
-// the --sim, --physics, --connect-timeout and --cycle-timeout options of every verb that runs episodes
+// the --sim, --physics, --connect-timeout and --cycle-timeout options of every verb that runs
+// episodes
 
 #include "ksobi/common/error.h"
 #include "ksobi/sim/mujoco/mujoco_world.h"

@@ -114,7 +114,8 @@ void RegisterTransfer(CLI::App& app) {
       constexpr double kMinKick = 0.1;
       const bool kick = de >= kMinKick;
       row["distance_ratio"] = kick ? nlohmann::json(ds / de) : nlohmann::json();
-      row["within_15_percent"] = kick ? nlohmann::json(std::abs(ds / de - 1) <= 0.15) : nlohmann::json();
+      row["within_15_percent"] =
+          kick ? nlohmann::json(std::abs(ds / de - 1) <= 0.15) : nlohmann::json();
       row["same_failures"] = (row["embedded"]["fall_rate"].get<double>() > 0.5) ==
                              (row["server"]["fall_rate"].get<double>() > 0.5);
       if (!o->json) {
@@ -123,12 +124,8 @@ void RegisterTransfer(CLI::App& app) {
       }
       rows.push_back(row);
     }
-    nlohmann::json j = {{"kicks", rows},
-                        {"trials", o->trials},
-                        {"seed", o->seed},
-                        {"sim", o->sim.sims},
-                        {"physics", o->sim.physics},
-                        {"robot_type", o->type}};
+    nlohmann::json j = {{"kicks", rows},      {"trials", o->trials},       {"seed", o->seed},
+                        {"sim", o->sim.sims}, {"physics", o->sim.physics}, {"robot_type", o->type}};
     if (o->json) {
       std::printf("%s\n", j.dump().c_str());
       return;

@@ -123,8 +123,7 @@ std::string BuildMjcf(const SceneConfig& scene, const std::vector<robot::NaoDesc
      << (kStaticBit | kBallBit | 0x3fffffffu) << "\" condim=\"3\" friction=\""
      << Num(p.ball_friction) << " 0.005 0.0001\" solref=\"" << Num(p.ball_solref_timeconst) << " "
      << Num(p.ball_solref_dampratio) << "\""
-     << (p.ball_margin != 0 ? " margin=\"" + Num(p.ball_margin) + "\"" : std::string())
-     << "/>\n"
+     << (p.ball_margin != 0 ? " margin=\"" + Num(p.ball_margin) + "\"" : std::string()) << "/>\n"
      << "    </body>\n";
 
   for (int r = 0; r < n; ++r) {
