@@ -138,6 +138,7 @@ nlohmann::json EvaluateKickoffTable(const KickoffEvalOptions& o) {
   task::KickoffTaskConfig tc;
   tc.server_rule = o.server_rule;
   tc.settle = o.settle;
+  tc.toucher_min_move = o.toucher_min_move;
   if (const auto e = tc.Validate(); !e.empty()) throw InputError("ksobi kickoff evaluate", 0, e);
   const task::KickoffTask task(tc);
   task::KickoffFitnessConfig fc;
@@ -202,7 +203,7 @@ struct OptOpts {
   int population = 8, generations = 5, trials = 1, threads = 1, last_frame = -1;
   double sigma = 2.0, delay0 = std::nan(""), delay_min = 0.0, delay_max = 3.0, toucher_step = 1.0;
   double settle = task::KickoffTaskConfig{}.settle, goal_bonus = 0.0, goal_time_weight = 0.0;
-  double halfway_margin = 0.0;
+  double halfway_margin = 0.0, toucher_min_move = 0.0;
   uint64_t seed = 1;
   bool fixed_toucher = false, json = false;
   bool generations_given =
@@ -227,6 +228,7 @@ nlohmann::json ToJson(const OptOpts& o) {
           {"goal_bonus", o.goal_bonus},
           {"goal_time_weight", o.goal_time_weight},
           {"halfway_margin", o.halfway_margin},
+          {"toucher_min_move", o.toucher_min_move},
           {"fixed_toucher", o.fixed_toucher}};
 }
 
@@ -250,6 +252,7 @@ void RunOptimize(OptOpts o) {
     o.goal_bonus = j.value("goal_bonus", 0.0);
     o.goal_time_weight = j.value("goal_time_weight", 0.0);
     o.halfway_margin = j.value("halfway_margin", 0.0);
+    o.toucher_min_move = j.value("toucher_min_move", 0.0);
     o.fixed_toucher = j.value("fixed_toucher", false);
     o.last_frame = j.at("kicker_last_frame");
     o.kicker_reduced =
@@ -282,6 +285,7 @@ void RunOptimize(OptOpts o) {
   kc.optimize_toucher = !o.fixed_toucher;
   kc.task.settle = o.settle;
   kc.task.halfway_margin = o.halfway_margin;
+  kc.task.toucher_min_move = o.toucher_min_move;
   kc.fitness.goal_bonus = o.goal_bonus;
   kc.fitness.goal_time_weight = o.goal_time_weight;
   const behavior::KickoffObjective objective(model, tp, kp, kc);
@@ -407,6 +411,10 @@ void RegisterKickoff(CLI::App& app) {
   AddEpisodeOptions(ev, &e->settle, &e->goal_bonus, &e->goal_time_weight);
   ev->add_flag("--server-rule", e->server_rule,
                "the current server's kick-off goal rule instead of the 2014 one");
+  ev->add_option("--toucher-min-move", e->toucher_min_move,
+                 "m the ball must have moved from its spot when the kicker first touches it, "
+                 "else the toucher missed (default 0: any touch counts)")
+      ->check(CLI::Range(0.0, 1.0));
   ev->add_option("-o,--out", e->out, "write DIR/kickoff_eval.json (for the report)");
   ev->add_flag("--json", e->json, "print one JSON object");
   AddSimOptions(ev, &e->sim);
@@ -447,6 +455,10 @@ void RegisterKickoff(CLI::App& app) {
                  "m: a player counts as in the opponent half already this far behind the halfway "
                  "line while the candidates are scored (default 0, the server's line)")
       ->check(CLI::NonNegativeNumber);
+  op->add_option("--toucher-min-move", o->toucher_min_move,
+                 "m the ball must have moved from its spot when the kicker first touches it, "
+                 "else the toucher missed (default 0: any touch counts)")
+      ->check(CLI::Range(0.0, 1.0));
   op->add_option("--threads", o->threads, "worker threads");
   op->add_option("-o,--out", o->out, "run directory (default runs/kickoff-<seed>)");
   op->add_option("--resume", o->resume,

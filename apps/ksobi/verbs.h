@@ -79,6 +79,7 @@ struct KickoffEvalOptions {
   double delay = std::nan("");          ///< not given: the kicker's metadata
   double toucher_delay = std::nan("");  ///< not given: the toucher's metadata
   double settle = skill::kDefaultSettle, goal_bonus = 0.0, goal_time_weight = 0.0;
+  double toucher_min_move = 0.0;  ///< m, KickoffTaskConfig::toucher_min_move
   bool server_rule = false;
   bool json = false;  ///< quiet: no progress lines on stderr
   SimOptions sim;     ///< --sim: the kick-offs on a SimSpark server (one agent per player)

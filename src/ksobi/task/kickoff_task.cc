@@ -64,6 +64,8 @@ std::string_view KickoffFailureName(KickoffFailure f) {
 std::string KickoffTaskConfig::Validate() const {
   if (!(settle >= 0)) return "settle must be >= 0 s";
   if (!(halfway_margin >= 0)) return "halfway_margin must be >= 0 m";
+  if (!(toucher_min_move >= 0) || toucher_min_move > 1.0)
+    return "toucher_min_move must be within 0 .. 1 m";
   if (!(time_limit > 0)) return "time_limit must be > 0 s";
   if (!(fall_tilt_deg > 0 && fall_tilt_deg <= 180)) return "fall_tilt_deg must be in (0, 180]";
   if (!(after_skills >= 0) || !(goal_margin >= 0))
@@ -323,6 +325,11 @@ bool KickoffJudge::Observe(const KickoffCycle& o) {
         if (r_.toucher_touches == 0) {
           Fail(KickoffFailure::kWrongOrder, kKicker,
                "the kicker touched the ball before the toucher");
+        } else if (const double moved = (prev_ball_ - r_.ball_start).head<2>().norm();
+                   moved < c_.toucher_min_move) {
+          Fail(KickoffFailure::kToucherMissed, kToucher,
+               "the toucher's touch moved the ball " + std::to_string(moved) +
+                   " m, less than toucher_min_move");
         }
         if (kick_keyframe_ >= 0 && o.kicker_keyframe >= 0 && o.kicker_keyframe < kick_keyframe_) {
           Fail(KickoffFailure::kRanIntoBall, kKicker,

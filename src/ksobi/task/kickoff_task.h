@@ -68,6 +68,11 @@ struct KickoffTaskConfig {
   /// true: the current server's (a goal needs an opponent's touch or a touch outside the
   /// centre circle, so a toucher + kicker kick-off at the centre spot cannot score).
   bool server_rule = false;
+  /// m: the toucher's touch counts only if the ball has moved at least this far from its
+  /// start when the kicker first touches it (else toucher_missed). 0: any touch counts. A
+  /// graze of a few millimetres embedded is not seen on rcssserver3d (docs/calibration.md);
+  /// an optimization can ask for a firmer touch.
+  double toucher_min_move = 0.0;
   double keeper_step = 0.05;  ///< m the tracking goalkeeper is moved per placement
   int keeper_period = 5;  ///< cycles between two goalkeeper placements (0.05 m / 0.1 s = 0.5 m/s)
   NoiseConfig noise;      ///< per robot start noise and ball noise

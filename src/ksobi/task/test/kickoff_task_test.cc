@@ -113,6 +113,28 @@ TEST(KickoffJudge, MissedTouchesFail) {
   EXPECT_EQ(KickoffFitness({}, r), -1.0);
 }
 
+// toucher_min_move: a graze that moves the ball 5 mm counts only without the margin
+TEST(KickoffJudge, AGrazeUnderTheToucherMinMoveIsAMiss) {
+  auto run = [](double min_move) {
+    KickoffTaskConfig c;
+    c.toucher_min_move = min_move;
+    Script s(c);
+    s.Step(Ground(0.005, 0), true);  // the graze
+    for (int i = 0; i < 5; ++i) s.Step(Ground(0.005, 0));
+    s.Step(Ground(0.05, 0), false, true);  // the kick
+    return s.judge.result();
+  };
+  EXPECT_EQ(run(0).failure, KickoffFailure::kNone);
+  const KickoffResult r = run(0.03);
+  EXPECT_EQ(r.failure, KickoffFailure::kToucherMissed);
+  EXPECT_EQ(r.failed_robot, kToucher);
+  EXPECT_NE(r.detail.find("toucher_min_move"), std::string::npos) << r.detail;
+  EXPECT_EQ(run(0.004).failure, KickoffFailure::kNone);
+  KickoffTaskConfig bad;
+  bad.toucher_min_move = -0.1;
+  EXPECT_NE(bad.Validate().find("toucher_min_move"), std::string::npos);
+}
+
 TEST(KickoffJudge, KickerTouchBeforeKickKeyframeRanIntoBall) {
   Script s(KickoffTaskConfig{}, 5);
   s.Step(Ground(0.01, 0), true);
