@@ -9,7 +9,6 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "ksobi/common/error.h"
 #include "ksobi/sim/mujoco/mujoco_world.h"
 #include "verbs.h"
 
@@ -102,18 +101,14 @@ void RegisterBenchSim(CLI::App& bench) {
       ->check(CLI::IsMember({"Newton", "CG", "PGS"}));
   cmd->add_option("--cone", opts->cone, "MuJoCo friction cone")
       ->check(CLI::IsMember({"elliptic", "pyramidal"}));
-  cmd->add_option("--physics", opts->physics,
-                  "a changed embedded physics, KEY=VALUE (a PhysicsConfig field, as `ksobi "
-                  "calibrate --physics`); repeatable");
+  AddPhysicsOption(cmd, &opts->physics);
   cmd->callback([opts] {
     sim::SceneConfig scene1 = sim::MakeScene(1, opts->type),
                      scene22 = sim::MakeScene(22, opts->type);
     scene1.physics.solver = scene22.physics.solver = opts->solver;
     scene1.physics.cone = scene22.physics.cone = opts->cone;
-    for (sim::SceneConfig* s : {&scene1, &scene22}) {
-      if (const std::string e = sim::ApplyPhysicsSettings(&s->physics, opts->physics); !e.empty())
-        throw InputError("--physics", 0, e);
-    }
+    scene1 = WithPhysics(std::move(scene1), opts->physics);  // --physics has the last word
+    scene22 = WithPhysics(std::move(scene22), opts->physics);
     const auto model1 = sim::WorldModel::Create(scene1);
     const auto model22 = sim::WorldModel::Create(scene22);
     if (!opts->json)

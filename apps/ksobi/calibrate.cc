@@ -128,10 +128,8 @@ nlohmann::json CompareWithTraces(const std::vector<std::string>& paths,
   nlohmann::json rows = nlohmann::json::array();
   for (const std::string& f : TraceFiles(paths)) {
     const sim::Trace t = sim::ReadTrace(f);
-    sim::SceneConfig scene = sim::MakeScene(1, t.robot_type);
-    if (const std::string e = sim::ApplyPhysicsSettings(&scene.physics, physics); !e.empty())
-      throw InputError("--physics", 0, e);
-    MujocoWorld w(sim::WorldModel::Create(scene), 1);
+    MujocoWorld w(sim::WorldModel::Create(WithPhysics(sim::MakeScene(1, t.robot_type), physics)),
+                  1);
     const sim::Trace r = sim::ReplayTrace(t, w);
     if (!replay_dir.empty()) {
       std::filesystem::create_directories(replay_dir);
@@ -181,10 +179,7 @@ void RegisterCalibrate(CLI::App& app) {
                   "embedded world: RMS and worst error per quantity");
   cmd->add_option("--replay-out", *replay_dir,
                   "with --trace: write each embedded replay there (same file names)");
-  cmd->add_option("--physics", *physics,
-                  "with --trace: replay on a changed embedded physics, KEY=VALUE "
-                  "(sim::PhysicsConfig fields, e.g. "
-                  "motor_kv=300); repeatable");
+  AddPhysicsOption(cmd, physics.get(), "with --trace (a replay): ");
   cmd->callback([type, json, traces, replay_dir, physics] {
     if (!traces->empty()) {
       const nlohmann::json rows = CompareWithTraces(*traces, *replay_dir, *physics);

@@ -7,6 +7,21 @@
 
 namespace ksobi::app {
 
+void AddPhysicsOption(CLI::App* cmd, std::vector<std::string>* physics, const char* scope) {
+  cmd->add_option("--physics", *physics,
+                  std::string(scope) +
+                      "the embedded world's physics changed, KEY=VALUE (a sim::PhysicsConfig "
+                      "field: motor_constraint, armature, robot_margin, ...); repeatable. The "
+                      "physics before the calibration: motor_constraint=0 motor_cycle_impulse=0 "
+                      "armature=0.03 robot_margin=0");
+}
+
+sim::SceneConfig WithPhysics(sim::SceneConfig scene, const std::vector<std::string>& physics) {
+  if (const std::string e = sim::ApplyPhysicsSettings(&scene.physics, physics); !e.empty())
+    throw InputError("--physics", 0, e);
+  return scene;
+}
+
 void AddSimOptions(CLI::App* cmd, SimOptions* o, const char* what) {
   cmd->add_option(
       "--sim", o->sims,
@@ -14,11 +29,7 @@ void AddSimOptions(CLI::App* cmd, SimOptions* o, const char* what) {
           "world: embedded (default) or simspark://HOST:PORT[,MONITOR_PORT] (rcssserver3d or "
           "`ksobi serve` in sync mode); repeat for several servers: one ") +
           what + " per server");
-  cmd->add_option("--physics", o->physics,
-                  "the embedded world's physics changed, KEY=VALUE (a sim::PhysicsConfig field: "
-                  "motor_constraint, armature, robot_margin, ...); repeatable. The physics before "
-                  "the calibration: motor_constraint=0 motor_cycle_impulse=0 armature=0.03 "
-                  "robot_margin=0");
+  AddPhysicsOption(cmd, &o->physics);
   cmd->add_option("--connect-timeout", o->connect_timeout_ms,
                   "ms a network world may take from the connect to the confirmed init "
                   "(rcssserver3d builds the "
@@ -37,9 +48,7 @@ std::vector<sim::SimsparkAddress> SimOptions::Servers() const {
 }
 
 sim::SceneConfig SimOptions::Scene(sim::SceneConfig scene) const {
-  if (const std::string e = sim::ApplyPhysicsSettings(&scene.physics, physics); !e.empty())
-    throw InputError("--physics", 0, e);
-  return scene;
+  return WithPhysics(std::move(scene), physics);
 }
 
 task::WorldFactory SimOptions::Factory(int type) const {

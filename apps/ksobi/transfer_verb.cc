@@ -138,26 +138,22 @@ void RegisterTransfer(CLI::App& app) {
     for (const auto& r : rows) {
       const auto& e = r["embedded"];
       const auto& v = r["server"];
-      if (r["distance_ratio"].is_null()) {  // no kick: no ratio, no direction
-        std::printf("| %s | %.2f | %.2f | - | %.0f %% | %.0f %% | - | - | %.2f / %.2f |\n",
-                    r["kick"].get<std::string>().c_str(), e["distance"].get<double>(),
-                    v["distance"].get<double>(), 100 * e["fall_rate"].get<double>(),
-                    100 * v["fall_rate"].get<double>(), e["wall_s_per_trial"].get<double>(),
-                    v["wall_s_per_trial"].get<double>());
-        continue;
-      }
-      std::printf(
-          "| %s | %.2f | %.2f | %s | %.0f %% | %.0f %% | %.1f / %.1f | %.2f / %.2f | %.2f / %.2f "
-          "|\n",
-          r["kick"].get<std::string>().c_str(), e["distance"].get<double>(),
-          v["distance"].get<double>(),
-          r["distance_ratio"].is_null()
-              ? "-"
-              : std::to_string(r["distance_ratio"].get<double>()).substr(0, 5).c_str(),
-          100 * e["fall_rate"].get<double>(), 100 * v["fall_rate"].get<double>(),
-          e["angle_offset_deg"].get<double>(), v["angle_offset_deg"].get<double>(),
-          e["air_distance"].get<double>(), v["air_distance"].get<double>(),
-          e["wall_s_per_trial"].get<double>(), v["wall_s_per_trial"].get<double>());
+      // no kick (no ratio): no direction and no flight either
+      const bool kick = !r["distance_ratio"].is_null();
+      auto both = [&](const char* fmt, const char* key) {
+        char b[64];
+        std::snprintf(b, sizeof b, fmt, e[key].get<double>(), v[key].get<double>());
+        return kick ? std::string(b) : std::string("-");
+      };
+      const std::string ratio =
+          kick ? std::to_string(r["distance_ratio"].get<double>()).substr(0, 5) : "-";
+      std::printf("| %s | %.2f | %.2f | %s | %.0f %% | %.0f %% | %s | %s | %.2f / %.2f |\n",
+                  r["kick"].get<std::string>().c_str(), e["distance"].get<double>(),
+                  v["distance"].get<double>(), ratio.c_str(), 100 * e["fall_rate"].get<double>(),
+                  100 * v["fall_rate"].get<double>(),
+                  both("%.1f / %.1f", "angle_offset_deg").c_str(),
+                  both("%.2f / %.2f", "air_distance").c_str(), e["wall_s_per_trial"].get<double>(),
+                  v["wall_s_per_trial"].get<double>());
     }
     std::printf("(%d trials per kick and world, seed %llu; the server: %s)\n", o->trials,
                 static_cast<unsigned long long>(o->seed), servers[0].ToString().c_str());

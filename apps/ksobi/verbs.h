@@ -47,6 +47,12 @@ struct SimOptions {
   nlohmann::json ToJson() const;
   void FromJson(const nlohmann::json& j);
 };
+/// Registers --physics KEY=VALUE (repeatable) into `physics`; `scope` starts its help (e.g.
+/// "with --trace: "). Every verb that changes the embedded physics uses it.
+void AddPhysicsOption(CLI::App* cmd, std::vector<std::string>* physics, const char* scope = "");
+/// `scene` with the --physics settings applied (sim::ApplyPhysicsSettings); InputError naming
+/// --physics.
+sim::SceneConfig WithPhysics(sim::SceneConfig scene, const std::vector<std::string>& physics);
 /// Registers --sim, --physics, --connect-timeout and --cycle-timeout; `what` is the unit per server
 /// ("worker", "worker thread").
 void AddSimOptions(CLI::App* cmd, SimOptions* o, const char* what = "worker");

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "ksobi/common/error.h"
@@ -135,13 +136,19 @@ namespace {
 // rcssserver3d (data/traces/crouch.csv): an arm at rest commanded 4.8 rad/s turns by exactly
 // 4.8 x 0.02 rad = 5.50 deg in the cycle the command acts. With motor_cycle_impulse the
 // embedded motor does too; per sub-step impulses reach the speed only after a few sub-steps.
-double FirstCycleTurnDeg(const std::vector<std::string>& physics) {
+// a robot standing in its standing pose for `cycles`, on the default physics changed by `physics`
+std::unique_ptr<MujocoWorld> StandingWorld(const std::vector<std::string>& physics, int cycles) {
   SceneConfig scene = MakeScene(1);
   EXPECT_EQ(ApplyPhysicsSettings(&scene.physics, physics), "");
-  MujocoWorld w(WorldModel::Create(scene), 1);
-  w.SetJointAngles(0, w.description(0).StandingPose());
-  w.PlaceRobot(0, -2, 1, 0);
-  for (int i = 0; i < 100; ++i) w.Step();
+  auto w = std::make_unique<MujocoWorld>(WorldModel::Create(scene), 1);
+  w->SetJointAngles(0, w->description(0).StandingPose());
+  w->PlaceRobot(0, -2, 1, 0);
+  for (int i = 0; i < cycles; ++i) w->Step();
+  return w;
+}
+
+// the left shoulder at rest commanded 4.8 rad/s: its turn in the cycle the command acts
+double FirstCycleTurnDeg(MujocoWorld& w) {
   const double before = w.perception(0).joint_deg[robot::kLae1];
   w.SetJointVelocity(0, robot::kLae1, 4.8);
   w.Step();  // the command acts in the next cycle (latency)
@@ -149,6 +156,9 @@ double FirstCycleTurnDeg(const std::vector<std::string>& physics) {
   w.Step();
   EXPECT_NEAR(mid, before, 0.05);
   return w.perception(0).joint_deg[robot::kLae1] - mid;
+}
+double FirstCycleTurnDeg(const std::vector<std::string>& physics) {
+  return FirstCycleTurnDeg(*StandingWorld(physics, 100));
 }
 
 TEST(Motor, CycleImpulseReachesTheCommandedSpeedInTheFirstCycleAsOde) {
@@ -160,46 +170,34 @@ TEST(Motor, CycleImpulseReachesTheCommandedSpeedInTheFirstCycleAsOde) {
   EXPECT_NEAR(FirstCycleTurnDeg({}), expected, 0.15);  // the default motor
 }
 
-// The ODE-like motor (motor_constraint): a dof-friction constraint solved with the contacts.
-SceneConfig ConstraintMotorScene() {
-  SceneConfig scene = MakeScene(1);  // the default since the calibration
-  EXPECT_EQ(scene.physics.motor_constraint, 1.0);
-  EXPECT_EQ(scene.physics.motor_cycle_impulse, 1.0);
-  return scene;
+// The ODE-like motor (motor_constraint): a dof-friction constraint solved with the contacts,
+// the default since the calibration.
+TEST(Motor, ConstraintMotorIsTheDefault) {
+  const PhysicsConfig p = MakeScene(1).physics;
+  EXPECT_EQ(p.motor_constraint, 1.0);
+  EXPECT_EQ(p.motor_cycle_impulse, 1.0);
 }
 
 TEST(Motor, ConstraintMotorReachesTheCommandedSpeedInTheFirstCycleAsOde) {
-  MujocoWorld w(WorldModel::Create(ConstraintMotorScene()), 1);
-  w.SetJointAngles(0, w.description(0).StandingPose());
-  w.PlaceRobot(0, -2, 1, 0);
-  for (int i = 0; i < 100; ++i) w.Step();
-  const double before = w.perception(0).joint_deg[robot::kLae1];
-  w.SetJointVelocity(0, robot::kLae1, 4.8);
-  w.Step();
-  const double mid = w.perception(0).joint_deg[robot::kLae1];
-  w.Step();
-  EXPECT_NEAR(mid, before, 0.05);
-  EXPECT_NEAR(w.perception(0).joint_deg[robot::kLae1] - mid, 4.8 * kCycle * 180.0 / M_PI, 0.1);
+  const auto w = StandingWorld({}, 100);
+  EXPECT_NEAR(FirstCycleTurnDeg(*w), 4.8 * kCycle * 180.0 / M_PI, 0.1);
   // 1 rad/s shows as 1.146 deg per cycle
-  w.SetJointVelocity(0, robot::kLae1, 1.0);
-  w.Step();
-  w.Step();
-  const double a = w.perception(0).joint_deg[robot::kLae1];
-  w.Step();
-  EXPECT_NEAR(w.perception(0).joint_deg[robot::kLae1] - a, 1.146, 0.02);
+  w->SetJointVelocity(0, robot::kLae1, 1.0);
+  w->Step();
+  w->Step();
+  const double a = w->perception(0).joint_deg[robot::kLae1];
+  w->Step();
+  EXPECT_NEAR(w->perception(0).joint_deg[robot::kLae1] - a, 1.146, 0.02);
 }
 
 TEST(Motor, ConstraintMotorHoldsAStandingRobotWithoutCreep) {
   // the velocity servo lets a loaded knee creep 0.0015 deg per cycle (docs/calibration.md);
   // the constraint motor holds it as ODE's motor does (the real knee holds to 0.01 deg)
-  MujocoWorld w(WorldModel::Create(ConstraintMotorScene()), 1);
-  w.SetJointAngles(0, w.description(0).StandingPose());
-  w.PlaceRobot(0, -2, 1, 0);
-  for (int i = 0; i < 150; ++i) w.Step();
-  const double knee = w.perception(0).joint_deg[robot::kLle4];
-  for (int i = 0; i < 200; ++i) w.Step();
-  EXPECT_NEAR(w.perception(0).joint_deg[robot::kLle4], knee, 0.02);
-  EXPECT_FALSE(w.fault().active);
+  const auto w = StandingWorld({}, 150);
+  const double knee = w->perception(0).joint_deg[robot::kLle4];
+  for (int i = 0; i < 200; ++i) w->Step();
+  EXPECT_NEAR(w->perception(0).joint_deg[robot::kLle4], knee, 0.02);
+  EXPECT_FALSE(w->fault().active);
 }
 
 TEST(Physics, PreCalibrationSettingsGiveBackTheOldModel) {
