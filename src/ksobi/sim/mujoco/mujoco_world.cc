@@ -66,6 +66,7 @@ std::string SceneConfig::Validate() const {
   }
   if (!(physics.motor_kv > 0)) return "physics.motor_kv must be > 0";
   if (!(physics.motor_max_torque > 0)) return "physics.motor_max_torque must be > 0";
+  if (!(physics.joint_erp > 0 && physics.joint_erp <= 1)) return "physics.joint_erp must be in (0, 1]";
   if (physics.robot_solref_timeconst < 2 * physics.timestep ||
       physics.ball_solref_timeconst < 2 * physics.timestep) {
     return "contact time constants must be at least twice the timestep";
@@ -100,6 +101,8 @@ std::string SetPhysicsParameter(PhysicsConfig* p, const std::string& name,
       {"ball_margin", &PhysicsConfig::ball_margin},
       {"ball_rolling_damping", &PhysicsConfig::ball_rolling_damping},
       {"joint_limit_timeconst", &PhysicsConfig::joint_limit_timeconst},
+      {"joint_drift", &PhysicsConfig::joint_drift},
+      {"joint_erp", &PhysicsConfig::joint_erp},
   };
   if (name == "solver") {
     p->solver = value;
@@ -218,7 +221,16 @@ WorldModel::~WorldModel() {
 MujocoWorld::MujocoWorld(std::shared_ptr<const WorldModel> model, uint64_t seed)
     : model_(std::move(model)), seed_(seed), rng_(seed) {
   KSOBI_CHECK(model_ != nullptr);
-  d_ = mj_makeData(model_->mj());
+  if (model_->scene().physics.joint_drift > 0.5) {
+    // the robots' collision shapes move with the joint drift: this world's own copy
+    own_ = mj_copyModel(nullptr, model_->mj());
+    KSOBI_CHECK(own_ != nullptr);
+    // a geom at its body's frame is placed without geom_pos: not these
+    for (int g = 0; g < own_->ngeom; ++g) {
+      if (model_->geom_robot(g) >= 0) own_->geom_sameframe[g] = 0;
+    }
+  }
+  d_ = mj_makeData(mj());
   KSOBI_CHECK(d_ != nullptr);
   const int n = num_robots();
   commanded_.assign(n, {});
@@ -230,7 +242,12 @@ MujocoWorld::MujocoWorld(std::shared_ptr<const WorldModel> model, uint64_t seed)
   touching_.assign(n, 0);
   touches_.reserve(n);
   frp_weight_.assign(n, {});
-  dof_motor_.assign(model_->mj()->nv, DofMotor{});
+  drift_.assign(n, {});
+  for (int r = 0; r < n; ++r) {
+    const RobotIndex& ix = model_->index(r);
+    drift_[r].error.assign(3 * ix.num_bodies, 0.0);
+  }
+  dof_motor_.assign(mj()->nv, DofMotor{});
   for (int r = 0; r < n; ++r) {
     for (int j = 0; j < num_joints(r); ++j) dof_motor_[model_->index(r).dof[j]] = {r, j};
   }
@@ -239,10 +256,11 @@ MujocoWorld::MujocoWorld(std::shared_ptr<const WorldModel> model, uint64_t seed)
 
 MujocoWorld::~MujocoWorld() {
   if (d_) mj_deleteData(d_);
+  if (own_) mj_deleteModel(own_);
 }
 
 void MujocoWorld::Reset() {
-  const mjModel* m = model_->mj();
+  const mjModel* m = mj();
   mj_resetData(m, d_);
   rng_ = Rng(seed_);
   referee_.Reset();
@@ -302,6 +320,7 @@ void MujocoWorld::PlaceRobot(int robot, double x, double y, double heading_deg, 
   q[6] = std::sin(yaw / 2);
   for (int i = 0; i < ix.num_dofs; ++i) d_->qvel[ix.first_dof + i] = 0;
   prev_torso_vel_[robot].setZero();
+  ClearJointDrift(robot);
 }
 
 bool MujocoWorld::SetJointAngles(int robot, const robot::JointArray<double>& deg) {
@@ -313,6 +332,7 @@ bool MujocoWorld::SetJointAngles(int robot, const robot::JointArray<double>& deg
     d_->qvel[ix.dof[j]] = 0;
     commanded_[robot][j] = delayed_[robot][j] = motor_vel_[robot][j] = 0;
   }
+  ClearJointDrift(robot);
   return true;
 }
 
@@ -345,8 +365,20 @@ void MujocoWorld::RefreshGameState() {
 
 void MujocoWorld::Step() {
   if (fault_.active) return;
-  const mjModel* m = model_->mj();
+  const mjModel* m = mj();
   const int n = num_robots();
+  if (own_) {
+    // a robot placed or posed since the last cycle starts its drift here
+    bool need = false;
+    for (const auto& drift : drift_) need = need || !drift.have_start;
+    if (need) {
+      mj_kinematics(m, d_);
+      mj_comPos(m, d_);
+      for (int r = 0; r < n; ++r) {
+        if (!drift_[r].have_start) SnapshotJointDrift(r);
+      }
+    }
+  }
   // commands: with latency the agents' commands of the previous cycle act now
   for (int r = 0; r < n; ++r) {
     const RobotIndex& ix = model_->index(r);
@@ -390,10 +422,11 @@ void MujocoWorld::Step() {
       p.ball_vel.setZero();
     }
   }
+  UpdateJointDrift();
 }
 
 void MujocoWorld::SubStep() {
-  const mjModel* m = model_->mj();
+  const mjModel* m = mj();
   const PhysicsConfig& p = model_->scene().physics;
   mj_step1(m, d_);
   // contacts of this sub-step: who touches the ball, is the ball on the ground
@@ -497,7 +530,7 @@ void MujocoWorld::SubStep() {
 }
 
 bool MujocoWorld::DetectFault() {
-  const mjModel* m = model_->mj();
+  const mjModel* m = mj();
   std::string what;
   for (int w :
        {mjWARN_BADQACC, mjWARN_BADQVEL, mjWARN_BADQPOS, mjWARN_CONTACTFULL, mjWARN_CNSTRFULL}) {
@@ -528,11 +561,11 @@ bool MujocoWorld::DetectFault() {
 int MujocoWorld::BodyId(int robot, std::string_view name) const {
   KSOBI_CHECK(robot >= 0 && robot < num_robots());
   const std::string full = RobotPrefix(robot) + std::string(name);
-  return mj_name2id(model_->mj(), mjOBJ_BODY, full.c_str());
+  return mj_name2id(mj(), mjOBJ_BODY, full.c_str());
 }
 
 void MujocoWorld::BodyPose(int body, Vec3* pos, Quat* rot) const {
-  KSOBI_CHECK(body >= 0 && body < model_->mj()->nbody);
+  KSOBI_CHECK(body >= 0 && body < mj()->nbody);
   const mjtNum* x = d_->xpos + 3 * body;
   const mjtNum* q = d_->xquat + 4 * body;
   *pos = Vec3(x[0], x[1], x[2]);
@@ -541,7 +574,7 @@ void MujocoWorld::BodyPose(int body, Vec3* pos, Quat* rot) const {
 
 void MujocoWorld::CopyStateFrom(const MujocoWorld& from, std::span<const int> from_robot) {
   KSOBI_CHECK(static_cast<int>(from_robot.size()) == num_robots());
-  const mjModel* m = model_->mj();
+  const mjModel* m = mj();
   const WorldModel& fm = *from.model_;
   // the ball
   for (int i = 0; i < 7; ++i) d_->qpos[model_->ball_qpos() + i] = from.d_->qpos[fm.ball_qpos() + i];
@@ -564,6 +597,12 @@ void MujocoWorld::CopyStateFrom(const MujocoWorld& from, std::span<const int> fr
     motor_vel_[r] = from.motor_vel_[f];
     prev_torso_vel_[r] = from.prev_torso_vel_[f];
     perceptions_[r] = from.perceptions_[f];
+    if (own_ && from.own_) {
+      drift_[r] = from.drift_[f];
+      drift_[r].have_start = false;  // its snapshot belongs to the other world's dof layout
+    } else {
+      ClearJointDrift(r);
+    }
   }
   referee_ = from.referee_;
   rng_ = from.rng_;
@@ -573,10 +612,102 @@ void MujocoWorld::CopyStateFrom(const MujocoWorld& from, std::span<const int> fr
   ball_on_ground_ = from.ball_on_ground_;
   mj_forward(m, d_);
   RefreshGameState();
+  ApplyJointDrift();
+}
+
+void MujocoWorld::ClearJointDrift(int robot) {
+  JointDrift& drift = drift_[robot];
+  std::fill(drift.error.begin(), drift.error.end(), 0.0);
+  drift.have_start = false;
+  if (!own_) return;
+  const mjModel* base = model_->mj();
+  for (int g = 0; g < own_->ngeom; ++g) {
+    if (model_->geom_robot(g) != robot) continue;
+    for (int k = 0; k < 3; ++k) own_->geom_pos[3 * g + k] = base->geom_pos[3 * g + k];
+  }
+}
+
+void MujocoWorld::UpdateJointDrift() {
+  if (!own_) return;
+  const mjModel* m = own_;
+  const double h = kCycleSeconds;
+  const double keep = 1.0 - model_->scene().physics.joint_erp;
+  // the configuration at the cycle's end (the sub-steps' kinematics lag it by one sub-step)
+  mj_kinematics(m, d_);
+  mj_comPos(m, d_);
+  constexpr double kMaxDrift = 0.05;  // m; ODE's drift is millimetres, this only guards a blow-up
+  std::vector<double> cvel, delta;
+  for (int r = 0; r < num_robots(); ++r) {
+    const RobotIndex& ix = model_->index(r);
+    JointDrift& drift = drift_[r];
+    const int nb = ix.num_bodies;
+    if (drift.have_start) {
+      // each body's velocity as ODE's step has it: this cycle's end velocities through the
+      // start configuration's motion dofs (ODE's joint Jacobians of the step's start)
+      cvel.assign(6 * nb, 0.0);
+      for (int k = 0; k < nb; ++k) {
+        const int b = ix.first_body + k;
+        const int parent = m->body_parentid[b] - ix.first_body;
+        if (parent >= 0) {
+          for (int i = 0; i < 6; ++i) cvel[6 * k + i] = cvel[6 * parent + i];
+        }
+        for (int dof = m->body_dofadr[b]; dof < m->body_dofadr[b] + m->body_dofnum[b]; ++dof) {
+          const double* cd = drift.start_cdof.data() + 6 * (dof - ix.first_dof);
+          for (int i = 0; i < 6; ++i) cvel[6 * k + i] += cd[i] * d_->qvel[dof];
+        }
+      }
+      // the straight step's miss of where the rigid bodies went
+      delta.assign(3 * nb, 0.0);
+      for (int k = 0; k < nb; ++k) {
+        const Vec3 start(drift.start_pos.data() + 3 * k);
+        const Vec3 w(cvel.data() + 6 * k), v_com(cvel.data() + 6 * k + 3);
+        const Vec3 v = v_com + w.cross(start - drift.start_com);
+        const int b = ix.first_body + k;
+        for (int i = 0; i < 3; ++i) delta[3 * k + i] = h * v[i] - (d_->xipos[3 * b + i] - start[i]);
+      }
+      for (int k = 1; k < nb; ++k) {
+        for (int i = 0; i < 3; ++i) {
+          double& e = drift.error[3 * k + i];
+          e = std::clamp(keep * e + delta[3 * k + i] - delta[i], -kMaxDrift, kMaxDrift);
+          if (!std::isfinite(e)) e = 0;
+        }
+      }
+    }
+    SnapshotJointDrift(r);
+  }
+  ApplyJointDrift();
+}
+
+void MujocoWorld::SnapshotJointDrift(int robot) {
+  const RobotIndex& ix = model_->index(robot);
+  JointDrift& drift = drift_[robot];
+  const int nb = ix.num_bodies;
+  drift.start_pos.assign(d_->xipos + 3 * ix.first_body, d_->xipos + 3 * (ix.first_body + nb));
+  drift.start_cdof.assign(d_->cdof + 6 * ix.first_dof, d_->cdof + 6 * (ix.first_dof + ix.num_dofs));
+  drift.start_com = Vec3(d_->subtree_com + 3 * own_->body_rootid[ix.first_body]);
+  drift.have_start = true;
+}
+
+void MujocoWorld::ApplyJointDrift() {
+  if (!own_) return;
+  // the collision shapes follow: each robot geom displaced by its body's drift (body frame)
+  const mjModel* base = model_->mj();
+  for (int g = 0; g < own_->ngeom; ++g) {
+    const int r = model_->geom_robot(g);
+    if (r < 0) continue;
+    const int b = own_->geom_bodyid[g];
+    const int k = b - model_->index(r).first_body;
+    const double* e = drift_[r].error.data() + 3 * k;
+    const double* R = d_->xmat + 9 * b;  // body to world, row-major
+    for (int i = 0; i < 3; ++i) {
+      own_->geom_pos[3 * g + i] =
+          base->geom_pos[3 * g + i] + R[i] * e[0] + R[3 + i] * e[1] + R[6 + i] * e[2];
+    }
+  }
 }
 
 void MujocoWorld::UpdatePerceptions() {
-  const mjModel* m = model_->mj();
+  const mjModel* m = mj();
   const int n = num_robots();
   const int bq = model_->ball_qpos(), bd = model_->ball_dof();
   const Vec3 ball_pos(d_->qpos[bq], d_->qpos[bq + 1], d_->qpos[bq + 2]);

@@ -110,6 +110,9 @@ class MujocoWorld final : public Simulator {
   const WorldModel& model() const { return *model_; }
   /// For tests and benchmarks of the backend itself.
   mjData_* raw_data() { return d_; }
+  /// The model this world steps: model().mj(), or its own copy whose robot geoms follow the
+  /// joint drift (PhysicsConfig::joint_drift).
+  const mjModel_* raw_model() const { return mj(); }
 
   // additions for the server (ksobi serve)
   /// The rules, writable (trainer time / score commands, carrying the game over to a new
@@ -132,11 +135,23 @@ class MujocoWorld final : public Simulator {
 
  private:
   void SubStep();
+  /// ODE's joint drift (PhysicsConfig::joint_drift), once per cycle at its end: each body's
+  /// drift from moving straight along the velocity the step's start configuration allows,
+  /// relaxed by joint_erp, relative to the torso; the robot's geoms are displaced by it.
+  void UpdateJointDrift();
+  /// Forgets robot r's drift (after a placement or a set pose).
+  void ClearJointDrift(int robot);
+  /// Records robot r's configuration as its drift cycle's start (kinematics must be current).
+  void SnapshotJointDrift(int robot);
+  /// Displaces the robots' geoms by their bodies' drift (body frames of the current kinematics).
+  void ApplyJointDrift();
+  const mjModel_* mj() const { return own_ ? own_ : model_->mj(); }
   void UpdatePerceptions();
   void RefreshGameState();
   bool DetectFault();
 
   std::shared_ptr<const WorldModel> model_;
+  mjModel_* own_ = nullptr;  ///< this world's copy of the model, with joint_drift (geoms move)
   mjData_* d_ = nullptr;
   uint64_t seed_;
   Rng rng_;
@@ -160,6 +175,14 @@ class MujocoWorld final : public Simulator {
   std::vector<Touch> touches_;
   std::vector<std::array<double, 4>> frp_weight_;
   bool ball_on_ground_ = false;
+  struct JointDrift {
+    std::vector<double> error;       ///< per robot body, world frame, m (3 each)
+    std::vector<double> start_pos;   ///< body centres of mass at the cycle's start (3 each)
+    std::vector<double> start_cdof;  ///< the robot's motion dofs at the cycle's start (6 each)
+    Vec3 start_com = Vec3::Zero();   ///< its tree's centre of mass then (cdof's origin)
+    bool have_start = false;
+  };
+  std::vector<JointDrift> drift_;
   std::array<int, 8> warnings_{};
 };
 

@@ -60,6 +60,14 @@ struct PhysicsConfig {
   double ball_rolling_damping =
       0.004;  ///< N per m/s, horizontal force while on the ground (rolls 0.677 m per m/s)
   double joint_limit_timeconst = 0.01;  ///< s, hard stops
+  /// 1: emulates how rcssserver3d's joints give (docs/calibration.md, "ODE's joint drift"):
+  /// ODE solves each 0.02 s step's velocities with the joint constraints of the step's start
+  /// and then moves every body on a straight line, so a fast-swinging limb drifts outward
+  /// from its joints (measured on the real server: a kicking foot 10 mm below where its joint
+  /// angles put it), and the joint error relaxes by joint_erp per step. The embedded robot's
+  /// collision shapes are displaced by that drift, relative to the torso. 0: rigid joints.
+  double joint_drift = 1.0;
+  double joint_erp = 0.2;  ///< ODE's global ERP on rcssserver3d (the drift's decay per cycle)
   int solver_iterations = 50;
   std::string solver = "Newton";  ///< MuJoCo constraint solver: Newton, CG or PGS
   std::string cone = "elliptic";  ///< friction cone: elliptic (isotropic) or pyramidal

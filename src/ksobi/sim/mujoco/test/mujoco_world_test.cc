@@ -7,6 +7,7 @@
 #include <cstring>
 #include <thread>
 
+#include "ksobi/common/check.h"
 #include "ksobi/common/error.h"
 #include "ksobi/sim/field.h"
 #include "ksobi/sim/mujoco/mjcf_builder.h"
@@ -209,6 +210,85 @@ TEST(World, WorldsInThreadsShareOneModelAndMatchSerial) {
   EXPECT_EQ(serial1, par1);
   EXPECT_EQ(serial2, par2);
   EXPECT_NE(serial1, serial2);
+}
+
+// How far a geom of the world is from where its body's pose and the shared model put it: the
+// joint drift's displacement (zero for a rigid robot).
+double GeomDrift(MujocoWorld& w, const std::string& geom) {
+  const mjModel* base = w.model().mj();
+  const mjModel* own = w.raw_model();
+  mjData* d = w.raw_data();
+  mj_kinematics(own, d);
+  const int g = mj_name2id(base, mjOBJ_GEOM, geom.c_str());
+  KSOBI_CHECK(g >= 0);
+  const int b = base->geom_bodyid[g];
+  double dist2 = 0;
+  for (int i = 0; i < 3; ++i) {
+    double rigid = d->xpos[3 * b + i];
+    for (int k = 0; k < 3; ++k) rigid += d->xmat[9 * b + 3 * i + k] * base->geom_pos[3 * g + k];
+    dist2 += (d->geom_xpos[3 * g + i] - rigid) * (d->geom_xpos[3 * g + i] - rigid);
+  }
+  return std::sqrt(dist2);
+}
+
+// A standing robot swings its left leg forward at the joints' top speed for 6 cycles, then
+// holds it; returns the left foot's largest drift and its drift 12 cycles later.
+std::pair<double, double> SwingDrift(const SceneConfig& scene) {
+  MujocoWorld w(WorldModel::Create(scene), 1);
+  w.PlaceRobot(0, 0, 0, 0);
+  for (int i = 0; i < 50; ++i) w.Step();
+  const double still = GeomDrift(w, "r0_lfoot");
+  EXPECT_LT(still, 2e-4) << "a standing robot barely drifts";
+  double peak = 0;
+  for (int i = 0; i < 6; ++i) {
+    w.SetJointVelocity(0, robot::kLle3, 6.0);   // hip pitch forward
+    w.SetJointVelocity(0, robot::kLle4, -6.0);  // knee bends
+    w.Step();
+    peak = std::max(peak, GeomDrift(w, "r0_lfoot"));
+  }
+  w.SetJointVelocity(0, robot::kLle3, 0);
+  w.SetJointVelocity(0, robot::kLle4, 0);
+  for (int i = 0; i < 12; ++i) w.Step();
+  EXPECT_FALSE(w.fault().active);
+  return {peak, GeomDrift(w, "r0_lfoot")};
+}
+
+TEST(World, ASwingingFootDriftsFromItsJointsAsOnTheServerAndSettles) {
+  // rcssserver3d's single 0.02 s ODE step moves a fast foot millimetres off its joint
+  // angles' place (docs/calibration.md, "ODE's joint drift"); the embedded world emulates it
+  SceneConfig scene = MakeScene(1);
+  ASSERT_EQ(scene.physics.joint_drift, 1.0) << "on by default";
+  const auto [peak, after] = SwingDrift(scene);
+  EXPECT_GT(peak, 0.003) << "a leg swung at 6 rad/s drifts by millimetres";
+  EXPECT_LT(peak, 0.03);
+  // by (1 - 0.2)^12 = 0.07 if nothing moved; the robot, off balance, tips and sways (0.2 measured)
+  EXPECT_LT(after, 0.3 * peak) << "the drift relaxes by the joint ERP once the leg stops";
+}
+
+TEST(World, WithoutJointDriftTheGeomsStayRigidAndTheModelIsShared) {
+  SceneConfig scene = MakeScene(1);
+  scene.physics.joint_drift = 0;
+  MujocoWorld w(WorldModel::Create(scene), 1);
+  EXPECT_EQ(w.raw_model(), w.model().mj());
+  const auto [peak, after] = SwingDrift(scene);
+  EXPECT_EQ(peak, 0.0);
+  EXPECT_EQ(after, 0.0);
+}
+
+TEST(World, APlacementForgetsTheDrift) {
+  MujocoWorld w(OneRobot(0), 1);
+  w.PlaceRobot(0, 0, 0, 0);
+  for (int i = 0; i < 50; ++i) w.Step();
+  for (int i = 0; i < 4; ++i) {
+    w.SetJointVelocity(0, robot::kLle3, 6.0);
+    w.Step();
+  }
+  ASSERT_GT(GeomDrift(w, "r0_lfoot"), 1e-3);
+  w.PlaceRobot(0, 1, 0, 0);
+  EXPECT_EQ(GeomDrift(w, "r0_lfoot"), 0.0);
+  SceneConfig bad = MakeScene(1);
+  bad.physics.joint_erp = 0;
+  EXPECT_THROW(WorldModel::Create(bad), InputError);
 }
 
 TEST(World, BeamNoiseDependsOnTheSeed) {
