@@ -31,10 +31,10 @@ constexpr uint32_t kBallBit = 1u << 31;
 uint32_t RobotBit(int r) { return 1u << r; }
 
 void Geom(std::ostringstream& os, const std::string& name, const robot::BodySpec& b, int robot,
-          int num_robots) {
+          int num_robots, bool ball_contacts) {
   os << "<geom name=\"" << name << "\" class=\"" << (b.collider ? "robot" : "massonly") << "\" ";
   if (b.collider) {
-    uint32_t accept = kStaticBit | kBallBit;
+    uint32_t accept = kStaticBit | (ball_contacts ? kBallBit : 0u);
     for (int o = 0; o < num_robots; ++o) {
       if (o != robot) accept |= RobotBit(o);
     }
@@ -62,8 +62,10 @@ std::string BuildMjcf(const SceneConfig& scene, const std::vector<robot::NaoDesc
   const PhysicsConfig& p = scene.physics;
   const int n = static_cast<int>(robots.size());
   const bool constraint_motor = p.motor_constraint > 0.5;
-  const bool ball_pairs = p.ball_robot_solref_timeconst > 0 || p.ball_robot_solref_dampratio > 0 ||
-                          p.ball_robot_friction > 0;
+  // ball_robot_ode: the world resolves ball-robot contacts itself, MuJoCo never sees them
+  const bool ball_ode = p.ball_robot_ode > 0.5;
+  const bool ball_pairs = !ball_ode && (p.ball_robot_solref_timeconst > 0 ||
+                                        p.ball_robot_solref_dampratio > 0 || p.ball_robot_friction > 0);
   std::ostringstream os;
   os << "<mujoco model=\"ksobi\">\n"
      << "  <compiler angle=\"radian\" inertiafromgeom=\"true\" boundmass=\"0\" "
@@ -120,7 +122,7 @@ std::string BuildMjcf(const SceneConfig& scene, const std::vector<robot::NaoDesc
      << "      <freejoint name=\"ball\"/>\n"
      << "      <geom name=\"ball\" type=\"sphere\" size=\"" << Num(kBallRadius) << "\" mass=\""
      << Num(kBallMass) << "\" priority=\"1\" contype=\"" << kBallBit << "\" conaffinity=\""
-     << (kStaticBit | kBallBit | 0x3fffffffu) << "\" condim=\"3\" friction=\""
+     << (kStaticBit | kBallBit | (ball_ode ? 0u : 0x3fffffffu)) << "\" condim=\"3\" friction=\""
      << Num(p.ball_friction) << " 0.005 0.0001\" solref=\"" << Num(p.ball_solref_timeconst) << " "
      << Num(p.ball_solref_dampratio) << "\""
      << (p.ball_margin != 0 ? " margin=\"" + Num(p.ball_margin) + "\"" : std::string()) << "/>\n"
@@ -157,7 +159,7 @@ std::string BuildMjcf(const SceneConfig& scene, const std::vector<robot::NaoDesc
         }
         os << "/>";
       }
-      Geom(os, pre + body.name, body, r, n);
+      Geom(os, pre + body.name, body, r, n, !ball_ode);
       os << "\n";
       for (int c : children[b]) self(self, c, depth + 1);
       os << ind << "</body>\n";

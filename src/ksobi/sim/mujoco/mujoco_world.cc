@@ -1,5 +1,7 @@
 #include "ksobi/sim/mujoco/mujoco_world.h"
 
+#include "ksobi/sim/mujoco/ode_contact.h"
+
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
@@ -100,6 +102,7 @@ std::string SetPhysicsParameter(PhysicsConfig* p, const std::string& name,
       {"ball_friction", &PhysicsConfig::ball_friction},
       {"ball_margin", &PhysicsConfig::ball_margin},
       {"ball_rolling_damping", &PhysicsConfig::ball_rolling_damping},
+      {"ball_robot_ode", &PhysicsConfig::ball_robot_ode},
       {"joint_limit_timeconst", &PhysicsConfig::joint_limit_timeconst},
       {"joint_drift", &PhysicsConfig::joint_drift},
       {"joint_erp", &PhysicsConfig::joint_erp},
@@ -144,8 +147,13 @@ std::string ApplyPhysicsSettings(PhysicsConfig* p, const std::vector<std::string
 }
 
 std::vector<std::string> PreCalibrationPhysicsSettings() {
-  return {"motor_constraint=0", "motor_cycle_impulse=0", "armature=0.03", "robot_margin=0"};
+  std::vector<std::string> s = {"motor_constraint=0", "motor_cycle_impulse=0", "armature=0.03",
+                                "robot_margin=0"};
+  for (std::string& r : RigidStepPhysicsSettings()) s.push_back(std::move(r));
+  return s;
 }
+
+std::vector<std::string> RigidStepPhysicsSettings() { return {"joint_drift=0", "ball_robot_ode=0"}; }
 
 SceneConfig MakeScene(int num_robots, int type) {
   SceneConfig s;
@@ -395,6 +403,8 @@ void MujocoWorld::Step() {
     motor_budget_[r].fill(model_->scene().physics.motor_max_torque * kCycle);
   }
   std::fill(touching_.begin(), touching_.end(), 0);
+  ball_contacts_.clear();
+  if (model_->scene().physics.ball_robot_ode > 0.5) OdeBallContacts();
   const Vec3 prev_ball(d_->qpos[model_->ball_qpos()], d_->qpos[model_->ball_qpos() + 1],
                        d_->qpos[model_->ball_qpos() + 2]);
   for (int s = 0; s < model_->substeps(); ++s) {
@@ -502,6 +512,16 @@ void MujocoWorld::SubStep() {
       f[3] = -robot::kBodyAngularDrag * vel[0];
       f[4] = -robot::kBodyAngularDrag * vel[1];
       f[5] = -robot::kBodyAngularDrag * vel[2];
+    }
+  }
+  // the ball's ODE contacts of this cycle push back on the robot parts (ball_robot_ode)
+  for (const BallContact& c : ball_contacts_) {
+    mjtNum* f = d_->xfrc_applied + 6 * c.body;
+    const Vec3 arm = c.pos - Vec3(d_->xipos + 3 * c.body);
+    const Vec3 torque = arm.cross(c.force);
+    for (int i = 0; i < 3; ++i) {
+      f[i] += c.force[i];
+      f[3 + i] += torque[i];
     }
   }
   // the ball: drag, and rolling resistance while it touches the ground
@@ -768,12 +788,92 @@ void MujocoWorld::UpdatePerceptions() {
       frp_weight_[r][sensor] += w;
     }
   }
+  // the ball's ODE contacts on a foot (ball_robot_ode), as the server's FRP counts them
+  for (const BallContact& c : ball_contacts_) {
+    const RobotIndex& ix = model_->index(c.robot);
+    for (int k = 0; k < 4; ++k) {
+      if (ix.foot_body[k] != c.body) continue;
+      Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d_->xmat + 9 * c.body);
+      const Vec3 xb(d_->xpos + 3 * c.body);
+      ForceResistance& out = perceptions_[c.robot].frp[k];
+      const Vec3 fl = R.transpose() * c.force;
+      const double w = std::abs(fl.z());
+      out.point += w * (R.transpose() * (c.pos - xb));
+      out.force += fl;
+      out.contact = true;
+      frp_weight_[c.robot][k] += w;
+    }
+  }
   for (int r = 0; r < n; ++r) {
     for (int k = 0; k < 4; ++k) {
       if (frp_weight_[r][k] > 0) perceptions_[r].frp[k].point /= frp_weight_[r][k];
     }
   }
   RefreshGameState();
+}
+
+void MujocoWorld::OdeBallContacts() {
+  const mjModel* m = mj();
+  const int bq = model_->ball_qpos(), bd = model_->ball_dof(), bb = model_->ball_body();
+  const Vec3 center(d_->qpos + bq);
+  // only robots within reach of the ball are tested (a NAO is under 0.6 m from its torso)
+  bool near = false;
+  for (int r = 0; r < num_robots(); ++r) {
+    const Vec3 torso(d_->qpos + model_->index(r).root_qpos);
+    near = near || (torso - center).norm() < 0.8;
+  }
+  if (!near) return;
+  // the cycle's start: positions and velocities of now
+  mj_kinematics(m, d_);
+  mj_comPos(m, d_);
+  mj_comVel(m, d_);
+  static const OdeSurface kNaoBall;  // simspark-domain.md 3: NAO <-> ball
+  const double mass = m->body_mass[bb];
+  const double inertia = m->body_inertia[3 * bb];
+  Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> ball_rot(d_->xmat + 9 * bb);
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int r = model_->geom_robot(g);
+    if (r < 0 || m->geom_contype[g] == 0) continue;
+    const Vec3 pos(d_->geom_xpos + 3 * g);
+    if ((pos - center).norm() > m->geom_rbound[g] + kBallRadius) continue;
+    Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> rot(d_->geom_xmat + 9 * g);
+    const mjtNum* size = m->geom_size + 3 * g;
+    SphereHit hit;
+    switch (m->geom_type[g]) {
+      case mjGEOM_BOX:
+        hit = CollideSphereBox(center, kBallRadius, pos, rot, Vec3(size[0], size[1], size[2]));
+        break;
+      case mjGEOM_SPHERE:
+        hit = CollideSphereSphere(center, kBallRadius, pos, size[0]);
+        break;
+      case mjGEOM_CAPSULE:
+        hit = CollideSphereCapsule(center, kBallRadius, pos, rot, size[0], size[1]);
+        break;
+      default:
+        continue;
+    }
+    if (!hit.hit) continue;
+    touching_[r] = 1;
+    // the velocities at the contact point: the ball's (its angular velocity is local) and the
+    // robot part's
+    const Vec3 arm = hit.pos - center;
+    const Vec3 w_ball = ball_rot * Vec3(d_->qvel + bd + 3);
+    const Vec3 v_ball = Vec3(d_->qvel + bd) + w_ball.cross(arm);
+    const int body = m->geom_bodyid[g];
+    mjtNum vel[6];
+    mj_objectVelocity(m, d_, mjOBJ_XBODY, body, vel, 0);
+    const Vec3 v_part = Vec3(vel + 3) + Vec3(vel).cross(hit.pos - Vec3(d_->xpos + 3 * body));
+    const Vec3 impulse = OdeContactImpulse(kNaoBall, kCycle, hit.normal, hit.depth,
+                                           v_ball - v_part,
+                                           SphereInverseMassAt(arm, mass, inertia));
+    // the ball changes its velocity at once (later contacts of this cycle see it)
+    const Vec3 dw = ball_rot.transpose() * (arm.cross(impulse) / inertia);
+    for (int i = 0; i < 3; ++i) {
+      d_->qvel[bd + i] += impulse[i] / mass;
+      d_->qvel[bd + 3 + i] += dw[i];
+    }
+    ball_contacts_.push_back({r, body, hit.pos, -impulse / kCycle});
+  }
 }
 
 }  // namespace ksobi::sim

@@ -139,6 +139,9 @@ class MujocoWorld final : public Simulator {
   /// drift from moving straight along the velocity the step's start configuration allows,
   /// relaxed by joint_erp, relative to the torso; the robot's geoms are displaced by it.
   void UpdateJointDrift();
+  /// The ball's contacts with the robots for this cycle, ODE's way (ball_robot_ode): tested at
+  /// the cycle's start, the ball's velocity changed at once, the reactions kept for SubStep.
+  void OdeBallContacts();
   /// Forgets robot r's drift (after a placement or a set pose).
   void ClearJointDrift(int robot);
   /// Records robot r's configuration as its drift cycle's start (kinematics must be current).
@@ -183,6 +186,12 @@ class MujocoWorld final : public Simulator {
     bool have_start = false;
   };
   std::vector<JointDrift> drift_;
+  struct BallContact {
+    int robot = 0, body = 0;
+    Vec3 pos = Vec3::Zero();    ///< world, m
+    Vec3 force = Vec3::Zero();  ///< on the robot part, world, N, over the cycle
+  };
+  std::vector<BallContact> ball_contacts_;  ///< this cycle's (ball_robot_ode)
   std::array<int, 8> warnings_{};
 };
 

@@ -57,6 +57,12 @@ struct PhysicsConfig {
   double ball_robot_solref_timeconst = 0.0;
   double ball_robot_solref_dampratio = 0.0;
   double ball_robot_friction = 0.0;
+  /// 1: the ball's contacts with the robots as rcssserver3d's ODE makes them (sim/mujoco/
+  /// ode_contact.h): tested once per 0.02 s cycle, at its start, and resolved in one impulse
+  /// (push-out at ERP 0.55, bounce 0.8 above 0.8 m/s, unbounded friction softened by slip
+  /// 0.3025); the robot part is held on its course (its motors) and takes the reaction as a
+  /// force over the cycle. 0: MuJoCo's contacts every sub-step (ball_robot_* above).
+  double ball_robot_ode = 1.0;
   double ball_rolling_damping =
       0.004;  ///< N per m/s, horizontal force while on the ground (rolls 0.677 m per m/s)
   double joint_limit_timeconst = 0.01;  ///< s, hard stops
@@ -94,8 +100,12 @@ std::string SetPhysicsParameter(PhysicsConfig* physics, const std::string& name,
 std::string ApplyPhysicsSettings(PhysicsConfig* physics, const std::vector<std::string>& settings);
 /// The settings that give back the embedded physics before the per-cycle calibration against
 /// rcssserver3d (the velocity-servo motor; every skill shipped before session 8 was optimized on
-/// it): motor_constraint=0, motor_cycle_impulse=0, armature=0.03, robot_margin=0.
+/// it): motor_constraint=0, motor_cycle_impulse=0, armature=0.03, robot_margin=0, and those of
+/// RigidStepPhysicsSettings.
 std::vector<std::string> PreCalibrationPhysicsSettings();
+/// The settings that give back session 8's physics, before the emulation of ODE's single step
+/// (the skills shipped in session 8 were optimized on it): joint_drift=0, ball_robot_ode=0.
+std::vector<std::string> RigidStepPhysicsSettings();
 
 /// A scene of `n` robots of `type`, split between the two teams (first half Left).
 SceneConfig MakeScene(int num_robots, int type = 0);

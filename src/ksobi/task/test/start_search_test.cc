@@ -17,7 +17,7 @@ TEST(StartSearch, FindsTheStartPoseAKickNeeds) {
   const skill::Skill s = skill::LoadSkill(Data("kick_short_left.json"));
   const StartPose right = SkillStartPose(s);
   StartPose far = right;
-  far.dx -= 0.08;  // 8 cm too far behind the ball: the swing misses
+  far.dx -= 0.10;  // 10 cm too far behind the ball: the swing misses
   const KickTask task{KickTaskConfig{}};
   const FitnessConfig f;
   const Evaluation missed = EvaluateSkill(wf, task, f, s, far, 2, 5, 2);
@@ -25,13 +25,13 @@ TEST(StartSearch, FindsTheStartPoseAKickNeeds) {
 
   StartSearchConfig c;
   c.dx_from = 0;
-  c.dx_to = 0.10;
+  c.dx_to = 0.12;
   c.dx_step = 0.02;
   c.dy = {0.0};
   c.trials = 2;
   const StartSearchResult r = SearchStartPose(wf, task, f, s, far, c, 5, 2);
-  ASSERT_EQ(r.grid.size(), 6u);
-  EXPECT_NEAR(r.grid[4].pose.dx, far.dx + 0.08, 1e-12);
+  ASSERT_EQ(r.grid.size(), 7u);
+  EXPECT_NEAR(r.grid[5].pose.dx, far.dx + 0.10, 1e-12);
   EXPECT_GT(r.best_fitness, 1.5);
   EXPECT_NEAR(r.best.dx, right.dx, 0.03);
   for (const auto& p : r.grid) EXPECT_LE(p.fitness, r.best_fitness);

@@ -291,6 +291,42 @@ TEST(World, APlacementForgetsTheDrift) {
   EXPECT_THROW(WorldModel::Create(bad), InputError);
 }
 
+TEST(World, TheBallMeetsTheRobotsAsOnTheServerOncePerCycle) {
+  // ball_robot_ode (the default): MuJoCo never sees a ball-robot contact; the world resolves
+  // it once per cycle with ODE's NAO-ball surface, so a ball thrown at a standing robot's
+  // shin rebounds (0.65 m/s from 2 m/s: the bounce's 0.8 less what the unbounded friction
+  // turns into spin) and the robot perceives the touch
+  SceneConfig scene = MakeScene(1);
+  ASSERT_EQ(scene.physics.ball_robot_ode, 1.0);
+  const auto model = WorldModel::Create(scene);
+  MujocoWorld w(model, 1);
+  w.SetPlayMode(PlayMode::kPlayOn);
+  w.PlaceRobot(0, 0, 0, 0);
+  for (int i = 0; i < 30; ++i) w.Step();
+  const Vec3 torso = w.perception(0).torso_pos;
+  w.PlaceBall(Vec3(torso.x() + 0.5, torso.y() + 0.055, 0.12), Vec3(-2.0, 0, 0));
+  bool touched = false;
+  double vx_after = 0;
+  for (int i = 0; i < 25; ++i) {
+    w.Step();
+    const mjData* d = w.raw_data();
+    for (int c = 0; c < d->ncon; ++c) {
+      const int g1 = d->contact[c].geom1, g2 = d->contact[c].geom2;
+      const bool ball = g1 == model->ball_geom() || g2 == model->ball_geom();
+      EXPECT_FALSE(ball && (model->geom_robot(g1) >= 0 || model->geom_robot(g2) >= 0))
+          << "a MuJoCo ball-robot contact in cycle " << i;
+    }
+    touched = touched || w.perception(0).touching_ball;
+    if (touched && vx_after == 0 && w.perception(0).ball_vel.x() > 0) {
+      vx_after = w.perception(0).ball_vel.x();
+    }
+  }
+  EXPECT_TRUE(touched);
+  EXPECT_GT(vx_after, 0.3) << "the ball rebounds";
+  EXPECT_LT(vx_after, 2.0) << "at most 0.8 of 2 m/s plus the shin's give";
+  EXPECT_FALSE(w.fault().active);
+}
+
 TEST(World, BeamNoiseDependsOnTheSeed) {
   const auto model = OneRobot(0);
   MujocoWorld a(model, 1), b(model, 1), c(model, 2);

@@ -208,12 +208,15 @@ TEST(Physics, PreCalibrationSettingsGiveBackTheOldModel) {
   EXPECT_EQ(mjcf.find("<pair"), std::string::npos);
   EXPECT_EQ(mjcf.find("margin"), std::string::npos);
   EXPECT_NE(mjcf.find("damping=\"100\""), std::string::npos);  // the servo's implicit damping
+  EXPECT_EQ(old.physics.joint_drift, 0.0);
+  EXPECT_EQ(old.physics.ball_robot_ode, 0.0);
   // the calibrated default: the constraint motor's friction rows and the negative margin
   const std::string def = WorldModel::Create(MakeScene(1))->mjcf();
   EXPECT_NE(def.find("frictionloss"), std::string::npos);
   EXPECT_NE(def.find("margin=\"-0.002\""), std::string::npos);
   SceneConfig s = MakeScene(1);
   EXPECT_EQ(SetPhysicsParameter(&s.physics, "ball_robot_friction", "0.2"), "");
+  EXPECT_EQ(SetPhysicsParameter(&s.physics, "ball_robot_ode", "0"), "");
   const std::string pairs = WorldModel::Create(s)->mjcf();
   EXPECT_NE(pairs.find("<pair geom1=\"ball\""), std::string::npos);
 }
