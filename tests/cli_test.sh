@@ -79,6 +79,7 @@ PY
 kick="$root/data/skills/kick_short_left.json"
 "$ksobi" optimize "$kick" --population 8 --generations 8 --threads 2 --out "$tmp/opt_a" --json > "$tmp/opt_a.json" 2> /dev/null
 check "optimize writes its run directory" bash -c "test -s '$tmp/opt_a/stats.csv' && test -s '$tmp/opt_a/best.json' && test -s '$tmp/opt_a/checkpoint.json' && test -s '$tmp/opt_a/config.json'"
+check "optimize records every physics setting in effect" python3 -c "import json,sys; c=json.load(open('$tmp/opt_a/config.json')); e=c['physics_in_effect']; sys.exit(0 if c['physics']==[] and 'joint_drift=1' in e and 'solver=Newton' in e and len(e) > 20 else 1)"
 "$ksobi" optimize "$kick" --population 8 --generations 8 --threads 1 --out "$tmp/opt_b" > /dev/null 2>&1 &
 pid=$!
 for i in $(seq 1 200); do

@@ -5,6 +5,7 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -76,37 +77,43 @@ std::string SceneConfig::Validate() const {
   return "";
 }
 
+namespace {
+
+// the numeric PhysicsConfig fields settable by name
+struct PhysicsField {
+  const char* name;
+  double PhysicsConfig::*field;
+};
+constexpr PhysicsField kPhysicsFields[] = {
+    {"timestep", &PhysicsConfig::timestep},
+    {"motor_kv", &PhysicsConfig::motor_kv},
+    {"motor_max_torque", &PhysicsConfig::motor_max_torque},
+    {"motor_cycle_impulse", &PhysicsConfig::motor_cycle_impulse},
+    {"motor_constraint", &PhysicsConfig::motor_constraint},
+    {"motor_constraint_solimp", &PhysicsConfig::motor_constraint_solimp},
+    {"ball_robot_solref_timeconst", &PhysicsConfig::ball_robot_solref_timeconst},
+    {"ball_robot_solref_dampratio", &PhysicsConfig::ball_robot_solref_dampratio},
+    {"ball_robot_friction", &PhysicsConfig::ball_robot_friction},
+    {"armature", &PhysicsConfig::armature},
+    {"robot_friction", &PhysicsConfig::robot_friction},
+    {"robot_solref_timeconst", &PhysicsConfig::robot_solref_timeconst},
+    {"robot_solref_dampratio", &PhysicsConfig::robot_solref_dampratio},
+    {"robot_margin", &PhysicsConfig::robot_margin},
+    {"ball_solref_timeconst", &PhysicsConfig::ball_solref_timeconst},
+    {"ball_solref_dampratio", &PhysicsConfig::ball_solref_dampratio},
+    {"ball_friction", &PhysicsConfig::ball_friction},
+    {"ball_margin", &PhysicsConfig::ball_margin},
+    {"ball_rolling_damping", &PhysicsConfig::ball_rolling_damping},
+    {"ball_robot_ode", &PhysicsConfig::ball_robot_ode},
+    {"joint_limit_timeconst", &PhysicsConfig::joint_limit_timeconst},
+    {"joint_drift", &PhysicsConfig::joint_drift},
+    {"joint_erp", &PhysicsConfig::joint_erp},
+};
+
+}  // namespace
+
 std::string SetPhysicsParameter(PhysicsConfig* p, const std::string& name,
                                 const std::string& value) {
-  struct Field {
-    const char* name;
-    double PhysicsConfig::*field;
-  };
-  static constexpr Field kFields[] = {
-      {"timestep", &PhysicsConfig::timestep},
-      {"motor_kv", &PhysicsConfig::motor_kv},
-      {"motor_max_torque", &PhysicsConfig::motor_max_torque},
-      {"motor_cycle_impulse", &PhysicsConfig::motor_cycle_impulse},
-      {"motor_constraint", &PhysicsConfig::motor_constraint},
-      {"motor_constraint_solimp", &PhysicsConfig::motor_constraint_solimp},
-      {"ball_robot_solref_timeconst", &PhysicsConfig::ball_robot_solref_timeconst},
-      {"ball_robot_solref_dampratio", &PhysicsConfig::ball_robot_solref_dampratio},
-      {"ball_robot_friction", &PhysicsConfig::ball_robot_friction},
-      {"armature", &PhysicsConfig::armature},
-      {"robot_friction", &PhysicsConfig::robot_friction},
-      {"robot_solref_timeconst", &PhysicsConfig::robot_solref_timeconst},
-      {"robot_solref_dampratio", &PhysicsConfig::robot_solref_dampratio},
-      {"robot_margin", &PhysicsConfig::robot_margin},
-      {"ball_solref_timeconst", &PhysicsConfig::ball_solref_timeconst},
-      {"ball_solref_dampratio", &PhysicsConfig::ball_solref_dampratio},
-      {"ball_friction", &PhysicsConfig::ball_friction},
-      {"ball_margin", &PhysicsConfig::ball_margin},
-      {"ball_rolling_damping", &PhysicsConfig::ball_rolling_damping},
-      {"ball_robot_ode", &PhysicsConfig::ball_robot_ode},
-      {"joint_limit_timeconst", &PhysicsConfig::joint_limit_timeconst},
-      {"joint_drift", &PhysicsConfig::joint_drift},
-      {"joint_erp", &PhysicsConfig::joint_erp},
-  };
   if (name == "solver") {
     p->solver = value;
     return "";
@@ -125,7 +132,7 @@ std::string SetPhysicsParameter(PhysicsConfig* p, const std::string& name,
     p->solver_iterations = static_cast<int>(v);
     return "";
   }
-  for (const Field& f : kFields) {
+  for (const PhysicsField& f : kPhysicsFields) {
     if (name == f.name) {
       p->*f.field = v;
       return "";
@@ -151,6 +158,19 @@ std::vector<std::string> PreCalibrationPhysicsSettings() {
                                 "robot_margin=0"};
   for (std::string& r : RigidStepPhysicsSettings()) s.push_back(std::move(r));
   return s;
+}
+
+std::vector<std::string> PhysicsSettings(const PhysicsConfig& p) {
+  std::vector<std::string> out;
+  char buf[64];
+  for (const PhysicsField& f : kPhysicsFields) {
+    std::snprintf(buf, sizeof buf, "%.17g", p.*f.field);
+    out.push_back(std::string(f.name) + "=" + buf);
+  }
+  out.push_back("solver_iterations=" + std::to_string(p.solver_iterations));
+  out.push_back("solver=" + p.solver);
+  out.push_back("cone=" + p.cone);
+  return out;
 }
 
 std::vector<std::string> RigidStepPhysicsSettings() { return {"joint_drift=0", "ball_robot_ode=0"}; }

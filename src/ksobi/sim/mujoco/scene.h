@@ -103,6 +103,10 @@ std::string ApplyPhysicsSettings(PhysicsConfig* physics, const std::vector<std::
 /// it): motor_constraint=0, motor_cycle_impulse=0, armature=0.03, robot_margin=0, and those of
 /// RigidStepPhysicsSettings.
 std::vector<std::string> PreCalibrationPhysicsSettings();
+/// Every setting of `physics` that SetPhysicsParameter knows, as KEY=VALUE (numbers exact):
+/// applied to the defaults they give `physics` back, whatever the defaults become. Runs
+/// record them, so that a resumed run keeps the physics it started on.
+std::vector<std::string> PhysicsSettings(const PhysicsConfig& physics);
 /// The settings that give back session 8's physics, before the emulation of ODE's single step
 /// (the skills shipped in session 8 were optimized on it): joint_drift=0, ball_robot_ode=0.
 std::vector<std::string> RigidStepPhysicsSettings();

@@ -221,6 +221,22 @@ TEST(Physics, PreCalibrationSettingsGiveBackTheOldModel) {
   EXPECT_NE(pairs.find("<pair geom1=\"ball\""), std::string::npos);
 }
 
+TEST(Physics, SettingsOfAPhysicsGiveItBackOverTheDefaults) {
+  PhysicsConfig p;
+  ASSERT_EQ(ApplyPhysicsSettings(&p, {"joint_drift=0", "armature=0.0123456789", "solver=CG",
+                                      "cone=pyramidal", "solver_iterations=20"}),
+            "");
+  const std::vector<std::string> all = PhysicsSettings(p);
+  PhysicsConfig q;  // the defaults
+  ASSERT_EQ(ApplyPhysicsSettings(&q, all), "");
+  EXPECT_EQ(PhysicsSettings(q), all);
+  EXPECT_EQ(q.armature, 0.0123456789);
+  EXPECT_EQ(q.joint_drift, 0.0);
+  EXPECT_EQ(q.solver, "CG");
+  EXPECT_EQ(q.solver_iterations, 20);
+  EXPECT_NE(PhysicsSettings(PhysicsConfig{}), all);
+}
+
 // rcssserver3d's resting ball sits 1.7 mm in the ground (centre z 0.04028); the embedded one
 // at touch (0.042) unless the ball's margin says otherwise
 double RestingBallZ(const std::vector<std::string>& physics) {
