@@ -1,20 +1,20 @@
 #include "ksobi/sim/mujoco/mujoco_world.h"
 
-#include "ksobi/sim/mujoco/ode_contact.h"
-
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
+#include <optional>
 
 #include "ksobi/common/check.h"
 #include "ksobi/common/error.h"
 #include "ksobi/sim/field.h"
 #include "ksobi/sim/mujoco/mjcf_builder.h"
+#include "ksobi/sim/mujoco/ode_contact.h"
 
 namespace ksobi::sim {
 
@@ -774,7 +774,29 @@ void MujocoWorld::UpdatePerceptions() {
     for (auto& f : p.frp) f = ForceResistance{};
     frp_weight_[r].fill(0.0);
   }
-  // foot force-resistance from the last sub-step's contacts (positions of that sub-step)
+  // foot force-resistance: a contact (world point and force on the body) on a foot sensor's
+  // body adds to it, the point a mean weighted by `weight` (default: the force along the
+  // foot's normal)
+  auto foot_sensor = [&](int r, int body) {
+    int sensor = -1;
+    for (int k = 0; k < 4; ++k) {
+      if (model_->index(r).foot_body[k] == body) sensor = k;
+    }
+    return sensor;
+  };
+  auto add_to_foot = [&](int r, int sensor, int body, const Vec3& pos, const Vec3& force,
+                         std::optional<double> weight) {
+    Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d_->xmat + 9 * body);
+    const Vec3 xb(d_->xpos[3 * body], d_->xpos[3 * body + 1], d_->xpos[3 * body + 2]);
+    const Vec3 fl = R.transpose() * force;
+    const double w = weight ? *weight : std::abs(fl.z());
+    ForceResistance& out = perceptions_[r].frp[sensor];
+    out.point += w * (R.transpose() * (pos - xb));
+    out.force += fl;
+    out.contact = true;
+    frp_weight_[r][sensor] += w;
+  };
+  // the last sub-step's contacts (positions of that sub-step), weighted by their normal force
   for (int c = 0; c < d_->ncon; ++c) {
     const mjContact& con = d_->contact[c];
     for (int side = 0; side < 2; ++side) {
@@ -782,11 +804,7 @@ void MujocoWorld::UpdatePerceptions() {
       const int r = model_->geom_robot(g);
       if (r < 0) continue;
       const int body = m->geom_bodyid[g];
-      const RobotIndex& ix = model_->index(r);
-      int sensor = -1;
-      for (int k = 0; k < 4; ++k) {
-        if (ix.foot_body[k] == body) sensor = k;
-      }
+      const int sensor = foot_sensor(r, body);
       if (sensor < 0) continue;
       mjtNum cf[6];
       mj_contactForce(m, d_, c, cf);
@@ -795,34 +813,13 @@ void MujocoWorld::UpdatePerceptions() {
       Vec3 fw = cf[0] * Vec3(fr[0], fr[1], fr[2]) + cf[1] * Vec3(fr[3], fr[4], fr[5]) +
                 cf[2] * Vec3(fr[6], fr[7], fr[8]);
       if (side == 0) fw = -fw;
-      Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d_->xmat + 9 * body);
-      const Vec3 xb(d_->xpos[3 * body], d_->xpos[3 * body + 1], d_->xpos[3 * body + 2]);
-      const Vec3 pl = R.transpose() * (Vec3(con.pos[0], con.pos[1], con.pos[2]) - xb);
-      const Vec3 fl = R.transpose() * fw;
-      ForceResistance& out = perceptions_[r].frp[sensor];
-      const double w = std::abs(cf[0]);
-      // the point is the force-weighted mean of the contact points
-      out.point += w * pl;
-      out.force += fl;
-      out.contact = true;
-      frp_weight_[r][sensor] += w;
+      add_to_foot(r, sensor, body, Vec3(con.pos[0], con.pos[1], con.pos[2]), fw, std::abs(cf[0]));
     }
   }
-  // the ball's ODE contacts on a foot (ball_robot_ode), as the server's FRP counts them
+  // the ball's ODE contacts (ball_robot_ode), which the server's FRP counts too
   for (const BallContact& c : ball_contacts_) {
-    const RobotIndex& ix = model_->index(c.robot);
-    for (int k = 0; k < 4; ++k) {
-      if (ix.foot_body[k] != c.body) continue;
-      Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d_->xmat + 9 * c.body);
-      const Vec3 xb(d_->xpos + 3 * c.body);
-      ForceResistance& out = perceptions_[c.robot].frp[k];
-      const Vec3 fl = R.transpose() * c.force;
-      const double w = std::abs(fl.z());
-      out.point += w * (R.transpose() * (c.pos - xb));
-      out.force += fl;
-      out.contact = true;
-      frp_weight_[c.robot][k] += w;
-    }
+    const int sensor = foot_sensor(c.robot, c.body);
+    if (sensor >= 0) add_to_foot(c.robot, sensor, c.body, c.pos, c.force, {});
   }
   for (int r = 0; r < n; ++r) {
     for (int k = 0; k < 4; ++k) {
