@@ -84,9 +84,8 @@ nlohmann::json SimOptions::ToJson() const {
 void SimOptions::FromJson(const nlohmann::json& j) {
   sims = j.value("sim", std::vector<std::string>{});
   // a record of every setting wins over the overrides (which meant: over the defaults then)
-  physics = j.contains("physics_in_effect")
-                ? j["physics_in_effect"].get<std::vector<std::string>>()
-                : j.value("physics", std::vector<std::string>{});
+  physics = j.contains("physics_in_effect") ? j["physics_in_effect"].get<std::vector<std::string>>()
+                                            : j.value("physics", std::vector<std::string>{});
   connect_timeout_ms = j.value("connect_timeout_ms", connect_timeout_ms);
   cycle_timeout_ms = j.value("cycle_timeout_ms", cycle_timeout_ms);
 }

@@ -64,8 +64,9 @@ std::string BuildMjcf(const SceneConfig& scene, const std::vector<robot::NaoDesc
   const bool constraint_motor = p.motor_constraint > 0.5;
   // ball_robot_ode: the world resolves ball-robot contacts itself, MuJoCo never sees them
   const bool ball_ode = p.ball_robot_ode > 0.5;
-  const bool ball_pairs = !ball_ode && (p.ball_robot_solref_timeconst > 0 ||
-                                        p.ball_robot_solref_dampratio > 0 || p.ball_robot_friction > 0);
+  const bool ball_pairs =
+      !ball_ode && (p.ball_robot_solref_timeconst > 0 || p.ball_robot_solref_dampratio > 0 ||
+                    p.ball_robot_friction > 0);
   std::ostringstream os;
   os << "<mujoco model=\"ksobi\">\n"
      << "  <compiler angle=\"radian\" inertiafromgeom=\"true\" boundmass=\"0\" "

@@ -69,7 +69,8 @@ std::string SceneConfig::Validate() const {
   }
   if (!(physics.motor_kv > 0)) return "physics.motor_kv must be > 0";
   if (!(physics.motor_max_torque > 0)) return "physics.motor_max_torque must be > 0";
-  if (!(physics.joint_erp > 0 && physics.joint_erp <= 1)) return "physics.joint_erp must be in (0, 1]";
+  if (!(physics.joint_erp > 0 && physics.joint_erp <= 1))
+    return "physics.joint_erp must be in (0, 1]";
   if (physics.robot_solref_timeconst < 2 * physics.timestep ||
       physics.ball_solref_timeconst < 2 * physics.timestep) {
     return "contact time constants must be at least twice the timestep";
@@ -173,7 +174,9 @@ std::vector<std::string> PhysicsSettings(const PhysicsConfig& p) {
   return out;
 }
 
-std::vector<std::string> RigidStepPhysicsSettings() { return {"joint_drift=0", "ball_robot_ode=0"}; }
+std::vector<std::string> RigidStepPhysicsSettings() {
+  return {"joint_drift=0", "ball_robot_ode=0"};
+}
 
 SceneConfig MakeScene(int num_robots, int type) {
   SceneConfig s;
@@ -880,8 +883,7 @@ void MujocoWorld::OdeBallContacts() {
     mjtNum vel[6];
     mj_objectVelocity(m, d_, mjOBJ_XBODY, body, vel, 0);
     const Vec3 v_part = Vec3(vel + 3) + Vec3(vel).cross(hit.pos - Vec3(d_->xpos + 3 * body));
-    const Vec3 impulse = OdeContactImpulse(kNaoBall, kCycle, hit.normal, hit.depth,
-                                           v_ball - v_part,
+    const Vec3 impulse = OdeContactImpulse(kNaoBall, kCycle, hit.normal, hit.depth, v_ball - v_part,
                                            SphereInverseMassAt(arm, mass, inertia));
     // the ball changes its velocity at once (later contacts of this cycle see it)
     const Vec3 dw = ball_rot.transpose() * (arm.cross(impulse) / inertia);

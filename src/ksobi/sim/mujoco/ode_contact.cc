@@ -70,7 +70,8 @@ Vec3 OdeContactImpulse(const OdeSurface& surface, double h, const Vec3& normal, 
                        const Vec3& v_rel, const Eigen::Matrix3d& inverse_mass) {
   // the contact frame: the normal, then two tangents
   const Vec3 n = normal.normalized();
-  const Vec3 t1 = (std::abs(n.z()) < 0.9 ? n.cross(Vec3::UnitZ()) : n.cross(Vec3::UnitX())).normalized();
+  const Vec3 t1 =
+      (std::abs(n.z()) < 0.9 ? n.cross(Vec3::UnitZ()) : n.cross(Vec3::UnitX())).normalized();
   const Vec3 t2 = n.cross(t1);
   Eigen::Matrix3d J;
   J.row(0) = n.transpose();
