@@ -87,6 +87,18 @@ print('    validation on rcssserver3d:', [(o['option'], round(o['fitness'], 2), 
 ok = r['validation_sim'] == ['$sim'] and len(v['options']) >= 1 and all(o['trials'] == 2 for o in v['options'])
 sys.exit(0 if ok else 1)"
 
+# an optimization on the real server, resumed on a new one (--sim given again)
+"$ksobi" optimize "$root/data/skills/kick_short_left.json" --population 2 --generations 1 --sim "$sim" \
+  --out "$tmp/sopt" --json > "$tmp/sopt.json" 2> "$tmp/sopt.err"
+first_sim=$sim
+start --config sync
+"$ksobi" optimize --resume "$tmp/sopt" --generations 2 --sim "$sim" --json > "$tmp/sopt2.json" 2> "$tmp/sopt2.err"
+check "optimize runs on rcssserver3d and resumes on another one" python3 -c "
+import json, sys
+a, b = json.load(open('$tmp/sopt.json')), json.load(open('$tmp/sopt2.json'))
+print('    optimization on rcssserver3d:', a['evaluations'], 'then', b['evaluations'], 'evaluations')
+sys.exit(0 if a['evaluations'] == 2 and b['evaluations'] == 4 and '$first_sim' != '$sim' else 1)"
+
 # the transfer table: one kick on both worlds, the same trials
 "$ksobi" transfer "$root/data/skills/kick_short_left.json" --sim "$sim" --trials 2 --json > "$tmp/transfer.json" 2>&1
 check "transfer compares the worlds" python3 -c "
@@ -105,6 +117,21 @@ import json, sys
 r = json.load(open('$tmp/ko.json'))
 print('    kick-off on rcssserver3d:', r['goals'], 'goals,', r['failure_counts'])
 sys.exit(0 if r['trials'] == 2 and 'world_fault' not in r['failure_counts'] and r['sim'] == ['$sim'] else 1)"
+
+# the kick-off optimized on the real server: one worker per server, each with two agents;
+# resumed with --sim naming the server again (its ports change between sessions)
+"$ksobi" kickoff optimize --population 2 --generations 1 --trials 1 --seed 3 --sim "$sim" \
+  -o "$tmp/koopt" --json > "$tmp/koopt.json" 2> "$tmp/koopt.err"
+first_sim=$sim
+start --config lab
+"$ksobi" kickoff optimize --resume "$tmp/koopt" --generations 2 --sim "$sim" --json \
+  > "$tmp/koopt2.json" 2> "$tmp/koopt2.err"
+check "kickoff optimize runs on rcssserver3d and resumes there" python3 -c "
+import json, sys
+a, b = json.load(open('$tmp/koopt.json')), json.load(open('$tmp/koopt2.json'))
+c = json.load(open('$tmp/koopt/config.json'))
+print('    kick-off optimization:', a['evaluations'], 'then', b['evaluations'], 'evaluations, sim', c['sim'])
+sys.exit(0 if a['evaluations'] == 2 and b['evaluations'] == 4 and c['sim'] == ['$first_sim'] and '$first_sim' != '$sim' else 1)"
 
 # a per-cycle trace on the lab configuration (a monitor frame every cycle), replayed embedded
 start --config kicklab

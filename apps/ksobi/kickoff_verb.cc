@@ -22,6 +22,16 @@
 namespace ksobi::app {
 namespace {
 
+/// One network agent per robot of a kick-off scene: the players as team KSOBI, the
+/// formation's as OPPONENT.
+std::vector<sim::SimsparkAgent> SceneAgents(const sim::SceneConfig& scene) {
+  std::vector<sim::SimsparkAgent> agents;
+  for (const auto& r : scene.robots) {
+    agents.push_back({r.type, r.unum, r.team == sim::Team::kRight ? "OPPONENT" : "KSOBI"});
+  }
+  return agents;
+}
+
 std::atomic<bool> g_kickoff_stop{false};
 void OnKickoffSignal(int) { g_kickoff_stop = true; }
 
@@ -151,11 +161,7 @@ nlohmann::json EvaluateKickoffTable(const KickoffEvalOptions& o) {
     task::WorldFactory wf = [model] { return std::make_unique<sim::MujocoWorld>(model, 1); };
     int threads = o.threads;
     if (!o.sim.Servers().empty()) {  // one agent connection per player, one worker per server
-      std::vector<sim::SimsparkAgent> agents;
-      for (const auto& r : scene.robots) {
-        agents.push_back({r.type, r.unum, r.team == sim::Team::kRight ? "OPPONENT" : "KSOBI"});
-      }
-      wf = o.sim.NetworkFactory(agents);
+      wf = o.sim.NetworkFactory(SceneAgents(scene));
       threads = static_cast<int>(o.sim.Servers().size());
     }
     const auto t0 = std::chrono::steady_clock::now();
@@ -206,30 +212,34 @@ struct OptOpts {
   double halfway_margin = 0.0, toucher_min_move = 0.0;
   uint64_t seed = 1;
   bool fixed_toucher = false, json = false;
+  SimOptions sim;           ///< the world: embedded (with --physics) or rcssserver3d servers
+  bool sims_given = false;  ///< --sim on the command line (with --resume: replaces the run's)
   bool generations_given =
       false;  ///< --generations on the command line (with --resume: extend the run to it)
 };
 
 nlohmann::json ToJson(const OptOpts& o) {
-  return {{"toucher", o.toucher},
-          {"kicker", o.kicker},
-          {"population", o.population},
-          {"generations", o.generations},
-          {"trials", o.trials},
-          {"seed", o.seed},
-          {"sigma0", o.sigma},
-          {"delay0", Num(o.delay0)},
-          {"delay_min", o.delay_min},
-          {"delay_max", o.delay_max},
-          {"kicker_last_frame", o.last_frame},
-          {"kicker_reduced", o.kicker_reduced},
-          {"toucher_step", o.toucher_step},
-          {"settle", o.settle},
-          {"goal_bonus", o.goal_bonus},
-          {"goal_time_weight", o.goal_time_weight},
-          {"halfway_margin", o.halfway_margin},
-          {"toucher_min_move", o.toucher_min_move},
-          {"fixed_toucher", o.fixed_toucher}};
+  nlohmann::json j = {{"toucher", o.toucher},
+                      {"kicker", o.kicker},
+                      {"population", o.population},
+                      {"generations", o.generations},
+                      {"trials", o.trials},
+                      {"seed", o.seed},
+                      {"sigma0", o.sigma},
+                      {"delay0", Num(o.delay0)},
+                      {"delay_min", o.delay_min},
+                      {"delay_max", o.delay_max},
+                      {"kicker_last_frame", o.last_frame},
+                      {"kicker_reduced", o.kicker_reduced},
+                      {"toucher_step", o.toucher_step},
+                      {"settle", o.settle},
+                      {"goal_bonus", o.goal_bonus},
+                      {"goal_time_weight", o.goal_time_weight},
+                      {"halfway_margin", o.halfway_margin},
+                      {"toucher_min_move", o.toucher_min_move},
+                      {"fixed_toucher", o.fixed_toucher}};
+  j.update(o.sim.ToJson());
+  return j;
 }
 
 void RunOptimize(OptOpts o) {
@@ -254,6 +264,9 @@ void RunOptimize(OptOpts o) {
     o.halfway_margin = j.value("halfway_margin", 0.0);
     o.toucher_min_move = j.value("toucher_min_move", 0.0);
     o.fixed_toucher = j.value("fixed_toucher", false);
+    const std::vector<std::string> sims = o.sim.sims;
+    o.sim.FromJson(j);
+    if (o.sims_given) o.sim.sims = sims;  // the run's servers now (their ports change)
     o.last_frame = j.at("kicker_last_frame");
     o.kicker_reduced =
         RunSeedFile(j, dir, "kicker_reduced_copy", j.value("kicker_reduced", std::string()));
@@ -263,7 +276,8 @@ void RunOptimize(OptOpts o) {
   if (o.toucher.empty()) o.toucher = kData + "/skills/toucher.json";
   if (o.kicker.empty()) o.kicker = kData + "/skills/learned_kick.json";
   if (dir.empty()) dir = "runs/kickoff-" + std::to_string(o.seed);
-  const auto model = sim::WorldModel::Create(task::KickoffScene(nullptr));
+  const sim::SceneConfig scene = o.sim.Scene(task::KickoffScene(nullptr));
+  const auto model = sim::WorldModel::Create(scene);
   const auto& nao = model->description(0);
   const skill::Skill ts = skill::LoadSkill(o.toucher), ks = skill::LoadSkill(o.kicker);
   reduce::ReductionConfig kr;
@@ -289,7 +303,11 @@ void RunOptimize(OptOpts o) {
   kc.fitness.goal_bonus = o.goal_bonus;
   kc.fitness.goal_time_weight = o.goal_time_weight;
   const behavior::KickoffObjective objective(model, tp, kp, kc);
-  auto backend = eval::MakeThreadBackend(objective.Factory(), o.threads);
+  // on rcssserver3d: one worker per server, each with an agent connection per player
+  const bool network = !o.sim.Servers().empty();
+  auto backend = eval::MakeThreadBackend(
+      network ? objective.Factory(o.sim.NetworkFactory(SceneAgents(scene))) : objective.Factory(),
+      network ? static_cast<int>(o.sim.Servers().size()) : o.threads);
   eval::OptimizeConfig oc;
   oc.population = o.population;
   oc.generations = o.generations;
@@ -465,9 +483,11 @@ void RegisterKickoff(CLI::App& app) {
                  "continue the run in this directory (its seeds are the run's copies; with "
                  "--generations N: up to N)");
   op->add_flag("--json", o->json, "print one JSON object at the end");
+  AddSimOptions(op, &o->sim);
   op->callback([o, op] {
     OptOpts run = *o;
     run.generations_given = op->count("--generations") > 0;
+    run.sims_given = op->count("--sim") > 0;
     RunOptimize(run);
   });
 }

@@ -140,6 +140,8 @@ void RegisterOptimize(CLI::App& app) {
       FromJson(cfg, &opt);
       // --resume alone finishes the run as configured; with --generations N it runs to N
       if (cmd->count("--generations") > 0) opt.generations = o->generations;
+      // a server's ports change between sessions: --sim given again names the run's servers now
+      if (cmd->count("--sim") > 0) opt.sim.sims = o->sim.sims;
       if (cfg.contains("skill_copy")) {  // the copy is one ksobi JSON skill: no name, no parameter files
         opt.skill_file = RunSeedFile(cfg, dir, "skill_copy", opt.skill_file);
         opt.skill_name.clear();

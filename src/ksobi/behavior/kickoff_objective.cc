@@ -24,8 +24,8 @@ constexpr double kDelayScale = 0.1;  // the delay in units of 0.1 s
 
 class KickoffWorker final : public eval::Worker {
  public:
-  KickoffWorker(const KickoffObjective* o)
-      : objective_(o), world_(o->model(), 1), task_(o->config().task) {}
+  KickoffWorker(const KickoffObjective* o, std::unique_ptr<sim::Simulator> world)
+      : objective_(o), world_(std::move(world)), task_(o->config().task) {}
 
   eval::EvalResult Evaluate(const std::vector<double>& x, uint64_t seed) override {
     eval::EvalResult out;
@@ -44,7 +44,7 @@ class KickoffWorker final : public eval::Worker {
     int failures = 0;
     for (int i = 0; i < c.trials; ++i) {
       const task::KickoffResult r =
-          task_.RunTrial(world_, players, nullptr, task::TrialSeed(seed, i));
+          task_.RunTrial(*world_, players, nullptr, task::TrialSeed(seed, i));
       if (r.failure == task::KickoffFailure::kWorldFault) {
         out.status = eval::EvalStatus::kRetry;
         out.detail = "world fault: " + r.detail;
@@ -68,7 +68,7 @@ class KickoffWorker final : public eval::Worker {
 
  private:
   const KickoffObjective* objective_;
-  sim::MujocoWorld world_;
+  std::unique_ptr<sim::Simulator> world_;
   task::KickoffTask task_;
 };
 
@@ -178,7 +178,13 @@ bool KickoffObjective::Decode(const std::vector<double>& x, KickoffCandidate* ou
 }
 
 eval::WorkerFactory KickoffObjective::Factory() const {
-  return [this] { return std::make_unique<KickoffWorker>(this); };
+  return Factory([this] { return std::make_unique<sim::MujocoWorld>(model_, 1); });
+}
+
+eval::WorkerFactory KickoffObjective::Factory(task::WorldFactory make_world) const {
+  return [this, make_world = std::move(make_world)] {
+    return std::make_unique<KickoffWorker>(this, make_world());
+  };
 }
 
 void SaveCandidate(const KickoffCandidate& c, const std::string& toucher_path,

@@ -76,6 +76,9 @@ class KickoffObjective final : public eval::RunProblem {
   /// Workers: kOk with the mean fitness; kFailed when every trial failed (penalty = mean
   /// seconds simulated before the failure) or x does not decode; kRetry on a world fault.
   eval::WorkerFactory Factory() const;
+  /// Workers on worlds from `make_world` (e.g. rcssserver3d connections, one per worker); the
+  /// world must hold the two players as task::KickoffScene(nullptr) places them.
+  eval::WorkerFactory Factory(task::WorldFactory make_world) const;
   const KickoffObjectiveConfig& config() const { return config_; }
   const std::shared_ptr<const sim::WorldModel>& model() const { return model_; }
 
