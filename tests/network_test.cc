@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "ksobi/server/server.h"
+#include "ksobi/sim/field.h"
 #include "ksobi/sim/mujoco/mujoco_world.h"
 #include "ksobi/sim/simspark/simspark_world.h"
 #include "ksobi/skill/formats/skill_io.h"
@@ -115,6 +116,37 @@ TEST(Network, AServerThatStopsMakesTheTrialAWorldFaultNotAHang) {
   const task::KickResult r = task.RunTrial(net, s, task::SkillStartPose(s), 1);
   EXPECT_EQ(r.failure, task::Failure::kWorldFault);
   EXPECT_FALSE(r.detail.empty());
+}
+
+// the monitor sends a transform only when it moved more than 5 mm (as rcssserver3d does): a
+// ball placed 3 mm from where it lay stays at the placement in the ground truth, and a real
+// move afterwards shows again
+TEST(Network, ABallPlacedWithinTheMonitorStepStaysWhereItWasPlaced) {
+  ServerThread srv(SyncLoopback());
+  sim::SimsparkConfig cc;
+  cc.address.agent_port = srv.server.agent_port();
+  cc.address.monitor_port = srv.server.monitor_port();
+  sim::SimsparkWorld net(cc);
+  ASSERT_FALSE(net.fault().active) << net.fault().what;
+  net.Reset();
+  net.PlaceRobot(0, -3.0, 0.0, 0);
+  for (int i = 0; i < 10; ++i) net.Step();
+  ASSERT_NEAR(net.perception(0).ball_pos.x(), 0.0, 1e-3);  // the centre spot
+  const Vec3 near_spot(0.003, -0.002, sim::kBallRadius);
+  net.PlaceBall(near_spot);
+  net.SetPlayMode(sim::PlayMode::kPlayOn);
+  for (int i = 0; i < 25; ++i) net.Step();
+  ASSERT_FALSE(net.fault().active) << net.fault().what;
+  EXPECT_NEAR(net.perception(0).ball_pos.x(), 0.003, 2e-4);
+  EXPECT_NEAR(net.perception(0).ball_pos.y(), -0.002, 2e-4);
+  net.PlaceBall(Vec3(1.0, 0.5, sim::kBallRadius));
+  for (int i = 0; i < 25; ++i) net.Step();
+  EXPECT_NEAR(net.perception(0).ball_pos.x(), 1.0, 5e-3);
+  EXPECT_NEAR(net.perception(0).ball_pos.y(), 0.5, 5e-3);
+  net.PlaceBall(Vec3(1.002, 0.503, sim::kBallRadius));
+  for (int i = 0; i < 25; ++i) net.Step();
+  EXPECT_NEAR(net.perception(0).ball_pos.x(), 1.002, 2e-4);
+  EXPECT_NEAR(net.perception(0).ball_pos.y(), 0.503, 2e-4);
 }
 
 // two agents on one server, each with its own connection, in lockstep

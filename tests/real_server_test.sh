@@ -54,11 +54,15 @@ check "the short kick moves the ball on rcssserver3d" python3 -c "
 import json, sys
 r = json.load(open('$tmp/kick_short_left.json.out'))
 sys.exit(0 if r['failure'] is None and r['ball_final'][0] > 0.5 else 1)"
-# standing moves nothing
-check "standing leaves the ball at the centre on rcssserver3d" python3 -c "
+# standing moves nothing: the ball stays where the trial's noise placed it, as embedded (the
+# server's monitor does not send a move under 5 mm; the placement stands for it)
+"$ksobi" evaluate "$root/data/skills/stand.json" --trials 1 --seed 3 --json > "$tmp/stand_emb.json" 2> /dev/null
+check "standing leaves the ball at its placement on rcssserver3d" python3 -c "
 import json, sys
-r = json.load(open('$tmp/stand.json.out'))
-sys.exit(0 if abs(r['ball_final'][0]) < 0.05 and abs(r['ball_final'][1]) < 0.05 else 1)"
+r, e = json.load(open('$tmp/stand.json.out')), json.load(open('$tmp/stand_emb.json'))
+d = [abs(a - b) for a, b in zip(r['ball_final'], e['ball_final'])]
+print('    ball', r['ball_final'], 'embedded', e['ball_final'])
+sys.exit(0 if max(d) < 0.001 and abs(e['ball_final'][0]) + abs(e['ball_final'][1]) > 0.0005 else 1)"
 
 # two trials in one connection: Reset() between them keeps the agent (one scene per run)
 "$ksobi" evaluate "$root/data/skills/kick_short_left.json" --sim "$sim" --trials 3 --seed 5 --json > "$tmp/three.json" 2>&1

@@ -269,6 +269,7 @@ void SimsparkWorld::Disconnect() {
     a.beam_pending.clear();
   }
   trainer_pending_.clear();
+  ball_placed_ = false;
 }
 
 bool SimsparkWorld::Connect() {
@@ -537,7 +538,13 @@ bool SimsparkWorld::DrainMonitor(bool wait_quiet, bool* got) {
 
 void SimsparkWorld::TakeGroundTruth() {
   const net::MonitorState& s = link_->monitor_state.state();
-  const Vec3 ball(s.ball[0], s.ball[1], s.ball[2]);
+  Vec3 ball(s.ball[0], s.ball[1], s.ball[2]);
+  if (ball_placed_) {
+    if (ball == monitor_ball_at_place_)
+      ball = placed_ball_;  // no transform sent since: within the monitor's 5 mm step
+    else
+      ball_placed_ = false;
+  }
   const double now = time();
   Vec3 vel = agents_[0].perception.ball_vel;
   if (truth_valid_ && now > last_ball_time_ + 1e-9)
@@ -707,6 +714,12 @@ void SimsparkWorld::PlaceBall(const Vec3& pos, const Vec3& vel) {
   for (Agent& ag : agents_) {
     ag.perception.ball_pos = pos;
     ag.perception.ball_vel = vel;
+  }
+  ball_placed_ = link_ != nullptr && link_->monitor_state.has_full_state();
+  if (ball_placed_) {
+    const auto& b = link_->monitor_state.state().ball;
+    monitor_ball_at_place_ = Vec3(b[0], b[1], b[2]);
+    placed_ball_ = pos;
   }
   last_ball_ = pos;
   last_ball_time_ = time();

@@ -222,6 +222,12 @@ class SimsparkWorld final : public Simulator {
   std::string trainer_pending_;  // trainer commands for the next Step
   bool joining_ = false;         // between the TCP connect and the confirmed inits
   bool truth_valid_ = false;     // a ground-truth sample since the last placement
+  // rcssserver3d sends a monitor transform only when it changed by more than 0.005: a ball
+  // placed within 5 mm of where the monitor last showed it keeps the old value there. Until
+  // the monitor's ball changes after a placement, the placement is the ground truth.
+  bool ball_placed_ = false;
+  Vec3 placed_ball_ = Vec3::Zero();            // the commanded placement
+  Vec3 monitor_ball_at_place_ = Vec3::Zero();  // the monitor's ball when it was commanded
   Vec3 last_ball_ = Vec3::Zero();
   double last_ball_time_ = 0;
   long long messages_ = 0;
