@@ -113,11 +113,32 @@ cp "$root/data/skills/toucher.json" "$tmp/kt.json"  # the seed's path now holds 
 "$ksobi" kickoff optimize --resume "$tmp/ko" --generations 2 --threads 2 --json > "$tmp/ko.out" 2>&1
 check "kickoff optimize resumes from its seed copies" bash -c "test -s '$tmp/ko/seed_toucher.json' && test -s '$tmp/ko/seed_kicker.json' && test \$(wc -l < '$tmp/ko/stats.csv') -eq 3 && python3 -c \"import json,os,sys; r=json.load(open('$tmp/ko.out')); sys.exit(0 if r['generations'] == 2 and (r['best_kicker'] is None) == (not os.path.exists('$tmp/ko/best_kicker.json')) else 1)\""
 
+# the figures of a kick and of the kick-off pair are those stored (tests/data/evaluate_seed3.json)
+"$ksobi" evaluate "$root/data/skills/learned_kick.json" --trials 20 --seed 3 --json > "$tmp/ev20.json" 2> /dev/null
+"$ksobi" kickoff evaluate --trials 20 --seed 3 --json > "$tmp/ko20.json" 2> /dev/null
+check "evaluate and kickoff evaluate give the stored figures" python3 -c "
+import json, sys
+want = json.load(open('$root/tests/data/evaluate_seed3.json'))
+bad = []
+for key, f in (('evaluate learned_kick --trials 20 --seed 3', '$tmp/ev20.json'), ('kickoff evaluate --trials 20 --seed 3', '$tmp/ko20.json')):
+    got = json.load(open(f))
+    bad += [(key, k, got.get(k), v) for k, v in want[key].items() if got.get(k) != v]
+print('    differs:', bad[:5]) if bad else None
+sys.exit(1 if bad else 0)"
+
 # the demo at a tiny budget: every artifact, the report, and resume after an interruption
 teacher="$root/data/skills/teacher_kick.xml"
 [ -f "$teacher" ] || teacher="$root/data/skills/kick_short_left.xml"
 "$ksobi" demo --budget tiny --out "$tmp/demo" --teacher "$teacher" > "$tmp/demo.out" 2> "$tmp/demo.err"
 check "demo prints Table 1" grep -q "^learned " "$tmp/demo.out"
+# the tiny demo's figures are those of the stored run (tests/data/demo_tiny_summary.json, written
+# by the same command; a deliberate change of the physics or the pipeline writes it anew)
+check "demo's summary.json is the stored one" python3 -c "
+import json, sys
+a, b = json.load(open('$tmp/demo/summary.json')), json.load(open('$root/tests/data/demo_tiny_summary.json'))
+bad = [(k, f) for k in b for f in b[k] if a.get(k, {}).get(f) != b[k][f]]
+print('    differs:', bad[:5]) if bad else None
+sys.exit(1 if bad or a.keys() != b.keys() else 0)"
 check "demo artifacts are well formed" python3 - "$tmp/demo" <<'PY'
 import csv, json, os, sys
 d = sys.argv[1]

@@ -18,8 +18,8 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "ksobi/common/atomic_file.h"
 #include "ksobi/common/error.h"
+#include "ksobi/common/file_io.h"
 #include "ksobi/common/format.h"
 #include "ksobi/eval/kick_objective.h"
 #include "ksobi/eval/optimization_run.h"
@@ -27,8 +27,8 @@
 #include "ksobi/report/report.h"
 #include "ksobi/sampling/observation.h"
 #include "ksobi/sampling/sampler.h"
-#include "ksobi/task/start_search.h"
 #include "ksobi/skill/formats/skill_io.h"
+#include "ksobi/task/start_search.h"
 #include "verbs.h"
 
 namespace ksobi::app {
@@ -177,7 +177,7 @@ void RegisterDemo(CLI::App& app) {
       dir = std::string("runs/demo-") + stamp;
     }
     if (!opt.resume.empty()) {
-      const json c = json::parse(skill::ReadTextFile(dir + "/config.json"));
+      const json c = json::parse(ReadFile(dir + "/config.json"));
       opt.budget = c.at("budget");
       opt.seed = c.at("seed");
       opt.teacher = c.at("teacher");
@@ -266,7 +266,8 @@ void RegisterDemo(CLI::App& app) {
         params->summary().start_params);
 
     // evaluations over the noisy trials (cached in eval/<row>.json and summary rows)
-    json summary = fs::exists(dir + "/summary.json") ? json::parse(skill::ReadTextFile(dir + "/summary.json")) : json::object();
+    json summary = fs::exists(dir + "/summary.json") ? json::parse(ReadFile(dir + "/summary.json"))
+                                                     : json::object();
     auto evaluate = [&](const std::string& row, const skill::Skill& s, const task::StartPose& st, bool slot,
                         const std::string& fitness) {
       if (summary.contains(row)) return;
@@ -363,7 +364,7 @@ void RegisterDemo(CLI::App& app) {
     {
       task::StartSearchResult sr;
       if (fs::exists(dir + "/start_search.json")) {
-        const json j = json::parse(skill::ReadTextFile(dir + "/start_search.json"));
+        const json j = json::parse(ReadFile(dir + "/start_search.json"));
         sr.best = {j.at("best").at("dx"), j.at("best").at("dy"), j.at("best").at("yaw")};
         sr.best_fitness = j.at("best_fitness");
       } else {
@@ -430,7 +431,7 @@ void RegisterDemo(CLI::App& app) {
     const std::string kdir = dir + "/kickoff";
     json kick_off;
     if (fs::exists(kdir + "/kickoff_eval.json")) {
-      kick_off = json::parse(skill::ReadTextFile(kdir + "/kickoff_eval.json"));
+      kick_off = json::parse(ReadFile(kdir + "/kickoff_eval.json"));
     } else {
       say("kick-offs of the shipped toucher + kicker: %d trials without opponents and per formation", b.kickoff_trials);
       KickoffEvalOptions ko;

@@ -13,8 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "ksobi/behavior/kickoff_objective.h"
-#include "ksobi/common/atomic_file.h"
 #include "ksobi/common/error.h"
+#include "ksobi/common/file_io.h"
 #include "ksobi/skill/formats/skill_io.h"
 #include "ksobi/skill/runner.h"
 #include "verbs.h"
@@ -286,10 +286,9 @@ void RunOptimize(OptOpts o) {
   auto tp =
       std::make_shared<const reduce::Parametrization>(reduce::Parametrization::Build(ts, nao, {}));
   auto kp = std::make_shared<const reduce::Parametrization>(
-      o.kicker_reduced.empty()
-          ? reduce::Parametrization::Build(ks, nao, kr)
-          : reduce::Parametrization::FromJson(skill::ReadTextFile(o.kicker_reduced),
-                                              o.kicker_reduced, ks, nao));
+      o.kicker_reduced.empty() ? reduce::Parametrization::Build(ks, nao, kr)
+                               : reduce::Parametrization::FromJson(ReadFile(o.kicker_reduced),
+                                                                   o.kicker_reduced, ks, nao));
   behavior::KickoffObjectiveConfig kc;
   kc.trials = o.trials;
   kc.delay0 = std::isfinite(o.delay0) ? o.delay0 : behavior::SkillKickoffDelay(ks);
@@ -334,7 +333,7 @@ void RunOptimize(OptOpts o) {
     skill::SaveSkills(dir + "/seed_toucher.json", {ts});
     skill::SaveSkills(dir + "/seed_kicker.json", {ks});
     if (!o.kicker_reduced.empty()) {
-      WriteFileAtomic(dir + "/seed_kicker_reduced.json", skill::ReadTextFile(o.kicker_reduced));
+      WriteFileAtomic(dir + "/seed_kicker_reduced.json", ReadFile(o.kicker_reduced));
     }
   }
   if (!o.json) {

@@ -14,12 +14,12 @@
 #include <thread>
 
 #include "ksobi/common/error.h"
+#include "ksobi/common/file_io.h"
+#include "ksobi/common/format.h"
 #include "ksobi/eval/kick_objective.h"
 #include "ksobi/eval/mpi/mpi_backend.h"
 #include "ksobi/eval/optimization_run.h"
 #include "ksobi/eval/validation.h"
-#include "ksobi/common/atomic_file.h"
-#include "ksobi/common/format.h"
 #include "ksobi/sim/simspark/simspark_world.h"
 #include "ksobi/skill/formats/skill_io.h"
 #include "ksobi/skill/runner.h"
@@ -160,7 +160,7 @@ void RegisterOptimize(CLI::App& app) {
       params = std::make_shared<const reduce::Parametrization>(reduce::Parametrization::Build(seed, nao, {}));
     } else {
       params = std::make_shared<const reduce::Parametrization>(
-          reduce::Parametrization::FromJson(skill::ReadTextFile(opt.reduced), opt.reduced, seed, nao));
+          reduce::Parametrization::FromJson(ReadFile(opt.reduced), opt.reduced, seed, nao));
     }
     eval::KickObjectiveConfig kc;
     kc.fitness.name = opt.fitness;
@@ -226,7 +226,7 @@ void RegisterOptimize(CLI::App& app) {
       if (!opt.reduced.empty()) resolved["reduced_copy"] = "seed_reduced.json";
       run = std::make_unique<eval::OptimizationRun>(objective, *backend, oc, dir, resolved.dump(1) + "\n");
       skill::SaveSkills(dir + "/seed.json", {seed});
-      if (!opt.reduced.empty()) WriteFileAtomic(dir + "/seed_reduced.json", skill::ReadTextFile(opt.reduced));
+      if (!opt.reduced.empty()) WriteFileAtomic(dir + "/seed_reduced.json", ReadFile(opt.reduced));
     }
     std::signal(SIGINT, OnSignal);
     std::signal(SIGTERM, OnSignal);

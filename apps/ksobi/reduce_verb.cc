@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <fstream>
 
-#include "ksobi/common/atomic_file.h"
 #include "ksobi/common/error.h"
+#include "ksobi/common/file_io.h"
 #include "ksobi/reduce/parametrization.h"
 #include "ksobi/skill/formats/skill_io.h"
 #include "verbs.h"

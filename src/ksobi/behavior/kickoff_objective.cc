@@ -9,8 +9,8 @@
 #include <fstream>
 #include <limits>
 
-#include "ksobi/common/atomic_file.h"
 #include "ksobi/common/error.h"
+#include "ksobi/common/file_io.h"
 #include "ksobi/common/format.h"
 #include "ksobi/optimize/cmaes.h"
 #include "ksobi/skill/formats/skill_io.h"

@@ -1,5 +1,5 @@
 add_library(ksobi_common
-  atomic_file.cc
+  file_io.cc
   error.cc
   rng.cc
 )

@@ -16,4 +16,4 @@ else()
   message(STATUS "ksobi: MPI backend not available (install libopenmpi-dev)")
 endif()
 
-ksobi_add_test(ksobi_eval_test SOURCES test/backend_test.cc test/validation_test.cc LIBS ksobi_eval)
+ksobi_add_test(ksobi_eval_test SOURCES test/backend_test.cc test/optimization_run_test.cc test/validation_test.cc LIBS ksobi_eval)

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "ksobi/common/atomic_file.h"
 #include "ksobi/common/error.h"
+#include "ksobi/common/file_io.h"
 #include "ksobi/common/format.h"
 #include "ksobi/optimize/cmaes.h"
 #include "ksobi/skill/formats/skill_io.h"
@@ -247,7 +247,7 @@ RunSummary OptimizationRun::Run(const ProgressFn& progress, const std::atomic<bo
 std::string ReadRunConfig(const std::string& run_dir) {
   const std::string p = run_dir + "/config.json";
   if (!fs::exists(p)) throw InputError(p, 0, "missing: not a ksobi run directory");
-  return skill::ReadTextFile(p);
+  return ReadFile(p);
 }
 
 }  // namespace ksobi::eval

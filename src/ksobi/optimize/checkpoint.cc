@@ -7,11 +7,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "ksobi/common/error.h"
+#include "ksobi/common/file_io.h"
 
 namespace ksobi::optimize {
 
@@ -447,54 +446,12 @@ CheckpointData CheckpointFromText(const std::string& text, const std::string& so
   return data;
 }
 
-void WriteFileAtomically(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  auto fail = [&](const std::string& what) {
-    const std::string reason = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    throw InputError(path, 0, what + ": " + reason);
-  };
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) fail("cannot create temporary file " + tmp);
-  size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t w = ::write(fd, content.data() + done, content.size() - done);
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      ::close(fd);
-      fail("cannot write " + tmp);
-    }
-    done += static_cast<size_t>(w);
-  }
-  if (::fsync(fd) != 0) {
-    ::close(fd);
-    fail("cannot fsync " + tmp);
-  }
-  if (::close(fd) != 0) fail("cannot close " + tmp);
-  if (::rename(tmp.c_str(), path.c_str()) != 0) fail("cannot rename " + tmp);
-  // make the rename durable
-  const size_t slash = path.rfind('/');
-  const std::string dir =
-      slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
-}
-
 void WriteCheckpoint(const std::string& path, const Options& options, const CmaesState& state) {
-  WriteFileAtomically(path, CheckpointToText(options, state));
+  WriteFileAtomic(path, CheckpointToText(options, state));
 }
 
 CheckpointData ReadCheckpoint(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw InputError(path, 0, std::string("cannot open checkpoint: ") + std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw InputError(path, 0, "cannot read checkpoint");
-  return CheckpointFromText(ss.str(), path);
+  return CheckpointFromText(ReadFile(path, "the checkpoint"), path);
 }
 
 }  // namespace ksobi::optimize

@@ -41,7 +41,4 @@ void WriteCheckpoint(const std::string& path, const Options& options, const Cmae
 /// corrupt or inconsistent.
 CheckpointData ReadCheckpoint(const std::string& path);
 
-/// Writes `content` to `path` atomically (temporary file, fsync, rename, directory fsync).
-void WriteFileAtomically(const std::string& path, const std::string& content);
-
 }  // namespace ksobi::optimize

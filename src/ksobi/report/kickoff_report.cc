@@ -3,24 +3,15 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "ksobi/common/error.h"
+#include "ksobi/common/file_io.h"
 #include "ksobi/report/report.h"
 #include "ksobi/report/svg.h"
 
 namespace ksobi::report {
 namespace {
-
-std::string Read(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "cannot read");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::string Fixed(const nlohmann::json& v, const char* fmt) {
   if (!v.is_number()) return "&ndash;";
@@ -49,7 +40,7 @@ std::string RenderKickoffSection(const std::string& dir) {
   const std::string stats = dir + "/stats.csv";
   if (fs::exists(stats)) {
     any = true;
-    const std::vector<GenerationStats> rows = ParseStatsCsv(Read(stats), stats);
+    const std::vector<GenerationStats> rows = ParseStatsCsv(ReadFile(stats), stats);
     std::vector<double> g, best, mean, so_far;
     for (const auto& r : rows) {
       g.push_back(static_cast<double>(r.generation));
@@ -68,7 +59,7 @@ std::string RenderKickoffSection(const std::string& dir) {
     any = true;
     nlohmann::json j;
     try {
-      j = nlohmann::json::parse(Read(eval));
+      j = nlohmann::json::parse(ReadFile(eval));
     } catch (const nlohmann::json::exception& e) {
       throw InputError(eval, 0, std::string("not valid JSON: ") + e.what());
     }

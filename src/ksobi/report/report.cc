@@ -18,6 +18,7 @@
 #include <system_error>
 
 #include "ksobi/common/error.h"
+#include "ksobi/common/file_io.h"
 #include "ksobi/report/svg.h"
 
 namespace ksobi::report {
@@ -37,12 +38,7 @@ std::optional<std::string> ReadIfExists(const fs::path& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return std::nullopt;
   if (!fs::is_regular_file(path, ec)) throw InputError(path.string(), 0, "not a regular file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), 0, "cannot open for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw InputError(path.string(), 0, "read failed");
-  return ss.str();
+  return ReadFile(path.string());
 }
 
 std::string FileTime(const fs::path& path) {
@@ -855,24 +851,7 @@ std::string WriteReport(const std::string& run_dir, const std::string& out_path)
   const std::string html = RenderHtml(run);
   const std::string out =
       out_path.empty() ? (fs::path(run_dir) / "report.html").string() : out_path;
-  const std::string tmp = out + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw InputError(out, 0, "cannot open for writing");
-    f << html;
-    f.close();
-    if (!f) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw InputError(out, 0, "write failed");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, out, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError(out, 0, "cannot write: " + ec.message());
-  }
+  WriteFileAtomic(out, html);
   return out;
 }
 

@@ -4,10 +4,10 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "ksobi/common/error.h"
+#include "ksobi/common/file_io.h"
 #include "ksobi/common/format.h"
 
 namespace ksobi::sampling {
@@ -119,11 +119,7 @@ std::vector<std::string> SplitFields(const std::string& line) {
 }  // namespace
 
 RecordingSource::RecordingSource(const std::string& path, int num_joints) : source_(path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open the recording");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  ParseText(ss.str(), num_joints);
+  ParseText(ReadFile(path, "the recording"), num_joints);
 }
 
 RecordingSource RecordingSource::Parse(const std::string& text, const std::string& source, int num_joints) {

@@ -6,9 +6,9 @@
 #include <iomanip>
 #include <sstream>
 
-#include "ksobi/common/atomic_file.h"
 #include "ksobi/common/check.h"
 #include "ksobi/common/error.h"
+#include "ksobi/common/file_io.h"
 
 namespace ksobi::sim {
 

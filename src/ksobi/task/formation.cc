@@ -3,11 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "ksobi/common/error.h"
+#include "ksobi/common/file_io.h"
 #include "ksobi/sim/field.h"
 
 namespace ksobi::task {
@@ -117,11 +116,7 @@ Formation ParseFormation(const std::string& text, const std::string& src) {
 }
 
 Formation LoadFormation(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "cannot read the formation file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ParseFormation(ss.str(), path);
+  return ParseFormation(ReadFile(path, "the formation file"), path);
 }
 
 std::vector<std::string> FormationFiles(const std::string& dir) {

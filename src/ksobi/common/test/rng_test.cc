@@ -68,7 +68,7 @@ TEST(InputError, FormatsSourceAndLine) {
 #include <filesystem>
 #include <fstream>
 
-#include "ksobi/common/atomic_file.h"
+#include "ksobi/common/file_io.h"
 
 namespace ksobi {
 namespace {
@@ -80,9 +80,29 @@ TEST(AtomicFile, ReplacesTheFileAndLeavesNoTemporary) {
   std::ifstream in(p);
   std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_EQ(s, "second\n");
-  EXPECT_FALSE(std::filesystem::exists(p + ".tmp"));
+  // no temporary file is left beside it
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::temp_directory_path()))
+    EXPECT_EQ(e.path().string().rfind(p + ".tmp", 0), std::string::npos) << e.path();
   EXPECT_THROW(WriteFileAtomic("/nonexistent-dir/x.txt", "x"), InputError);
+  EXPECT_EQ(ReadFile(p), "second\n");
   std::remove(p.c_str());
+}
+
+TEST(ReadFile, NamesTheFileAndWhatItIs) {
+  const std::string missing = "/nonexistent-dir/ksobi.json";
+  try {
+    ReadFile(missing, "the recording");
+    FAIL() << "a missing file was read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), missing + ": cannot open the recording");
+  }
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  try {
+    ReadFile(dir);
+    FAIL() << "a directory was read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), dir + ": is a directory");
+  }
 }
 
 }  // namespace

@@ -5,7 +5,6 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -17,6 +16,7 @@
 
 #include "ksobi/common/check.h"
 #include "ksobi/common/error.h"
+#include "ksobi/common/file_io.h"
 #include "ksobi/robot/nao.h"
 
 namespace ksobi::skill {
@@ -401,14 +401,7 @@ Skill ParseFcpXml(const std::string& text, const std::string& source, const std:
 }
 
 Skill ReadFcpXml(const std::string& path, const RangePolicy& range) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open file");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  if (in.bad()) throw InputError(path, 0, "cannot read file");
-  return ParseFcpXml(buf.str(), path, std::filesystem::path(path).stem().string(), range);
+  return ParseFcpXml(ReadFile(path), path, std::filesystem::path(path).stem().string(), range);
 }
 
 std::string WriteFcpXml(const Skill& s) {

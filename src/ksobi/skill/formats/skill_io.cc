@@ -2,11 +2,9 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
-#include "ksobi/common/atomic_file.h"
 #include "ksobi/common/error.h"
+#include "ksobi/common/file_io.h"
 #include "ksobi/skill/formats/fcp_xml.h"
 #include "ksobi/skill/formats/json_format.h"
 #include "ksobi/skill/formats/skl.h"
@@ -27,15 +25,6 @@ bool UsesSlotExecutor(const std::string& path, const Skill& s) {
   return it != s.metadata.end() && it->second == "slot";
 }
 
-std::string ReadTextFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open file");
-  std::ostringstream os;
-  os << in.rdbuf();
-  if (in.bad()) throw InputError(path, 0, "read error");
-  return os.str();
-}
-
 std::vector<Skill> LoadSkills(const std::string& path, const std::vector<std::string>& param_files,
                               const RangePolicy& range) {
   std::vector<std::string> to_stderr;
@@ -44,7 +33,7 @@ std::vector<Skill> LoadSkills(const std::string& path, const std::vector<std::st
   std::vector<Skill> skills;
   switch (FormatOf(path)) {
     case Format::kJson:
-      skills = ParseSkillJson(ReadTextFile(path), path);
+      skills = ParseSkillJson(ReadFile(path), path);
       break;
     case Format::kSkl:
       skills = ReadSkl(path, param_files, policy);

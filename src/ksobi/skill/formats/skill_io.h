@@ -30,7 +30,5 @@ Skill LoadSkill(const std::string& path, const std::string& name = "",
                 const std::vector<std::string>& param_files = {}, const RangePolicy& range = {});
 /// Writes atomically (temporary file, then rename). Slot XML holds one skill.
 void SaveSkills(const std::string& path, const std::vector<Skill>& skills);
-/// Whole file as a string; throws InputError naming the file if unreadable.
-std::string ReadTextFile(const std::string& path);
 
 }  // namespace ksobi::skill

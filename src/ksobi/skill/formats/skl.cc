@@ -5,14 +5,13 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <optional>
-#include <sstream>
 #include <string_view>
 #include <system_error>
 #include <utility>
 
 #include "ksobi/common/error.h"
+#include "ksobi/common/file_io.h"
 #include "ksobi/robot/joints.h"
 #include "ksobi/robot/nao.h"
 
@@ -68,18 +67,6 @@ std::string FormatNumber(double v) {
 }
 
 std::string Quote(std::string_view s) { return "'" + std::string(s) + "'"; }
-
-// reads a whole file; throws InputError(path, 0, ...) if that is impossible
-std::string ReadWholeFile(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open file");
-  std::ostringstream os;
-  os << in.rdbuf();
-  if (in.bad()) throw InputError(path, 0, "cannot read file");
-  return os.str();
-}
 
 // splits on '\n'; a final newline does not start another line
 std::vector<std::string> SplitLines(const std::string& text) {
@@ -671,7 +658,7 @@ class Parser {
 std::map<std::string, std::string> ReadParamFiles(const std::vector<std::string>& paths) {
   std::map<std::string, std::string> params;
   for (const std::string& path : paths) {
-    const std::vector<std::string> lines = SplitLines(ReadWholeFile(path));
+    const std::vector<std::string> lines = SplitLines(ReadFile(path));
     int comment_start = 0;  // line of an open "/*", 0 if none
     for (size_t i = 0; i < lines.size(); ++i) {
       std::string l = lines[i];
@@ -703,7 +690,7 @@ std::vector<Skill> ParseSkl(const std::string& text, const std::string& source,
 std::vector<Skill> ReadSkl(const std::string& path, const std::vector<std::string>& param_files,
                            const RangePolicy& range) {
   const auto params = ReadParamFiles(param_files);
-  return ParseSkl(ReadWholeFile(path), path, params, range);
+  return ParseSkl(ReadFile(path), path, params, range);
 }
 
 std::string WriteSkl(const std::vector<Skill>& skills) {
