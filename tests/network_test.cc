@@ -41,6 +41,7 @@ class NoJointSetting final : public sim::Simulator {
   bool SetJointAngles(int, const robot::JointArray<double>&) override { return false; }
   void SetPlayMode(sim::PlayMode m) override { w_.SetPlayMode(m); }
   void KickOff(sim::Team t) override { w_.KickOff(t); }
+  void SetRefereeConfig(const sim::RefereeConfig& c) override { w_.SetRefereeConfig(c); }
   const sim::Referee& referee() const override { return w_.referee(); }
 
  private:

@@ -51,6 +51,11 @@ class Simulator {
   virtual void SetPlayMode(PlayMode mode) = 0;
   virtual void KickOff(Team team) = 0;
   virtual const Referee& referee() const = 0;
+  /// The rules the world's referee applies (the kick-off restrictions and from how many
+  /// agents on, the goal rule). The embedded world enforces them; a network world judges its
+  /// mirror of the server's game by them, while rcssserver3d keeps its own (with one or two
+  /// agents it lifts the kick-off restrictions, simspark-domain.md 7.4).
+  virtual void SetRefereeConfig(const RefereeConfig& config) = 0;
 };
 
 }  // namespace ksobi::sim

@@ -80,6 +80,8 @@ class TracingWorld final : public Simulator {
   bool SetJointAngles(int robot, const robot::JointArray<double>& deg) override;
   void SetPlayMode(PlayMode mode) override;
   void KickOff(Team team) override;
+  /// Forwarded, not recorded: a replay judges by the replay world's rules.
+  void SetRefereeConfig(const RefereeConfig& config) override { inner_.SetRefereeConfig(config); }
   const Referee& referee() const override { return inner_.referee(); }
 
  private:

@@ -12,7 +12,6 @@
 #include "ksobi/common/format.h"
 #include "ksobi/common/rng.h"
 #include "ksobi/sim/field.h"
-#include "ksobi/sim/mujoco/mujoco_world.h"
 #include "ksobi/skill/executor.h"
 #include "ksobi/skill/runner.h"
 
@@ -124,13 +123,11 @@ KickoffResult KickoffTask::RunTrial(sim::Simulator& w, const KickoffPlayers& pla
   KSOBI_CHECK(players.toucher != nullptr && players.kicker != nullptr);
   KSOBI_CHECK(w.num_robots() == kFirstOpponent + opponents);
   // the kick-off rules with two agents too, and the chosen goal rule
-  if (auto* mw = dynamic_cast<sim::MujocoWorld*>(&w)) {
-    sim::RefereeConfig rc = mw->referee().config();
-    rc.enforce_kickoff_rules = true;
-    rc.kickoff_rules_min_agents = 2;
-    rc.second_touch_allows_goal = !c.server_rule;
-    mw->mutable_referee().set_config(rc);
-  }
+  sim::RefereeConfig rc = w.referee().config();
+  rc.enforce_kickoff_rules = true;
+  rc.kickoff_rules_min_agents = 2;
+  rc.second_touch_allows_goal = !c.server_rule;
+  w.SetRefereeConfig(rc);
   w.Reset();
   const skill::Skill* skills[2] = {players.toucher, players.kicker};
   for (int k = 0; k < 2; ++k) {

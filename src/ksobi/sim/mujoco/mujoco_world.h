@@ -94,6 +94,7 @@ class MujocoWorld final : public Simulator {
     RefreshGameState();
   }
   void KickOff(Team team) override;
+  void SetRefereeConfig(const RefereeConfig& config) override { referee_.set_config(config); }
   const Referee& referee() const override { return referee_; }
 
   /// Back to the initial state: robots at their init slots in the construction pose, ball

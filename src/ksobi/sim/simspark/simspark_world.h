@@ -157,6 +157,7 @@ class SimsparkWorld final : public Simulator {
   void SetPlayMode(PlayMode mode) override;
   /// (kickOff Left|Right|None).
   void KickOff(Team team) override;
+  void SetRefereeConfig(const RefereeConfig& config) override { referee_.set_config(config); }
   /// A mirror of the server's referee: play mode, game time and score as last perceived
   /// (the rules themselves run on the server).
   const Referee& referee() const override { return referee_; }
