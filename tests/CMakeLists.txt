@@ -8,6 +8,7 @@ endif()
 
 # the kick episode through the SimSpark protocols against the in-process server
 ksobi_add_test(ksobi_network_test SOURCES network_test.cc LIBS ksobi_server ksobi_sim_simspark ksobi_task ksobi_skill ksobi_sim_mujoco)
+ksobi_add_test(ksobi_worlds_test SOURCES worlds_test.cc LIBS ksobi_sim_worlds ksobi_server Threads::Threads)
 if(KSOBI_BUILD_TESTS)
   target_compile_definitions(ksobi_network_test PRIVATE KSOBI_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endif()

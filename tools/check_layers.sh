@@ -9,6 +9,9 @@
 #  - sim/mujoco and sim/simspark are backends of sim: they may include sim, robot, common
 #    (and themselves), sim/simspark also net (the protocol codecs); the sim core includes
 #    neither, and neither includes the other;
+#  - sim/worlds (the world factory) is the one unit that knows both backends;
+#  - above sim, only sim/worlds and server include sim/mujoco (unit tests, apps/ and
+#    bench/ may: they build embedded worlds directly);
 #  - only src/ksobi/sim/mujoco (and apps/, bench/) may include <mujoco/...>;
 #  - only src/ksobi/eval/mpi (and apps/) may include <mpi.h>;
 #  - nothing under src/ includes anything from apps/.
@@ -33,6 +36,9 @@ BEGIN {
   only_common["net"] = 1; only_common["optimize"] = 1
   # sim backends and what they may include (besides themselves)
   backend["sim/mujoco"] = 1; backend["sim/simspark"] = 1
+  # the world factory over both backends
+  factory_may["sim"] = 1; factory_may["sim/mujoco"] = 1; factory_may["sim/simspark"] = 1
+  factory_may["net"] = 1; factory_may["robot"] = 1; factory_may["common"] = 1
   backend_may["sim"] = 1; backend_may["robot"] = 1; backend_may["common"] = 1
   # sim/simspark speaks the SimSpark protocols through net (ranked above sim)
   simspark_may["net"] = 1
@@ -48,15 +54,18 @@ function report(where, text, why) {
 function unit_of(rel,    parts, k) {
   k = split(rel, parts, "/")
   if (k < 2) return ""
-  if (parts[1] == "sim" && k >= 3 && (parts[2] == "mujoco" || parts[2] == "simspark"))
+  if (parts[1] == "sim" && k >= 3 && (parts[2] == "mujoco" || parts[2] == "simspark" || parts[2] == "worlds"))
     return "sim/" parts[2]
   return parts[1]
 }
 
 function layer_of(u) { sub(/\/.*/, "", u); return u }
 
-function allowed(from, to) {
+function allowed(from, to, is_test) {
   if (from == to) return 1
+  if (from == "sim/worlds") return to in factory_may
+  if (to == "sim/worlds") return rank[layer_of(from)] > rank["sim"]
+  if (to == "sim/mujoco" && !is_test && layer_of(from) != "sim" && layer_of(from) != "server") return 0
   if (from in only_common) return to == "common"
   if (from in backend) return (to in backend_may) || (from == "sim/simspark" && to in simspark_may)
   if (to in backend) return rank[layer_of(from)] > rank["sim"]
@@ -101,7 +110,7 @@ function allowed(from, to) {
     report(where, text, "includes no known layer")
     next
   }
-  if (!allowed(from, to))
+  if (!allowed(from, to, path ~ /\/test\//))
     report(where, text, from " may not include " to)
 }
 

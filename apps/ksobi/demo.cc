@@ -27,6 +27,7 @@
 #include "ksobi/report/report.h"
 #include "ksobi/sampling/observation.h"
 #include "ksobi/sampling/sampler.h"
+#include "ksobi/sim/mujoco/mujoco_world.h"
 #include "ksobi/skill/formats/skill_io.h"
 #include "ksobi/task/start_search.h"
 #include "verbs.h"
@@ -295,8 +296,8 @@ void RegisterDemo(CLI::App& app) {
       eval::KickObjectiveConfig kc;
       kc.fitness.name = fitness;
       kc.trials = fitness == "initial" ? b.trials_initial : b.trials_variant;
-      const eval::KickObjective objective(model, p, kc);
-      auto backend = eval::MakeThreadBackend(objective.Factory(), threads);
+      const eval::KickObjective objective(p, kc);
+      auto backend = eval::MakeThreadBackend(objective.Factory(wf), threads);
       eval::OptimizeConfig oc;
       oc.population = b.population;
       oc.generations = generations;

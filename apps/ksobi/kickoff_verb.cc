@@ -22,16 +22,6 @@
 namespace ksobi::app {
 namespace {
 
-/// One network agent per robot of a kick-off scene: the players as team KSOBI, the
-/// formation's as OPPONENT.
-std::vector<sim::SimsparkAgent> SceneAgents(const sim::SceneConfig& scene) {
-  std::vector<sim::SimsparkAgent> agents;
-  for (const auto& r : scene.robots) {
-    agents.push_back({r.type, r.unum, r.team == sim::Team::kRight ? "OPPONENT" : "KSOBI"});
-  }
-  return agents;
-}
-
 std::atomic<bool> g_kickoff_stop{false};
 void OnKickoffSignal(int) { g_kickoff_stop = true; }
 
@@ -156,14 +146,10 @@ nlohmann::json EvaluateKickoffTable(const KickoffEvalOptions& o) {
   fc.goal_time_weight = o.goal_time_weight;
   nlohmann::json j;
   auto run = [&](const task::Formation* f, const std::string& label) {
-    const sim::SceneConfig scene = o.sim.Scene(task::KickoffScene(f));
-    const auto model = sim::WorldModel::Create(scene);
-    task::WorldFactory wf = [model] { return std::make_unique<sim::MujocoWorld>(model, 1); };
-    int threads = o.threads;
-    if (!o.sim.Servers().empty()) {  // one agent connection per player, one worker per server
-      wf = o.sim.NetworkFactory(SceneAgents(scene));
-      threads = static_cast<int>(o.sim.Servers().size());
-    }
+    // on servers: one agent connection per player, one worker per server
+    const task::WorldFactory wf = o.sim.Factory(task::KickoffScene(f));
+    const int threads =
+        o.sim.Servers().empty() ? o.threads : static_cast<int>(o.sim.Servers().size());
     const auto t0 = std::chrono::steady_clock::now();
     const task::KickoffEvaluation e =
         task::EvaluateKickoff(wf, task, fc, p.view, f, o.trials, o.seed, threads);
@@ -277,8 +263,7 @@ void RunOptimize(OptOpts o) {
   if (o.kicker.empty()) o.kicker = kData + "/skills/learned_kick.json";
   if (dir.empty()) dir = "runs/kickoff-" + std::to_string(o.seed);
   const sim::SceneConfig scene = o.sim.Scene(task::KickoffScene(nullptr));
-  const auto model = sim::WorldModel::Create(scene);
-  const auto& nao = model->description(0);
+  const robot::NaoDescription nao = robot::MakeNao(scene.robots.at(0).type);
   const skill::Skill ts = skill::LoadSkill(o.toucher), ks = skill::LoadSkill(o.kicker);
   reduce::ReductionConfig kr;
   // default: the kicker's kick keyframe + 10 (the recovery frozen, as in the demo)
@@ -301,12 +286,12 @@ void RunOptimize(OptOpts o) {
   kc.task.toucher_min_move = o.toucher_min_move;
   kc.fitness.goal_bonus = o.goal_bonus;
   kc.fitness.goal_time_weight = o.goal_time_weight;
-  const behavior::KickoffObjective objective(model, tp, kp, kc);
+  const behavior::KickoffObjective objective(tp, kp, kc);
   // on rcssserver3d: one worker per server, each with an agent connection per player
   const bool network = !o.sim.Servers().empty();
-  auto backend = eval::MakeThreadBackend(
-      network ? objective.Factory(o.sim.NetworkFactory(SceneAgents(scene))) : objective.Factory(),
-      network ? static_cast<int>(o.sim.Servers().size()) : o.threads);
+  auto backend =
+      eval::MakeThreadBackend(objective.Factory(o.sim.Factory(task::KickoffScene(nullptr))),
+                              network ? static_cast<int>(o.sim.Servers().size()) : o.threads);
   eval::OptimizeConfig oc;
   oc.population = o.population;
   oc.generations = o.generations;

@@ -153,8 +153,7 @@ void RegisterOptimize(CLI::App& app) {
     if (opt.skill_file.empty()) throw InputError("ksobi optimize", 0, "a seed skill is required (or --resume RUN_DIR)");
     if (dir.empty()) dir = "runs/optimize-" + std::to_string(opt.seed);
     const skill::Skill seed = skill::LoadSkill(opt.skill_file, opt.skill_name, opt.skill_params);
-    const auto model = sim::WorldModel::Create(opt.sim.Scene(sim::MakeScene(1, opt.type)));
-    const auto& nao = model->description(0);
+    const robot::NaoDescription nao = robot::MakeNao(opt.type);
     std::shared_ptr<const reduce::Parametrization> params;
     if (opt.reduced.empty()) {
       params = std::make_shared<const reduce::Parametrization>(reduce::Parametrization::Build(seed, nao, {}));
@@ -171,7 +170,7 @@ void RegisterOptimize(CLI::App& app) {
     if (const auto e = kc.task.Validate(); !e.empty()) throw InputError("--ball-x", 0, e);
     kc.task.slot_executor = slot_executor ? *slot_executor : skill::UsesSlotExecutor(opt.skill_file, seed);
     kc.trials = opt.trials;
-    const eval::KickObjective objective(model, params, kc);
+    const eval::KickObjective objective(params, kc);
     const std::vector<sim::SimsparkAddress> servers = opt.sim.Servers();
     if (!opt.validate_sims.empty()) {  // checked before the run, not after it
       if (sim::ParseSimOption(opt.validate_sims, "--validate-sim").empty()) {
@@ -179,7 +178,7 @@ void RegisterOptimize(CLI::App& app) {
       }
       if (opt.validate == 0) throw InputError("--validate-sim", 0, "needs --validate N (the validation trials)");
     }
-    eval::WorkerFactory workers = objective.Factory();
+    eval::WorkerFactory workers = objective.Factory(opt.sim.Factory(opt.type));
     if (!servers.empty()) {
       if (opt.backend == "mpi") throw InputError("--sim", 0, "a simspark:// world runs with --backend threads");
       // a server hosts one episode at a time: one worker thread per server
@@ -188,7 +187,6 @@ void RegisterOptimize(CLI::App& app) {
                      servers.size());
       }
       opt.threads = static_cast<int>(servers.size());
-      workers = objective.Factory(opt.sim.NetworkFactory(opt.type));
     }
     eval::OptimizeConfig oc;
     oc.population = opt.population;
@@ -203,10 +201,10 @@ void RegisterOptimize(CLI::App& app) {
     if (opt.backend == "mpi") {
       mpi = std::make_unique<eval::MpiSession>(nullptr, nullptr);
       if (mpi->rank() != 0) {
-        eval::RunMpiWorker(objective.Factory());
+        eval::RunMpiWorker(workers);
         return;
       }
-      backend = eval::MakeMpiBackend(objective.Factory());
+      backend = eval::MakeMpiBackend(workers);
     } else {
       backend = eval::MakeThreadBackend(workers, opt.threads);
     }
@@ -279,8 +277,7 @@ void RegisterOptimize(CLI::App& app) {
       if (!options.empty()) {
         task::KickTaskConfig tc = kc.task;
         task::AdaptTaskToFitness(kc.fitness, &tc);
-        task::WorldFactory wf = [model] { return std::make_unique<sim::MujocoWorld>(model, 1); };
-        if (!servers.empty()) wf = opt.sim.NetworkFactory(opt.type);
+        task::WorldFactory wf = opt.sim.Factory(opt.type);
         const uint64_t vseed = task::TrialSeed(opt.seed ^ 0x76616c6964ull, 0);  // independent of the run's trials
         int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
         if (!opt.validate_sims.empty()) {  // one worker per validation server

@@ -2,7 +2,6 @@
 // episodes
 
 #include "ksobi/common/error.h"
-#include "ksobi/sim/mujoco/mujoco_world.h"
 #include "verbs.h"
 
 namespace ksobi::app {
@@ -52,24 +51,24 @@ sim::SceneConfig SimOptions::Scene(sim::SceneConfig scene) const {
   return WithPhysics(std::move(scene), physics);
 }
 
-task::WorldFactory SimOptions::Factory(int type) const {
-  if (!Servers().empty()) return NetworkFactory(type);
-  const auto model = sim::WorldModel::Create(Scene(sim::MakeScene(1, type)));
-  return [model] { return std::make_unique<sim::MujocoWorld>(model, 1); };
+sim::NetworkOptions SimOptions::Network() const {
+  sim::NetworkOptions n;
+  n.servers = Servers();
+  n.connect_timeout_ms = connect_timeout_ms;
+  n.cycle_timeout_ms = cycle_timeout_ms;
+  return n;
 }
 
-task::WorldFactory SimOptions::NetworkFactory(int type) const {
-  return NetworkFactory(std::vector<sim::SimsparkAgent>{sim::SimsparkAgent{type, 1, "KSOBI"}});
+sim::WorldFactory SimOptions::Factory(sim::SceneConfig scene) const {
+  return sim::MakeWorldFactory(Scene(std::move(scene)), Network());
 }
 
-task::WorldFactory SimOptions::NetworkFactory(const std::vector<sim::SimsparkAgent>& agents) const {
-  const auto servers = Servers();
-  if (servers.empty()) throw InputError("--sim", 0, "no simspark:// server given");
-  sim::SimsparkConfig base;
-  base.agents = agents;
-  base.connect_timeout_ms = connect_timeout_ms;
-  base.timeout_ms = cycle_timeout_ms;
-  return sim::MakeSimsparkFactory(servers, base);
+sim::WorldFactory SimOptions::Factory(int type) const { return Factory(sim::MakeScene(1, type)); }
+
+sim::WorldFactory SimOptions::NetworkFactory(int type) const {
+  const sim::NetworkOptions n = Network();
+  if (n.servers.empty()) throw InputError("--sim", 0, "no simspark:// server given");
+  return sim::MakeWorldFactory(sim::MakeScene(1, type), n);
 }
 
 nlohmann::json SimOptions::ToJson() const {

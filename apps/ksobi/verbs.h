@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "ksobi/sim/mujoco/scene.h"
-#include "ksobi/sim/simspark/simspark_world.h"
+#include "ksobi/sim/scene.h"
+#include "ksobi/sim/worlds/worlds.h"
 #include "ksobi/skill/runner.h"
 #include "ksobi/task/evaluate.h"
 #include "ksobi/task/kick_task.h"
@@ -36,13 +36,15 @@ struct SimOptions {
   std::vector<sim::SimsparkAddress> Servers() const;
   /// `scene` with the --physics settings applied; InputError naming --physics.
   sim::SceneConfig Scene(sim::SceneConfig scene) const;
-  /// One world per call: the embedded world (one shared model of one robot of `type`) without
-  /// --sim servers, else NetworkFactory(type).
-  task::WorldFactory Factory(int type) const;
-  /// One network world per call, the servers in turn, with the timeouts: one agent of
-  /// `type`, or the given agents (robot i = agents[i]).
-  task::WorldFactory NetworkFactory(int type) const;
-  task::WorldFactory NetworkFactory(const std::vector<sim::SimsparkAgent>& agents) const;
+  /// Where --sim's servers are, with the timeouts (no servers: the embedded world).
+  sim::NetworkOptions Network() const;
+  /// One world per call (sim::MakeWorldFactory): the embedded world of `scene` with the
+  /// --physics settings without --sim servers, else network worlds with the scene's robots.
+  sim::WorldFactory Factory(sim::SceneConfig scene) const;
+  /// The same for one robot of `type`.
+  sim::WorldFactory Factory(int type) const;
+  /// Network worlds of one robot of `type`; InputError naming --sim without servers.
+  sim::WorldFactory NetworkFactory(int type) const;
   /// For a run's config.json (--resume reads them back; a config without them keeps the defaults).
   nlohmann::json ToJson() const;
   void FromJson(const nlohmann::json& j);

@@ -32,7 +32,8 @@ class KickoffWorker final : public eval::Worker {
     const KickoffObjectiveConfig& c = objective_->config();
     KickoffCandidate cand;
     std::string error;
-    if (!objective_->Decode(x, &cand, &error)) {
+    if (world_->num_robots() != 2) error = "the world must hold exactly the two players";
+    if (!error.empty() || !objective_->Decode(x, &cand, &error)) {
       out.status = eval::EvalStatus::kFailed;
       out.fitness = c.fitness.failure_value;
       out.penalty = -1e9;
@@ -103,18 +104,12 @@ task::KickoffPlayers KickoffCandidate::players() const {
   return p;
 }
 
-KickoffObjective::KickoffObjective(std::shared_ptr<const sim::WorldModel> model,
-                                   std::shared_ptr<const reduce::Parametrization> toucher,
+KickoffObjective::KickoffObjective(std::shared_ptr<const reduce::Parametrization> toucher,
                                    std::shared_ptr<const reduce::Parametrization> kicker,
                                    KickoffObjectiveConfig config)
-    : model_(std::move(model)),
-      toucher_(std::move(toucher)),
-      kicker_(std::move(kicker)),
-      config_(std::move(config)) {
+    : toucher_(std::move(toucher)), kicker_(std::move(kicker)), config_(std::move(config)) {
   if (const std::string e = config_.Validate(); !e.empty())
     throw InputError("kickoff config", 0, e);
-  if (model_->num_robots() != 2)
-    throw InputError("kickoff objective", 0, "the world must hold exactly the two players");
 }
 
 int KickoffObjective::toucher_size() const {
@@ -175,10 +170,6 @@ bool KickoffObjective::Decode(const std::vector<double>& x, KickoffCandidate* ou
   c.kicker_delay = std::clamp(d, config_.delay_min, config_.delay_max);
   *out = std::move(c);
   return true;
-}
-
-eval::WorkerFactory KickoffObjective::Factory() const {
-  return Factory([this] { return std::make_unique<sim::MujocoWorld>(model_, 1); });
 }
 
 eval::WorkerFactory KickoffObjective::Factory(task::WorldFactory make_world) const {

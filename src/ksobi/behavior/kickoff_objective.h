@@ -15,7 +15,6 @@
 #include "ksobi/eval/backend.h"
 #include "ksobi/eval/optimization_run.h"
 #include "ksobi/reduce/parametrization.h"
-#include "ksobi/sim/mujoco/mujoco_world.h"
 #include "ksobi/task/kickoff_task.h"
 
 namespace ksobi::behavior {
@@ -53,9 +52,7 @@ struct KickoffCandidate {
 
 class KickoffObjective final : public eval::RunProblem {
  public:
-  /// `model` must hold task::KickoffRobots(nullptr) (the two players, no opponents).
-  KickoffObjective(std::shared_ptr<const sim::WorldModel> model,
-                   std::shared_ptr<const reduce::Parametrization> toucher,
+  KickoffObjective(std::shared_ptr<const reduce::Parametrization> toucher,
                    std::shared_ptr<const reduce::Parametrization> kicker,
                    KickoffObjectiveConfig config);
 
@@ -75,19 +72,17 @@ class KickoffObjective final : public eval::RunProblem {
   bool Decode(const std::vector<double>& x, KickoffCandidate* out, std::string* error) const;
   /// Workers: kOk with the mean fitness; kFailed when every trial failed (penalty = mean
   /// seconds simulated before the failure) or x does not decode; kRetry on a world fault.
-  eval::WorkerFactory Factory() const;
-  /// Workers on worlds from `make_world` (e.g. rcssserver3d connections, one per worker); the
-  /// world must hold the two players as task::KickoffScene(nullptr) places them.
+  /// Workers on worlds from `make_world` (embedded, or rcssserver3d connections, one per
+  /// worker: sim::MakeWorldFactory of task::KickoffScene(nullptr)); a world must hold exactly
+  /// the two players (InputError otherwise).
   eval::WorkerFactory Factory(task::WorldFactory make_world) const;
   const KickoffObjectiveConfig& config() const { return config_; }
-  const std::shared_ptr<const sim::WorldModel>& model() const { return model_; }
 
  private:
   /// toucher, kicker and delay entries in the order of x (the toucher's dropped when fixed)
   std::vector<double> Joined(const std::vector<double>& toucher, const std::vector<double>& kicker,
                              double delay) const;
 
-  std::shared_ptr<const sim::WorldModel> model_;
   std::shared_ptr<const reduce::Parametrization> toucher_, kicker_;
   KickoffObjectiveConfig config_;
 };

@@ -58,14 +58,10 @@ class KickWorker final : public Worker {
 
 }  // namespace
 
-KickObjective::KickObjective(std::shared_ptr<const sim::WorldModel> model,
-                             std::shared_ptr<const reduce::Parametrization> params, KickObjectiveConfig config)
-    : model_(std::move(model)), params_(std::move(params)), config_(std::move(config)) {
+KickObjective::KickObjective(std::shared_ptr<const reduce::Parametrization> params,
+                             KickObjectiveConfig config)
+    : params_(std::move(params)), config_(std::move(config)) {
   task::AdaptTaskToFitness(config_.fitness, &config_.task);
-}
-
-WorkerFactory KickObjective::Factory() const {
-  return [this] { return std::make_unique<KickWorker>(this, std::make_unique<sim::MujocoWorld>(model_, 1)); };
 }
 
 WorkerFactory KickObjective::Factory(task::WorldFactory make_world) const {

@@ -8,7 +8,6 @@
 #include "ksobi/eval/backend.h"
 #include "ksobi/eval/run_problem.h"
 #include "ksobi/reduce/parametrization.h"
-#include "ksobi/sim/mujoco/mujoco_world.h"
 #include "ksobi/task/evaluate.h"
 
 namespace ksobi::eval {
@@ -21,13 +20,11 @@ struct KickObjectiveConfig {
 
 class KickObjective final : public RunProblem {
  public:
-  KickObjective(std::shared_ptr<const sim::WorldModel> model, std::shared_ptr<const reduce::Parametrization> params,
-                KickObjectiveConfig config);
-  /// A worker with its own world. Evaluate(x, seed): kOk with the mean fitness; kFailed if
-  /// x does not decode (NaN) or every trial failed (penalty = mean seconds before the
-  /// failure, so later falls rank higher); kRetry if a trial hit a world fault.
-  WorkerFactory Factory() const;
-  /// The same workers on worlds from `make_world` (e.g. a network world), one per worker.
+  KickObjective(std::shared_ptr<const reduce::Parametrization> params, KickObjectiveConfig config);
+  /// Workers, each with its own world from `make_world` (embedded or network:
+  /// sim::MakeWorldFactory). Evaluate(x, seed): kOk with the mean fitness; kFailed if x does
+  /// not decode (NaN) or every trial failed (penalty = mean seconds before the failure, so
+  /// later falls rank higher); kRetry if a trial hit a world fault.
   WorkerFactory Factory(task::WorldFactory make_world) const;
   /// The skill and start pose a vector decodes to (for saving the best).
   bool Decode(const std::vector<double>& x, skill::Skill* s, task::StartPose* start, std::string* error) const;
@@ -44,7 +41,6 @@ class KickObjective final : public RunProblem {
   bool LoadBest(const std::string& dir, BestCandidate* b) const override;
 
  private:
-  std::shared_ptr<const sim::WorldModel> model_;
   std::shared_ptr<const reduce::Parametrization> params_;
   KickObjectiveConfig config_;
 };

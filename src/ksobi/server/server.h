@@ -30,7 +30,7 @@
 #include "ksobi/net/sexp.h"
 #include "ksobi/net/socket.h"
 #include "ksobi/sim/mujoco/mujoco_world.h"
-#include "ksobi/sim/mujoco/scene.h"
+#include "ksobi/sim/scene.h"
 
 namespace ksobi::server {
 

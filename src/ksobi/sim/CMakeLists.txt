@@ -1,5 +1,6 @@
 add_library(ksobi_sim
   perception.cc
+  scene.cc
   play_mode.cc
   referee.cc
   trace.cc

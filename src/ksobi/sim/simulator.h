@@ -2,6 +2,8 @@
 /// One interface for a RoboCup 3D world: the embedded MuJoCo world and (later) the
 /// network world over SimSpark's protocols sit behind it.
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -57,5 +59,9 @@ class Simulator {
   /// agents it lifts the kick-off restrictions, simspark-domain.md 7.4).
   virtual void SetRefereeConfig(const RefereeConfig& config) = 0;
 };
+
+/// Makes one new world per call (each worker owns one); sim::MakeWorldFactory
+/// (sim/worlds/worlds.h) builds them from a scene.
+using WorldFactory = std::function<std::unique_ptr<Simulator>()>;
 
 }  // namespace ksobi::sim

@@ -14,7 +14,7 @@
 namespace ksobi::task {
 
 /// Makes a fresh world (one per worker thread).
-using WorldFactory = std::function<std::unique_ptr<sim::Simulator>()>;
+using WorldFactory = sim::WorldFactory;
 
 struct TrialOutcome {
   uint64_t seed = 0;

@@ -14,13 +14,13 @@
 #include <string_view>
 #include <vector>
 
-#include "ksobi/sim/mujoco/scene.h"
+#include "ksobi/sim/scene.h"
 #include "ksobi/sim/simulator.h"
+#include "ksobi/skill/runner.h"
 #include "ksobi/skill/skill.h"
 #include "ksobi/task/evaluate.h"
 #include "ksobi/task/formation.h"
 #include "ksobi/task/kick_task.h"
-#include "ksobi/skill/runner.h"
 
 namespace ksobi::task {
 

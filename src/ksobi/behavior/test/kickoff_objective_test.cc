@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "ksobi/common/error.h"
+#include "ksobi/sim/mujoco/mujoco_world.h"
 #include "ksobi/skill/formats/skill_io.h"
 
 namespace ksobi::behavior {
@@ -22,6 +23,10 @@ struct Fixture {
     kicker = std::make_shared<const reduce::Parametrization>(
         reduce::Parametrization::Build(skill::LoadSkill(d + "learned_kick.json"), nao, rc));
   }
+  // the two players' embedded worlds
+  sim::WorldFactory Worlds() const {
+    return [m = model] { return std::make_unique<sim::MujocoWorld>(m, 1); };
+  }
   std::shared_ptr<const sim::WorldModel> model;
   std::shared_ptr<const reduce::Parametrization> toucher, kicker;
 };
@@ -30,7 +35,7 @@ TEST(KickoffObjective, ConcatenatesBothParametrizationsAndTheDelay) {
   Fixture f;
   KickoffObjectiveConfig c;
   c.delay0 = 0.5;
-  const KickoffObjective o(f.model, f.toucher, f.kicker, c);
+  const KickoffObjective o(f.toucher, f.kicker, c);
   ASSERT_EQ(o.size(), f.toucher->size() + f.kicker->size() + 1);
   const auto x = o.Initial();
   EXPECT_EQ(x.back(), 0.5);
@@ -45,13 +50,13 @@ TEST(KickoffObjective, ConcatenatesBothParametrizationsAndTheDelay) {
   // units: the toucher's scaled by toucher_step, the kicker's as they are, 0.1 s for the delay
   KickoffObjectiveConfig small = c;
   small.toucher_step = 0.1;
-  const auto u1 = o.Units(), u01 = KickoffObjective(f.model, f.toucher, f.kicker, small).Units();
+  const auto u1 = o.Units(), u01 = KickoffObjective(f.toucher, f.kicker, small).Units();
   ASSERT_EQ(u1.size(), x.size());
   EXPECT_DOUBLE_EQ(u01[0], 0.1 * u1[0]);
   EXPECT_DOUBLE_EQ(u01[f.toucher->size()], u1[f.toucher->size()]);
   EXPECT_DOUBLE_EQ(u01.back(), 0.1);
   small.toucher_step = 0;
-  EXPECT_THROW(KickoffObjective(f.model, f.toucher, f.kicker, small), InputError);
+  EXPECT_THROW(KickoffObjective(f.toucher, f.kicker, small), InputError);
   std::vector<double> bad = x;
   bad.pop_back();
   EXPECT_FALSE(o.Decode(bad, &cand, &error));
@@ -67,7 +72,7 @@ TEST(KickoffObjective, AFixedToucherIsNotPartOfTheParameters) {
   c.optimize_toucher = false;
   c.delay0 = -2.0;
   c.delay_min = -3.0;
-  const KickoffObjective o(f.model, f.toucher, f.kicker, c);
+  const KickoffObjective o(f.toucher, f.kicker, c);
   ASSERT_EQ(o.size(), f.kicker->size() + 1);
   EXPECT_EQ(o.toucher_size(), 0);
   const auto x = o.Initial();
@@ -99,15 +104,15 @@ TEST(KickoffObjective, AFixedToucherIsNotPartOfTheParameters) {
 TEST(KickoffObjective, WorkerIsDeterministicAndRunResumes) {
   Fixture f;
   KickoffObjectiveConfig c;
-  const KickoffObjective o(f.model, f.toucher, f.kicker, c);
-  auto w = o.Factory()();
+  const KickoffObjective o(f.toucher, f.kicker, c);
+  auto w = o.Factory(f.Worlds())();
   const eval::EvalResult a = w->Evaluate(o.Initial(), 3), b = w->Evaluate(o.Initial(), 3);
   EXPECT_EQ(a.fitness, b.fitness);
   EXPECT_TRUE(a.fitness == -1.0 || a.fitness >= 100.0);
 
   const std::string dir = ::testing::TempDir() + "/kickoff_run";
   std::filesystem::remove_all(dir);
-  auto backend = eval::MakeSerialBackend(o.Factory());
+  auto backend = eval::MakeSerialBackend(o.Factory(f.Worlds()));
   eval::OptimizeConfig oc;
   oc.population = 4;
   oc.generations = 1;

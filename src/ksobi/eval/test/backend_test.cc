@@ -7,6 +7,7 @@
 
 #include "ksobi/common/rng.h"
 #include "ksobi/eval/kick_objective.h"
+#include "ksobi/sim/mujoco/mujoco_world.h"
 #include "ksobi/skill/formats/skill_io.h"
 
 namespace ksobi::eval {
@@ -75,8 +76,9 @@ TEST(KickObjective, DecodesAndScoresLikeTheTask) {
       reduce::Parametrization::Build(s, model->description(0), reduce::ReductionConfig{}));
   KickObjectiveConfig c;
   c.trials = 2;
-  KickObjective obj(model, params, c);
-  auto backend = MakeThreadBackend(obj.Factory(), 2);
+  KickObjective obj(params, c);
+  auto backend = MakeThreadBackend(
+      obj.Factory([model] { return std::make_unique<sim::MujocoWorld>(model, 1); }), 2);
   std::vector<Job> jobs = {{params->initial(), 11}, {params->initial(), 12}};
   jobs.push_back({params->initial(), 13});
   jobs[2].x[0] = std::nan("");

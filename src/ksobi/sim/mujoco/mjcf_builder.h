@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "ksobi/robot/nao.h"
-#include "ksobi/sim/mujoco/scene.h"
+#include "ksobi/sim/scene.h"
 
 namespace ksobi::sim {
 

@@ -13,7 +13,7 @@
 
 #include "ksobi/common/rng.h"
 #include "ksobi/robot/nao.h"
-#include "ksobi/sim/mujoco/scene.h"
+#include "ksobi/sim/scene.h"
 #include "ksobi/sim/simulator.h"
 
 struct mjModel_;

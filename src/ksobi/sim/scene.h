@@ -1,6 +1,7 @@
 #pragma once
-/// Configuration of an embedded world: which robots, and the physics parameters that
-/// calibrate MuJoCo to SimSpark's ODE world (docs/physics.md explains each choice).
+/// A scene: which robots (type, team, number), and the physics parameters with which the
+/// embedded world calibrates MuJoCo to SimSpark's ODE world (docs/physics.md explains each
+/// choice). Backend-free: a network world takes its agents from the same robots.
 
 #include <string>
 #include <vector>
@@ -39,7 +40,8 @@ struct PhysicsConfig {
   /// kg m^2 rotor inertia per joint; 0.003 lets a hip swing a leg at 6 rad/s within one cycle's
   /// motor impulse as on rcssserver3d (0.03 before the calibration ate it all)
   double armature = 0.003;
-  double robot_friction = 1.2;           ///< Coulomb friction of robot parts (ODE: infinite; docs/physics.md)
+  double robot_friction =
+      1.2;  ///< Coulomb friction of robot parts (ODE: infinite; docs/physics.md)
   double robot_solref_timeconst = 0.02;  ///< s, robot contact stiffness
   double robot_solref_dampratio = 1.0;
   /// m, MuJoCo geom margin of robot parts; negative: a contact acts only past that depth, as
