@@ -12,6 +12,17 @@ check() {  # check NAME CONDITION...
   if "$@"; then echo "ok   $name"; else echo "FAIL $name"; fail=1; fi
 }
 
+# command-line errors name the unknown word, list the verbs, and say what a value may be
+"$ksobi" frobnicate > /dev/null 2> "$tmp/e1"
+check "an unknown verb is named, with the verbs" grep -q "unknown verb 'frobnicate'; the verbs: bench, calibrate, skill" "$tmp/e1"
+"$ksobi" --bogus > /dev/null 2> "$tmp/e2"
+check "an unknown option before a verb is named" grep -q "unknown option '--bogus'" "$tmp/e2"
+"$ksobi" kickoff > /dev/null 2> "$tmp/e3"
+check "a bare verb lists its verbs" grep -q "ksobi kickoff needs a verb: evaluate, optimize" "$tmp/e3"
+"$ksobi" evaluate "$root/data/skills/stand.json" --trials -1 > /dev/null 2> "$tmp/e4"; c4=$?
+"$ksobi" evaluate "$root/data/skills/stand.json" --trials abc > /dev/null 2> "$tmp/e5"; c5=$?
+check "--trials -1 and abc say what is allowed, and fail" bash -c "[ $c4 -ne 0 ] && [ $c5 -ne 0 ] && grep -q \"^--trials: must be a positive number, got '-1'\" '$tmp/e4' && grep -q \"got 'abc'\" '$tmp/e5' && ! grep -q 1797693 '$tmp/e4'"
+
 # validate the shipped examples
 "$ksobi" skill validate "$root"/data/skills/*.json "$root"/data/skills/*.xml > "$tmp/v.out" 2>&1
 check "validate examples" test $? -eq 0

@@ -21,8 +21,8 @@ TEST(Teacher, KicksReliablyWithItsSlotExecutor) {
   task::WorldFactory wf = [model] { return std::make_unique<sim::MujocoWorld>(model, 1); };
   task::KickTaskConfig tc;
   tc.slot_executor = true;
-  const task::Evaluation e =
-      task::EvaluateSkill(wf, task::KickTask(tc), task::FitnessConfig{}, t, task::SkillStartPose(t), 10, 2024, 2);
+  const task::Evaluation e = task::EvaluateSkill(wf, task::KickTask(tc), task::FitnessConfig{}, t,
+                                                 task::SkillStartPose(t), 10, 2024, 2);
   EXPECT_EQ(e.failures, 0);
   EXPECT_GT(e.ball_x, 4.0);
   for (const auto& trial : e.per_trial) EXPECT_GT(trial.result.ball_final.x(), 3.0) << trial.seed;

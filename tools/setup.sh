@@ -7,7 +7,7 @@ packages=(
   libmujoco-dev libeigen3-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libpugixml-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin
-  python3
+  python3 clang-format
 )
 
 missing=()

@@ -8,3 +8,4 @@ tools/build.sh
 tools/rcss.sh install || echo "test: rcssserver3d not installed; the real_server test will be skipped" >&2
 ctest --test-dir build --output-on-failure -j2 --timeout 900
 tools/check_layers.sh
+tools/check_format.sh

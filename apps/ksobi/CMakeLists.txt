@@ -14,6 +14,7 @@ add_executable(ksobi
   serve_verb.cc
   bench_serve.cc
   kickoff_verb.cc
+  cli_errors.cc
   sim_options.cc
   trace_verb.cc
   transfer_verb.cc

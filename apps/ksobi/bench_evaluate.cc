@@ -46,10 +46,11 @@ void RegisterBenchEvaluate(CLI::App& bench) {
     bool json = false;
   };
   auto o = std::make_shared<Opts>();
-  CLI::App* cmd = bench.add_subcommand("evaluate", "kick episode time (one core) and trial scaling over threads");
+  CLI::App* cmd = bench.add_subcommand(
+      "evaluate", "kick episode time (one core) and trial scaling over threads");
   cmd->add_option("--skill", o->skill, "skill to evaluate");
-  cmd->add_option("--episodes", o->episodes, "episodes timed on one core")->check(CLI::PositiveNumber);
-  cmd->add_option("--trials", o->trials, "trials for the scaling measurement")->check(CLI::PositiveNumber);
+  cmd->add_option("--episodes", o->episodes, "episodes timed on one core")->check(kPositive);
+  cmd->add_option("--trials", o->trials, "trials for the scaling measurement")->check(kPositive);
   cmd->add_option("--threads", o->threads, "threads for the scaling measurement (0: all cores)");
   cmd->add_option("--settle", o->settle, "seconds standing before the skill");
   cmd->add_flag("--json", o->json, "print one JSON object");
@@ -101,13 +102,19 @@ void RegisterBenchEvaluate(CLI::App& bench) {
       return;
     }
     std::printf("ksobi bench evaluate: %s\n", s.name.c_str());
-    std::printf("  one core: %.1f ms per episode (%.2f s simulated: %.1f s settle + skill + ball rolling)\n", ms_per_episode,
-                sim_seconds / o->episodes, tc.settle);
-    std::printf("  %d trials: 1 thread %.2f trials/s, %d threads %.2f trials/s: speedup %.2f (%.0f %% of linear), same result %s\n",
-                o->trials, o->trials / wall1, n, o->trials / walln, speedup, 100 * speedup / n,
-                e1.fitness == en.fitness ? "yes" : "NO");
-    std::printf("  machine baseline: a pure arithmetic loop on %d threads runs %.2fx faster than on one; the evaluation reaches %.0f %% of that\n",
-                n, machine, 100 * speedup / machine);
+    std::printf(
+        "  one core: %.1f ms per episode (%.2f s simulated: %.1f s settle + skill + ball "
+        "rolling)\n",
+        ms_per_episode, sim_seconds / o->episodes, tc.settle);
+    std::printf(
+        "  %d trials: 1 thread %.2f trials/s, %d threads %.2f trials/s: speedup %.2f (%.0f %% of "
+        "linear), same result %s\n",
+        o->trials, o->trials / wall1, n, o->trials / walln, speedup, 100 * speedup / n,
+        e1.fitness == en.fitness ? "yes" : "NO");
+    std::printf(
+        "  machine baseline: a pure arithmetic loop on %d threads runs %.2fx faster than on one; "
+        "the evaluation reaches %.0f %% of that\n",
+        n, machine, 100 * speedup / machine);
   });
 }
 

@@ -45,7 +45,7 @@ void RegisterBenchServe(CLI::App& bench) {
       ->check(CLI::Range(1, 22))
       ->capture_default_str();
   cmd->add_option("--cycles", o->cycles, "cycles measured")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   cmd->add_flag("--all-joints", o->all_joints,
                 "drive every joint with a sine each cycle (default: only he1)");

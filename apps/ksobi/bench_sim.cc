@@ -91,10 +91,8 @@ void RegisterBenchSim(CLI::App& bench) {
   auto opts = std::make_shared<Opts>();
   CLI::App* cmd =
       bench.add_subcommand("sim", "agent cycles per second: our world vs bare mj_step (one core)");
-  cmd->add_option("--cycles", opts->cycles, "cycles for the one-robot scenes")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--cycles22", opts->cycles22, "cycles for the 22-robot scene")
-      ->check(CLI::PositiveNumber);
+  cmd->add_option("--cycles", opts->cycles, "cycles for the one-robot scenes")->check(kPositive);
+  cmd->add_option("--cycles22", opts->cycles22, "cycles for the 22-robot scene")->check(kPositive);
   cmd->add_option("--type", opts->type, "NAO type 0..4")->check(CLI::Range(0, 4));
   cmd->add_flag("--json", opts->json, "print one JSON object");
   cmd->add_option("--solver", opts->solver, "MuJoCo constraint solver")

@@ -20,7 +20,9 @@ nlohmann::json EvaluationJson(const task::Evaluation& e, const task::FitnessConf
     const auto& r = t.result;
     per.push_back({{"seed", t.seed},
                    {"fitness", t.fitness},
-                   {"failure", r.failure == task::Failure::kNone ? nlohmann::json() : nlohmann::json(task::FailureName(r.failure))},
+                   {"failure", r.failure == task::Failure::kNone
+                                   ? nlohmann::json()
+                                   : nlohmann::json(task::FailureName(r.failure))},
                    {"detail", r.detail},
                    {"ball_final", {r.ball_final.x(), r.ball_final.y()}},
                    {"air_distance", r.air_distance},
@@ -33,7 +35,8 @@ nlohmann::json EvaluationJson(const task::Evaluation& e, const task::FitnessConf
   }
   return {{"fitness", e.fitness},
           {"fitness_function", f.name},
-          {"failure", e.failures == 0 ? nlohmann::json() : nlohmann::json(task::FailureName(e.first_failure))},
+          {"failure",
+           e.failures == 0 ? nlohmann::json() : nlohmann::json(task::FailureName(e.first_failure))},
           {"failures", e.failures},
           {"failure_rate", e.trials ? static_cast<double>(e.failures) / e.trials : 0.0},
           {"ball_final", {e.ball_x, e.ball_y}},
@@ -67,20 +70,26 @@ void RegisterEvaluate(CLI::App& app) {
     bool json = false, slot = false;
   };
   auto o = std::make_shared<Opts>();
-  CLI::App* cmd = app.add_subcommand("evaluate", "run the kick episode: metrics, fitness, failure reasons");
+  CLI::App* cmd =
+      app.add_subcommand("evaluate", "run the kick episode: metrics, fitness, failure reasons");
   cmd->add_option("skill", o->file, "skill file (.json, .skl, .xml)")->required();
   cmd->add_option("--skill", o->name, "skill name in the file (default: the first)");
   cmd->add_option("--params", o->params, "parameter files for .skl");
-  cmd->add_option("--start", o->start, "torso offset from the ball DX,DY,YAW (m, m, deg); default: the skill's metadata");
-  cmd->add_option("--settle", o->settle, "seconds standing before the skill (league optimizers: 3)")->check(CLI::NonNegativeNumber);
+  cmd->add_option(
+      "--start", o->start,
+      "torso offset from the ball DX,DY,YAW (m, m, deg); default: the skill's metadata");
+  cmd->add_option("--settle", o->settle, "seconds standing before the skill (league optimizers: 3)")
+      ->check(kNonNegative);
   cmd->add_option("--type", o->type, "NAO type")->check(CLI::Range(0, 4));
   cmd->add_option("--ball-x", o->ball_x,
-                  "x of the ball's spot (default 0, the centre spot; e.g. -10 so that no goal net stops a long kick); "
+                  "x of the ball's spot (default 0, the centre spot; e.g. -10 so that no goal net "
+                  "stops a long kick); "
                   "the fitness measures from it");
   cmd->add_option("--fitness", o->fitness, "initial | accuracy | air | touch");
-  cmd->add_option("--touch-weight", o->touch_weight, "touch fitness: 10 - W x the distance the ball moved (default 1)");
-  cmd->add_option("--trials", o->trials, "trials (mean fitness)")->check(CLI::PositiveNumber);
-  cmd->add_option("--threads", o->threads, "worker threads")->check(CLI::PositiveNumber);
+  cmd->add_option("--touch-weight", o->touch_weight,
+                  "touch fitness: 10 - W x the distance the ball moved (default 1)");
+  cmd->add_option("--trials", o->trials, "trials (mean fitness)")->check(kPositive);
+  cmd->add_option("--threads", o->threads, "worker threads")->check(kPositive);
   cmd->add_option("--seed", o->seed, "seed of the trial noise");
   cmd->add_flag("--slot", o->slot, "run with the slot executor (default for .xml)");
   cmd->add_flag("--json", o->json, "print one JSON object");
@@ -104,12 +113,14 @@ void RegisterEvaluate(CLI::App& app) {
     if (!servers.empty()) {
       // a server hosts one episode at a time: one worker per server
       if (threads != static_cast<int>(servers.size()) && threads != 1 && !o->json) {
-        std::fprintf(stderr, "ksobi evaluate: --threads %d ignored: one worker per --sim server (%zu)\n", threads,
-                     servers.size());
+        std::fprintf(stderr,
+                     "ksobi evaluate: --threads %d ignored: one worker per --sim server (%zu)\n",
+                     threads, servers.size());
       }
       threads = static_cast<int>(servers.size());
     }
-    const task::Evaluation e = task::EvaluateSkill(factory, task::KickTask(tc), f, s, start, o->trials, o->seed, threads);
+    const task::Evaluation e =
+        task::EvaluateSkill(factory, task::KickTask(tc), f, s, start, o->trials, o->seed, threads);
     nlohmann::json j = EvaluationJson(e, f);
     j["skill"] = s.name;
     j["start"] = {start.dx, start.dy, start.yaw};
@@ -121,15 +132,23 @@ void RegisterEvaluate(CLI::App& app) {
       std::printf("%s\n", j.dump().c_str());
       return;
     }
-    std::printf("%s: %s fitness %.3f over %d trial(s) (seed %llu), failures %d\n", s.name.c_str(), f.name.c_str(), e.fitness,
-                e.trials, static_cast<unsigned long long>(e.seed), e.failures);
-    std::printf("  ball at (%.2f, %.2f), %.2f m from its spot, angle offset %.1f deg, air distance %.2f m, max height %.2f m\n",
-                e.ball_x, e.ball_y, e.distance, e.angle_offset_deg, e.air_distance, e.max_height);
+    std::printf("%s: %s fitness %.3f over %d trial(s) (seed %llu), failures %d\n", s.name.c_str(),
+                f.name.c_str(), e.fitness, e.trials, static_cast<unsigned long long>(e.seed),
+                e.failures);
+    std::printf(
+        "  ball at (%.2f, %.2f), %.2f m from its spot, angle offset %.1f deg, air distance %.2f m, "
+        "max height %.2f m\n",
+        e.ball_x, e.ball_y, e.distance, e.angle_offset_deg, e.air_distance, e.max_height);
     for (size_t i = 0; i < e.per_trial.size() && e.per_trial.size() > 1; ++i) {
       const auto& t = e.per_trial[i];
-      std::printf("  trial %zu: fitness %.3f ball (%.2f, %.2f)%s%s\n", i, t.fitness, t.result.ball_final.x(),
-                  t.result.ball_final.y(), t.result.failure == task::Failure::kNone ? "" : " failure: ",
-                  t.result.failure == task::Failure::kNone ? "" : (std::string(task::FailureName(t.result.failure)) + " (" + t.result.detail + ")").c_str());
+      std::printf(
+          "  trial %zu: fitness %.3f ball (%.2f, %.2f)%s%s\n", i, t.fitness,
+          t.result.ball_final.x(), t.result.ball_final.y(),
+          t.result.failure == task::Failure::kNone ? "" : " failure: ",
+          t.result.failure == task::Failure::kNone
+              ? ""
+              : (std::string(task::FailureName(t.result.failure)) + " (" + t.result.detail + ")")
+                    .c_str());
     }
     if (e.trials == 1 && e.failures)
       std::printf("  failure: %s (%s)\n", std::string(task::FailureName(e.first_failure)).c_str(),

@@ -30,13 +30,13 @@ void AddEpisodeOptions(CLI::App* cmd, double* settle, double* goal_bonus,
                        double* goal_time_weight) {
   cmd->add_option("--settle", *settle,
                   "s standing at the start poses before the kick-off (default 3)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   cmd->add_option("--goal-bonus", *goal_bonus,
                   "kickoff fitness: added for a legal goal (default 0, the thesis's formula)");
   cmd->add_option("--goal-time-weight", *goal_time_weight,
                   "kickoff fitness: subtracted from a legal goal's fitness per s from the first "
                   "touch to the goal (default 0, the thesis's formula)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
 }
 
 const std::string kData = KSOBI_DATA_DIR;
@@ -401,9 +401,9 @@ void RegisterKickoff(CLI::App& app) {
                  "kicker skill (default: data/skills/kickoff_kicker.json or learned_kick.json)");
   ev->add_option("--formation", e->formation,
                  "opponent formation file, or `all` (data/formations/*.json)");
-  ev->add_option("--trials", e->trials, "trials per formation")->check(CLI::PositiveNumber);
+  ev->add_option("--trials", e->trials, "trials per formation")->check(kPositive);
   ev->add_option("--seed", e->seed, "seed of the trial noise");
-  ev->add_option("--threads", e->threads, "worker threads")->check(CLI::PositiveNumber);
+  ev->add_option("--threads", e->threads, "worker threads")->check(kPositive);
   ev->add_option("--delay", e->delay,
                  "kicker start delay after the kick-off, s; negative: it starts that long before, "
                  "in BeforeKickOff (default: kicker metadata, else 0)");
@@ -431,8 +431,8 @@ void RegisterKickoff(CLI::App& app) {
   op->add_option("--toucher", o->toucher, "toucher seed (default data/skills/toucher.json)");
   op->add_option("--kicker", o->kicker, "kicker seed (default data/skills/learned_kick.json)");
   op->add_option("--population", o->population, "lambda")->check(CLI::Range(2, 100000));
-  op->add_option("--generations", o->generations, "generations")->check(CLI::PositiveNumber);
-  op->add_option("--trials", o->trials, "trials per candidate")->check(CLI::PositiveNumber);
+  op->add_option("--generations", o->generations, "generations")->check(kPositive);
+  op->add_option("--trials", o->trials, "trials per candidate")->check(kPositive);
   op->add_option("--seed", o->seed, "seed of CMA-ES and of the trial noise");
   op->add_option("--sigma", o->sigma, "initial step (deg, cm, 10 ms, 0.1 s for the delay)");
   op->add_option("--delay", o->delay0,
@@ -449,14 +449,14 @@ void RegisterKickoff(CLI::App& app) {
   op->add_option(
         "--toucher-step", o->toucher_step,
         "the toucher's step relative to the kicker's (default 1; e.g. 0.1 for a small graze)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   op->add_flag("--fixed-toucher", o->fixed_toucher,
                "do not optimize the toucher: fit the kicker and the delay to it");
   AddEpisodeOptions(op, &o->settle, &o->goal_bonus, &o->goal_time_weight);
   op->add_option("--halfway-margin", o->halfway_margin,
                  "m: a player counts as in the opponent half already this far behind the halfway "
                  "line while the candidates are scored (default 0, the server's line)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   op->add_option("--toucher-min-move", o->toucher_min_move,
                  "m the ball must have moved from its spot when the kicker first touches it, "
                  "else the toucher missed (default 0: any touch counts)")

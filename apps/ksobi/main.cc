@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
   ksobi::app::RegisterKickoff(app);
   ksobi::app::RegisterTrace(app);
   ksobi::app::RegisterTransfer(app);
+  app.failure_message([argc, argv](const CLI::App* a, const CLI::Error& e) {
+    return ksobi::app::CommandLineError(*a, e, argc, argv);
+  });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

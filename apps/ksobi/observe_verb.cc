@@ -2,8 +2,8 @@
 // keyframe sampling (the thesis's KS step) and the seed's kick next to the teacher's
 
 #include <cstdio>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "ksobi/common/error.h"
 #include "ksobi/reduce/parametrization.h"
@@ -27,25 +27,32 @@ void RegisterObserve(CLI::App& app) {
     uint64_t seed = 1;
   };
   auto o = std::make_shared<Opts>();
-  CLI::App* cmd = app.add_subcommand("observe", "keyframe sampling: observe a teacher (live or recorded) into a seed skill");
-  auto* t = cmd->add_option("--teacher", o->teacher, "teacher skill, run live in the embedded world (.xml: slot executor)");
-  auto* r = cmd->add_option("--recording", o->recording, "recorded trajectory CSV (time + one column per joint)");
+  CLI::App* cmd = app.add_subcommand(
+      "observe", "keyframe sampling: observe a teacher (live or recorded) into a seed skill");
+  auto* t = cmd->add_option("--teacher", o->teacher,
+                            "teacher skill, run live in the embedded world (.xml: slot executor)");
+  auto* r = cmd->add_option("--recording", o->recording,
+                            "recorded trajectory CSV (time + one column per joint)");
   t->excludes(r);
   cmd->add_option("--skill", o->name, "skill name in the teacher file");
   cmd->add_option("--params", o->params, "parameter files for a .skl teacher");
-  cmd->add_option("--every", o->every, "sample every K cycles (3: 16.67 Hz, as the thesis)")->check(CLI::PositiveNumber);
+  cmd->add_option("--every", o->every, "sample every K cycles (3: 16.67 Hz, as the thesis)")
+      ->check(kPositive);
   cmd->add_flag("--absolute", o->absolute, "all keyframes absolute (the thesis's footnote)");
-  cmd->add_flag("--trim", o->trim,
-                "remove the keyframes before the plant; the seed starts at the teacher's plant pose "
-                "(live teacher only)");
-  cmd->add_option("--start", o->start, "seed start pose DX,DY,YAW for a recording (default: -0.2,0,0)");
+  cmd->add_flag(
+      "--trim", o->trim,
+      "remove the keyframes before the plant; the seed starts at the teacher's plant pose "
+      "(live teacher only)");
+  cmd->add_option("--start", o->start,
+                  "seed start pose DX,DY,YAW for a recording (default: -0.2,0,0)");
   cmd->add_option("--type", o->type, "NAO type")->check(CLI::Range(0, 4));
-  cmd->add_option("--trials", o->trials, "trials when comparing the kicks")->check(CLI::PositiveNumber);
+  cmd->add_option("--trials", o->trials, "trials when comparing the kicks")->check(kPositive);
   cmd->add_option("--seed", o->seed, "seed of the comparison trials");
   cmd->add_option("-o,--out", o->out, "seed skill to write (.json, .skl or .xml)")->required();
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->callback([o] {
-    if (o->teacher.empty() == o->recording.empty()) throw InputError("ksobi observe", 0, "give exactly one of --teacher or --recording");
+    if (o->teacher.empty() == o->recording.empty())
+      throw InputError("ksobi observe", 0, "give exactly one of --teacher or --recording");
     const auto model = sim::WorldModel::Create(sim::MakeScene(1, o->type));
     const auto& nao = model->description(0);
     sampling::SamplerConfig sc;
@@ -60,7 +67,8 @@ void RegisterObserve(CLI::App& app) {
       slot = skill::UsesSlotExecutor(o->teacher, teacher);
       start = task::SkillStartPose(teacher);
       sim::MujocoWorld w(model, 1);
-      sampling::LiveTeacher source(w, 0, nao, teacher, start.dx, start.dy, start.yaw, o->settle, slot);
+      sampling::LiveTeacher source(w, 0, nao, teacher, start.dx, start.dy, start.yaw, o->settle,
+                                   slot);
       sc.name = teacher.name + "_seed";
       res = sampling::SampleSkill(source, sc);
     } else {
@@ -74,7 +82,8 @@ void RegisterObserve(CLI::App& app) {
     const int clamped = skill::ClampToRanges(&seed, nao);
     if (o->trim) {
       if (!res.has_plant_pose || res.plant_keyframe < 1)
-        throw InputError("ksobi observe --trim", 0, "no plant keyframe with a teacher pose (a live teacher is needed)");
+        throw InputError("ksobi observe --trim", 0,
+                         "no plant keyframe with a teacher pose (a live teacher is needed)");
       seed = skill::TrimBefore(seed, res.plant_keyframe, nao, nao.StandingPose());
       start = {res.plant_dx, res.plant_dy, res.plant_yaw};
     }
@@ -91,36 +100,41 @@ void RegisterObserve(CLI::App& app) {
     task::FitnessConfig f;
     task::KickTaskConfig tc;
     tc.settle = o->settle;
-    const task::Evaluation es = task::EvaluateSkill(wf, task::KickTask(tc), f, seed, start, o->trials, o->seed, 2);
+    const task::Evaluation es =
+        task::EvaluateSkill(wf, task::KickTask(tc), f, seed, start, o->trials, o->seed, 2);
     // keyframe indices of the written seed (with --trim: counted from its plant keyframe),
     // and of the observation before any trim
     const int removed = o->trim ? res.plant_keyframe : 0;
     const int seed_plant = res.plant_keyframe < 0 ? -1 : res.plant_keyframe - removed;
     const int seed_kick = res.kick_keyframe < 0 ? -1 : res.kick_keyframe - removed;
-    nlohmann::json j = {{"keyframes", seed.keyframes.size()},
-                        {"plant_keyframe", seed_plant},
-                        {"kick_keyframe", seed_kick},
-                        {"observed_plant_keyframe", res.plant_keyframe},
-                        {"observed_kick_keyframe", res.kick_keyframe},
-                        {"trimmed", o->trim},
-                        {"start", {start.dx, start.dy, start.yaw}},
-                        {"kicking_leg", res.kicking_leg},
-                        {"observations", res.observations},
-                        {"every", o->every},
-                        {"seed_distance", es.ball_x},
-                        {"seed_failure", es.failures ? nlohmann::json(task::FailureName(es.first_failure)) : nlohmann::json()},
-                        {"seed_fitness", es.fitness},
-                        {"parameters_total", params.summary().total_angles},
-                        {"parameters_reduced", params.summary().angle_params},
-                        {"parameters_start", params.summary().start_params},
-                        {"clamped_targets", clamped},
-                        {"out", o->out}};
+    nlohmann::json j = {
+        {"keyframes", seed.keyframes.size()},
+        {"plant_keyframe", seed_plant},
+        {"kick_keyframe", seed_kick},
+        {"observed_plant_keyframe", res.plant_keyframe},
+        {"observed_kick_keyframe", res.kick_keyframe},
+        {"trimmed", o->trim},
+        {"start", {start.dx, start.dy, start.yaw}},
+        {"kicking_leg", res.kicking_leg},
+        {"observations", res.observations},
+        {"every", o->every},
+        {"seed_distance", es.ball_x},
+        {"seed_failure",
+         es.failures ? nlohmann::json(task::FailureName(es.first_failure)) : nlohmann::json()},
+        {"seed_fitness", es.fitness},
+        {"parameters_total", params.summary().total_angles},
+        {"parameters_reduced", params.summary().angle_params},
+        {"parameters_start", params.summary().start_params},
+        {"clamped_targets", clamped},
+        {"out", o->out}};
     if (!o->teacher.empty()) {
       task::KickTaskConfig tt = tc;
       tt.slot_executor = slot;
-      const task::Evaluation et = task::EvaluateSkill(wf, task::KickTask(tt), f, teacher, teacher_start, o->trials, o->seed, 2);
+      const task::Evaluation et = task::EvaluateSkill(wf, task::KickTask(tt), f, teacher,
+                                                      teacher_start, o->trials, o->seed, 2);
       j["teacher_distance"] = et.ball_x;
-      j["teacher_failure"] = et.failures ? nlohmann::json(task::FailureName(et.first_failure)) : nlohmann::json();
+      j["teacher_failure"] =
+          et.failures ? nlohmann::json(task::FailureName(et.first_failure)) : nlohmann::json();
     } else {
       j["teacher_distance"] = nullptr;
     }
@@ -128,14 +142,17 @@ void RegisterObserve(CLI::App& app) {
       std::printf("%s\n", j.dump().c_str());
       return;
     }
-    std::printf("observed %d cycles, sampled every %d: %zu keyframes (%s), plant keyframe %d, kick keyframe %d%s\n",
-                res.observations, o->every, seed.keyframes.size(), o->absolute ? "absolute" : "relative", seed_plant,
-                seed_kick, o->trim ? " (after the trim)" : "");
+    std::printf(
+        "observed %d cycles, sampled every %d: %zu keyframes (%s), plant keyframe %d, kick "
+        "keyframe %d%s\n",
+        res.observations, o->every, seed.keyframes.size(), o->absolute ? "absolute" : "relative",
+        seed_plant, seed_kick, o->trim ? " (after the trim)" : "");
     std::printf("%s\n", params.summary().Report().c_str());
     std::printf("%-10s %10s  %s\n", "kick", "distance", "failure");
     if (!o->teacher.empty()) {
-      std::printf("%-10s %9.2fm  %s\n", "teacher", j["teacher_distance"].get<double>(),
-                  j["teacher_failure"].is_null() ? "-" : j["teacher_failure"].get<std::string>().c_str());
+      std::printf(
+          "%-10s %9.2fm  %s\n", "teacher", j["teacher_distance"].get<double>(),
+          j["teacher_failure"].is_null() ? "-" : j["teacher_failure"].get<std::string>().c_str());
     }
     std::printf("%-10s %9.2fm  %s\n", "seed", es.ball_x,
                 es.failures ? std::string(task::FailureName(es.first_failure)).c_str() : "-");

@@ -15,7 +15,8 @@ void RegisterReport(CLI::App& app) {
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand(
-      "report", "write RUN_DIR/report.html: Table 1, learning curves, ball flight and landing plots");
+      "report",
+      "write RUN_DIR/report.html: Table 1, learning curves, ball flight and landing plots");
   cmd->add_option("run_dir", o->run_dir, "run directory (holds summary.json)")->required();
   cmd->add_option("--out", o->out, "output file (default RUN_DIR/report.html)");
   cmd->callback([o] {

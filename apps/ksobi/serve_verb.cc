@@ -60,11 +60,11 @@ void RegisterServe(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--silent-timeout", o->timeout,
                   "s without a byte before a connection is dropped (0 = never; see docs/server.md)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str();
   cmd->add_option("--sync-wait-ms", o->config.sync_wait_ms,
                   "sync mode: ms a cycle waits for missing syns before it runs anyway")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   cmd->add_flag(
       "--quiet", [o](int64_t) { o->config.log_connections = false; },

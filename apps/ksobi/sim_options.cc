@@ -35,12 +35,12 @@ void AddSimOptions(CLI::App* cmd, SimOptions* o, const char* what) {
                   "(rcssserver3d builds the "
                   "scene first: 2-3 s idle) (default " +
                       std::to_string(sim::kDefaultConnectTimeoutMs) + ")")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   cmd->add_option("--cycle-timeout", o->cycle_timeout_ms,
                   "ms a network world waits for each cycle's percept before the trial is a world "
                   "fault (default " +
                       std::to_string(sim::kDefaultCycleTimeoutMs) + ")")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
 }
 
 std::vector<sim::SimsparkAddress> SimOptions::Servers() const {

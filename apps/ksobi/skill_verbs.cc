@@ -18,7 +18,8 @@ namespace ksobi::app {
 
 namespace {
 
-skill::RunResult Run(const skill::Skill& s, int type, double settle, bool slot, const std::string& record_path) {
+skill::RunResult Run(const skill::Skill& s, int type, double settle, bool slot,
+                     const std::string& record_path) {
   const auto model = sim::WorldModel::Create(sim::MakeScene(1, type));
   sim::MujocoWorld w(model, 1);
   skill::RunOptions opt;
@@ -54,7 +55,8 @@ void RegisterSkill(CLI::App& app) {
   };
   auto o = std::make_shared<Common>();
 
-  CLI::App* validate = skill->add_subcommand("validate", "check skill files; report file:line: what is wrong");
+  CLI::App* validate =
+      skill->add_subcommand("validate", "check skill files; report file:line: what is wrong");
   validate->add_option("files", o->files, "skill files (.json, .skl, .xml)")->required();
   validate->add_option("--params", o->params, "parameter files for .skl (later override)");
   validate->add_option("--type", o->type, "NAO type the skills are for")->check(CLI::Range(0, 4));
@@ -72,8 +74,10 @@ void RegisterSkill(CLI::App& app) {
             skill::LoadSkills(f, o->params, {.strict = o->strict, .warnings = &warnings});
         for (const auto& w : warnings) std::fprintf(stderr, "%s\n", w.c_str());
         for (const auto& s : skills) {
-          if (const std::string e = skill::Validate(s, robot); !e.empty()) throw InputError(f, 0, "skill " + s.name + ": " + e);
-          std::printf("%s: %s ok (%zu keyframes, %.2f s)\n", f.c_str(), s.name.c_str(), s.keyframes.size(), s.Duration());
+          if (const std::string e = skill::Validate(s, robot); !e.empty())
+            throw InputError(f, 0, "skill " + s.name + ": " + e);
+          std::printf("%s: %s ok (%zu keyframes, %.2f s)\n", f.c_str(), s.name.c_str(),
+                      s.keyframes.size(), s.Duration());
         }
         if (!warnings.empty()) {
           std::printf(
@@ -93,7 +97,8 @@ void RegisterSkill(CLI::App& app) {
   convert->add_option("in", o->in, "input skill file")->required();
   convert->add_option("out", o->out, "output skill file")->required();
   convert->add_option("--params", o->params, "parameter files for .skl input");
-  convert->add_option("--skill", o->name, "pick one skill by name (default: all; for .xml output the first)");
+  convert->add_option("--skill", o->name,
+                      "pick one skill by name (default: all; for .xml output the first)");
   convert->callback([o] {
     auto skills = skill::LoadSkills(o->in, o->params);
     if (!o->name.empty() || skill::FormatOf(o->out) == skill::Format::kFcpXml) {
@@ -103,7 +108,8 @@ void RegisterSkill(CLI::App& app) {
     std::printf("wrote %zu skill(s) to %s\n", skills.size(), o->out.c_str());
   });
 
-  CLI::App* mirror = skill->add_subcommand("mirror", "swap left and right (the league's REFLECTSKILL rule)");
+  CLI::App* mirror =
+      skill->add_subcommand("mirror", "swap left and right (the league's REFLECTSKILL rule)");
   mirror->add_option("in", o->in, "input skill file")->required();
   mirror->add_option("out", o->out, "output skill file")->required();
   mirror->add_option("--params", o->params, "parameter files for .skl input");
@@ -114,30 +120,39 @@ void RegisterSkill(CLI::App& app) {
     std::printf("wrote %s (mirror of %s)\n", o->out.c_str(), s.name.c_str());
   });
 
-  CLI::App* run = skill->add_subcommand("run", "run a skill on the embedded simulation: did it fall, where did the ball go");
+  CLI::App* run = skill->add_subcommand(
+      "run", "run a skill on the embedded simulation: did it fall, where did the ball go");
   run->add_option("file", o->in, "skill file")->required();
   run->add_option("--params", o->params, "parameter files for .skl");
   run->add_option("--skill", o->name, "skill name (default: the first)");
   run->add_option("--type", o->type, "NAO type")->check(CLI::Range(0, 4));
-  run->add_option("--settle", o->settle, "seconds standing in the start pose before the skill")->check(CLI::NonNegativeNumber);
-  run->add_option("--record", o->record, "write a CSV: time, measured angles (perceptor names), targets, commands");
+  run->add_option("--settle", o->settle, "seconds standing in the start pose before the skill")
+      ->check(kNonNegative);
+  run->add_option("--record", o->record,
+                  "write a CSV: time, measured angles (perceptor names), targets, commands");
   run->add_flag("--slot", o->slot, "run with the FC Portugal slot executor (default for .xml)");
   run->add_flag("--json", o->json, "print one JSON object");
   run->callback([o] {
     const auto s = skill::LoadSkill(o->in, o->name, o->params);
     const bool slot = o->slot || skill::UsesSlotExecutor(o->in, s);
     const skill::RunResult r = Run(s, o->type, o->settle, slot, o->record);
-    nlohmann::json j = {{"skill", s.name},          {"fell", r.fell},
-                        {"fell_at_s", r.fell_at},    {"ball_final", {r.ball.x(), r.ball.y()}},
-                        {"ball_max_height", r.ball_max_height}, {"duration_s", r.duration},
-                        {"executor", slot ? "slot" : "keyframe"}, {"fault", r.fault ? nlohmann::json(r.fault_what) : nlohmann::json()}};
+    nlohmann::json j = {{"skill", s.name},
+                        {"fell", r.fell},
+                        {"fell_at_s", r.fell_at},
+                        {"ball_final", {r.ball.x(), r.ball.y()}},
+                        {"ball_max_height", r.ball_max_height},
+                        {"duration_s", r.duration},
+                        {"executor", slot ? "slot" : "keyframe"},
+                        {"fault", r.fault ? nlohmann::json(r.fault_what) : nlohmann::json()}};
     if (o->json) {
       std::printf("%s\n", j.dump().c_str());
       return;
     }
-    std::printf("%s (%s executor, type %d): %s; ball at (%.2f, %.2f), max height %.2f m, %.2f s%s%s\n", s.name.c_str(),
-                slot ? "slot" : "keyframe", o->type, r.fell ? "FELL" : "stayed up", r.ball.x(), r.ball.y(), r.ball_max_height,
-                r.duration, r.fault ? "; world fault: " : "", r.fault_what.c_str());
+    std::printf(
+        "%s (%s executor, type %d): %s; ball at (%.2f, %.2f), max height %.2f m, %.2f s%s%s\n",
+        s.name.c_str(), slot ? "slot" : "keyframe", o->type, r.fell ? "FELL" : "stayed up",
+        r.ball.x(), r.ball.y(), r.ball_max_height, r.duration, r.fault ? "; world fault: " : "",
+        r.fault_what.c_str());
   });
 }
 

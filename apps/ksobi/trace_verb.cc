@@ -29,8 +29,7 @@ void RegisterTrace(CLI::App& app) {
   cmd->add_option("--params", o->params, "parameter files for .skl");
   cmd->add_option("--start", o->start,
                   "torso offset from the ball DX,DY,YAW; default: the skill's metadata");
-  cmd->add_option("--settle", o->settle, "seconds standing before the skill")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--settle", o->settle, "seconds standing before the skill")->check(kNonNegative);
   cmd->add_option("--type", o->type, "NAO type")->check(CLI::Range(0, 4));
   cmd->add_option("--seed", o->seed, "seed of the trial noise");
   cmd->add_flag("--slot", o->slot, "run with the slot executor (default for .xml)");

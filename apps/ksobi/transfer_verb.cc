@@ -65,11 +65,10 @@ void RegisterTransfer(CLI::App& app) {
       "transfer",
       "every shipped kick on the embedded world and on a SimSpark server, the same seeded trials");
   cmd->add_option("skills", o->skills, "skill files (default: the shipped kicks)");
-  cmd->add_option("--trials", o->trials, "trials per kick and world")->check(CLI::PositiveNumber);
+  cmd->add_option("--trials", o->trials, "trials per kick and world")->check(kPositive);
   cmd->add_option("--seed", o->seed, "seed of the trial noise (the same trials on both worlds)");
-  cmd->add_option("--threads", o->threads, "embedded worker threads")->check(CLI::PositiveNumber);
-  cmd->add_option("--settle", o->settle, "seconds standing before the skill")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", o->threads, "embedded worker threads")->check(kPositive);
+  cmd->add_option("--settle", o->settle, "seconds standing before the skill")->check(kNonNegative);
   cmd->add_option("--type", o->type, "NAO type")->check(CLI::Range(0, 4));
   cmd->add_flag("--json", o->json, "print one JSON object");
   AddSimOptions(cmd, &o->sim);

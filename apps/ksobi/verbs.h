@@ -49,6 +49,14 @@ struct SimOptions {
   nlohmann::json ToJson() const;
   void FromJson(const nlohmann::json& j);
 };
+/// Option checks whose errors say what is allowed ("--trials: must be a positive number, got
+/// '-1'"); CLI11's own name a range up to the largest double.
+extern const CLI::Validator kPositive;     ///< a number above 0
+extern const CLI::Validator kNonNegative;  ///< a number, 0 or more
+/// What a command-line error says: CLI11's text, with "A subcommand is required" replaced by
+/// the unknown word and the verbs of its level (or the verbs a bare verb needs). `argv` as
+/// given to main.
+std::string CommandLineError(const CLI::App& app, const CLI::Error& e, int argc, char** argv);
 /// Registers --physics KEY=VALUE (repeatable) into `physics`; `scope` starts its help (e.g.
 /// "with --trace: "). Every verb that changes the embedded physics uses it.
 void AddPhysicsOption(CLI::App* cmd, std::vector<std::string>* physics, const char* scope = "");

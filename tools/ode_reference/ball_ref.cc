@@ -36,8 +36,8 @@
 #include <ode/ode.h>
 
 #include <cmath>
-#include <cstdio>
 #include <cstdarg>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -46,30 +46,29 @@ namespace {
 // ---------------------------------------------------------------------------
 // Server settings (rcssserver3d / SimSpark 0.3.2)
 // ---------------------------------------------------------------------------
-const double kStep = 0.02;          // one dWorldStep per 20 ms cycle
+const double kStep = 0.02;  // one dWorldStep per 20 ms cycle
 const double kGravity = -9.81;
 const double kWorldCFM = 1e-5;
 const double kWorldERP = 0.2;
 const double kSurfaceLayer = 0.001;
-const int kMaxContacts = 4;         // per geom pair
+const int kMaxContacts = 4;  // per geom pair
 
 const double kBallRadius = 0.042;
 const double kBallMass = 0.026;
-const double kBallLinearDrag = 0.01;     // force  = -0.01    * v
-const double kBallAngularDrag = 0.00005; // torque = -0.00005 * omega
+const double kBallLinearDrag = 0.01;      // force  = -0.01    * v
+const double kBallAngularDrag = 0.00005;  // torque = -0.00005 * omega
 
 // Striker ("foot") box: 0.08 along x (direction of motion), 0.16 along y,
 // 0.03 along z.  Its front (+x) face hits the ball.
 const double kFootX = 0.08, kFootY = 0.16, kFootZ = 0.03;
 const double kFootHeavyMass = 1000.0;
 const double kFootLightMass = 0.2;
-const double kFootGap = 0.10;       // front face to ball surface at start
+const double kFootGap = 0.10;  // front face to ball surface at start
 
 // Contact surface shared by both ball pairs; only soft ERP / CFM differ.
 dSurfaceParameters MakeSurface(double softErp, double softCfm) {
   dSurfaceParameters s = {};
-  s.mode = dContactBounce | dContactSoftERP | dContactSoftCFM |
-           dContactSlip1 | dContactSlip2;
+  s.mode = dContactBounce | dContactSoftERP | dContactSoftCFM | dContactSlip1 | dContactSlip2;
   s.mu = dInfinity;
   s.bounce = 0.8;
   s.bounce_vel = 0.8;
@@ -186,9 +185,7 @@ struct Scene {
   }
 
   PairKind Classify(dGeomID a, dGeomID b) const {
-    auto is = [&](dGeomID g1, dGeomID g2) {
-      return (a == g1 && b == g2) || (a == g2 && b == g1);
-    };
+    auto is = [&](dGeomID g1, dGeomID g2) { return (a == g1 && b == g2) || (a == g2 && b == g1); };
     if (is(ballGeom, ground)) return kPairBallGround;
     if (footGeom && is(footGeom, ballGeom)) return kPairFootBall;
     return kPairNone;  // striker <-> ground: not needed, skipped
@@ -207,7 +204,8 @@ struct Scene {
       // ODE's normal separates the pair when o1 is moved along it; store it
       // as the direction in which the contact pushes the ball.
       const double sign = (o1 == s->ballGeom) ? 1.0 : -1.0;
-      s->contacts.push_back({kind, c[i].geom.depth, sign * c[i].geom.normal[0], sign * c[i].geom.normal[2]});
+      s->contacts.push_back(
+          {kind, c[i].geom.depth, sign * c[i].geom.normal[0], sign * c[i].geom.normal[2]});
     }
   }
 
@@ -217,7 +215,8 @@ struct Scene {
     const dReal* v = dBodyGetLinearVel(ball);
     const dReal* w = dBodyGetAngularVel(ball);
     dBodyAddForce(ball, -kBallLinearDrag * v[0], -kBallLinearDrag * v[1], -kBallLinearDrag * v[2]);
-    dBodyAddTorque(ball, -kBallAngularDrag * w[0], -kBallAngularDrag * w[1], -kBallAngularDrag * w[2]);
+    dBodyAddTorque(ball, -kBallAngularDrag * w[0], -kBallAngularDrag * w[1],
+                   -kBallAngularDrag * w[2]);
     dJointGroupEmpty(contactGroup);
     contacts.clear();
     dSpaceCollide(space, this, &Scene::NearCallback);
@@ -243,8 +242,8 @@ struct Scene {
 // ---------------------------------------------------------------------------
 struct Apex {
   int step;
-  double t, z;         // sampled maximum (state after a step)
-  double tFit, zFit;   // parabola through the three samples around it
+  double t, z;        // sampled maximum (state after a step)
+  double tFit, zFit;  // parabola through the three samples around it
 };
 
 struct DropResult {
@@ -274,7 +273,10 @@ DropResult RunDrop() {
     r.groundContacts.push_back(s.CountContacts(kPairBallGround));
   }
   for (int k = 1; k <= nSteps; ++k)
-    if (r.groundContacts[k] > 0) { r.firstContactStep = k; break; }
+    if (r.groundContacts[k] > 0) {
+      r.firstContactStep = k;
+      break;
+    }
 
   // Apexes: local maxima of the sampled centre height after the first contact.
   for (int k = std::max(r.firstContactStep, 1); k < nSteps && r.apexes.size() < 3; ++k) {
@@ -302,7 +304,10 @@ DropResult RunDrop() {
       }
     r.vzBeforeImpact = r.vz[r.firstContactStep - 1];
     for (int k = r.firstContactStep; k <= end; ++k)
-      if (r.vz[k] > 0) { r.vzAfterImpact = r.vz[k]; break; }
+      if (r.vz[k] > 0) {
+        r.vzAfterImpact = r.vz[k];
+        break;
+      }
   }
   r.restZ = r.z[nSteps];
   r.disabledAtEnd = !dBodyIsEnabled(s.ball);
@@ -314,10 +319,10 @@ DropResult RunDrop() {
 // ---------------------------------------------------------------------------
 struct RollResult {
   double v0;
-  double restZ;                 // settled centre height before the push
-  std::vector<double> dist;     // x travel at t = 0, 0.02, ..., 10 s
+  double restZ;              // settled centre height before the push
+  std::vector<double> dist;  // x travel at t = 0, 0.02, ..., 10 s
   double finalDist;
-  double tDisabled;             // time the ball was auto-disabled (NaN if never)
+  double tDisabled;  // time the ball was auto-disabled (NaN if never)
 };
 
 RollResult RunRoll(double v0) {
@@ -349,9 +354,9 @@ enum Variant { kVariantA, kVariantB, kVariantC };
 const char* VariantName(Variant v) { return v == kVariantA ? "A" : v == kVariantB ? "B" : "C"; }
 
 struct StepLog {
-  int step;            // steps since the striker was added
+  int step;  // steps since the striker was added
   double ballX, ballZ, ballVx, ballVz, ballWy;
-  double footX, footVx;  // striker centre x and velocity after the step
+  double footX, footVx;              // striker centre x and velocity after the step
   std::vector<ContactRec> contacts;  // contacts used by this step
 };
 
@@ -359,16 +364,16 @@ struct StrikeResult {
   Variant variant;
   double vf, h, gapExtra;
   double ballRestZ;
-  int firstContactStep = -1;      // first step using a striker-ball contact
-  double firstDepth = NAN;        // deepest striker-ball penetration in that step
+  int firstContactStep = -1;            // first step using a striker-ball contact
+  double firstDepth = NAN;              // deepest striker-ball penetration in that step
   double firstNx = NAN, firstNz = NAN;  // its normal (|nx| = 1: clean face hit)
   double vx3 = NAN, vz3 = NAN, speed3 = NAN, angle3 = NAN;  // after step k0 + 3
-  double maxSpeed = NAN, maxVx = NAN, maxVz = NAN;  // over steps k0 .. k0 + 10
-  int maxSpeedStep = -1;          // relative to k0
-  int footContactSteps = 0;       // steps with a striker-ball contact (whole run)
-  int footContactEpisodes = 0;    // separate runs of such steps (re-hits)
+  double maxSpeed = NAN, maxVx = NAN, maxVz = NAN;          // over steps k0 .. k0 + 10
+  int maxSpeedStep = -1;                                    // relative to k0
+  int footContactSteps = 0;     // steps with a striker-ball contact (whole run)
+  int footContactEpisodes = 0;  // separate runs of such steps (re-hits)
   int footContactStepsFirstEpisode = 0;
-  double footVxAfter = NAN;       // striker vx after step k0 + 3
+  double footVxAfter = NAN;                            // striker vx after step k0 + 3
   std::vector<double> vxAfter, vzAfter, footVxSeries;  // after steps k0 .. k0 + 10
   std::vector<StepLog> log;
 };
@@ -395,9 +400,12 @@ StrikeResult RunStrike(Variant variant, double vf, double h, double gapExtra = 0
     // Striker control (pre-physics, as an effector would do it).
     const bool noContactYet = (r.firstContactStep < 0);
     double vcmd = NAN;
-    if (variant == kVariantA) vcmd = vf;
-    else if (variant == kVariantB) vcmd = noContactYet ? vf : 0.0;
-    else if (noContactYet) vcmd = vf;  // C: driven up to and including step k0, then free
+    if (variant == kVariantA)
+      vcmd = vf;
+    else if (variant == kVariantB)
+      vcmd = noContactYet ? vf : 0.0;
+    else if (noContactYet)
+      vcmd = vf;  // C: driven up to and including step k0, then free
     if (!std::isnan(vcmd)) {
       dBodyEnable(s.foot);
       dBodySetLinearVel(s.foot, vcmd, 0, 0);
@@ -427,7 +435,11 @@ StrikeResult RunStrike(Variant variant, double vf, double h, double gapExtra = 0
     const dReal* p = dBodyGetPosition(s.ball);
     const dReal* v = dBodyGetLinearVel(s.ball);
     const dReal* w = dBodyGetAngularVel(s.ball);
-    l.ballX = p[0]; l.ballZ = p[2]; l.ballVx = v[0]; l.ballVz = v[2]; l.ballWy = w[1];
+    l.ballX = p[0];
+    l.ballZ = p[2];
+    l.ballVx = v[0];
+    l.ballVz = v[2];
+    l.ballWy = w[1];
     l.footX = dBodyGetPosition(s.foot)[0];
     l.footVx = dBodyGetLinearVel(s.foot)[0];
     l.contacts = s.contacts;
@@ -440,7 +452,10 @@ StrikeResult RunStrike(Variant variant, double vf, double h, double gapExtra = 0
         r.vzAfter.push_back(v[2]);
         r.footVxSeries.push_back(l.footVx);
         const double sp = Norm3(v);
-        if (std::isnan(r.maxSpeed) || sp > r.maxSpeed) { r.maxSpeed = sp; r.maxSpeedStep = rel; }
+        if (std::isnan(r.maxSpeed) || sp > r.maxSpeed) {
+          r.maxSpeed = sp;
+          r.maxSpeedStep = rel;
+        }
         if (std::isnan(r.maxVx) || v[0] > r.maxVx) r.maxVx = v[0];
         if (std::isnan(r.maxVz) || v[2] > r.maxVz) r.maxVz = v[2];
       }
@@ -474,7 +489,7 @@ struct PhaseSummary {
   double vf, h;
   std::vector<StrikeResult> runs;
   double r3Mean, r3Min, r3Max, rMaxMean, rMaxMin, rMaxMax;  // all phases
-  int nClean;                // number of clean hits (IsCleanHit)
+  int nClean;                                               // number of clean hits (IsCleanHit)
   double r3MeanClean, rMaxMeanClean;
 };
 
@@ -516,8 +531,10 @@ std::string ContactsJson(const std::vector<ContactRec>& cs) {
   std::string s = "[";
   for (size_t i = 0; i < cs.size(); ++i) {
     s += (i ? "," : "");
-    s += "{\"pair\":\"" + std::string(cs[i].kind == kPairBallGround ? "ball-ground" : "striker-ball") +
-         "\",\"depth\":" + Num(cs[i].depth) + ",\"nx\":" + Num(cs[i].nx) + ",\"nz\":" + Num(cs[i].nz) + "}";
+    s += "{\"pair\":\"" +
+         std::string(cs[i].kind == kPairBallGround ? "ball-ground" : "striker-ball") +
+         "\",\"depth\":" + Num(cs[i].depth) + ",\"nx\":" + Num(cs[i].nx) +
+         ",\"nz\":" + Num(cs[i].nz) + "}";
   }
   return s + "]";
 }
@@ -533,7 +550,8 @@ std::string StrikeJson(const StrikeResult& r, bool withSeries) {
   s += std::string(",\"clean\":") + (IsCleanHit(r) ? "true" : "false");
   s += ",\"vx3\":" + Num(r.vx3) + ",\"vz3\":" + Num(r.vz3) + ",\"speed3\":" + Num(r.speed3);
   s += ",\"angle3_deg\":" + Num(r.angle3) + ",\"ratio3\":" + Num(r.speed3 / r.vf);
-  s += ",\"max_speed\":" + Num(r.maxSpeed) + ",\"max_speed_step_after_contact\":" + Fmt("%d", r.maxSpeedStep);
+  s += ",\"max_speed\":" + Num(r.maxSpeed) +
+       ",\"max_speed_step_after_contact\":" + Fmt("%d", r.maxSpeedStep);
   s += ",\"max_vx\":" + Num(r.maxVx) + ",\"max_vz\":" + Num(r.maxVz);
   s += ",\"ratio_max\":" + Num(r.maxSpeed / r.vf);
   s += ",\"striker_vx3\":" + Num(r.footVxAfter);
@@ -587,9 +605,12 @@ int main() {
        ",\"surface_layer\":" + Num(kSurfaceLayer) + ",\"max_contacts\":" + Fmt("%d", kMaxContacts) +
        ",\"integrator\":\"dWorldStep\",\"auto_disable\":true" +
        ",\"ball\":{\"radius\":" + Num(kBallRadius) + ",\"mass\":" + Num(kBallMass) +
-       ",\"linear_drag\":" + Num(kBallLinearDrag) + ",\"angular_drag\":" + Num(kBallAngularDrag) + "}" +
-       ",\"ball_ground\":{\"soft_erp\":0.35,\"soft_cfm\":0.05,\"bounce\":0.8,\"bounce_vel\":0.8,\"slip\":0.3025,\"mu\":\"inf\"}" +
-       ",\"striker_ball\":{\"soft_erp\":0.55,\"soft_cfm\":0.02505,\"bounce\":0.8,\"bounce_vel\":0.8,\"slip\":0.3025,\"mu\":\"inf\"}" +
+       ",\"linear_drag\":" + Num(kBallLinearDrag) + ",\"angular_drag\":" + Num(kBallAngularDrag) +
+       "}" +
+       ",\"ball_ground\":{\"soft_erp\":0.35,\"soft_cfm\":0.05,\"bounce\":0.8,\"bounce_vel\":0.8,"
+       "\"slip\":0.3025,\"mu\":\"inf\"}" +
+       ",\"striker_ball\":{\"soft_erp\":0.55,\"soft_cfm\":0.02505,\"bounce\":0.8,\"bounce_vel\":0."
+       "8,\"slip\":0.3025,\"mu\":\"inf\"}" +
        ",\"striker\":{\"size\":[0.08,0.16,0.03],\"gap\":" + Num(kFootGap) +
        ",\"heavy_mass\":" + Num(kFootHeavyMass) + ",\"light_mass\":" + Num(kFootLightMass) + "}}";
 
@@ -598,7 +619,8 @@ int main() {
     std::vector<double> z2(drop.z.begin(), drop.z.begin() + 101);
     j += ",\"drop\":{\"z0\":1.0,\"z_first_2s\":" + NumArray(z2);
     j += ",\"first_ground_contact_step\":" + Fmt("%d", drop.firstContactStep);
-    j += ",\"vz_before_impact\":" + Num(drop.vzBeforeImpact) + ",\"vz_after_impact\":" + Num(drop.vzAfterImpact);
+    j += ",\"vz_before_impact\":" + Num(drop.vzBeforeImpact) +
+         ",\"vz_after_impact\":" + Num(drop.vzAfterImpact);
     j += ",\"min_z_first_impact\":" + Num(drop.minZFirstImpact) + ",\"t_min_z\":" + Num(drop.tMinZ);
     j += ",\"apexes\":[";
     for (size_t i = 0; i < drop.apexes.size(); ++i) {
@@ -606,8 +628,10 @@ int main() {
       j += (i ? "," : "") + Fmt("{\"z\":%s,\"t\":%s,\"z_fit\":%s,\"t_fit\":%s}", Num(a.z).c_str(),
                                 Num(a.t).c_str(), Num(a.zFit).c_str(), Num(a.tFit).c_str());
     }
-    j += "],\"rest_z_3s\":" + Num(drop.restZ) + ",\"disabled_at_3s\":" + (drop.disabledAtEnd ? "true" : "false");
-    j += ",\"server\":{\"apex_z\":[0.387,0.187,0.0995],\"apex_t\":[0.73,1.19,1.5],\"min_z_first_impact\":-0.024,\"rest_z\":0.04028}}";
+    j += "],\"rest_z_3s\":" + Num(drop.restZ) +
+         ",\"disabled_at_3s\":" + (drop.disabledAtEnd ? "true" : "false");
+    j += ",\"server\":{\"apex_z\":[0.387,0.187,0.0995],\"apex_t\":[0.73,1.19,1.5],\"min_z_first_"
+         "impact\":-0.024,\"rest_z\":0.04028}}";
   }
 
   // Roll.
@@ -616,14 +640,16 @@ int main() {
     j += ",\"roll\":{\"runs\":[";
     for (size_t i = 0; i < rolls.size(); ++i) {
       const RollResult& r = rolls[i];
-      j += (i ? "," : "") + Fmt("{\"v0\":%s,\"rest_z\":%s,\"dist_10s\":%s,\"dist_per_v0\":%s,\"t_disabled\":%s}",
-                                Num(r.v0).c_str(), Num(r.restZ).c_str(), Num(r.finalDist).c_str(),
-                                Num(r.finalDist / r.v0).c_str(), Num(r.tDisabled).c_str());
+      j += (i ? "," : "") +
+           Fmt("{\"v0\":%s,\"rest_z\":%s,\"dist_10s\":%s,\"dist_per_v0\":%s,\"t_disabled\":%s}",
+               Num(r.v0).c_str(), Num(r.restZ).c_str(), Num(r.finalDist).c_str(),
+               Num(r.finalDist / r.v0).c_str(), Num(r.tDisabled).c_str());
     }
     j += "],\"v1_profile\":[";
     for (int i = 1; i <= 10; ++i)
-      j += (i > 1 ? "," : "") + Fmt("{\"t\":%s,\"dist\":%s,\"server\":%s}", Num(0.2 * i).c_str(),
-                                    Num(rolls[0].dist[10 * i]).c_str(), Num(rollRef[i - 1]).c_str());
+      j +=
+          (i > 1 ? "," : "") + Fmt("{\"t\":%s,\"dist\":%s,\"server\":%s}", Num(0.2 * i).c_str(),
+                                   Num(rolls[0].dist[10 * i]).c_str(), Num(rollRef[i - 1]).c_str());
     // Distance after every step for the first 2.2 s (index k = after step k).
     std::vector<double> d(rolls[0].dist.begin(), rolls[0].dist.begin() + 111);
     j += "],\"v1_dist_per_step\":" + NumArray(d);
@@ -632,16 +658,20 @@ int main() {
 
   // Strike.
   j += ",\"strike\":{\"ball_rest_z\":" + Num(strikes[0].ballRestZ) +
-       ",\"definition\":\"k0 = first step using a striker-ball contact; *3 = ball state after step k0+3; "
+       ",\"definition\":\"k0 = first step using a striker-ball contact; *3 = ball state after step "
+       "k0+3; "
        "max over steps k0..k0+10\",\"results\":[";
   for (size_t i = 0; i < strikes.size(); ++i) j += (i ? "," : "") + StrikeJson(strikes[i], true);
-  j += "],\"phase_sweep\":{\"definition\":\"start gap 0.10 + f*vf*dt, f = i/8; clean = at the first "
-       "contact the ball centre is in front of the striker (depth < radius) and the normal x > 0.5\",\"configs\":[";
+  j +=
+      "],\"phase_sweep\":{\"definition\":\"start gap 0.10 + f*vf*dt, f = i/8; clean = at the first "
+      "contact the ball centre is in front of the striker (depth < radius) and the normal x > "
+      "0.5\",\"configs\":[";
   for (size_t i = 0; i < sweeps.size(); ++i) {
     const PhaseSummary& p = sweeps[i];
     j += (i ? "," : "") + Fmt("{\"variant\":\"%s\",\"vf\":%s,\"h\":%s", VariantName(p.variant),
                               Num(p.vf).c_str(), Num(p.h).c_str());
-    j += ",\"ratio3_mean\":" + Num(p.r3Mean) + ",\"ratio3_min\":" + Num(p.r3Min) + ",\"ratio3_max\":" + Num(p.r3Max);
+    j += ",\"ratio3_mean\":" + Num(p.r3Mean) + ",\"ratio3_min\":" + Num(p.r3Min) +
+         ",\"ratio3_max\":" + Num(p.r3Max);
     j += ",\"ratio_max_mean\":" + Num(p.rMaxMean) + ",\"ratio_max_min\":" + Num(p.rMaxMin) +
          ",\"ratio_max_max\":" + Num(p.rMaxMax);
     j += ",\"n_clean\":" + Fmt("%d", p.nClean) + ",\"ratio3_mean_clean\":" + Num(p.r3MeanClean) +
@@ -652,19 +682,23 @@ int main() {
   j += "]}}";
 
   // Impact log: steps k0-2 .. k0+4 of the centre hit at vf = 3 (variant A).
-  j += ",\"impact_log_A_vf3_centre\":{\"first_contact_step\":" + Fmt("%d", impact.firstContactStep) + ",\"steps\":[";
+  j +=
+      ",\"impact_log_A_vf3_centre\":{\"first_contact_step\":" + Fmt("%d", impact.firstContactStep) +
+      ",\"steps\":[";
   bool firstRow = true;
   for (const auto& l : impact.log) {
     const int rel = l.step - impact.firstContactStep;
     if (rel < -2 || rel > 4) continue;
     j += (firstRow ? "" : ",");
     firstRow = false;
-    j += Fmt("{\"step\":%d,\"rel\":%d,\"t\":%s,\"ball_x\":%s,\"ball_z\":%s,\"ball_vx\":%s,\"ball_vz\":%s,"
-             "\"ball_wy\":%s,\"striker_x\":%s,\"striker_front_x\":%s,\"gap\":%s,\"contacts\":",
-             l.step, rel, Num(l.step * kStep).c_str(), Num(l.ballX).c_str(), Num(l.ballZ).c_str(),
-             Num(l.ballVx).c_str(), Num(l.ballVz).c_str(), Num(l.ballWy).c_str(), Num(l.footX).c_str(),
-             Num(l.footX + 0.5 * kFootX).c_str(),
-             Num(l.ballX - kBallRadius - (l.footX + 0.5 * kFootX)).c_str());
+    j +=
+        Fmt("{\"step\":%d,\"rel\":%d,\"t\":%s,\"ball_x\":%s,\"ball_z\":%s,\"ball_vx\":%s,\"ball_"
+            "vz\":%s,"
+            "\"ball_wy\":%s,\"striker_x\":%s,\"striker_front_x\":%s,\"gap\":%s,\"contacts\":",
+            l.step, rel, Num(l.step * kStep).c_str(), Num(l.ballX).c_str(), Num(l.ballZ).c_str(),
+            Num(l.ballVx).c_str(), Num(l.ballVz).c_str(), Num(l.ballWy).c_str(),
+            Num(l.footX).c_str(), Num(l.footX + 0.5 * kFootX).c_str(),
+            Num(l.ballX - kBallRadius - (l.footX + 0.5 * kFootX)).c_str());
     j += ContactsJson(l.contacts) + "}";
   }
   j += "]}}";
@@ -674,14 +708,19 @@ int main() {
   FILE* e = stderr;
   fprintf(e, "ODE: %s\n\n", dGetConfiguration());
   fprintf(e, "== 1. Drop from z = 1.0 ==\n");
-  fprintf(e, "first ground contact at step %d (t = %.2f s), vz before %.3f, first vz > 0 after %.3f m/s\n",
-          drop.firstContactStep, drop.firstContactStep * kStep, drop.vzBeforeImpact, drop.vzAfterImpact);
-  fprintf(e, "min centre z at first impact: %.4f (t = %.2f)   server: -0.024\n", drop.minZFirstImpact, drop.tMinZ);
+  fprintf(
+      e,
+      "first ground contact at step %d (t = %.2f s), vz before %.3f, first vz > 0 after %.3f m/s\n",
+      drop.firstContactStep, drop.firstContactStep * kStep, drop.vzBeforeImpact,
+      drop.vzAfterImpact);
+  fprintf(e, "min centre z at first impact: %.4f (t = %.2f)   server: -0.024\n",
+          drop.minZFirstImpact, drop.tMinZ);
   const double apexRefZ[] = {0.387, 0.187, 0.0995}, apexRefT[] = {0.73, 1.19, 1.5};
-  fprintf(e, "%-6s %9s %7s %9s %7s   %9s %7s\n", "apex", "z", "t", "z_fit", "t_fit", "server z", "t");
+  fprintf(e, "%-6s %9s %7s %9s %7s   %9s %7s\n", "apex", "z", "t", "z_fit", "t_fit", "server z",
+          "t");
   for (size_t i = 0; i < drop.apexes.size(); ++i)
-    fprintf(e, "%-6zu %9.4f %7.2f %9.4f %7.3f   %9.4f %7.2f\n", i + 1, drop.apexes[i].z, drop.apexes[i].t,
-            drop.apexes[i].zFit, drop.apexes[i].tFit, apexRefZ[i], apexRefT[i]);
+    fprintf(e, "%-6zu %9.4f %7.2f %9.4f %7.3f   %9.4f %7.2f\n", i + 1, drop.apexes[i].z,
+            drop.apexes[i].t, drop.apexes[i].zFit, drop.apexes[i].tFit, apexRefZ[i], apexRefT[i]);
   fprintf(e, "rest z after 3 s: %.5f (disabled: %s)   server: 0.04028\n\n", drop.restZ,
           drop.disabledAtEnd ? "yes" : "no");
 
@@ -689,30 +728,39 @@ int main() {
   fprintf(e, "%6s %10s %10s %12s\n", "v0", "dist 10 s", "dist/v0", "t_disabled");
   for (const auto& r : rolls)
     fprintf(e, "%6.1f %10.4f %10.4f %12.2f\n", r.v0, r.finalDist, r.finalDist / r.v0, r.tDisabled);
-  fprintf(e, "server: 0.677 per m/s\nv0 = 1 profile (d(t+dt): distance one step later):\n"
-             "%6s %8s %8s %8s %9s %8s\n", "t", "d(t)", "server", "diff", "d(t+dt)", "diff");
+  fprintf(e,
+          "server: 0.677 per m/s\nv0 = 1 profile (d(t+dt): distance one step later):\n"
+          "%6s %8s %8s %8s %9s %8s\n",
+          "t", "d(t)", "server", "diff", "d(t+dt)", "diff");
   for (int i = 1; i <= 10; ++i)
-    fprintf(e, "%6.1f %8.4f %8.3f %+8.4f %9.4f %+8.4f\n", 0.2 * i, rolls[0].dist[10 * i], rollRef[i - 1],
-            rolls[0].dist[10 * i] - rollRef[i - 1], rolls[0].dist[10 * i + 1],
+    fprintf(e, "%6.1f %8.4f %8.3f %+8.4f %9.4f %+8.4f\n", 0.2 * i, rolls[0].dist[10 * i],
+            rollRef[i - 1], rolls[0].dist[10 * i] - rollRef[i - 1], rolls[0].dist[10 * i + 1],
             rolls[0].dist[10 * i + 1] - rollRef[i - 1]);
 
-  fprintf(e, "\n== 3. Strike (ball rest z %.5f); ratio = |v_ball(k0+3)| / vf ==\n", strikes[0].ballRestZ);
-  fprintf(e, "%3s %6s %4s %4s %7s %5s %8s %8s %8s %7s %7s %8s %6s %4s %4s\n", "var", "h", "vf", "k0", "depth0", "nx0",
-          "vx3", "vz3", "speed3", "angle", "ratio3", "maxspd", "r_max", "cst", "eps");
+  fprintf(e, "\n== 3. Strike (ball rest z %.5f); ratio = |v_ball(k0+3)| / vf ==\n",
+          strikes[0].ballRestZ);
+  fprintf(e, "%3s %6s %4s %4s %7s %5s %8s %8s %8s %7s %7s %8s %6s %4s %4s\n", "var", "h", "vf",
+          "k0", "depth0", "nx0", "vx3", "vz3", "speed3", "angle", "ratio3", "maxspd", "r_max",
+          "cst", "eps");
   for (const auto& r : strikes)
-    fprintf(e, "%3s %6.3f %4.0f %4d %7.4f %5.2f %8.3f %8.3f %8.3f %7.2f %7.3f %8.3f %6.3f %4d %4d\n",
-            VariantName(r.variant), r.h, r.vf, r.firstContactStep, r.firstDepth, r.firstNx, r.vx3, r.vz3, r.speed3,
-            r.angle3, r.speed3 / r.vf, r.maxSpeed, r.maxSpeed / r.vf, r.footContactStepsFirstEpisode,
-            r.footContactEpisodes);
-  fprintf(e, "(depth0, nx0 = deepest striker-ball penetration in step k0 and its normal x; cst = contact steps of the first "
-             "episode; eps = separate contact episodes in 2 s)\n");
+    fprintf(e,
+            "%3s %6.3f %4.0f %4d %7.4f %5.2f %8.3f %8.3f %8.3f %7.2f %7.3f %8.3f %6.3f %4d %4d\n",
+            VariantName(r.variant), r.h, r.vf, r.firstContactStep, r.firstDepth, r.firstNx, r.vx3,
+            r.vz3, r.speed3, r.angle3, r.speed3 / r.vf, r.maxSpeed, r.maxSpeed / r.vf,
+            r.footContactStepsFirstEpisode, r.footContactEpisodes);
+  fprintf(e,
+          "(depth0, nx0 = deepest striker-ball penetration in step k0 and its normal x; cst = "
+          "contact steps of the first "
+          "episode; eps = separate contact episodes in 2 s)\n");
 
-  fprintf(e, "\n== 3b. Strike summary: ratio = |v_ball(k0+3)| / vf ==\n"
-             "cell: nominal-gap value | mean of the clean hits over %d start phases (n clean) "
-             "[min..max over all phases]\n", kPhases);
+  fprintf(e,
+          "\n== 3b. Strike summary: ratio = |v_ball(k0+3)| / vf ==\n"
+          "cell: nominal-gap value | mean of the clean hits over %d start phases (n clean) "
+          "[min..max over all phases]\n",
+          kPhases);
   // one table per ratio: the nominal-gap run's speed and the sweep's statistics of it
-  auto table = [&](double StrikeResult::*speed, double PhaseSummary::*mean, double PhaseSummary::*lo,
-                   double PhaseSummary::*hi) {
+  auto table = [&](double StrikeResult::*speed, double PhaseSummary::*mean,
+                   double PhaseSummary::*lo, double PhaseSummary::*hi) {
     for (Variant var : variants)
       for (double h : hs) {
         fprintf(e, "%s h=%.3f:", VariantName(var), h);
@@ -721,24 +769,27 @@ int main() {
           const StrikeResult* nom = nullptr;
           for (const auto& r : strikes)
             if (r.variant == var && r.h == h && r.vf == p.vf) nom = &r;
-          fprintf(e, "  vf%.0f %.2f|%.2f(%d)[%.2f..%.2f]", p.vf, nom->*speed / p.vf, p.*mean, p.nClean, p.*lo,
-                  p.*hi);
+          fprintf(e, "  vf%.0f %.2f|%.2f(%d)[%.2f..%.2f]", p.vf, nom->*speed / p.vf, p.*mean,
+                  p.nClean, p.*lo, p.*hi);
         }
         fprintf(e, "\n");
       }
   };
-  table(&StrikeResult::speed3, &PhaseSummary::r3MeanClean, &PhaseSummary::r3Min, &PhaseSummary::r3Max);
+  table(&StrikeResult::speed3, &PhaseSummary::r3MeanClean, &PhaseSummary::r3Min,
+        &PhaseSummary::r3Max);
   fprintf(e, "\nSame with the max ball speed over steps k0..k0+10 / vf:\n");
-  table(&StrikeResult::maxSpeed, &PhaseSummary::rMaxMeanClean, &PhaseSummary::rMaxMin, &PhaseSummary::rMaxMax);
+  table(&StrikeResult::maxSpeed, &PhaseSummary::rMaxMeanClean, &PhaseSummary::rMaxMin,
+        &PhaseSummary::rMaxMax);
 
-  fprintf(e, "\n== 4. Impact log, variant A, centre hit, vf = 3 (k0 = step %d) ==\n", impact.firstContactStep);
-  fprintf(e, "%4s %4s %9s %8s %8s %9s %9s  contacts (pair: depth)\n", "step", "rel", "ball_x", "ball_vx",
-          "ball_vz", "strk_x", "gap");
+  fprintf(e, "\n== 4. Impact log, variant A, centre hit, vf = 3 (k0 = step %d) ==\n",
+          impact.firstContactStep);
+  fprintf(e, "%4s %4s %9s %8s %8s %9s %9s  contacts (pair: depth)\n", "step", "rel", "ball_x",
+          "ball_vx", "ball_vz", "strk_x", "gap");
   for (const auto& l : impact.log) {
     const int rel = l.step - impact.firstContactStep;
     if (rel < -2 || rel > 4) continue;
-    fprintf(e, "%4d %4d %9.5f %8.4f %8.4f %9.5f %9.5f ", l.step, rel, l.ballX, l.ballVx, l.ballVz, l.footX,
-            l.ballX - kBallRadius - (l.footX + 0.5 * kFootX));
+    fprintf(e, "%4d %4d %9.5f %8.4f %8.4f %9.5f %9.5f ", l.step, rel, l.ballX, l.ballVx, l.ballVz,
+            l.footX, l.ballX - kBallRadius - (l.footX + 0.5 * kFootX));
     for (const auto& c : l.contacts)
       fprintf(e, " %s: %.5f", c.kind == kPairBallGround ? "grd" : "strk", c.depth);
     fprintf(e, "\n");

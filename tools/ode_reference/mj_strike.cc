@@ -15,21 +15,23 @@
 int main(int argc, char** argv) {
   const double timeconst = argc > 1 ? std::atof(argv[1]) : 0.04;
   const double dampratio = argc > 2 ? std::atof(argv[2]) : 0.15;
-  std::printf("ball solref %g %g: ball speed 3 cycles after the first contact / foot speed\n", timeconst,
-              dampratio);
+  std::printf("ball solref %g %g: ball speed 3 cycles after the first contact / foot speed\n",
+              timeconst, dampratio);
   for (double h : {0.042, 0.02}) {
     for (double vf : {1.0, 2.0, 3.0, 4.0, 5.0, 6.0}) {
       char xml[2048];
-      std::snprintf(xml, sizeof xml,
-                    "<mujoco><option timestep=\"0.005\" integrator=\"Euler\" cone=\"elliptic\" solver=\"Newton\" "
-                    "iterations=\"50\" tolerance=\"1e-8\" gravity=\"0 0 -9.81\"/><worldbody>"
-                    "<geom type=\"plane\" size=\"0 0 1\" friction=\"1 0.005 0.0001\" solref=\"0.02 1\"/>"
-                    "<body pos=\"0 0 0.042\"><freejoint/><geom type=\"sphere\" size=\"0.042\" mass=\"0.026\" "
-                    "priority=\"1\" friction=\"1 0.005 0.0001\" solref=\"%g %g\"/></body>"
-                    "<body pos=\"-0.182 0 %g\"><joint type=\"slide\" axis=\"1 0 0\"/><geom type=\"box\" "
-                    "size=\"0.04 0.08 0.015\" mass=\"1000\" friction=\"2 0.005 0.0001\"/></body>"
-                    "</worldbody></mujoco>",
-                    timeconst, dampratio, h);
+      std::snprintf(
+          xml, sizeof xml,
+          "<mujoco><option timestep=\"0.005\" integrator=\"Euler\" cone=\"elliptic\" "
+          "solver=\"Newton\" "
+          "iterations=\"50\" tolerance=\"1e-8\" gravity=\"0 0 -9.81\"/><worldbody>"
+          "<geom type=\"plane\" size=\"0 0 1\" friction=\"1 0.005 0.0001\" solref=\"0.02 1\"/>"
+          "<body pos=\"0 0 0.042\"><freejoint/><geom type=\"sphere\" size=\"0.042\" mass=\"0.026\" "
+          "priority=\"1\" friction=\"1 0.005 0.0001\" solref=\"%g %g\"/></body>"
+          "<body pos=\"-0.182 0 %g\"><joint type=\"slide\" axis=\"1 0 0\"/><geom type=\"box\" "
+          "size=\"0.04 0.08 0.015\" mass=\"1000\" friction=\"2 0.005 0.0001\"/></body>"
+          "</worldbody></mujoco>",
+          timeconst, dampratio, h);
       mjVFS vfs;
       mj_defaultVFS(&vfs);
       mj_makeEmptyFileVFS(&vfs, "strike.xml", static_cast<int>(std::strlen(xml)));

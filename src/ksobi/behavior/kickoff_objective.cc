@@ -86,7 +86,8 @@ double SkillKickoffDelay(const skill::Skill& kicker) {
 std::string KickoffObjectiveConfig::Validate() const {
   if (const std::string e = task.Validate(); !e.empty()) return e;
   if (trials < 1) return "trials must be >= 1";
-  if (!(toucher_step > 0) || !std::isfinite(toucher_step)) return "toucher_step must be a finite number > 0";
+  if (!(toucher_step > 0) || !std::isfinite(toucher_step))
+    return "toucher_step must be a finite number > 0";
   if (!(delay_min >= -60 && delay_min <= delay0 && delay0 <= delay_max && delay_max <= 60)) {
     return "the kicker delay must satisfy -60 <= delay_min <= delay0 <= delay_max <= 60 s";
   }
@@ -138,7 +139,8 @@ std::vector<double> KickoffObjective::Upper() const {
 }
 std::vector<double> KickoffObjective::Units() const {
   std::vector<double> t, k;
-  for (const auto& q : toucher_->parameters()) t.push_back(eval::ParameterUnit(q.kind) * config_.toucher_step);
+  for (const auto& q : toucher_->parameters())
+    t.push_back(eval::ParameterUnit(q.kind) * config_.toucher_step);
   for (const auto& q : kicker_->parameters()) k.push_back(eval::ParameterUnit(q.kind));
   return Joined(t, k, kDelayScale);
 }

@@ -14,15 +14,16 @@ namespace ksobi::eval {
 enum class EvalStatus : int {
   kOk = 0,      ///< a valid fitness
   kFailed = 1,  ///< the candidate's fault (the robot fell): ranked last, ordered by `penalty`
-  kRetry = 2,   ///< not the candidate's fault (a worker threw or died, a world fault): evaluate again
+  kRetry =
+      2,  ///< not the candidate's fault (a worker threw or died, a world fault): evaluate again
 };
 
 struct EvalResult {
   double fitness = 0;
   EvalStatus status = EvalStatus::kOk;
-  double penalty = 0;       ///< for failures: larger is better (e.g. seconds survived)
-  std::string detail;       ///< why it failed, for logs
-  double seconds = 0;       ///< wall time of the evaluation
+  double penalty = 0;  ///< for failures: larger is better (e.g. seconds survived)
+  std::string detail;  ///< why it failed, for logs
+  double seconds = 0;  ///< wall time of the evaluation
 };
 
 struct Job {

@@ -39,7 +39,8 @@ class KickWorker final : public Worker {
       if (r.failure != task::Failure::kNone) {
         ++failures;
         survived += r.duration;
-        if (out.detail.empty()) out.detail = std::string(task::FailureName(r.failure)) + ": " + r.detail;
+        if (out.detail.empty())
+          out.detail = std::string(task::FailureName(r.failure)) + ": " + r.detail;
       }
     }
     out.fitness = sum / c.trials;
@@ -65,7 +66,9 @@ KickObjective::KickObjective(std::shared_ptr<const reduce::Parametrization> para
 }
 
 WorkerFactory KickObjective::Factory(task::WorldFactory make_world) const {
-  return [this, make_world = std::move(make_world)] { return std::make_unique<KickWorker>(this, make_world()); };
+  return [this, make_world = std::move(make_world)] {
+    return std::make_unique<KickWorker>(this, make_world());
+  };
 }
 
 std::vector<double> KickObjective::Units() const {
@@ -74,7 +77,8 @@ std::vector<double> KickObjective::Units() const {
   return u;
 }
 
-void KickObjective::SaveBest(const std::string& dir, const std::vector<double>& x, const BestCandidate& b) const {
+void KickObjective::SaveBest(const std::string& dir, const std::vector<double>& x,
+                             const BestCandidate& b) const {
   skill::Skill best;
   task::StartPose start;
   std::string error;

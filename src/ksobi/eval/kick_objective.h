@@ -27,7 +27,8 @@ class KickObjective final : public RunProblem {
   /// later falls rank higher); kRetry if a trial hit a world fault.
   WorkerFactory Factory(task::WorldFactory make_world) const;
   /// The skill and start pose a vector decodes to (for saving the best).
-  bool Decode(const std::vector<double>& x, skill::Skill* s, task::StartPose* start, std::string* error) const;
+  bool Decode(const std::vector<double>& x, skill::Skill* s, task::StartPose* start,
+              std::string* error) const;
   const KickObjectiveConfig& config() const { return config_; }
   const reduce::Parametrization& parametrization() const { return *params_; }
 
@@ -37,7 +38,8 @@ class KickObjective final : public RunProblem {
   std::vector<double> Lower() const override { return params_->lower(); }
   std::vector<double> Upper() const override { return params_->upper(); }
   std::vector<double> Units() const override;
-  void SaveBest(const std::string& dir, const std::vector<double>& x, const BestCandidate& b) const override;
+  void SaveBest(const std::string& dir, const std::vector<double>& x,
+                const BestCandidate& b) const override;
   bool LoadBest(const std::string& dir, BestCandidate* b) const override;
 
  private:

@@ -23,7 +23,8 @@ std::string OptimizeConfig::Validate() const {
   if (population < 0 || population == 1) return "population must be 0 (default) or >= 2";
   if (generations < 1) return "generations must be >= 1";
   if (!(sigma0 > 0)) return "sigma0 must be > 0";
-  if (restarts != "none" && restarts != "ipop" && restarts != "bipop") return "restarts must be none, ipop or bipop";
+  if (restarts != "none" && restarts != "ipop" && restarts != "bipop")
+    return "restarts must be none, ipop or bipop";
   return "";
 }
 
@@ -33,7 +34,9 @@ uint64_t OptimizationRun::CandidateSeed(uint64_t seed, int64_t generation, int k
 
 namespace {
 
-const char* kCsvHeader = "generation,best,mean,median,best_so_far,sigma,condition,evaluations,failures,wall_s,evals_per_s\n";
+const char* kCsvHeader =
+    "generation,best,mean,median,best_so_far,sigma,condition,evaluations,failures,wall_s,evals_per_"
+    "s\n";
 
 }  // namespace
 
@@ -68,7 +71,8 @@ struct OptimizationRun::Impl {
     o.lower.resize(n);
     o.upper.resize(n);
     const auto x0 = problem.Initial(), lo = problem.Lower(), hi = problem.Upper();
-    if (static_cast<int>(x0.size()) != n || static_cast<int>(lo.size()) != n || static_cast<int>(hi.size()) != n) {
+    if (static_cast<int>(x0.size()) != n || static_cast<int>(lo.size()) != n ||
+        static_cast<int>(hi.size()) != n) {
       throw InputError("optimize problem", 0, "initial, bounds and units differ in size");
     }
     for (int i = 0; i < n; ++i) {
@@ -96,7 +100,8 @@ OptimizationRun::OptimizationRun(const RunProblem& problem, Backend& backend, Op
 OptimizationRun::OptimizationRun(const RunProblem& problem, Backend& backend, OptimizeConfig config,
                                  std::string run_dir, const std::string& resolved_config_json)
     : OptimizationRun(problem, backend, std::move(config), std::move(run_dir)) {
-  if (const auto e = impl_->config.Validate(); !e.empty()) throw InputError("optimize config", 0, e);
+  if (const auto e = impl_->config.Validate(); !e.empty())
+    throw InputError("optimize config", 0, e);
   fs::create_directories(impl_->dir);
   if (fs::exists(impl_->dir + "/checkpoint.json")) {
     throw InputError(impl_->dir, 0, "holds a checkpoint already: use --resume, or another --out");
@@ -106,17 +111,21 @@ OptimizationRun::OptimizationRun(const RunProblem& problem, Backend& backend, Op
   impl_->es = std::make_unique<optimize::Cmaes>(impl_->Options());
 }
 
-std::unique_ptr<OptimizationRun> OptimizationRun::Resume(const RunProblem& problem, Backend& backend,
-                                                         OptimizeConfig config, std::string run_dir) {
-  std::unique_ptr<OptimizationRun> r(new OptimizationRun(problem, backend, std::move(config), run_dir));
+std::unique_ptr<OptimizationRun> OptimizationRun::Resume(const RunProblem& problem,
+                                                         Backend& backend, OptimizeConfig config,
+                                                         std::string run_dir) {
+  std::unique_ptr<OptimizationRun> r(
+      new OptimizationRun(problem, backend, std::move(config), run_dir));
   const std::string ck = run_dir + "/checkpoint.json";
   if (!fs::exists(ck)) throw InputError(run_dir, 0, "no checkpoint.json to resume from");
   r->impl_->es = std::make_unique<optimize::Cmaes>(optimize::Cmaes::Load(ck));
   const size_t n = r->impl_->scale.size();
   if (static_cast<size_t>(r->impl_->es->options().n) != n) {
-    throw InputError(ck, 0, "the checkpoint is for " + std::to_string(r->impl_->es->options().n) +
-                                " parameters, the problem has " + std::to_string(n) +
-                                " (did a seed skill or reduction named in config.json change since the run began?)");
+    throw InputError(
+        ck, 0,
+        "the checkpoint is for " + std::to_string(r->impl_->es->options().n) +
+            " parameters, the problem has " + std::to_string(n) +
+            " (did a seed skill or reduction named in config.json change since the run began?)");
   }
   // drop statistics rows written after the checkpoint (a kill between the two writes)
   const int64_t g = r->impl_->es->generation();
@@ -156,7 +165,8 @@ RunSummary OptimizationRun::Run(const ProgressFn& progress, const std::atomic<bo
     const Eigen::MatrixXd& X = m.es->Ask();
     const int lambda = static_cast<int>(X.cols());
     std::vector<Job> jobs(lambda);
-    for (int k = 0; k < lambda; ++k) jobs[k] = {m.Physical(X.col(k)), CandidateSeed(m.config.seed, gen, k)};
+    for (int k = 0; k < lambda; ++k)
+      jobs[k] = {m.Physical(X.col(k)), CandidateSeed(m.config.seed, gen, k)};
     std::vector<double> values(lambda, 0.0), fitness(lambda, 0.0);
     std::vector<optimize::EvalStatus> status(lambda, optimize::EvalStatus::kOk);
     std::vector<int> todo(lambda);
@@ -195,7 +205,8 @@ RunSummary OptimizationRun::Run(const ProgressFn& progress, const std::atomic<bo
     for (int k = 0; k < lambda; ++k) {
       failures += status[k] != optimize::EvalStatus::kOk;
       if (status[k] == optimize::EvalStatus::kOk && std::isfinite(fitness[k]) &&
-          (!m.has_best || fitness[k] > m.best.fitness) && (best_k < 0 || fitness[k] > fitness[best_k])) {
+          (!m.has_best || fitness[k] > m.best.fitness) &&
+          (best_k < 0 || fitness[k] > fitness[best_k])) {
         best_k = k;
       }
     }
@@ -227,8 +238,9 @@ RunSummary OptimizationRun::Run(const ProgressFn& progress, const std::atomic<bo
     st.evals_per_s = evals / std::max(1e-9, st.wall_s);
     char row[512];
     std::snprintf(row, sizeof row, "%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%lld,%d,%.4f,%.2f\n",
-                  static_cast<long long>(st.generation), st.best, st.mean, st.median, st.best_so_far, st.sigma, st.condition,
-                  static_cast<long long>(st.evaluations), st.failures, st.wall_s, st.evals_per_s);
+                  static_cast<long long>(st.generation), st.best, st.mean, st.median,
+                  st.best_so_far, st.sigma, st.condition, static_cast<long long>(st.evaluations),
+                  st.failures, st.wall_s, st.evals_per_s);
     csv << row;
     csv.flush();
     m.es->Save(m.dir + "/checkpoint.json");
@@ -238,9 +250,12 @@ RunSummary OptimizationRun::Run(const ProgressFn& progress, const std::atomic<bo
   sum.evaluations = m.es->evaluations();
   sum.best_fitness = m.has_best ? m.best.fitness : std::nan("");
   sum.mean_x = m.Physical(m.es->Mean());
-  if (sum.interrupted) sum.reason = "interrupted (resume with --resume " + m.dir + ")";
-  else if (m.es->Done()) sum.reason = m.es->GetSummary().reason_text;
-  else sum.reason = "generations done";
+  if (sum.interrupted)
+    sum.reason = "interrupted (resume with --resume " + m.dir + ")";
+  else if (m.es->Done())
+    sum.reason = m.es->GetSummary().reason_text;
+  else
+    sum.reason = "generations done";
   return sum;
 }
 

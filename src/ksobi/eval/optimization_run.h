@@ -18,10 +18,11 @@
 namespace ksobi::eval {
 
 struct OptimizeConfig {
-  int population = 0;           ///< lambda; 0 = CMA-ES default 4 + 3 ln n
-  int generations = 50;         ///< generations to run
-  double sigma0 = 3.0;          ///< initial step in scaled units: deg for angles and yaw, cm for start x/y, 10 ms for holds
-  uint64_t seed = 1;            ///< CMA-ES sampling and the trial noise of every candidate
+  int population = 0;    ///< lambda; 0 = CMA-ES default 4 + 3 ln n
+  int generations = 50;  ///< generations to run
+  double sigma0 = 3.0;  ///< initial step in scaled units: deg for angles and yaw, cm for start x/y,
+                        ///< 10 ms for holds
+  uint64_t seed = 1;    ///< CMA-ES sampling and the trial noise of every candidate
   std::string restarts = "none";  ///< none | ipop | bipop
   std::string Validate() const;
 };
@@ -29,23 +30,25 @@ struct OptimizeConfig {
 /// Statistics of one generation (one CSV row).
 struct GenerationStats {
   int64_t generation = 0;
-  double best = 0, mean = 0, median = 0;  ///< fitness of this generation (failures included at their value)
+  double best = 0, mean = 0,
+         median = 0;  ///< fitness of this generation (failures included at their value)
   double best_so_far = 0;
-  double sigma = 0, condition = 1;        ///< step size, condition number of C
-  int64_t evaluations = 0;                ///< so far, retries included
-  int failures = 0;                       ///< candidates of this generation that failed
-  double wall_s = 0;                      ///< wall time of this generation
+  double sigma = 0, condition = 1;  ///< step size, condition number of C
+  int64_t evaluations = 0;          ///< so far, retries included
+  int failures = 0;                 ///< candidates of this generation that failed
+  double wall_s = 0;                ///< wall time of this generation
   double evals_per_s = 0;
 };
 
 struct RunSummary {
   bool interrupted = false;
-  std::string reason;            ///< why it stopped
+  std::string reason;  ///< why it stopped
   int64_t generations = 0;
   int64_t evaluations = 0;
   double best_fitness = 0;
   std::string run_dir;
-  std::vector<double> mean_x;    ///< the final CMA-ES mean (physical units): the recommendation under noise
+  std::vector<double>
+      mean_x;  ///< the final CMA-ES mean (physical units): the recommendation under noise
 };
 
 /// Called after every generation (progress output).
@@ -55,12 +58,12 @@ class OptimizationRun {
  public:
   /// A new run in `run_dir` (created; must not contain a checkpoint). `resolved_config` is
   /// written to RUN_DIR/config.json as given (the caller's full configuration).
-  OptimizationRun(const RunProblem& problem, Backend& backend, OptimizeConfig config, std::string run_dir,
-                  const std::string& resolved_config_json);
+  OptimizationRun(const RunProblem& problem, Backend& backend, OptimizeConfig config,
+                  std::string run_dir, const std::string& resolved_config_json);
   /// Resumes the run in `run_dir` from its checkpoint (the objective and backend must be
   /// built from the same configuration; the caller reads config.json).
-  static std::unique_ptr<OptimizationRun> Resume(const RunProblem& problem, Backend& backend, OptimizeConfig config,
-                                                 std::string run_dir);
+  static std::unique_ptr<OptimizationRun> Resume(const RunProblem& problem, Backend& backend,
+                                                 OptimizeConfig config, std::string run_dir);
   ~OptimizationRun();
 
   /// Runs until `config.generations` are done, the optimizer terminates, or `stop` is set
@@ -71,7 +74,8 @@ class OptimizationRun {
   static uint64_t CandidateSeed(uint64_t seed, int64_t generation, int k);
 
  private:
-  OptimizationRun(const RunProblem& problem, Backend& backend, OptimizeConfig config, std::string run_dir);
+  OptimizationRun(const RunProblem& problem, Backend& backend, OptimizeConfig config,
+                  std::string run_dir);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -19,7 +19,8 @@ double ParameterUnit(reduce::Parameter::Kind k) {
   }
 }
 
-void WriteBestMetadata(const BestCandidate& b, const std::string& fitness_function, int trials, skill::Skill* s) {
+void WriteBestMetadata(const BestCandidate& b, const std::string& fitness_function, int trials,
+                       skill::Skill* s) {
   // the seed's validation label and final-mean mark, not this candidate's
   for (const char* k : {"chosen_from", "optimized_from"}) s->metadata.erase(k);
   s->metadata["optimized_fitness"] = ShortestDouble(b.fitness);
@@ -30,8 +31,11 @@ void WriteBestMetadata(const BestCandidate& b, const std::string& fitness_functi
   s->metadata["optimized_run_seed"] = std::to_string(b.run_seed);
 }
 
-void MarkAsFinalMean(const std::string& fitness_function, int64_t generation, uint64_t run_seed, skill::Skill* s) {
-  for (const char* k : {"optimized_fitness", "optimized_trial_seed", "optimized_trials", "chosen_from"}) s->metadata.erase(k);
+void MarkAsFinalMean(const std::string& fitness_function, int64_t generation, uint64_t run_seed,
+                     skill::Skill* s) {
+  for (const char* k :
+       {"optimized_fitness", "optimized_trial_seed", "optimized_trials", "chosen_from"})
+    s->metadata.erase(k);
   s->metadata["optimized_fitness_function"] = fitness_function;
   s->metadata["optimized_generation"] = std::to_string(generation);
   s->metadata["optimized_run_seed"] = std::to_string(run_seed);

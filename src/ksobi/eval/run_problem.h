@@ -14,8 +14,8 @@ namespace ksobi::eval {
 /// The best successful candidate of a run, as recorded with its files.
 struct BestCandidate {
   double fitness = 0;
-  uint64_t trial_seed = 0;   ///< the trial noise it was scored on
-  int64_t generation = 0;    ///< 1-based generation that found it
+  uint64_t trial_seed = 0;  ///< the trial noise it was scored on
+  int64_t generation = 0;   ///< 1-based generation that found it
   uint64_t run_seed = 0;
 };
 
@@ -28,9 +28,10 @@ class RunProblem {
   virtual std::vector<double> Initial() const = 0;  ///< physical units
   virtual std::vector<double> Lower() const = 0;
   virtual std::vector<double> Upper() const = 0;
-  virtual std::vector<double> Units() const = 0;    ///< the optimizer's unit of each parameter
+  virtual std::vector<double> Units() const = 0;  ///< the optimizer's unit of each parameter
   /// Writes the files of the best candidate `x` into `dir` (nothing if x does not decode).
-  virtual void SaveBest(const std::string& dir, const std::vector<double>& x, const BestCandidate& b) const = 0;
+  virtual void SaveBest(const std::string& dir, const std::vector<double>& x,
+                        const BestCandidate& b) const = 0;
   /// Reads back what SaveBest wrote; false if there is none.
   virtual bool LoadBest(const std::string& dir, BestCandidate* b) const = 0;
 };
@@ -43,11 +44,13 @@ double ParameterUnit(reduce::Parameter::Kind k);
 /// ..._trials, ..._generation, ..._run_seed, ..._fitness_function), and reading it back
 /// (false if the file is missing or holds no record). A "chosen_from" label inherited from
 /// the seed is removed.
-void WriteBestMetadata(const BestCandidate& b, const std::string& fitness_function, int trials, skill::Skill* s);
+void WriteBestMetadata(const BestCandidate& b, const std::string& fitness_function, int trials,
+                       skill::Skill* s);
 bool ReadBestMetadata(const std::string& skill_file, BestCandidate* b);
 /// Marks a skill decoded from a run's final mean: the best-candidate record it inherited
 /// from its seed (and its "chosen_from") is removed, the mean was never scored, and
 /// "optimized_from" says so.
-void MarkAsFinalMean(const std::string& fitness_function, int64_t generation, uint64_t run_seed, skill::Skill* s);
+void MarkAsFinalMean(const std::string& fitness_function, int64_t generation, uint64_t run_seed,
+                     skill::Skill* s);
 
 }  // namespace ksobi::eval

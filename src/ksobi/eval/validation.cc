@@ -4,15 +4,16 @@
 
 namespace ksobi::eval {
 
-ValidationChoice ChooseByValidation(const task::WorldFactory& make_world, const task::KickTask& task,
-                                    const task::FitnessConfig& fitness, const std::vector<ValidationOption>& options,
-                                    int trials, uint64_t seed, int threads, double max_fall_rate) {
+ValidationChoice ChooseByValidation(const task::WorldFactory& make_world,
+                                    const task::KickTask& task, const task::FitnessConfig& fitness,
+                                    const std::vector<ValidationOption>& options, int trials,
+                                    uint64_t seed, int threads, double max_fall_rate) {
   ValidationChoice c;
   double best = 0;
   for (size_t i = 0; i < options.size(); ++i) {
     const skill::Skill& s = options[i].skill;
-    const task::Evaluation e =
-        task::EvaluateSkill(make_world, task, fitness, s, task::SkillStartPose(s), trials, seed, threads);
+    const task::Evaluation e = task::EvaluateSkill(make_world, task, fitness, s,
+                                                   task::SkillStartPose(s), trials, seed, threads);
     int falls = 0;
     for (const auto& t : e.per_trial) falls += t.result.failure == task::Failure::kFell;
     ValidatedOption v;
@@ -23,12 +24,10 @@ ValidationChoice ChooseByValidation(const task::WorldFactory& make_world, const 
     v.failure_rate = e.trials ? static_cast<double>(e.failures) / e.trials : 1.0;
     const bool safe = e.trials > 0 && v.fall_rate <= max_fall_rate;
     // safe options by fitness; if none is safe, the one that fell least (then by fitness)
-    const bool better =
-        c.chosen < 0 || (safe && !c.safe) ||
-        (safe && c.safe && v.fitness > best) ||
-        (!safe && !c.safe &&
-         (v.fall_rate < c.results[c.chosen].fall_rate ||
-          (v.fall_rate == c.results[c.chosen].fall_rate && v.fitness > best)));
+    const bool better = c.chosen < 0 || (safe && !c.safe) || (safe && c.safe && v.fitness > best) ||
+                        (!safe && !c.safe &&
+                         (v.fall_rate < c.results[c.chosen].fall_rate ||
+                          (v.fall_rate == c.results[c.chosen].fall_rate && v.fitness > best)));
     if (better) {
       c.chosen = static_cast<int>(i);
       c.safe = safe;
@@ -50,12 +49,13 @@ std::string ValidationChoice::ToJson(double max_fall_rate, uint64_t seed) const 
                     {"trials", r.trials}});
     trials = r.trials;
   }
-  return nlohmann::json{{"options", opts},
-                        {"chosen", chosen >= 0 ? nlohmann::json(results[chosen].label) : nlohmann::json()},
-                        {"chosen_is_safe", safe},
-                        {"max_fall_rate", max_fall_rate},
-                        {"trials", trials},
-                        {"seed", seed}}
+  return nlohmann::json{
+             {"options", opts},
+             {"chosen", chosen >= 0 ? nlohmann::json(results[chosen].label) : nlohmann::json()},
+             {"chosen_is_safe", safe},
+             {"max_fall_rate", max_fall_rate},
+             {"trials", trials},
+             {"seed", seed}}
              .dump(1) +
          "\n";
 }

@@ -15,7 +15,7 @@
 namespace ksobi::eval {
 
 struct ValidationOption {
-  std::string label;  ///< e.g. "best", "mean"
+  std::string label;   ///< e.g. "best", "mean"
   skill::Skill skill;  ///< with its start pose in the metadata
 };
 
@@ -28,7 +28,7 @@ struct ValidatedOption {
 };
 
 struct ValidationChoice {
-  int chosen = -1;  ///< index into the options, -1 if there were none
+  int chosen = -1;    ///< index into the options, -1 if there were none
   bool safe = false;  ///< the chosen option fell in at most max_fall_rate of the trials
   std::vector<ValidatedOption> results;  ///< one per option, in order
   /// {"options": [...], "chosen": label, "max_fall_rate": r, "trials": n, "seed": s}
@@ -37,8 +37,9 @@ struct ValidationChoice {
 
 /// Evaluates every option on the same `trials` seeded trials (task::TrialSeed(seed, i)) and
 /// chooses as described above. Ties keep the earlier option.
-ValidationChoice ChooseByValidation(const task::WorldFactory& make_world, const task::KickTask& task,
-                                    const task::FitnessConfig& fitness, const std::vector<ValidationOption>& options,
-                                    int trials, uint64_t seed, int threads, double max_fall_rate);
+ValidationChoice ChooseByValidation(const task::WorldFactory& make_world,
+                                    const task::KickTask& task, const task::FitnessConfig& fitness,
+                                    const std::vector<ValidationOption>& options, int trials,
+                                    uint64_t seed, int threads, double max_fall_rate);
 
 }  // namespace ksobi::eval

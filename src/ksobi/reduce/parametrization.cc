@@ -151,7 +151,9 @@ ReductionConfig ConfigFrom(const json& o, const std::string& source, const std::
 }
 
 // the seed's start pose "dx,dy,yaw" (m, m, deg); the default if absent
-void SeedStart(const skill::Skill& s, double out[3]) { skill::StartPoseOf(s, &out[0], &out[1], &out[2]); }
+void SeedStart(const skill::Skill& s, double out[3]) {
+  skill::StartPoseOf(s, &out[0], &out[1], &out[2]);
+}
 
 // the plant keyframe to drop before, -1 if none
 int PlantKeyframe(const skill::Skill& s, const ReductionConfig& c) {
@@ -391,8 +393,7 @@ Parametrization Parametrization::Build(const skill::Skill& seed, const robot::Na
   }
   KSOBI_CHECK(sum.total_angles == sum.removed_missing + sum.removed_head +
                                       sum.removed_before_plant + sum.removed_after_last +
-                                      sum.removed_fused +
-                                      sum.angle_params);
+                                      sum.removed_fused + sum.angle_params);
   return p;
 }
 
@@ -506,14 +507,18 @@ std::string Parametrization::ToJson() const {
   }
   o["parameters"] = ps;
   const ReductionSummary& s = summary_;
-  o["summary"] = {
-      {"keyframes", s.keyframes},         {"joints", s.joints},
-      {"total_angles", s.total_angles},   {"removed_missing", s.removed_missing},
-      {"removed_head", s.removed_head},   {"removed_before_plant", s.removed_before_plant},
-      {"removed_after_last", s.removed_after_last},
-      {"removed_fused", s.removed_fused}, {"angle_params", s.angle_params},
-      {"hold_params", s.hold_params},     {"start_params", s.start_params},
-      {"total_params", s.total_params()}};
+  o["summary"] = {{"keyframes", s.keyframes},
+                  {"joints", s.joints},
+                  {"total_angles", s.total_angles},
+                  {"removed_missing", s.removed_missing},
+                  {"removed_head", s.removed_head},
+                  {"removed_before_plant", s.removed_before_plant},
+                  {"removed_after_last", s.removed_after_last},
+                  {"removed_fused", s.removed_fused},
+                  {"angle_params", s.angle_params},
+                  {"hold_params", s.hold_params},
+                  {"start_params", s.start_params},
+                  {"total_params", s.total_params()}};
   return o.dump(2) + "\n";
 }
 

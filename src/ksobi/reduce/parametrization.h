@@ -30,7 +30,7 @@ struct ReductionConfig {
   bool drop_before_plant = true;    ///< keyframes before the plant keyframe are frozen
   int plant_keyframe = -1;          ///< index; -1: metadata "plant_keyframe" (absent: no drop)
   int last_keyframe = -1;  ///< keyframes after this index are frozen too; -1: none (to the end)
-  bool optimize_holds = false;      ///< hold times are parameters too
+  bool optimize_holds = false;  ///< hold times are parameters too
   bool optimize_start = true;   ///< the 3 start-pose values (dx m, dy m, yaw deg) are parameters
   double start_xy_range = 0.1;  ///< m, half-width of the dx/dy bounds around the skill's start pose
   double start_yaw_range = 20;  ///< deg, half-width of the yaw bounds around the skill's start pose

@@ -88,8 +88,7 @@ std::string Field(const std::string& ctx, const std::string& key) {
 double Num(const Json& v, const std::string& source, const std::string& field) {
   if (v.is_null()) return kNaN;  // NaN and inf are written as null
   if (!v.is_number()) {
-    throw InputError(source, 0,
-                     "field '" + field + "': expected a number, got " + v.type_name());
+    throw InputError(source, 0, "field '" + field + "': expected a number, got " + v.type_name());
   }
   return v.get<double>();
 }
@@ -114,9 +113,8 @@ std::string StrAt(const Json& obj, const char* key, const std::string& source,
 std::vector<double> NumArray(const Json& v, size_t n, const std::string& source,
                              const std::string& field) {
   if (!v.is_array() || v.size() < n) {
-    throw InputError(source, 0,
-                     "field '" + field + "': expected an array of " + std::to_string(n) +
-                         " numbers");
+    throw InputError(
+        source, 0, "field '" + field + "': expected an array of " + std::to_string(n) + " numbers");
   }
   std::vector<double> out;
   for (size_t i = 0; i < n; ++i) out.push_back(Num(v[i], source, field));
@@ -131,9 +129,8 @@ void Flatten(const nlohmann::ordered_json& v, const std::string& prefix,
       Flatten(it.value(), prefix.empty() ? it.key() : prefix + "." + it.key(), out);
     }
   } else if (v.is_array()) {
-    const bool scalars = std::all_of(v.begin(), v.end(), [](const auto& e) {
-      return !e.is_object() && !e.is_array();
-    });
+    const bool scalars = std::all_of(v.begin(), v.end(),
+                                     [](const auto& e) { return !e.is_object() && !e.is_array(); });
     if (scalars) {
       out.emplace_back(prefix, v.dump());
     } else {
@@ -219,8 +216,7 @@ std::string RowColor(const std::string& key, const std::vector<std::string>& ext
     if (key == kRows[i]) return PaletteColor(static_cast<int>(i));
   }
   const auto it = std::find(extra_keys.begin(), extra_keys.end(), key);
-  return PaletteColor(static_cast<int>(kRows.size()) +
-                      static_cast<int>(it - extra_keys.begin()));
+  return PaletteColor(static_cast<int>(kRows.size()) + static_cast<int>(it - extra_keys.begin()));
 }
 
 std::string CurveTitle(const std::string& name) {
@@ -244,8 +240,8 @@ std::string ConfigLookup(const RunData& run, std::initializer_list<const char*> 
   for (const char* k : keys) {
     const std::string suffix = std::string(".") + k;
     for (const auto& [key, value] : run.config) {
-      if (key.size() > suffix.size() && key.compare(key.size() - suffix.size(), suffix.size(),
-                                                    suffix) == 0 && !value.empty()) {
+      if (key.size() > suffix.size() &&
+          key.compare(key.size() - suffix.size(), suffix.size(), suffix) == 0 && !value.empty()) {
         return value;
       }
     }
@@ -317,10 +313,11 @@ constexpr std::array<ThesisRow, 5> kThesis = {{
 void RenderTable1(const RunData& run, const std::vector<std::string>& extra, std::string& h) {
   h += "<div class=\"tables\">\n<div>\n<table class=\"main\">\n";
   h += "<caption>This run</caption>\n";
-  h += "<tr><th>Kick</th><th class=\"num\">Avg distance (m)</th><th class=\"num\">\u00b1 stderr</th>"
-       "<th class=\"num\">95 % CI</th><th class=\"num\">Fall rate</th>"
-       "<th class=\"num\">Angle error (deg)</th><th class=\"num\">Air distance (m)</th>"
-       "<th class=\"num\">Trials</th></tr>\n";
+  h +=
+      "<tr><th>Kick</th><th class=\"num\">Avg distance (m)</th><th class=\"num\">\u00b1 stderr</th>"
+      "<th class=\"num\">95 % CI</th><th class=\"num\">Fall rate</th>"
+      "<th class=\"num\">Angle error (deg)</th><th class=\"num\">Air distance (m)</th>"
+      "<th class=\"num\">Trials</th></tr>\n";
   std::vector<std::string> keys(kRows.begin(), kRows.end());
   keys.insert(keys.end(), extra.begin(), extra.end());
   for (const std::string& key : keys) {
@@ -335,12 +332,14 @@ void RenderTable1(const RunData& run, const std::vector<std::string>& extra, std
     if (!k.name.empty() && k.name != key) h += "<small>" + Esc(k.name) + "</small>";
     h += "</td>";
     h += "<td class=\"num\">" + Fixed(k.mean_distance, 2) + "</td>";
-    h += "<td class=\"num\">" + (std::isfinite(k.stderr_m) ? "\u00b1 " + Fixed(k.stderr_m, 2)
-                                                            : std::string(kDash)) + "</td>";
+    h += "<td class=\"num\">" +
+         (std::isfinite(k.stderr_m) ? "\u00b1 " + Fixed(k.stderr_m, 2) : std::string(kDash)) +
+         "</td>";
     h += "<td class=\"num\">" +
          (std::isfinite(k.ci_lo) && std::isfinite(k.ci_hi)
               ? "[" + Fixed(k.ci_lo, 2) + ", " + Fixed(k.ci_hi, 2) + "]"
-              : std::string(kDash)) + "</td>";
+              : std::string(kDash)) +
+         "</td>";
     h += "<td class=\"num\">" +
          (std::isfinite(k.fall_rate) ? Fixed(100 * k.fall_rate, 1) + " %" : std::string(kDash)) +
          "</td>";
@@ -392,10 +391,11 @@ void RenderCurves(const RunData& run, std::string& h) {
     p.Line(g, best, PaletteColor(0), "best of generation");
     p.Line(g, mean, PaletteColor(1), "mean of generation");
     p.Line(g, so_far, PaletteColor(2), "best so far", true);
-    h += "<figure>\n" + p.Svg() + "<figcaption>From <code>" + Esc(file) + "</code>: " +
-         std::to_string(it->rows.size()) + " generations, " + std::to_string(evaluations) +
-         " evaluations, " + std::to_string(failures) + " failed episodes; best fitness so far " +
-         Fixed(final_best, 3) + (std::isfinite(wall) ? "; wall time " + Fixed(wall, 1) + " s" : "") +
+    h += "<figure>\n" + p.Svg() + "<figcaption>From <code>" + Esc(file) +
+         "</code>: " + std::to_string(it->rows.size()) + " generations, " +
+         std::to_string(evaluations) + " evaluations, " + std::to_string(failures) +
+         " failed episodes; best fitness so far " + Fixed(final_best, 3) +
+         (std::isfinite(wall) ? "; wall time " + Fixed(wall, 1) + " s" : "") +
          ".</figcaption>\n</figure>\n";
   }
 }
@@ -521,8 +521,8 @@ std::vector<KickSummary> ParseSummary(const std::string& text, const std::string
     const auto it = root.find(key);
     if (it == root.end() || it->is_null()) continue;
     if (!it->is_object()) {
-      throw InputError(source, 0, "field '" + key + "': expected an object, got " +
-                                      it->type_name());
+      throw InputError(source, 0,
+                       "field '" + key + "': expected an object, got " + it->type_name());
     }
     const Json& o = *it;
     KickSummary k;
@@ -561,10 +561,9 @@ std::vector<GenerationStats> ParseStatsCsv(const std::string& text, const std::s
   int line_no = 0;
   // column index of each known field (-1 = absent)
   std::map<std::string, int> col;
-  const std::array<const char*, 11> known = {"generation", "best",        "mean",   "median",
-                                             "best_so_far", "sigma",      "condition",
-                                             "evaluations", "failures",   "wall_s",
-                                             "evals_per_s"};
+  const std::array<const char*, 11> known = {"generation",  "best",   "mean",       "median",
+                                             "best_so_far", "sigma",  "condition",  "evaluations",
+                                             "failures",    "wall_s", "evals_per_s"};
   while (std::getline(in, line)) {
     ++line_no;
     if (Trim(line).empty()) continue;
@@ -655,9 +654,12 @@ KickEval ParseEval(const std::string& text, const std::string& source, const std
       tr.air_distance = NumAt(t, "air_distance", source, ctx);
       tr.max_height = NumAt(t, "max_height", source, ctx);
       if (const auto f = t.find("failure"); f != t.end() && !f->is_null()) {
-        if (f->is_string()) tr.failure = f->get<std::string>();
-        else if (f->is_boolean()) tr.failure = f->get<bool>() ? "failed" : "";
-        else tr.failure = f->dump();
+        if (f->is_string())
+          tr.failure = f->get<std::string>();
+        else if (f->is_boolean())
+          tr.failure = f->get<bool>() ? "failed" : "";
+        else
+          tr.failure = f->dump();
       }
       e.trials.push_back(std::move(tr));
     }
@@ -758,7 +760,9 @@ std::string RenderHtml(const RunData& run) {
   h.reserve(1 << 16);
   h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
        "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-       "<title>ksobi report: " + Esc(title) + "</title>\n<style>" + kCss + "</style>\n</head>\n"
+       "<title>ksobi report: " +
+       Esc(title) + "</title>\n<style>" + kCss +
+       "</style>\n</head>\n"
        "<body>\n<main>\n<header>\n<p class=\"kicker\">ksobi kick learning report</p>\n<h1>" +
        Esc(title) + "</h1>\n<p class=\"meta\"><span>Run directory <code>" + Esc(run.dir) +
        "</code></span>";
@@ -812,7 +816,8 @@ std::string RenderHtml(const RunData& run) {
 
   // which inputs were found
   // the two-agent kickoff (ksobi kickoff optimize/evaluate -o RUN_DIR/kickoff), when present
-  if (fs::is_directory(fs::path(run.dir) / "kickoff")) h += RenderKickoffSection((fs::path(run.dir) / "kickoff").string());
+  if (fs::is_directory(fs::path(run.dir) / "kickoff"))
+    h += RenderKickoffSection((fs::path(run.dir) / "kickoff").string());
 
   h += "<section id=\"inputs\">\n<h2>Input files</h2>\n<ul class=\"inputs\">\n";
   auto item = [&](const std::string& file, bool found) {

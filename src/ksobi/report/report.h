@@ -22,29 +22,29 @@ inline constexpr std::array<const char*, 5> kRows = {"teacher", "seed", "learned
 
 /// One summary.json entry (a Table 1 row). NaN / -1 = not given.
 struct KickSummary {
-  std::string key;                   ///< summary.json key ("teacher", "seed", ...)
-  std::string name;                  ///< the kick's name
-  double mean_distance = kNaN;       ///< mean ball distance (m)
-  double stderr_m = kNaN;            ///< standard error of the mean distance (m)
-  double ci_lo = kNaN, ci_hi = kNaN; ///< 95 % confidence interval of the mean (m)
-  double fall_rate = kNaN;           ///< fraction of trials where the robot fell (0..1)
-  int64_t trials = -1;               ///< number of trials
-  double angle_error_deg = kNaN;     ///< mean angle error from the target direction (deg)
-  double angle_error_sd_deg = kNaN;  ///< its standard deviation (deg)
-  double air_distance = kNaN;        ///< mean distance travelled above 0.5 m (m)
-  double air_distance_sd = kNaN;     ///< its standard deviation (m)
-  double fitness = kNaN;             ///< mean fitness
+  std::string key;                    ///< summary.json key ("teacher", "seed", ...)
+  std::string name;                   ///< the kick's name
+  double mean_distance = kNaN;        ///< mean ball distance (m)
+  double stderr_m = kNaN;             ///< standard error of the mean distance (m)
+  double ci_lo = kNaN, ci_hi = kNaN;  ///< 95 % confidence interval of the mean (m)
+  double fall_rate = kNaN;            ///< fraction of trials where the robot fell (0..1)
+  int64_t trials = -1;                ///< number of trials
+  double angle_error_deg = kNaN;      ///< mean angle error from the target direction (deg)
+  double angle_error_sd_deg = kNaN;   ///< its standard deviation (deg)
+  double air_distance = kNaN;         ///< mean distance travelled above 0.5 m (m)
+  double air_distance_sd = kNaN;      ///< its standard deviation (m)
+  double fitness = kNaN;              ///< mean fitness
 };
 
 /// One stats.csv row (one CMA-ES generation).
 struct GenerationStats {
   int64_t generation = 0;
   double best = kNaN, mean = kNaN, median = kNaN;  ///< fitness of the generation
-  double best_so_far = kNaN;                        ///< best fitness so far (may be -inf early)
-  double sigma = kNaN, condition = kNaN;            ///< step size, covariance condition
-  int64_t evaluations = 0;                          ///< evaluations so far
-  int64_t failures = 0;                             ///< failed episodes in the generation
-  double wall_s = kNaN, evals_per_s = kNaN;         ///< wall time so far (s), throughput
+  double best_so_far = kNaN;                       ///< best fitness so far (may be -inf early)
+  double sigma = kNaN, condition = kNaN;           ///< step size, covariance condition
+  int64_t evaluations = 0;                         ///< evaluations so far
+  int64_t failures = 0;                            ///< failed episodes in the generation
+  double wall_s = kNaN, evals_per_s = kNaN;        ///< wall time so far (s), throughput
 };
 
 /// One learning curve: opt_<name>/stats.csv.
@@ -64,22 +64,22 @@ struct Trial {
 
 /// One eval/<row>.json.
 struct KickEval {
-  std::string key;                                ///< row ("teacher", ...)
-  std::string name;                               ///< the kick's name
+  std::string key;   ///< row ("teacher", ...)
+  std::string name;  ///< the kick's name
   std::vector<Trial> trials;
   std::vector<std::array<double, 3>> trajectory;  ///< ball centre every 0.02 s (m)
 };
 
 /// Everything a report shows; optional parts are empty when their file is missing.
 struct RunData {
-  std::string dir;                       ///< the run directory as given
-  std::vector<KickSummary> summary;      ///< present rows: kRows order, then other keys sorted
+  std::string dir;                   ///< the run directory as given
+  std::vector<KickSummary> summary;  ///< present rows: kRows order, then other keys sorted
   bool has_config = false;
   std::vector<std::pair<std::string, std::string>> config;  ///< flattened "a.b" -> value
-  std::optional<std::string> reduction;  ///< reduction.txt
-  std::vector<LearningCurve> curves;     ///< present curves in initial, accuracy, air order
-  std::vector<KickEval> evals;           ///< present eval files in kRows order
-  std::string summary_mtime;             ///< summary.json modification time (local, text)
+  std::optional<std::string> reduction;                     ///< reduction.txt
+  std::vector<LearningCurve> curves;  ///< present curves in initial, accuracy, air order
+  std::vector<KickEval> evals;        ///< present eval files in kRows order
+  std::string summary_mtime;          ///< summary.json modification time (local, text)
 };
 
 /// Parses summary.json text; `source` names the file in errors.

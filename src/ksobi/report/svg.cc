@@ -54,22 +54,21 @@ struct Range {
   bool Empty() const { return lo > hi; }
 };
 
-void MarkerSvg(std::string& out, Marker m, double x, double y, const std::string& color,
-               double r) {
+void MarkerSvg(std::string& out, Marker m, double x, double y, const std::string& color, double r) {
   const std::string c = XmlEscape(color);
   switch (m) {
     case Marker::kCircle:
-      out += "<circle cx=\"" + Px(x) + "\" cy=\"" + Px(y) + "\" r=\"" + Px(r) + "\" fill=\"" +
-             c + "\" fill-opacity=\"0.75\"/>";
+      out += "<circle cx=\"" + Px(x) + "\" cy=\"" + Px(y) + "\" r=\"" + Px(r) + "\" fill=\"" + c +
+             "\" fill-opacity=\"0.75\"/>";
       break;
     case Marker::kSquare:
       out += "<rect x=\"" + Px(x - r) + "\" y=\"" + Px(y - r) + "\" width=\"" + Px(2 * r) +
              "\" height=\"" + Px(2 * r) + "\" fill=\"" + c + "\"/>";
       break;
     case Marker::kCross:
-      out += "<path d=\"M" + Px(x - r) + " " + Px(y - r) + "L" + Px(x + r) + " " + Px(y + r) +
-             "M" + Px(x - r) + " " + Px(y + r) + "L" + Px(x + r) + " " + Px(y - r) +
-             "\" stroke=\"" + c + "\" stroke-width=\"1.6\" fill=\"none\"/>";
+      out += "<path d=\"M" + Px(x - r) + " " + Px(y - r) + "L" + Px(x + r) + " " + Px(y + r) + "M" +
+             Px(x - r) + " " + Px(y + r) + "L" + Px(x + r) + " " + Px(y - r) + "\" stroke=\"" + c +
+             "\" stroke-width=\"1.6\" fill=\"none\"/>";
       break;
   }
   out += "\n";
@@ -87,11 +86,21 @@ std::string XmlEscape(std::string_view text) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
       default:
         // control characters other than tab/newline are not allowed in XML
         if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') {
@@ -106,9 +115,9 @@ std::string XmlEscape(std::string_view text) {
 
 const std::string& PaletteColor(int i) {
   // colour-blind friendly, distinct on white
-  static const std::array<std::string, 10> kPalette = {
-      "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
-      "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+  static const std::array<std::string, 10> kPalette = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728",
+                                                       "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
+                                                       "#bcbd22", "#17becf"};
   const int n = static_cast<int>(kPalette.size());
   return kPalette[static_cast<size_t>(((i % n) + n) % n)];
 }
@@ -120,10 +129,14 @@ double NiceStep(double span, int target_ticks) {
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
   const double frac = raw / mag;
   double nice;
-  if (frac < 1.5) nice = 1;
-  else if (frac < 3) nice = 2;
-  else if (frac < 7) nice = 5;
-  else nice = 10;
+  if (frac < 1.5)
+    nice = 1;
+  else if (frac < 3)
+    nice = 2;
+  else if (frac < 7)
+    nice = 5;
+  else
+    nice = 10;
   const double step = nice * mag;
   return std::isfinite(step) && step > 0 ? step : 1;
 }
@@ -187,8 +200,7 @@ std::string FormatTick(double v, double step) {
   return s;
 }
 
-Plot::Plot(int width_px, int height_px, std::string title, std::string x_label,
-           std::string y_label)
+Plot::Plot(int width_px, int height_px, std::string title, std::string x_label, std::string y_label)
     : width_(std::max(width_px, 160)),
       height_(std::max(height_px, 120)),
       title_(std::move(title)),
@@ -241,9 +253,9 @@ std::string Plot::Svg() const {
   const double font = 12;
   std::string out;
   out += "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot\" width=\"" +
-         std::to_string(width_) + "\" height=\"" + std::to_string(height_) +
-         "\" viewBox=\"0 0 " + std::to_string(width_) + " " + std::to_string(height_) +
-         "\" font-family=\"" + kFont + "\" font-size=\"12\" role=\"img\">\n";
+         std::to_string(width_) + "\" height=\"" + std::to_string(height_) + "\" viewBox=\"0 0 " +
+         std::to_string(width_) + " " + std::to_string(height_) + "\" font-family=\"" + kFont +
+         "\" font-size=\"12\" role=\"img\">\n";
   out += "<title>" + XmlEscape(title_) + "</title>\n";
   out += "<rect x=\"0\" y=\"0\" width=\"" + std::to_string(width_) + "\" height=\"" +
          std::to_string(height_) + "\" fill=\"#ffffff\"/>\n";
@@ -285,13 +297,14 @@ std::string Plot::Svg() const {
   const int ty = std::clamp(static_cast<int>(ph / 60), 3, 5);
 
   if (!title_.empty()) {
-    out += Text(w / 2, 21, title_, "text-anchor=\"middle\" font-size=\"14\" font-weight=\"600\" fill=\"#222\"");
+    out += Text(w / 2, 21, title_,
+                "text-anchor=\"middle\" font-size=\"14\" font-weight=\"600\" fill=\"#222\"");
   }
   if (!has_data) {
     const double left = 16;
     const double pw = std::max(40.0, w - left - 16);
-    out += "<rect x=\"" + Px(left) + "\" y=\"" + Px(top) + "\" width=\"" + Px(pw) +
-           "\" height=\"" + Px(ph) + "\" fill=\"#fafafa\" stroke=\"#bbbbbb\"/>\n";
+    out += "<rect x=\"" + Px(left) + "\" y=\"" + Px(top) + "\" width=\"" + Px(pw) + "\" height=\"" +
+           Px(ph) + "\" fill=\"#fafafa\" stroke=\"#bbbbbb\"/>\n";
     out += Text(left + pw / 2, top + ph / 2, "no data",
                 "text-anchor=\"middle\" dy=\"0.35em\" font-size=\"14\" fill=\"#888\"");
     out += "</svg>\n";
@@ -376,7 +389,8 @@ std::string Plot::Svg() const {
            Px(Y(r.y1)) + "\" stroke=\"" + XmlEscape(r.color) + "\" stroke-width=\"1.2\"" +
            (r.dashed ? " stroke-dasharray=\"5 4\"" : "") + "/>\n";
     if (!r.label.empty()) {
-      out += Text(x1 - 4, Y(r.y0) - 5, r.label, "text-anchor=\"end\" font-size=\"11\" fill=\"#444\"");
+      out +=
+          Text(x1 - 4, Y(r.y0) - 5, r.label, "text-anchor=\"end\" font-size=\"11\" fill=\"#444\"");
     }
   }
 

@@ -19,10 +19,10 @@ double NiceStep(double span, int target_ticks = 5);
 
 /// An axis range with its tick positions.
 struct Axis {
-  double lo = 0;                ///< lower end of the axis (data units)
-  double hi = 1;                ///< upper end of the axis (data units)
-  double step = 0.2;            ///< tick spacing (data units, 1-2-5 times a power of ten)
-  std::vector<double> ticks;    ///< tick positions in [lo, hi], ascending
+  double lo = 0;              ///< lower end of the axis (data units)
+  double hi = 1;              ///< upper end of the axis (data units)
+  double step = 0.2;          ///< tick spacing (data units, 1-2-5 times a power of ten)
+  std::vector<double> ticks;  ///< tick positions in [lo, hi], ascending
 };
 
 /// The multiples of `step` in [lo, hi] (at most 100; values near zero snapped to 0).
@@ -52,8 +52,7 @@ class Plot {
             const std::string& label, bool dashed = false);
   /// Markers at (xs[i], ys[i]). Empty label: no legend entry.
   void Scatter(const std::vector<double>& xs, const std::vector<double>& ys,
-               const std::string& color, const std::string& label,
-               Marker marker = Marker::kCircle);
+               const std::string& color, const std::string& label, Marker marker = Marker::kCircle);
   /// A dashed grey horizontal reference line across the plot at y, labelled at its right end.
   void HLine(double y, const std::string& label);
   /// A straight segment between two data points (included in the axis ranges).

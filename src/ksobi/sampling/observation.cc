@@ -14,18 +14,21 @@ namespace ksobi::sampling {
 
 ObservationSource::~ObservationSource() = default;
 
-void FootData(const robot::NaoDescription& nao, const sim::Perception& p, double force[2], double height[2]) {
+void FootData(const robot::NaoDescription& nao, const sim::Perception& p, double force[2],
+              double height[2]) {
   // forward kinematics: every body's pose relative to the construction pose, parents first
   const int nb = static_cast<int>(nao.bodies.size());
   std::vector<Eigen::Isometry3d> pose(nb, Eigen::Isometry3d::Identity());
   std::vector<int> joint_of(nb, -1);
   for (int j = 0; j < nao.num_joints(); ++j) joint_of[nao.joints[j].child] = j;
   for (int b = 0; b < nb; ++b) {
-    Eigen::Isometry3d t = nao.bodies[b].parent < 0 ? Eigen::Isometry3d::Identity() : pose[nao.bodies[b].parent];
+    Eigen::Isometry3d t =
+        nao.bodies[b].parent < 0 ? Eigen::Isometry3d::Identity() : pose[nao.bodies[b].parent];
     if (const int j = joint_of[b]; j >= 0) {
       const robot::JointSpec& js = nao.joints[j];
       const double angle = DegToRad(p.joint_deg[js.id]);
-      t = t * Eigen::Translation3d(js.anchor) * Eigen::AngleAxisd(angle, js.axis) * Eigen::Translation3d(-js.anchor);
+      t = t * Eigen::Translation3d(js.anchor) * Eigen::AngleAxisd(angle, js.axis) *
+          Eigen::Translation3d(-js.anchor);
     }
     pose[b] = t;
   }
@@ -40,8 +43,8 @@ void FootData(const robot::NaoDescription& nao, const sim::Perception& p, double
   }
 }
 
-void ObservationFromPerception(const robot::NaoDescription& nao, const sim::Perception& p, double t0,
-                               Observation* out) {
+void ObservationFromPerception(const robot::NaoDescription& nao, const sim::Perception& p,
+                               double t0, Observation* out) {
   out->time = p.time - t0;
   out->num_joints = p.num_joints;
   out->angles = p.joint_deg;
@@ -57,9 +60,17 @@ void ObservationFromPerception(const robot::NaoDescription& nao, const sim::Perc
 // live teacher
 
 LiveTeacher::LiveTeacher(sim::Simulator& world, int robot, const robot::NaoDescription& nao,
-                         const skill::Skill& skill, double dx, double dy, double yaw_deg, double settle, bool slot)
-    : world_(&world), robot_(robot), nao_(&nao), skill_(skill), slot_(slot), key_ex_(nao), slot_ex_(nao) {
-  if (const std::string e = skill::Validate(skill_, nao); !e.empty()) throw InputError("skill " + skill_.name, 0, e);
+                         const skill::Skill& skill, double dx, double dy, double yaw_deg,
+                         double settle, bool slot)
+    : world_(&world),
+      robot_(robot),
+      nao_(&nao),
+      skill_(skill),
+      slot_(slot),
+      key_ex_(nao),
+      slot_ex_(nao) {
+  if (const std::string e = skill::Validate(skill_, nao); !e.empty())
+    throw InputError("skill " + skill_.name, 0, e);
   // the same set-up as skill::RunSkill
   const robot::JointArray<double> pose = skill::FirstPose(skill_, nao);
   skill::PlaceInPose(world, robot, pose, dx, dy, yaw_deg);
@@ -74,8 +85,10 @@ LiveTeacher::LiveTeacher(sim::Simulator& world, int robot, const robot::NaoDescr
   }
   world.SetPlayMode(sim::PlayMode::kPlayOn);
   key_ex_.SetTargets(hold.targets());
-  if (slot_) slot_ex_.Start(skill_, world.perception(robot).joint_deg);
-  else key_ex_.Start(skill_, world.perception(robot).joint_deg);
+  if (slot_)
+    slot_ex_.Start(skill_, world.perception(robot).joint_deg);
+  else
+    key_ex_.Start(skill_, world.perception(robot).joint_deg);
   t0_ = world.time();
 }
 
@@ -84,8 +97,10 @@ bool LiveTeacher::Next(Observation* out) {
   const sim::Perception& p = world_->perception(robot_);
   ObservationFromPerception(*nao_, p, t0_, out);
   robot::JointArray<double> cmd{};
-  if (slot_) slot_ex_.Cycle(p.joint_deg, &cmd);
-  else key_ex_.Cycle(p.joint_deg, &cmd);
+  if (slot_)
+    slot_ex_.Cycle(p.joint_deg, &cmd);
+  else
+    key_ex_.Cycle(p.joint_deg, &cmd);
   for (int j = 0; j < nao_->num_joints(); ++j) world_->SetJointVelocity(robot_, j, cmd[j]);
   world_->Step();
   faulted_ = world_->fault().active;
@@ -109,7 +124,8 @@ std::vector<std::string> SplitFields(const std::string& line) {
   size_t start = 0;
   while (true) {
     const size_t comma = line.find(',', start);
-    out.push_back(Trim(std::string_view(line).substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
+    out.push_back(Trim(std::string_view(line).substr(
+        start, comma == std::string::npos ? std::string::npos : comma - start)));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
@@ -122,7 +138,8 @@ RecordingSource::RecordingSource(const std::string& path, int num_joints) : sour
   ParseText(ReadFile(path, "the recording"), num_joints);
 }
 
-RecordingSource RecordingSource::Parse(const std::string& text, const std::string& source, int num_joints) {
+RecordingSource RecordingSource::Parse(const std::string& text, const std::string& source,
+                                       int num_joints) {
   RecordingSource r;
   r.source_ = source;
   r.ParseText(text, num_joints);
@@ -153,7 +170,10 @@ void RecordingSource::ParseText(const std::string& text, int num_joints) {
   for (int c = 0; c < static_cast<int>(header.size()); ++c) {
     const std::string& h = header[c];
     if (h == "time") {
-      if (time_col >= 0) throw InputError(src, header_line, "two time columns (" + std::to_string(time_col + 1) + " and " + std::to_string(c + 1) + ")");
+      if (time_col >= 0)
+        throw InputError(src, header_line,
+                         "two time columns (" + std::to_string(time_col + 1) + " and " +
+                             std::to_string(c + 1) + ")");
       time_col = c;
       continue;
     }
@@ -163,20 +183,24 @@ void RecordingSource::ParseText(const std::string& text, int num_joints) {
     const std::optional<int> j = robot::JointFromName(h);
     if (!j || *j >= num_joints) continue;
     if (joint_col[*j] >= 0) {
-      throw InputError(src, header_line, "columns \"" + header[joint_col[*j]] + "\" and \"" + h + "\" both name joint " +
-                                             std::string(robot::EffectorName(*j)));
+      throw InputError(src, header_line,
+                       "columns \"" + header[joint_col[*j]] + "\" and \"" + h +
+                           "\" both name joint " + std::string(robot::EffectorName(*j)));
     }
     joint_col[*j] = c;
   }
-  if (time_col < 0) throw InputError(src, header_line, "no time column (a column named \"time\" is required)");
+  if (time_col < 0)
+    throw InputError(src, header_line, "no time column (a column named \"time\" is required)");
   std::string missing;
   for (int j = 0; j < num_joints; ++j) {
     if (joint_col[j] >= 0) continue;
     if (!missing.empty()) missing += ", ";
-    missing += std::string(robot::PerceptorName(j)) + " (" + std::string(robot::EffectorName(j)) + ")";
+    missing +=
+        std::string(robot::PerceptorName(j)) + " (" + std::string(robot::EffectorName(j)) + ")";
   }
   if (!missing.empty()) throw InputError(src, header_line, "missing joint columns: " + missing);
-  const int num_feet_cols = (foot_col[0] >= 0) + (foot_col[1] >= 0) + (foot_col[2] >= 0) + (foot_col[3] >= 0);
+  const int num_feet_cols =
+      (foot_col[0] >= 0) + (foot_col[1] >= 0) + (foot_col[2] >= 0) + (foot_col[3] >= 0);
   if (num_feet_cols != 0 && num_feet_cols != 4) {
     std::string m;
     for (int f = 0; f < 4; ++f) {
@@ -193,7 +217,9 @@ void RecordingSource::ParseText(const std::string& text, int num_joints) {
     const int ln = lines[i].first;
     const std::vector<std::string> fields = SplitFields(lines[i].second);
     if (fields.size() != header.size()) {
-      throw InputError(src, ln, std::to_string(fields.size()) + " fields, expected " + std::to_string(header.size()));
+      throw InputError(
+          src, ln,
+          std::to_string(fields.size()) + " fields, expected " + std::to_string(header.size()));
     }
     auto number = [&](int c) {
       const std::string& s = fields[c];
@@ -216,8 +242,9 @@ void RecordingSource::ParseText(const std::string& text, int num_joints) {
       }
     }
     if (!rows_.empty() && !(o.time > rows_.back().time)) {
-      throw InputError(src, ln, "time " + ShortestDouble(o.time) + " is not after the previous row's " +
-                                    ShortestDouble(rows_.back().time));
+      throw InputError(src, ln,
+                       "time " + ShortestDouble(o.time) + " is not after the previous row's " +
+                           ShortestDouble(rows_.back().time));
     }
     rows_.push_back(o);
     row_line.push_back(ln);
@@ -238,8 +265,9 @@ void RecordingSource::ParseText(const std::string& text, int num_joints) {
     };
     for (size_t i = 0; i < steps.size(); ++i) {
       if (steps[i] > 1.5 * median) {
-        throw InputError(src, row_line[i + 1], "gap: time step " + g(steps[i]) + " s is more than 1.5 x the median step " +
-                                                   g(median) + " s");
+        throw InputError(src, row_line[i + 1],
+                         "gap: time step " + g(steps[i]) +
+                             " s is more than 1.5 x the median step " + g(median) + " s");
       }
     }
   }

@@ -20,11 +20,12 @@ namespace ksobi::sampling {
 /// One observation: the time and every joint's angle (deg), plus foot data when the
 /// source has it.
 struct Observation {
-  double time = 0;                     ///< s since the start of the observed skill
+  double time = 0;  ///< s since the start of the observed skill
   int num_joints = 22;
   robot::JointArray<double> angles{};  ///< deg
   bool has_feet = false;
-  double foot_force[2] = {0, 0};   ///< N, vertical contact force on the left/right foot (sim::kLeftFoot/kRightFoot)
+  double foot_force[2] = {
+      0, 0};  ///< N, vertical contact force on the left/right foot (sim::kLeftFoot/kRightFoot)
   double foot_height[2] = {0, 0};  ///< m, height of the left/right foot centre above the ground
   /// ground truth of a live teacher (a recording has none): the torso relative to the ball,
   /// world frame, as a kick's start pose (m, m; heading in deg, 0 = facing +x)
@@ -47,12 +48,13 @@ class ObservationSource {
 /// centre height (m above the ground plane z = 0) comes from forward kinematics of the
 /// perceived joint angles over the robot description, placed at the ground-truth torso
 /// pose (torso_pos / torso_rot). Indexed by sim::kLeftFoot / kRightFoot.
-void FootData(const robot::NaoDescription& nao, const sim::Perception& p, double force[2], double height[2]);
+void FootData(const robot::NaoDescription& nao, const sim::Perception& p, double force[2],
+              double height[2]);
 
 /// Fills `out` from a perception: time relative to `t0` (s), perceived angles, foot data
 /// (has_feet = true).
-void ObservationFromPerception(const robot::NaoDescription& nao, const sim::Perception& p, double t0,
-                               Observation* out);
+void ObservationFromPerception(const robot::NaoDescription& nao, const sim::Perception& p,
+                               double t0, Observation* out);
 
 /// (a) A live teacher: a robot of a world running its own skill with its own executor
 /// (SlotExecutor for slot skills, KeyframeExecutor otherwise). The constructor sets up the
@@ -66,8 +68,9 @@ class LiveTeacher final : public ObservationSource {
  public:
   /// Throws InputError if the skill does not validate for the robot. The skill is copied;
   /// the world and description must outlive the teacher.
-  LiveTeacher(sim::Simulator& world, int robot, const robot::NaoDescription& nao, const skill::Skill& skill,
-              double dx, double dy, double yaw_deg, double settle = skill::kDefaultSettle, bool slot = false);
+  LiveTeacher(sim::Simulator& world, int robot, const robot::NaoDescription& nao,
+              const skill::Skill& skill, double dx, double dy, double yaw_deg,
+              double settle = skill::kDefaultSettle, bool slot = false);
   LiveTeacher(const LiveTeacher&) = delete;
   LiveTeacher& operator=(const LiveTeacher&) = delete;
 

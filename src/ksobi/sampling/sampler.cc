@@ -41,7 +41,8 @@ Detection Detect(const std::vector<Observation>& obs, const SamplerConfig& c) {
   if (n < 3) return d;
   const int hip[2] = {robot::kLle3, robot::kRle3};
   auto speed = [&](int leg, int i) {
-    return (obs[i].angles[hip[leg]] - obs[i - 1].angles[hip[leg]]) / (obs[i].time - obs[i - 1].time);
+    return (obs[i].angles[hip[leg]] - obs[i - 1].angles[hip[leg]]) /
+           (obs[i].time - obs[i - 1].time);
   };
   int peak_i = -1;
   for (int leg = 0; leg < 2; ++leg) {
@@ -59,14 +60,17 @@ Detection Detect(const std::vector<Observation>& obs, const SamplerConfig& c) {
   d.swing = s - 1;
 
   const int support = 1 - d.leg;
-  const bool feet = std::all_of(obs.begin(), obs.end(), [](const Observation& o) { return o.has_feet; });
+  const bool feet =
+      std::all_of(obs.begin(), obs.end(), [](const Observation& o) { return o.has_feet; });
   if (feet) {
     const double w = c.body_mass * kGravity;
     auto unloaded = [&](int i) {
-      return obs[i].foot_force[support] < 0.1 * w || obs[i].foot_height[support] > c.foot_down_height;
+      return obs[i].foot_force[support] < 0.1 * w ||
+             obs[i].foot_height[support] > c.foot_down_height;
     };
     auto loaded = [&](int i) {
-      return obs[i].foot_force[support] > 0.5 * w && obs[i].foot_height[support] < c.foot_down_height;
+      return obs[i].foot_force[support] > 0.5 * w &&
+             obs[i].foot_height[support] < c.foot_down_height;
     };
     // the end of the last step before the swing: the last run of at least
     // min_unloaded_cycles unloaded observations (a shorter one is a wobble, not a step)
@@ -114,7 +118,8 @@ std::string Num(double v) {
 
 SampleResult SampleSkill(ObservationSource& source, const SamplerConfig& config) {
   const std::string src = source.name();
-  if (config.every < 1) throw InputError("sampler", 0, "every must be >= 1 (got " + std::to_string(config.every) + ")");
+  if (config.every < 1)
+    throw InputError("sampler", 0, "every must be >= 1 (got " + std::to_string(config.every) + ")");
   if (!(config.cycle > 0) || !std::isfinite(config.cycle)) {
     throw InputError("sampler", 0, "cycle must be > 0 s (got " + Num(config.cycle) + ")");
   }
@@ -126,8 +131,10 @@ SampleResult SampleSkill(ObservationSource& source, const SamplerConfig& config)
   const int nj = obs[0].num_joints;
   for (int i = 1; i < n; ++i) {
     if (obs[i].num_joints != nj) {
-      throw InputError(src, 0, "observation " + std::to_string(i) + " has " + std::to_string(obs[i].num_joints) +
-                                   " joints, the first " + std::to_string(nj));
+      throw InputError(src, 0,
+                       "observation " + std::to_string(i) + " has " +
+                           std::to_string(obs[i].num_joints) + " joints, the first " +
+                           std::to_string(nj));
     }
   }
   if (n >= 2) {
@@ -136,8 +143,9 @@ SampleResult SampleSkill(ObservationSource& source, const SamplerConfig& config)
     std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
     const double median = steps[steps.size() / 2];
     if (std::abs(median - config.cycle) > 0.01 * config.cycle) {
-      throw InputError(src, 0, "observations are " + Num(median) + " s apart, but the sampler's cycle is " +
-                                   Num(config.cycle) + " s");
+      throw InputError(src, 0,
+                       "observations are " + Num(median) + " s apart, but the sampler's cycle is " +
+                           Num(config.cycle) + " s");
     }
   }
 
@@ -154,8 +162,10 @@ SampleResult SampleSkill(ObservationSource& source, const SamplerConfig& config)
     skill::Keyframe f;
     f.hold = hold;
     for (int j = 0; j < nj; ++j) {
-      if (previous == nullptr || config.absolute) f.Set(j, obs[i].angles[j], 1.0);
-      else f.Increment(j, obs[i].angles[j] - previous->angles[j], 1.0);
+      if (previous == nullptr || config.absolute)
+        f.Set(j, obs[i].angles[j], 1.0);
+      else
+        f.Increment(j, obs[i].angles[j] - previous->angles[j], 1.0);
     }
     s.keyframes.push_back(f);
     previous = &obs[i];

@@ -38,13 +38,15 @@ namespace ksobi::sampling {
 inline constexpr double kMinSwingSpeed = 50.0;
 
 struct SamplerConfig {
-  int every = 3;              ///< k: observations (cycles) between samples (16.67 Hz at 3)
-  bool absolute = false;      ///< every keyframe absolute (the thesis's footnote) instead of relative
-  double cycle = 0.02;        ///< s between observations; keyframes hold every * cycle s
-  bool detect_plant = true;   ///< detect the kick and the plant foot (metadata)
+  int every = 3;          ///< k: observations (cycles) between samples (16.67 Hz at 3)
+  bool absolute = false;  ///< every keyframe absolute (the thesis's footnote) instead of relative
+  double cycle = 0.02;    ///< s between observations; keyframes hold every * cycle s
+  bool detect_plant = true;      ///< detect the kick and the plant foot (metadata)
   std::string name = "sampled";  ///< the sampled skill's name
-  double body_mass = 4.6071;  ///< kg, the observed robot's mass (type 0 NAO), for the foot load thresholds
-  double foot_down_height = 0.02;  ///< m, foot centre height below which a foot is down (the sole is 0.01 below the centre)
+  double body_mass =
+      4.6071;  ///< kg, the observed robot's mass (type 0 NAO), for the foot load thresholds
+  double foot_down_height = 0.02;  ///< m, foot centre height below which a foot is down (the sole
+                                   ///< is 0.01 below the centre)
   /// consecutive unloaded observations that make a step (fewer: the foot only wobbled)
   int min_unloaded_cycles = 5;
   /// consecutive loaded observations from which the plant foot carries the weight
@@ -53,13 +55,13 @@ struct SamplerConfig {
 
 struct SampleResult {
   skill::Skill skill;
-  int plant_keyframe = -1;  ///< sample index, -1 if not detected
-  int kick_keyframe = -1;   ///< sample index, -1 if not detected
-  int kicking_leg = -1;     ///< 0 left, 1 right, -1 if not detected
-  int observations = 0;     ///< observations read from the source
-  double duration = 0;      ///< s observed: last observation time - first + cycle
-  double plant_time = -1;   ///< s, observation time of the plant (-1 if not detected)
-  double swing_time = -1;   ///< s, observation time of the swing start (-1 if not detected)
+  int plant_keyframe = -1;      ///< sample index, -1 if not detected
+  int kick_keyframe = -1;       ///< sample index, -1 if not detected
+  int kicking_leg = -1;         ///< 0 left, 1 right, -1 if not detected
+  int observations = 0;         ///< observations read from the source
+  double duration = 0;          ///< s observed: last observation time - first + cycle
+  double plant_time = -1;       ///< s, observation time of the plant (-1 if not detected)
+  double swing_time = -1;       ///< s, observation time of the swing start (-1 if not detected)
   double swing_peak_speed = 0;  ///< deg/s, the kicking hip's peak forward speed
   std::string plant_method;     ///< "landing", "load", "wind-up", or empty
   /// where the teacher's torso was relative to the ball at the plant keyframe's sample (a

@@ -51,7 +51,8 @@ void KeyframeExecutor::Apply(const Keyframe& k) {
   }
 }
 
-void KeyframeExecutor::Cycle(const robot::JointArray<double>& measured, robot::JointArray<double>* command) {
+void KeyframeExecutor::Cycle(const robot::JointArray<double>& measured,
+                             robot::JointArray<double>* command) {
   KSOBI_CHECK(command != nullptr);
   if (!have_targets_) {
     target_ = measured;
@@ -64,7 +65,8 @@ void KeyframeExecutor::Cycle(const robot::JointArray<double>& measured, robot::J
       keyframe_start_ = cycle_;
       started_keyframe_ = true;
     }
-    while (!done() && (cycle_ - keyframe_start_) * kCycle >= skill_->keyframes[keyframe_].hold - kHoldTolerance) {
+    while (!done() && (cycle_ - keyframe_start_) * kCycle >=
+                          skill_->keyframes[keyframe_].hold - kHoldTolerance) {
       ++keyframe_;
       keyframe_start_ = cycle_;
       if (!done()) Apply(skill_->keyframes[keyframe_]);
@@ -113,7 +115,8 @@ void SlotExecutor::BeginSlot(const robot::JointArray<double>& measured) {
   slot_begun_ = true;
 }
 
-void SlotExecutor::Cycle(const robot::JointArray<double>& measured, robot::JointArray<double>* command) {
+void SlotExecutor::Cycle(const robot::JointArray<double>& measured,
+                         robot::JointArray<double>* command) {
   KSOBI_CHECK(command != nullptr);
   if (skill_ && !done()) {
     if (!slot_begun_) BeginSlot(measured);
@@ -128,8 +131,10 @@ void SlotExecutor::Cycle(const robot::JointArray<double>& measured, robot::Joint
       (*command)[j] = 0;
       continue;
     }
-    const double pending = last_command_[j] / kDegPerCycleToRadPerS;  // deg the last command still moves
-    const double to_go = std::clamp(target_[j] - measured[j] - pending, -kMaxDegPerCycle, kMaxDegPerCycle);
+    const double pending =
+        last_command_[j] / kDegPerCycleToRadPerS;  // deg the last command still moves
+    const double to_go =
+        std::clamp(target_[j] - measured[j] - pending, -kMaxDegPerCycle, kMaxDegPerCycle);
     (*command)[j] = to_go * kDegPerCycleToRadPerS;
     last_command_[j] = (*command)[j];
   }

@@ -11,11 +11,11 @@ namespace ksobi::skill {
 
 /// What an executor did in one cycle.
 struct CycleRecord {
-  int cycle = 0;                       ///< cycles since Start
-  int keyframe = -1;                   ///< active keyframe (slot), -1 after the end
-  robot::JointArray<double> target{};  ///< deg
-  robot::JointArray<double> measured{};///< deg
-  robot::JointArray<double> command{}; ///< rad/s
+  int cycle = 0;                         ///< cycles since Start
+  int keyframe = -1;                     ///< active keyframe (slot), -1 after the end
+  robot::JointArray<double> target{};    ///< deg
+  robot::JointArray<double> measured{};  ///< deg
+  robot::JointArray<double> command{};   ///< rad/s
 };
 
 /// The UT Austin Villa per-joint controller: command = scale * (p * error + d * (error -
@@ -41,7 +41,9 @@ class KeyframeExecutor {
   void Cycle(const robot::JointArray<double>& measured, robot::JointArray<double>* command);
 
   /// True once the last keyframe's hold time has elapsed.
-  bool done() const { return skill_ == nullptr || keyframe_ >= static_cast<int>(skill_->keyframes.size()); }
+  bool done() const {
+    return skill_ == nullptr || keyframe_ >= static_cast<int>(skill_->keyframes.size());
+  }
   int keyframe() const { return done() ? -1 : keyframe_; }
   int cycle() const { return cycle_; }
   const robot::JointArray<double>& targets() const { return target_; }
@@ -81,7 +83,9 @@ class SlotExecutor {
   explicit SlotExecutor(const robot::NaoDescription& robot);
   void Start(const Skill& skill, const robot::JointArray<double>& measured);
   void Cycle(const robot::JointArray<double>& measured, robot::JointArray<double>* command);
-  bool done() const { return skill_ == nullptr || slot_ >= static_cast<int>(skill_->keyframes.size()); }
+  bool done() const {
+    return skill_ == nullptr || slot_ >= static_cast<int>(skill_->keyframes.size());
+  }
   int keyframe() const { return done() ? -1 : slot_; }
   const robot::JointArray<double>& targets() const { return target_; }
   void set_recording(bool on) { recording_ = on; }

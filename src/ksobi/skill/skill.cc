@@ -69,7 +69,8 @@ Skill Mirror(const Skill& s, const std::string& new_name) {
   m.metadata = s.metadata;
   for (const auto& k : s.keyframes) m.keyframes.push_back(Mirror(k));
   double dx = 0, dy = 0, yaw = 0;
-  if (StartPoseOf(s, &dx, &dy, &yaw)) SetStartPose(&m, dx, dy == 0 ? 0.0 : -dy, yaw == 0 ? 0.0 : -yaw);
+  if (StartPoseOf(s, &dx, &dy, &yaw))
+    SetStartPose(&m, dx, dy == 0 ? 0.0 : -dy, yaw == 0 ? 0.0 : -yaw);
   return m;
 }
 
@@ -82,7 +83,8 @@ bool StartPoseOf(const Skill& s, double* dx, double* dy, double* yaw) {
   if (!(is >> a >> c1 >> b >> c2 >> c) || c1 != ',' || c2 != ',' || !(is >> std::ws).eof() ||
       !std::isfinite(a) || !std::isfinite(b) || !std::isfinite(c)) {
     throw InputError("skill " + s.name, 0,
-                     std::string("metadata ") + kMetaStartPose + ": expected \"dx,dy,yaw\", got \"" + it->second + "\"");
+                     std::string("metadata ") + kMetaStartPose +
+                         ": expected \"dx,dy,yaw\", got \"" + it->second + "\"");
   }
   *dx = a;
   *dy = b;
@@ -91,7 +93,8 @@ bool StartPoseOf(const Skill& s, double* dx, double* dy, double* yaw) {
 }
 
 void SetStartPose(Skill* s, double dx, double dy, double yaw) {
-  s->metadata[kMetaStartPose] = ShortestDouble(dx) + ',' + ShortestDouble(dy) + ',' + ShortestDouble(yaw);
+  s->metadata[kMetaStartPose] =
+      ShortestDouble(dx) + ',' + ShortestDouble(dy) + ',' + ShortestDouble(yaw);
 }
 
 std::vector<robot::JointArray<double>> AccumulatedTargets(const Skill& s,
@@ -134,7 +137,8 @@ Skill TrimBefore(const Skill& s, int first, const robot::NaoDescription& robot,
   shift(kMetaKickKeyframe);
   shift(kMetaPlantKeyframe);
   int before = 0;
-  if (auto it = out.metadata.find("trimmed_before"); it != out.metadata.end()) before = std::atoi(it->second.c_str());
+  if (auto it = out.metadata.find("trimmed_before"); it != out.metadata.end())
+    before = std::atoi(it->second.c_str());
   out.metadata["trimmed_before"] = std::to_string(before + first);
   out.metadata.erase(kMetaStartPose);
   return out;
@@ -146,20 +150,23 @@ std::string Validate(const Skill& s, const robot::NaoDescription& robot) {
   for (size_t i = 0; i < s.keyframes.size(); ++i) {
     const Keyframe& k = s.keyframes[i];
     const std::string where = "keyframe " + std::to_string(i);
-    if (!std::isfinite(k.hold) || k.hold <= 0) return where + ": hold time must be > 0 (got " + std::to_string(k.hold) + ")";
+    if (!std::isfinite(k.hold) || k.hold <= 0)
+      return where + ": hold time must be > 0 (got " + std::to_string(k.hold) + ")";
     for (int j = 0; j < robot::kMaxJoints; ++j) {
       const JointTarget& jt = k.joints[j];
       if (jt.mode == TargetMode::kNone && !jt.scale) continue;
       const std::string jw = where + ", joint " + std::string(robot::EffectorName(j));
       if (j >= n) return jw + ": robot type " + std::to_string(robot.type) + " has no such joint";
       if (!std::isfinite(jt.angle)) return jw + ": angle is not a number";
-      if (jt.scale && (!std::isfinite(*jt.scale) || *jt.scale < 0)) return jw + ": scale must be a finite number >= 0";
+      if (jt.scale && (!std::isfinite(*jt.scale) || *jt.scale < 0))
+        return jw + ": scale must be a finite number >= 0";
       if (jt.mode == TargetMode::kAbsolute) t[j] = jt.angle;
       if (jt.mode == TargetMode::kRelative) t[j] += jt.angle;
       const auto& spec = robot.joints[j];
       if (jt.mode != TargetMode::kNone && OutsideRange(spec, t[j])) {
         std::ostringstream os;
-        os << jw << ": target " << t[j] << " deg outside the range " << spec.min_deg << " .. " << spec.max_deg;
+        os << jw << ": target " << t[j] << " deg outside the range " << spec.min_deg << " .. "
+           << spec.max_deg;
         return os.str();
       }
     }
@@ -213,8 +220,16 @@ int ClampToRanges(Skill* s, const robot::NaoDescription& robot) {
 robot::JointArray<double> DefaultResetPose() {
   using namespace robot;
   JointArray<double> q{};
-  q[kLae1] = -50; q[kLae2] = 30; q[kLae3] = 0; q[kLae4] = -50;
-  q[kLle1] = 0; q[kLle2] = 6; q[kLle3] = 18; q[kLle4] = -30; q[kLle5] = 18; q[kLle6] = -6;
+  q[kLae1] = -50;
+  q[kLae2] = 30;
+  q[kLae3] = 0;
+  q[kLae4] = -50;
+  q[kLle1] = 0;
+  q[kLle2] = 6;
+  q[kLle3] = 18;
+  q[kLle4] = -30;
+  q[kLle5] = 18;
+  q[kLle6] = -6;
   for (int j : {kLae1, kLae2, kLae3, kLae4, kLle1, kLle2, kLle3, kLle4, kLle5, kLle6}) {
     q[MirrorJoint(j)] = MirrorSign(j) * q[j];
   }

@@ -22,14 +22,14 @@ enum class TargetMode { kNone, kAbsolute, kRelative };
 
 struct JointTarget {
   TargetMode mode = TargetMode::kNone;
-  double angle = 0;                 ///< degrees: the target (absolute) or its increment (relative)
-  std::optional<double> scale;      ///< share of the drive, persists until set again; unset = keep
+  double angle = 0;             ///< degrees: the target (absolute) or its increment (relative)
+  std::optional<double> scale;  ///< share of the drive, persists until set again; unset = keep
   bool operator==(const JointTarget&) const = default;
 };
 
 struct Keyframe {
   robot::JointArray<JointTarget> joints{};
-  double hold = 0.02;               ///< s this keyframe stays the target (rounded up to whole cycles)
+  double hold = 0.02;  ///< s this keyframe stays the target (rounded up to whole cycles)
 
   /// Sets an absolute / relative target (and optionally the scale) of one joint.
   void Set(int joint, double deg, std::optional<double> scale = std::nullopt);
@@ -53,11 +53,15 @@ struct Skill {
 };
 
 /// Metadata keys used by ksobi.
-inline constexpr const char* kMetaKickKeyframe = "kick_keyframe";    ///< index of the keyframe that kicks
-inline constexpr const char* kMetaPlantKeyframe = "plant_keyframe";  ///< index where the plant foot is set
-inline constexpr const char* kMetaStartPose = "start_pose";          ///< "dx,dy,yaw": torso offset from the ball, m, m, deg
+inline constexpr const char* kMetaKickKeyframe =
+    "kick_keyframe";  ///< index of the keyframe that kicks
+inline constexpr const char* kMetaPlantKeyframe =
+    "plant_keyframe";  ///< index where the plant foot is set
+inline constexpr const char* kMetaStartPose =
+    "start_pose";  ///< "dx,dy,yaw": torso offset from the ball, m, m, deg
 inline constexpr const char* kMetaRobotType = "robot_type";
-inline constexpr const char* kMetaExecutor = "executor";  ///< "slot": run with the FC Portugal slot executor
+inline constexpr const char* kMetaExecutor =
+    "executor";  ///< "slot": run with the FC Portugal slot executor
 
 /// Mirrors left and right (robot::MirrorJoint / MirrorSign; the league's REFLECTSKILL rule).
 /// Mirroring twice gives the original skill. The start pose's lateral offset dy and yaw flip too.

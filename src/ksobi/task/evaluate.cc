@@ -37,8 +37,9 @@ Evaluation Aggregate(std::vector<TrialOutcome> trials, uint64_t seed) {
   return e;
 }
 
-Evaluation EvaluateSkill(const WorldFactory& make_world, const KickTask& task, const FitnessConfig& fitness,
-                         const skill::Skill& s, const StartPose& start, int trials, uint64_t seed, int threads,
+Evaluation EvaluateSkill(const WorldFactory& make_world, const KickTask& task,
+                         const FitnessConfig& fitness, const skill::Skill& s,
+                         const StartPose& start, int trials, uint64_t seed, int threads,
                          bool keep_trajectories) {
   std::vector<TrialOutcome> out(std::max(0, trials));
   std::atomic<int> next{0};

@@ -24,9 +24,9 @@ struct TrialOutcome {
 
 /// Means over the trials of one evaluation.
 struct Evaluation {
-  double fitness = 0;             ///< mean fitness
+  double fitness = 0;  ///< mean fitness
   int trials = 0;
-  int failures = 0;               ///< trials with a failure
+  int failures = 0;  ///< trials with a failure
   Failure first_failure = Failure::kNone;
   double ball_x = 0, ball_y = 0;  ///< mean final ball position
   double distance = 0;            ///< mean final ball x minus the spot's x (KickTaskConfig::ball_x)
@@ -40,8 +40,9 @@ Evaluation Aggregate(std::vector<TrialOutcome> trials, uint64_t seed);
 
 /// Runs trials 0..K-1 of `s` (trial i seeded with TrialSeed(seed, i)) on `threads` workers.
 /// Results do not depend on the number of threads. Trajectories are kept only if asked.
-Evaluation EvaluateSkill(const WorldFactory& make_world, const KickTask& task, const FitnessConfig& fitness,
-                         const skill::Skill& s, const StartPose& start, int trials, uint64_t seed, int threads = 1,
+Evaluation EvaluateSkill(const WorldFactory& make_world, const KickTask& task,
+                         const FitnessConfig& fitness, const skill::Skill& s,
+                         const StartPose& start, int trials, uint64_t seed, int threads = 1,
                          bool keep_trajectories = false);
 
 }  // namespace ksobi::task

@@ -9,15 +9,15 @@
 namespace ksobi::task {
 
 struct FitnessConfig {
-  std::string name = "initial";    ///< initial | accuracy | air | touch
-  double accuracy_width = 180.0;   ///< deg^2: accuracy = x * exp(-offset^2 / width)
-  double goal_x = 15.0;            ///< m, the goal line the air kick must cross
-  double goal_half_width = 1.05;   ///< m, between the posts
-  double goal_height = 0.8;        ///< m, below the crossbar
-  double air_base = 100.0;         ///< air = base + x + weight * air distance
+  std::string name = "initial";   ///< initial | accuracy | air | touch
+  double accuracy_width = 180.0;  ///< deg^2: accuracy = x * exp(-offset^2 / width)
+  double goal_x = 15.0;           ///< m, the goal line the air kick must cross
+  double goal_half_width = 1.05;  ///< m, between the posts
+  double goal_height = 0.8;       ///< m, below the crossbar
+  double air_base = 100.0;        ///< air = base + x + weight * air distance
   double air_weight = 2.0;
-  double touch_base = 10.0;        ///< touch = base - weight * distance the ball moved (m)
-  double touch_weight = 1.0;       ///< 1: the thesis's; larger asks for a smaller touch
+  double touch_base = 10.0;   ///< touch = base - weight * distance the ball moved (m)
+  double touch_weight = 1.0;  ///< 1: the thesis's; larger asks for a smaller touch
   double failure_value = -1.0;
   std::string Validate() const;
 };

@@ -11,14 +11,22 @@ namespace ksobi::task {
 
 std::string_view FailureName(Failure f) {
   switch (f) {
-    case Failure::kNone: return "none";
-    case Failure::kFell: return "fell";
-    case Failure::kKickedBackward: return "kicked_backward";
-    case Failure::kRanIntoBall: return "ran_into_ball";
-    case Failure::kMissedBall: return "missed_ball";
-    case Failure::kTouchedTwice: return "touched_twice";
-    case Failure::kWorldFault: return "world_fault";
-    case Failure::kInvalid: return "invalid_candidate";
+    case Failure::kNone:
+      return "none";
+    case Failure::kFell:
+      return "fell";
+    case Failure::kKickedBackward:
+      return "kicked_backward";
+    case Failure::kRanIntoBall:
+      return "ran_into_ball";
+    case Failure::kMissedBall:
+      return "missed_ball";
+    case Failure::kTouchedTwice:
+      return "touched_twice";
+    case Failure::kWorldFault:
+      return "world_fault";
+    case Failure::kInvalid:
+      return "invalid_candidate";
   }
   return "unknown";
 }
@@ -28,10 +36,13 @@ std::string KickTaskConfig::Validate() const {
   if (!(time_limit > 0)) return "time_limit must be > 0 s";
   if (!(fall_tilt_deg > 0 && fall_tilt_deg <= 180)) return "fall_tilt_deg must be in (0, 180]";
   if (!(after_skill >= 0)) return "after_skill must be >= 0 s";
-  if (!(still_time > 0) || !(still_distance > 0)) return "still_time and still_distance must be > 0";
-  if (!(noise.start_xy >= 0 && noise.start_yaw >= 0 && noise.ball_xy >= 0)) return "noise half-widths must be >= 0";
+  if (!(still_time > 0) || !(still_distance > 0))
+    return "still_time and still_distance must be > 0";
+  if (!(noise.start_xy >= 0 && noise.start_yaw >= 0 && noise.ball_xy >= 0))
+    return "noise half-widths must be >= 0";
   if (!std::isfinite(target_x) || !std::isfinite(target_y)) return "target must be finite";
-  if (!(std::abs(ball_x) <= sim::kFieldLength / 2 - 1)) return "ball_x must be within 1 m of the field's ends (|x| <= 14 m)";
+  if (!(std::abs(ball_x) <= sim::kFieldLength / 2 - 1))
+    return "ball_x must be within 1 m of the field's ends (|x| <= 14 m)";
   return "";
 }
 
@@ -64,8 +75,8 @@ double AirDistance(const std::vector<Vec3>& t, double height) {
   return t.back().x() - t.front().x();  // still in the air at the end
 }
 
-bool CrossesGoal(const std::vector<Vec3>& t, const Vec3& start, const Vec3& final_pos, double goal_x,
-                 double half_width, double height) {
+bool CrossesGoal(const std::vector<Vec3>& t, const Vec3& start, const Vec3& final_pos,
+                 double goal_x, double half_width, double height) {
   for (size_t k = 1; k < t.size(); ++k) {
     if (t[k - 1].x() < goal_x && t[k].x() >= goal_x) {
       const double f = (goal_x - t[k - 1].x()) / (t[k].x() - t[k - 1].x());
@@ -80,8 +91,8 @@ bool CrossesGoal(const std::vector<Vec3>& t, const Vec3& start, const Vec3& fina
   return std::abs(y) < half_width;
 }
 
-KickResult KickTask::RunTrial(sim::Simulator& w, const skill::Skill& s, const StartPose& start, uint64_t seed,
-                              bool record_trajectory) const {
+KickResult KickTask::RunTrial(sim::Simulator& w, const skill::Skill& s, const StartPose& start,
+                              uint64_t seed, bool record_trajectory) const {
   const KickTaskConfig& c = config_;
   KickResult r;
   w.Reset();
@@ -96,8 +107,8 @@ KickResult KickTask::RunTrial(sim::Simulator& w, const skill::Skill& s, const St
   r.start.dx += rng.Uniform(-1, 1) * c.noise.start_xy;
   r.start.dy += rng.Uniform(-1, 1) * c.noise.start_xy;
   r.start.yaw += rng.Uniform(-1, 1) * c.noise.start_yaw;
-  const Vec3 ball(c.ball_x + rng.Uniform(-1, 1) * c.noise.ball_xy, rng.Uniform(-1, 1) * c.noise.ball_xy,
-                  sim::kBallRadius);
+  const Vec3 ball(c.ball_x + rng.Uniform(-1, 1) * c.noise.ball_xy,
+                  rng.Uniform(-1, 1) * c.noise.ball_xy, sim::kBallRadius);
   r.spot_x = c.ball_x;
   r.ball_start = ball;
 
@@ -108,7 +119,8 @@ KickResult KickTask::RunTrial(sim::Simulator& w, const skill::Skill& s, const St
   w.SetPlayMode(sim::PlayMode::kPlayOn);
   // "backward" is measured along the direction from the ball's start to the target
   Eigen::Vector2d toward_target(c.target_x - ball.x(), c.target_y - ball.y());
-  toward_target = toward_target.norm() > 1e-9 ? Eigen::Vector2d(toward_target.normalized()) : Eigen::Vector2d(1, 0);
+  toward_target = toward_target.norm() > 1e-9 ? Eigen::Vector2d(toward_target.normalized())
+                                              : Eigen::Vector2d(1, 0);
 
   auto fallen = [&](const sim::Perception& p) {
     return sim::TiltDeg(p.torso_rot) > c.fall_tilt_deg || p.torso_pos.z() < c.fall_height;
@@ -133,15 +145,18 @@ KickResult KickTask::RunTrial(sim::Simulator& w, const skill::Skill& s, const St
       fail(Failure::kWorldFault, w.fault().what);
       return r;
     }
-    if (w.perception(0).touching_ball) fail(Failure::kRanIntoBall, "touched the ball while settling");
+    if (w.perception(0).touching_ball)
+      fail(Failure::kRanIntoBall, "touched the ball while settling");
     if (fallen(w.perception(0))) fail(Failure::kFell, "fell while settling");
     if (r.failure != Failure::kNone && c.stop_on_failure) return r;
   }
 
   // kick-off, then the skill
   w.KickOff(sim::Team::kLeft);
-  if (c.slot_executor) sex.Start(s, w.perception(0).joint_deg);
-  else kex.Start(s, w.perception(0).joint_deg);
+  if (c.slot_executor)
+    sex.Start(s, w.perception(0).joint_deg);
+  else
+    kex.Start(s, w.perception(0).joint_deg);
   int kick_keyframe = -1;
   if (auto it = s.metadata.find(skill::kMetaKickKeyframe); it != s.metadata.end()) {
     kick_keyframe = std::atoi(it->second.c_str());
@@ -157,8 +172,10 @@ KickResult KickTask::RunTrial(sim::Simulator& w, const skill::Skill& s, const St
   int cycles = 0;
   for (; cycles < max_cycles; ++cycles) {
     const int active = c.slot_executor ? sex.keyframe() : kex.keyframe();
-    if (c.slot_executor) sex.Cycle(w.perception(0).joint_deg, &cmd);
-    else kex.Cycle(w.perception(0).joint_deg, &cmd);
+    if (c.slot_executor)
+      sex.Cycle(w.perception(0).joint_deg, &cmd);
+    else
+      kex.Cycle(w.perception(0).joint_deg, &cmd);
     const int keyframe = c.slot_executor ? sex.keyframe() : kex.keyframe();
     (void)active;
     for (int j = 0; j < nao.num_joints(); ++j) w.SetJointVelocity(0, j, cmd[j]);
@@ -178,16 +195,21 @@ KickResult KickTask::RunTrial(sim::Simulator& w, const skill::Skill& s, const St
         r.first_touch_time = (cycles + 1) * sim::kCycle;
         r.first_touch_keyframe = keyframe < 0 ? static_cast<int>(s.keyframes.size()) : keyframe;
         if (kick_keyframe >= 0 && r.first_touch_keyframe < kick_keyframe) {
-          fail(Failure::kRanIntoBall, "touched the ball in keyframe " + std::to_string(r.first_touch_keyframe) +
-                                          ", before the kick keyframe " + std::to_string(kick_keyframe));
+          fail(Failure::kRanIntoBall,
+               "touched the ball in keyframe " + std::to_string(r.first_touch_keyframe) +
+                   ", before the kick keyframe " + std::to_string(kick_keyframe));
         }
       }
-      if (c.single_touch && r.touches > 1) fail(Failure::kTouchedTwice, "touched the ball a second time");
+      if (c.single_touch && r.touches > 1)
+        fail(Failure::kTouchedTwice, "touched the ball a second time");
     }
     prev_touch = p.touching_ball;
     if ((p.ball_pos - ball).head<2>().dot(toward_target) < c.backward_x)
-      fail(Failure::kKickedBackward, "ball " + std::to_string(-c.backward_x) + " m behind its start (away from the target)");
-    if (fallen(p)) fail(Failure::kFell, "fell " + std::to_string((cycles + 1) * sim::kCycle) + " s after the start");
+      fail(Failure::kKickedBackward,
+           "ball " + std::to_string(-c.backward_x) + " m behind its start (away from the target)");
+    if (fallen(p))
+      fail(Failure::kFell,
+           "fell " + std::to_string((cycles + 1) * sim::kCycle) + " s after the start");
     if (r.failure != Failure::kNone && c.stop_on_failure) {
       ++cycles;
       break;
@@ -218,9 +240,11 @@ KickResult KickTask::RunTrial(sim::Simulator& w, const skill::Skill& s, const St
     path.push_back(r.ball_start);
     path.insert(path.end(), r.trajectory.begin(), r.trajectory.end());
     r.air_distance = AirDistance(path, c.air_height);
-    r.goal_path = CrossesGoal(path, r.ball_start, r.ball_final, c.target_x, sim::kGoalWidth / 2, sim::kGoalHeight);
+    r.goal_path = CrossesGoal(path, r.ball_start, r.ball_final, c.target_x, sim::kGoalWidth / 2,
+                              sim::kGoalHeight);
   } else {
-    r.goal_path = CrossesGoal({}, r.ball_start, r.ball_final, c.target_x, sim::kGoalWidth / 2, sim::kGoalHeight);
+    r.goal_path = CrossesGoal({}, r.ball_start, r.ball_final, c.target_x, sim::kGoalWidth / 2,
+                              sim::kGoalHeight);
   }
   return r;
 }

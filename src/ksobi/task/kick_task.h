@@ -29,33 +29,38 @@ std::string_view FailureName(Failure f);
 
 /// Seeded noise on each trial's start (uniform in +/- the given half-widths).
 struct NoiseConfig {
-  double start_xy = 0.01;   ///< m, on the torso's start offset
-  double start_yaw = 1.0;   ///< deg
-  double ball_xy = 0.005;   ///< m, on the ball's position
+  double start_xy = 0.01;  ///< m, on the torso's start offset
+  double start_yaw = 1.0;  ///< deg
+  double ball_xy = 0.005;  ///< m, on the ball's position
 };
 
 struct KickTaskConfig {
   double settle = skill::kDefaultSettle;  ///< s standing in the start pose before the skill
-  double time_limit = 15.0;        ///< s after the skill starts
-  double ball_x = 0.0;             ///< m, x of the ball's spot (0: the centre spot); distances are measured from it
-  double target_x = 15.0;          ///< m, the target point (the opponent goal centre)
+  double time_limit = 15.0;               ///< s after the skill starts
+  double ball_x =
+      0.0;  ///< m, x of the ball's spot (0: the centre spot); distances are measured from it
+  double target_x = 15.0;  ///< m, the target point (the opponent goal centre)
   double target_y = 0.0;
-  double fall_tilt_deg = 50.0;     ///< torso tilt that counts as fallen
-  double fall_height = 0.25;       ///< m, torso centre height that counts as fallen
-  double backward_x = -0.25;       ///< m: a ball this far along the target direction (negative: behind its start) is kicked backward
-  double still_distance = 0.01;    ///< m: the ball has stopped when it moves less than this ...
-  double still_time = 0.5;         ///< ... in this many seconds
-  double air_height = 0.5;         ///< m, ball centre height for the air distance
-  double after_skill = 1.0;        ///< s simulated at least after the skill ends (a late fall still counts)
-  bool stop_on_failure = true;     ///< end the episode at the first failure (faster; the result is -1 anyway)
-  bool require_touch = false;      ///< a never-touched ball is a failure (touch task)
-  bool single_touch = false;       ///< a second separate contact is a failure (touch task)
-  bool slot_executor = false;      ///< run the skill with the FC Portugal slot executor
+  double fall_tilt_deg = 50.0;  ///< torso tilt that counts as fallen
+  double fall_height = 0.25;    ///< m, torso centre height that counts as fallen
+  double backward_x = -0.25;    ///< m: a ball this far along the target direction (negative: behind
+                                ///< its start) is kicked backward
+  double still_distance = 0.01;  ///< m: the ball has stopped when it moves less than this ...
+  double still_time = 0.5;       ///< ... in this many seconds
+  double air_height = 0.5;       ///< m, ball centre height for the air distance
+  double after_skill =
+      1.0;  ///< s simulated at least after the skill ends (a late fall still counts)
+  bool stop_on_failure =
+      true;  ///< end the episode at the first failure (faster; the result is -1 anyway)
+  bool require_touch = false;  ///< a never-touched ball is a failure (touch task)
+  bool single_touch = false;   ///< a second separate contact is a failure (touch task)
+  bool slot_executor = false;  ///< run the skill with the FC Portugal slot executor
   NoiseConfig noise;
   std::string Validate() const;
 };
 
-/// Torso offset from the ball: x (m, along +x, the kick direction), y (m), yaw (deg, 0 = facing +x).
+/// Torso offset from the ball: x (m, along +x, the kick direction), y (m), yaw (deg, 0 = facing
+/// +x).
 struct StartPose {
   double dx = -0.2, dy = 0.0, yaw = 0.0;
 };
@@ -64,21 +69,22 @@ StartPose SkillStartPose(const skill::Skill& s);
 
 struct KickResult {
   Failure failure = Failure::kNone;
-  std::string detail;              ///< human-readable detail of the failure
-  double spot_x = 0;               ///< x of the ball's spot before the noise (KickTaskConfig::ball_x)
+  std::string detail;  ///< human-readable detail of the failure
+  double spot_x = 0;   ///< x of the ball's spot before the noise (KickTaskConfig::ball_x)
   Vec3 ball_start = Vec3::Zero();
   Vec3 ball_final = Vec3::Zero();
-  double angle_offset_deg = 0;     ///< between the kick direction and the target direction
-  double air_distance = 0;         ///< m travelled along x before first descending below air_height
-  double max_height = 0;           ///< m, highest ball centre minus its radius
-  bool goal_path = false;          ///< the ball's path crosses the goal line between the posts (from the centre)
+  double angle_offset_deg = 0;  ///< between the kick direction and the target direction
+  double air_distance = 0;      ///< m travelled along x before first descending below air_height
+  double max_height = 0;        ///< m, highest ball centre minus its radius
+  bool goal_path =
+      false;  ///< the ball's path crosses the goal line between the posts (from the centre)
   bool touched = false;
-  int touches = 0;                 ///< separate contacts
-  double first_touch_time = -1;    ///< s after the skill started
+  int touches = 0;               ///< separate contacts
+  double first_touch_time = -1;  ///< s after the skill started
   int first_touch_keyframe = -1;
-  double duration = 0;             ///< s simulated after the skill started
-  StartPose start;                 ///< the start pose actually used (noise included)
-  std::vector<Vec3> trajectory;    ///< ball centre each cycle from the skill's start
+  double duration = 0;           ///< s simulated after the skill started
+  StartPose start;               ///< the start pose actually used (noise included)
+  std::vector<Vec3> trajectory;  ///< ball centre each cycle from the skill's start
 
   /// Final ball x measured from the ball's spot: the fitness's "final ball x".
   double distance() const { return ball_final.x() - spot_x; }
@@ -89,8 +95,8 @@ struct KickResult {
 double AirDistance(const std::vector<Vec3>& trajectory, double height);
 /// True if the path from `start` crosses the line x = goal_x inside |y| < half_width (and
 /// below the crossbar); a ball that stops short is extrapolated along its start-to-final line.
-bool CrossesGoal(const std::vector<Vec3>& trajectory, const Vec3& start, const Vec3& final_pos, double goal_x,
-                 double half_width, double height);
+bool CrossesGoal(const std::vector<Vec3>& trajectory, const Vec3& start, const Vec3& final_pos,
+                 double goal_x, double half_width, double height);
 
 /// One kick task: immutable configuration; RunTrial uses the caller's world (one per thread).
 class KickTask {
@@ -100,8 +106,8 @@ class KickTask {
 
   /// Runs one trial of `s` for robot 0 of `world` (reset first). The noise of the trial is
   /// drawn from `seed`; the same seed gives the same result.
-  KickResult RunTrial(sim::Simulator& world, const skill::Skill& s, const StartPose& start, uint64_t seed,
-                      bool record_trajectory = true) const;
+  KickResult RunTrial(sim::Simulator& world, const skill::Skill& s, const StartPose& start,
+                      uint64_t seed, bool record_trajectory = true) const;
 
  private:
   KickTaskConfig config_;

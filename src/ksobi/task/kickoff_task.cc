@@ -166,7 +166,8 @@ KickoffResult KickoffTask::RunTrial(sim::Simulator& w, const KickoffPlayers& pla
     PlaceFormation(w, *formation, &poses);
     for (int i = 0; i < opponents; ++i) {
       ex[kFirstOpponent + i].SetTargets(poses[i]);
-      if (formation->robots[i].goalkeeper && formation->keeper_tracks_ball) keeper = kFirstOpponent + i;
+      if (formation->robots[i].goalkeeper && formation->keeper_tracks_ball)
+        keeper = kFirstOpponent + i;
     }
   }
   w.PlaceBall(ball);
@@ -219,14 +220,16 @@ KickoffResult KickoffTask::RunTrial(sim::Simulator& w, const KickoffPlayers& pla
     const char* when = i < settle_cycles ? " while settling" : " before the kick-off";
     for (int k = 0; k < 2; ++k) {
       if (w.perception(k).touching_ball) {
-        fail(KickoffFailure::kRanIntoBall, k, std::string(RobotName(k)) + " touched the ball" + when);
+        fail(KickoffFailure::kRanIntoBall, k,
+             std::string(RobotName(k)) + " touched the ball" + when);
       }
-      if (fallen(w.perception(k))) fail(KickoffFailure::kFell, k, std::string(RobotName(k)) + " fell" + when);
+      if (fallen(w.perception(k)))
+        fail(KickoffFailure::kFell, k, std::string(RobotName(k)) + " fell" + when);
       // the server's BeforeKickOff rule: a Left player at x >= 0 is pushed back 2.5 m
       if (const double x = w.perception(k).torso_pos.x(); x >= -c.halfway_margin) {
         fail(KickoffFailure::kOpponentHalf, k,
-             std::string(RobotName(k)) + " in the opponent half" + when + " (torso x " + ShortestDouble(x) +
-                 " m): the server would push it 2.5 m back");
+             std::string(RobotName(k)) + " in the opponent half" + when + " (torso x " +
+                 ShortestDouble(x) + " m): the server would push it 2.5 m back");
       }
     }
     if (r.failure != KickoffFailure::kNone && c.stop_on_failure) return r;
@@ -263,7 +266,8 @@ KickoffResult KickoffTask::RunTrial(sim::Simulator& w, const KickoffPlayers& pla
       obs.fallen[k] = fallen(w.perception(k));
     }
     for (int i = kFirstOpponent; i < n; ++i) obs.opponent_touch |= w.perception(i).touching_ball;
-    obs.skills_done = started[kToucher] && started[kKicker] && ex[kToucher].done() && ex[kKicker].done();
+    obs.skills_done =
+        started[kToucher] && started[kKicker] && ex[kToucher].done() && ex[kKicker].done();
     obs.ball = w.perception(kToucher).ball_pos;
     obs.mode = w.referee().play_mode();
     if (judge.Observe(obs)) break;

@@ -42,8 +42,8 @@ enum class KickoffFailure {
   /// toucher or kicker with its torso at x >= 0 in BeforeKickOff: the server pushes a player
   /// out of the opponent half then (domain notes 7.3), so that kick-off could not be played
   kOpponentHalf,
-  kWorldFault,      ///< physics blow-up: not the candidate's fault, evaluate again
-  kInvalid,         ///< a skill does not validate; nothing simulated
+  kWorldFault,  ///< physics blow-up: not the candidate's fault, evaluate again
+  kInvalid,     ///< a skill does not validate; nothing simulated
 };
 std::string_view KickoffFailureName(KickoffFailure f);
 

@@ -15,7 +15,7 @@ namespace ksobi::task {
 
 struct StartSearchConfig {
   double dx_from = -0.10, dx_to = 0.04, dx_step = 0.01;  ///< m, offsets added to the pose's dx
-  std::vector<double> dy = {-0.02, 0.0, 0.02};          ///< m, offsets added to dy
+  std::vector<double> dy = {-0.02, 0.0, 0.02};           ///< m, offsets added to dy
   int trials = 6;                                        ///< noisy trials per grid point
   std::string Validate() const;
 };
@@ -35,8 +35,9 @@ struct StartSearchResult {
 
 /// Evaluates `s` at every grid point around `around` (every point on the same trial seeds,
 /// TrialSeed(seed, i)) and returns the point of the highest mean fitness (ties: the first).
-StartSearchResult SearchStartPose(const WorldFactory& make_world, const KickTask& task, const FitnessConfig& fitness,
-                                  const skill::Skill& s, const StartPose& around, const StartSearchConfig& config,
+StartSearchResult SearchStartPose(const WorldFactory& make_world, const KickTask& task,
+                                  const FitnessConfig& fitness, const skill::Skill& s,
+                                  const StartPose& around, const StartSearchConfig& config,
                                   uint64_t seed, int threads);
 
 }  // namespace ksobi::task

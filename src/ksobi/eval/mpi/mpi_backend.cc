@@ -18,7 +18,9 @@ namespace ksobi::eval {
 
 bool MpiCompiled() { return false; }
 MpiSession::MpiSession(int*, char***) {
-  throw std::runtime_error("MPI backend not available: this ksobi was built without MPI (install libopenmpi-dev and rebuild)");
+  throw std::runtime_error(
+      "MPI backend not available: this ksobi was built without MPI (install libopenmpi-dev and "
+      "rebuild)");
 }
 MpiSession::~MpiSession() = default;
 std::unique_ptr<Backend> MakeMpiBackend(const WorkerFactory&, double) {
@@ -82,7 +84,8 @@ bool UnpackResult(const std::vector<char>& b, int64_t* id, EvalResult* r) {
   std::memcpy(&r->penalty, p + 20, 8);
   std::memcpy(&r->seconds, p + 28, 8);
   std::memcpy(&len, p + 36, 4);
-  if (len < 0 || b.size() != 40 + static_cast<size_t>(len) || status < 0 || status > 2) return false;
+  if (len < 0 || b.size() != 40 + static_cast<size_t>(len) || status < 0 || status > 2)
+    return false;
   r->status = static_cast<EvalStatus>(status);
   r->detail.assign(p + 40, static_cast<size_t>(len));
   return true;
@@ -124,8 +127,10 @@ class MpiBackend final : public Backend {
         if (!alive_[r] || busy[r] >= 0) continue;
         const int64_t id = queue.front();
         queue.pop_front();
-        const std::vector<char> b = PackJob(id + static_cast<int64_t>(batch_) * (1LL << 32), jobs[id]);
-        if (MPI_Send(b.data(), static_cast<int>(b.size()), MPI_BYTE, r, kTagJob, MPI_COMM_WORLD) != MPI_SUCCESS) {
+        const std::vector<char> b =
+            PackJob(id + static_cast<int64_t>(batch_) * (1LL << 32), jobs[id]);
+        if (MPI_Send(b.data(), static_cast<int>(b.size()), MPI_BYTE, r, kTagJob, MPI_COMM_WORLD) !=
+            MPI_SUCCESS) {
           alive_[r] = false;
           queue.push_front(id);
           continue;
@@ -170,7 +175,8 @@ class MpiBackend final : public Backend {
       }
       // timeouts: the job goes to another rank, the silent rank is given up
       for (int r = 1; r < size_; ++r) {
-        if (busy[r] >= 0 && std::chrono::duration<double>(Clock::now() - started[r]).count() > timeout_) {
+        if (busy[r] >= 0 &&
+            std::chrono::duration<double>(Clock::now() - started[r]).count() > timeout_) {
           alive_[r] = false;
           if (!have[busy[r]]) queue.push_back(busy[r]);
           busy[r] = -1;
@@ -241,7 +247,9 @@ void RunMpiWorker(const WorkerFactory& factory) {
       r.detail = "malformed job message";
     }
     const std::vector<char> out = PackResult(id, r);
-    if (MPI_Send(out.data(), static_cast<int>(out.size()), MPI_BYTE, 0, kTagResult, MPI_COMM_WORLD) != MPI_SUCCESS) return;
+    if (MPI_Send(out.data(), static_cast<int>(out.size()), MPI_BYTE, 0, kTagResult,
+                 MPI_COMM_WORLD) != MPI_SUCCESS)
+      return;
   }
 }
 

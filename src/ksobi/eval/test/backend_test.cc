@@ -34,7 +34,8 @@ class Sphere final : public Worker {
 std::vector<Job> Jobs(int n) {
   std::vector<Job> jobs;
   Rng r(3);
-  for (int i = 0; i < n; ++i) jobs.push_back({{r.Normal() * 5, r.Normal() * 5, r.Normal()}, 1000u + i});
+  for (int i = 0; i < n; ++i)
+    jobs.push_back({{r.Normal() * 5, r.Normal() * 5, r.Normal()}, 1000u + i});
   return jobs;
 }
 

@@ -33,7 +33,8 @@ struct Fixture : ::testing::Test {
 };
 
 TEST_F(Fixture, TheSafeOptionWithTheHighestFitnessIsChosen) {
-  const ValidationChoice c = ChooseByValidation(wf, task, initial, {{"stand", stand}, {"kick", kick}}, 3, 9, 2, 0.05);
+  const ValidationChoice c =
+      ChooseByValidation(wf, task, initial, {{"stand", stand}, {"kick", kick}}, 3, 9, 2, 0.05);
   ASSERT_EQ(c.results.size(), 2u);
   EXPECT_EQ(c.chosen, 1);
   EXPECT_TRUE(c.safe);
@@ -43,12 +44,14 @@ TEST_F(Fixture, TheSafeOptionWithTheHighestFitnessIsChosen) {
 }
 
 TEST_F(Fixture, AnOptionThatFallsLosesToOneThatDoesNot) {
-  const ValidationChoice c = ChooseByValidation(wf, task, initial, {{"falls", falls}, {"stand", stand}}, 2, 9, 2, 0.05);
+  const ValidationChoice c =
+      ChooseByValidation(wf, task, initial, {{"falls", falls}, {"stand", stand}}, 2, 9, 2, 0.05);
   EXPECT_EQ(c.chosen, 1);
   EXPECT_DOUBLE_EQ(c.results[0].fall_rate, 1.0);
   EXPECT_DOUBLE_EQ(c.results[1].fall_rate, 0.0);
   // with only unsafe options, the one that fell least
-  const ValidationChoice only = ChooseByValidation(wf, task, initial, {{"falls", falls}}, 2, 9, 1, 0.05);
+  const ValidationChoice only =
+      ChooseByValidation(wf, task, initial, {{"falls", falls}}, 2, 9, 1, 0.05);
   EXPECT_EQ(only.chosen, 0);
   EXPECT_FALSE(only.safe);
   EXPECT_EQ(ChooseByValidation(wf, task, initial, {}, 2, 9, 1, 0.05).chosen, -1);
@@ -67,7 +70,7 @@ TEST(RunMetadata, AFinalMeanKeepsNoInheritedRecord) {
   b.generation = 12;
   b.run_seed = 3;
   WriteBestMetadata(b, "initial", 2, &s);  // the seed's record, as a chosen best carries it
-  s.metadata["chosen_from"] = "best";     // and the seed's validation label
+  s.metadata["chosen_from"] = "best";      // and the seed's validation label
   skill::Skill scored = s;
   WriteBestMetadata(b, "accuracy", 3, &scored);  // a new best candidate decoded from the seed
   EXPECT_EQ(scored.metadata.count("chosen_from"), 0u);

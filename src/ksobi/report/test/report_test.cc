@@ -64,8 +64,8 @@ std::string CheckWellFormed(const std::string& s, bool html) {
     const bool self = tag.back() == '/';
     size_t k = closing ? 1 : 0;
     std::string name;
-    while (k < tag.size() && (std::isalnum(static_cast<unsigned char>(tag[k])) || tag[k] == '-' ||
-                              tag[k] == ':')) {
+    while (k < tag.size() &&
+           (std::isalnum(static_cast<unsigned char>(tag[k])) || tag[k] == '-' || tag[k] == ':')) {
       name += tag[k++];
     }
     if (name.empty()) return "bad tag <" + tag + ">";
@@ -143,7 +143,8 @@ TEST(NiceAxisTest, ZeroToSeventeen) {
   for (double t : {0.0, 10.0}) {
     EXPECT_NE(std::find(a.ticks.begin(), a.ticks.end(), t), a.ticks.end()) << t;
   }
-  for (size_t i = 1; i < a.ticks.size(); ++i) EXPECT_NEAR(a.ticks[i] - a.ticks[i - 1], a.step, 1e-12);
+  for (size_t i = 1; i < a.ticks.size(); ++i)
+    EXPECT_NEAR(a.ticks[i] - a.ticks[i - 1], a.step, 1e-12);
 }
 
 TEST(NiceAxisTest, StepsAreOneTwoFiveAndTickCountsBounded) {
@@ -157,10 +158,10 @@ TEST(NiceAxisTest, StepsAreOneTwoFiveAndTickCountsBounded) {
     ASSERT_LE(a.lo, lo) << lo << " " << hi;
     ASSERT_GE(a.hi, hi) << lo << " " << hi;
     ASSERT_GE(a.ticks.size(), 2u);
-    ASSERT_LE(a.ticks.size(), static_cast<size_t>(2 * target + 1)) << lo << " " << hi << " " << target;
+    ASSERT_LE(a.ticks.size(), static_cast<size_t>(2 * target + 1))
+        << lo << " " << hi << " " << target;
     const double mant = a.step / std::pow(10.0, std::floor(std::log10(a.step) + 1e-9));
-    ASSERT_TRUE(std::abs(mant - 1) < 1e-9 || std::abs(mant - 2) < 1e-9 ||
-                std::abs(mant - 5) < 1e-9)
+    ASSERT_TRUE(std::abs(mant - 1) < 1e-9 || std::abs(mant - 2) < 1e-9 || std::abs(mant - 5) < 1e-9)
         << a.step;
   }
 }
@@ -279,7 +280,8 @@ TEST(SvgTest, EqualAspectGivesSquareGrid) {
 // parsing
 
 constexpr const char* kHeader =
-    "generation,best,mean,median,best_so_far,sigma,condition,evaluations,failures,wall_s,evals_per_s\n";
+    "generation,best,mean,median,best_so_far,sigma,condition,evaluations,failures,wall_s,evals_per_"
+    "s\n";
 
 TEST(ParseTest, StatsCsvAcceptsInfAndNan) {
   const std::string csv = std::string(kHeader) +
@@ -298,17 +300,18 @@ TEST(ParseTest, StatsCsvAcceptsInfAndNan) {
 
 TEST(ParseTest, StatsCsvErrorsNameFileAndLine) {
   const std::string h = kHeader;
-  EXPECT_NE(ErrorOf([&] { ParseStatsCsv(h + "1,2,3\n", "x/stats.csv"); })
-                .find("x/stats.csv:2: expected 11 fields, got 3"),
+  EXPECT_NE(ErrorOf([&] {
+              ParseStatsCsv(h + "1,2,3\n", "x/stats.csv");
+            }).find("x/stats.csv:2: expected 11 fields, got 3"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([&] { ParseStatsCsv(h + "1,2,3,4,5,6,7,8,9,10,11\n1,abc,3,4,5,6,7,8,9,10,11\n",
-                                        "s.csv"); })
-                .find("s.csv:3: column 'best': not a number: \"abc\""),
+  EXPECT_NE(ErrorOf([&] {
+              ParseStatsCsv(h + "1,2,3,4,5,6,7,8,9,10,11\n1,abc,3,4,5,6,7,8,9,10,11\n", "s.csv");
+            }).find("s.csv:3: column 'best': not a number: \"abc\""),
             std::string::npos);
-  EXPECT_NE(ErrorOf([&] { ParseStatsCsv("", "e.csv"); }).find("e.csv:1: empty"),
-            std::string::npos);
-  EXPECT_NE(ErrorOf([&] { ParseStatsCsv("gen,best\n", "h.csv"); })
-                .find("h.csv:1: header lacks column 'generation'"),
+  EXPECT_NE(ErrorOf([&] { ParseStatsCsv("", "e.csv"); }).find("e.csv:1: empty"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] {
+              ParseStatsCsv("gen,best\n", "h.csv");
+            }).find("h.csv:1: header lacks column 'generation'"),
             std::string::npos);
 }
 
@@ -328,18 +331,22 @@ TEST(ParseTest, SummaryJson) {
 }
 
 TEST(ParseTest, JsonErrorsNameFileLineAndField) {
-  EXPECT_NE(ErrorOf([] { ParseSummary("{\n  \"teacher\": {,\n}", "run/summary.json"); })
-                .find("run/summary.json:2: malformed JSON"),
+  EXPECT_NE(ErrorOf([] {
+              ParseSummary("{\n  \"teacher\": {,\n}", "run/summary.json");
+            }).find("run/summary.json:2: malformed JSON"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([] { ParseSummary(R"({"teacher": {"mean_distance": "far"}})", "s.json"); })
-                .find("teacher.mean_distance"),
+  EXPECT_NE(ErrorOf([] {
+              ParseSummary(R"({"teacher": {"mean_distance": "far"}})", "s.json");
+            }).find("teacher.mean_distance"),
             std::string::npos);
   EXPECT_NE(ErrorOf([] { ParseSummary("[1, 2]", "s.json"); }).find("s.json"), std::string::npos);
-  EXPECT_NE(ErrorOf([] { ParseEval(R"({"trials": [{"ball_final": [1]}]})", "e.json", "seed"); })
-                .find("trials[0].ball_final"),
+  EXPECT_NE(ErrorOf([] {
+              ParseEval(R"({"trials": [{"ball_final": [1]}]})", "e.json", "seed");
+            }).find("trials[0].ball_final"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([] { ParseEval(R"({"trajectory": [[1, 2, 3], "x"]})", "e.json", "seed"); })
-                .find("trajectory[1]"),
+  EXPECT_NE(ErrorOf([] {
+              ParseEval(R"({"trajectory": [[1, 2, 3], "x"]})", "e.json", "seed");
+            }).find("trajectory[1]"),
             std::string::npos);
 }
 
@@ -470,8 +477,9 @@ TEST(ReportTest, MissingInputsGiveInputErrors) {
   const std::string missing = (d.path / "nope").string();
   EXPECT_NE(ErrorOf([&] { WriteReport(missing); }).find(missing + ": run directory not found"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([&] { WriteReport(d.path.string()); })
-                .find((d.path / "summary.json").string() + ": not found"),
+  EXPECT_NE(ErrorOf([&] {
+              WriteReport(d.path.string());
+            }).find((d.path / "summary.json").string() + ": not found"),
             std::string::npos);
   EXPECT_FALSE(fs::exists(d.path / "report.html"));
 }

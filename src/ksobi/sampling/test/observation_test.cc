@@ -29,7 +29,8 @@ std::string Header(std::string_view (*name)(int), const std::string& extra = "",
 }
 
 // a row: time, then joint j = base + j
-std::string Row(const std::string& time, double base, const std::string& extra = "", int skip = -1) {
+std::string Row(const std::string& time, double base, const std::string& extra = "",
+                int skip = -1) {
   std::string r = time;
   for (int j = 0; j < 22; ++j) {
     if (j != skip) r += "," + std::to_string(base + j);
@@ -47,8 +48,9 @@ std::string ErrorOf(const std::string& text) {
 }
 
 TEST(Recording, ParsesPerceptorNamesWithExtraColumnsIgnored) {
-  const std::string text = Header(robot::PerceptorName, ",he1_target,comment") + Row("5", 0, ",99,x") +
-                           Row("5.02", 1, ",99,y") + Row("5.04", 2.5, ",99,z");
+  const std::string text = Header(robot::PerceptorName, ",he1_target,comment") +
+                           Row("5", 0, ",99,x") + Row("5.02", 1, ",99,y") +
+                           Row("5.04", 2.5, ",99,z");
   RecordingSource r = RecordingSource::Parse(text, "a.csv");
   ASSERT_EQ(r.observations().size(), 3u);
   Observation o;
@@ -131,8 +133,9 @@ TEST(Recording, MalformedRecordingsGiveClearErrors) {
   EXPECT_EQ(ErrorOf(h + Row("0", 0) + Row("0.02", 0) + Row("0.01", 0)),
             "f.csv:4: time 0.01 is not after the previous row's 0.02");
   // a gap
-  EXPECT_EQ(ErrorOf(h + Row("0", 0) + Row("0.02", 0) + Row("0.04", 0) + Row("0.1", 0) + Row("0.12", 0)),
-            "f.csv:5: gap: time step 0.06 s is more than 1.5 x the median step 0.02 s");
+  EXPECT_EQ(
+      ErrorOf(h + Row("0", 0) + Row("0.02", 0) + Row("0.04", 0) + Row("0.1", 0) + Row("0.12", 0)),
+      "f.csv:5: gap: time step 0.06 s is more than 1.5 x the median step 0.02 s");
   // NaN, infinity, garbage, empty fields
   std::string bad = Row("0.02", 0);
   bad.replace(bad.find(',') + 1, 8, "nan");  // first joint "0.000000" -> "nan"
@@ -216,7 +219,8 @@ TEST(FootData, StandingFeetAreDownAndCarryTheWeight) {
     const double weight = t.nao().TotalMass() * 9.81;
     EXPECT_NEAR(force[0] + force[1], weight, 0.05 * weight) << heading;
     EXPECT_NEAR(force[0], force[1], 0.1 * weight) << heading;
-    for (int side = 0; side < 2; ++side) EXPECT_NEAR(height[side], 0.01, 0.003) << heading;  // half the 0.02 m sole
+    for (int side = 0; side < 2; ++side)
+      EXPECT_NEAR(height[side], 0.01, 0.003) << heading;  // half the 0.02 m sole
   }
 }
 
@@ -237,7 +241,8 @@ TEST(LiveTeacher, ObservesTheKickWithTheSwingFootUpAndTheSupportFootDown) {
   double left_max = 0, right_max_in_swing = 0;
   for (const Observation& o : obs) {
     left_max = std::max(left_max, o.foot_height[sim::kLeftFoot]);
-    if (o.time > 1.2 && o.time < 1.4) right_max_in_swing = std::max(right_max_in_swing, o.foot_height[sim::kRightFoot]);
+    if (o.time > 1.2 && o.time < 1.4)
+      right_max_in_swing = std::max(right_max_in_swing, o.foot_height[sim::kRightFoot]);
   }
   EXPECT_GT(left_max, 0.06);
   EXPECT_LT(right_max_in_swing, 0.02);

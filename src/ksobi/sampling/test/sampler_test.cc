@@ -24,7 +24,9 @@ std::string Data(const std::string& f) { return std::string(KSOBI_DATA_DIR) + "/
 class SineTeacher : public ObservationSource {
  public:
   explicit SineTeacher(int cycles, double step = 0.02) : cycles_(cycles), step_(step) {}
-  static double Angle(int j, double t) { return 10.0 + j + (5.0 + j) * std::sin((1.0 + 0.3 * j) * t + 0.2 * j); }
+  static double Angle(int j, double t) {
+    return 10.0 + j + (5.0 + j) * std::sin((1.0 + 0.3 * j) * t + 0.2 * j);
+  }
   bool Next(Observation* out) override {
     if (i_ >= cycles_) return false;
     out->time = i_ * step_;
@@ -58,14 +60,18 @@ TEST(Sampler, EveryKthObservationBecomesAKeyframeWhoseTargetsAreTheObservedAngle
         const skill::Keyframe& f = s.keyframes[m];
         EXPECT_EQ(f.hold, k * 0.02);
         EXPECT_EQ(f.NumTargets(), 22);
-        if (m == 0 || absolute) EXPECT_TRUE(f.IsAbsolute()) << m;
-        else EXPECT_TRUE(f.IsRelative()) << m;
+        if (m == 0 || absolute)
+          EXPECT_TRUE(f.IsAbsolute()) << m;
+        else
+          EXPECT_TRUE(f.IsRelative()) << m;
         const double t = static_cast<double>(m * k) * 0.02;
         for (int j = 0; j < 22; ++j) {
           ASSERT_TRUE(f.joints[j].scale.has_value());
           EXPECT_EQ(*f.joints[j].scale, 1.0);
-          if (absolute || m == 0) EXPECT_EQ(targets[m][j], SineTeacher::Angle(j, t)) << k << " " << m << " " << j;
-          else EXPECT_NEAR(targets[m][j], SineTeacher::Angle(j, t), 1e-9) << k << " " << m << " " << j;
+          if (absolute || m == 0)
+            EXPECT_EQ(targets[m][j], SineTeacher::Angle(j, t)) << k << " " << m << " " << j;
+          else
+            EXPECT_NEAR(targets[m][j], SineTeacher::Angle(j, t), 1e-9) << k << " " << m << " " << j;
         }
       }
       EXPECT_EQ(s.metadata.at("sampled_every"), std::to_string(k));
@@ -82,7 +88,8 @@ TEST(Sampler, RelativeIncrementsAreAgainstThePreviousSampleNotThePreviousObserva
   c.every = 3;
   const skill::Skill s = SampleSkill(teacher, c).skill;
   ASSERT_EQ(s.keyframes.size(), 4u);
-  EXPECT_DOUBLE_EQ(s.keyframes[2].joints[5].angle, SineTeacher::Angle(5, 0.12) - SineTeacher::Angle(5, 0.06));
+  EXPECT_DOUBLE_EQ(s.keyframes[2].joints[5].angle,
+                   SineTeacher::Angle(5, 0.12) - SineTeacher::Angle(5, 0.06));
 }
 
 TEST(Sampler, RejectsBadInput) {
@@ -93,7 +100,8 @@ TEST(Sampler, RejectsBadInput) {
     SampleSkill(slow);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "sines: observations are 0.04 s apart, but the sampler's cycle is 0.02 s");
+    EXPECT_STREQ(e.what(),
+                 "sines: observations are 0.04 s apart, but the sampler's cycle is 0.02 s");
   }
   SineTeacher ok(10);
   SamplerConfig c;
@@ -114,17 +122,23 @@ class SyntheticKick : public ObservationSource {
     *out = Observation{};
     out->time = i * 0.02;
     double hip = 10;
-    if (i >= 20 && i < 30) hip = 10 - 2.0 * (i - 20);
-    else if (i >= 30 && i < 35) hip = -10 + 14.0 * (i - 30);
-    else if (i >= 35) hip = 60;
+    if (i >= 20 && i < 30)
+      hip = 10 - 2.0 * (i - 20);
+    else if (i >= 30 && i < 35)
+      hip = -10 + 14.0 * (i - 30);
+    else if (i >= 35)
+      hip = 60;
     out->angles[leg_ == 0 ? robot::kLle3 : robot::kRle3] = hip;
-    out->angles[leg_ == 0 ? robot::kRle3 : robot::kLle3] = 10 + 0.1 * std::sin(i);  // the support hip barely moves
+    out->angles[leg_ == 0 ? robot::kRle3 : robot::kLle3] =
+        10 + 0.1 * std::sin(i);  // the support hip barely moves
     out->has_feet = feet_;
     const int support = 1 - leg_;
     const double w = 4.6071 * 9.81;
     const bool up = lift_ && i >= 5 && i < 15;
-    if (lift_) out->foot_force[support] = up ? 0 : (i >= 15 ? w : w / 2);
-    else out->foot_force[support] = i >= 13 ? w : w / 2 + 0.1 * i;
+    if (lift_)
+      out->foot_force[support] = up ? 0 : (i >= 15 ? w : w / 2);
+    else
+      out->foot_force[support] = i >= 13 ? w : w / 2 + 0.1 * i;
     // a real foot sensor: the weight shifts in over 15..16, and the force reads 0 for
     // single cycles (18, 27) while the foot stays down
     if (flicker_ && (i == 15 || i == 16)) out->foot_force[support] = 0.3 * w;
@@ -242,7 +256,8 @@ TEST(LiveTeacher, KickShortLeftPlantAndKickKeyframes) {
   EXPECT_NEAR(r.kick_keyframe * 3 * 0.02, swing_start, 0.2);
   // the plant lies after the skill's weight shift began
   double plant_start = 0;
-  for (int i = 0; i < std::stoi(kick.metadata.at(skill::kMetaPlantKeyframe)); ++i) plant_start += kick.keyframes[i].hold;
+  for (int i = 0; i < std::stoi(kick.metadata.at(skill::kMetaPlantKeyframe)); ++i)
+    plant_start += kick.keyframes[i].hold;
   EXPECT_GE(r.plant_time, plant_start);
   EXPECT_EQ(r.skill.metadata.at("source"), "live teacher kick_short_left");
   EXPECT_EQ(r.skill.metadata.at("kicking_leg"), "left");

@@ -81,7 +81,9 @@ class MujocoWorld final : public Simulator {
   // Simulator
   int num_robots() const override { return model_->num_robots(); }
   int num_joints(int robot) const override { return model_->description(robot).num_joints(); }
-  const robot::NaoDescription& description(int robot) const override { return model_->description(robot); }
+  const robot::NaoDescription& description(int robot) const override {
+    return model_->description(robot);
+  }
   void SetJointVelocity(int robot, int joint, double rad_per_s) override;
   void Step() override;
   const Perception& perception(int robot) const override { return perceptions_[robot]; }

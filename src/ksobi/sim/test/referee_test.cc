@@ -478,7 +478,7 @@ TEST(Referee, TwoAgentRulesDoubleTouchIsFoul) {
 TEST(Referee, SecondTouchInsideCircleAllowsGoalUnder2014Rule) {
   Game g(2, TwoAgentRules(true));
   g.ref.KickOff(Team::kLeft);
-  g.Stay({kLeft0});                    // the toucher
+  g.Stay({kLeft0});  // the toucher
   g.Step(Ground(0.03, 0.0));
   g.Step(Ground(0.05, 0.0), {kLeft1});  // the kicker, inside the circle
   EXPECT_FALSE(g.ref.kickoff_team_cannot_score());

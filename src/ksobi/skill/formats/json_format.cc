@@ -33,12 +33,15 @@ int Joint(const std::string& name, const std::string& source, const std::string&
 Skill ParseOne(const json& o, const std::string& source, const std::string& where) {
   if (!o.is_object()) throw InputError(source, 0, where + ": expected an object");
   Skill s;
-  if (!o.contains("name") || !o["name"].is_string()) throw InputError(source, 0, where + ".name: missing or not a string");
+  if (!o.contains("name") || !o["name"].is_string())
+    throw InputError(source, 0, where + ".name: missing or not a string");
   s.name = o["name"].get<std::string>();
   if (o.contains("metadata")) {
-    if (!o["metadata"].is_object()) throw InputError(source, 0, where + ".metadata: expected an object");
+    if (!o["metadata"].is_object())
+      throw InputError(source, 0, where + ".metadata: expected an object");
     for (const auto& [k, v] : o["metadata"].items()) {
-      if (!v.is_string()) throw InputError(source, 0, where + ".metadata." + k + ": expected a string");
+      if (!v.is_string())
+        throw InputError(source, 0, where + ".metadata." + k + ": expected a string");
       s.metadata[k] = v.get<std::string>();
     }
   }
@@ -51,7 +54,8 @@ Skill ParseOne(const json& o, const std::string& source, const std::string& wher
     const std::string kw = where + ".keyframes[" + std::to_string(i) + "]";
     if (!kf.is_object()) throw InputError(source, 0, kw + ": expected an object");
     for (const auto& [k, v] : kf.items()) {
-      if (k != "hold" && k != "set" && k != "inc" && k != "scale") throw InputError(source, 0, kw + ": unknown field '" + k + "'");
+      if (k != "hold" && k != "set" && k != "inc" && k != "scale")
+        throw InputError(source, 0, kw + ": unknown field '" + k + "'");
     }
     Keyframe key;
     if (!kf.contains("hold")) throw InputError(source, 0, kw + ".hold: missing");
@@ -72,14 +76,18 @@ Skill ParseOne(const json& o, const std::string& source, const std::string& wher
         } else if (p == "set") {
           const auto& spec = nao.joints[j];
           if (d < spec.min_deg || d > spec.max_deg) {
-            throw InputError(source, 0, pw + "." + name + ": angle " + std::to_string(d) + " outside the joint range " +
-                                            std::to_string(spec.min_deg) + " .. " + std::to_string(spec.max_deg));
+            throw InputError(source, 0,
+                             pw + "." + name + ": angle " + std::to_string(d) +
+                                 " outside the joint range " + std::to_string(spec.min_deg) +
+                                 " .. " + std::to_string(spec.max_deg));
           }
-          if (key.joints[j].mode == TargetMode::kRelative) throw InputError(source, 0, pw + "." + name + ": joint both set and incremented");
+          if (key.joints[j].mode == TargetMode::kRelative)
+            throw InputError(source, 0, pw + "." + name + ": joint both set and incremented");
           key.joints[j].mode = TargetMode::kAbsolute;
           key.joints[j].angle = d;
         } else {
-          if (key.joints[j].mode == TargetMode::kAbsolute) throw InputError(source, 0, pw + "." + name + ": joint both set and incremented");
+          if (key.joints[j].mode == TargetMode::kAbsolute)
+            throw InputError(source, 0, pw + "." + name + ": joint both set and incremented");
           key.joints[j].mode = TargetMode::kRelative;
           key.joints[j].angle = d;
         }
@@ -92,7 +100,8 @@ Skill ParseOne(const json& o, const std::string& source, const std::string& wher
 
 json WriteOne(const Skill& s) {
   json o = {{"format", "ksobi-skill"}, {"version", kJsonFormatVersion}, {"name", s.name}};
-  o["units"] = {{"angle", "deg"}, {"hold", "s"}, {"scale", "share of the joint's drive (1 = full)"}};
+  o["units"] = {
+      {"angle", "deg"}, {"hold", "s"}, {"scale", "share of the joint's drive (1 = full)"}};
   o["metadata"] = json::object();
   for (const auto& [k, v] : s.metadata) o["metadata"][k] = v;
   json frames = json::array();
@@ -122,19 +131,26 @@ std::vector<Skill> ParseSkillJson(const std::string& text, const std::string& so
   try {
     doc = json::parse(text);
   } catch (const json::parse_error& e) {
-    throw InputError(source, LineOf(text, e.byte == 0 ? 0 : e.byte - 1), std::string("malformed JSON: ") + e.what());
+    throw InputError(source, LineOf(text, e.byte == 0 ? 0 : e.byte - 1),
+                     std::string("malformed JSON: ") + e.what());
   }
   if (!doc.is_object()) throw InputError(source, 1, "expected a JSON object");
-  if (doc.contains("format") && doc["format"] != "ksobi-skill") throw InputError(source, 0, "format: expected \"ksobi-skill\"");
+  if (doc.contains("format") && doc["format"] != "ksobi-skill")
+    throw InputError(source, 0, "format: expected \"ksobi-skill\"");
   if (doc.contains("version")) {
-    if (!doc["version"].is_number_integer() || doc["version"].get<int>() > kJsonFormatVersion || doc["version"].get<int>() < 1) {
-      throw InputError(source, 0, "version: unsupported (this ksobi reads version " + std::to_string(kJsonFormatVersion) + ")");
+    if (!doc["version"].is_number_integer() || doc["version"].get<int>() > kJsonFormatVersion ||
+        doc["version"].get<int>() < 1) {
+      throw InputError(source, 0,
+                       "version: unsupported (this ksobi reads version " +
+                           std::to_string(kJsonFormatVersion) + ")");
     }
   }
   std::vector<Skill> out;
   if (doc.contains("skills")) {
-    if (!doc["skills"].is_array() || doc["skills"].empty()) throw InputError(source, 0, "skills: expected a non-empty array");
-    for (size_t i = 0; i < doc["skills"].size(); ++i) out.push_back(ParseOne(doc["skills"][i], source, "skills[" + std::to_string(i) + "]"));
+    if (!doc["skills"].is_array() || doc["skills"].empty())
+      throw InputError(source, 0, "skills: expected a non-empty array");
+    for (size_t i = 0; i < doc["skills"].size(); ++i)
+      out.push_back(ParseOne(doc["skills"][i], source, "skills[" + std::to_string(i) + "]"));
   } else {
     out.push_back(ParseOne(doc, source, "skill"));
   }
@@ -143,7 +159,8 @@ std::vector<Skill> ParseSkillJson(const std::string& text, const std::string& so
 
 std::string WriteSkillJson(const std::vector<Skill>& skills) {
   if (skills.size() == 1) return WriteOne(skills[0]).dump(1) + "\n";
-  json doc = {{"format", "ksobi-skill"}, {"version", kJsonFormatVersion}, {"skills", json::array()}};
+  json doc = {
+      {"format", "ksobi-skill"}, {"version", kJsonFormatVersion}, {"skills", json::array()}};
   for (const auto& s : skills) {
     json o = WriteOne(s);
     o.erase("format");

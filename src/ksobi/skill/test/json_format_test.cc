@@ -52,19 +52,27 @@ TEST(JsonFormat, GoldenParse) {
 }
 
 TEST(JsonFormat, MalformedInputsNameTheFieldOrLine) {
-  EXPECT_EQ(ErrorOf("{\"name\": \"a\",\n \"keyframes\": [\n {\"hold\": 0.1,}]}").rfind("bad.json:3: malformed JSON", 0), 0u);
+  EXPECT_EQ(ErrorOf("{\"name\": \"a\",\n \"keyframes\": [\n {\"hold\": 0.1,}]}")
+                .rfind("bad.json:3: malformed JSON", 0),
+            0u);
   EXPECT_EQ(ErrorOf(R"({"name": "a", "keyframes": [{"hold": 0.1, "set": {"xyz": 1}}]})"),
             "bad.json: skill.keyframes[0].set: unknown joint 'xyz'");
-  EXPECT_EQ(ErrorOf(R"({"name": "a", "keyframes": [{"hold": -1}]})"), "bad.json: skill.keyframes[0].hold: hold time must be > 0");
-  EXPECT_EQ(ErrorOf(R"({"name": "a", "keyframes": [{"set": {}}]})"), "bad.json: skill.keyframes[0].hold: missing");
+  EXPECT_EQ(ErrorOf(R"({"name": "a", "keyframes": [{"hold": -1}]})"),
+            "bad.json: skill.keyframes[0].hold: hold time must be > 0");
+  EXPECT_EQ(ErrorOf(R"({"name": "a", "keyframes": [{"set": {}}]})"),
+            "bad.json: skill.keyframes[0].hold: missing");
   EXPECT_EQ(ErrorOf(R"({"name": "a", "keyframes": [{"hold": 1, "set": {"lle3": 200}}]})"),
-            "bad.json: skill.keyframes[0].set.lle3: angle 200.000000 outside the joint range -25.000000 .. 100.000000");
+            "bad.json: skill.keyframes[0].set.lle3: angle 200.000000 outside the joint range "
+            "-25.000000 .. 100.000000");
   EXPECT_EQ(ErrorOf(R"({"name": "a", "keyframes": [{"hold": 1, "set": {"lle3": "x"}}]})"),
             "bad.json: skill.keyframes[0].set.lle3: expected a number");
-  EXPECT_EQ(ErrorOf(R"({"name": "a", "version": 7, "keyframes": []})"), "bad.json: version: unsupported (this ksobi reads version 1)");
+  EXPECT_EQ(ErrorOf(R"({"name": "a", "version": 7, "keyframes": []})"),
+            "bad.json: version: unsupported (this ksobi reads version 1)");
   EXPECT_EQ(ErrorOf(R"({"keyframes": []})"), "bad.json: skill.name: missing or not a string");
-  EXPECT_EQ(ErrorOf(R"({"name": "a", "keyframes": [{"hold": 1, "wait": 2}]})"), "bad.json: skill.keyframes[0]: unknown field 'wait'");
-  EXPECT_NE(ErrorOf("{\"name\": \"a\", \"keyframes\": [{\"hold\": 1").find("malformed JSON"), std::string::npos);  // truncated
+  EXPECT_EQ(ErrorOf(R"({"name": "a", "keyframes": [{"hold": 1, "wait": 2}]})"),
+            "bad.json: skill.keyframes[0]: unknown field 'wait'");
+  EXPECT_NE(ErrorOf("{\"name\": \"a\", \"keyframes\": [{\"hold\": 1").find("malformed JSON"),
+            std::string::npos);  // truncated
 }
 
 }  // namespace

@@ -14,7 +14,9 @@ namespace {
 using namespace robot;
 
 std::string Data(const std::string& f) { return std::string(KSOBI_DATA_DIR) + "/skills/" + f; }
-std::string Tmp(const std::string& f) { return (std::filesystem::temp_directory_path() / ("ksobi_io_" + f)).string(); }
+std::string Tmp(const std::string& f) {
+  return (std::filesystem::temp_directory_path() / ("ksobi_io_" + f)).string();
+}
 
 TEST(SkillIo, JsonToSklToJsonKeepsEverything) {
   const Skill s = LoadSkill(Data("kick_short_left.json"));
@@ -58,7 +60,9 @@ TEST(SkillIo, SklWithParamsAndReflect) {
   ASSERT_EQ(all.size(), 2u);
   EXPECT_EQ(all[1].name, "kick_short_right");
   EXPECT_EQ(all[1], Mirror(all[0], "kick_short_right"));
-  EXPECT_EQ(LoadSkill(Data("kick_short_left.skl"), "kick_short_right", {Data("kick_short_left_params.txt")}).name,
+  EXPECT_EQ(LoadSkill(Data("kick_short_left.skl"), "kick_short_right",
+                      {Data("kick_short_left_params.txt")})
+                .name,
             "kick_short_right");
 }
 

@@ -16,7 +16,8 @@ using namespace robot;
 std::string Data(const std::string& f) { return std::string(KSOBI_DATA_DIR) + "/skills/" + f; }
 
 struct World {
-  explicit World(int type = 0) : model(sim::WorldModel::Create(sim::MakeScene(1, type))), w(model, 1) {}
+  explicit World(int type = 0)
+      : model(sim::WorldModel::Create(sim::MakeScene(1, type))), w(model, 1) {}
   std::shared_ptr<const sim::WorldModel> model;
   sim::MujocoWorld w;
   const NaoDescription& nao() const { return model->description(0); }
@@ -83,17 +84,21 @@ TEST(SkillSim, ShortKickMovesTheBallForwardAndItsMirrorToTheMirroredSide) {
 TEST(SkillSim, TheThreeFormatsOfTheExamplesHoldTheSameTargets) {
   for (const char* base : {"stand", "crouch", "kick_short_left"}) {
     const Skill j = LoadSkill(Data(std::string(base) + ".json"));
-    const Skill k = LoadSkill(Data(std::string(base) + ".skl"), "", {Data("kick_short_left_params.txt")});
+    const Skill k =
+        LoadSkill(Data(std::string(base) + ".skl"), "", {Data("kick_short_left_params.txt")});
     const Skill x = LoadSkill(Data(std::string(base) + ".xml"));
     ASSERT_EQ(j.keyframes.size(), k.keyframes.size()) << base;
     ASSERT_EQ(j.keyframes.size(), x.keyframes.size()) << base;
-    const auto tj = AccumulatedTargets(j, {}), tk = AccumulatedTargets(k, {}), tx = AccumulatedTargets(x, {});
+    const auto tj = AccumulatedTargets(j, {}), tk = AccumulatedTargets(k, {}),
+               tx = AccumulatedTargets(x, {});
     for (size_t i = 0; i < tj.size(); ++i) {
       EXPECT_NEAR(j.keyframes[i].hold, k.keyframes[i].hold, 1e-12) << base << " keyframe " << i;
       EXPECT_NEAR(j.keyframes[i].hold, x.keyframes[i].hold, 1e-12) << base << " keyframe " << i;
       for (int q = 0; q < kNumBaseJoints; ++q) {
-        EXPECT_NEAR(tj[i][q], tk[i][q], 1e-9) << base << " keyframe " << i << " " << EffectorName(q);
-        EXPECT_NEAR(tj[i][q], tx[i][q], 1e-9) << base << " keyframe " << i << " " << EffectorName(q);
+        EXPECT_NEAR(tj[i][q], tk[i][q], 1e-9)
+            << base << " keyframe " << i << " " << EffectorName(q);
+        EXPECT_NEAR(tj[i][q], tx[i][q], 1e-9)
+            << base << " keyframe " << i << " " << EffectorName(q);
       }
     }
   }

@@ -107,7 +107,8 @@ TEST(Skill, TrimBeforeDrivesTheSameTargetsFromThere) {
   EXPECT_EQ(t.keyframes[1], s.keyframes[2]);
   EXPECT_DOUBLE_EQ(t.keyframes[0].hold, s.keyframes[1].hold);
   // the same targets after every remaining keyframe, whatever the trimmed skill starts from
-  const auto full = AccumulatedTargets(s, start), trimmed = AccumulatedTargets(t, JointArray<double>{});
+  const auto full = AccumulatedTargets(s, start),
+             trimmed = AccumulatedTargets(t, JointArray<double>{});
   for (int j = 0; j < nao.num_joints(); ++j) {
     EXPECT_DOUBLE_EQ(trimmed[0][j], full[1][j]) << j;
     EXPECT_DOUBLE_EQ(trimmed[1][j], full[2][j]) << j;
@@ -132,7 +133,8 @@ TEST(Skill, ValidateNamesKeyframeAndJoint) {
   EXPECT_EQ(Validate(Sample(), nao), "");
   Skill s = Sample();
   s.keyframes[1].Increment(kLle3, 90);  // 20 + 90 > 100
-  EXPECT_EQ(Validate(s, nao), "keyframe 1, joint lle3: target 110 deg outside the range -25 .. 100");
+  EXPECT_EQ(Validate(s, nao),
+            "keyframe 1, joint lle3: target 110 deg outside the range -25 .. 100");
   s = Sample();
   s.keyframes[0].hold = 0;
   EXPECT_EQ(Validate(s, nao).rfind("keyframe 0: hold time must be > 0", 0), 0u);
@@ -191,7 +193,8 @@ TEST(Skill, OneClampForTargetsPastTheStops) {
 
 TEST(Skill, DefaultResetPoseIsMirrorSymmetric) {
   const auto q = DefaultResetPose();
-  for (int j = 0; j < kNumBaseJoints; ++j) EXPECT_DOUBLE_EQ(q[MirrorJoint(j)], MirrorSign(j) * q[j]);
+  for (int j = 0; j < kNumBaseJoints; ++j)
+    EXPECT_DOUBLE_EQ(q[MirrorJoint(j)], MirrorSign(j) * q[j]);
   EXPECT_DOUBLE_EQ(q[kLle4], -30);
   EXPECT_DOUBLE_EQ(q[kRae4], 50);
 }

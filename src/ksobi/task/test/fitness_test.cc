@@ -72,7 +72,8 @@ TEST(Trajectory, AirDistanceOnSyntheticTrajectories) {
   std::vector<Vec3> low = {{0, 0, 0.04}, {1, 0, 0.3}, {2, 0, 0.49}, {3, 0, 0.1}};
   EXPECT_DOUBLE_EQ(AirDistance(low, 0.5), 0);
   // up and down once: crosses 0.5 downwards between x = 6 (z 0.7) and x = 7 (z 0.3): x = 6.5
-  std::vector<Vec3> arc = {{0.5, 0, 0.04}, {2, 0, 0.6}, {4, 0, 1.2}, {6, 0, 0.7}, {7, 0, 0.3}, {8, 0, 0.9}, {9, 0, 0.1}};
+  std::vector<Vec3> arc = {{0.5, 0, 0.04}, {2, 0, 0.6}, {4, 0, 1.2}, {6, 0, 0.7},
+                           {7, 0, 0.3},    {8, 0, 0.9}, {9, 0, 0.1}};
   EXPECT_DOUBLE_EQ(AirDistance(arc, 0.5), 6.5 - 0.5);
 }
 

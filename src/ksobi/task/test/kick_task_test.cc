@@ -42,7 +42,7 @@ TEST_F(Fixture, AKickGetsItsFinalX) {
   EXPECT_TRUE(r.touched);
   EXPECT_EQ(r.first_touch_keyframe, 3);  // the swing
   EXPECT_LT(r.angle_offset_deg, 15);
-  EXPECT_DOUBLE_EQ(r.air_distance, 0);   // a ground kick
+  EXPECT_DOUBLE_EQ(r.air_distance, 0);  // a ground kick
   EXPECT_FALSE(r.trajectory.empty());
 }
 
@@ -58,7 +58,8 @@ TEST_F(Fixture, AKickFromAnotherSpotIsMeasuredFromThatSpot) {
   EXPECT_DOUBLE_EQ(Fitness(initial, r), r.ball_final.x() + 10);
   // the same kick, 10 m further back: the same distance (the same noise, the same physics)
   EXPECT_NEAR(Fitness(initial, r), Fitness(initial, centre), 0.05 * Fitness(initial, centre));
-  const Evaluation e = EvaluateSkill(factory, KickTask(config), initial, s, SkillStartPose(s), 2, 3, 1);
+  const Evaluation e =
+      EvaluateSkill(factory, KickTask(config), initial, s, SkillStartPose(s), 2, 3, 1);
   EXPECT_NEAR(e.distance, e.ball_x + 10, 1e-9);
   config.ball_x = 14.5;
   EXPECT_NE(config.Validate(), "");
@@ -102,8 +103,8 @@ TEST_F(Fixture, TurningTheWholeSceneTurnsTheKick) {
     // the target turns with the scene, so the kick is judged in the turned frame
     config.target_x = 15 * std::cos(t);
     config.target_y = 15 * std::sin(t);
-    const StartPose q{p.dx * std::cos(t) - p.dy * std::sin(t), p.dx * std::sin(t) + p.dy * std::cos(t),
-                      p.yaw + turn};
+    const StartPose q{p.dx * std::cos(t) - p.dy * std::sin(t),
+                      p.dx * std::sin(t) + p.dy * std::cos(t), p.yaw + turn};
     const KickResult r = Run(s, q);
     ASSERT_EQ(r.failure, Failure::kNone) << turn << ": " << r.detail;
     EXPECT_NEAR((r.ball_final - r.ball_start).head<2>().norm(), dist0, 0.05 * dist0) << turn;
@@ -128,7 +129,8 @@ TEST_F(Fixture, ASkillThatFallsFails) {
 
 TEST_F(Fixture, SameSeedSameScoreDifferentSeedsDifferentStarts) {
   const skill::Skill s = skill::LoadSkill(Data("kick_short_left.json"));
-  const KickResult a = Run(s, SkillStartPose(s), 7), b = Run(s, SkillStartPose(s), 7), c = Run(s, SkillStartPose(s), 8);
+  const KickResult a = Run(s, SkillStartPose(s), 7), b = Run(s, SkillStartPose(s), 7),
+                   c = Run(s, SkillStartPose(s), 8);
   EXPECT_EQ(a.ball_final, b.ball_final);
   EXPECT_EQ(a.start.dx, b.start.dx);
   EXPECT_NE(a.start.dx, c.start.dx);

@@ -186,7 +186,8 @@ TEST(KickoffJudge, LegalGoalIsTimed) {
   EXPECT_NEAR(KickoffFitness(bonus, r), KickoffFitness({}, r) + 50, 1e-9);
   // the time weight charges each second from the first touch to the goal
   bonus.goal_time_weight = 4;
-  EXPECT_NEAR(KickoffFitness(bonus, r), KickoffFitness({}, r) + 50 - 4 * r.time_touch_to_goal, 1e-9);
+  EXPECT_NEAR(KickoffFitness(bonus, r), KickoffFitness({}, r) + 50 - 4 * r.time_touch_to_goal,
+              1e-9);
   KickoffResult failed = r;
   failed.failure = KickoffFailure::kFell;
   EXPECT_EQ(KickoffFitness(bonus, failed), -1.0);
@@ -290,7 +291,8 @@ TEST(KickoffTask, APlayerInTheOpponentHalfBeforeTheKickOffFails) {
   // with a margin the same start is already too close to the line
   KickoffTaskConfig m = c;
   m.halfway_margin = 0.1;
-  EXPECT_EQ(KickoffTask(m).RunTrial(pw.world, p, nullptr, 3).failure, KickoffFailure::kOpponentHalf);
+  EXPECT_EQ(KickoffTask(m).RunTrial(pw.world, p, nullptr, 3).failure,
+            KickoffFailure::kOpponentHalf);
   p.toucher_start = {-0.5, 0.5, 0};
   p.kicker_start = {0.3, -0.8, 0};
   r = task.RunTrial(pw.world, p, nullptr, 3);
