@@ -23,6 +23,12 @@ check "a bare verb lists its verbs" grep -q "ksobi kickoff needs a verb: evaluat
 "$ksobi" evaluate "$root/data/skills/stand.json" --trials abc > /dev/null 2> "$tmp/e5"; c5=$?
 check "--trials -1 and abc say what is allowed, and fail" bash -c "[ $c4 -ne 0 ] && [ $c5 -ne 0 ] && grep -q \"^--trials: must be a positive number, got '-1'\" '$tmp/e4' && grep -q \"got 'abc'\" '$tmp/e5' && ! grep -q 1797693 '$tmp/e4'"
 
+# a skill with no keyframes is refused, by validate and by run
+python3 -c "import json; d = json.load(open('$root/data/skills/stand.json')); d['keyframes'] = []; json.dump(d, open('$tmp/empty.json', 'w'))"
+"$ksobi" skill validate "$tmp/empty.json" > /dev/null 2> "$tmp/e6"; c6=$?
+"$ksobi" skill run "$tmp/empty.json" > /dev/null 2> "$tmp/e7"; c7=$?
+check "a skill without keyframes is refused" bash -c "[ $c6 -ne 0 ] && [ $c7 -ne 0 ] && grep -q 'has no keyframes' '$tmp/e6' && grep -q 'has no keyframes' '$tmp/e7'"
+
 # validate the shipped examples
 "$ksobi" skill validate "$root"/data/skills/*.json "$root"/data/skills/*.xml > "$tmp/v.out" 2>&1
 check "validate examples" test $? -eq 0

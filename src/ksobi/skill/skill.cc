@@ -145,6 +145,7 @@ Skill TrimBefore(const Skill& s, int first, const robot::NaoDescription& robot,
 }
 
 std::string Validate(const Skill& s, const robot::NaoDescription& robot) {
+  if (s.keyframes.empty()) return "the skill has no keyframes";
   const int n = robot.num_joints();
   robot::JointArray<double> t = robot.StandingPose();
   for (size_t i = 0; i < s.keyframes.size(); ++i) {

@@ -145,6 +145,9 @@ TEST(Skill, ValidateNamesKeyframeAndJoint) {
   s = Sample();
   s.keyframes[1].joints[kHe1].angle = std::nan("");
   EXPECT_EQ(Validate(s, nao), "keyframe 1, joint he1: angle is not a number");
+  s = Sample();
+  s.keyframes.clear();  // nothing to run: refused, not run as a no-op
+  EXPECT_EQ(Validate(s, nao), "the skill has no keyframes");
 }
 
 TEST(Skill, ClampToRangesKeepsAccumulatedTargetsInRange) {
