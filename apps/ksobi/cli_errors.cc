@@ -1,4 +1,5 @@
 // Command-line errors that say what is allowed, and which word was not understood.
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
@@ -12,7 +13,8 @@ CLI::Validator NumberAtLeast(double low, bool strict, const std::string& allowed
       [=](std::string& text) -> std::string {
         char* end = nullptr;
         const double v = std::strtod(text.c_str(), &end);
-        const bool number = !text.empty() && end == text.c_str() + text.size();
+        // finite, as CLI11's ranges up to the largest double asked
+        const bool number = !text.empty() && end == text.c_str() + text.size() && std::isfinite(v);
         if (number && (strict ? v > low : v >= low)) return "";
         return "must be " + allowed + ", got '" + text + "'";
       },

@@ -250,9 +250,7 @@ void RunOptimize(OptOpts o) {
     o.halfway_margin = j.value("halfway_margin", 0.0);
     o.toucher_min_move = j.value("toucher_min_move", 0.0);
     o.fixed_toucher = j.value("fixed_toucher", false);
-    const std::vector<std::string> sims = o.sim.sims;
-    o.sim.FromJson(j);
-    if (o.sims_given) o.sim.sims = sims;  // the run's servers now (their ports change)
+    o.sim.FromJson(j, o.sims_given);  // --sim given again: the run's servers now
     o.last_frame = j.at("kicker_last_frame");
     o.kicker_reduced =
         RunSeedFile(j, dir, "kicker_reduced_copy", j.value("kicker_reduced", std::string()));
@@ -262,7 +260,9 @@ void RunOptimize(OptOpts o) {
   if (o.toucher.empty()) o.toucher = kData + "/skills/toucher.json";
   if (o.kicker.empty()) o.kicker = kData + "/skills/learned_kick.json";
   if (dir.empty()) dir = "runs/kickoff-" + std::to_string(o.seed);
-  const sim::SceneConfig scene = o.sim.Scene(task::KickoffScene(nullptr));
+  // the players' worlds: embedded with --physics, or one connection per player per --sim server
+  const sim::SceneConfig scene = task::KickoffScene(nullptr);
+  const task::WorldFactory worlds = o.sim.Factory(scene);
   const robot::NaoDescription nao = robot::MakeNao(scene.robots.at(0).type);
   const skill::Skill ts = skill::LoadSkill(o.toucher), ks = skill::LoadSkill(o.kicker);
   reduce::ReductionConfig kr;
@@ -289,9 +289,8 @@ void RunOptimize(OptOpts o) {
   const behavior::KickoffObjective objective(tp, kp, kc);
   // on rcssserver3d: one worker per server, each with an agent connection per player
   const bool network = !o.sim.Servers().empty();
-  auto backend =
-      eval::MakeThreadBackend(objective.Factory(o.sim.Factory(task::KickoffScene(nullptr))),
-                              network ? static_cast<int>(o.sim.Servers().size()) : o.threads);
+  auto backend = eval::MakeThreadBackend(
+      objective.Factory(worlds), network ? static_cast<int>(o.sim.Servers().size()) : o.threads);
   eval::OptimizeConfig oc;
   oc.population = o.population;
   oc.generations = o.generations;

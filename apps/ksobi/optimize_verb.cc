@@ -68,7 +68,7 @@ nlohmann::json ToJson(const OptimizeOpts& o) {
   return j;
 }
 
-void FromJson(const nlohmann::json& j, OptimizeOpts* o) {
+void FromJson(const nlohmann::json& j, OptimizeOpts* o, bool keep_servers) {
   o->skill_file = j.at("skill");
   o->skill_name = j.at("skill_name");
   o->skill_params = j.at("skill_params").get<std::vector<std::string>>();
@@ -84,7 +84,7 @@ void FromJson(const nlohmann::json& j, OptimizeOpts* o) {
   o->restarts = j.at("restarts");
   o->validate = j.value("validate", 0);
   o->max_fall_rate = j.value("max_fall_rate", 0.05);
-  o->sim.FromJson(j);
+  o->sim.FromJson(j, keep_servers);
   o->validate_sims = j.value("validate_sim", std::vector<std::string>{});
   o->touch_weight = j.value("touch_weight", 1.0);
   o->ball_x = j.value("ball_x", 0.0);
@@ -165,11 +165,10 @@ void RegisterOptimize(CLI::App& app) {
     if (!opt.resume.empty()) {
       dir = opt.resume;
       const auto cfg = nlohmann::json::parse(eval::ReadRunConfig(dir));
-      FromJson(cfg, &opt);
+      // a server's ports change between sessions: --sim given again names the run's servers now
+      FromJson(cfg, &opt, cmd->count("--sim") > 0);
       // --resume alone finishes the run as configured; with --generations N it runs to N
       if (cmd->count("--generations") > 0) opt.generations = o->generations;
-      // a server's ports change between sessions: --sim given again names the run's servers now
-      if (cmd->count("--sim") > 0) opt.sim.sims = o->sim.sims;
       if (cfg.contains(
               "skill_copy")) {  // the copy is one ksobi JSON skill: no name, no parameter files
         opt.skill_file = RunSeedFile(cfg, dir, "skill_copy", opt.skill_file);
@@ -211,7 +210,9 @@ void RegisterOptimize(CLI::App& app) {
       if (opt.validate == 0)
         throw InputError("--validate-sim", 0, "needs --validate N (the validation trials)");
     }
-    eval::WorkerFactory workers = objective.Factory(opt.sim.Factory(opt.type));
+    // the run's worlds (embedded, or one connection per --sim server), for the validation too
+    const task::WorldFactory worlds = opt.sim.Factory(opt.type);
+    eval::WorkerFactory workers = objective.Factory(worlds);
     if (!servers.empty()) {
       if (opt.backend == "mpi")
         throw InputError("--sim", 0, "a simspark:// world runs with --backend threads");
@@ -326,7 +327,7 @@ void RegisterOptimize(CLI::App& app) {
       if (!options.empty()) {
         task::KickTaskConfig tc = kc.task;
         task::AdaptTaskToFitness(kc.fitness, &tc);
-        task::WorldFactory wf = opt.sim.Factory(opt.type);
+        task::WorldFactory wf = worlds;
         const uint64_t vseed =
             task::TrialSeed(opt.seed ^ 0x76616c6964ull, 0);  // independent of the run's trials
         int threads = opt.threads > 0

@@ -80,8 +80,8 @@ nlohmann::json SimOptions::ToJson() const {
           {"cycle_timeout_ms", cycle_timeout_ms}};
 }
 
-void SimOptions::FromJson(const nlohmann::json& j) {
-  sims = j.value("sim", std::vector<std::string>{});
+void SimOptions::FromJson(const nlohmann::json& j, bool keep_servers) {
+  if (!keep_servers) sims = j.value("sim", std::vector<std::string>{});
   // a record of every setting wins over the overrides (which meant: over the defaults then)
   physics = j.contains("physics_in_effect") ? j["physics_in_effect"].get<std::vector<std::string>>()
                                             : j.value("physics", std::vector<std::string>{});

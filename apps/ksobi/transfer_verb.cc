@@ -7,7 +7,6 @@
 #include <nlohmann/json.hpp>
 
 #include "ksobi/common/error.h"
-#include "ksobi/sim/mujoco/mujoco_world.h"
 #include "ksobi/skill/formats/skill_io.h"
 #include "verbs.h"
 
@@ -84,10 +83,8 @@ void RegisterTransfer(CLI::App& app) {
     } else {
       for (const auto& f : o->skills) kicks.push_back({f, f});
     }
-    const auto model = sim::WorldModel::Create(o->sim.Scene(sim::MakeScene(1, o->type)));
-    const task::WorldFactory embedded = [model] {
-      return std::make_unique<sim::MujocoWorld>(model, 1);
-    };
+    const task::WorldFactory embedded =
+        sim::MakeWorldFactory(o->sim.Scene(sim::MakeScene(1, o->type)));
     const task::WorldFactory network = o->sim.NetworkFactory(o->type);
     task::FitnessConfig f;
     nlohmann::json rows = nlohmann::json::array();

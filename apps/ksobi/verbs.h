@@ -46,8 +46,10 @@ struct SimOptions {
   /// Network worlds of one robot of `type`; InputError naming --sim without servers.
   sim::WorldFactory NetworkFactory(int type) const;
   /// For a run's config.json (--resume reads them back; a config without them keeps the defaults).
+  /// `keep_servers`: --sim was given again with --resume and stays (a restarted server
+  /// listens on new ports); everything else comes from the record.
   nlohmann::json ToJson() const;
-  void FromJson(const nlohmann::json& j);
+  void FromJson(const nlohmann::json& j, bool keep_servers = false);
 };
 /// Option checks whose errors say what is allowed ("--trials: must be a positive number, got
 /// '-1'"); CLI11's own name a range up to the largest double.
