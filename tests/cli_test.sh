@@ -96,7 +96,7 @@ PY
 kick="$root/data/skills/kick_short_left.json"
 "$ksobi" optimize "$kick" --population 8 --generations 8 --threads 2 --out "$tmp/opt_a" --json > "$tmp/opt_a.json" 2> /dev/null
 check "optimize writes its run directory" bash -c "test -s '$tmp/opt_a/stats.csv' && test -s '$tmp/opt_a/best.json' && test -s '$tmp/opt_a/checkpoint.json' && test -s '$tmp/opt_a/config.json'"
-check "optimize records every physics setting in effect" python3 -c "import json,sys; c=json.load(open('$tmp/opt_a/config.json')); e=c['physics_in_effect']; sys.exit(0 if c['physics']==[] and 'joint_drift=1' in e and 'solver=Newton' in e and len(e) > 20 else 1)"
+check "optimize records every physics setting in effect" python3 -c "import json,sys; c=json.load(open('$tmp/opt_a/config.json'))['world']; e=c['physics_in_effect']; sys.exit(0 if c['physics']==[] and 'joint_drift=1' in e and 'solver=Newton' in e and len(e) > 20 else 1)"
 "$ksobi" optimize "$kick" --population 8 --generations 8 --threads 1 --out "$tmp/opt_b" > /dev/null 2>&1 &
 pid=$!
 for i in $(seq 1 200); do
@@ -109,6 +109,16 @@ wait $pid 2> /dev/null
 check "resume after SIGKILL reproduces the run" bash -c "cut -d, -f1-9 '$tmp/opt_a/stats.csv' > '$tmp/sa' && cut -d, -f1-9 '$tmp/opt_b/stats.csv' > '$tmp/sb' && cmp -s '$tmp/sa' '$tmp/sb' && cmp -s '$tmp/opt_a/best.json' '$tmp/opt_b/best.json'"
 "$ksobi" optimize --resume "$tmp/opt_b" --generations 9 --threads 2 > /dev/null 2>&1
 check "resume --generations extends a finished run" bash -c "test \$(wc -l < '$tmp/opt_b/stats.csv') -eq 10 && grep -q '\"skill_copy\": \"seed.json\"' '$tmp/opt_b/config.json' && test -s '$tmp/opt_b/seed.json'"
+# Ctrl-C: the run stops after its generation, checkpointed, and exits 130 (128 + SIGINT)
+"$ksobi" optimize "$kick" --population 8 --generations 50 --threads 1 --out "$tmp/opt_c" > /dev/null 2> "$tmp/opt_c.err" &
+pid=$!
+for i in $(seq 1 300); do
+  [ -f "$tmp/opt_c/stats.csv" ] && [ "$(wc -l < "$tmp/opt_c/stats.csv")" -ge 2 ] && break
+  sleep 0.02
+done
+kill -INT $pid 2> /dev/null
+wait $pid; cint=$?
+check "Ctrl-C checkpoints the run and exits 130" bash -c "[ $cint -eq 130 ] && test -s '$tmp/opt_c/checkpoint.json' && grep -q 'interrupted (resume with --resume' '$tmp/opt_c.err'"
 "$ksobi" evaluate "$tmp/opt_a/best.json" --json > "$tmp/best_eval.json"
 check "the best skill reloads and evaluates" python3 -c "import json,sys; r=json.load(open('$tmp/best_eval.json')); sys.exit(0 if r['trials']==1 else 1)"
 
@@ -178,7 +188,8 @@ for i in $(seq 1 300); do
   sleep 0.02
 done
 kill -INT $pid 2> /dev/null
-wait $pid 2> /dev/null
+wait $pid; dint=$?
+check "an interrupted demo exits 130 and says how to resume" bash -c "[ $dint -eq 130 ]"
 "$ksobi" demo --resume "$tmp/demo2" > "$tmp/demo2.out" 2>&1
 check "resumed demo finishes with the same Table 1" bash -c "grep -A6 '^Table 1' '$tmp/demo.out' | tail -5 > '$tmp/t1' && grep -A6 '^Table 1' '$tmp/demo2.out' | tail -5 > '$tmp/t2' && cmp -s '$tmp/t1' '$tmp/t2'"
 

@@ -133,7 +133,7 @@ start --config lab
 check "kickoff optimize runs on rcssserver3d and resumes there" python3 -c "
 import json, sys
 a, b = json.load(open('$tmp/koopt.json')), json.load(open('$tmp/koopt2.json'))
-c = json.load(open('$tmp/koopt/config.json'))
+c = json.load(open('$tmp/koopt/config.json'))['world']
 print('    kick-off optimization:', a['evaluations'], 'then', b['evaluations'], 'evaluations, sim', c['sim'])
 sys.exit(0 if a['evaluations'] == 2 and b['evaluations'] == 4 and c['sim'] == ['$first_sim'] and '$first_sim' != '$sim' else 1)"
 

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # layer lint: fails when a lower layer includes a higher one (see docs/architecture.md).
 #
-# layers, lowest first: common robot sim net skill sampling reduce task optimize eval
-# behavior planning server report, then apps/ on top.
+# layers, lowest first: common robot sim net results skill sampling reduce task optimize
+# eval behavior planning learn server report, then apps/ on top.
 #  - a file in src/ksobi/<layer>/ may include "ksobi/<other>/..." only when <other> is at
 #    or below <layer>;
-#  - net and optimize may include only common (and themselves);
+#  - net, optimize and results may include only common (and themselves);
 #  - sim/mujoco and sim/simspark are backends of sim: they may include sim, robot, common
 #    (and themselves), sim/simspark also net (the protocol codecs); the sim core includes
 #    neither, and neither includes the other;
@@ -30,10 +30,10 @@ done
     '^[[:space:]]*#[[:space:]]*include[[:space:]]*[<"]' "${dirs[@]}" || [[ $? -eq 1 ]]; } |
 awk '
 BEGIN {
-  n = split("common robot sim net skill sampling reduce task optimize eval behavior planning server report", order, " ")
+  n = split("common robot sim net results skill sampling reduce task optimize eval behavior planning learn server report", order, " ")
   for (i = 1; i <= n; i++) rank[order[i]] = i
   # units that may include only common (besides themselves)
-  only_common["net"] = 1; only_common["optimize"] = 1
+  only_common["net"] = 1; only_common["optimize"] = 1; only_common["results"] = 1
   # sim backends and what they may include (besides themselves)
   backend["sim/mujoco"] = 1; backend["sim/simspark"] = 1
   # the world factory over both backends

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "verbs.h"
 
@@ -37,8 +38,13 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const ksobi::app::ExitStatus& e) {
+    if (!e.message.empty()) std::fprintf(stderr, "ksobi: %s\n", e.message.c_str());
+    return e.code;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "ksobi: %s\n", e.what());
+    // an error that names its verb ("ksobi optimize: ...") is not prefixed again
+    const std::string what = e.what();
+    std::fprintf(stderr, "%s%s\n", what.rfind("ksobi", 0) == 0 ? "" : "ksobi: ", what.c_str());
     return 1;
   }
   return 0;

@@ -2,10 +2,13 @@
 // each verb registers its CLI11 subcommand
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "ksobi/learn/run.h"
+#include "ksobi/learn/world_config.h"
 #include "ksobi/sim/scene.h"
 #include "ksobi/sim/worlds/worlds.h"
 #include "ksobi/skill/runner.h"
@@ -17,40 +20,25 @@ namespace ksobi::app {
 /// "DX,DY,YAW" (m, m, deg) of a --start option; throws InputError naming --start.
 task::StartPose ParseStart(const std::string& text);
 
-/// A seed file of the run in `run_dir` on --resume: the run's own copy, if its config.json
-/// records one under `copy_key` (since session 6: the path the run was started with may have
-/// been overwritten since, e.g. by shipping the run's best under the seed's name), else
-/// `recorded`, the path in config.json.
-std::string RunSeedFile(const nlohmann::json& config, const std::string& run_dir,
-                        const char* copy_key, const std::string& recorded);
+/// The world options of a verb that runs episodes (--sim, --physics, --connect-timeout,
+/// --cycle-timeout: AddSimOptions).
+using SimOptions = learn::WorldConfig;
 
-/// The world options of a verb that runs episodes: --sim (repeatable), --connect-timeout,
-/// --cycle-timeout (sim_options.cc).
-struct SimOptions {
-  std::vector<std::string> sims;
-  std::vector<std::string> physics;  ///< --physics KEY=VALUE: the embedded world's physics
-  int connect_timeout_ms = sim::kDefaultConnectTimeoutMs;
-  int cycle_timeout_ms = sim::kDefaultCycleTimeoutMs;
-
-  /// The --sim servers (empty: the embedded world); InputError naming --sim.
-  std::vector<sim::SimsparkAddress> Servers() const;
-  /// `scene` with the --physics settings applied; InputError naming --physics.
-  sim::SceneConfig Scene(sim::SceneConfig scene) const;
-  /// Where --sim's servers are, with the timeouts (no servers: the embedded world).
-  sim::NetworkOptions Network() const;
-  /// One world per call (sim::MakeWorldFactory): the embedded world of `scene` with the
-  /// --physics settings without --sim servers, else network worlds with the scene's robots.
-  sim::WorldFactory Factory(sim::SceneConfig scene) const;
-  /// The same for one robot of `type`.
-  sim::WorldFactory Factory(int type) const;
-  /// Network worlds of one robot of `type`; InputError naming --sim without servers.
-  sim::WorldFactory NetworkFactory(int type) const;
-  /// For a run's config.json (--resume reads them back; a config without them keeps the defaults).
-  /// `keep_servers`: --sim was given again with --resume and stays (a restarted server
-  /// listens on new ports); everything else comes from the record.
-  nlohmann::json ToJson() const;
-  void FromJson(const nlohmann::json& j, bool keep_servers = false);
+/// Thrown by a verb to end the program with `code` after its message (main prints
+/// "ksobi: MESSAGE" if not empty): e.g. 130 after an interrupted run was checkpointed.
+struct ExitStatus {
+  int code = 0;
+  std::string message;
 };
+/// The exit status of a run stopped by a signal: 128 + the signal (130 for Ctrl-C).
+inline int InterruptedStatus(int signal) { return 128 + (signal > 0 ? signal : 2); }
+
+/// How a run verb shows a run: log lines as "ksobi VERB: LINE", a progress line per
+/// generation (every `every`-th), nothing with `quiet` (--json). `stop` is set by SIGINT and
+/// SIGTERM (learn::StopOnSignals).
+learn::RunControl ConsoleControl(const std::string& verb, bool quiet, const std::atomic<bool>* stop,
+                                 int every = 1);
+
 /// Option checks whose errors say what is allowed ("--trials: must be a positive number, got
 /// '-1'"); CLI11's own name a range up to the largest double.
 extern const CLI::Validator kPositive;     ///< a number above 0
@@ -85,25 +73,5 @@ void RegisterBenchServe(CLI::App& bench);
 void RegisterKickoff(CLI::App& app);
 void RegisterTrace(CLI::App& app);
 void RegisterTransfer(CLI::App& app);
-
-/// `ksobi kickoff evaluate`'s options (also the demo's kickoff step).
-struct KickoffEvalOptions {
-  std::string toucher, kicker;  ///< "": the shipped defaults
-  std::string
-      formation;    ///< "": no opponents only; "all": then every shipped formation; else a file
-  std::string out;  ///< "" or a directory for kickoff_eval.json
-  int trials = 20, threads = 1;
-  uint64_t seed = 1;
-  double delay = std::nan("");          ///< not given: the kicker's metadata
-  double toucher_delay = std::nan("");  ///< not given: the toucher's metadata
-  double settle = skill::kDefaultSettle, goal_bonus = 0.0, goal_time_weight = 0.0;
-  double toucher_min_move = 0.0;  ///< m, KickoffTaskConfig::toucher_min_move
-  bool server_rule = false;
-  bool json = false;  ///< quiet: no progress lines on stderr
-  SimOptions sim;     ///< --sim: the kick-offs on a SimSpark server (one agent per player)
-};
-/// The goal rate of a toucher + kicker pair without opponents, then against the formations:
-/// the JSON of `ksobi kickoff evaluate --json` (also written to out/kickoff_eval.json).
-nlohmann::json EvaluateKickoffTable(const KickoffEvalOptions& o);
 
 }  // namespace ksobi::app

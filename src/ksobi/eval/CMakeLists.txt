@@ -1,12 +1,11 @@
 add_library(ksobi_eval
   backend.cc
-  kick_objective.cc
   optimization_run.cc
   run_problem.cc
   validation.cc
   mpi/mpi_backend.cc
 )
-target_link_libraries(ksobi_eval PUBLIC ksobi_optimize ksobi_task ksobi_reduce ksobi_sim_mujoco Threads::Threads)
+target_link_libraries(ksobi_eval PUBLIC ksobi_results ksobi_optimize ksobi_task ksobi_reduce ksobi_sim_mujoco Threads::Threads)
 find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND AND KSOBI_WITH_MPI)
   target_link_libraries(ksobi_eval PRIVATE MPI::MPI_CXX)

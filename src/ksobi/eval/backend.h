@@ -9,14 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "ksobi/optimize/cmaes.h"
+
 namespace ksobi::eval {
 
-enum class EvalStatus : int {
-  kOk = 0,      ///< a valid fitness
-  kFailed = 1,  ///< the candidate's fault (the robot fell): ranked last, ordered by `penalty`
-  kRetry =
-      2,  ///< not the candidate's fault (a worker threw or died, a world fault): evaluate again
-};
+/// optimize's status: the backends report what the optimizer is told.
+using EvalStatus = optimize::EvalStatus;
 
 struct EvalResult {
   double fitness = 0;

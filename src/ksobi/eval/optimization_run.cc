@@ -32,14 +32,6 @@ uint64_t OptimizationRun::CandidateSeed(uint64_t seed, int64_t generation, int k
   return task::TrialSeed(task::TrialSeed(seed, static_cast<int>(generation)), k);
 }
 
-namespace {
-
-const char* kCsvHeader =
-    "generation,best,mean,median,best_so_far,sigma,condition,evaluations,failures,wall_s,evals_per_"
-    "s\n";
-
-}  // namespace
-
 struct OptimizationRun::Impl {
   const RunProblem& problem;
   Backend& backend;
@@ -97,18 +89,19 @@ OptimizationRun::OptimizationRun(const RunProblem& problem, Backend& backend, Op
                                  std::string run_dir)
     : impl_(std::make_unique<Impl>(problem, backend, std::move(config), std::move(run_dir))) {}
 
-OptimizationRun::OptimizationRun(const RunProblem& problem, Backend& backend, OptimizeConfig config,
-                                 std::string run_dir, const std::string& resolved_config_json)
-    : OptimizationRun(problem, backend, std::move(config), std::move(run_dir)) {
-  if (const auto e = impl_->config.Validate(); !e.empty())
-    throw InputError("optimize config", 0, e);
-  fs::create_directories(impl_->dir);
-  if (fs::exists(impl_->dir + "/checkpoint.json")) {
-    throw InputError(impl_->dir, 0, "holds a checkpoint already: use --resume, or another --out");
-  }
-  WriteFileAtomic(impl_->dir + "/config.json", resolved_config_json);
-  WriteFileAtomic(impl_->dir + "/stats.csv", kCsvHeader);
-  impl_->es = std::make_unique<optimize::Cmaes>(impl_->Options());
+std::unique_ptr<OptimizationRun> OptimizationRun::Start(const RunProblem& problem, Backend& backend,
+                                                        OptimizeConfig config,
+                                                        std::string run_dir) {
+  std::unique_ptr<OptimizationRun> r(
+      new OptimizationRun(problem, backend, std::move(config), std::move(run_dir)));
+  Impl& m = *r->impl_;
+  if (const auto e = m.config.Validate(); !e.empty()) throw InputError("optimize config", 0, e);
+  fs::create_directories(m.dir);
+  if (fs::exists(m.dir + "/checkpoint.json"))
+    throw InputError(m.dir, 0, "holds a checkpoint already: use --resume, or another --out");
+  WriteFileAtomic(m.dir + "/stats.csv", results::StatsCsvHeader());
+  m.es = std::make_unique<optimize::Cmaes>(m.Options());
+  return r;
 }
 
 std::unique_ptr<OptimizationRun> OptimizationRun::Resume(const RunProblem& problem,
@@ -129,13 +122,9 @@ std::unique_ptr<OptimizationRun> OptimizationRun::Resume(const RunProblem& probl
   }
   // drop statistics rows written after the checkpoint (a kill between the two writes)
   const int64_t g = r->impl_->es->generation();
-  std::ifstream in(run_dir + "/stats.csv");
-  std::string line, kept = kCsvHeader;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    if (std::atoll(line.c_str()) <= g) kept += line + "\n";
-  }
+  const std::string stats = run_dir + "/stats.csv";
+  const std::string kept =
+      results::StatsCsvUpTo(fs::exists(stats) ? ReadFile(stats, "the statistics") : "", g);
   WriteFileAtomic(run_dir + "/stats.csv", kept);
   const auto& s = r->impl_->es->state();
   if (s.has_best) r->impl_->best_so_far = -s.best_f;
@@ -168,7 +157,7 @@ RunSummary OptimizationRun::Run(const ProgressFn& progress, const std::atomic<bo
     for (int k = 0; k < lambda; ++k)
       jobs[k] = {m.Physical(X.col(k)), CandidateSeed(m.config.seed, gen, k)};
     std::vector<double> values(lambda, 0.0), fitness(lambda, 0.0);
-    std::vector<optimize::EvalStatus> status(lambda, optimize::EvalStatus::kOk);
+    std::vector<EvalStatus> status(lambda, EvalStatus::kOk);
     std::vector<int> todo(lambda);
     for (int k = 0; k < lambda; ++k) todo[k] = k;
     int64_t evals = 0;
@@ -182,20 +171,10 @@ RunSummary OptimizationRun::Run(const ProgressFn& progress, const std::atomic<bo
         const int k = todo[i];
         const EvalResult& r = res[i];
         fitness[k] = r.fitness;
-        switch (r.status) {
-          case EvalStatus::kOk:
-            status[k] = optimize::EvalStatus::kOk;
-            values[k] = r.fitness;
-            break;
-          case EvalStatus::kFailed:
-            status[k] = optimize::EvalStatus::kFailed;
-            values[k] = r.penalty;
-            break;
-          case EvalStatus::kRetry:
-            status[k] = optimize::EvalStatus::kRetry;
-            values[k] = std::nan("");
-            break;
-        }
+        status[k] = r.status;
+        values[k] = r.status == EvalStatus::kOk       ? r.fitness
+                    : r.status == EvalStatus::kFailed ? r.penalty
+                                                      : std::nan("");
       }
       const optimize::TellResult tr = m.es->Tell(values, status);
       if (tr.completed) break;
@@ -203,8 +182,8 @@ RunSummary OptimizationRun::Run(const ProgressFn& progress, const std::atomic<bo
     }
     int best_k = -1;
     for (int k = 0; k < lambda; ++k) {
-      failures += status[k] != optimize::EvalStatus::kOk;
-      if (status[k] == optimize::EvalStatus::kOk && std::isfinite(fitness[k]) &&
+      failures += status[k] != EvalStatus::kOk;
+      if (status[k] == EvalStatus::kOk && std::isfinite(fitness[k]) &&
           (!m.has_best || fitness[k] > m.best.fitness) &&
           (best_k < 0 || fitness[k] > fitness[best_k])) {
         best_k = k;
@@ -236,12 +215,7 @@ RunSummary OptimizationRun::Run(const ProgressFn& progress, const std::atomic<bo
     st.failures = failures;
     st.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     st.evals_per_s = evals / std::max(1e-9, st.wall_s);
-    char row[512];
-    std::snprintf(row, sizeof row, "%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%lld,%d,%.4f,%.2f\n",
-                  static_cast<long long>(st.generation), st.best, st.mean, st.median,
-                  st.best_so_far, st.sigma, st.condition, static_cast<long long>(st.evaluations),
-                  st.failures, st.wall_s, st.evals_per_s);
-    csv << row;
+    csv << results::FormatStatsRow(st);
     csv.flush();
     m.es->Save(m.dir + "/checkpoint.json");
     if (progress) progress(st, m.config.generations);
@@ -257,12 +231,6 @@ RunSummary OptimizationRun::Run(const ProgressFn& progress, const std::atomic<bo
   else
     sum.reason = "generations done";
   return sum;
-}
-
-std::string ReadRunConfig(const std::string& run_dir) {
-  const std::string p = run_dir + "/config.json";
-  if (!fs::exists(p)) throw InputError(p, 0, "missing: not a ksobi run directory");
-  return ReadFile(p);
 }
 
 }  // namespace ksobi::eval

@@ -3,8 +3,8 @@
 /// generation it asks the optimizer, evaluates the candidates on a backend (re-evaluating
 /// what must be retried), tells the results, appends the statistics to RUN_DIR/stats.csv,
 /// has the problem save its best candidate (RUN_DIR/best.json for a kick) and writes an
-/// atomic checkpoint (RUN_DIR/checkpoint.json). A run resumed from its directory produces
-/// exactly the generations an uninterrupted run would.
+/// atomic checkpoint (RUN_DIR/checkpoint.json). The run's record is learn's. A run resumed from its
+/// directory produces exactly the generations an uninterrupted run would.
 
 #include <atomic>
 #include <functional>
@@ -14,6 +14,7 @@
 
 #include "ksobi/eval/backend.h"
 #include "ksobi/eval/run_problem.h"
+#include "ksobi/results/stats.h"
 
 namespace ksobi::eval {
 
@@ -27,18 +28,8 @@ struct OptimizeConfig {
   std::string Validate() const;
 };
 
-/// Statistics of one generation (one CSV row).
-struct GenerationStats {
-  int64_t generation = 0;
-  double best = 0, mean = 0,
-         median = 0;  ///< fitness of this generation (failures included at their value)
-  double best_so_far = 0;
-  double sigma = 0, condition = 1;  ///< step size, condition number of C
-  int64_t evaluations = 0;          ///< so far, retries included
-  int failures = 0;                 ///< candidates of this generation that failed
-  double wall_s = 0;                ///< wall time of this generation
-  double evals_per_s = 0;
-};
+/// Statistics of one generation (one stats.csv row).
+using results::GenerationStats;
 
 struct RunSummary {
   bool interrupted = false;
@@ -56,12 +47,12 @@ using ProgressFn = std::function<void(const GenerationStats&, int total_generati
 
 class OptimizationRun {
  public:
-  /// A new run in `run_dir` (created; must not contain a checkpoint). `resolved_config` is
-  /// written to RUN_DIR/config.json as given (the caller's full configuration).
-  OptimizationRun(const RunProblem& problem, Backend& backend, OptimizeConfig config,
-                  std::string run_dir, const std::string& resolved_config_json);
+  /// A new run in `run_dir` (created; must not hold a checkpoint): RUN_DIR/stats.csv is
+  /// started. The run's record (config.json) is its caller's (learn::WriteRunRecord).
+  static std::unique_ptr<OptimizationRun> Start(const RunProblem& problem, Backend& backend,
+                                                OptimizeConfig config, std::string run_dir);
   /// Resumes the run in `run_dir` from its checkpoint (the objective and backend must be
-  /// built from the same configuration; the caller reads config.json).
+  /// built from the same configuration: the caller reads its record).
   static std::unique_ptr<OptimizationRun> Resume(const RunProblem& problem, Backend& backend,
                                                  OptimizeConfig config, std::string run_dir);
   ~OptimizationRun();
@@ -79,8 +70,5 @@ class OptimizationRun {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-/// Reads RUN_DIR/config.json (throws InputError if missing or malformed).
-std::string ReadRunConfig(const std::string& run_dir);
 
 }  // namespace ksobi::eval

@@ -85,10 +85,14 @@
 namespace ksobi::optimize {
 
 /// What an evaluation produced (see the failure policy above).
-enum class EvalStatus {
-  kOk,      ///< the value is the fitness
-  kFailed,  ///< the candidate's fault; value = graded penalty or NaN; ranked after all kOk
-  kRetry,   ///< not the candidate's fault; re-evaluate the same candidate
+/// The one status of an evaluation, from the backends (eval) to the optimizer; the values
+/// travel as integers between MPI ranks.
+enum class EvalStatus : int {
+  kOk = 0,      ///< the value is the fitness
+  kFailed = 1,  ///< the candidate's fault (the robot fell); value = graded penalty or NaN;
+                ///< ranked after all kOk
+  kRetry = 2,   ///< not the candidate's fault (a worker threw or died, a world fault);
+                ///< re-evaluate the same candidate
 };
 
 /// Restart strategy when a run-local termination criterion fires (IsRunLocal).

@@ -3,7 +3,7 @@ add_library(ksobi_report
   report.cc
   kickoff_report.cc
 )
-target_link_libraries(ksobi_report PUBLIC ksobi_common PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(ksobi_report PUBLIC ksobi_common ksobi_results PRIVATE nlohmann_json::nlohmann_json)
 
 ksobi_add_test(ksobi_report_test SOURCES test/report_test.cc LIBS ksobi_report)
 ksobi_add_test(ksobi_kickoff_report_test SOURCES test/kickoff_report_test.cc LIBS ksobi_report)

@@ -40,7 +40,7 @@ std::string RenderKickoffSection(const std::string& dir) {
   const std::string stats = dir + "/stats.csv";
   if (fs::exists(stats)) {
     any = true;
-    const std::vector<GenerationStats> rows = ParseStatsCsv(ReadFile(stats), stats);
+    const std::vector<GenerationStats> rows = results::ParseStatsCsv(ReadFile(stats), stats);
     std::vector<double> g, best, mean, so_far;
     for (const auto& r : rows) {
       g.push_back(static_cast<double>(r.generation));

@@ -19,6 +19,7 @@
 
 #include "ksobi/common/error.h"
 #include "ksobi/common/file_io.h"
+#include "ksobi/common/json.h"
 #include "ksobi/report/svg.h"
 
 namespace ksobi::report {
@@ -67,60 +68,6 @@ std::string Now() {
 // ---------------------------------------------------------------------------------------------
 // json
 
-template <typename J = Json>
-J ParseJson(const std::string& text, const std::string& source) {
-  try {
-    return J::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // 1-based line of the byte where parsing stopped
-    const size_t end = std::min<size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
-    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + end, '\n'));
-    std::string msg = e.what();
-    if (const size_t p = msg.find("] "); p != std::string::npos) msg = msg.substr(p + 2);
-    throw InputError(source, line, "malformed JSON: " + msg);
-  }
-}
-
-std::string Field(const std::string& ctx, const std::string& key) {
-  return ctx.empty() ? key : ctx + "." + key;
-}
-
-double Num(const Json& v, const std::string& source, const std::string& field) {
-  if (v.is_null()) return kNaN;  // NaN and inf are written as null
-  if (!v.is_number()) {
-    throw InputError(source, 0, "field '" + field + "': expected a number, got " + v.type_name());
-  }
-  return v.get<double>();
-}
-
-double NumAt(const Json& obj, const char* key, const std::string& source, const std::string& ctx) {
-  const auto it = obj.find(key);
-  return it == obj.end() ? kNaN : Num(*it, source, Field(ctx, key));
-}
-
-std::string StrAt(const Json& obj, const char* key, const std::string& source,
-                  const std::string& ctx) {
-  const auto it = obj.find(key);
-  if (it == obj.end() || it->is_null()) return "";
-  if (!it->is_string()) {
-    throw InputError(source, 0,
-                     "field '" + Field(ctx, key) + "': expected a string, got " + it->type_name());
-  }
-  return it->get<std::string>();
-}
-
-// a small array of numbers (at least n entries)
-std::vector<double> NumArray(const Json& v, size_t n, const std::string& source,
-                             const std::string& field) {
-  if (!v.is_array() || v.size() < n) {
-    throw InputError(
-        source, 0, "field '" + field + "': expected an array of " + std::to_string(n) + " numbers");
-  }
-  std::vector<double> out;
-  for (size_t i = 0; i < n; ++i) out.push_back(Num(v[i], source, field));
-  return out;
-}
-
 void Flatten(const nlohmann::ordered_json& v, const std::string& prefix,
              std::vector<std::pair<std::string, std::string>>& out) {
   if (v.is_object()) {
@@ -143,40 +90,6 @@ void Flatten(const nlohmann::ordered_json& v, const std::string& prefix,
   } else {
     out.emplace_back(prefix, v.dump());
   }
-}
-
-// ---------------------------------------------------------------------------------------------
-// csv
-
-std::string_view Trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) {
-    s.remove_suffix(1);
-  }
-  return s;
-}
-
-std::vector<std::string_view> SplitCommas(std::string_view line) {
-  std::vector<std::string_view> out;
-  size_t start = 0;
-  while (true) {
-    const size_t p = line.find(',', start);
-    out.push_back(Trim(line.substr(start, p == std::string_view::npos ? p : p - start)));
-    if (p == std::string_view::npos) break;
-    start = p + 1;
-  }
-  return out;
-}
-
-// a number field: empty is NaN; inf, -inf, nan are accepted
-bool ParseDouble(std::string_view s, double& v) {
-  if (s.empty()) {
-    v = kNaN;
-    return true;
-  }
-  if (s.front() == '+') s.remove_prefix(1);
-  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-  return r.ec == std::errc() && r.ptr == s.data() + s.size();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -376,7 +289,8 @@ void RenderCurves(const RunData& run, std::string& h) {
     std::vector<double> g, best, mean, so_far;
     double final_best = kNaN;
     int64_t failures = 0, evaluations = 0;
-    double wall = kNaN;
+    // stats.csv's wall_s is each generation's own: the run's is their sum
+    const double wall = results::TotalWallSeconds(it->rows);
     for (const GenerationStats& r : it->rows) {
       g.push_back(static_cast<double>(r.generation));
       best.push_back(r.best);
@@ -385,7 +299,6 @@ void RenderCurves(const RunData& run, std::string& h) {
       if (std::isfinite(r.best_so_far)) final_best = r.best_so_far;
       failures += r.failures;
       evaluations = r.evaluations;
-      wall = r.wall_s;
     }
     Plot p(760, 330, CurveTitle(name) + ": CMA-ES learning curve", "generation", "fitness");
     p.Line(g, best, PaletteColor(0), "best of generation");
@@ -507,177 +420,10 @@ void RenderLanding(const RunData& run, const std::vector<std::string>& extra, st
 // ---------------------------------------------------------------------------------------------
 // parsing
 
-std::vector<KickSummary> ParseSummary(const std::string& text, const std::string& source) {
-  const Json root = ParseJson(text, source);
-  if (!root.is_object()) throw InputError(source, 0, "expected a JSON object of kicks");
-  std::vector<std::string> keys(kRows.begin(), kRows.end());
-  for (auto it = root.begin(); it != root.end(); ++it) {
-    if (std::find(keys.begin(), keys.end(), it.key()) == keys.end() && it->is_object()) {
-      keys.push_back(it.key());  // other kicks after the five rows, sorted
-    }
-  }
-  std::vector<KickSummary> out;
-  for (const std::string& key : keys) {
-    const auto it = root.find(key);
-    if (it == root.end() || it->is_null()) continue;
-    if (!it->is_object()) {
-      throw InputError(source, 0,
-                       "field '" + key + "': expected an object, got " + it->type_name());
-    }
-    const Json& o = *it;
-    KickSummary k;
-    k.key = key;
-    k.name = StrAt(o, "name", source, key);
-    k.mean_distance = NumAt(o, "mean_distance", source, key);
-    k.stderr_m = NumAt(o, "stderr", source, key);
-    if (const auto ci = o.find("ci95"); ci != o.end() && !ci->is_null()) {
-      const auto v = NumArray(*ci, 2, source, key + ".ci95");
-      k.ci_lo = v[0];
-      k.ci_hi = v[1];
-    }
-    k.fall_rate = NumAt(o, "fall_rate", source, key);
-    const double trials = NumAt(o, "trials", source, key);
-    if (std::isfinite(trials)) {
-      if (trials != std::floor(trials) || std::abs(trials) > 9e15) {
-        throw InputError(source, 0, "field '" + key + ".trials': expected an integer");
-      }
-      k.trials = static_cast<int64_t>(trials);
-    }
-    k.angle_error_deg = NumAt(o, "angle_error_deg", source, key);
-    k.angle_error_sd_deg = NumAt(o, "angle_error_sd_deg", source, key);
-    k.air_distance = NumAt(o, "air_distance", source, key);
-    k.air_distance_sd = NumAt(o, "air_distance_sd", source, key);
-    k.fitness = NumAt(o, "fitness", source, key);
-    out.push_back(std::move(k));
-  }
-  return out;
-}
-
-std::vector<GenerationStats> ParseStatsCsv(const std::string& text, const std::string& source) {
-  std::vector<GenerationStats> rows;
-  std::vector<std::string> header;
-  std::istringstream in(text);
-  std::string line;
-  int line_no = 0;
-  // column index of each known field (-1 = absent)
-  std::map<std::string, int> col;
-  const std::array<const char*, 11> known = {"generation",  "best",   "mean",       "median",
-                                             "best_so_far", "sigma",  "condition",  "evaluations",
-                                             "failures",    "wall_s", "evals_per_s"};
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (Trim(line).empty()) continue;
-    const auto fields = SplitCommas(line);
-    if (header.empty()) {
-      for (const auto& f : fields) header.emplace_back(f);
-      for (const char* k : known) {
-        const auto it = std::find(header.begin(), header.end(), k);
-        col[k] = it == header.end() ? -1 : static_cast<int>(it - header.begin());
-      }
-      for (const char* k : {"generation", "best", "mean"}) {
-        if (col[k] < 0) {
-          throw InputError(source, line_no,
-                           std::string("header lacks column '") + k + "' (got \"" +
-                               std::string(Trim(line)) + "\")");
-        }
-      }
-      continue;
-    }
-    if (fields.size() != header.size()) {
-      throw InputError(source, line_no,
-                       "expected " + std::to_string(header.size()) + " fields, got " +
-                           std::to_string(fields.size()));
-    }
-    std::map<std::string, double> v;
-    for (const char* k : known) {
-      const int c = col[k];
-      double x = kNaN;
-      if (c >= 0 && !ParseDouble(fields[static_cast<size_t>(c)], x)) {
-        throw InputError(source, line_no,
-                         std::string("column '") + k + "': not a number: \"" +
-                             std::string(fields[static_cast<size_t>(c)]) + "\"");
-      }
-      v[k] = x;
-    }
-    auto integer = [&](const char* k, bool required) -> int64_t {
-      const double x = v[k];
-      if (!std::isfinite(x)) {
-        if (required) {
-          throw InputError(source, line_no, std::string("column '") + k + "': expected an integer");
-        }
-        return 0;
-      }
-      if (std::abs(x) > 9e15) {
-        throw InputError(source, line_no, std::string("column '") + k + "': out of range");
-      }
-      return static_cast<int64_t>(std::llround(x));
-    };
-    GenerationStats s;
-    s.generation = integer("generation", true);
-    s.best = v["best"];
-    s.mean = v["mean"];
-    s.median = v["median"];
-    s.best_so_far = v["best_so_far"];
-    s.sigma = v["sigma"];
-    s.condition = v["condition"];
-    s.evaluations = integer("evaluations", false);
-    s.failures = integer("failures", false);
-    s.wall_s = v["wall_s"];
-    s.evals_per_s = v["evals_per_s"];
-    rows.push_back(s);
-  }
-  if (header.empty()) {
-    throw InputError(source, 1, "empty file (expected a header starting \"generation,best,mean\")");
-  }
-  return rows;
-}
-
-KickEval ParseEval(const std::string& text, const std::string& source, const std::string& key) {
-  const Json root = ParseJson(text, source);
-  if (!root.is_object()) throw InputError(source, 0, "expected a JSON object");
-  KickEval e;
-  e.key = key;
-  e.name = StrAt(root, "name", source, "");
-  if (const auto it = root.find("trials"); it != root.end() && !it->is_null()) {
-    if (!it->is_array()) throw InputError(source, 0, "field 'trials': expected an array");
-    for (size_t i = 0; i < it->size(); ++i) {
-      const Json& t = (*it)[i];
-      const std::string ctx = "trials[" + std::to_string(i) + "]";
-      if (!t.is_object()) throw InputError(source, 0, "field '" + ctx + "': expected an object");
-      Trial tr;
-      if (const auto b = t.find("ball_final"); b != t.end() && !b->is_null()) {
-        const auto v = NumArray(*b, 2, source, ctx + ".ball_final");
-        tr.x = v[0];
-        tr.y = v[1];
-      }
-      tr.angle_offset_deg = NumAt(t, "angle_offset_deg", source, ctx);
-      tr.air_distance = NumAt(t, "air_distance", source, ctx);
-      tr.max_height = NumAt(t, "max_height", source, ctx);
-      if (const auto f = t.find("failure"); f != t.end() && !f->is_null()) {
-        if (f->is_string())
-          tr.failure = f->get<std::string>();
-        else if (f->is_boolean())
-          tr.failure = f->get<bool>() ? "failed" : "";
-        else
-          tr.failure = f->dump();
-      }
-      e.trials.push_back(std::move(tr));
-    }
-  }
-  if (const auto it = root.find("trajectory"); it != root.end() && !it->is_null()) {
-    if (!it->is_array()) throw InputError(source, 0, "field 'trajectory': expected an array");
-    for (size_t i = 0; i < it->size(); ++i) {
-      const auto v = NumArray((*it)[i], 3, source, "trajectory[" + std::to_string(i) + "]");
-      e.trajectory.push_back({v[0], v[1], v[2]});
-    }
-  }
-  return e;
-}
-
 std::vector<std::pair<std::string, std::string>> ParseConfig(const std::string& text,
                                                              const std::string& source) {
   // ordered: the table follows the file
-  const auto root = ParseJson<nlohmann::ordered_json>(text, source);
+  const auto root = ParseOrderedJson(text, source);
   if (!root.is_object()) throw InputError(source, 0, "expected a JSON object");
   std::vector<std::pair<std::string, std::string>> out;
   Flatten(root, "", out);
@@ -695,7 +441,7 @@ RunData LoadRun(const std::string& run_dir) {
   const fs::path summary = dir / "summary.json";
   const auto s = ReadIfExists(summary);
   if (!s) throw InputError(summary.string(), 0, "not found (every run directory has one)");
-  run.summary = ParseSummary(*s, summary.string());
+  run.summary = results::ParseSummary(*s, summary.string());
   run.summary_mtime = FileTime(summary);
 
   const fs::path config = dir / "config.json";
@@ -707,7 +453,8 @@ RunData LoadRun(const std::string& run_dir) {
 
   for (const char* name : kCurves) {
     const fs::path p = dir / (std::string("opt_") + name) / "stats.csv";
-    if (const auto t = ReadIfExists(p)) run.curves.push_back({name, ParseStatsCsv(*t, p.string())});
+    if (const auto t = ReadIfExists(p))
+      run.curves.push_back({name, results::ParseStatsCsv(*t, p.string())});
   }
 
   // the five rows first, then any other eval/*.json sorted by name
@@ -725,7 +472,8 @@ RunData LoadRun(const std::string& run_dir) {
   keys.insert(keys.end(), others.begin(), others.end());
   for (const std::string& key : keys) {
     const fs::path p = dir / "eval" / (key + ".json");
-    if (const auto t = ReadIfExists(p)) run.evals.push_back(ParseEval(*t, p.string(), key));
+    if (const auto t = ReadIfExists(p))
+      run.evals.push_back(results::ParseKickEval(*t, p.string(), key));
   }
   return run;
 }

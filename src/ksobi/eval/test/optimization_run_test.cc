@@ -106,19 +106,19 @@ class RunDir : public ::testing::Test {
 TEST_F(RunDir, AResumedRunIsTheUninterruptedRunByteForByte) {
   Bowl bowl;
   auto backend = MakeSerialBackend([&] { return std::make_unique<Bowl>(); });
-  const RunSummary whole = OptimizationRun(bowl, *backend, Config(8), Dir("whole"), "{}\n").Run();
+  const RunSummary whole = OptimizationRun::Start(bowl, *backend, Config(8), Dir("whole"))->Run();
   EXPECT_EQ(whole.generations, 8);
   EXPECT_FALSE(whole.interrupted);
 
   // stopped after 3 generations (the stop request is checked between generations) ...
   std::atomic<bool> stop{false};
   int seen = 0;
-  OptimizationRun first(bowl, *backend, Config(8), Dir("parts"), "{}\n");
-  const RunSummary part = first.Run(
-      [&](const GenerationStats&, int) {
-        if (++seen == 3) stop = true;
-      },
-      &stop);
+  const RunSummary part = OptimizationRun::Start(bowl, *backend, Config(8), Dir("parts"))
+                              ->Run(
+                                  [&](const GenerationStats&, int) {
+                                    if (++seen == 3) stop = true;
+                                  },
+                                  &stop);
   EXPECT_TRUE(part.interrupted);
   EXPECT_EQ(part.generations, 3);
   // ... and killed in the middle of the fourth: its statistics row is on disk, its
@@ -135,21 +135,20 @@ TEST_F(RunDir, AResumedRunIsTheUninterruptedRunByteForByte) {
   EXPECT_EQ(Read(Dir("parts") + "/checkpoint.json"), Read(Dir("whole") + "/checkpoint.json"));
   EXPECT_EQ(Read(Dir("parts") + "/best.txt"), Read(Dir("whole") + "/best.txt"));
   EXPECT_EQ(StatsWithoutTimes(Dir("parts")), StatsWithoutTimes(Dir("whole")));
-  EXPECT_EQ(Read(Dir("parts") + "/config.json"), "{}\n");
 }
 
 TEST_F(RunDir, AFinishedRunExtendsToMoreGenerations) {
   Bowl bowl;
   auto backend = MakeThreadBackend([&] { return std::make_unique<Bowl>(); }, 2);
-  OptimizationRun(bowl, *backend, Config(4), Dir("a"), "{}\n").Run();
+  OptimizationRun::Start(bowl, *backend, Config(4), Dir("a"))->Run();
   const RunSummary more = OptimizationRun::Resume(bowl, *backend, Config(7), Dir("a"))->Run();
   EXPECT_EQ(more.generations, 7);
-  const RunSummary straight = OptimizationRun(bowl, *backend, Config(7), Dir("b"), "{}\n").Run();
+  const RunSummary straight = OptimizationRun::Start(bowl, *backend, Config(7), Dir("b"))->Run();
   EXPECT_EQ(more.best_fitness, straight.best_fitness);
   EXPECT_EQ(StatsWithoutTimes(Dir("a")), StatsWithoutTimes(Dir("b")));
   // the same result on a serial backend: results do not depend on the workers
   auto serial = MakeSerialBackend([&] { return std::make_unique<Bowl>(); });
-  const RunSummary one = OptimizationRun(bowl, *serial, Config(7), Dir("c"), "{}\n").Run();
+  const RunSummary one = OptimizationRun::Start(bowl, *serial, Config(7), Dir("c"))->Run();
   EXPECT_EQ(one.best_fitness, straight.best_fitness);
   // the run got better than its start
   EXPECT_GT(straight.best_fitness, -(4 + 9 + 0.25));
@@ -158,7 +157,7 @@ TEST_F(RunDir, AFinishedRunExtendsToMoreGenerations) {
 TEST_F(RunDir, ARunWhoseEveryCandidateFailedHasNoBest) {
   Bowl bowl(true);
   auto backend = MakeSerialBackend([&] { return std::make_unique<Bowl>(true); });
-  const RunSummary s = OptimizationRun(bowl, *backend, Config(3), Dir("f"), "{}\n").Run();
+  const RunSummary s = OptimizationRun::Start(bowl, *backend, Config(3), Dir("f"))->Run();
   EXPECT_EQ(s.generations, 3);
   EXPECT_FALSE(std::isfinite(s.best_fitness));
   EXPECT_FALSE(fs::exists(Dir("f") + "/best.txt"));
@@ -171,7 +170,7 @@ TEST_F(RunDir, ARunWhoseEveryCandidateFailedHasNoBest) {
 TEST_F(RunDir, ACorruptCheckpointIsRefusedNamingTheFile) {
   Bowl bowl;
   auto backend = MakeSerialBackend([&] { return std::make_unique<Bowl>(); });
-  OptimizationRun(bowl, *backend, Config(2), Dir("c"), "{}\n").Run();
+  OptimizationRun::Start(bowl, *backend, Config(2), Dir("c"))->Run();
   const std::string ck = Dir("c") + "/checkpoint.json";
   const std::string good = Read(ck);
   {
@@ -189,7 +188,7 @@ TEST_F(RunDir, ACorruptCheckpointIsRefusedNamingTheFile) {
     std::ofstream out(ck, std::ios::trunc);
     out << good;
   }
-  EXPECT_THROW(OptimizationRun(bowl, *backend, Config(2), Dir("c"), "{}\n"), InputError);
+  EXPECT_THROW(OptimizationRun::Start(bowl, *backend, Config(2), Dir("c")), InputError);
   // and a directory without one cannot be resumed
   fs::create_directories(Dir("empty"));
   EXPECT_THROW(OptimizationRun::Resume(bowl, *backend, Config(2), Dir("empty")), InputError);

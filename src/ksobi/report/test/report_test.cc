@@ -279,77 +279,6 @@ TEST(SvgTest, EqualAspectGivesSquareGrid) {
 // ---------------------------------------------------------------------------------------------
 // parsing
 
-constexpr const char* kHeader =
-    "generation,best,mean,median,best_so_far,sigma,condition,evaluations,failures,wall_s,evals_per_"
-    "s\n";
-
-TEST(ParseTest, StatsCsvAcceptsInfAndNan) {
-  const std::string csv = std::string(kHeader) +
-                          "1,-1,-1,-1,-inf,0.5,1,200,200,1.5,133.3\n"
-                          "\n"
-                          "2,12.5,3.25,nan,12.5,0.48,1.2,400,10,3.0,133.3\r\n";
-  const auto rows = ParseStatsCsv(csv, "stats.csv");
-  ASSERT_EQ(rows.size(), 2u);
-  EXPECT_EQ(rows[0].generation, 1);
-  EXPECT_TRUE(std::isinf(rows[0].best_so_far));
-  EXPECT_EQ(rows[1].best, 12.5);
-  EXPECT_TRUE(std::isnan(rows[1].median));
-  EXPECT_EQ(rows[1].evaluations, 400);
-  EXPECT_EQ(rows[1].failures, 10);
-}
-
-TEST(ParseTest, StatsCsvErrorsNameFileAndLine) {
-  const std::string h = kHeader;
-  EXPECT_NE(ErrorOf([&] {
-              ParseStatsCsv(h + "1,2,3\n", "x/stats.csv");
-            }).find("x/stats.csv:2: expected 11 fields, got 3"),
-            std::string::npos);
-  EXPECT_NE(ErrorOf([&] {
-              ParseStatsCsv(h + "1,2,3,4,5,6,7,8,9,10,11\n1,abc,3,4,5,6,7,8,9,10,11\n", "s.csv");
-            }).find("s.csv:3: column 'best': not a number: \"abc\""),
-            std::string::npos);
-  EXPECT_NE(ErrorOf([&] { ParseStatsCsv("", "e.csv"); }).find("e.csv:1: empty"), std::string::npos);
-  EXPECT_NE(ErrorOf([&] {
-              ParseStatsCsv("gen,best\n", "h.csv");
-            }).find("h.csv:1: header lacks column 'generation'"),
-            std::string::npos);
-}
-
-TEST(ParseTest, SummaryJson) {
-  const auto rows = ParseSummary(
-      R"({"air": {"name": "a", "mean_distance": 19.2, "air_distance": 11.4, "trials": 100},
-          "extra": {"mean_distance": 1}, "version": 3,
-          "teacher": {"name": "t", "mean_distance": 17, "ci95": [16.5, 17.5], "stderr": null}})",
-      "summary.json");
-  ASSERT_EQ(rows.size(), 3u);
-  EXPECT_EQ(rows[0].key, "teacher");
-  EXPECT_EQ(rows[0].ci_hi, 17.5);
-  EXPECT_TRUE(std::isnan(rows[0].stderr_m));
-  EXPECT_EQ(rows[1].key, "air");
-  EXPECT_EQ(rows[1].trials, 100);
-  EXPECT_EQ(rows[2].key, "extra");
-}
-
-TEST(ParseTest, JsonErrorsNameFileLineAndField) {
-  EXPECT_NE(ErrorOf([] {
-              ParseSummary("{\n  \"teacher\": {,\n}", "run/summary.json");
-            }).find("run/summary.json:2: malformed JSON"),
-            std::string::npos);
-  EXPECT_NE(ErrorOf([] {
-              ParseSummary(R"({"teacher": {"mean_distance": "far"}})", "s.json");
-            }).find("teacher.mean_distance"),
-            std::string::npos);
-  EXPECT_NE(ErrorOf([] { ParseSummary("[1, 2]", "s.json"); }).find("s.json"), std::string::npos);
-  EXPECT_NE(ErrorOf([] {
-              ParseEval(R"({"trials": [{"ball_final": [1]}]})", "e.json", "seed");
-            }).find("trials[0].ball_final"),
-            std::string::npos);
-  EXPECT_NE(ErrorOf([] {
-              ParseEval(R"({"trajectory": [[1, 2, 3], "x"]})", "e.json", "seed");
-            }).find("trajectory[1]"),
-            std::string::npos);
-}
-
 TEST(ParseTest, ConfigIsFlattened) {
   const auto c = ParseConfig(
       R"({"budget": {"generations": 400, "population": 200}, "seeds": [1, 2], "name": "demo",
@@ -389,7 +318,7 @@ void WriteDemoRun(const TempDir& d) {
           R"({"name": "demo <run>", "date": "2024-05-01", "budget": {"generations": 3},
               "machine": {"threads": 8}})");
   d.Write("reduction.txt", "kept 42 of 300 parameters\nfused < 0.5 deg\n");
-  d.Write("opt_initial/stats.csv", std::string(kHeader) +
+  d.Write("opt_initial/stats.csv", results::StatsCsvHeader() +
                                        "1,-1,-1,-1,-inf,0.5,1,200,200,1.5,133.3\n"
                                        "2,10.5,4.5,5,10.5,0.45,1.4,400,50,3.0,133.3\n"
                                        "3,14.25,8.5,9,14.25,0.41,1.9,600,12,4.5,133.3\n");
@@ -415,6 +344,8 @@ TEST(ReportTest, EndToEnd) {
   const std::string html = ReadAll(out);
   ASSERT_FALSE(html.empty());
   EXPECT_EQ(CheckWellFormed(html, true), "");
+  // the learning curve's wall time is the run's: stats.csv's wall_s is per generation
+  EXPECT_NE(html.find("wall time 9.0 s"), std::string::npos);
 
   // table 1: rows in order, with the numbers
   const size_t t0 = html.find("<table class=\"main\"");
@@ -487,7 +418,7 @@ TEST(ReportTest, MissingInputsGiveInputErrors) {
 TEST(ReportTest, MalformedStatsCsvNamesFileAndLine) {
   TempDir d;
   WriteDemoRun(d);
-  d.Write("opt_air/stats.csv", std::string(kHeader) + "1,2,3,4,5,6,7,8,9,10,11\n1,2,x\n");
+  d.Write("opt_air/stats.csv", results::StatsCsvHeader() + "1,2,3,4,5,6,7,8,9,10,11\n1,2,x\n");
   const std::string e = ErrorOf([&] { WriteReport(d.path.string()); });
   EXPECT_NE(e.find((d.path / "opt_air" / "stats.csv").string() + ":3: expected 11 fields"),
             std::string::npos)

@@ -18,6 +18,8 @@
 
 namespace ksobi::sim {
 
+std::string MujocoVersion() { return mj_versionString(); }
+
 namespace {
 
 // mujoco's warnings are counted in mjData and turned into world faults; keep stderr quiet

@@ -21,6 +21,9 @@ struct mjData_;
 
 namespace ksobi::sim {
 
+/// MuJoCo's version (mj_versionString).
+std::string MujocoVersion();
+
 /// Index tables of one robot inside the generated model.
 struct RobotIndex {
   int root_qpos = 0, root_dof = 0;  ///< free joint of the torso

@@ -14,10 +14,11 @@ std::vector<SimsparkAgent> SceneAgents(const SceneConfig& scene) {
   return agents;
 }
 
-WorldFactory MakeWorldFactory(const SceneConfig& scene, const NetworkOptions& network) {
+WorldFactory MakeWorldFactory(const SceneConfig& scene, const NetworkOptions& network,
+                              uint64_t seed) {
   if (network.servers.empty()) {
     const auto model = WorldModel::Create(scene);
-    return [model] { return std::make_unique<MujocoWorld>(model, 1); };
+    return [model, seed] { return std::make_unique<MujocoWorld>(model, seed); };
   }
   SimsparkConfig base;
   base.agents = SceneAgents(scene);
@@ -25,5 +26,7 @@ WorldFactory MakeWorldFactory(const SceneConfig& scene, const NetworkOptions& ne
   base.timeout_ms = network.cycle_timeout_ms;
   return MakeSimsparkFactory(network.servers, base);
 }
+
+std::string EmbeddedEngineVersion() { return MujocoVersion(); }
 
 }  // namespace ksobi::sim

@@ -7,6 +7,7 @@
 ///   sim::WorldFactory on_server = sim::MakeWorldFactory(scene, {servers}); // network
 ///   std::unique_ptr<sim::Simulator> w = make();
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -30,7 +31,12 @@ std::vector<SimsparkAgent> SceneAgents(const SceneConfig& scene);
 /// One new world per call. Without servers: an embedded world of `scene` (its robots and
 /// physics; the model is built once and shared). With servers: a network world per call,
 /// the servers in turn, with the scene's robots as agents (the scene's physics is then not
-/// used: the server has its own). Throws InputError for an invalid scene.
-WorldFactory MakeWorldFactory(const SceneConfig& scene, const NetworkOptions& network = {});
+/// used: the server has its own). `seed`: the embedded worlds' (beam noise, the kick-off's
+/// coin). Throws InputError for an invalid scene.
+WorldFactory MakeWorldFactory(const SceneConfig& scene, const NetworkOptions& network = {},
+                              uint64_t seed = 1);
+
+/// The embedded world's physics engine and its version ("2.2.2": MuJoCo's), for records.
+std::string EmbeddedEngineVersion();
 
 }  // namespace ksobi::sim

@@ -1,9 +1,13 @@
-#include "ksobi/eval/kick_objective.h"
+#include "ksobi/learn/kick_objective.h"
 
 #include "ksobi/common/format.h"
 #include "ksobi/skill/formats/skill_io.h"
 
-namespace ksobi::eval {
+namespace ksobi::learn {
+
+using eval::EvalResult;
+using eval::EvalStatus;
+using eval::Worker;
 
 namespace {
 
@@ -65,7 +69,7 @@ KickObjective::KickObjective(std::shared_ptr<const reduce::Parametrization> para
   task::AdaptTaskToFitness(config_.fitness, &config_.task);
 }
 
-WorkerFactory KickObjective::Factory(task::WorldFactory make_world) const {
+eval::WorkerFactory KickObjective::Factory(task::WorldFactory make_world) const {
   return [this, make_world = std::move(make_world)] {
     return std::make_unique<KickWorker>(this, make_world());
   };
@@ -73,24 +77,24 @@ WorkerFactory KickObjective::Factory(task::WorldFactory make_world) const {
 
 std::vector<double> KickObjective::Units() const {
   std::vector<double> u;
-  for (const auto& p : params_->parameters()) u.push_back(ParameterUnit(p.kind));
+  for (const auto& p : params_->parameters()) u.push_back(eval::ParameterUnit(p.kind));
   return u;
 }
 
 void KickObjective::SaveBest(const std::string& dir, const std::vector<double>& x,
-                             const BestCandidate& b) const {
+                             const eval::BestCandidate& b) const {
   skill::Skill best;
   task::StartPose start;
   std::string error;
   if (!Decode(x, &best, &start, &error)) return;
   skill::SetStartPose(&best, start.dx, start.dy, start.yaw);
-  WriteBestMetadata(b, config_.fitness.name, config_.trials, &best);
+  eval::WriteBestMetadata(b, config_.fitness.name, config_.trials, &best);
   if (config_.task.slot_executor) best.metadata[skill::kMetaExecutor] = "slot";
   skill::SaveSkills(dir + "/best.json", {best});
 }
 
-bool KickObjective::LoadBest(const std::string& dir, BestCandidate* b) const {
-  return ReadBestMetadata(dir + "/best.json", b);
+bool KickObjective::LoadBest(const std::string& dir, eval::BestCandidate* b) const {
+  return eval::ReadBestMetadata(dir + "/best.json", b);
 }
 
 bool KickObjective::Decode(const std::vector<double>& x, skill::Skill* s, task::StartPose* start,
@@ -103,4 +107,4 @@ bool KickObjective::Decode(const std::vector<double>& x, skill::Skill* s, task::
   return true;
 }
 
-}  // namespace ksobi::eval
+}  // namespace ksobi::learn

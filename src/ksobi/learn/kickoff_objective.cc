@@ -1,4 +1,4 @@
-#include "ksobi/behavior/kickoff_objective.h"
+#include "ksobi/learn/kickoff_objective.h"
 
 #include <algorithm>
 #include <chrono>
@@ -15,7 +15,7 @@
 #include "ksobi/optimize/cmaes.h"
 #include "ksobi/skill/formats/skill_io.h"
 
-namespace ksobi::behavior {
+namespace ksobi::learn {
 namespace fs = std::filesystem;
 
 namespace {
@@ -204,4 +204,4 @@ bool KickoffObjective::LoadBest(const std::string& dir, eval::BestCandidate* b) 
   return eval::ReadBestMetadata(dir + "/best_kicker.json", b);
 }
 
-}  // namespace ksobi::behavior
+}  // namespace ksobi::learn

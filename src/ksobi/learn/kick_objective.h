@@ -10,22 +10,28 @@
 #include "ksobi/reduce/parametrization.h"
 #include "ksobi/task/evaluate.h"
 
-namespace ksobi::eval {
+namespace ksobi::learn {
 
 struct KickObjectiveConfig {
   task::KickTaskConfig task;
   task::FitnessConfig fitness;
   int trials = 1;  ///< trials per candidate (mean fitness)
+  template <class V, class S>
+  static void Fields(V& v, S& s) {
+    v("task", s.task);
+    v("fitness", s.fitness);
+    v("trials", s.trials);
+  }
 };
 
-class KickObjective final : public RunProblem {
+class KickObjective final : public eval::RunProblem {
  public:
   KickObjective(std::shared_ptr<const reduce::Parametrization> params, KickObjectiveConfig config);
   /// Workers, each with its own world from `make_world` (embedded or network:
   /// sim::MakeWorldFactory). Evaluate(x, seed): kOk with the mean fitness; kFailed if x does
   /// not decode (NaN) or every trial failed (penalty = mean seconds before the failure, so
   /// later falls rank higher); kRetry if a trial hit a world fault.
-  WorkerFactory Factory(task::WorldFactory make_world) const;
+  eval::WorkerFactory Factory(task::WorldFactory make_world) const;
   /// The skill and start pose a vector decodes to (for saving the best).
   bool Decode(const std::vector<double>& x, skill::Skill* s, task::StartPose* start,
               std::string* error) const;
@@ -39,12 +45,12 @@ class KickObjective final : public RunProblem {
   std::vector<double> Upper() const override { return params_->upper(); }
   std::vector<double> Units() const override;
   void SaveBest(const std::string& dir, const std::vector<double>& x,
-                const BestCandidate& b) const override;
-  bool LoadBest(const std::string& dir, BestCandidate* b) const override;
+                const eval::BestCandidate& b) const override;
+  bool LoadBest(const std::string& dir, eval::BestCandidate* b) const override;
 
  private:
   std::shared_ptr<const reduce::Parametrization> params_;
   KickObjectiveConfig config_;
 };
 
-}  // namespace ksobi::eval
+}  // namespace ksobi::learn

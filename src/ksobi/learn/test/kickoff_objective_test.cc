@@ -1,4 +1,4 @@
-#include "ksobi/behavior/kickoff_objective.h"
+#include "ksobi/learn/kickoff_objective.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include "ksobi/sim/mujoco/mujoco_world.h"
 #include "ksobi/skill/formats/skill_io.h"
 
-namespace ksobi::behavior {
+namespace ksobi::learn {
 namespace {
 
 struct Fixture {
@@ -116,8 +116,7 @@ TEST(KickoffObjective, WorkerIsDeterministicAndRunResumes) {
   eval::OptimizeConfig oc;
   oc.population = 4;
   oc.generations = 1;
-  eval::OptimizationRun run(o, *backend, oc, dir, "{}\n");
-  EXPECT_EQ(run.Run().generations, 1);
+  EXPECT_EQ(eval::OptimizationRun::Start(o, *backend, oc, dir)->Run().generations, 1);
   EXPECT_TRUE(std::filesystem::exists(dir + "/checkpoint.json"));
   oc.generations = 2;
   const bool had_best = std::filesystem::exists(dir + "/best_kicker.json");
@@ -125,8 +124,8 @@ TEST(KickoffObjective, WorkerIsDeterministicAndRunResumes) {
   EXPECT_EQ(o.LoadBest(dir, &rec), had_best);
   auto resumed = eval::OptimizationRun::Resume(o, *backend, oc, dir);
   EXPECT_EQ(resumed->Run().generations, 2);
-  EXPECT_THROW(eval::OptimizationRun(o, *backend, oc, dir, "{}\n"), InputError);
+  EXPECT_THROW(eval::OptimizationRun::Start(o, *backend, oc, dir), InputError);
 }
 
 }  // namespace
-}  // namespace ksobi::behavior
+}  // namespace ksobi::learn

@@ -17,7 +17,7 @@
 #include "ksobi/reduce/parametrization.h"
 #include "ksobi/task/kickoff_task.h"
 
-namespace ksobi::behavior {
+namespace ksobi::learn {
 
 /// Metadata key of the kicker's start delay after the kick-off (s) in a kicker skill file.
 inline constexpr const char* kMetaKickoffDelay = "kickoff_delay";
@@ -39,6 +39,17 @@ struct KickoffObjectiveConfig {
   /// are not part of x): the kicker and the delay are fitted to a given toucher.
   bool optimize_toucher = true;
   std::string Validate() const;
+  template <class V, class S>
+  static void Fields(V& v, S& s) {
+    v("task", s.task);
+    v("fitness", s.fitness);
+    v("trials", s.trials);
+    v("delay0", s.delay0);
+    v("delay_min", s.delay_min);
+    v("delay_max", s.delay_max);
+    v("toucher_step", s.toucher_step);
+    v("optimize_toucher", s.optimize_toucher);
+  }
 };
 
 /// A decoded candidate: both skills (start poses in their metadata too) and the delay.
@@ -93,4 +104,4 @@ class KickoffObjective final : public eval::RunProblem {
 void SaveCandidate(const KickoffCandidate& c, const std::string& toucher_path,
                    const std::string& kicker_path, const std::function<void(skill::Skill*)>& tag);
 
-}  // namespace ksobi::behavior
+}  // namespace ksobi::learn

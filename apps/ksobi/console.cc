@@ -1,0 +1,32 @@
+// what the run verbs print while a run goes: its news and a line per generation
+
+#include <cmath>
+#include <cstdio>
+
+#include "verbs.h"
+
+namespace ksobi::app {
+
+learn::RunControl ConsoleControl(const std::string& verb, bool quiet, const std::atomic<bool>* stop,
+                                 int every) {
+  learn::RunControl c;
+  c.stop = stop;
+  if (quiet) return c;
+  c.log = [verb](const std::string& line) {
+    std::fprintf(stderr, "ksobi %s: %s\n", verb.c_str(), line.c_str());
+  };
+  c.progress = [every](const learn::Progress& p) {
+    const auto& st = p.stats;
+    if (every > 1 && st.generation % every != 0 && st.generation != p.total_generations) return;
+    std::fprintf(stderr,
+                 "%s gen %4lld/%d  best %8.3f  so far %8.3f  mean %8.3f  fail %3lld  sigma %6.3f  "
+                 "%6.1f evals/s  ETA %s\n",
+                 p.step.c_str(), static_cast<long long>(st.generation), p.total_generations,
+                 st.best, std::isfinite(st.best_so_far) ? st.best_so_far : -1.0, st.mean,
+                 static_cast<long long>(st.failures), st.sigma, st.evals_per_s,
+                 learn::Duration(p.eta_s).c_str());
+  };
+  return c;
+}
+
+}  // namespace ksobi::app

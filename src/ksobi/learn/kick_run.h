@@ -1,0 +1,91 @@
+#pragma once
+/// `ksobi optimize` as a library: CMA-ES over a seed skill's reduced parameters, in a run
+/// directory that records the whole configuration (config.json), keeps copies of the seed
+/// and its reduction, checkpoints every generation and resumes; on threads, under MPI or on
+/// SimSpark servers; optionally validated into DIR/chosen.json.
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ksobi/eval/optimization_run.h"
+#include "ksobi/learn/choice.h"
+#include "ksobi/learn/kick_objective.h"
+#include "ksobi/learn/run.h"
+#include "ksobi/learn/world_config.h"
+
+namespace ksobi::learn {
+
+struct KickRunConfig {
+  std::string skill;                      ///< the seed skill's file
+  std::string skill_name;                 ///< its name in the file ("": the first)
+  std::vector<std::string> skill_params;  ///< parameter files of a .skl skill
+  std::string reduced;                    ///< `ksobi reduce`'s file; "": the default reduction
+  int robot_type = 0;
+  KickObjectiveConfig objective;  ///< task (executor, noise, limits), fitness, trials
+  eval::OptimizeConfig optimize;
+  int validate = 0;  ///< validation trials after the run (0: none)
+  double max_fall_rate = 0.05;
+  std::vector<std::string> validate_sims;  ///< validate on these servers instead
+  WorldConfig world;
+  std::string backend = "threads";  ///< threads | mpi
+  int threads = 0;                  ///< 0: all cores (on servers: one per server)
+  // set by the run: its copies of the seed and the reduction (read back on resume)
+  std::string skill_copy, reduced_copy;
+
+  template <class V, class S>
+  static void Fields(V& v, S& s) {
+    v("skill", s.skill);
+    v("skill_name", s.skill_name);
+    v("skill_params", s.skill_params);
+    v("reduced", s.reduced);
+    v("robot_type", s.robot_type);
+    v("objective", s.objective);
+    v("optimize", s.optimize);
+    v("validate", s.validate);
+    v("max_fall_rate", s.max_fall_rate);
+    v("validate_sim", s.validate_sims);
+    v("world", s.world);
+    v("backend", s.backend);
+    v("threads", s.threads);
+    v("skill_copy", s.skill_copy);
+    v("reduced_copy", s.reduced_copy);
+  }
+  /// "" or what is wrong, naming the option.
+  std::string Validate() const;
+};
+
+/// Reads a run's record: this code's (record 2), or the flat one written before it.
+KickRunConfig ReadKickRunConfig(const nlohmann::json& record, const std::string& source);
+
+/// What a resumed run may change: more generations, the servers' new addresses.
+struct ResumeOptions {
+  int generations = 0;            ///< 0: as recorded
+  std::vector<std::string> sims;  ///< given again: the run's servers now
+};
+
+struct KickRunResult {
+  bool mpi_worker = false;  ///< this process was an MPI worker rank: nothing below is set
+  std::string dir;
+  KickRunConfig config;
+  int parameters = 0;
+  std::string backend;
+  int workers = 0;
+  eval::RunSummary summary;
+  std::optional<Choice> choice;
+  bool has_best() const;
+  /// `ksobi optimize --json`: run_dir, generations, evaluations, best_fitness, reason,
+  /// interrupted, best_skill, seed, parameters (+ chosen_skill, chosen_from, validation,
+  /// validation_sim).
+  nlohmann::json ToJson() const;
+};
+
+/// A new run in `dir` (refused if it holds a checkpoint).
+KickRunResult RunKickOptimization(KickRunConfig config, const std::string& dir,
+                                  const RunControl& control);
+/// The run in `dir`, continued from its checkpoint with its recorded configuration.
+KickRunResult ResumeKickOptimization(const std::string& dir, const ResumeOptions& resume,
+                                     const RunControl& control);
+
+}  // namespace ksobi::learn

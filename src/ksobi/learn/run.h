@@ -1,0 +1,83 @@
+#pragma once
+/// What every run in a directory shares: its record (config.json), copies of the files it
+/// started from, stop requests, progress, and the CMA-ES generations (eval::OptimizationRun)
+/// started or resumed with progress and an ETA. The kick, kick-off and demo runs are built
+/// on it; the command line only maps its options onto their configurations.
+
+#include <atomic>
+#include <functional>
+#include <initializer_list>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "ksobi/eval/backend.h"
+#include "ksobi/eval/optimization_run.h"
+#include "ksobi/eval/run_problem.h"
+
+namespace ksobi::learn {
+
+/// After each generation of an optimization.
+struct Progress {
+  std::string step;  ///< the run's step ("optimize", "kickoff", "initial", ...)
+  eval::GenerationStats stats;
+  int total_generations = 0;
+  double elapsed_s = 0;  ///< since this process started the step
+  double eta_s = 0;      ///< at the pace of this process's generations
+};
+
+/// How a caller watches and stops a run. Every member may be empty.
+struct RunControl {
+  std::function<void(const Progress&)> progress;
+  std::function<void(const std::string&)> log;  ///< one line of news (no newline)
+  const std::atomic<bool>* stop = nullptr;      ///< set: stop after the generation (checkpointed)
+  void Log(const std::string& line) const {
+    if (log) log(line);
+  }
+};
+
+/// SIGINT and SIGTERM set stop() while it lives (the previous handlers come back after);
+/// signal() is the signal that arrived, 0 if none. One at a time.
+class StopOnSignals {
+ public:
+  StopOnSignals();
+  ~StopOnSignals();
+  StopOnSignals(const StopOnSignals&) = delete;
+  StopOnSignals& operator=(const StopOnSignals&) = delete;
+  const std::atomic<bool>* stop() const;
+  int signal() const;
+};
+
+/// The record version written by this code: config.json {"record": 2, "kind": ..., ...}.
+inline constexpr int kRecordVersion = 2;
+
+/// `config` (an object) with "record", "kind", "ksobi_version" and the embedded engine's
+/// version added, written to DIR/config.json atomically (the directory created).
+void WriteRunRecord(const std::string& dir, const std::string& kind, nlohmann::json config);
+/// Creates `dir` for a new run; InputError if it holds a run already (a checkpoint): --resume
+/// it, or another --out.
+void RefuseExistingRun(const std::string& dir);
+/// DIR/config.json; InputError if missing ("not a ksobi run directory") or malformed.
+nlohmann::json ReadRunRecord(const std::string& dir);
+/// A copy of `file` as DIR/name (its bytes), for --resume to read back: the original may
+/// change after the run began. Returns the name.
+std::string CopyIntoRun(const std::string& dir, const std::string& file, const std::string& name);
+/// DIR/name if config[copy_key] names a copy, else `fallback`.
+std::string RunCopy(const nlohmann::json& config, const std::string& dir, const char* copy_key,
+                    const std::string& fallback);
+
+/// Starts (resume: continues from DIR/checkpoint.json) the CMA-ES generations of `problem`
+/// in `dir` and runs them to `optimize.generations` or a stop, reporting progress as `step`.
+/// A new run refuses a directory holding a checkpoint. DIR/config.json is not written here.
+eval::RunSummary RunGenerations(const eval::RunProblem& problem, eval::Backend& backend,
+                                const eval::OptimizeConfig& optimize, const std::string& dir,
+                                bool resume, const std::string& step, const RunControl& control);
+
+/// The keys of `record` among `keys` (a flat record's part that is one struct now).
+nlohmann::json FlatRecordPart(const nlohmann::json& record,
+                              std::initializer_list<const char*> keys);
+
+/// "12s", "3m05s", "1.5h".
+std::string Duration(double seconds);
+
+}  // namespace ksobi::learn

@@ -1,0 +1,178 @@
+// the run layer: records read back exactly (also the flat records of earlier runs), and a
+// kick optimization stopped and resumed that ends as the uninterrupted one
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+
+#include "ksobi/common/error.h"
+#include "ksobi/common/file_io.h"
+#include "ksobi/learn/demo.h"
+#include "ksobi/learn/kick_run.h"
+#include "ksobi/learn/kickoff_run.h"
+#include "ksobi/learn/records.h"
+
+namespace ksobi::learn {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kData = KSOBI_DATA_DIR;
+
+struct TempDir {
+  std::string path;
+  TempDir() {
+    path = fs::temp_directory_path() /
+           ("ksobi_learn_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    fs::remove_all(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+  static inline int counter = 0;
+};
+
+TEST(Records, AKickRunConfigReadsBackWithEveryField) {
+  KickRunConfig c;
+  c.skill = "a.skl";
+  c.skill_params = {"p.txt"};
+  c.robot_type = 4;
+  c.objective.trials = 3;
+  c.objective.task.settle = 0.5;
+  c.objective.task.noise.ball_xy = 0.02;
+  c.objective.task.fall_height = 0.3;
+  c.objective.fitness.name = "touch";
+  c.objective.fitness.touch_weight = 4;
+  c.optimize.seed = 99;
+  c.optimize.restarts = "bipop";
+  c.world.sims = {"simspark://127.0.0.1:3100"};
+  c.world.physics = {"armature=0.01"};
+  c.validate = 20;
+  c.skill_copy = "seed.json";
+  const nlohmann::json j = ToRecord(c);
+  KickRunConfig back;
+  FromRecord(j, "config.json", &back);
+  EXPECT_EQ(ToRecord(back), j);
+  EXPECT_EQ(back.objective.task.noise.ball_xy, 0.02);
+  EXPECT_EQ(back.objective.task.fall_height, 0.3);
+  EXPECT_EQ(back.world.sims, c.world.sims);
+  EXPECT_EQ(back.optimize.seed, 99u);
+}
+
+TEST(Records, TheFlatRecordsOfEarlierRunsAreRead) {
+  const nlohmann::json old = nlohmann::json::parse(R"({
+    "skill": "/x/kick.json", "skill_name": "", "skill_params": [], "reduced": "",
+    "fitness": "air", "population": 12, "generations": 40, "trials": 2, "seed": 5,
+    "sigma0": 1.5, "settle": 0.8, "robot_type": 0, "restarts": "none", "validate": 10,
+    "touch_weight": 1.0, "ball_x": -10, "sim": [], "physics": ["armature=0.03"],
+    "skill_copy": "seed.json", "slot_executor": false})");
+  const KickRunConfig c = ReadKickRunConfig(old, "old/config.json");
+  EXPECT_EQ(c.objective.fitness.name, "air");
+  EXPECT_EQ(c.optimize.population, 12);
+  EXPECT_EQ(c.optimize.generations, 40);
+  EXPECT_EQ(c.optimize.sigma0, 1.5);
+  EXPECT_EQ(c.objective.trials, 2);
+  EXPECT_EQ(c.objective.task.settle, 0.8);
+  EXPECT_EQ(c.objective.task.ball_x, -10);
+  EXPECT_EQ(c.validate, 10);
+  EXPECT_EQ(c.world.physics, std::vector<std::string>{"armature=0.03"});
+  EXPECT_EQ(c.skill_copy, "seed.json");
+  // a kick-off record from before the settle setting: 1 s, as those runs used
+  const KickoffRunConfig k = ReadKickoffRunConfig(
+      nlohmann::json::parse(R"({"toucher": "t.json", "kicker": "k.json", "population": 8,
+        "generations": 3, "trials": 1, "seed": 2, "sigma0": 2.0, "delay0": null,
+        "delay_max": 3.0, "kicker_last_frame": -1, "fixed_toucher": true})"),
+      "k/config.json");
+  EXPECT_EQ(k.objective.task.settle, 1.0);
+  EXPECT_FALSE(k.objective.optimize_toucher);
+  EXPECT_TRUE(std::isnan(k.objective.delay0));
+  EXPECT_EQ(k.optimize.generations, 3);
+}
+
+TEST(Records, AWrongTypeInARecordNamesTheField) {
+  nlohmann::json j = ToRecord(KickRunConfig{});
+  j["record"] = 2;
+  j["objective"]["trials"] = "many";
+  try {
+    ReadKickRunConfig(j, "run/config.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("objective.trials"), std::string::npos) << e.what();
+  }
+}
+
+KickRunConfig SmallRun(int generations) {
+  KickRunConfig c;
+  c.skill = kData + "/skills/kick_short_left.json";
+  c.optimize.population = 4;
+  c.optimize.generations = generations;
+  c.optimize.seed = 7;
+  c.threads = 2;
+  return c;
+}
+
+TEST(KickRun, AStoppedRunResumedEndsAsTheUninterruptedOne) {
+  TempDir whole, parts;
+  const KickRunResult a = RunKickOptimization(SmallRun(3), whole.path, {});
+  ASSERT_EQ(a.summary.generations, 3);
+  std::atomic<bool> stop{false};
+  RunControl control;
+  control.stop = &stop;
+  control.progress = [&](const Progress& p) {
+    EXPECT_EQ(p.step, "optimize");
+    EXPECT_EQ(p.total_generations, 3);
+    if (p.stats.generation == 1) stop = true;
+  };
+  const KickRunResult b = RunKickOptimization(SmallRun(3), parts.path, control);
+  EXPECT_TRUE(b.summary.interrupted);
+  EXPECT_EQ(b.summary.generations, 1);
+  // the record holds what changes a result; resume reads it (and the seed's copy)
+  const nlohmann::json rec = ReadRunRecord(parts.path);
+  EXPECT_EQ(rec.at("record"), kRecordVersion);
+  EXPECT_EQ(rec.at("optimize").at("seed"), 7);
+  EXPECT_TRUE(fs::exists(parts.path + "/seed.json"));
+  const KickRunResult c = ResumeKickOptimization(parts.path, {}, {});
+  EXPECT_FALSE(c.summary.interrupted);
+  EXPECT_EQ(c.summary.generations, 3);
+  EXPECT_EQ(c.summary.best_fitness, a.summary.best_fitness);
+  EXPECT_EQ(c.summary.mean_x, a.summary.mean_x);
+  EXPECT_EQ(ReadFile(parts.path + "/checkpoint.json"), ReadFile(whole.path + "/checkpoint.json"));
+  EXPECT_EQ(ReadFile(parts.path + "/best.json"), ReadFile(whole.path + "/best.json"));
+  // a new run refuses the directory of a run
+  EXPECT_THROW(RunKickOptimization(SmallRun(3), parts.path, {}), InputError);
+  // and a directory without a record is not a run
+  TempDir empty;
+  fs::create_directories(empty.path);
+  EXPECT_THROW(ResumeKickOptimization(empty.path, {}, {}), InputError);
+}
+
+TEST(KickRun, ValidationWritesTheChoice) {
+  TempDir d;
+  KickRunConfig c = SmallRun(1);
+  c.validate = 2;
+  const KickRunResult r = RunKickOptimization(c, d.path, {});
+  ASSERT_TRUE(r.choice.has_value());
+  EXPECT_TRUE(fs::exists(d.path + "/chosen.json"));
+  EXPECT_TRUE(fs::exists(d.path + "/validation.json"));
+  const nlohmann::json j = r.ToJson();
+  EXPECT_EQ(j.at("chosen_from"), r.choice->label);
+  EXPECT_EQ(j.at("parameters"), r.parameters);
+  EXPECT_GT(r.parameters, 0);
+}
+
+TEST(Demo, BudgetsAreNamedAndAnUnknownOneIsRefused) {
+  EXPECT_EQ(BudgetFor("full").population, 200);
+  EXPECT_EQ(BudgetFor("tiny").generations_initial, 3);
+  EXPECT_EQ(BudgetFor("quick").population, 20);
+  EXPECT_THROW(BudgetFor("huge"), InputError);
+}
+
+TEST(WorldConfig, ThreadsZeroIsAllCoresAndNegativeIsRefused) {
+  EXPECT_GE(ResolveThreads(0), 1);
+  EXPECT_EQ(ResolveThreads(3), 3);
+  EXPECT_THROW(ResolveThreads(-3), InputError);
+  WorldConfig w;
+  w.sims = {"simspark://127.0.0.1:3100", "simspark://127.0.0.1:3400"};
+  EXPECT_EQ(w.Workers(8), 2);  // one per server
+}
+
+}  // namespace
+}  // namespace ksobi::learn
