@@ -23,6 +23,14 @@ check "a bare verb lists its verbs" grep -q "ksobi kickoff needs a verb: evaluat
 "$ksobi" evaluate "$root/data/skills/stand.json" --trials abc > /dev/null 2> "$tmp/e5"; c5=$?
 check "--trials -1 and abc say what is allowed, and fail" bash -c "[ $c4 -ne 0 ] && [ $c5 -ne 0 ] && grep -q \"^--trials: must be a positive number, got '-1'\" '$tmp/e4' && grep -q \"got 'abc'\" '$tmp/e5' && ! grep -q 1797693 '$tmp/e4'"
 
+# an error names its verb once; --threads is 0 (all cores) or more everywhere; --help gives defaults
+"$ksobi" optimize > /dev/null 2> "$tmp/e8"; c8=$?
+check "an error names its verb once" bash -c "[ $c8 -ne 0 ] && grep -q '^ksobi optimize: a seed skill is required' '$tmp/e8' && ! grep -q 'ksobi: ksobi' '$tmp/e8'"
+"$ksobi" optimize "$root/data/skills/stand.json" --threads -3 > /dev/null 2> "$tmp/e9"; c9=$?
+"$ksobi" demo --threads -3 > /dev/null 2> "$tmp/e10"; c10=$?
+check "--threads -3 is refused" bash -c "[ $c9 -ne 0 ] && [ $c10 -ne 0 ] && grep -q 'must be a number, 0 or more' '$tmp/e9'"
+check "--help shows the defaults" bash -c "'$ksobi' optimize --help | grep -q 'trials INT:POSITIVE=1' && '$ksobi' kickoff evaluate --help | grep -q 'seed UINT=1' && '$ksobi' demo --help | grep -q 'budget.*=quick'"
+
 # a skill with no keyframes is refused, by validate and by run
 python3 -c "import json; d = json.load(open('$root/data/skills/stand.json')); d['keyframes'] = []; json.dump(d, open('$tmp/empty.json', 'w'))"
 "$ksobi" skill validate "$tmp/empty.json" > /dev/null 2> "$tmp/e6"; c6=$?
