@@ -29,6 +29,33 @@ struct BenchAgent {
   std::string reply;
 };
 
+// one cycle of the server, then every agent answers its percept (he1, or every joint, set
+// to a sine of the cycle)
+void Cycle(server::Server& s, std::vector<BenchAgent>& agents, bool all_joints, int k,
+           double* bytes, int64_t* percepts) {
+  if (s.RunCycle(5000) != server::CycleStatus::kStepped)
+    throw InputError("bench serve", 0, "the server did not step within 5 s");
+  for (BenchAgent& a : agents) {
+    std::string_view payload;
+    const net::IoResult r = net::ReceiveFrame(a.socket, &a.decoder, 5000, &payload);
+    if (!r.ok()) throw InputError("bench serve", 0, "agent receive: " + r.Message());
+    *bytes += static_cast<double>(payload.size());
+    ++*percepts;
+    a.reply.clear();
+    const double v = std::sin(0.05 * k);
+    char buf[48];
+    const int joints = all_joints ? robot::kNumBaseJoints : 1;
+    for (int j = 0; j < joints; ++j) {
+      std::snprintf(buf, sizeof buf, "(%s %.3f)", std::string(robot::EffectorName(j)).c_str(),
+                    1.5 * v);
+      a.reply += buf;
+    }
+    a.reply += "(syn)";
+    const net::IoResult w = net::SendFrame(a.socket, a.reply, 5000, &a.scratch);
+    if (!w.ok()) throw InputError("bench serve", 0, "agent send: " + w.Message());
+  }
+}
+
 }  // namespace
 
 void RegisterBenchServe(CLI::App& bench) {
@@ -74,30 +101,7 @@ void RegisterBenchServe(CLI::App& bench) {
     }
     double bytes = 0;
     int64_t percepts = 0;
-    // one cycle of the server, then every agent answers its percept
-    auto cycle = [&](int k) {
-      if (s.RunCycle(5000) != server::CycleStatus::kStepped)
-        throw InputError("bench serve", 0, "the server did not step within 5 s");
-      for (BenchAgent& a : agents) {
-        std::string_view payload;
-        const net::IoResult r = net::ReceiveFrame(a.socket, &a.decoder, 5000, &payload);
-        if (!r.ok()) throw InputError("bench serve", 0, "agent receive: " + r.Message());
-        bytes += static_cast<double>(payload.size());
-        ++percepts;
-        a.reply.clear();
-        const double v = std::sin(0.05 * k);
-        char buf[48];
-        const int joints = o->all_joints ? robot::kNumBaseJoints : 1;
-        for (int j = 0; j < joints; ++j) {
-          std::snprintf(buf, sizeof buf, "(%s %.3f)", std::string(robot::EffectorName(j)).c_str(),
-                        1.5 * v);
-          a.reply += buf;
-        }
-        a.reply += "(syn)";
-        const net::IoResult w = net::SendFrame(a.socket, a.reply, 5000, &a.scratch);
-        if (!w.ok()) throw InputError("bench serve", 0, "agent send: " + w.Message());
-      }
-    };
+    auto cycle = [&](int k) { Cycle(s, agents, o->all_joints, k, &bytes, &percepts); };
     // warm-up: every robot built, the robots settled
     int k = 0;
     for (int i = 0; i < 5 && s.num_robots() < o->agents; ++i) s.Poll(100);

@@ -9,28 +9,28 @@
 
 #include "ksobi/common/error.h"
 #include "ksobi/sim/field.h"
-#include "ksobi/sim/mujoco/mujoco_world.h"
 #include "ksobi/sim/trace.h"
+#include "ksobi/sim/worlds/worlds.h"
 #include "verbs.h"
 
 namespace ksobi::app {
 
 namespace {
 
-using sim::MujocoWorld;
-
-void Hold(MujocoWorld& w, const robot::JointArray<double>& pose) {
+void Hold(sim::Simulator& w, const robot::JointArray<double>& pose) {
   const auto& p = w.perception(0);
   for (int j = 0; j < w.num_joints(0); ++j)
     w.SetJointVelocity(0, j, 0.15 * (pose[j] - p.joint_deg[j]));
 }
 
 nlohmann::json Measure(int type) {
-  const auto model = sim::WorldModel::Create(sim::MakeScene(1, type));
+  const sim::WorldFactory make = sim::MakeWorldFactory(sim::MakeScene(1, type));
+  const robot::NaoDescription nao = robot::MakeNao(type);
   nlohmann::json out;
-  const auto pose = model->description(0).StandingPose();
+  const auto pose = nao.StandingPose();
   {  // standing: torso height, foot forces, accelerometer
-    MujocoWorld w(model, 1);
+    const auto world = make();
+    sim::Simulator& w = *world;
     w.SetJointAngles(0, pose);
     w.PlaceRobot(0, -2, 1, 0);
     for (int i = 0; i < 100; ++i) {
@@ -39,13 +39,14 @@ nlohmann::json Measure(int type) {
     }
     const auto& p = w.perception(0);
     out["stand_torso_z"] = p.torso_pos.z();
-    out["stand_sole_depth"] = model->description(0).SoleDepth();
+    out["stand_sole_depth"] = nao.SoleDepth();
     out["stand_left_foot_fz"] = p.frp[sim::kLeftFoot].force.z();
     out["stand_right_foot_fz"] = p.frp[sim::kRightFoot].force.z();
     out["stand_acc_z"] = p.acc.z();
   }
   {  // joint speed: 1 rad/s and 100 rad/s commands on the head yaw
-    MujocoWorld w(model, 1);
+    const auto world = make();
+    sim::Simulator& w = *world;
     w.SetJointAngles(0, pose);
     w.PlaceRobot(0, -2, 1, 0);
     for (int i = 0; i < 10; ++i) w.Step();
@@ -64,7 +65,8 @@ nlohmann::json Measure(int type) {
   {  // ball rolling 0.677 m per m/s, dropped ball rebound
     nlohmann::json roll = nlohmann::json::object();
     for (double v0 : {1.0, 2.0, 4.0, 8.0}) {
-      MujocoWorld w(model, 1);
+      const auto world = make();
+      sim::Simulator& w = *world;
       w.PlaceRobot(0, -10, 8, 0);
       w.SetPlayMode(sim::PlayMode::kPlayOn);
       w.PlaceBall(Vec3(-5, 0, sim::kBallRadius), Vec3(v0, 0, 0));
@@ -78,7 +80,8 @@ nlohmann::json Measure(int type) {
           {"distance", d}, {"per_mps", d / v0}, {"share_in_2s", at2 / d}};
     }
     out["ball_roll"] = roll;
-    MujocoWorld w(model, 1);
+    const auto world = make();
+    sim::Simulator& w = *world;
     w.PlaceRobot(0, -10, 8, 0);
     w.SetPlayMode(sim::PlayMode::kPlayOn);
     w.PlaceBall(Vec3(3, 0, 1.0));
@@ -128,9 +131,8 @@ nlohmann::json CompareWithTraces(const std::vector<std::string>& paths,
   nlohmann::json rows = nlohmann::json::array();
   for (const std::string& f : TraceFiles(paths)) {
     const sim::Trace t = sim::ReadTrace(f);
-    MujocoWorld w(sim::WorldModel::Create(WithPhysics(sim::MakeScene(1, t.robot_type), physics)),
-                  1);
-    const sim::Trace r = sim::ReplayTrace(t, w);
+    const auto w = sim::MakeWorldFactory(WithPhysics(sim::MakeScene(1, t.robot_type), physics))();
+    const sim::Trace r = sim::ReplayTrace(t, *w);
     if (!replay_dir.empty()) {
       std::filesystem::create_directories(replay_dir);
       sim::WriteTrace(
@@ -146,7 +148,7 @@ nlohmann::json CompareWithTraces(const std::vector<std::string>& paths,
          {"world", t.world},
          {"note", t.note},
          {"cycles", c.cycles},
-         {"replay_fault", w.fault().active ? nlohmann::json(w.fault().what) : nlohmann::json()},
+         {"replay_fault", w->fault().active ? nlohmann::json(w->fault().what) : nlohmann::json()},
          {"joint_deg", StatJson(c.joint_deg)},
          {"joint_rms_deg", joints},
          {"torso_height", StatJson(c.torso_height)},
@@ -159,6 +161,77 @@ nlohmann::json CompareWithTraces(const std::vector<std::string>& paths,
          {"ball", StatJson(c.ball)}});
   }
   return rows;
+}
+
+// the replays of real traces: RMS and worst error per quantity
+void PrintTraceComparison(const std::vector<std::string>& traces, const std::string& replay_dir,
+                          const std::vector<std::string>& physics, bool json) {
+  const nlohmann::json rows = CompareWithTraces(traces, replay_dir, physics);
+  if (json) {
+    std::printf("%s\n", nlohmann::json({{"traces", rows}}).dump().c_str());
+    return;
+  }
+  std::printf("%-34s %6s %14s %14s %12s %12s %8s %12s\n", "trace (replayed embedded)", "cycles",
+              "joints deg", "torso z m", "tilt deg", "foot fz N", "contact", "ball m");
+  for (const auto& r : rows) {
+    auto cell = [&](const char* k) {
+      char b[64];
+      std::snprintf(b, sizeof b, "%.3g/%.3g", r[k]["rms"].get<double>(),
+                    r[k]["worst"].get<double>());
+      return std::string(b);
+    };
+    std::printf("%-34s %6d %14s %14s %12s %12s %7.1f%% %12s\n",
+                std::filesystem::path(r["file"].get<std::string>()).filename().string().c_str(),
+                r["cycles"].get<int>(), cell("joint_deg").c_str(), cell("torso_height").c_str(),
+                cell("torso_tilt_deg").c_str(), cell("foot_force_z").c_str(),
+                100 * r["foot_contact_agreement"].get<double>(), cell("ball").c_str());
+  }
+  std::printf(
+      "(RMS/worst over every cycle; goals: joints 1 deg RMS, torso height 1 cm, contact 95 "
+      "%%)\n");
+}
+
+// the embedded world's figures next to the real server's measurements
+void PrintMeasurements(int type, bool json) {
+  nlohmann::json m = Measure(type);
+  const nlohmann::json real = {{"stand_torso_z", "0.381-0.384"},
+                               {"stand_foot_fz", 22.59},
+                               {"stand_acc_z", 9.81},
+                               {"joint_deg_per_cycle_at_1", 1.146},
+                               {"joint_deg_per_cycle_at_100", 7.02},
+                               {"ball_roll_per_mps", 0.677},
+                               {"ball_roll_share_in_2s", 0.88},
+                               {"ball_rebound_apex_from_1m", 0.387},
+                               {"ball_rest_z", 0.04028}};
+  if (json) {
+    std::printf(
+        "%s\n",
+        nlohmann::json({{"type", type}, {"embedded", m}, {"real_server", real}}).dump().c_str());
+    return;
+  }
+  std::printf("ksobi calibrate (type %d): embedded world vs real server (rcssserver3d 0.7.3)\n",
+              type);
+  std::printf("  standing torso centre z    %.4f m        real 0.381-0.384 m\n",
+              m["stand_torso_z"].get<double>());
+  std::printf("  foot force z (left/right)  %.2f / %.2f N   real 22.59 N each\n",
+              m["stand_left_foot_fz"].get<double>(), m["stand_right_foot_fz"].get<double>());
+  std::printf("  standing ACC z             %.2f m/s^2    real 9.81\n",
+              m["stand_acc_z"].get<double>());
+  std::printf("  joint at 1 rad/s           %.3f deg/cycle real 1.146\n",
+              m["joint_deg_per_cycle_at_1"].get<double>());
+  std::printf("  joint at 100 rad/s         %.3f deg/cycle real 7.02 (clamped)\n",
+              m["joint_deg_per_cycle_at_100"].get<double>());
+  for (auto& [k, v] : m["ball_roll"].items()) {
+    std::printf(
+        "  ball rolled at %s m/s       %.3f m = %.3f m per m/s (%.0f %% in 2 s)  real 0.677 (88 "
+        "%%)\n",
+        k.c_str(), v["distance"].get<double>(), v["per_mps"].get<double>(),
+        100 * v["share_in_2s"].get<double>());
+  }
+  std::printf("  ball dropped from 1 m      apex %.3f m    real 0.387 m\n",
+              m["ball_rebound_apex_from_1m"].get<double>());
+  std::printf("  resting ball centre z      %.4f m        real 0.04028 m\n",
+              m["ball_rest_z"].get<double>());
 }
 
 }  // namespace
@@ -181,71 +254,10 @@ void RegisterCalibrate(CLI::App& app) {
                   "with --trace: write each embedded replay there (same file names)");
   AddPhysicsOption(cmd, physics.get(), "with --trace (a replay): ");
   cmd->callback([type, json, traces, replay_dir, physics] {
-    if (!traces->empty()) {
-      const nlohmann::json rows = CompareWithTraces(*traces, *replay_dir, *physics);
-      if (*json) {
-        std::printf("%s\n", nlohmann::json({{"traces", rows}}).dump().c_str());
-        return;
-      }
-      std::printf("%-34s %6s %14s %14s %12s %12s %8s %12s\n", "trace (replayed embedded)", "cycles",
-                  "joints deg", "torso z m", "tilt deg", "foot fz N", "contact", "ball m");
-      for (const auto& r : rows) {
-        auto cell = [&](const char* k) {
-          char b[64];
-          std::snprintf(b, sizeof b, "%.3g/%.3g", r[k]["rms"].get<double>(),
-                        r[k]["worst"].get<double>());
-          return std::string(b);
-        };
-        std::printf("%-34s %6d %14s %14s %12s %12s %7.1f%% %12s\n",
-                    std::filesystem::path(r["file"].get<std::string>()).filename().string().c_str(),
-                    r["cycles"].get<int>(), cell("joint_deg").c_str(), cell("torso_height").c_str(),
-                    cell("torso_tilt_deg").c_str(), cell("foot_force_z").c_str(),
-                    100 * r["foot_contact_agreement"].get<double>(), cell("ball").c_str());
-      }
-      std::printf(
-          "(RMS/worst over every cycle; goals: joints 1 deg RMS, torso height 1 cm, contact 95 "
-          "%%)\n");
-      return;
-    }
-    nlohmann::json m = Measure(*type);
-    const nlohmann::json real = {{"stand_torso_z", "0.381-0.384"},
-                                 {"stand_foot_fz", 22.59},
-                                 {"stand_acc_z", 9.81},
-                                 {"joint_deg_per_cycle_at_1", 1.146},
-                                 {"joint_deg_per_cycle_at_100", 7.02},
-                                 {"ball_roll_per_mps", 0.677},
-                                 {"ball_roll_share_in_2s", 0.88},
-                                 {"ball_rebound_apex_from_1m", 0.387},
-                                 {"ball_rest_z", 0.04028}};
-    if (*json) {
-      std::printf(
-          "%s\n",
-          nlohmann::json({{"type", *type}, {"embedded", m}, {"real_server", real}}).dump().c_str());
-      return;
-    }
-    std::printf("ksobi calibrate (type %d): embedded world vs real server (rcssserver3d 0.7.3)\n",
-                *type);
-    std::printf("  standing torso centre z    %.4f m        real 0.381-0.384 m\n",
-                m["stand_torso_z"].get<double>());
-    std::printf("  foot force z (left/right)  %.2f / %.2f N   real 22.59 N each\n",
-                m["stand_left_foot_fz"].get<double>(), m["stand_right_foot_fz"].get<double>());
-    std::printf("  standing ACC z             %.2f m/s^2    real 9.81\n",
-                m["stand_acc_z"].get<double>());
-    std::printf("  joint at 1 rad/s           %.3f deg/cycle real 1.146\n",
-                m["joint_deg_per_cycle_at_1"].get<double>());
-    std::printf("  joint at 100 rad/s         %.3f deg/cycle real 7.02 (clamped)\n",
-                m["joint_deg_per_cycle_at_100"].get<double>());
-    for (auto& [k, v] : m["ball_roll"].items()) {
-      std::printf(
-          "  ball rolled at %s m/s       %.3f m = %.3f m per m/s (%.0f %% in 2 s)  real 0.677 (88 "
-          "%%)\n",
-          k.c_str(), v["distance"].get<double>(), v["per_mps"].get<double>(),
-          100 * v["share_in_2s"].get<double>());
-    }
-    std::printf("  ball dropped from 1 m      apex %.3f m    real 0.387 m\n",
-                m["ball_rebound_apex_from_1m"].get<double>());
-    std::printf("  resting ball centre z      %.4f m        real 0.04028 m\n",
-                m["ball_rest_z"].get<double>());
+    if (!traces->empty())
+      PrintTraceComparison(*traces, *replay_dir, *physics, *json);
+    else
+      PrintMeasurements(*type, *json);
   });
 }
 

@@ -8,17 +8,6 @@
 
 namespace ksobi::eval {
 
-double ParameterUnit(reduce::Parameter::Kind k) {
-  switch (k) {
-    case reduce::Parameter::Kind::kStartX:
-    case reduce::Parameter::Kind::kStartY:
-    case reduce::Parameter::Kind::kHold:
-      return 0.01;
-    default:
-      return 1.0;
-  }
-}
-
 void WriteBestMetadata(const BestCandidate& b, const std::string& fitness_function, int trials,
                        skill::Skill* s) {
   // the seed's validation label and final-mean mark, not this candidate's

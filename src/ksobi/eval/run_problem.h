@@ -1,6 +1,7 @@
 #pragma once
 /// The interface between a CMA-ES run (eval::OptimizationRun) and what it optimizes: a kick
-/// (eval::KickObjective) or a kickoff pair (behavior::KickoffObjective).
+/// (learn::KickObjective) or a kickoff pair (learn::KickoffObjective). The vector's meaning
+/// (values, bounds, units, start pose) is reduce::Parametrization's.
 
 #include <cstdint>
 #include <string>
@@ -35,10 +36,6 @@ class RunProblem {
   /// Reads back what SaveBest wrote; false if there is none.
   virtual bool LoadBest(const std::string& dir, BestCandidate* b) const = 0;
 };
-
-/// The optimizer's unit of a reduced parameter: 1 deg for angles and yaw, 1 cm for the start
-/// x and y, 10 ms for holds.
-double ParameterUnit(reduce::Parameter::Kind k);
 
 /// The best candidate's record in a saved skill's metadata (optimized_fitness, ..._trial_seed,
 /// ..._trials, ..._generation, ..._run_seed, ..._fitness_function), and reading it back

@@ -10,6 +10,7 @@
 #include "ksobi/common/error.h"
 #include "ksobi/common/file_io.h"
 #include "ksobi/common/json.h"
+#include "ksobi/common/record.h"
 #include "ksobi/learn/choice.h"
 #include "ksobi/learn/kick_objective.h"
 #include "ksobi/learn/kickoff_run.h"
@@ -45,26 +46,13 @@ double Sd(const std::vector<double>& v) {
   return std::sqrt(s / (v.size() - 1));
 }
 
-json Record(const DemoConfig& c, const Budget& b, int threads) {
-  return {{"budget", c.budget},
-          {"seed", c.seed},
-          {"teacher", c.teacher},
-          {"threads", threads},
-          {"population", b.population},
-          {"generations_initial", b.generations_initial},
-          {"generations_variants", b.generations_variant},
-          {"trials_per_candidate_initial", b.trials_initial},
-          {"trials_per_candidate_variants", b.trials_variant},
-          {"max_fall_rate_of_chosen", b.max_fall_rate},
-          {"keyframes_after_kick_optimized", b.keyframes_after_kick},
-          {"start_search_trials", b.start_search_trials},
-          {"sigma0", b.sigma0},
-          {"sigma0_variants", b.sigma0_variant},
-          {"evaluation_trials", b.eval_trials},
-          {"kickoff_trials", b.kickoff_trials},
-          {"validation_trials", b.validation_trials},
-          {"sampling_every_cycles", b.sampling_every},
-          {"cores", std::thread::hardware_concurrency()}};
+// the configuration, the budget's sizes and the threads in effect
+json Record(DemoConfig c, const Budget& b, int threads) {
+  c.threads = threads;
+  json j = ToRecord(c);
+  j.update(ToRecord(b));
+  j["cores"] = std::thread::hardware_concurrency();
+  return j;
 }
 
 // the demo's state while it runs
@@ -371,10 +359,10 @@ DemoResult RunDemo(DemoConfig config, const std::string& dir, const RunControl& 
   const auto t0 = std::chrono::steady_clock::now();
   const bool resume = fs::exists(dir + "/config.json");
   if (resume) {
-    const json c = ReadRunRecord(dir);
-    config.budget = c.at("budget");
-    config.seed = c.at("seed");
-    config.teacher = c.at("teacher");
+    // the budget, seed and teacher of the record; the threads as given now
+    const int threads = config.threads;
+    FromRecord(ReadRunRecord(dir), dir + "/config.json", &config);
+    config.threads = threads;
   }
   fs::create_directories(dir + "/eval");
   Demo d{config,

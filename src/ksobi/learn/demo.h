@@ -28,6 +28,23 @@ struct Budget {
   double max_fall_rate = 0.05;    ///< an option above it is chosen only if all are
   int kickoff_trials = 200;       ///< kick-offs of the shipped pair per formation
   int sampling_every = 3;         ///< cycles between two observed keyframes
+  template <class V, class S>
+  static void Fields(V& v, S& s) {
+    v("population", s.population);
+    v("generations_initial", s.generations_initial);
+    v("generations_variants", s.generations_variant);
+    v("trials_per_candidate_initial", s.trials_initial);
+    v("trials_per_candidate_variants", s.trials_variant);
+    v("keyframes_after_kick_optimized", s.keyframes_after_kick);
+    v("start_search_trials", s.start_search_trials);
+    v("sigma0", s.sigma0);
+    v("sigma0_variants", s.sigma0_variant);
+    v("evaluation_trials", s.eval_trials);
+    v("validation_trials", s.validation_trials);
+    v("max_fall_rate_of_chosen", s.max_fall_rate);
+    v("kickoff_trials", s.kickoff_trials);
+    v("sampling_every_cycles", s.sampling_every);
+  }
 };
 
 /// "quick" (minutes: 20 x 100, then 20 x 50), "full" (the thesis: 200 x 400 each) or "tiny"
@@ -41,6 +58,13 @@ struct DemoConfig {
   std::string teacher;   ///< the teacher skill's file
   std::string data_dir;  ///< the shipped data (kick-off pair, formations, its learning curve)
   int threads = 0;       ///< 0: all cores
+  template <class V, class S>
+  static void Fields(V& v, S& s) {
+    v("budget", s.budget);
+    v("seed", s.seed);
+    v("teacher", s.teacher);
+    v("threads", s.threads);
+  }
 };
 
 struct DemoResult {

@@ -75,12 +75,6 @@ eval::WorkerFactory KickObjective::Factory(task::WorldFactory make_world) const 
   };
 }
 
-std::vector<double> KickObjective::Units() const {
-  std::vector<double> u;
-  for (const auto& p : params_->parameters()) u.push_back(eval::ParameterUnit(p.kind));
-  return u;
-}
-
 void KickObjective::SaveBest(const std::string& dir, const std::vector<double>& x,
                              const eval::BestCandidate& b) const {
   skill::Skill best;

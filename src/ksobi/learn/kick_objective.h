@@ -43,7 +43,7 @@ class KickObjective final : public eval::RunProblem {
   std::vector<double> Initial() const override { return params_->initial(); }
   std::vector<double> Lower() const override { return params_->lower(); }
   std::vector<double> Upper() const override { return params_->upper(); }
-  std::vector<double> Units() const override;
+  std::vector<double> Units() const override { return params_->units(); }
   void SaveBest(const std::string& dir, const std::vector<double>& x,
                 const eval::BestCandidate& b) const override;
   bool LoadBest(const std::string& dir, eval::BestCandidate* b) const override;

@@ -138,11 +138,9 @@ std::vector<double> KickoffObjective::Upper() const {
   return Joined(toucher_->upper(), kicker_->upper(), config_.delay_max);
 }
 std::vector<double> KickoffObjective::Units() const {
-  std::vector<double> t, k;
-  for (const auto& q : toucher_->parameters())
-    t.push_back(eval::ParameterUnit(q.kind) * config_.toucher_step);
-  for (const auto& q : kicker_->parameters()) k.push_back(eval::ParameterUnit(q.kind));
-  return Joined(t, k, kDelayScale);
+  std::vector<double> t = toucher_->units();
+  for (double& u : t) u *= config_.toucher_step;
+  return Joined(t, kicker_->units(), kDelayScale);
 }
 
 bool KickoffObjective::Decode(const std::vector<double>& x, KickoffCandidate* out,

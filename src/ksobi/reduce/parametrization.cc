@@ -397,6 +397,23 @@ Parametrization Parametrization::Build(const skill::Skill& seed, const robot::Na
   return p;
 }
 
+double ParameterUnit(Parameter::Kind k) {
+  switch (k) {
+    case Parameter::Kind::kStartX:
+    case Parameter::Kind::kStartY:
+    case Parameter::Kind::kHold:
+      return 0.01;
+    default:
+      return 1.0;
+  }
+}
+
+std::vector<double> Parametrization::units() const {
+  std::vector<double> u;
+  for (const Parameter& p : parameters_) u.push_back(ParameterUnit(p.kind));
+  return u;
+}
+
 std::vector<double> Parametrization::initial() const {
   std::vector<double> v;
   v.reserve(parameters_.size());

@@ -92,6 +92,10 @@ struct ReductionSummary {
   std::string Report() const;
 };
 
+/// The optimizer's unit of a parameter of kind `k`: 1 deg for angles and yaw, 1 cm for the
+/// start x and y, 10 ms for holds (CMA-ES steps are comparable across kinds in these).
+double ParameterUnit(Parameter::Kind k);
+
 /// A seed skill's parametrization: immutable after Build, shared by all evaluations.
 class Parametrization {
  public:
@@ -108,6 +112,8 @@ class Parametrization {
   std::vector<double> initial() const;
   std::vector<double> lower() const;
   std::vector<double> upper() const;
+  /// The optimizer's unit of each parameter (ParameterUnit), size().
+  std::vector<double> units() const;
   const ReductionSummary& summary() const { return summary_; }
   const ReductionConfig& config() const { return config_; }
   const skill::Skill& seed() const { return seed_; }

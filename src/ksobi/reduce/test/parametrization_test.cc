@@ -167,6 +167,25 @@ TEST(Parametrization, DecodeOfInitialIsTheSeed) {
   EXPECT_FALSE(mixed.keyframes[5].IsAbsolute());
 }
 
+TEST(Parametrization, UnitsAreDegreesCentimetresAndTenMilliseconds) {
+  ReductionConfig with_holds;
+  with_holds.optimize_holds = true;
+  const Parametrization p = Parametrization::Build(CountSkill(), Nao(), with_holds);
+  const std::vector<double> u = p.units();
+  ASSERT_EQ(static_cast<int>(u.size()), p.size());
+  int holds = 0, starts = 0;
+  for (int i = 0; i < p.size(); ++i) {
+    const Parameter::Kind k = p.parameters()[i].kind;
+    const bool small = k == Parameter::Kind::kHold || k == Parameter::Kind::kStartX ||
+                       k == Parameter::Kind::kStartY;
+    EXPECT_EQ(u[i], small ? 0.01 : 1.0) << i;
+    holds += k == Parameter::Kind::kHold;
+    starts += k == Parameter::Kind::kStartX || k == Parameter::Kind::kStartY;
+  }
+  EXPECT_GT(holds, 0);
+  EXPECT_EQ(starts, 2);
+}
+
 // (2) each heuristic removes exactly the computed number of slots
 TEST(Parametrization, CountsOfEachHeuristic) {
   const Skill seed = CountSkill();
