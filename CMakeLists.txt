@@ -14,12 +14,16 @@ option(KSOBI_BUILD_BENCH "build the Google Benchmark programs" ON)
 option(KSOBI_WITH_MPI "build the MPI evaluation backend when MPI is found" ON)
 option(KSOBI_SANITIZE "build with address + undefined sanitizers" OFF)
 option(KSOBI_BUILD_FUZZ "build the libFuzzer targets in fuzz/ (clang only; see tools/fuzz.sh)" OFF)
+option(KSOBI_WERROR "treat compiler warnings as errors (the tree builds without any on GCC 12)" OFF)
 
 if(KSOBI_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(KSOBI_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 # Debian's mujocoConfig.cmake names include dirs of packages it does not depend on
 # (libqhull_r), so locate the library directly

@@ -23,7 +23,7 @@ std::string Data(const std::string& f) { return std::string(KSOBI_DATA_DIR) + "/
 std::string Header(std::string_view (*name)(int), const std::string& extra = "", int skip = -1) {
   std::string h = "time";
   for (int j = 0; j < 22; ++j) {
-    if (j != skip) h += "," + std::string(name(j));
+    if (j != skip) h.append(",").append(name(j));
   }
   return h + extra + "\n";
 }
@@ -33,7 +33,7 @@ std::string Row(const std::string& time, double base, const std::string& extra =
                 int skip = -1) {
   std::string r = time;
   for (int j = 0; j < 22; ++j) {
-    if (j != skip) r += "," + std::to_string(base + j);
+    if (j != skip) r.append(",").append(std::to_string(base + j));
   }
   return r + extra + "\n";
 }
@@ -71,12 +71,12 @@ TEST(Recording, ParsesPerceptorNamesWithExtraColumnsIgnored) {
 TEST(Recording, ParsesEffectorNamesInAnyOrderWithFootColumnsAndCrlf) {
   // columns reversed, foot columns in front, Windows line ends, a blank line
   std::string h = "lf_force,rf_force,lf_height,rf_height";
-  for (int j = 21; j >= 0; --j) h += "," + std::string(robot::EffectorName(j));
+  for (int j = 21; j >= 0; --j) h.append(",").append(robot::EffectorName(j));
   h += ",time\r\n";
   std::string text = h;
   for (int i = 0; i < 3; ++i) {
     std::string r = std::to_string(10 * i) + ",20,0.01,0.05";
-    for (int j = 21; j >= 0; --j) r += "," + std::to_string(-j - i);
+    for (int j = 21; j >= 0; --j) r.append(",").append(std::to_string(-j - i));
     text += r + "," + std::to_string(0.02 * i) + "\r\n";
     if (i == 0) text += "\r\n";
   }

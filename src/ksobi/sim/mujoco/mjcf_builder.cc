@@ -56,7 +56,14 @@ void Geom(std::ostringstream& os, const std::string& name, const robot::BodySpec
 
 }  // namespace
 
-std::string RobotPrefix(int robot) { return "r" + std::to_string(robot) + "_"; }
+std::string RobotPrefix(int robot) {
+  // appended to a string that owns its text: GCC 12 warns (-Wrestrict) about the insert in
+  // front of a temporary that `"r" + std::to_string(robot)` would make
+  std::string prefix = "r";
+  prefix += std::to_string(robot);
+  prefix += '_';
+  return prefix;
+}
 
 std::string BuildMjcf(const SceneConfig& scene, const std::vector<robot::NaoDescription>& robots) {
   const PhysicsConfig& p = scene.physics;

@@ -71,7 +71,12 @@ NumberStatus ParseNumber(std::string_view text, double* out) {
   return NumberStatus::kOk;
 }
 
-std::string Quote(std::string_view s) { return "\"" + std::string(s) + "\""; }
+std::string Quote(std::string_view s) {
+  std::string q = "\"";  // appended, not inserted in front of a temporary (GCC 12's -Wrestrict)
+  q += s;
+  q += '"';
+  return q;
+}
 
 // metadata key -> attribute name: [A-Za-z0-9_-] kept, other bytes ".HH"
 std::string EncodeKey(const std::string& key) {

@@ -66,7 +66,12 @@ std::string FormatNumber(double v) {
   return std::string(buf, res.ptr);
 }
 
-std::string Quote(std::string_view s) { return "'" + std::string(s) + "'"; }
+std::string Quote(std::string_view s) {
+  std::string q = "'";  // appended, not inserted in front of a temporary (GCC 12's -Wrestrict)
+  q += s;
+  q += '\'';
+  return q;
+}
 
 // splits on '\n'; a final newline does not start another line
 std::vector<std::string> SplitLines(const std::string& text) {

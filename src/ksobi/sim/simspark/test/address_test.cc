@@ -67,10 +67,12 @@ TEST(SimsparkConfig, ValidateNamesTheField) {
   EXPECT_EQ(c.Validate(), "");
   c.team_name = "two words";
   EXPECT_NE(c.Validate().find("team_name"), std::string::npos);
-  c = SimsparkConfig{};
-  c.robot_type = 7;
-  EXPECT_NE(c.Validate().find("robot_type"), std::string::npos);
-  EXPECT_THROW(SimsparkWorld{c}, InputError);
+  // a fresh config, not one assigned from a temporary (GCC 12 warns that the temporary's
+  // strings may be used uninitialized)
+  SimsparkConfig type7;
+  type7.robot_type = 7;
+  EXPECT_NE(type7.Validate().find("robot_type"), std::string::npos);
+  EXPECT_THROW(SimsparkWorld{type7}, InputError);
 }
 
 }  // namespace

@@ -576,7 +576,7 @@ TEST(SklRead, MutatedInputsNeverCrash) {
           t.resize(pos);
           break;
       }
-      if (t.empty()) t = "x";
+      if (t.empty()) t.push_back('x');
     }
     try {
       ParseSkl(t, "fuzz.skl", params);
