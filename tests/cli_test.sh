@@ -80,6 +80,20 @@ check "evaluate reports ran_into_ball" grep -q '"failure":"ran_into_ball"' "$tmp
 check "reduce prints the summary" grep -q "start pose parameters: 3" "$tmp/reduce.out"
 check "reduce writes the parametrization" python3 -c "import json,sys; r=json.load(open('$tmp/params.json')); sys.exit(0 if len(r['parameters'])==20 else 1)"
 
+# every trial a world fault (nothing listens on ports 1 and 2): the figures are printed, the exit status is 3
+nosim="--sim simspark://127.0.0.1:1,2"
+"$ksobi" evaluate "$root/data/skills/stand.json" $nosim --trials 2 > "$tmp/wf1.out" 2> "$tmp/wf1.err"; wc1=$?
+"$ksobi" evaluate "$root/data/skills/stand.json" $nosim --json > "$tmp/wf2.json" 2> /dev/null; wc2=$?
+"$ksobi" transfer "$root/data/skills/stand.json" $nosim --trials 1 > "$tmp/wf3.out" 2> "$tmp/wf3.err"; wc3=$?
+"$ksobi" trace "$root/data/skills/stand.json" $nosim -o "$tmp/wf4.csv" > /dev/null 2> "$tmp/wf4.err"; wc4=$?
+check "evaluate: every trial a world fault exits 3" test $wc1 -eq 3
+check "  (after the figures, saying why)" bash -c "grep -q 'failures 2' '$tmp/wf1.out' && grep -q 'every trial (2) on simspark://127.0.0.1:1.* hit a world fault' '$tmp/wf1.err'"
+check "evaluate --json: every trial a world fault exits 3 after the JSON" bash -c "[ $wc2 -eq 3 ] && python3 -c \"import json,sys; r=json.load(open('$tmp/wf2.json')); sys.exit(0 if r['failure'] == 'world_fault' else 1)\""
+check "transfer: every server trial a world fault exits 3" bash -c "[ $wc3 -eq 3 ] && grep -q '^| .*stand.json' '$tmp/wf3.out' && grep -q 'every trial (1) on simspark://127.0.0.1:1.* hit a world fault' '$tmp/wf3.err'"
+check "trace: a world fault exits 3" bash -c "[ $wc4 -eq 3 ] && grep -q 'hit a world fault' '$tmp/wf4.err'"
+check "an evaluation without world faults exits 0" bash -c "'$ksobi' evaluate '$root/data/skills/stand.json' --json > /dev/null 2>&1"
+check "--help lists the exit status" bash -c "'$ksobi' --help | grep -q 'Exit status: 0 done; 1 .*; 3 every trial'"
+
 # observe --trim: the reported keyframes are the written seed's, the observation's kept apart
 "$ksobi" observe --teacher "$root/data/skills/teacher_kick.xml" --trim --trials 1 -o "$tmp/obs.json" --json > "$tmp/obs.out"
 check "observe --trim reports the trimmed seed's keyframes" python3 - "$tmp/obs.out" "$tmp/obs.json" <<'PY'

@@ -49,6 +49,16 @@ nlohmann::json EvaluationJson(const task::Evaluation& e, const task::FitnessConf
           {"per_trial", per}};
 }
 
+void FailIfAllWorldFaults(const task::Evaluation& e, const std::string& where) {
+  if (e.per_trial.empty()) return;
+  for (const auto& t : e.per_trial) {
+    if (t.result.failure != task::Failure::kWorldFault) return;
+  }
+  throw WorldFaultRun("every trial (" + std::to_string(e.per_trial.size()) + ") " + where +
+                      " hit a world fault (" + e.per_trial[0].result.detail +
+                      "): the figures measure no kick");
+}
+
 task::StartPose ParseStart(const std::string& text) {
   task::StartPose p;
   char c1 = 0, c2 = 0;
@@ -128,8 +138,11 @@ void RegisterEvaluate(CLI::App& app) {
     j["sim"] = servers.empty() ? nlohmann::json("embedded") : nlohmann::json::array();
     for (const auto& a : servers) j["sim"].push_back(a.ToString());
     j["physics"] = o->sim.physics;
+    std::string where = servers.empty() ? "embedded" : "on";
+    for (const auto& a : servers) where += " " + a.ToString();
     if (o->json) {
       std::printf("%s\n", j.dump().c_str());
+      FailIfAllWorldFaults(e, where);
       return;
     }
     std::printf("%s: %s fitness %.3f over %d trial(s) (seed %llu), failures %d\n", s.name.c_str(),
@@ -153,6 +166,7 @@ void RegisterEvaluate(CLI::App& app) {
     if (e.trials == 1 && e.failures)
       std::printf("  failure: %s (%s)\n", std::string(task::FailureName(e.first_failure)).c_str(),
                   e.per_trial[0].result.detail.c_str());
+    FailIfAllWorldFaults(e, where);
   });
 }
 

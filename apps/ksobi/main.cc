@@ -12,6 +12,10 @@ int main(int argc, char** argv) {
       "integration"};
   app.set_version_flag("--version", KSOBI_VERSION);
   app.require_subcommand(1);
+  app.footer(
+      "Exit status: 0 done; 1 an error (bad input, a file that cannot be read or written); 3 "
+      "every trial of an evaluation (evaluate, transfer, trace) hit a world fault, e.g. no "
+      "server answered --sim; 100-127 a command line that could not be parsed.");
   CLI::App* bench = app.add_subcommand("bench", "benchmarks (speed figures)");
   bench->require_subcommand(1);
   ksobi::app::RegisterBenchSim(*bench);
@@ -37,6 +41,9 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const ksobi::app::WorldFaultRun& e) {
+    std::fprintf(stderr, "ksobi: %s\n", e.what());
+    return ksobi::app::kExitWorldFaults;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ksobi: %s\n", e.what());
     return 1;

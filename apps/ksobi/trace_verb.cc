@@ -72,6 +72,11 @@ void RegisterTrace(CLI::App& app) {
       std::printf("%s: %zu cycles on %s, ball at (%.2f, %.2f)%s\n", o->out.c_str(), t.cycles.size(),
                   label.c_str(), r.ball_final.x(), r.ball_final.y(), failure.c_str());
     }
+    // the one trial a world fault: the trace records no kick
+    if (r.failure == task::Failure::kWorldFault) {
+      throw WorldFaultRun("the trial on " + label + " hit a world fault (" + r.detail +
+                          "): the trace records no kick");
+    }
   });
 }
 

@@ -88,6 +88,11 @@ void RegisterTransfer(CLI::App& app) {
     const task::WorldFactory network = o->sim.NetworkFactory(o->type);
     task::FitnessConfig f;
     nlohmann::json rows = nlohmann::json::array();
+    // every trial of every kick on one world a world fault: that world measured nothing
+    struct Faults {
+      int trials = 0, faults = 0;
+      std::string first;  // the first fault's detail
+    } embedded_faults, server_faults;
     for (const auto& [name, file] : kicks) {
       const skill::Skill s = skill::LoadSkill(file, "", {});
       task::KickTaskConfig tc;
@@ -95,16 +100,21 @@ void RegisterTransfer(CLI::App& app) {
       tc.slot_executor = skill::UsesSlotExecutor(file, s);
       const task::KickTask task(tc);
       const task::StartPose start = task::SkillStartPose(s);
-      auto run = [&](const task::WorldFactory& wf, int threads) {
+      auto run = [&](const task::WorldFactory& wf, int threads, Faults* faults) {
         const auto t0 = std::chrono::steady_clock::now();
         const task::Evaluation e =
             task::EvaluateSkill(wf, task, f, s, start, o->trials, o->seed, threads);
+        for (const auto& t : e.per_trial) {
+          ++faults->trials;
+          if (t.result.failure != task::Failure::kWorldFault) continue;
+          if (faults->faults++ == 0) faults->first = t.result.detail;
+        }
         return Summary(
             e, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       };
       nlohmann::json row = {{"kick", name}, {"file", file}};
-      row["embedded"] = run(embedded, o->threads);
-      row["server"] = run(network, static_cast<int>(servers.size()));
+      row["embedded"] = run(embedded, o->threads, &embedded_faults);
+      row["server"] = run(network, static_cast<int>(servers.size()), &server_faults);
       const double de = row["embedded"]["distance"], ds = row["server"]["distance"];
       // a "kick" that moves the ball less than this (standing) has no ratio
       constexpr double kMinKick = 0.1;
@@ -122,8 +132,19 @@ void RegisterTransfer(CLI::App& app) {
     }
     nlohmann::json j = {{"kicks", rows},      {"trials", o->trials},       {"seed", o->seed},
                         {"sim", o->sim.sims}, {"physics", o->sim.physics}, {"robot_type", o->type}};
+    auto fail_if_all_faults = [&] {
+      for (const auto& [world, faults] : {std::pair{"on " + servers[0].ToString(), server_faults},
+                                          std::pair{std::string("embedded"), embedded_faults}}) {
+        if (faults.trials > 0 && faults.faults == faults.trials) {
+          throw WorldFaultRun("every trial (" + std::to_string(faults.trials) + ") " + world +
+                              " hit a world fault (" + faults.first +
+                              "): that world measured no kick");
+        }
+      }
+    };
     if (o->json) {
       std::printf("%s\n", j.dump().c_str());
+      fail_if_all_faults();
       return;
     }
     std::printf(
@@ -153,6 +174,7 @@ void RegisterTransfer(CLI::App& app) {
     }
     std::printf("(%d trials per kick and world, seed %llu; the server: %s)\n", o->trials,
                 static_cast<unsigned long long>(o->seed), servers[0].ToString().c_str());
+    fail_if_all_faults();
   });
 }
 

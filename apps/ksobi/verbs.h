@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 
 #include "ksobi/sim/scene.h"
@@ -13,6 +14,20 @@
 #include "ksobi/task/kick_task.h"
 
 namespace ksobi::app {
+
+/// ksobi's exit status when every trial of an evaluation hit a world fault (no server
+/// answered --sim, or the physics blew up): the figures it printed measure no kick. 0 is
+/// success, 1 an error (bad input), CLI11's 100-127 a command line it could not parse.
+inline constexpr int kExitWorldFaults = 3;
+/// Thrown by a verb after it printed its results, when every trial hit a world fault;
+/// main() prints it and exits with kExitWorldFaults.
+class WorldFaultRun : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+/// Throws WorldFaultRun when every trial of `e` hit a world fault; `where` names the trials in
+/// the message (e.g. "on simspark://127.0.0.1:3100,3200").
+void FailIfAllWorldFaults(const task::Evaluation& e, const std::string& where);
 
 /// "DX,DY,YAW" (m, m, deg) of a --start option; throws InputError naming --start.
 task::StartPose ParseStart(const std::string& text);
