@@ -45,6 +45,21 @@ printf '{"name": "x", "keyframes": [{"hold": 0}]}' > "$tmp/bad.json"
 "$ksobi" skill validate "$tmp/bad.json" > "$tmp/badj.out" 2>&1
 check "malformed json names the field" grep -q "keyframes\[0\].hold" "$tmp/badj.out"
 
+# a malformed parameter file is blamed on its own line; a .skl run without --params says so
+sed 's/^crouch\t.*/crouch\tabc/' "$root/data/skills/kick_short_left_params.txt" > "$tmp/p_abc.txt"
+sed 's/^crouch\t.*/crouch/' "$root/data/skills/kick_short_left_params.txt" > "$tmp/p_none.txt"
+cl=$(grep -n "^crouch" "$tmp/p_abc.txt" | cut -d: -f1)
+"$ksobi" skill validate "$root/data/skills/kick_short_left.skl" --params "$tmp/p_abc.txt" > /dev/null 2> "$tmp/pe1"; pc1=$?
+"$ksobi" skill run "$root/data/skills/kick_short_left.skl" --params "$tmp/p_none.txt" > /dev/null 2> "$tmp/pe2"; pc2=$?
+"$ksobi" skill run "$root/data/skills/kick_short_left.skl" > /dev/null 2> "$tmp/pe3"; pc3=$?
+check "a bad parameter value fails and names the parameter file and line" test $pc1 -eq 1
+check "  (the message)" grep -qE "^$tmp/p_abc.txt:$cl: the value 'abc' of parameter 'crouch' does not fit where .*kick_short_left.skl:[0-9]+ uses [$]crouch: expected a number" "$tmp/pe1"
+check "a parameter without a value fails, with a warning naming its line" test $pc2 -eq 1
+check "  (the warning)" grep -q "^$tmp/p_none.txt:$cl: warning: no TAB in 'crouch'" "$tmp/pe2"
+check "  (the message)" grep -qE "^ksobi: $tmp/p_none.txt:$cl: no TAB in 'crouch' .*kick_short_left.skl:[0-9]+ uses [$]crouch" "$tmp/pe2"
+check "a .skl run without --params fails" test $pc3 -eq 1
+check "  (and says which parameter and how)" grep -qE "kick_short_left.skl:[0-9]+: the skill uses parameter '[a-z_]+': give its parameter file with --params" "$tmp/pe3"
+
 # conversions: json -> skl -> json equals json -> json
 "$ksobi" skill convert "$root/data/skills/kick_short_left.json" "$tmp/k.skl" > /dev/null &&
   "$ksobi" skill convert "$tmp/k.skl" "$tmp/k2.json" > /dev/null &&
@@ -91,6 +106,8 @@ check "  (after the figures, saying why)" bash -c "grep -q 'failures 2' '$tmp/wf
 check "evaluate --json: every trial a world fault exits 3 after the JSON" bash -c "[ $wc2 -eq 3 ] && python3 -c \"import json,sys; r=json.load(open('$tmp/wf2.json')); sys.exit(0 if r['failure'] == 'world_fault' else 1)\""
 check "transfer: every server trial a world fault exits 3" bash -c "[ $wc3 -eq 3 ] && grep -q '^| .*stand.json' '$tmp/wf3.out' && grep -q 'every trial (1) on simspark://127.0.0.1:1.* hit a world fault' '$tmp/wf3.err'"
 check "trace: a world fault exits 3" bash -c "[ $wc4 -eq 3 ] && grep -q 'hit a world fault' '$tmp/wf4.err'"
+"$ksobi" transfer "$root/data/skills/kick_short_left.skl" --params "$root/data/skills/kick_short_left_params.txt" $nosim --trials 1 > /dev/null 2> "$tmp/wf5.err"; wc5=$?
+check "transfer takes --params for a .skl kick" bash -c "[ $wc5 -eq 3 ] && ! grep -q 'give its parameter file' '$tmp/wf5.err'"
 check "an evaluation without world faults exits 0" bash -c "'$ksobi' evaluate '$root/data/skills/stand.json' --json > /dev/null 2>&1"
 check "--help lists the exit status" bash -c "'$ksobi' --help | grep -q 'Exit status: 0 done; 1 .*; 3 every trial'"
 

@@ -41,6 +41,7 @@ double MachineSpeedup(int n) {
 void RegisterBenchEvaluate(CLI::App& bench) {
   struct Opts {
     std::string skill = std::string(KSOBI_DATA_DIR) + "/skills/kick_short_left.json";
+    std::vector<std::string> params;
     int episodes = 10, trials = 20, threads = 0;
     double settle = skill::kDefaultSettle;
     bool json = false;
@@ -49,6 +50,7 @@ void RegisterBenchEvaluate(CLI::App& bench) {
   CLI::App* cmd = bench.add_subcommand(
       "evaluate", "kick episode time (one core) and trial scaling over threads");
   cmd->add_option("--skill", o->skill, "skill to evaluate");
+  cmd->add_option("--params", o->params, "parameter files for a .skl skill");
   cmd->add_option("--episodes", o->episodes, "episodes timed on one core")->check(kPositive);
   cmd->add_option("--trials", o->trials, "trials for the scaling measurement")->check(kPositive);
   cmd->add_option("--threads", o->threads, "threads for the scaling measurement (0: all cores)");
@@ -56,7 +58,7 @@ void RegisterBenchEvaluate(CLI::App& bench) {
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->callback([o] {
     using Clock = std::chrono::steady_clock;
-    const skill::Skill s = skill::LoadSkill(o->skill);
+    const skill::Skill s = skill::LoadSkill(o->skill, "", o->params);
     const auto model = sim::WorldModel::Create(sim::MakeScene(1));
     task::WorldFactory factory = [model] { return std::make_unique<sim::MujocoWorld>(model, 1); };
     task::KickTaskConfig tc;

@@ -52,7 +52,7 @@ nlohmann::json Summary(const task::Evaluation& e, double seconds) {
 
 void RegisterTransfer(CLI::App& app) {
   struct Opts {
-    std::vector<std::string> skills;
+    std::vector<std::string> skills, params;
     SimOptions sim;
     int trials = 10, threads = 2, type = 0;
     uint64_t seed = 1;
@@ -64,6 +64,7 @@ void RegisterTransfer(CLI::App& app) {
       "transfer",
       "every shipped kick on the embedded world and on a SimSpark server, the same seeded trials");
   cmd->add_option("skills", o->skills, "skill files (default: the shipped kicks)");
+  cmd->add_option("--params", o->params, "parameter files for .skl skills");
   cmd->add_option("--trials", o->trials, "trials per kick and world")->check(kPositive);
   cmd->add_option("--seed", o->seed, "seed of the trial noise (the same trials on both worlds)");
   cmd->add_option("--threads", o->threads, "embedded worker threads")->check(kPositive);
@@ -94,7 +95,7 @@ void RegisterTransfer(CLI::App& app) {
       std::string first;  // the first fault's detail
     } embedded_faults, server_faults;
     for (const auto& [name, file] : kicks) {
-      const skill::Skill s = skill::LoadSkill(file, "", {});
+      const skill::Skill s = skill::LoadSkill(file, "", o->params);
       task::KickTaskConfig tc;
       tc.settle = o->settle;
       tc.slot_executor = skill::UsesSlotExecutor(file, s);

@@ -35,9 +35,21 @@ std::vector<Skill> LoadSkills(const std::string& path, const std::vector<std::st
     case Format::kJson:
       skills = ParseSkillJson(ReadFile(path), path);
       break;
-    case Format::kSkl:
-      skills = ReadSkl(path, param_files, policy);
+    case Format::kSkl: {
+      // the parameter files' warnings (lines league agents skip) always go to stderr
+      std::vector<std::string> param_warnings;
+      auto report = [&] {
+        for (const std::string& w : param_warnings) std::fprintf(stderr, "%s\n", w.c_str());
+      };
+      try {
+        skills = ReadSkl(path, param_files, policy, &param_warnings);
+      } catch (const InputError&) {
+        report();  // before the error they may explain
+        throw;
+      }
+      report();
       break;
+    }
     case Format::kFcpXml:
       skills = {ReadFcpXml(path, policy)};
       break;

@@ -16,7 +16,8 @@ Format FormatOf(const std::string& path);
 /// True if `s` (loaded from `path`) is meant for the slot executor: an FC Portugal XML file, or
 /// metadata executor = "slot" (written e.g. by an optimization of a slot skill).
 bool UsesSlotExecutor(const std::string& path, const Skill& s);
-/// All skills of a file. `param_files` are used by .skl (later files override).
+/// All skills of a file. `param_files` are used by .skl (later files override); the lines of
+/// them that league agents skip are reported on stderr ("file:line: warning: ...").
 /// League files (.skl, .xml) with finite targets outside the joint ranges load as the
 /// league's agents run them, clamped (ParseSkl, ParseFcpXml); `range` decides whether they
 /// are refused (strict) and where the "file:line: warning: ..." lines go: into

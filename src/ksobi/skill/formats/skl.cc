@@ -4,6 +4,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string_view>
@@ -155,8 +156,8 @@ struct StateBuild {
 
 class Parser {
  public:
-  Parser(const std::string& text, const std::string& source,
-         const std::map<std::string, std::string>& params, const RangePolicy& range)
+  Parser(const std::string& text, const std::string& source, const SklParams& params,
+         const RangePolicy& range)
       : source_(source), robot_(robot::MakeNao(4)), range_(range) {
     std::vector<std::string> raw = SplitLines(text);
     last_line_ = static_cast<int>(raw.size());
@@ -170,7 +171,8 @@ class Parser {
           meta_.push_back({line, std::move(m->first), std::move(m->second)});
         }
       }
-      code = Substitute(code, line, params);
+      pasted_.emplace_back();
+      code = Substitute(code, line, params, &pasted_.back());
       // a '#' pasted in from a parameter value starts a comment too (as in UT)
       if (size_t h = code.find('#'); h != std::string::npos) code.resize(h);
       lines_.push_back(std::move(code));
@@ -198,12 +200,30 @@ class Parser {
   }
 
  private:
+  // a parameter's value pasted into a line: [begin, end) of the substituted code
+  struct Pasted {
+    size_t begin, end;
+    std::string name;
+    const SklParam* param;
+  };
+
+  // an error in text pasted from a parameter file names that file's line, and where the
+  // .skl file uses it
   [[noreturn]] void Fail(int line, const std::string& what) const {
+    if (tok_li_ < pasted_.size()) {
+      for (const Pasted& p : pasted_[tok_li_]) {
+        if (tok_col_ < p.begin || tok_col_ >= p.end || p.param->source.empty()) continue;
+        throw InputError(p.param->source, p.param->line,
+                         "the value " + Quote(p.param->value) + " of parameter " + Quote(p.name) +
+                             " does not fit where " + source_ + ":" + std::to_string(tok_li_ + 1) +
+                             " uses $" + p.name + ": " + what);
+      }
+    }
     throw InputError(source_, line, what);
   }
 
-  std::string Substitute(const std::string& code, int line,
-                         const std::map<std::string, std::string>& params) const {
+  std::string Substitute(const std::string& code, int line, const SklParams& params,
+                         std::vector<Pasted>* pasted) const {
     if (code.find('$') == std::string::npos) return code;
     std::string out;
     for (size_t i = 0; i < code.size();) {
@@ -215,12 +235,30 @@ class Parser {
       while (j < code.size() && IsNameChar(code[j])) ++j;
       const std::string name = code.substr(i + 1, j - i - 1);
       if (name.empty()) Fail(line, "'$' without a parameter name");
-      auto it = params.find(name);
-      if (it == params.end()) Fail(line, "unknown parameter '$" + name + "'");
-      out += it->second;
+      auto it = params.values.find(name);
+      if (it == params.values.end()) FailUnknownParameter(name, line, params);
+      pasted->push_back({out.size(), out.size() + it->second.value.size(), name, &it->second});
+      out += it->second.value;
       i = j;
     }
     return out;
+  }
+
+  [[noreturn]] void FailUnknownParameter(const std::string& name, int line,
+                                         const SklParams& params) const {
+    const std::string use = source_ + ":" + std::to_string(line) + " uses $" + name;
+    if (auto s = params.skipped.find(name); s != params.skipped.end()) {
+      throw InputError(s->second.source, s->second.line,
+                       s->second.why + ", and " + use + " (league agents skip the line too)");
+    }
+    if (params.from_files && params.files.empty()) {
+      Fail(line,
+           "the skill uses parameter " + Quote(name) + ": give its parameter file with --params");
+    }
+    std::string files;
+    for (const std::string& f : params.files) files += (files.empty() ? "" : ", ") + f;
+    Fail(line,
+         "unknown parameter '$" + name + "'" + (files.empty() ? "" : " (not in " + files + ")"));
   }
 
   // --- cursor over the substituted code ---
@@ -229,10 +267,12 @@ class Parser {
     while (li_ < lines_.size()) {
       const std::string& l = lines_[li_];
       while (col_ < l.size() && IsSpace(l[col_])) ++col_;
-      if (col_ < l.size()) return;
+      if (col_ < l.size()) break;
       ++li_;
       col_ = 0;
     }
+    tok_li_ = li_;
+    tok_col_ = col_;
   }
   bool AtEnd() {
     SkipSpace();
@@ -652,6 +692,9 @@ class Parser {
   std::vector<std::string> lines_;  // code after substitution, comments removed
   int last_line_ = 0;
   size_t li_ = 0, col_ = 0;
+  // where the last token looked at starts (an error there may be in a pasted value)
+  size_t tok_li_ = SIZE_MAX, tok_col_ = 0;
+  std::vector<std::vector<Pasted>> pasted_;  // per line
   int depth_ = 0;
   std::vector<MetaLine> meta_;
   size_t meta_next_ = 0;
@@ -660,12 +703,18 @@ class Parser {
 
 }  // namespace
 
-std::map<std::string, std::string> ReadParamFiles(const std::vector<std::string>& paths) {
-  std::map<std::string, std::string> params;
+SklParams ReadSklParams(const std::vector<std::string>& paths, std::vector<std::string>* warnings) {
+  SklParams params;
+  params.from_files = true;
+  params.files = paths;
+  auto warn = [&](const std::string& path, int line, const std::string& what) {
+    if (warnings) warnings->push_back(path + ":" + std::to_string(line) + ": warning: " + what);
+  };
   for (const std::string& path : paths) {
     const std::vector<std::string> lines = SplitLines(ReadFile(path));
     int comment_start = 0;  // line of an open "/*", 0 if none
     for (size_t i = 0; i < lines.size(); ++i) {
+      const int line = static_cast<int>(i) + 1;
       std::string l = lines[i];
       if (!l.empty() && l.back() == '\r') l.pop_back();
       if (comment_start > 0) {
@@ -673,29 +722,55 @@ std::map<std::string, std::string> ReadParamFiles(const std::vector<std::string>
         continue;
       }
       if (l.rfind("/*", 0) == 0) {
-        comment_start = static_cast<int>(i) + 1;
+        comment_start = line;
         continue;
       }
       if (!l.empty() && l[0] == '#') continue;
       const size_t tab = l.find('\t');
-      if (tab == std::string::npos) continue;
-      params[l.substr(0, tab)] = l.substr(tab + 1);
+      // UT's agents skip a line without a value ("//" comments work so), silently
+      const bool blank = l.find_first_not_of(" \t\v\f") == std::string::npos;
+      if (blank || l.rfind("//", 0) == 0) continue;
+      // a value of spaces would paste nothing either
+      if (tab == std::string::npos ||
+          l.find_first_not_of(" \t\v\f", tab + 1) == std::string::npos) {
+        const size_t name_end = std::min(l.find_first_of(" \t\v\f"), l.size());
+        const std::string name = l.substr(0, name_end);
+        const std::string why = tab == std::string::npos
+                                    ? "no TAB in " + Quote(l) + " (a parameter is name<TAB>value)"
+                                    : "parameter " + Quote(name) + " has no value";
+        warn(path, line, why + ": skipped, as league agents do");
+        params.skipped[name] = {why, path, line};
+        continue;
+      }
+      params.values[l.substr(0, tab)] = {l.substr(tab + 1), path, line};
     }
-    if (comment_start > 0) throw InputError(path, comment_start, "unterminated block comment");
+    if (comment_start > 0) {
+      warn(path, comment_start,
+           "block comment not closed by a line '*/': the rest of the file is skipped, as league "
+           "agents do");
+    }
   }
   return params;
+}
+
+std::map<std::string, std::string> ReadParamFiles(const std::vector<std::string>& paths) {
+  std::map<std::string, std::string> values;
+  for (auto& [name, p] : ReadSklParams(paths).values) values[name] = p.value;
+  return values;
 }
 
 std::vector<Skill> ParseSkl(const std::string& text, const std::string& source,
                             const std::map<std::string, std::string>& params,
                             const RangePolicy& range) {
-  return Parser(text, source, params, range).Run();
+  SklParams from_no_file;
+  for (const auto& [name, value] : params) from_no_file.values[name] = {value, "", 0};
+  return Parser(text, source, from_no_file, range).Run();
 }
 
 std::vector<Skill> ReadSkl(const std::string& path, const std::vector<std::string>& param_files,
-                           const RangePolicy& range) {
-  const auto params = ReadParamFiles(param_files);
-  return ParseSkl(ReadFile(path), path, params, range);
+                           const RangePolicy& range, std::vector<std::string>* param_warnings) {
+  const SklParams params = ReadSklParams(param_files, param_warnings);
+  return Parser(ReadFile(path), path, params, range).Run();
 }
 
 std::string WriteSkl(const std::vector<Skill>& skills) {

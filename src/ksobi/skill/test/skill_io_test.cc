@@ -120,7 +120,10 @@ TEST(SkillIo, ErrorsNameTheFile) {
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("kick_short_left.skl:"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("unknown parameter"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(
+                  "the skill uses parameter 'crouch': give its parameter file with --params"),
+              std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(LoadSkills("x.txt"), InputError);
   EXPECT_THROW(LoadSkills(Tmp("does_not_exist.json")), InputError);

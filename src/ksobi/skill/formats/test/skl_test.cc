@@ -101,18 +101,101 @@ TEST(SklParams, ValueIsEverythingAfterTheFirstTab) {
   const auto path = WriteTemp("tabs.txt", "a\tb\tc\r\n#x\t1\nempty\t\n");
   const auto p = ReadParamFiles({path});
   EXPECT_EQ(p.at("a"), "b\tc");
-  EXPECT_EQ(p.at("empty"), "");
+  EXPECT_EQ(p.count("empty"), 0u);  // no value: skipped, as UT's agents skip it
   EXPECT_EQ(p.count("#x"), 0u);
 }
 
-TEST(SklParams, Errors) {
-  const auto open = WriteTemp("open_comment.txt", "a\t1\n/* start\nb\t2\n */\n");
+// what UT's agents skip silently is skipped with a warning naming the file and line
+TEST(SklParams, SkipsWhatLeagueAgentsSkipWithAWarning) {
+  const auto first = WriteTemp("first.txt", "crouch\t20\nlift\t5\n");
+  const auto second = WriteTemp("second.txt",
+                                "// a comment\n\n  \ncrouch\t\nlift 7\nswing\nkick\t \r\n"
+                                "gain\t2\n/* open\nlate\t1\n");
+  std::vector<std::string> warnings;
+  const SklParams p = ReadSklParams({first, second}, &warnings);
+  EXPECT_EQ(p.values.at("crouch").value, "20");  // an empty value keeps the earlier file's
+  EXPECT_EQ(p.values.at("crouch").source, first);
+  EXPECT_EQ(p.values.at("crouch").line, 1);
+  EXPECT_EQ(p.values.at("lift").value, "5");
+  EXPECT_EQ(p.values.at("gain").line, 8);
+  EXPECT_EQ(p.values.count("kick"), 0u);
+  EXPECT_EQ(p.values.count("late"), 0u);  // after the block comment that is never closed
+  EXPECT_EQ(p.files, (std::vector<std::string>{first, second}));
+  EXPECT_TRUE(p.from_files);
+  const std::vector<std::string> want = {
+      second + ":4: warning: parameter 'crouch' has no value: skipped, as league agents do",
+      second +
+          ":5: warning: no TAB in 'lift 7' (a parameter is name<TAB>value): skipped, as league "
+          "agents do",
+      second +
+          ":6: warning: no TAB in 'swing' (a parameter is name<TAB>value): skipped, as league "
+          "agents do",
+      second + ":7: warning: parameter 'kick' has no value: skipped, as league agents do",
+      second +
+          ":9: warning: block comment not closed by a line '*/': the rest of the file is "
+          "skipped, as league agents do"};
+  EXPECT_EQ(warnings, want);
+  EXPECT_EQ(p.skipped.at("lift").line, 5);
+  EXPECT_EQ(p.skipped.at("swing").source, second);
+}
+
+// "crouch<TAB>abc": the error names the parameter file's line, and the .skl line using it
+TEST(SklParams, AnErrorInAPastedValueNamesTheParameterLine) {
+  const auto params = WriteTemp("bad_value.txt", "# kick\nlift\t10\ncrouch\tabc\n");
+  const auto skl = WriteTemp("uses.skl", Wrap("settar EFF_LL3 ( 5 + $crouch ) end\nwait 1 end"));
   try {
-    ReadParamFiles({open});
+    ReadSkl(skl, {params});
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), open + ":2: unterminated block comment");
+    EXPECT_EQ(std::string(e.what()), params +
+                                         ":3: the value 'abc' of parameter 'crouch' does not fit "
+                                         "where " +
+                                         skl + ":3 uses $crouch: expected a number, found 'abc'");
   }
+  // the same value, valid: no error; an error next to a good value stays the .skl's
+  const auto good = WriteTemp("good_value.txt", "crouch\t-( 2 * 3 )\n");
+  EXPECT_EQ(ReadSkl(skl, {good})[0].keyframes[0].joints[kLle3].angle, -1);
+  const auto after =
+      WriteTemp("after.skl", Wrap("settar EFF_LL3 $crouch EFF_XX 1 end\nwait 1 end"));
+  try {
+    ReadSkl(after, {good});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), after + ":3: unknown joint 'EFF_XX'");
+  }
+}
+
+// "crouch" without a value: the error names the line league agents skip
+TEST(SklParams, AParameterWithoutAValueNamesItsLine) {
+  const auto params = WriteTemp("no_value.txt", "lift\t10\ncrouch\n");
+  const auto skl = WriteTemp("uses2.skl", Wrap("settar EFF_LL3 $crouch end\nwait 1 end"));
+  try {
+    ReadSkl(skl, {params});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              params + ":2: no TAB in 'crouch' (a parameter is name<TAB>value), and " + skl +
+                  ":3 uses $crouch (league agents skip the line too)");
+  }
+  // not in any file: the files are named; no file at all: say how to give it
+  const auto other = WriteTemp("other.txt", "lift\t10\n");
+  try {
+    ReadSkl(skl, {other});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              skl + ":3: unknown parameter '$crouch' (not in " + other + ")");
+  }
+  try {
+    ReadSkl(skl, {});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              skl + ":3: the skill uses parameter 'crouch': give its parameter file with --params");
+  }
+}
+
+TEST(SklParams, Errors) {
   const std::string missing = testing::TempDir() + "/no_such_params.txt";
   try {
     ReadParamFiles({missing});
