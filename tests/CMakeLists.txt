@@ -4,6 +4,9 @@ if(KSOBI_BUILD_TESTS)
   target_compile_definitions(ksobi_integration_test PRIVATE KSOBI_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   add_test(NAME cli_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:ksobi> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 300)
+  # the figures in the README's example comments are what those commands print (seconds)
+  add_test(NAME readme_examples COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.py $<TARGET_FILE:ksobi> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(readme_examples PROPERTIES TIMEOUT 120)
 endif()
 
 # the kick episode through the SimSpark protocols against the in-process server
