@@ -13,6 +13,12 @@ int main(int argc, char** argv) {
       "integration"};
   app.set_version_flag("--version", KSOBI_VERSION);
   app.require_subcommand(1);
+  app.footer(
+      "Exit status: 0 done; 1 an error (bad input, a file that cannot be read or written); 3 "
+      "every trial of an evaluation (evaluate, transfer, trace, kickoff evaluate) or every "
+      "evaluation of a run (optimize, kickoff optimize) hit a world fault, e.g. no server "
+      "answered --sim; 100-127 a command line that could not be parsed; 130 (143) a run "
+      "stopped by Ctrl-C (SIGTERM) after its checkpoint (--resume continues it).");
   CLI::App* bench = app.add_subcommand("bench", "benchmarks (speed figures)");
   bench->require_subcommand(1);
   ksobi::app::RegisterBenchSim(*bench);
@@ -41,6 +47,9 @@ int main(int argc, char** argv) {
   } catch (const ksobi::app::ExitStatus& e) {
     if (!e.message.empty()) std::fprintf(stderr, "ksobi: %s\n", e.message.c_str());
     return e.code;
+  } catch (const ksobi::app::WorldFaultRun& e) {
+    std::fprintf(stderr, "ksobi: %s\n", e.what());
+    return ksobi::app::kExitWorldFaults;
   } catch (const std::exception& e) {
     // an error that names its verb ("ksobi optimize: ...") is not prefixed again
     const std::string what = e.what();
