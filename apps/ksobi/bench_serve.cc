@@ -14,6 +14,7 @@
 #include "ksobi/common/error.h"
 #include "ksobi/robot/joints.h"
 #include "ksobi/server/server.h"
+#include "ksobi/sim/field.h"
 #include "verbs.h"
 
 namespace ksobi::app {
@@ -114,7 +115,7 @@ void RegisterBenchServe(CLI::App& bench) {
         {"cycles", o->cycles},
         {"seconds", secs},
         {"cycles_per_s", rate},
-        {"real_time_factor", rate * 0.02},
+        {"real_time_factor", rate * sim::kCycle},
         {"all_joints", o->all_joints},
         {"mean_percept_bytes", percepts > 0 ? bytes / percepts : 0.0},
     };
@@ -125,7 +126,7 @@ void RegisterBenchServe(CLI::App& bench) {
     std::printf(
         "ksobi bench serve: %d agent(s), %d robots, sync mode, %d cycles in %.2f s: %.0f "
         "cycles/s = %.1fx real time (percepts %.0f bytes on average; one thread)\n",
-        o->agents, s.num_robots(), o->cycles, secs, rate, rate * 0.02,
+        o->agents, s.num_robots(), o->cycles, secs, rate, rate * sim::kCycle,
         percepts > 0 ? bytes / percepts : 0.0);
   });
 }

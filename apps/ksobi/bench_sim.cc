@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "ksobi/sim/field.h"
 #include "ksobi/sim/mujoco/mujoco_world.h"
 #include "verbs.h"
 
@@ -121,7 +122,7 @@ void RegisterBenchSim(CLI::App& bench) {
         {"world_cycles_per_s", world},
         {"bare_cycles_per_s", bare},
         {"overhead_fraction", overhead},
-        {"real_time_factor", world * 0.02},
+        {"real_time_factor", world * sim::kCycle},
         {"world22_cycles_per_s", world22},
         {"bare22_cycles_per_s", bare22},
         {"substeps_per_cycle", model1->substeps()},
@@ -139,13 +140,14 @@ void RegisterBenchSim(CLI::App& bench) {
     std::printf(
         "  one robot + ball : world %8.0f cycles/s (%.0fx real time), bare mj_step %8.0f cycles/s, "
         "overhead %+.1f %%\n",
-        world, world * 0.02, bare, 100 * overhead);
+        world, world * sim::kCycle, bare, 100 * overhead);
     std::printf(
         "  22 robots + ball : world %8.0f cycles/s (%.1fx real time), bare mj_step %8.0f "
         "cycles/s\n",
-        world22, world22 * 0.02, bare22);
-    std::printf("  (%d MuJoCo sub-steps of %.4f s per 0.02 s cycle; MuJoCo %s)\n",
-                model1->substeps(), model1->scene().physics.timestep, mj_versionString());
+        world22, world22 * sim::kCycle, bare22);
+    std::printf("  (%d MuJoCo sub-steps of %.4f s per %.2f s cycle; MuJoCo %s)\n",
+                model1->substeps(), model1->scene().physics.timestep, sim::kCycle,
+                mj_versionString());
   });
 }
 

@@ -18,6 +18,7 @@
 
 #include "ksobi/robot/joints.h"
 #include "ksobi/robot/nao.h"
+#include "ksobi/sim/field.h"
 #include "ksobi/skill/skill.h"
 
 namespace ksobi::reduce {
@@ -34,8 +35,8 @@ struct ReductionConfig {
   bool optimize_start = true;   ///< the 3 start-pose values (dx m, dy m, yaw deg) are parameters
   double start_xy_range = 0.1;  ///< m, half-width of the dx/dy bounds around the skill's start pose
   double start_yaw_range = 20;  ///< deg, half-width of the yaw bounds around the skill's start pose
-  double hold_min = 0.02;       ///< s, lower bound of hold-time parameters
-  double hold_max = 1.0;        ///< s, upper bound of hold-time parameters
+  double hold_min = sim::kCycle;  ///< s, lower bound of hold-time parameters
+  double hold_max = 1.0;          ///< s, upper bound of hold-time parameters
 
   /// "" if valid, else what is wrong (field name first).
   std::string Validate() const;

@@ -9,6 +9,7 @@
 #include "ksobi/common/error.h"
 #include "ksobi/common/file_io.h"
 #include "ksobi/common/format.h"
+#include "ksobi/sim/field.h"
 
 namespace ksobi::sampling {
 
@@ -74,11 +75,11 @@ LiveTeacher::LiveTeacher(sim::Simulator& world, int robot, const robot::NaoDescr
   // the same set-up as skill::RunSkill
   const robot::JointArray<double> pose = skill::FirstPose(skill_, nao);
   skill::PlaceInPose(world, robot, pose, dx, dy, yaw_deg);
-  world.PlaceBall(Vec3(0, 0, 0.042));
+  world.PlaceBall(Vec3(0, 0, sim::kBallRadius));
   skill::KeyframeExecutor hold(nao);
   hold.SetTargets(pose);
   robot::JointArray<double> cmd{};
-  for (int i = 0, n = static_cast<int>(std::lround(settle / 0.02)); i < n; ++i) {
+  for (int i = 0, n = sim::CyclesIn(settle); i < n; ++i) {
     hold.Cycle(world.perception(robot).joint_deg, &cmd);
     for (int j = 0; j < nao.num_joints(); ++j) world.SetJointVelocity(robot, j, cmd[j]);
     world.Step();

@@ -2,7 +2,7 @@
 /// Observation sources for keyframe sampling (thesis section 2 and 5.1): a live teacher
 /// robot whose true joint angles the observer reads each cycle (the thesis's modified
 /// server), a recorded trajectory file, and self-observation of a driven robot (the
-/// thesis's Mindstorm). All deliver one Observation per 0.02 s agent cycle.
+/// thesis's Mindstorm). All deliver one Observation per agent cycle (sim::kCycle).
 
 #include <functional>
 #include <string>

@@ -30,6 +30,7 @@
 #include <string>
 
 #include "ksobi/sampling/observation.h"
+#include "ksobi/sim/field.h"
 #include "ksobi/skill/skill.h"
 
 namespace ksobi::sampling {
@@ -40,7 +41,7 @@ inline constexpr double kMinSwingSpeed = 50.0;
 struct SamplerConfig {
   int every = 3;          ///< k: observations (cycles) between samples (16.67 Hz at 3)
   bool absolute = false;  ///< every keyframe absolute (the thesis's footnote) instead of relative
-  double cycle = 0.02;    ///< s between observations; keyframes hold every * cycle s
+  double cycle = sim::kCycle;    ///< s between observations; keyframes hold every * cycle s
   bool detect_plant = true;      ///< detect the kick and the plant foot (metadata)
   std::string name = "sampled";  ///< the sampled skill's name
   double body_mass =

@@ -3,6 +3,8 @@
 /// World frame: origin at the centre spot, z up, +x towards the right team's goal
 /// (the left team attacks +x). Metres, kilograms.
 
+#include <cmath>
+
 namespace ksobi::sim {
 
 inline constexpr double kFieldLength = 30.0;
@@ -21,6 +23,8 @@ inline constexpr double kBallLinearDrag = 0.01;      ///< N per m/s
 inline constexpr double kBallAngularDrag = 0.00005;  ///< N m per rad/s
 inline constexpr double kGravity = 9.81;
 inline constexpr double kCycle = 0.02;  ///< s of simulated time per agent cycle
+/// The number of whole agent cycles in `seconds` (rounded to the nearest).
+inline int CyclesIn(double seconds) { return static_cast<int>(std::lround(seconds / kCycle)); }
 inline constexpr double kPenaltyLength = 1.8;
 inline constexpr double kPenaltyHalfWidth = 3.0;
 /// Ball out when its centre is at |x| >= kOutX or |y| >= kOutY (1 mm margin).

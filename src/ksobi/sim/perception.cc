@@ -16,4 +16,8 @@ double TiltDeg(const Quat& torso_rot) {
   return RadToDeg(std::acos(std::clamp(up.z(), -1.0, 1.0)));
 }
 
+bool Fallen(const Perception& p, double tilt_deg, double height) {
+  return TiltDeg(p.torso_rot) > tilt_deg || p.torso_pos.z() < height;
+}
+
 }  // namespace ksobi::sim

@@ -41,4 +41,11 @@ double Heading(const Quat& torso_rot);
 /// Angle between the torso's up axis and world up, degrees.
 double TiltDeg(const Quat& torso_rot);
 
+/// deg: a torso tilted further than this counts as fallen (the default of every episode).
+inline constexpr double kFallTiltDeg = 50.0;
+/// m: a torso centre lower than this counts as fallen.
+inline constexpr double kFallTorsoHeight = 0.25;
+/// True if the robot's torso is tilted beyond `tilt_deg` or its centre is below `height` m.
+bool Fallen(const Perception& p, double tilt_deg = kFallTiltDeg, double height = kFallTorsoHeight);
+
 }  // namespace ksobi::sim

@@ -5,11 +5,12 @@
 
 #include "ksobi/common/check.h"
 #include "ksobi/common/geometry.h"
+#include "ksobi/sim/field.h"
 
 namespace ksobi::skill {
 
 namespace {
-constexpr double kCycle = 0.02;
+using sim::kCycle;
 constexpr double kHoldTolerance = 1e-4;
 // degrees per cycle -> rad/s
 constexpr double kDegPerCycleToRadPerS = kPi / 180.0 / kCycle;

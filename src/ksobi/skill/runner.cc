@@ -31,7 +31,7 @@ int PlaceInPose(sim::Simulator& w, int robot, const robot::JointArray<double>& p
   KeyframeExecutor hold(nao);
   hold.SetTargets(pose);
   robot::JointArray<double> cmd{};
-  const int n = static_cast<int>(std::lround(kPoseTime / sim::kCycle));
+  const int n = sim::CyclesIn(kPoseTime);
   for (int i = 0; i < n && !w.fault().active; ++i) {
     hold.Cycle(w.perception(robot).joint_deg, &cmd);
     for (int j = 0; j < nao.num_joints(); ++j) w.SetJointVelocity(robot, j, cmd[j]);
@@ -48,7 +48,7 @@ RunResult RunSkill(sim::Simulator& w, int r, const robot::NaoDescription& nao, c
   if (opt.use_metadata_start) StartPoseOf(s, &dx, &dy, &yaw);
   const robot::JointArray<double> pose = FirstPose(s, nao);
   PlaceInPose(w, r, pose, dx, dy, yaw);
-  w.PlaceBall(Vec3(0, 0, 0.042));
+  w.PlaceBall(Vec3(0, 0, sim::kBallRadius));
   KeyframeExecutor hold(nao);
   hold.SetTargets(pose);
   robot::JointArray<double> cmd{};
@@ -56,7 +56,7 @@ RunResult RunSkill(sim::Simulator& w, int r, const robot::NaoDescription& nao, c
     for (int j = 0; j < nao.num_joints(); ++j) w.SetJointVelocity(r, j, cmd[j]);
     w.Step();
   };
-  for (int i = 0, n = static_cast<int>(std::lround(opt.settle / 0.02)); i < n; ++i) {
+  for (int i = 0, n = sim::CyclesIn(opt.settle); i < n; ++i) {
     hold.Cycle(w.perception(r).joint_deg, &cmd);
     send();
   }
@@ -82,7 +82,7 @@ RunResult RunSkill(sim::Simulator& w, int r, const robot::NaoDescription& nao, c
   const double t0 = w.time();
   Vec3 last_ball = w.perception(r).ball_pos;
   double still_since = t0;
-  const int max_cycles = static_cast<int>(std::lround(opt.max_time / 0.02));
+  const int max_cycles = sim::CyclesIn(opt.max_time);
   for (int i = 0; i < max_cycles; ++i) {
     const sim::Perception& p = w.perception(r);
     const bool running = opt.slot ? !sex.done() : !kex.done();
@@ -105,9 +105,8 @@ RunResult RunSkill(sim::Simulator& w, int r, const robot::NaoDescription& nao, c
       break;
     }
     const sim::Perception& q = w.perception(r);
-    res.ball_max_height = std::max(res.ball_max_height, q.ball_pos.z() - 0.042);
-    if (!res.fell &&
-        (sim::TiltDeg(q.torso_rot) > kFallTiltDeg || q.torso_pos.z() < kFallTorsoHeight)) {
+    res.ball_max_height = std::max(res.ball_max_height, q.ball_pos.z() - sim::kBallRadius);
+    if (!res.fell && sim::Fallen(q)) {
       res.fell = true;
       res.fell_at = q.time - t0;
     }

@@ -39,10 +39,6 @@ struct RunResult {
   std::string fault_what;
 };
 
-/// Torso tilt (deg) or torso height (m) beyond which a robot counts as fallen.
-inline constexpr double kFallTiltDeg = 50.0;
-inline constexpr double kFallTorsoHeight = 0.25;
-
 /// The skill's first absolute pose: its first keyframe's absolute targets, the standing pose
 /// for the joints it leaves relative.
 robot::JointArray<double> FirstPose(const Skill& s, const robot::NaoDescription& nao);
@@ -58,7 +54,7 @@ inline constexpr double kPoseDistance = 1.5;
 /// cannot (the real server), the robot is moved kPoseDistance behind its start, drives its
 /// joints to `pose` there for kPoseTime (its other robots get no commands), and is then
 /// moved to its start in that pose: a robot driving into, say, a plant pose next to the ball
-/// would otherwise push the ball. Returns the cycles it stepped (0 or kPoseTime / 0.02).
+/// would otherwise push the ball. Returns the cycles it stepped (0 or sim::CyclesIn(kPoseTime)).
 int PlaceInPose(sim::Simulator& w, int robot, const robot::JointArray<double>& pose, double x,
                 double y, double yaw_deg);
 

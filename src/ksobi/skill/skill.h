@@ -14,6 +14,7 @@
 
 #include "ksobi/robot/joints.h"
 #include "ksobi/robot/nao.h"
+#include "ksobi/sim/field.h"
 
 namespace ksobi::skill {
 
@@ -29,7 +30,7 @@ struct JointTarget {
 
 struct Keyframe {
   robot::JointArray<JointTarget> joints{};
-  double hold = 0.02;  ///< s this keyframe stays the target (rounded up to whole cycles)
+  double hold = sim::kCycle;  ///< s this keyframe stays the target (rounded up to whole cycles)
 
   /// Sets an absolute / relative target (and optionally the scale) of one joint.
   void Set(int joint, double deg, std::optional<double> scale = std::nullopt);

@@ -123,7 +123,7 @@ KickResult KickTask::RunTrial(sim::Simulator& w, const skill::Skill& s, const St
                                               : Eigen::Vector2d(1, 0);
 
   auto fallen = [&](const sim::Perception& p) {
-    return sim::TiltDeg(p.torso_rot) > c.fall_tilt_deg || p.torso_pos.z() < c.fall_height;
+    return sim::Fallen(p, c.fall_tilt_deg, c.fall_height);
   };
   auto fail = [&](Failure f, const std::string& why) {
     if (r.failure == Failure::kNone) {
@@ -136,7 +136,7 @@ KickResult KickTask::RunTrial(sim::Simulator& w, const skill::Skill& s, const St
   skill::SlotExecutor sex(nao);
   kex.SetTargets(pose);
   robot::JointArray<double> cmd{};
-  const int settle_cycles = static_cast<int>(std::lround(c.settle / sim::kCycle));
+  const int settle_cycles = sim::CyclesIn(c.settle);
   for (int i = 0; i < settle_cycles; ++i) {
     kex.Cycle(w.perception(0).joint_deg, &cmd);
     for (int j = 0; j < nao.num_joints(); ++j) w.SetJointVelocity(0, j, cmd[j]);
@@ -161,13 +161,13 @@ KickResult KickTask::RunTrial(sim::Simulator& w, const skill::Skill& s, const St
   if (auto it = s.metadata.find(skill::kMetaKickKeyframe); it != s.metadata.end()) {
     kick_keyframe = std::atoi(it->second.c_str());
   }
-  const int max_cycles = static_cast<int>(std::lround(c.time_limit / sim::kCycle));
-  const int still_cycles = std::max(1, static_cast<int>(std::lround(c.still_time / sim::kCycle)));
+  const int max_cycles = sim::CyclesIn(c.time_limit);
+  const int still_cycles = std::max(1, sim::CyclesIn(c.still_time));
   if (record_trajectory) r.trajectory.reserve(max_cycles + 1);
   std::vector<Vec3> recent(still_cycles + 1, ball);  // ring of the last ball positions
   bool prev_touch = false;
   int skill_end = -1;  // cycle at which the skill was over
-  const int after_cycles = static_cast<int>(std::lround(c.after_skill / sim::kCycle));
+  const int after_cycles = sim::CyclesIn(c.after_skill);
   r.max_height = 0;
   int cycles = 0;
   for (; cycles < max_cycles; ++cycles) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "ksobi/sim/perception.h"
 #include "ksobi/sim/simulator.h"
 #include "ksobi/skill/runner.h"
 #include "ksobi/skill/skill.h"
@@ -41,10 +42,10 @@ struct KickTaskConfig {
       0.0;  ///< m, x of the ball's spot (0: the centre spot); distances are measured from it
   double target_x = 15.0;  ///< m, the target point (the opponent goal centre)
   double target_y = 0.0;
-  double fall_tilt_deg = 50.0;  ///< torso tilt that counts as fallen
-  double fall_height = 0.25;    ///< m, torso centre height that counts as fallen
-  double backward_x = -0.25;    ///< m: a ball this far along the target direction (negative: behind
-                                ///< its start) is kicked backward
+  double fall_tilt_deg = sim::kFallTiltDeg;    ///< torso tilt that counts as fallen
+  double fall_height = sim::kFallTorsoHeight;  ///< m, torso centre height that counts as fallen
+  double backward_x = -0.25;     ///< m: a ball this far along the target direction (negative:
+                                 ///< behind its start) is kicked backward
   double still_distance = 0.01;  ///< m: the ball has stopped when it moves less than this ...
   double still_time = 0.5;       ///< ... in this many seconds
   double air_height = 0.5;       ///< m, ball centre height for the air distance

@@ -174,7 +174,7 @@ KickoffResult KickoffTask::RunTrial(sim::Simulator& w, const KickoffPlayers& pla
   w.SetPlayMode(sim::PlayMode::kBeforeKickOff);
 
   auto fallen = [&](const sim::Perception& p) {
-    return sim::TiltDeg(p.torso_rot) > c.fall_tilt_deg || p.torso_pos.z() < c.fall_height;
+    return sim::Fallen(p, c.fall_tilt_deg, c.fall_height);
   };
   auto fail = [&](KickoffFailure f, int robot, const std::string& why) {
     if (r.failure == KickoffFailure::kNone) {
@@ -192,13 +192,12 @@ KickoffResult KickoffTask::RunTrial(sim::Simulator& w, const KickoffPlayers& pla
   // one timeline in BeforeKickOff: everybody holds for the settle, then a player with a
   // negative delay starts that long before the kick-off; the others start at the kick-off
   // plus their delay
-  const int settle_cycles = static_cast<int>(std::lround(c.settle / sim::kCycle));
+  const int settle_cycles = sim::CyclesIn(c.settle);
   const double lead = std::max({0.0, -players.kicker_delay, -players.toucher_delay});
-  const int early_cycles = static_cast<int>(std::lround(lead / sim::kCycle));
+  const int early_cycles = sim::CyclesIn(lead);
   const int kickoff_cycle = settle_cycles + early_cycles;
-  const int start_cycle[2] = {
-      kickoff_cycle + static_cast<int>(std::lround(players.toucher_delay / sim::kCycle)),
-      kickoff_cycle + static_cast<int>(std::lround(players.kicker_delay / sim::kCycle))};
+  const int start_cycle[2] = {kickoff_cycle + sim::CyclesIn(players.toucher_delay),
+                              kickoff_cycle + sim::CyclesIn(players.kicker_delay)};
   const skill::Skill* skill_of[2] = {players.toucher, players.kicker};
   bool started[2] = {false, false};
   auto start_due = [&](int t) {
@@ -237,7 +236,7 @@ KickoffResult KickoffTask::RunTrial(sim::Simulator& w, const KickoffPlayers& pla
 
   w.KickOff(sim::Team::kLeft);
   const int kick_keyframe = KickKeyframe(*players.kicker);
-  const int max_cycles = static_cast<int>(std::lround(c.time_limit / sim::kCycle));
+  const int max_cycles = sim::CyclesIn(c.time_limit);
   KickoffJudge judge(c, kick_keyframe, ball);
   for (int cycles = 0; cycles < max_cycles; ++cycles) {
     start_due(kickoff_cycle + cycles);
@@ -278,10 +277,10 @@ KickoffResult KickoffTask::RunTrial(sim::Simulator& w, const KickoffPlayers& pla
 KickoffJudge::KickoffJudge(const KickoffTaskConfig& c, int kick_keyframe, const Vec3& ball_start)
     : c_(c), kick_keyframe_(kick_keyframe) {
   r_.ball_start = ball_start;
-  const int max_cycles = static_cast<int>(std::lround(c.time_limit / sim::kCycle));
-  still_cycles_ = std::max(1, static_cast<int>(std::lround(c.still_time / sim::kCycle)));
-  after_cycles_ = static_cast<int>(std::lround(c.after_skills / sim::kCycle));
-  margin_cycles_ = static_cast<int>(std::lround(c.goal_margin / sim::kCycle));
+  const int max_cycles = sim::CyclesIn(c.time_limit);
+  still_cycles_ = std::max(1, sim::CyclesIn(c.still_time));
+  after_cycles_ = sim::CyclesIn(c.after_skills);
+  margin_cycles_ = sim::CyclesIn(c.goal_margin);
   path_.reserve(max_cycles + 2);
   path_.push_back(ball_start);
   recent_.assign(still_cycles_ + 1, ball_start);

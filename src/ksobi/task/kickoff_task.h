@@ -50,10 +50,10 @@ std::string_view KickoffFailureName(KickoffFailure f);
 struct KickoffTaskConfig {
   /// s standing at the start poses before the kick-off (or before an early start)
   double settle = skill::kDefaultSettle;
-  double time_limit = 20.0;      ///< s after the kick-off
-  double fall_tilt_deg = 50.0;   ///< torso tilt that counts as fallen
-  double fall_height = 0.25;     ///< m, torso centre height that counts as fallen
-  double backward_x = -0.25;     ///< m, ball x that counts as a backward kick
+  double time_limit = 20.0;                    ///< s after the kick-off
+  double fall_tilt_deg = sim::kFallTiltDeg;    ///< torso tilt that counts as fallen
+  double fall_height = sim::kFallTorsoHeight;  ///< m, torso centre height that counts as fallen
+  double backward_x = -0.25;                   ///< m, ball x that counts as a backward kick
   double still_distance = 0.01;  ///< m: the ball has stopped when it moves less than this ...
   double still_time = 0.5;       ///< ... in this many seconds
   double air_height = 0.5;       ///< m, ball centre height for the air distance

@@ -304,7 +304,7 @@ void MujocoWorld::Step() {
   }
   const Vec3 ball_now(d_->qpos[model_->ball_qpos()], d_->qpos[model_->ball_qpos() + 1],
                       d_->qpos[model_->ball_qpos() + 2]);
-  const RefereeOutput out = referee_.Update(kCycleSeconds, prev_ball, ball_now, touches_, n);
+  const RefereeOutput out = referee_.Update(kCycle, prev_ball, ball_now, touches_, n);
   if (out.place_ball) {
     PlaceBall(*out.place_ball);
     mj_kinematics(m, d_);
@@ -534,7 +534,7 @@ void MujocoWorld::ClearJointDrift(int robot) {
 void MujocoWorld::UpdateJointDrift() {
   if (!own_) return;
   const mjModel* m = own_;
-  const double h = kCycleSeconds;
+  const double h = kCycle;
   const double keep = 1.0 - model_->scene().physics.joint_erp;
   // the configuration at the cycle's end (the sub-steps' kinematics lag it by one sub-step)
   mj_kinematics(m, d_);
@@ -629,7 +629,7 @@ void MujocoWorld::UpdatePerceptions() {
     // free-joint angular velocity is already in the body frame
     p.gyro = Vec3(RadToDeg(v[3]), RadToDeg(v[4]), RadToDeg(v[5]));
     const Vec3 lin(v[0], v[1], v[2]);
-    const Vec3 acc_world = (lin - prev_torso_vel_[r]) / kCycleSeconds + Vec3(0, 0, kGravity);
+    const Vec3 acc_world = (lin - prev_torso_vel_[r]) / kCycle + Vec3(0, 0, kGravity);
     p.acc = p.torso_rot.conjugate() * acc_world;
     prev_torso_vel_[r] = lin;
     p.ball_pos = ball_pos;

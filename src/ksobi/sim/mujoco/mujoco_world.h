@@ -13,6 +13,7 @@
 
 #include "ksobi/common/rng.h"
 #include "ksobi/robot/nao.h"
+#include "ksobi/sim/field.h"
 #include "ksobi/sim/scene.h"
 #include "ksobi/sim/simulator.h"
 
@@ -88,7 +89,7 @@ class MujocoWorld final : public Simulator {
   void Step() override;
   const Perception& perception(int robot) const override { return perceptions_[robot]; }
   const Fault& fault() const override { return fault_; }
-  double time() const override { return static_cast<double>(cycle_) * kCycleSeconds; }
+  double time() const override { return static_cast<double>(cycle_) * kCycle; }
   void PlaceRobot(int robot, double x, double y, double heading_deg, bool noise = false) override;
   void PlaceBall(const Vec3& pos, const Vec3& vel = Vec3::Zero()) override;
   void SetPlayMode(PlayMode mode) override {
@@ -133,8 +134,6 @@ class MujocoWorld final : public Simulator {
   /// which must have the same number of joints. Robots with -1 keep their state. Used to
   /// grow or shrink a world by robots without disturbing the others.
   void CopyStateFrom(const MujocoWorld& from, std::span<const int> from_robot);
-
-  static constexpr double kCycleSeconds = 0.02;
 
  private:
   void SubStep();

@@ -11,7 +11,7 @@
 namespace ksobi::sim {
 namespace {
 
-constexpr double kDt = 0.02;
+constexpr double kDt = kCycle;
 
 Vec3 Ground(double x, double y) { return Vec3(x, y, kBallRadius); }
 

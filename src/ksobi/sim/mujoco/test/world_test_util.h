@@ -2,6 +2,7 @@
 // test helpers: a UT-style per-joint P controller holding a pose
 
 #include "ksobi/robot/joints.h"
+#include "ksobi/sim/field.h"
 #include "ksobi/sim/mujoco/mujoco_world.h"
 
 namespace ksobi::sim::testing {
@@ -20,7 +21,7 @@ inline void StandAndSettle(MujocoWorld& w, int robot, double x, double y, double
                            const robot::JointArray<double>& pose, double seconds) {
   w.SetJointAngles(robot, pose);
   w.PlaceRobot(robot, x, y, heading);
-  const int cycles = static_cast<int>(seconds / 0.02 + 0.5);
+  const int cycles = static_cast<int>(seconds / kCycle + 0.5);
   for (int i = 0; i < cycles; ++i) {
     HoldPose(w, robot, pose);
     w.Step();
