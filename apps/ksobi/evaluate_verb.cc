@@ -104,7 +104,7 @@ void RegisterEvaluate(CLI::App& app) {
     task::KickTaskConfig tc;
     tc.settle = o->settle;
     tc.ball_x = o->ball_x;
-    tc.slot_executor = o->slot || skill::UsesSlotExecutor(o->file, s);
+    tc.set_executor(skill::ChooseExecutor(o->file, s, o->slot));
     task::AdaptTaskToFitness(f, &tc);
     if (const auto e = tc.Validate(); !e.empty()) throw InputError("task config", 0, e);
     const task::StartPose start = o->start.empty() ? task::SkillStartPose(s) : ParseStart(o->start);

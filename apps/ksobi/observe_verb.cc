@@ -59,16 +59,16 @@ void RegisterObserve(CLI::App& app) {
     sc.every = o->every;
     sc.absolute = o->absolute;
     skill::Skill teacher;
-    bool slot = false;
+    skill::ExecutorKind executor = skill::ExecutorKind::kKeyframe;
     task::StartPose start;
     sampling::SampleResult res;
     if (!o->teacher.empty()) {
       teacher = skill::LoadSkill(o->teacher, o->name, o->params);
-      slot = skill::UsesSlotExecutor(o->teacher, teacher);
+      executor = skill::ChooseExecutor(o->teacher, teacher);
       start = task::SkillStartPose(teacher);
       sim::MujocoWorld w(model, 1);
       sampling::LiveTeacher source(w, 0, nao, teacher, start.dx, start.dy, start.yaw, o->settle,
-                                   slot);
+                                   executor);
       sc.name = teacher.name + "_seed";
       res = sampling::SampleSkill(source, sc);
     } else {
@@ -129,7 +129,7 @@ void RegisterObserve(CLI::App& app) {
         {"out", o->out}};
     if (!o->teacher.empty()) {
       task::KickTaskConfig tt = tc;
-      tt.slot_executor = slot;
+      tt.set_executor(executor);
       const task::Evaluation et = task::EvaluateSkill(wf, task::KickTask(tt), f, teacher,
                                                       teacher_start, o->trials, o->seed, 2);
       j["teacher_distance"] = et.ball_x;

@@ -18,13 +18,13 @@ namespace ksobi::app {
 
 namespace {
 
-skill::RunResult Run(const skill::Skill& s, int type, double settle, bool slot,
+skill::RunResult Run(const skill::Skill& s, int type, double settle, skill::ExecutorKind executor,
                      const std::string& record_path) {
   const auto model = sim::WorldModel::Create(sim::MakeScene(1, type));
   sim::MujocoWorld w(model, 1);
   skill::RunOptions opt;
   opt.settle = settle;
-  opt.slot = slot;
+  opt.executor = executor;
   std::ofstream rec;
   if (!record_path.empty()) {
     rec.open(record_path);
@@ -134,15 +134,15 @@ void RegisterSkill(CLI::App& app) {
   run->add_flag("--json", o->json, "print one JSON object");
   run->callback([o] {
     const auto s = skill::LoadSkill(o->in, o->name, o->params);
-    const bool slot = o->slot || skill::UsesSlotExecutor(o->in, s);
-    const skill::RunResult r = Run(s, o->type, o->settle, slot, o->record);
+    const skill::ExecutorKind executor = skill::ChooseExecutor(o->in, s, o->slot);
+    const skill::RunResult r = Run(s, o->type, o->settle, executor, o->record);
     nlohmann::json j = {{"skill", s.name},
                         {"fell", r.fell},
                         {"fell_at_s", r.fell_at},
                         {"ball_final", {r.ball.x(), r.ball.y()}},
                         {"ball_max_height", r.ball_max_height},
                         {"duration_s", r.duration},
-                        {"executor", slot ? "slot" : "keyframe"},
+                        {"executor", skill::ExecutorName(executor)},
                         {"fault", r.fault ? nlohmann::json(r.fault_what) : nlohmann::json()}};
     if (o->json) {
       std::printf("%s\n", j.dump().c_str());
@@ -150,9 +150,9 @@ void RegisterSkill(CLI::App& app) {
     }
     std::printf(
         "%s (%s executor, type %d): %s; ball at (%.2f, %.2f), max height %.2f m, %.2f s%s%s\n",
-        s.name.c_str(), slot ? "slot" : "keyframe", o->type, r.fell ? "FELL" : "stayed up",
-        r.ball.x(), r.ball.y(), r.ball_max_height, r.duration, r.fault ? "; world fault: " : "",
-        r.fault_what.c_str());
+        s.name.c_str(), std::string(skill::ExecutorName(executor)).c_str(), o->type,
+        r.fell ? "FELL" : "stayed up", r.ball.x(), r.ball.y(), r.ball_max_height, r.duration,
+        r.fault ? "; world fault: " : "", r.fault_what.c_str());
   });
 }
 

@@ -42,7 +42,7 @@ void RegisterTrace(CLI::App& app) {
     const skill::Skill s = skill::LoadSkill(o->file, o->name, o->params);
     task::KickTaskConfig tc;
     tc.settle = o->settle;
-    tc.slot_executor = o->slot || skill::UsesSlotExecutor(o->file, s);
+    tc.set_executor(skill::ChooseExecutor(o->file, s, o->slot));
     tc.stop_on_failure = false;  // the whole episode: a fall is part of what is compared
     const task::StartPose start = o->start.empty() ? task::SkillStartPose(s) : ParseStart(o->start);
     const std::unique_ptr<sim::Simulator> world = o->sim.Factory(o->type)();

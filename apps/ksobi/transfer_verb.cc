@@ -92,7 +92,7 @@ void RegisterTransfer(CLI::App& app) {
       const skill::Skill s = skill::LoadSkill(file, "", {});
       task::KickTaskConfig tc;
       tc.settle = o->settle;
-      tc.slot_executor = skill::UsesSlotExecutor(file, s);
+      tc.set_executor(skill::ChooseExecutor(file, s));
       const task::KickTask task(tc);
       const task::StartPose start = task::SkillStartPose(s);
       auto run = [&](const task::WorldFactory& wf, int threads) {

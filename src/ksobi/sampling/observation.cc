@@ -9,7 +9,6 @@
 #include "ksobi/common/error.h"
 #include "ksobi/common/file_io.h"
 #include "ksobi/common/format.h"
-#include "ksobi/sim/field.h"
 
 namespace ksobi::sampling {
 
@@ -62,48 +61,27 @@ void ObservationFromPerception(const robot::NaoDescription& nao, const sim::Perc
 
 LiveTeacher::LiveTeacher(sim::Simulator& world, int robot, const robot::NaoDescription& nao,
                          const skill::Skill& skill, double dx, double dy, double yaw_deg,
-                         double settle, bool slot)
+                         double settle, skill::ExecutorKind executor)
     : world_(&world),
       robot_(robot),
       nao_(&nao),
       skill_(skill),
-      slot_(slot),
-      key_ex_(nao),
-      slot_ex_(nao) {
+      episode_(world, robot, nao, &skill_, executor, skill::Handover::kFresh) {
   if (const std::string e = skill::Validate(skill_, nao); !e.empty())
     throw InputError("skill " + skill_.name, 0, e);
-  // the same set-up as skill::RunSkill
-  const robot::JointArray<double> pose = skill::FirstPose(skill_, nao);
-  skill::PlaceInPose(world, robot, pose, dx, dy, yaw_deg);
-  world.PlaceBall(Vec3(0, 0, sim::kBallRadius));
-  skill::KeyframeExecutor hold(nao);
-  hold.SetTargets(pose);
-  robot::JointArray<double> cmd{};
-  for (int i = 0, n = sim::CyclesIn(settle); i < n; ++i) {
-    hold.Cycle(world.perception(robot).joint_deg, &cmd);
-    for (int j = 0; j < nao.num_joints(); ++j) world.SetJointVelocity(robot, j, cmd[j]);
-    world.Step();
-  }
-  world.SetPlayMode(sim::PlayMode::kPlayOn);
-  key_ex_.SetTargets(hold.targets());
-  if (slot_)
-    slot_ex_.Start(skill_, world.perception(robot).joint_deg);
-  else
-    key_ex_.Start(skill_, world.perception(robot).joint_deg);
+  skill::BeginAtCentreSpot(world, episode_, dx, dy, yaw_deg, settle);
   t0_ = world.time();
 }
 
+LiveTeacher::LiveTeacher(sim::Simulator& world, int robot, const robot::NaoDescription& nao,
+                         const skill::Skill& skill, double dx, double dy, double yaw_deg,
+                         double settle, bool slot)
+    : LiveTeacher(world, robot, nao, skill, dx, dy, yaw_deg, settle, skill::ExecutorKindOf(slot)) {}
+
 bool LiveTeacher::Next(Observation* out) {
-  if (faulted_ || done()) return false;
-  const sim::Perception& p = world_->perception(robot_);
-  ObservationFromPerception(*nao_, p, t0_, out);
-  robot::JointArray<double> cmd{};
-  if (slot_)
-    slot_ex_.Cycle(p.joint_deg, &cmd);
-  else
-    key_ex_.Cycle(p.joint_deg, &cmd);
-  for (int j = 0; j < nao_->num_joints(); ++j) world_->SetJointVelocity(robot_, j, cmd[j]);
-  world_->Step();
+  if (faulted_ || episode_.done()) return false;
+  ObservationFromPerception(*nao_, world_->perception(robot_), t0_, out);
+  episode_.Cycle();
   faulted_ = world_->fault().active;
   return true;
 }

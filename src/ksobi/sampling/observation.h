@@ -11,8 +11,8 @@
 #include "ksobi/robot/joints.h"
 #include "ksobi/robot/nao.h"
 #include "ksobi/sim/simulator.h"
+#include "ksobi/skill/episode.h"
 #include "ksobi/skill/executor.h"
-#include "ksobi/skill/runner.h"
 #include "ksobi/skill/skill.h"
 
 namespace ksobi::sampling {
@@ -56,18 +56,22 @@ void FootData(const robot::NaoDescription& nao, const sim::Perception& p, double
 void ObservationFromPerception(const robot::NaoDescription& nao, const sim::Perception& p,
                                double t0, Observation* out);
 
-/// (a) A live teacher: a robot of a world running its own skill with its own executor
-/// (SlotExecutor for slot skills, KeyframeExecutor otherwise). The constructor sets up the
-/// run exactly as skill::RunSkill does (joint angles from the first keyframe's absolute
-/// targets, torso at (dx, dy, yaw) from the ball at the centre spot, ball placed, stand
-/// `settle` s holding that pose, PlayOn, start the skill). Each Next() observes the teacher's
-/// true joint angles and ground-truth foot data (FootData) at the start of the cycle, then
-/// runs one executor cycle and steps the world, so its observations equal the rows of
-/// RunSkill's recording. Done when the executor is done (or the world faults).
+/// (a) A live teacher: a robot of a world running its own skill on its own executor (of
+/// `executor` kind). The constructor sets up the run exactly as skill::RunSkill does
+/// (skill::BeginAtCentreSpot: joint angles from the first keyframe's absolute targets, torso
+/// at (dx, dy, yaw) from the ball at the centre spot, ball placed, stand `settle` s holding
+/// that pose, PlayOn, start the skill on a fresh executor). Each Next() observes the
+/// teacher's true joint angles and ground-truth foot data (FootData) at the start of the
+/// cycle, then runs one executor cycle and steps the world, so its observations equal the
+/// rows of RunSkill's recording. Done when the executor is done (or the world faults).
 class LiveTeacher final : public ObservationSource {
  public:
   /// Throws InputError if the skill does not validate for the robot. The skill is copied;
   /// the world and description must outlive the teacher.
+  LiveTeacher(sim::Simulator& world, int robot, const robot::NaoDescription& nao,
+              const skill::Skill& skill, double dx, double dy, double yaw_deg, double settle,
+              skill::ExecutorKind executor);
+  /// The same with `slot` choosing the slot executor.
   LiveTeacher(sim::Simulator& world, int robot, const robot::NaoDescription& nao,
               const skill::Skill& skill, double dx, double dy, double yaw_deg,
               double settle = skill::kDefaultSettle, bool slot = false);
@@ -80,15 +84,11 @@ class LiveTeacher final : public ObservationSource {
   bool faulted() const { return faulted_; }
 
  private:
-  bool done() const { return slot_ ? slot_ex_.done() : key_ex_.done(); }
-
   sim::Simulator* world_;
   int robot_;
   const robot::NaoDescription* nao_;
   skill::Skill skill_;
-  bool slot_;
-  skill::KeyframeExecutor key_ex_;
-  skill::SlotExecutor slot_ex_;
+  skill::SkillEpisode episode_;  // runs skill_ (declared after it)
   double t0_ = 0;
   bool faulted_ = false;
 };

@@ -17,6 +17,18 @@ constexpr double kDegPerCycleToRadPerS = kPi / 180.0 / kCycle;
 constexpr double kMaxDegPerCycle = 7.03;
 }  // namespace
 
+std::string_view ExecutorName(ExecutorKind kind) {
+  return kind == ExecutorKind::kSlot ? "slot" : "keyframe";
+}
+
+Executor::~Executor() = default;
+
+std::unique_ptr<Executor> MakeExecutor(ExecutorKind kind, const robot::NaoDescription& robot,
+                                       PdGains gains) {
+  if (kind == ExecutorKind::kSlot) return std::make_unique<SlotExecutor>(robot);
+  return std::make_unique<KeyframeExecutor>(robot, gains);
+}
+
 KeyframeExecutor::KeyframeExecutor(const robot::NaoDescription& robot, PdGains gains)
     : robot_(&robot), gains_(gains) {
   scale_.fill(1.0);
@@ -98,6 +110,12 @@ void SlotExecutor::Start(const Skill& skill, const robot::JointArray<double>& me
   target_ = measured;
   listed_.fill(false);
   record_.clear();
+}
+
+void SlotExecutor::SetTargets(const robot::JointArray<double>& deg) {
+  for (int j = 0; j < robot_->num_joints(); ++j) {
+    target_[j] = ClampToRange(robot_->joints[j], deg[j]);
+  }
 }
 
 void SlotExecutor::BeginSlot(const robot::JointArray<double>& measured) {

@@ -1,7 +1,11 @@
 #pragma once
 /// Executors turn a skill into joint velocity commands, one 0.02 s agent cycle at a time.
-/// Fill in the measured angles, call Cycle, send the commands (rad/s) to the robot.
+/// Fill in the measured angles, call Cycle, send the commands (rad/s) to the robot. Both
+/// executors sit behind skill::Executor; MakeExecutor builds the one of an ExecutorKind
+/// (skill::ChooseExecutor in formats/skill_io.h picks the kind of a skill file).
 
+#include <memory>
+#include <string_view>
 #include <vector>
 
 #include "ksobi/robot/nao.h"
@@ -25,34 +29,76 @@ struct PdGains {
   double d = 0.01;  ///< rad/s per degree of error change per cycle
 };
 
+/// The two ways of running a skill.
+enum class ExecutorKind {
+  kKeyframe,  ///< UT Austin Villa keyframes (KeyframeExecutor)
+  kSlot,      ///< FC Portugal slots (SlotExecutor)
+};
+/// "keyframe" or "slot".
+std::string_view ExecutorName(ExecutorKind kind);
+/// kSlot if `slot`, else kKeyframe (for the configurations that hold a slot flag).
+inline ExecutorKind ExecutorKindOf(bool slot) {
+  return slot ? ExecutorKind::kSlot : ExecutorKind::kKeyframe;
+}
+
+/// What every executor does: start a skill from the measured angles, then, once per agent
+/// cycle, turn the measured angles (deg) into joint velocity commands (rad/s).
+class Executor {
+ public:
+  virtual ~Executor();
+  virtual ExecutorKind kind() const = 0;
+  /// Begins `skill` (kept by reference; must outlive the run).
+  virtual void Start(const Skill& skill, const robot::JointArray<double>& measured) = 0;
+  /// One agent cycle: advances the skill and writes a command for every joint.
+  virtual void Cycle(const robot::JointArray<double>& measured,
+                     robot::JointArray<double>* command) = 0;
+  /// True before Start and once the skill is over.
+  virtual bool done() const = 0;
+  /// The active keyframe (slot), -1 when none is.
+  virtual int keyframe() const = 0;
+  /// deg, the current joint targets.
+  virtual const robot::JointArray<double>& targets() const = 0;
+  /// Sets the targets held until a skill sets others (clamped to the joint ranges).
+  virtual void SetTargets(const robot::JointArray<double>& deg) = 0;
+  /// Records every cycle (off by default).
+  virtual void set_recording(bool on) = 0;
+  virtual const std::vector<CycleRecord>& record() const = 0;
+};
+
+/// A new executor of `kind` for `robot` (kept by reference). `gains` apply to the keyframe
+/// executor only (the slot executor's dead-beat controller has none).
+std::unique_ptr<Executor> MakeExecutor(ExecutorKind kind, const robot::NaoDescription& robot,
+                                       PdGains gains = {});
+
 /// Runs keyframe skills as UT's executor does: when a keyframe starts, its targets are set
 /// (absolute, or added to the current targets) and clamped to the joint ranges, its scales
 /// set; a keyframe ends on the first cycle at which its hold time has elapsed (whole
 /// cycles, 1e-4 s tolerance) and the next starts in that same cycle. Targets and scales
 /// persist after a keyframe and after the skill, until something sets them again.
-class KeyframeExecutor {
+class KeyframeExecutor final : public Executor {
  public:
   explicit KeyframeExecutor(const robot::NaoDescription& robot, PdGains gains = {});
 
+  ExecutorKind kind() const override { return ExecutorKind::kKeyframe; }
   /// Begins `skill` (kept by reference; must outlive the run). Targets never set before
   /// start at the measured angles; scales start at 1.
-  void Start(const Skill& skill, const robot::JointArray<double>& measured);
+  void Start(const Skill& skill, const robot::JointArray<double>& measured) override;
   /// One agent cycle: advances the keyframes and writes a command for every joint.
-  void Cycle(const robot::JointArray<double>& measured, robot::JointArray<double>* command);
+  void Cycle(const robot::JointArray<double>& measured,
+             robot::JointArray<double>* command) override;
 
   /// True once the last keyframe's hold time has elapsed.
-  bool done() const {
+  bool done() const override {
     return skill_ == nullptr || keyframe_ >= static_cast<int>(skill_->keyframes.size());
   }
-  int keyframe() const { return done() ? -1 : keyframe_; }
+  int keyframe() const override { return done() ? -1 : keyframe_; }
   int cycle() const { return cycle_; }
-  const robot::JointArray<double>& targets() const { return target_; }
+  const robot::JointArray<double>& targets() const override { return target_; }
   const robot::JointArray<double>& scales() const { return scale_; }
   /// Sets the persistent targets directly (e.g. to hold a pose without a skill).
-  void SetTargets(const robot::JointArray<double>& deg);
-  /// Records every cycle (off by default).
-  void set_recording(bool on) { recording_ = on; }
-  const std::vector<CycleRecord>& record() const { return record_; }
+  void SetTargets(const robot::JointArray<double>& deg) override;
+  void set_recording(bool on) override { recording_ = on; }
+  const std::vector<CycleRecord>& record() const override { return record_; }
 
  private:
   void Apply(const Keyframe& k);
@@ -78,18 +124,23 @@ class KeyframeExecutor {
 /// will still make, since percepts lag one cycle), capped at 7.03 deg/cycle, as rad/s.
 /// Joints a slot does not list keep their previous target. Relative targets are added to the
 /// joint's previous goal; scales are ignored (slots have none).
-class SlotExecutor {
+class SlotExecutor final : public Executor {
  public:
   explicit SlotExecutor(const robot::NaoDescription& robot);
-  void Start(const Skill& skill, const robot::JointArray<double>& measured);
-  void Cycle(const robot::JointArray<double>& measured, robot::JointArray<double>* command);
-  bool done() const {
+  ExecutorKind kind() const override { return ExecutorKind::kSlot; }
+  /// Begins `skill` from the measured angles (targets set before are dropped).
+  void Start(const Skill& skill, const robot::JointArray<double>& measured) override;
+  void Cycle(const robot::JointArray<double>& measured,
+             robot::JointArray<double>* command) override;
+  bool done() const override {
     return skill_ == nullptr || slot_ >= static_cast<int>(skill_->keyframes.size());
   }
-  int keyframe() const { return done() ? -1 : slot_; }
-  const robot::JointArray<double>& targets() const { return target_; }
-  void set_recording(bool on) { recording_ = on; }
-  const std::vector<CycleRecord>& record() const { return record_; }
+  int keyframe() const override { return done() ? -1 : slot_; }
+  const robot::JointArray<double>& targets() const override { return target_; }
+  /// The targets the controller drives to until a skill starts.
+  void SetTargets(const robot::JointArray<double>& deg) override;
+  void set_recording(bool on) override { recording_ = on; }
+  const std::vector<CycleRecord>& record() const override { return record_; }
 
  private:
   void BeginSlot(const robot::JointArray<double>& measured);

@@ -1,11 +1,11 @@
 #include "ksobi/task/kick_task.h"
 
+#include <algorithm>
 #include <cmath>
-#include <sstream>
+#include <cstdlib>
 
-#include "ksobi/common/rng.h"
 #include "ksobi/sim/field.h"
-#include "ksobi/skill/executor.h"
+#include "ksobi/skill/episode.h"
 
 namespace ksobi::task {
 
@@ -91,6 +91,140 @@ bool CrossesGoal(const std::vector<Vec3>& t, const Vec3& start, const Vec3& fina
   return std::abs(y) < half_width;
 }
 
+StartPose WithNoise(const StartPose& start, const NoiseConfig& noise, Rng& rng) {
+  StartPose p = start;
+  p.dx += rng.Uniform(-1, 1) * noise.start_xy;
+  p.dy += rng.Uniform(-1, 1) * noise.start_xy;
+  p.yaw += rng.Uniform(-1, 1) * noise.start_yaw;
+  return p;
+}
+
+int KickKeyframeOf(const skill::Skill& s) {
+  const auto it = s.metadata.find(skill::kMetaKickKeyframe);
+  return it == s.metadata.end() ? -1 : std::atoi(it->second.c_str());
+}
+
+namespace {
+
+// the failures and measurements of one kick trial, cycle by cycle, written into its result
+class KickJudge {
+ public:
+  KickJudge(const KickTaskConfig& c, const skill::Skill& s, const Vec3& ball, bool record,
+            KickResult* r)
+      : c_(c),
+        r_(*r),
+        ball_(ball),
+        record_(record),
+        num_keyframes_(static_cast<int>(s.keyframes.size())),
+        kick_keyframe_(KickKeyframeOf(s)),
+        still_cycles_(std::max(1, sim::CyclesIn(c.still_time))),
+        after_cycles_(sim::CyclesIn(c.after_skill)),
+        recent_(still_cycles_ + 1, ball) {
+    // "backward" is measured along the direction from the ball's start to the target
+    const Eigen::Vector2d d(c.target_x - ball.x(), c.target_y - ball.y());
+    toward_target_ = d.norm() > 1e-9 ? Eigen::Vector2d(d.normalized()) : Eigen::Vector2d(1, 0);
+    if (record) r_.trajectory.reserve(sim::CyclesIn(c.time_limit) + 1);
+  }
+
+  // the first failure counts
+  void Fail(Failure f, const std::string& why) {
+    if (r_.failure == Failure::kNone) {
+      r_.failure = f;
+      r_.detail = why;
+    }
+  }
+
+  // after a settle cycle; false ends the trial
+  bool Settling(const sim::Simulator& w) {
+    if (w.fault().active) {
+      Fail(Failure::kWorldFault, w.fault().what);
+      return false;
+    }
+    const sim::Perception& p = w.perception(0);
+    if (p.touching_ball) Fail(Failure::kRanIntoBall, "touched the ball while settling");
+    if (Fallen(p)) Fail(Failure::kFell, "fell while settling");
+    return r_.failure == Failure::kNone || !c_.stop_on_failure;
+  }
+
+  // after skill cycle `cycle` (from 0), in which `keyframe` was active; true ends the trial
+  bool Observe(const sim::Perception& p, int cycle, int keyframe, bool skill_over) {
+    if (record_) r_.trajectory.push_back(p.ball_pos);
+    recent_[cycle % recent_.size()] = p.ball_pos;
+    r_.max_height = std::max(r_.max_height, p.ball_pos.z() - sim::kBallRadius);
+    if (p.touching_ball && !prev_touch_) Touch(cycle, keyframe);
+    prev_touch_ = p.touching_ball;
+    if ((p.ball_pos - ball_).head<2>().dot(toward_target_) < c_.backward_x)
+      Fail(Failure::kKickedBackward,
+           "ball " + std::to_string(-c_.backward_x) + " m behind its start (away from the target)");
+    if (Fallen(p))
+      Fail(Failure::kFell,
+           "fell " + std::to_string((cycle + 1) * sim::kCycle) + " s after the start");
+    if (r_.failure != Failure::kNone && c_.stop_on_failure) return true;
+    // the ball has stopped: moved less than still_distance over still_time, skill over
+    if (skill_over && skill_end_ < 0) skill_end_ = cycle;
+    return skill_over && cycle >= still_cycles_ && cycle - skill_end_ >= after_cycles_ &&
+           (p.ball_pos - recent_[(cycle + 1) % recent_.size()]).norm() < c_.still_distance;
+  }
+
+  // the measurements after `cycles` skill cycles, the ball at `ball_final`
+  void Finish(const Vec3& ball_final, int cycles) {
+    r_.duration = cycles * sim::kCycle;
+    r_.ball_final = ball_final;
+    if (c_.require_touch && !r_.touched) Fail(Failure::kMissedBall, "never touched the ball");
+    const Vec3 d = r_.ball_final - r_.ball_start;
+    const Vec3 target(c_.target_x - r_.ball_start.x(), c_.target_y - r_.ball_start.y(), 0);
+    if (d.head<2>().norm() < 1e-6) {
+      r_.angle_offset_deg = 180.0;
+    } else {
+      const double a = std::atan2(d.y(), d.x()) - std::atan2(target.y(), target.x());
+      r_.angle_offset_deg = std::abs(WrapDeg(RadToDeg(a)));
+    }
+    std::vector<Vec3> path;
+    if (!r_.trajectory.empty()) {
+      path.reserve(r_.trajectory.size() + 1);
+      path.push_back(r_.ball_start);
+      path.insert(path.end(), r_.trajectory.begin(), r_.trajectory.end());
+      r_.air_distance = AirDistance(path, c_.air_height);
+    }
+    r_.goal_path = CrossesGoal(path, r_.ball_start, r_.ball_final, c_.target_x, sim::kGoalWidth / 2,
+                               sim::kGoalHeight);
+  }
+
+ private:
+  bool Fallen(const sim::Perception& p) const {
+    return sim::Fallen(p, c_.fall_tilt_deg, c_.fall_height);
+  }
+
+  // a fresh contact in skill cycle `cycle`
+  void Touch(int cycle, int keyframe) {
+    ++r_.touches;
+    if (!r_.touched) {
+      r_.touched = true;
+      r_.first_touch_time = (cycle + 1) * sim::kCycle;
+      r_.first_touch_keyframe = keyframe < 0 ? num_keyframes_ : keyframe;
+      if (kick_keyframe_ >= 0 && r_.first_touch_keyframe < kick_keyframe_) {
+        Fail(Failure::kRanIntoBall,
+             "touched the ball in keyframe " + std::to_string(r_.first_touch_keyframe) +
+                 ", before the kick keyframe " + std::to_string(kick_keyframe_));
+      }
+    }
+    if (c_.single_touch && r_.touches > 1)
+      Fail(Failure::kTouchedTwice, "touched the ball a second time");
+  }
+
+  const KickTaskConfig& c_;
+  KickResult& r_;
+  Vec3 ball_;
+  bool record_;
+  int num_keyframes_, kick_keyframe_, still_cycles_, after_cycles_;
+  std::vector<Vec3> recent_;  // ring of the last ball positions
+  Eigen::Vector2d toward_target_;
+  bool prev_touch_ = false;
+  int skill_end_ = -1;  // cycle at which the skill was over
+};
+
+}  // namespace
+
 KickResult KickTask::RunTrial(sim::Simulator& w, const skill::Skill& s, const StartPose& start,
                               uint64_t seed, bool record_trajectory) const {
   const KickTaskConfig& c = config_;
@@ -102,150 +236,37 @@ KickResult KickTask::RunTrial(sim::Simulator& w, const skill::Skill& s, const St
     r.detail = e;
     return r;
   }
+  // this trial's noise
   Rng rng(seed);
-  r.start = start;
-  r.start.dx += rng.Uniform(-1, 1) * c.noise.start_xy;
-  r.start.dy += rng.Uniform(-1, 1) * c.noise.start_xy;
-  r.start.yaw += rng.Uniform(-1, 1) * c.noise.start_yaw;
+  r.start = WithNoise(start, c.noise, rng);
   const Vec3 ball(c.ball_x + rng.Uniform(-1, 1) * c.noise.ball_xy,
                   rng.Uniform(-1, 1) * c.noise.ball_xy, sim::kBallRadius);
   r.spot_x = c.ball_x;
   r.ball_start = ball;
 
-  // stand in the skill's first absolute pose
-  const robot::JointArray<double> pose = skill::FirstPose(s, nao);
-  skill::PlaceInPose(w, 0, pose, ball.x() + r.start.dx, ball.y() + r.start.dy, r.start.yaw);
+  // stand in the skill's first absolute pose beside the ball, play on, settle
+  skill::SkillEpisode ep(w, 0, nao, &s, c.executor());
+  ep.Place(ball.x() + r.start.dx, ball.y() + r.start.dy, r.start.yaw);
   w.PlaceBall(ball);
   w.SetPlayMode(sim::PlayMode::kPlayOn);
-  // "backward" is measured along the direction from the ball's start to the target
-  Eigen::Vector2d toward_target(c.target_x - ball.x(), c.target_y - ball.y());
-  toward_target = toward_target.norm() > 1e-9 ? Eigen::Vector2d(toward_target.normalized())
-                                              : Eigen::Vector2d(1, 0);
+  KickJudge judge(c, s, ball, record_trajectory, &r);
+  if (!ep.Settle(c.settle, [&] { return judge.Settling(w); })) return r;
 
-  auto fallen = [&](const sim::Perception& p) {
-    return sim::Fallen(p, c.fall_tilt_deg, c.fall_height);
-  };
-  auto fail = [&](Failure f, const std::string& why) {
-    if (r.failure == Failure::kNone) {
-      r.failure = f;
-      r.detail = why;
-    }
-  };
-
-  skill::KeyframeExecutor kex(nao);
-  skill::SlotExecutor sex(nao);
-  kex.SetTargets(pose);
-  robot::JointArray<double> cmd{};
-  const int settle_cycles = sim::CyclesIn(c.settle);
-  for (int i = 0; i < settle_cycles; ++i) {
-    kex.Cycle(w.perception(0).joint_deg, &cmd);
-    for (int j = 0; j < nao.num_joints(); ++j) w.SetJointVelocity(0, j, cmd[j]);
-    w.Step();
-    if (w.fault().active) {
-      fail(Failure::kWorldFault, w.fault().what);
-      return r;
-    }
-    if (w.perception(0).touching_ball)
-      fail(Failure::kRanIntoBall, "touched the ball while settling");
-    if (fallen(w.perception(0))) fail(Failure::kFell, "fell while settling");
-    if (r.failure != Failure::kNone && c.stop_on_failure) return r;
-  }
-
-  // kick-off, then the skill
+  // kick-off, then the skill until the ball has stopped
   w.KickOff(sim::Team::kLeft);
-  if (c.slot_executor)
-    sex.Start(s, w.perception(0).joint_deg);
-  else
-    kex.Start(s, w.perception(0).joint_deg);
-  int kick_keyframe = -1;
-  if (auto it = s.metadata.find(skill::kMetaKickKeyframe); it != s.metadata.end()) {
-    kick_keyframe = std::atoi(it->second.c_str());
-  }
-  const int max_cycles = sim::CyclesIn(c.time_limit);
-  const int still_cycles = std::max(1, sim::CyclesIn(c.still_time));
-  if (record_trajectory) r.trajectory.reserve(max_cycles + 1);
-  std::vector<Vec3> recent(still_cycles + 1, ball);  // ring of the last ball positions
-  bool prev_touch = false;
-  int skill_end = -1;  // cycle at which the skill was over
-  const int after_cycles = sim::CyclesIn(c.after_skill);
-  r.max_height = 0;
+  ep.Start();
   int cycles = 0;
-  for (; cycles < max_cycles; ++cycles) {
-    const int active = c.slot_executor ? sex.keyframe() : kex.keyframe();
-    if (c.slot_executor)
-      sex.Cycle(w.perception(0).joint_deg, &cmd);
-    else
-      kex.Cycle(w.perception(0).joint_deg, &cmd);
-    const int keyframe = c.slot_executor ? sex.keyframe() : kex.keyframe();
-    (void)active;
-    for (int j = 0; j < nao.num_joints(); ++j) w.SetJointVelocity(0, j, cmd[j]);
+  for (const int max_cycles = sim::CyclesIn(c.time_limit); cycles < max_cycles;) {
+    ep.Drive();
+    const int keyframe = ep.keyframe();
     w.Step();
     if (w.fault().active) {
-      fail(Failure::kWorldFault, w.fault().what);
+      judge.Fail(Failure::kWorldFault, w.fault().what);
       break;
     }
-    const sim::Perception& p = w.perception(0);
-    if (record_trajectory) r.trajectory.push_back(p.ball_pos);
-    recent[cycles % recent.size()] = p.ball_pos;
-    r.max_height = std::max(r.max_height, p.ball_pos.z() - sim::kBallRadius);
-    if (p.touching_ball && !prev_touch) {
-      ++r.touches;
-      if (!r.touched) {
-        r.touched = true;
-        r.first_touch_time = (cycles + 1) * sim::kCycle;
-        r.first_touch_keyframe = keyframe < 0 ? static_cast<int>(s.keyframes.size()) : keyframe;
-        if (kick_keyframe >= 0 && r.first_touch_keyframe < kick_keyframe) {
-          fail(Failure::kRanIntoBall,
-               "touched the ball in keyframe " + std::to_string(r.first_touch_keyframe) +
-                   ", before the kick keyframe " + std::to_string(kick_keyframe));
-        }
-      }
-      if (c.single_touch && r.touches > 1)
-        fail(Failure::kTouchedTwice, "touched the ball a second time");
-    }
-    prev_touch = p.touching_ball;
-    if ((p.ball_pos - ball).head<2>().dot(toward_target) < c.backward_x)
-      fail(Failure::kKickedBackward,
-           "ball " + std::to_string(-c.backward_x) + " m behind its start (away from the target)");
-    if (fallen(p))
-      fail(Failure::kFell,
-           "fell " + std::to_string((cycles + 1) * sim::kCycle) + " s after the start");
-    if (r.failure != Failure::kNone && c.stop_on_failure) {
-      ++cycles;
-      break;
-    }
-    // the ball has stopped: moved less than still_distance over still_time, skill over
-    const bool over = c.slot_executor ? sex.done() : kex.done();
-    if (over && skill_end < 0) skill_end = cycles;
-    if (over && cycles >= still_cycles && cycles - skill_end >= after_cycles &&
-        (p.ball_pos - recent[(cycles + 1) % recent.size()]).norm() < c.still_distance) {
-      ++cycles;
-      break;
-    }
+    if (judge.Observe(w.perception(0), cycles++, keyframe, ep.done())) break;
   }
-  r.duration = cycles * sim::kCycle;
-  r.ball_final = w.perception(0).ball_pos;
-  if (c.require_touch && !r.touched) fail(Failure::kMissedBall, "never touched the ball");
-  const Vec3 d = r.ball_final - r.ball_start;
-  const Vec3 target(c.target_x - r.ball_start.x(), c.target_y - r.ball_start.y(), 0);
-  if (d.head<2>().norm() < 1e-6) {
-    r.angle_offset_deg = 180.0;
-  } else {
-    const double a = std::atan2(d.y(), d.x()) - std::atan2(target.y(), target.x());
-    r.angle_offset_deg = std::abs(WrapDeg(RadToDeg(a)));
-  }
-  if (!r.trajectory.empty()) {
-    std::vector<Vec3> path;
-    path.reserve(r.trajectory.size() + 1);
-    path.push_back(r.ball_start);
-    path.insert(path.end(), r.trajectory.begin(), r.trajectory.end());
-    r.air_distance = AirDistance(path, c.air_height);
-    r.goal_path = CrossesGoal(path, r.ball_start, r.ball_final, c.target_x, sim::kGoalWidth / 2,
-                              sim::kGoalHeight);
-  } else {
-    r.goal_path = CrossesGoal({}, r.ball_start, r.ball_final, c.target_x, sim::kGoalWidth / 2,
-                              sim::kGoalHeight);
-  }
+  judge.Finish(w.perception(0).ball_pos, cycles);
   return r;
 }
 

@@ -8,8 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "ksobi/common/rng.h"
 #include "ksobi/sim/perception.h"
 #include "ksobi/sim/simulator.h"
+#include "ksobi/skill/episode.h"
+#include "ksobi/skill/executor.h"
 #include "ksobi/skill/runner.h"
 #include "ksobi/skill/skill.h"
 
@@ -58,6 +61,11 @@ struct KickTaskConfig {
   bool slot_executor = false;  ///< run the skill with the FC Portugal slot executor
   NoiseConfig noise;
   std::string Validate() const;
+  /// The executor the skill runs on (slot_executor).
+  skill::ExecutorKind executor() const { return skill::ExecutorKindOf(slot_executor); }
+  void set_executor(skill::ExecutorKind kind) {
+    slot_executor = kind == skill::ExecutorKind::kSlot;
+  }
 };
 
 /// Torso offset from the ball: x (m, along +x, the kick direction), y (m), yaw (deg, 0 = facing
@@ -67,6 +75,11 @@ struct StartPose {
 };
 /// From the skill's metadata "start_pose", else the default; throws InputError if malformed.
 StartPose SkillStartPose(const skill::Skill& s);
+/// `start` with one trial's noise: dx, dy, then yaw, each plus a uniform draw from `rng` in
+/// +/- its half-width.
+StartPose WithNoise(const StartPose& start, const NoiseConfig& noise, Rng& rng);
+/// The skill's kick keyframe (metadata "kick_keyframe"), -1 without one.
+int KickKeyframeOf(const skill::Skill& s);
 
 struct KickResult {
   Failure failure = Failure::kNone;

@@ -12,16 +12,10 @@
 #include "ksobi/common/format.h"
 #include "ksobi/common/rng.h"
 #include "ksobi/sim/field.h"
-#include "ksobi/skill/executor.h"
-#include "ksobi/skill/runner.h"
+#include "ksobi/skill/episode.h"
 
 namespace ksobi::task {
 namespace {
-
-int KickKeyframe(const skill::Skill& s) {
-  auto it = s.metadata.find(skill::kMetaKickKeyframe);
-  return it == s.metadata.end() ? -1 : std::atoi(it->second.c_str());
-}
 
 bool IsStopOfPlay(sim::PlayMode m) {
   return m != sim::PlayMode::kPlayOn && m != sim::PlayMode::kKickOffLeft &&
@@ -114,6 +108,170 @@ sim::SceneConfig KickoffScene(const Formation* formation, int type) {
   return scene;
 }
 
+namespace {
+
+// the kick-off rules with two agents too, and the chosen goal rule
+void SetKickoffRules(sim::Simulator& w, bool server_rule) {
+  sim::RefereeConfig rc = w.referee().config();
+  rc.enforce_kickoff_rules = true;
+  rc.kickoff_rules_min_agents = 2;
+  rc.second_touch_allows_goal = !server_rule;
+  w.SetRefereeConfig(rc);
+}
+
+// the first failure counts
+void Fail(KickoffResult* r, KickoffFailure f, int robot, const std::string& why) {
+  if (r->failure == KickoffFailure::kNone) {
+    r->failure = f;
+    r->failed_robot = robot;
+    r->detail = why;
+  }
+}
+
+// false, with the result naming the player, if a skill does not validate for its robot
+bool PlayersValid(const sim::Simulator& w, const KickoffPlayers& players, KickoffResult* r) {
+  const skill::Skill* skills[2] = {players.toucher, players.kicker};
+  for (int k = 0; k < 2; ++k) {
+    if (const std::string e = skill::Validate(*skills[k], w.description(k)); !e.empty()) {
+      Fail(r, KickoffFailure::kInvalid, k, std::string(RobotName(k)) + ": " + e);
+      return false;
+    }
+  }
+  return true;
+}
+
+// one kickoff trial's robots in one timeline: everybody holds for the settle in
+// BeforeKickOff, then a player with a negative delay starts that long before the kick-off;
+// the others start at the kick-off plus their delay
+class KickoffRun {
+ public:
+  KickoffRun(sim::Simulator& w, const KickoffTaskConfig& c, const KickoffPlayers& players,
+             const Formation* formation)
+      : w_(w), c_(c), formation_(formation) {
+    const skill::Skill* skills[2] = {players.toucher, players.kicker};
+    const int n = w.num_robots();
+    episodes_.reserve(n);
+    for (int i = 0; i < n; ++i)
+      episodes_.emplace_back(w, i, w.description(i), i < 2 ? skills[i] : nullptr);
+    settle_cycles_ = sim::CyclesIn(c.settle);
+    const double lead = std::max({0.0, -players.kicker_delay, -players.toucher_delay});
+    kickoff_cycle_ = settle_cycles_ + sim::CyclesIn(lead);
+    start_cycle_[kToucher] = kickoff_cycle_ + sim::CyclesIn(players.toucher_delay);
+    start_cycle_[kKicker] = kickoff_cycle_ + sim::CyclesIn(players.kicker_delay);
+  }
+
+  // everybody in place, holding its first pose; the ball at `ball`, BeforeKickOff
+  void Place(const StartPose start[2], const Vec3& ball) {
+    for (int k = 0; k < 2; ++k)
+      episodes_[k].Place(ball.x() + start[k].dx, ball.y() + start[k].dy, start[k].yaw);
+    if (formation_ && !formation_->robots.empty()) {
+      std::vector<robot::JointArray<double>> poses;
+      PlaceFormation(w_, *formation_, &poses);
+      for (size_t i = 0; i < poses.size(); ++i) {
+        episodes_[kFirstOpponent + i].Hold(poses[i]);
+        if (formation_->robots[i].goalkeeper && formation_->keeper_tracks_ball)
+          keeper_ = kFirstOpponent + static_cast<int>(i);
+      }
+    }
+    w_.PlaceBall(ball);
+    w_.SetPlayMode(sim::PlayMode::kBeforeKickOff);
+  }
+
+  // the cycles before the kick-off; false if they ended the trial (a failure in `r`)
+  bool BeforeKickOff(KickoffResult* r) {
+    for (int i = 0; i < kickoff_cycle_; ++i) {
+      Cycle(i);
+      if (w_.fault().active) {
+        Fail(r, KickoffFailure::kWorldFault, -1, w_.fault().what);
+        return false;
+      }
+      JudgeBeforeKickOff(i < settle_cycles_ ? " while settling" : " before the kick-off", r);
+      if (r->failure != KickoffFailure::kNone && c_.stop_on_failure) return false;
+    }
+    return true;
+  }
+
+  // the cycles after the kick-off, judged by `judge`, until it or the time limit ends them
+  void Play(KickoffJudge* judge) {
+    const int n = static_cast<int>(episodes_.size());
+    for (int cycles = 0, max_cycles = sim::CyclesIn(c_.time_limit); cycles < max_cycles; ++cycles) {
+      KickoffCycle obs;
+      Cycle(kickoff_cycle_ + cycles, &obs, cycles);
+      if (w_.fault().active) {
+        judge->Fault(w_.fault().what);
+        break;
+      }
+      for (int k = 0; k < 2; ++k) {
+        obs.touch[k] = w_.perception(k).touching_ball;
+        obs.fallen[k] = Fallen(w_.perception(k));
+      }
+      for (int i = kFirstOpponent; i < n; ++i) obs.opponent_touch |= w_.perception(i).touching_ball;
+      obs.skills_done = episodes_[kToucher].done() && episodes_[kKicker].done();
+      obs.ball = w_.perception(kToucher).ball_pos;
+      obs.mode = w_.referee().play_mode();
+      if (judge->Observe(obs)) break;
+    }
+  }
+
+ private:
+  bool Fallen(const sim::Perception& p) const {
+    return sim::Fallen(p, c_.fall_tilt_deg, c_.fall_height);
+  }
+
+  // timeline cycle `t`: the skills due start, everybody is driven (and after the kick-off,
+  // in its cycle `play`, the goalkeeper moved), the world steps
+  void Cycle(int t, KickoffCycle* obs = nullptr, int play = -1) {
+    for (int k = 0; k < 2; ++k) {
+      if (!episodes_[k].started() && t >= start_cycle_[k]) episodes_[k].Start();
+    }
+    if (obs) obs->kicker_keyframe = episodes_[kKicker].keyframe();
+    for (skill::SkillEpisode& e : episodes_) e.Drive();
+    if (play >= 0) MoveKeeper(play);
+    w_.Step();
+  }
+
+  // the scripted goalkeeper: stepped along its goal line toward the ball's y
+  void MoveKeeper(int cycle) {
+    if (keeper_ < 0 || cycle % c_.keeper_period != 0 || Fallen(w_.perception(keeper_))) return;
+    const sim::Perception& kp = w_.perception(keeper_);
+    const double limit = sim::kGoalWidth / 2 - 0.1;
+    const double target = std::clamp(kp.ball_pos.y(), -limit, limit);
+    const double dy = target - kp.torso_pos.y();
+    if (std::abs(dy) > 0.5 * c_.keeper_step) {
+      const FormationRobot& fr = formation_->robots[keeper_ - kFirstOpponent];
+      w_.PlaceRobot(keeper_, fr.x,
+                    kp.torso_pos.y() + std::clamp(dy, -c_.keeper_step, c_.keeper_step), fr.yaw);
+    }
+  }
+
+  // the players' failures in BeforeKickOff (`when` says whether settling or early)
+  void JudgeBeforeKickOff(const char* when, KickoffResult* r) const {
+    for (int k = 0; k < 2; ++k) {
+      const sim::Perception& p = w_.perception(k);
+      if (p.touching_ball)
+        Fail(r, KickoffFailure::kRanIntoBall, k,
+             std::string(RobotName(k)) + " touched the ball" + when);
+      if (Fallen(p)) Fail(r, KickoffFailure::kFell, k, std::string(RobotName(k)) + " fell" + when);
+      // the server's BeforeKickOff rule: a Left player at x >= 0 is pushed back 2.5 m
+      if (const double x = p.torso_pos.x(); x >= -c_.halfway_margin) {
+        Fail(r, KickoffFailure::kOpponentHalf, k,
+             std::string(RobotName(k)) + " in the opponent half" + when + " (torso x " +
+                 ShortestDouble(x) + " m): the server would push it 2.5 m back");
+      }
+    }
+  }
+
+  sim::Simulator& w_;
+  const KickoffTaskConfig& c_;
+  const Formation* formation_;
+  std::vector<skill::SkillEpisode> episodes_;  // toucher, kicker, then the opponents
+  int keeper_ = -1;                            // the tracking goalkeeper's robot, -1: none
+  int settle_cycles_ = 0, kickoff_cycle_ = 0;
+  int start_cycle_[2] = {0, 0};
+};
+
+}  // namespace
+
 KickoffResult KickoffTask::RunTrial(sim::Simulator& w, const KickoffPlayers& players,
                                     const Formation* formation, uint64_t seed,
                                     bool record_trajectory) const {
@@ -122,155 +280,23 @@ KickoffResult KickoffTask::RunTrial(sim::Simulator& w, const KickoffPlayers& pla
   const int opponents = formation ? static_cast<int>(formation->robots.size()) : 0;
   KSOBI_CHECK(players.toucher != nullptr && players.kicker != nullptr);
   KSOBI_CHECK(w.num_robots() == kFirstOpponent + opponents);
-  // the kick-off rules with two agents too, and the chosen goal rule
-  sim::RefereeConfig rc = w.referee().config();
-  rc.enforce_kickoff_rules = true;
-  rc.kickoff_rules_min_agents = 2;
-  rc.second_touch_allows_goal = !c.server_rule;
-  w.SetRefereeConfig(rc);
+  SetKickoffRules(w, c.server_rule);
   w.Reset();
-  const skill::Skill* skills[2] = {players.toucher, players.kicker};
-  for (int k = 0; k < 2; ++k) {
-    if (const std::string e = skill::Validate(*skills[k], w.description(k)); !e.empty()) {
-      r.failure = KickoffFailure::kInvalid;
-      r.failed_robot = k;
-      r.detail = std::string(RobotName(k)) + ": " + e;
-      return r;
-    }
-  }
+  if (!PlayersValid(w, players, &r)) return r;
   // this trial's noise
   Rng rng(seed);
   StartPose start[2] = {players.toucher_start, players.kicker_start};
-  for (auto& s : start) {
-    s.dx += rng.Uniform(-1, 1) * c.noise.start_xy;
-    s.dy += rng.Uniform(-1, 1) * c.noise.start_xy;
-    s.yaw += rng.Uniform(-1, 1) * c.noise.start_yaw;
-  }
+  for (StartPose& s : start) s = WithNoise(s, c.noise, rng);
   const Vec3 ball(rng.Uniform(-1, 1) * c.noise.ball_xy, rng.Uniform(-1, 1) * c.noise.ball_xy,
                   sim::kBallRadius);
   r.ball_start = ball;
 
-  // everybody in place, holding its first pose
-  const int n = w.num_robots();
-  std::vector<skill::KeyframeExecutor> ex;
-  ex.reserve(n);
-  for (int i = 0; i < n; ++i) ex.emplace_back(w.description(i));
-  for (int k = 0; k < 2; ++k) {
-    const robot::JointArray<double> pose = skill::FirstPose(*skills[k], w.description(k));
-    skill::PlaceInPose(w, k, pose, ball.x() + start[k].dx, ball.y() + start[k].dy, start[k].yaw);
-    ex[k].SetTargets(pose);
-  }
-  int keeper = -1;
-  if (opponents > 0) {
-    std::vector<robot::JointArray<double>> poses;
-    PlaceFormation(w, *formation, &poses);
-    for (int i = 0; i < opponents; ++i) {
-      ex[kFirstOpponent + i].SetTargets(poses[i]);
-      if (formation->robots[i].goalkeeper && formation->keeper_tracks_ball)
-        keeper = kFirstOpponent + i;
-    }
-  }
-  w.PlaceBall(ball);
-  w.SetPlayMode(sim::PlayMode::kBeforeKickOff);
-
-  auto fallen = [&](const sim::Perception& p) {
-    return sim::Fallen(p, c.fall_tilt_deg, c.fall_height);
-  };
-  auto fail = [&](KickoffFailure f, int robot, const std::string& why) {
-    if (r.failure == KickoffFailure::kNone) {
-      r.failure = f;
-      r.failed_robot = robot;
-      r.detail = why;
-    }
-  };
-  robot::JointArray<double> cmd{};
-  auto drive = [&](int i) {
-    ex[i].Cycle(w.perception(i).joint_deg, &cmd);
-    for (int j = 0; j < w.num_joints(i); ++j) w.SetJointVelocity(i, j, cmd[j]);
-  };
-
-  // one timeline in BeforeKickOff: everybody holds for the settle, then a player with a
-  // negative delay starts that long before the kick-off; the others start at the kick-off
-  // plus their delay
-  const int settle_cycles = sim::CyclesIn(c.settle);
-  const double lead = std::max({0.0, -players.kicker_delay, -players.toucher_delay});
-  const int early_cycles = sim::CyclesIn(lead);
-  const int kickoff_cycle = settle_cycles + early_cycles;
-  const int start_cycle[2] = {kickoff_cycle + sim::CyclesIn(players.toucher_delay),
-                              kickoff_cycle + sim::CyclesIn(players.kicker_delay)};
-  const skill::Skill* skill_of[2] = {players.toucher, players.kicker};
-  bool started[2] = {false, false};
-  auto start_due = [&](int t) {
-    for (int k = 0; k < 2; ++k) {
-      if (!started[k] && t >= start_cycle[k]) {
-        ex[k].Start(*skill_of[k], w.perception(k).joint_deg);
-        started[k] = true;
-      }
-    }
-  };
-  for (int i = 0; i < kickoff_cycle; ++i) {
-    start_due(i);
-    for (int k = 0; k < n; ++k) drive(k);
-    w.Step();
-    if (w.fault().active) {
-      fail(KickoffFailure::kWorldFault, -1, w.fault().what);
-      return r;
-    }
-    const char* when = i < settle_cycles ? " while settling" : " before the kick-off";
-    for (int k = 0; k < 2; ++k) {
-      if (w.perception(k).touching_ball) {
-        fail(KickoffFailure::kRanIntoBall, k,
-             std::string(RobotName(k)) + " touched the ball" + when);
-      }
-      if (fallen(w.perception(k)))
-        fail(KickoffFailure::kFell, k, std::string(RobotName(k)) + " fell" + when);
-      // the server's BeforeKickOff rule: a Left player at x >= 0 is pushed back 2.5 m
-      if (const double x = w.perception(k).torso_pos.x(); x >= -c.halfway_margin) {
-        fail(KickoffFailure::kOpponentHalf, k,
-             std::string(RobotName(k)) + " in the opponent half" + when + " (torso x " +
-                 ShortestDouble(x) + " m): the server would push it 2.5 m back");
-      }
-    }
-    if (r.failure != KickoffFailure::kNone && c.stop_on_failure) return r;
-  }
-
+  KickoffRun run(w, c, players, formation);
+  run.Place(start, ball);
+  if (!run.BeforeKickOff(&r)) return r;
   w.KickOff(sim::Team::kLeft);
-  const int kick_keyframe = KickKeyframe(*players.kicker);
-  const int max_cycles = sim::CyclesIn(c.time_limit);
-  KickoffJudge judge(c, kick_keyframe, ball);
-  for (int cycles = 0; cycles < max_cycles; ++cycles) {
-    start_due(kickoff_cycle + cycles);
-    KickoffCycle obs;
-    obs.kicker_keyframe = ex[kKicker].keyframe();
-    for (int k = 0; k < n; ++k) drive(k);
-    // the scripted goalkeeper: stepped along its goal line toward the ball's y
-    if (keeper >= 0 && cycles % c.keeper_period == 0 && !fallen(w.perception(keeper))) {
-      const sim::Perception& kp = w.perception(keeper);
-      const double limit = sim::kGoalWidth / 2 - 0.1;
-      const double target = std::clamp(kp.ball_pos.y(), -limit, limit);
-      const double dy = target - kp.torso_pos.y();
-      if (std::abs(dy) > 0.5 * c.keeper_step) {
-        const FormationRobot& fr = formation->robots[keeper - kFirstOpponent];
-        w.PlaceRobot(keeper, fr.x, kp.torso_pos.y() + std::clamp(dy, -c.keeper_step, c.keeper_step),
-                     fr.yaw);
-      }
-    }
-    w.Step();
-    if (w.fault().active) {
-      judge.Fault(w.fault().what);
-      break;
-    }
-    for (int k = 0; k < 2; ++k) {
-      obs.touch[k] = w.perception(k).touching_ball;
-      obs.fallen[k] = fallen(w.perception(k));
-    }
-    for (int i = kFirstOpponent; i < n; ++i) obs.opponent_touch |= w.perception(i).touching_ball;
-    obs.skills_done =
-        started[kToucher] && started[kKicker] && ex[kToucher].done() && ex[kKicker].done();
-    obs.ball = w.perception(kToucher).ball_pos;
-    obs.mode = w.referee().play_mode();
-    if (judge.Observe(obs)) break;
-  }
+  KickoffJudge judge(c, KickKeyframeOf(*players.kicker), ball);
+  run.Play(&judge);
   return judge.Finish(record_trajectory);
 }
 

@@ -19,10 +19,14 @@ Format FormatOf(const std::string& path) {
   throw InputError(path, 0, "unknown skill format '" + ext + "' (expected .json, .skl or .xml)");
 }
 
-bool UsesSlotExecutor(const std::string& path, const Skill& s) {
-  if (FormatOf(path) == Format::kFcpXml) return true;
+ExecutorKind ChooseExecutor(const std::string& path, const Skill& s, bool force_slot) {
+  if (force_slot || FormatOf(path) == Format::kFcpXml) return ExecutorKind::kSlot;
   const auto it = s.metadata.find(kMetaExecutor);
-  return it != s.metadata.end() && it->second == "slot";
+  return ExecutorKindOf(it != s.metadata.end() && it->second == "slot");
+}
+
+bool UsesSlotExecutor(const std::string& path, const Skill& s) {
+  return ChooseExecutor(path, s) == ExecutorKind::kSlot;
 }
 
 std::vector<Skill> LoadSkills(const std::string& path, const std::vector<std::string>& param_files,

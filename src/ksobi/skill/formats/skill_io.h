@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "ksobi/skill/executor.h"
 #include "ksobi/skill/skill.h"
 
 namespace ksobi::skill {
@@ -13,8 +14,11 @@ enum class Format { kJson, kSkl, kFcpXml };
 
 /// Throws InputError for an unknown extension.
 Format FormatOf(const std::string& path);
-/// True if `s` (loaded from `path`) is meant for the slot executor: an FC Portugal XML file, or
-/// metadata executor = "slot" (written e.g. by an optimization of a slot skill).
+/// The executor for `s` (loaded from `path`): the slot executor if `force_slot` (a --slot
+/// flag), for an FC Portugal XML file, or with metadata executor = "slot" (written e.g. by an
+/// optimization of a slot skill); else the keyframe executor. Build it with MakeExecutor.
+ExecutorKind ChooseExecutor(const std::string& path, const Skill& s, bool force_slot = false);
+/// ChooseExecutor(path, s) == ExecutorKind::kSlot.
 bool UsesSlotExecutor(const std::string& path, const Skill& s);
 /// All skills of a file. `param_files` are used by .skl (later files override).
 /// League files (.skl, .xml) with finite targets outside the joint ranges load as the

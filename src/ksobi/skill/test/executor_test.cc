@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "ksobi/skill/formats/skill_io.h"
+
 namespace ksobi::skill {
 namespace {
 
@@ -153,6 +155,72 @@ TEST(SlotExecutor, InterpolatesLinearlyAndAimsOneCycleAhead) {
   fresh.Start(s, measured);
   fresh.Cycle(measured, &cmd);
   EXPECT_NEAR(cmd[kLle3], 7.03 * 0.8726646259971648, 1e-9);
+}
+
+// two keyframes: knees to -40 absolute (0.1 s), then +10 relative (0.06 s)
+Skill TwoKeyframes() {
+  Skill s;
+  s.name = "two";
+  Keyframe a, b;
+  a.Set(kLle4, -40);
+  a.Set(kRle4, -40);
+  a.hold = 0.1;
+  b.Increment(kLle4, 10);
+  b.hold = 0.06;
+  s.keyframes = {a, b};
+  return s;
+}
+
+TEST(ExecutorFactory, MakesTheKindAsked) {
+  const NaoDescription nao = MakeNao(0);
+  const auto k = MakeExecutor(ExecutorKind::kKeyframe, nao);
+  const auto s = MakeExecutor(ExecutorKind::kSlot, nao);
+  EXPECT_EQ(k->kind(), ExecutorKind::kKeyframe);
+  EXPECT_EQ(s->kind(), ExecutorKind::kSlot);
+  EXPECT_NE(dynamic_cast<KeyframeExecutor*>(k.get()), nullptr);
+  EXPECT_NE(dynamic_cast<SlotExecutor*>(s.get()), nullptr);
+  EXPECT_EQ(ExecutorName(ExecutorKind::kKeyframe), "keyframe");
+  EXPECT_EQ(ExecutorName(ExecutorKind::kSlot), "slot");
+  EXPECT_EQ(ExecutorKindOf(true), ExecutorKind::kSlot);
+  EXPECT_EQ(ExecutorKindOf(false), ExecutorKind::kKeyframe);
+}
+
+TEST(ExecutorFactory, ChoosesFromTheFlagTheFormatAndTheMetadata) {
+  Skill s = TwoKeyframes();
+  EXPECT_EQ(ChooseExecutor("k.json", s), ExecutorKind::kKeyframe);
+  EXPECT_EQ(ChooseExecutor("k.skl", s), ExecutorKind::kKeyframe);
+  EXPECT_EQ(ChooseExecutor("k.xml", s), ExecutorKind::kSlot);
+  EXPECT_EQ(ChooseExecutor("k.json", s, true), ExecutorKind::kSlot);
+  // a forced slot executor needs no known format
+  EXPECT_EQ(ChooseExecutor("k.unknown", s, true), ExecutorKind::kSlot);
+  s.metadata[kMetaExecutor] = "slot";
+  EXPECT_EQ(ChooseExecutor("k.json", s), ExecutorKind::kSlot);
+  EXPECT_TRUE(UsesSlotExecutor("k.json", s));
+}
+
+TEST(ExecutorFactory, CommandsThroughTheInterfaceEqualTheExecutorsOwn) {
+  const NaoDescription nao = MakeNao(0);
+  const Skill s = TwoKeyframes();
+  for (ExecutorKind kind : {ExecutorKind::kKeyframe, ExecutorKind::kSlot}) {
+    const auto made = MakeExecutor(kind, nao);
+    KeyframeExecutor kex(nao);
+    SlotExecutor sex(nao);
+    JointArray<double> measured = nao.StandingPose();
+    made->Start(s, measured);
+    kex.Start(s, measured);
+    sex.Start(s, measured);
+    for (int i = 0; i < 12; ++i) {
+      JointArray<double> a{}, b{};
+      made->Cycle(measured, &a);
+      if (kind == ExecutorKind::kSlot)
+        sex.Cycle(measured, &b);
+      else
+        kex.Cycle(measured, &b);
+      EXPECT_EQ(a, b) << ExecutorName(kind) << " cycle " << i;
+      measured[kLle4] += 0.3 * i;
+    }
+    EXPECT_TRUE(made->done());
+  }
 }
 
 }  // namespace

@@ -108,7 +108,7 @@ TEST(SkillSim, SlotKickRunsOnTheSlotExecutor) {
   const Skill x = LoadSkill(Data("kick_short_left.xml"));
   World t;
   RunOptions o;
-  o.slot = true;
+  o.executor = ExecutorKind::kSlot;
   const RunResult r = RunSkill(t.w, 0, t.nao(), x, o);
   EXPECT_FALSE(r.fault);
   EXPECT_GT(r.duration, x.Duration() - 0.05);
