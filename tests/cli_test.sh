@@ -116,6 +116,10 @@ check "transfer: every server trial a world fault exits 3" bash -c "[ $wc3 -eq 3
 check "trace: a world fault exits 3" bash -c "[ $wc4 -eq 3 ] && grep -q 'hit a world fault' '$tmp/wf4.err'"
 "$ksobi" transfer "$root/data/skills/kick_short_left.skl" --params "$root/data/skills/kick_short_left_params.txt" $nosim --trials 1 > /dev/null 2> "$tmp/wf5.err"; wc5=$?
 check "transfer takes --params for a .skl kick" bash -c "[ $wc5 -eq 3 ] && ! grep -q 'give its parameter file' '$tmp/wf5.err'"
+"$ksobi" optimize "$root/data/skills/kick_short_left.json" $nosim --population 4 --generations 1 --out "$tmp/wf_opt" --json > "$tmp/wf6.json" 2> "$tmp/wf6.err"; wc6=$?
+check "optimize: every evaluation a world fault exits 3 after the JSON" bash -c "[ $wc6 -eq 3 ] && grep -q 'every evaluation of the run hit a world fault' '$tmp/wf6.err' && python3 -c \"import json,sys; r=json.load(open('$tmp/wf6.json')); sys.exit(0 if r['best_skill'] is None else 1)\""
+"$ksobi" kickoff evaluate $nosim --trials 1 > /dev/null 2> "$tmp/wf7.err"; wc7=$?
+check "kickoff evaluate: every kick-off a world fault exits 3" bash -c "[ $wc7 -eq 3 ] && grep -q 'every kick-off trial hit a world fault' '$tmp/wf7.err'"
 check "an evaluation without world faults exits 0" bash -c "'$ksobi' evaluate '$root/data/skills/stand.json' --json > /dev/null 2>&1"
 check "--help lists the exit status" bash -c "'$ksobi' --help | grep -q 'Exit status: 0 done; 1 .*; 3 every trial'"
 

@@ -10,8 +10,9 @@
 #    (and themselves), sim/simspark also net (the protocol codecs); the sim core includes
 #    neither, and neither includes the other;
 #  - sim/worlds (the world factory) is the one unit that knows both backends;
-#  - above sim, only sim/worlds and server include sim/mujoco (unit tests, apps/ and
-#    bench/ may: they build embedded worlds directly);
+#  - above sim, only sim/worlds and server include sim/mujoco (unit tests and the
+#    benchmarks, bench/ and apps/*/bench_*, may: they build embedded worlds directly; the
+#    other verbs in apps/ may not);
 #  - only src/ksobi/sim/mujoco (and apps/, bench/) may include <mujoco/...>;
 #  - only src/ksobi/eval/mpi (and apps/) may include <mpi.h>;
 #  - nothing under src/ includes anything from apps/.
@@ -20,7 +21,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 dirs=()
-for d in src tests bench; do
+for d in src tests bench apps; do
   [[ -d $d ]] && dirs+=("$d")
 done
 [[ ${#dirs[@]} -eq 0 ]] && { echo "check_layers: nothing to scan"; exit 0; }
@@ -91,6 +92,11 @@ function allowed(from, to, is_test) {
     report(where, text, "only src/ksobi/sim/mujoco may include mujoco")
   if ((inc ~ /(^|\/)mpi\.h$/ || inc ~ /^mpi\//) && path !~ /^src\/ksobi\/eval\/mpi\//)
     report(where, text, "only src/ksobi/eval/mpi may include mpi.h")
+
+  # the verbs build their worlds through sim/worlds; only the benchmarks see the backend
+  is_bench = path ~ /^bench\// || path ~ /^apps\/[^\/]+\/bench_[^\/]*$/
+  if (path ~ /^apps\// && !is_bench && (inc ~ /^mujoco\// || inc ~ /^ksobi\/sim\/mujoco\//))
+    report(where, text, "a verb takes its worlds from sim/worlds; only apps/*/bench_* and bench/ see the MuJoCo backend")
 
   if (!in_src) next
 

@@ -33,6 +33,7 @@ void RegisterDemo(CLI::App& app) {
   cmd->add_option("--seed", o->demo.seed, "seed of everything random")->capture_default_str();
   cmd->add_option("--resume", o->resume, "continue the demo in this directory");
   cmd->add_option("--teacher", o->demo.teacher, "teacher skill to observe")->capture_default_str();
+  cmd->add_option("--params", o->demo.teacher_params, "parameter files for a .skl teacher");
   cmd->callback([o] {
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();

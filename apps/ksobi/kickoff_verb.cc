@@ -62,6 +62,7 @@ void RegisterEvaluate(CLI::App* cmd) {
                  "toucher skill (default: data/skills/kickoff_toucher.json or toucher.json)");
   ev->add_option("--kicker", c.kicker,
                  "kicker skill (default: data/skills/kickoff_kicker.json or learned_kick.json)");
+  ev->add_option("--params", c.skill_params, "parameter files for .skl skills");
   ev->add_option("--formation", e->formation,
                  "opponent formation file, or `all` (data/formations/*.json)");
   ev->add_option("--trials", c.trials, "trials per formation")
@@ -94,6 +95,13 @@ void RegisterEvaluate(CLI::App* cmd) {
     const nlohmann::json j =
         learn::EvaluateKickoffTable(c, ConsoleControl("kickoff evaluate", e->json, nullptr));
     if (e->json) std::printf("%s\n", j.dump().c_str());
+    // every kick-off of every table row a world fault: the figures measure no kick-off
+    std::vector<nlohmann::json> rows = {j};
+    for (const auto& f : j.value("formations", nlohmann::json::array())) rows.push_back(f);
+    for (const auto& row : rows) {
+      if (row.at("failure_counts").value("world_fault", 0) != row.at("trials").get<int>()) return;
+    }
+    throw WorldFaultRun("every kick-off trial hit a world fault (is the --sim server up?)");
   });
 }
 
@@ -121,6 +129,7 @@ void RegisterOptimize(CLI::App* cmd) {
       "optimize", "CMA-ES over toucher + kicker parameters + the kicker's delay");
   op->add_option("--toucher", c.toucher, "toucher seed (default data/skills/toucher.json)");
   op->add_option("--kicker", c.kicker, "kicker seed (default data/skills/learned_kick.json)");
+  op->add_option("--params", c.skill_params, "parameter files for .skl seeds");
   op->add_option("--population", c.optimize.population, "lambda")
       ->check(CLI::Range(2, 100000))
       ->capture_default_str();
@@ -188,6 +197,9 @@ void RegisterOptimize(CLI::App* cmd) {
     }
     Report(r, o->json);
     if (r.summary.interrupted) throw ExitStatus{InterruptedStatus(signals.signal()), ""};
+    if (r.summary.AllWorldFaults())
+      throw WorldFaultRun(
+          "every evaluation of the run hit a world fault (is the --sim server up?)");
   });
 }
 

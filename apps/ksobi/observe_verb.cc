@@ -65,7 +65,6 @@ void RunObserve(const ObserveOpts& o) {
   const sampling::SampleResult& res = ob.sampled;
   skill::Skill& seed = ob.seed;
   const skill::Skill& teacher = ob.teacher;
-  const bool slot = ob.teacher_slot;
   const task::StartPose teacher_start = ob.teacher_start;
   const task::StartPose start = ob.seed_start;
   const int clamped = ob.clamped;
@@ -109,7 +108,7 @@ void RunObserve(const ObserveOpts& o) {
       {"out", o.out}};
   if (!o.teacher.empty()) {
     task::KickTaskConfig tt = tc;
-    tt.slot_executor = slot;
+    tt.set_executor(ob.executor);
     const task::Evaluation et =
         task::EvaluateSkill(wf, task::KickTask(tt), f, teacher, teacher_start, o.trials, o.seed, 2);
     j["teacher_distance"] = et.ball_x;

@@ -118,6 +118,9 @@ void RegisterOptimize(CLI::App& app) {
     if (r.mpi_worker) return;
     Report(r, o->json);
     if (r.summary.interrupted) throw ExitStatus{InterruptedStatus(signals.signal()), ""};
+    if (r.summary.AllWorldFaults())
+      throw WorldFaultRun(
+          "every evaluation of the run hit a world fault (is the --sim server up?)");
   });
 }
 

@@ -98,7 +98,7 @@ void RegisterTransfer(CLI::App& app) {
       const skill::Skill s = skill::LoadSkill(file, "", o->params);
       task::KickTaskConfig tc;
       tc.settle = o->settle;
-      tc.slot_executor = skill::UsesSlotExecutor(file, s);
+      tc.set_executor(skill::ChooseExecutor(file, s));
       const task::KickTask task(tc);
       const task::StartPose start = task::SkillStartPose(s);
       auto run = [&](const task::WorldFactory& wf, int threads, Faults* faults) {

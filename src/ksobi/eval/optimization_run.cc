@@ -167,6 +167,8 @@ RunSummary OptimizationRun::Run(const ProgressFn& progress, const std::atomic<bo
       for (int k : todo) batch.push_back(jobs[k]);
       const std::vector<EvalResult> res = m.backend.EvaluateBatch(batch);
       evals += static_cast<int64_t>(res.size());
+      sum.evaluations_this_call += static_cast<int64_t>(res.size());
+      for (const EvalResult& r : res) sum.judged_evaluations += r.status != EvalStatus::kRetry;
       for (size_t i = 0; i < todo.size(); ++i) {
         const int k = todo[i];
         const EvalResult& r = res[i];

@@ -36,6 +36,11 @@ struct RunSummary {
   std::string reason;  ///< why it stopped
   int64_t generations = 0;
   int64_t evaluations = 0;
+  /// Evaluations of this call that were not retried: a result of the candidate, good or
+  /// failed. 0 after evaluations: every one hit a world fault (a dead server).
+  int64_t judged_evaluations = 0;
+  int64_t evaluations_this_call = 0;
+  bool AllWorldFaults() const { return evaluations_this_call > 0 && judged_evaluations == 0; }
   double best_fitness = 0;
   std::string run_dir;
   std::vector<double>

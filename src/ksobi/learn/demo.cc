@@ -102,6 +102,7 @@ struct Demo {
     if (fs::exists(dir + "/seed.json")) return skill::LoadSkill(dir + "/seed.json");
     ObserveConfig oc;
     oc.teacher = config.teacher;
+    oc.skill_params = config.teacher_params;
     oc.sampler.every = budget.sampling_every;
     oc.seed_name = "seed";
     oc.world_seed = config.seed;  // the observation's world has the demo's seed
@@ -379,7 +380,7 @@ DemoResult RunDemo(DemoConfig config, const std::string& dir, const RunControl& 
 
   DemoResult out;
   // 1. keyframe sampling: observe the teacher
-  const skill::Skill teacher = skill::LoadSkill(config.teacher);
+  const skill::Skill teacher = skill::LoadSkill(config.teacher, "", config.teacher_params);
   const bool teacher_slot = skill::UsesSlotExecutor(config.teacher, teacher);
   const skill::Skill seed = d.Observe();
   // 2. parameter reduction: the thesis's heuristics, and the recovery after the kick frozen

@@ -55,7 +55,8 @@ Budget BudgetFor(const std::string& name);
 struct DemoConfig {
   std::string budget = "quick";
   uint64_t seed = 1;
-  std::string teacher;   ///< the teacher skill's file
+  std::string teacher;                      ///< the teacher skill's file
+  std::vector<std::string> teacher_params;  ///< its parameter files (a .skl teacher)
   std::string data_dir;  ///< the shipped data (kick-off pair, formations, its learning curve)
   int threads = 0;       ///< 0: all cores
   template <class V, class S>
@@ -63,6 +64,7 @@ struct DemoConfig {
     v("budget", s.budget);
     v("seed", s.seed);
     v("teacher", s.teacher);
+    v("teacher_params", s.teacher_params);
     v("threads", s.threads);
   }
 };

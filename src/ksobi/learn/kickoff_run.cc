@@ -56,7 +56,8 @@ KickoffRunResult Execute(KickoffRunConfig c, const std::string& dir, bool resume
   const sim::SceneConfig scene = task::KickoffScene(nullptr);
   const sim::WorldFactory worlds = c.world.Factory(scene);
   const robot::NaoDescription nao = robot::MakeNao(scene.robots.at(0).type);
-  const skill::Skill ts = skill::LoadSkill(c.toucher), ks = skill::LoadSkill(c.kicker);
+  const skill::Skill ts = skill::LoadSkill(c.toucher, "", c.skill_params),
+                     ks = skill::LoadSkill(c.kicker, "", c.skill_params);
   reduce::ReductionConfig kr;
   // default: the kicker's kick keyframe + 10 (the recovery frozen, as in the demo)
   kr.last_keyframe =
@@ -116,8 +117,8 @@ struct Players {
 };
 
 void LoadPlayers(const KickoffEvalConfig& c, Players* p) {
-  p->toucher = skill::LoadSkill(c.toucher);
-  p->kicker = skill::LoadSkill(c.kicker);
+  p->toucher = skill::LoadSkill(c.toucher, "", c.skill_params);
+  p->kicker = skill::LoadSkill(c.kicker, "", c.skill_params);
   if (skill::UsesSlotExecutor(c.toucher, p->toucher) ||
       skill::UsesSlotExecutor(c.kicker, p->kicker)) {
     throw InputError("ksobi kickoff", 0,
@@ -221,6 +222,7 @@ KickoffRunResult ResumeKickoffOptimization(const std::string& dir, const ResumeO
   if (!resume.sims.empty()) c.world.sims = resume.sims;
   if (!c.toucher_copy.empty()) c.toucher = dir + "/" + c.toucher_copy;
   if (!c.kicker_copy.empty()) c.kicker = dir + "/" + c.kicker_copy;
+  if (!c.toucher_copy.empty() && !c.kicker_copy.empty()) c.skill_params.clear();  // JSON copies
   if (!c.kicker_reduced_copy.empty()) c.kicker_reduced = dir + "/" + c.kicker_reduced_copy;
   return Execute(std::move(c), dir, true, control);
 }

@@ -18,9 +18,10 @@
 namespace ksobi::learn {
 
 struct KickoffRunConfig {
-  std::string toucher, kicker;  ///< seed skills
-  std::string kicker_reduced;   ///< the kicker's `ksobi reduce` file; "": default reduction
-  int kicker_last_frame = -1;   ///< default reduction: frozen after it (-1: kick keyframe + 10)
+  std::string toucher, kicker;            ///< seed skills
+  std::vector<std::string> skill_params;  ///< parameter files of .skl seeds
+  std::string kicker_reduced;  ///< the kicker's `ksobi reduce` file; "": default reduction
+  int kicker_last_frame = -1;  ///< default reduction: frozen after it (-1: kick keyframe + 10)
   /// delay0 NaN: the kicker's metadata (SkillKickoffDelay); delay_min is at most delay0
   KickoffObjectiveConfig objective;
   eval::OptimizeConfig optimize;
@@ -33,6 +34,7 @@ struct KickoffRunConfig {
   static void Fields(V& v, S& s) {
     v("toucher", s.toucher);
     v("kicker", s.kicker);
+    v("skill_params", s.skill_params);
     v("kicker_reduced", s.kicker_reduced);
     v("kicker_last_frame", s.kicker_last_frame);
     v("objective", s.objective);
@@ -68,10 +70,11 @@ KickoffRunResult ResumeKickoffOptimization(const std::string& dir, const ResumeO
 
 /// The goal rates of a pair (`ksobi kickoff evaluate`, the demo's kick-off step).
 struct KickoffEvalConfig {
-  std::string toucher, kicker;          ///< skill files
-  std::vector<std::string> formations;  ///< opponent formation files (after "none")
-  std::string out;                      ///< "" or a directory for kickoff_eval.json
-  int trials = 20, threads = 1;         ///< threads 0: all cores
+  std::string toucher, kicker;            ///< skill files
+  std::vector<std::string> skill_params;  ///< parameter files of .skl skills
+  std::vector<std::string> formations;    ///< opponent formation files (after "none")
+  std::string out;                        ///< "" or a directory for kickoff_eval.json
+  int trials = 20, threads = 1;           ///< threads 0: all cores
   uint64_t seed = 1;
   double delay = std::nan("");          ///< NaN: the kicker's metadata
   double toucher_delay = std::nan("");  ///< NaN: the toucher's metadata

@@ -14,12 +14,12 @@ Observed Observe(const ObserveConfig& c) {
   Observed o;
   if (!c.teacher.empty()) {
     o.teacher = skill::LoadSkill(c.teacher, c.skill_name, c.skill_params);
-    o.teacher_slot = skill::UsesSlotExecutor(c.teacher, o.teacher);
+    o.executor = skill::ChooseExecutor(c.teacher, o.teacher);
     o.teacher_start = task::SkillStartPose(o.teacher);
     const std::unique_ptr<sim::Simulator> w =
         sim::MakeWorldFactory(sim::MakeScene(1, c.robot_type), {}, c.world_seed)();
     sampling::LiveTeacher source(*w, 0, nao, o.teacher, o.teacher_start.dx, o.teacher_start.dy,
-                                 o.teacher_start.yaw, c.settle, o.teacher_slot);
+                                 o.teacher_start.yaw, c.settle, o.executor);
     sampling::SamplerConfig sc = c.sampler;
     sc.name = c.seed_name.empty() ? o.teacher.name + "_seed" : c.seed_name;
     o.sampled = sampling::SampleSkill(source, sc);

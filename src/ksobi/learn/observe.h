@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ksobi/sampling/sampler.h"
+#include "ksobi/skill/executor.h"
 #include "ksobi/skill/skill.h"
 #include "ksobi/task/kick_task.h"
 
@@ -32,7 +33,7 @@ struct ObserveConfig {
 
 struct Observed {
   skill::Skill teacher;  ///< the live teacher (empty for a recording)
-  bool teacher_slot = false;
+  skill::ExecutorKind executor = skill::ExecutorKind::kKeyframe;  ///< the teacher's
   task::StartPose teacher_start;
   sampling::SampleResult sampled;  ///< the sampler's result (before the trim)
   skill::Skill full;               ///< every sampled keyframe, clamped, at the teacher's start

@@ -8,7 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "ksobi/common/rng.h"
+#include "ksobi/sim/perception.h"
 #include "ksobi/sim/simulator.h"
+#include "ksobi/skill/episode.h"
+#include "ksobi/skill/executor.h"
 #include "ksobi/skill/runner.h"
 #include "ksobi/skill/skill.h"
 
@@ -41,10 +45,10 @@ struct KickTaskConfig {
       0.0;  ///< m, x of the ball's spot (0: the centre spot); distances are measured from it
   double target_x = 15.0;  ///< m, the target point (the opponent goal centre)
   double target_y = 0.0;
-  double fall_tilt_deg = 50.0;  ///< torso tilt that counts as fallen
-  double fall_height = 0.25;    ///< m, torso centre height that counts as fallen
-  double backward_x = -0.25;    ///< m: a ball this far along the target direction (negative: behind
-                                ///< its start) is kicked backward
+  double fall_tilt_deg = sim::kFallTiltDeg;    ///< torso tilt that counts as fallen
+  double fall_height = sim::kFallTorsoHeight;  ///< m, torso centre height that counts as fallen
+  double backward_x = -0.25;     ///< m: a ball this far along the target direction (negative:
+                                 ///< behind its start) is kicked backward
   double still_distance = 0.01;  ///< m: the ball has stopped when it moves less than this ...
   double still_time = 0.5;       ///< ... in this many seconds
   double air_height = 0.5;       ///< m, ball centre height for the air distance
@@ -57,6 +61,11 @@ struct KickTaskConfig {
   bool slot_executor = false;  ///< run the skill with the FC Portugal slot executor
   NoiseConfig noise;
   std::string Validate() const;
+  /// The executor the skill runs on (slot_executor).
+  skill::ExecutorKind executor() const { return skill::ExecutorKindOf(slot_executor); }
+  void set_executor(skill::ExecutorKind kind) {
+    slot_executor = kind == skill::ExecutorKind::kSlot;
+  }
 };
 
 /// Torso offset from the ball: x (m, along +x, the kick direction), y (m), yaw (deg, 0 = facing
@@ -66,6 +75,11 @@ struct StartPose {
 };
 /// From the skill's metadata "start_pose", else the default; throws InputError if malformed.
 StartPose SkillStartPose(const skill::Skill& s);
+/// `start` with one trial's noise: dx, dy, then yaw, each plus a uniform draw from `rng` in
+/// +/- its half-width.
+StartPose WithNoise(const StartPose& start, const NoiseConfig& noise, Rng& rng);
+/// The skill's kick keyframe (metadata "kick_keyframe"), -1 without one.
+int KickKeyframeOf(const skill::Skill& s);
 
 struct KickResult {
   Failure failure = Failure::kNone;

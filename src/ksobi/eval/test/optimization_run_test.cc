@@ -4,6 +4,7 @@
 #include "ksobi/eval/optimization_run.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <cmath>
@@ -22,10 +23,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// maximise -(x - 1)^2 with seeded noise; every candidate fails when `fail_all`
+// maximise -(x - 1)^2 with seeded noise; every candidate fails when `fail_all`, every
+// evaluation is a world fault (a dead server) when `faults`
 class Bowl final : public RunProblem, public Worker {
  public:
-  explicit Bowl(bool fail_all = false) : fail_all_(fail_all) {}
+  explicit Bowl(bool fail_all = false, bool faults = false)
+      : fail_all_(fail_all), faults_(faults) {}
   std::vector<double> Initial() const override { return {3, -2, 0.5}; }
   std::vector<double> Lower() const override { return {-10, -10, -10}; }
   std::vector<double> Upper() const override { return {10, 10, 10}; }
@@ -53,11 +56,12 @@ class Bowl final : public RunProblem, public Worker {
       e.penalty = e.fitness;
       e.fitness = -1;
     }
+    if (faults_) e.status = EvalStatus::kRetry;
     return e;
   }
 
  private:
-  bool fail_all_;
+  bool fail_all_, faults_;
 };
 
 std::string Read(const std::string& path) {
@@ -83,7 +87,7 @@ class RunDir : public ::testing::Test {
  protected:
   void SetUp() override {
     root_ = fs::temp_directory_path() /
-            ("ksobi_run_test_" +
+            ("ksobi_run_test_" + std::to_string(::getpid()) + "_" +
              std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(root_);
     fs::create_directories(root_);
@@ -165,6 +169,19 @@ TEST_F(RunDir, ARunWhoseEveryCandidateFailedHasNoBest) {
   // resumable like any other run
   const RunSummary r = OptimizationRun::Resume(bowl, *backend, Config(4), Dir("f"))->Run();
   EXPECT_EQ(r.generations, 4);
+  EXPECT_FALSE(s.AllWorldFaults());  // failures are the candidates' own results
+  EXPECT_GT(s.judged_evaluations, 0);
+}
+
+TEST_F(RunDir, ARunWhoseEveryEvaluationHitAWorldFaultSaysSo) {
+  Bowl bowl(false, true);
+  auto backend = MakeSerialBackend([&] { return std::make_unique<Bowl>(false, true); });
+  const RunSummary s = OptimizationRun::Start(bowl, *backend, Config(2), Dir("w"))->Run();
+  EXPECT_EQ(s.generations, 2);  // retried, then counted as failed: the run ends
+  EXPECT_TRUE(s.AllWorldFaults());
+  EXPECT_EQ(s.judged_evaluations, 0);
+  EXPECT_GT(s.evaluations_this_call, 0);
+  EXPECT_FALSE(std::isfinite(s.best_fitness));
 }
 
 TEST_F(RunDir, ACorruptCheckpointIsRefusedNamingTheFile) {
