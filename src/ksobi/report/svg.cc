@@ -79,6 +79,52 @@ std::string Text(double x, double y, const std::string& text, const std::string&
          ">" + XmlEscape(text) + "</text>\n";
 }
 
+// the opening <svg> tag, the title element and the white background
+std::string SvgOpen(int width, int height, const std::string& title) {
+  std::string out;
+  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot\" width=\"" +
+         std::to_string(width) + "\" height=\"" + std::to_string(height) + "\" viewBox=\"0 0 " +
+         std::to_string(width) + " " + std::to_string(height) + "\" font-family=\"" + kFont +
+         "\" font-size=\"12\" role=\"img\">\n";
+  out += "<title>" + XmlEscape(title) + "</title>\n";
+  out += "<rect x=\"0\" y=\"0\" width=\"" + std::to_string(width) + "\" height=\"" +
+         std::to_string(height) + "\" fill=\"#ffffff\"/>\n";
+  return out;
+}
+
+// an empty grey plot area saying "no data"
+void NoDataSvg(std::string& out, double w, double top, double ph) {
+  const double left = 16;
+  const double pw = std::max(40.0, w - left - 16);
+  out += "<rect x=\"" + Px(left) + "\" y=\"" + Px(top) + "\" width=\"" + Px(pw) + "\" height=\"" +
+         Px(ph) + "\" fill=\"#fafafa\" stroke=\"#bbbbbb\"/>\n";
+  out += Text(left + pw / 2, top + ph / 2, "no data",
+              "text-anchor=\"middle\" dy=\"0.35em\" font-size=\"14\" fill=\"#888\"");
+}
+
+// the left margin: the widest y tick label plus room for the axis label
+double LeftMargin(const Axis& ay, bool y_labelled) {
+  const double font = 12;
+  double lw = 0;
+  for (double t : ay.ticks) lw = std::max(lw, TextWidth(FormatTick(t, ay.step), font));
+  return (y_labelled ? 28.0 : 10.0) + lw + 8;
+}
+
+// equal aspect: the nice axes widened to the range with fewer units per pixel, centred on the
+// data, with a common step so that the grid is square
+std::pair<Axis, Axis> SquareAxes(const Axis& ax, const Axis& ay, const Range& rx, const Range& ry,
+                                 double pw, double ph) {
+  const double u = std::max((ax.hi - ax.lo) / pw, (ay.hi - ay.lo) / ph);
+  const double cx = 0.5 * (rx.lo + rx.hi), cy = 0.5 * (ry.lo + ry.hi);
+  Axis nx, ny;
+  nx.lo = cx - 0.5 * u * pw, nx.hi = cx + 0.5 * u * pw;
+  ny.lo = cy - 0.5 * u * ph, ny.hi = cy + 0.5 * u * ph;
+  nx.step = ny.step = NiceStep(u * std::max(pw, ph), 6);
+  nx.ticks = TicksIn(nx.lo, nx.hi, nx.step);
+  ny.ticks = TicksIn(ny.lo, ny.hi, ny.step);
+  return {nx, ny};
+}
+
 }  // namespace
 
 std::string XmlEscape(std::string_view text) {
@@ -248,27 +294,27 @@ void Plot::Include(double x, double y) {
 
 void Plot::EqualAspect() { equal_aspect_ = true; }
 
-std::string Plot::Svg() const {
-  const double w = width_, h = height_;
-  const double font = 12;
-  std::string out;
-  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot\" width=\"" +
-         std::to_string(width_) + "\" height=\"" + std::to_string(height_) + "\" viewBox=\"0 0 " +
-         std::to_string(width_) + " " + std::to_string(height_) + "\" font-family=\"" + kFont +
-         "\" font-size=\"12\" role=\"img\">\n";
-  out += "<title>" + XmlEscape(title_) + "</title>\n";
-  out += "<rect x=\"0\" y=\"0\" width=\"" + std::to_string(width_) + "\" height=\"" +
-         std::to_string(height_) + "\" fill=\"#ffffff\"/>\n";
+// the plot rectangle in pixels and the axes along its sides
+struct Plot::Frame {
+  bool has_data = false;                     // some series has a plottable point
+  double left = 0, top = 0, pw = 0, ph = 0;  // the rectangle (px)
+  Axis ax, ay;
+  // data units to pixels
+  double X(double x) const { return left + (x - ax.lo) / (ax.hi - ax.lo) * pw; }
+  double Y(double y) const { return top + ph - (y - ay.lo) / (ay.hi - ay.lo) * ph; }
+};
 
+Plot::Frame Plot::Arrange() const {
+  const double w = width_, h = height_;
+  Frame f;
   // data ranges over everything drawn
   Range rx, ry;
-  bool has_data = false;
   for (const auto& s : series_) {
     for (size_t i = 0; i < s.xs.size(); ++i) {
       if (!Plottable(s.xs[i]) || !Plottable(s.ys[i])) continue;
       rx.Add(s.xs[i]);
       ry.Add(s.ys[i]);
-      has_data = true;
+      f.has_data = true;
     }
   }
   for (const auto& r : refs_) {
@@ -280,100 +326,69 @@ std::string Plot::Svg() const {
   for (double v : extra_x_) rx.Add(v);
   for (double v : extra_y_) ry.Add(v);
 
-  // legend entries and their column on the right
-  std::vector<const Series*> legend;
+  // the legend's column on the right
   double legend_w = 0;
+  bool legend = false;
   for (const auto& s : series_) {
     if (s.label.empty()) continue;
-    legend.push_back(&s);
+    legend = true;
     legend_w = std::max(legend_w, TextWidth(Shorten(s.label, 32), 11));
   }
-  if (!legend.empty()) legend_w = std::min(legend_w + 40, 0.4 * w);
+  if (legend) legend_w = std::min(legend_w + 40, 0.4 * w);
 
-  const double top = title_.empty() ? 14 : 34;
+  f.top = title_.empty() ? 14 : 34;
   const double bottom = x_label_.empty() ? 30 : 46;
   const double right = 16 + legend_w;
-  const double ph = std::max(40.0, h - top - bottom);
-  const int ty = std::clamp(static_cast<int>(ph / 60), 3, 5);
-
-  if (!title_.empty()) {
-    out += Text(w / 2, 21, title_,
-                "text-anchor=\"middle\" font-size=\"14\" font-weight=\"600\" fill=\"#222\"");
-  }
-  if (!has_data) {
-    const double left = 16;
-    const double pw = std::max(40.0, w - left - 16);
-    out += "<rect x=\"" + Px(left) + "\" y=\"" + Px(top) + "\" width=\"" + Px(pw) + "\" height=\"" +
-           Px(ph) + "\" fill=\"#fafafa\" stroke=\"#bbbbbb\"/>\n";
-    out += Text(left + pw / 2, top + ph / 2, "no data",
-                "text-anchor=\"middle\" dy=\"0.35em\" font-size=\"14\" fill=\"#888\"");
-    out += "</svg>\n";
-    return out;
-  }
+  f.ph = std::max(40.0, h - f.top - bottom);
+  if (!f.has_data) return f;
 
   // y axis first: its tick labels set the left margin, which sets the plot width
-  Axis ay = NiceAxis(ry.lo, ry.hi, ty);
-  auto left_for = [&](const Axis& a) {
-    double lw = 0;
-    for (double t : a.ticks) lw = std::max(lw, TextWidth(FormatTick(t, a.step), font));
-    return (y_label_.empty() ? 10.0 : 28.0) + lw + 8;
-  };
-  double left = left_for(ay);
-  double pw = std::max(40.0, w - left - right);
-  const int tx = std::clamp(static_cast<int>(pw / 100), 3, 5);
-  Axis ax = NiceAxis(rx.lo, rx.hi, tx);
-
+  const int ty = std::clamp(static_cast<int>(f.ph / 60), 3, 5);
+  f.ay = NiceAxis(ry.lo, ry.hi, ty);
+  f.left = LeftMargin(f.ay, !y_label_.empty());
+  f.pw = std::max(40.0, w - f.left - right);
+  const int tx = std::clamp(static_cast<int>(f.pw / 100), 3, 5);
+  f.ax = NiceAxis(rx.lo, rx.hi, tx);
   if (equal_aspect_) {
-    // widen the range with fewer units per pixel; a common step gives a square grid
-    auto widen = [&](double pw_now) {
-      // units per pixel from the nice ranges, centred on the data
-      const double u = std::max((ax.hi - ax.lo) / pw_now, (ay.hi - ay.lo) / ph);
-      const double cx = 0.5 * (rx.lo + rx.hi), cy = 0.5 * (ry.lo + ry.hi);
-      Axis nx, ny;
-      nx.lo = cx - 0.5 * u * pw_now, nx.hi = cx + 0.5 * u * pw_now;
-      ny.lo = cy - 0.5 * u * ph, ny.hi = cy + 0.5 * u * ph;
-      nx.step = ny.step = NiceStep(u * std::max(pw_now, ph), 6);
-      nx.ticks = TicksIn(nx.lo, nx.hi, nx.step);
-      ny.ticks = TicksIn(ny.lo, ny.hi, ny.step);
-      return std::pair{nx, ny};
-    };
     // the new y ticks may need another margin; widen once more for the final width
-    left = left_for(widen(pw).second);
-    pw = std::max(40.0, w - left - right);
-    std::tie(ax, ay) = widen(pw);
+    f.left = LeftMargin(SquareAxes(f.ax, f.ay, rx, ry, f.pw, f.ph).second, !y_label_.empty());
+    f.pw = std::max(40.0, w - f.left - right);
+    std::tie(f.ax, f.ay) = SquareAxes(f.ax, f.ay, rx, ry, f.pw, f.ph);
   }
+  return f;
+}
 
-  const double xspan = ax.hi - ax.lo, yspan = ay.hi - ay.lo;
-  auto X = [&](double x) { return left + (x - ax.lo) / xspan * pw; };
-  auto Y = [&](double y) { return top + ph - (y - ay.lo) / yspan * ph; };
-
-  // grid, frame, ticks and labels
+void Plot::AxesSvg(const Frame& f, std::string& out) const {
+  const double top = f.top, left = f.left, pw = f.pw, ph = f.ph;
+  // grid and frame
   out += "<g class=\"grid\" stroke=\"#e6e6e6\" stroke-width=\"1\">\n";
-  for (double t : ax.ticks) {
-    out += "<line x1=\"" + Px(X(t)) + "\" y1=\"" + Px(top) + "\" x2=\"" + Px(X(t)) + "\" y2=\"" +
-           Px(top + ph) + "\"/>\n";
+  for (double t : f.ax.ticks) {
+    out += "<line x1=\"" + Px(f.X(t)) + "\" y1=\"" + Px(top) + "\" x2=\"" + Px(f.X(t)) +
+           "\" y2=\"" + Px(top + ph) + "\"/>\n";
   }
-  for (double t : ay.ticks) {
-    out += "<line x1=\"" + Px(left) + "\" y1=\"" + Px(Y(t)) + "\" x2=\"" + Px(left + pw) +
-           "\" y2=\"" + Px(Y(t)) + "\"/>\n";
+  for (double t : f.ay.ticks) {
+    out += "<line x1=\"" + Px(left) + "\" y1=\"" + Px(f.Y(t)) + "\" x2=\"" + Px(left + pw) +
+           "\" y2=\"" + Px(f.Y(t)) + "\"/>\n";
   }
   out += "</g>\n";
   out += "<rect x=\"" + Px(left) + "\" y=\"" + Px(top) + "\" width=\"" + Px(pw) + "\" height=\"" +
          Px(ph) + "\" fill=\"none\" stroke=\"#999999\"/>\n";
+  // ticks and their labels
   out += "<g class=\"ticks\" fill=\"#444\">\n";
-  for (double t : ax.ticks) {
-    out += "<line x1=\"" + Px(X(t)) + "\" y1=\"" + Px(top + ph) + "\" x2=\"" + Px(X(t)) +
+  for (double t : f.ax.ticks) {
+    out += "<line x1=\"" + Px(f.X(t)) + "\" y1=\"" + Px(top + ph) + "\" x2=\"" + Px(f.X(t)) +
            "\" y2=\"" + Px(top + ph + 4) + "\" stroke=\"#999999\"/>\n";
-    out += Text(X(t), top + ph + 17, FormatTick(t, ax.step), "text-anchor=\"middle\"");
+    out += Text(f.X(t), top + ph + 17, FormatTick(t, f.ax.step), "text-anchor=\"middle\"");
   }
-  for (double t : ay.ticks) {
-    out += "<line x1=\"" + Px(left - 4) + "\" y1=\"" + Px(Y(t)) + "\" x2=\"" + Px(left) +
-           "\" y2=\"" + Px(Y(t)) + "\" stroke=\"#999999\"/>\n";
-    out += Text(left - 7, Y(t), FormatTick(t, ay.step), "text-anchor=\"end\" dy=\"0.32em\"");
+  for (double t : f.ay.ticks) {
+    out += "<line x1=\"" + Px(left - 4) + "\" y1=\"" + Px(f.Y(t)) + "\" x2=\"" + Px(left) +
+           "\" y2=\"" + Px(f.Y(t)) + "\" stroke=\"#999999\"/>\n";
+    out += Text(left - 7, f.Y(t), FormatTick(t, f.ay.step), "text-anchor=\"end\" dy=\"0.32em\"");
   }
   out += "</g>\n";
+  // axis labels
   if (!x_label_.empty()) {
-    out += Text(left + pw / 2, h - 10, x_label_, "text-anchor=\"middle\" fill=\"#222\"");
+    out += Text(left + pw / 2, height_ - 10.0, x_label_, "text-anchor=\"middle\" fill=\"#222\"");
   }
   if (!y_label_.empty()) {
     const double yx = 14, yy = top + ph / 2;
@@ -381,77 +396,104 @@ std::string Plot::Svg() const {
                 "text-anchor=\"middle\" fill=\"#222\" transform=\"rotate(-90 " + Px(yx) + " " +
                     Px(yy) + ")\"");
   }
+}
 
-  // reference lines below the data
+void Plot::RefsSvg(const Frame& f, std::string& out) const {
   for (const auto& r : refs_) {
-    const double x0 = r.horizontal ? left : X(r.x0), x1 = r.horizontal ? left + pw : X(r.x1);
-    out += "<line x1=\"" + Px(x0) + "\" y1=\"" + Px(Y(r.y0)) + "\" x2=\"" + Px(x1) + "\" y2=\"" +
-           Px(Y(r.y1)) + "\" stroke=\"" + XmlEscape(r.color) + "\" stroke-width=\"1.2\"" +
+    const double x0 = r.horizontal ? f.left : f.X(r.x0);
+    const double x1 = r.horizontal ? f.left + f.pw : f.X(r.x1);
+    out += "<line x1=\"" + Px(x0) + "\" y1=\"" + Px(f.Y(r.y0)) + "\" x2=\"" + Px(x1) + "\" y2=\"" +
+           Px(f.Y(r.y1)) + "\" stroke=\"" + XmlEscape(r.color) + "\" stroke-width=\"1.2\"" +
            (r.dashed ? " stroke-dasharray=\"5 4\"" : "") + "/>\n";
     if (!r.label.empty()) {
-      out +=
-          Text(x1 - 4, Y(r.y0) - 5, r.label, "text-anchor=\"end\" font-size=\"11\" fill=\"#444\"");
+      out += Text(x1 - 4, f.Y(r.y0) - 5, r.label,
+                  "text-anchor=\"end\" font-size=\"11\" fill=\"#444\"");
     }
   }
+}
 
-  // series
+void Plot::LineSvg(const Frame& f, const Series& s, std::string& out) {
+  const std::string color = XmlEscape(s.color);
+  // one polyline per run of finite points
+  size_t i = 0;
+  while (i < s.xs.size()) {
+    while (i < s.xs.size() && !(Plottable(s.xs[i]) && Plottable(s.ys[i]))) ++i;
+    size_t j = i;
+    std::string pts;
+    while (j < s.xs.size() && Plottable(s.xs[j]) && Plottable(s.ys[j])) {
+      if (!pts.empty()) pts += ' ';
+      pts += Px(f.X(s.xs[j])) + "," + Px(f.Y(s.ys[j]));
+      ++j;
+    }
+    if (j - i == 1) {
+      out += "<circle cx=\"" + Px(f.X(s.xs[i])) + "\" cy=\"" + Px(f.Y(s.ys[i])) +
+             "\" r=\"1.8\" fill=\"" + color + "\"/>\n";
+    } else if (j - i > 1) {
+      out += "<polyline points=\"" + pts + "\" fill=\"none\" stroke=\"" + color +
+             "\" stroke-width=\"1.8\" stroke-linejoin=\"round\"" +
+             (s.dashed ? " stroke-dasharray=\"6 4\"" : "") + "/>\n";
+    }
+    i = j;
+  }
+}
+
+void Plot::SeriesSvg(const Frame& f, std::string& out) const {
   for (const auto& s : series_) {
-    const std::string color = XmlEscape(s.color);
     out += "<g class=\"series\">\n";
     if (s.kind == Series::Kind::kLine) {
-      // one polyline per run of finite points
-      size_t i = 0;
-      while (i < s.xs.size()) {
-        while (i < s.xs.size() && !(Plottable(s.xs[i]) && Plottable(s.ys[i]))) ++i;
-        size_t j = i;
-        std::string pts;
-        while (j < s.xs.size() && Plottable(s.xs[j]) && Plottable(s.ys[j])) {
-          if (!pts.empty()) pts += ' ';
-          pts += Px(X(s.xs[j])) + "," + Px(Y(s.ys[j]));
-          ++j;
-        }
-        if (j - i == 1) {
-          out += "<circle cx=\"" + Px(X(s.xs[i])) + "\" cy=\"" + Px(Y(s.ys[i])) +
-                 "\" r=\"1.8\" fill=\"" + color + "\"/>\n";
-        } else if (j - i > 1) {
-          out += "<polyline points=\"" + pts + "\" fill=\"none\" stroke=\"" + color +
-                 "\" stroke-width=\"1.8\" stroke-linejoin=\"round\"" +
-                 (s.dashed ? " stroke-dasharray=\"6 4\"" : "") + "/>\n";
-        }
-        i = j;
-      }
+      LineSvg(f, s, out);
     } else {
       for (size_t i = 0; i < s.xs.size(); ++i) {
         if (!Plottable(s.xs[i]) || !Plottable(s.ys[i])) continue;
-        MarkerSvg(out, s.marker, X(s.xs[i]), Y(s.ys[i]), s.color,
+        MarkerSvg(out, s.marker, f.X(s.xs[i]), f.Y(s.ys[i]), s.color,
                   s.marker == Marker::kCross ? 3.2 : 3.5);
       }
     }
     out += "</g>\n";
   }
+}
 
-  for (const auto& n : notes_) {
-    out += Text(X(n.x) + 5, Y(n.y) - 5, n.text, "font-size=\"11\" fill=\"#444\"");
-  }
-
-  // legend
-  if (!legend.empty()) {
-    out += "<g class=\"legend\" font-size=\"11\" fill=\"#222\">\n";
-    const double lx = left + pw + 14;
-    double ly = top + 10;
-    for (const Series* s : legend) {
-      if (s->kind == Series::Kind::kLine) {
-        out += "<line x1=\"" + Px(lx) + "\" y1=\"" + Px(ly) + "\" x2=\"" + Px(lx + 20) +
-               "\" y2=\"" + Px(ly) + "\" stroke=\"" + XmlEscape(s->color) +
-               "\" stroke-width=\"2\"" + (s->dashed ? " stroke-dasharray=\"6 4\"" : "") + "/>\n";
-      } else {
-        MarkerSvg(out, s->marker, lx + 10, ly, s->color, 3.5);
-      }
-      out += Text(lx + 26, ly, Shorten(s->label, 32), "dy=\"0.32em\"");
-      ly += 18;
+void Plot::LegendSvg(const Frame& f, std::string& out) const {
+  const bool any =
+      std::any_of(series_.begin(), series_.end(), [](const Series& s) { return !s.label.empty(); });
+  if (!any) return;
+  out += "<g class=\"legend\" font-size=\"11\" fill=\"#222\">\n";
+  const double lx = f.left + f.pw + 14;
+  double ly = f.top + 10;
+  for (const Series& s : series_) {
+    if (s.label.empty()) continue;
+    if (s.kind == Series::Kind::kLine) {
+      out += "<line x1=\"" + Px(lx) + "\" y1=\"" + Px(ly) + "\" x2=\"" + Px(lx + 20) + "\" y2=\"" +
+             Px(ly) + "\" stroke=\"" + XmlEscape(s.color) + "\" stroke-width=\"2\"" +
+             (s.dashed ? " stroke-dasharray=\"6 4\"" : "") + "/>\n";
+    } else {
+      MarkerSvg(out, s.marker, lx + 10, ly, s.color, 3.5);
     }
-    out += "</g>\n";
+    out += Text(lx + 26, ly, Shorten(s.label, 32), "dy=\"0.32em\"");
+    ly += 18;
   }
+  out += "</g>\n";
+}
+
+std::string Plot::Svg() const {
+  std::string out = SvgOpen(width_, height_, title_);
+  const Frame f = Arrange();
+  if (!title_.empty()) {
+    out += Text(width_ / 2.0, 21, title_,
+                "text-anchor=\"middle\" font-size=\"14\" font-weight=\"600\" fill=\"#222\"");
+  }
+  if (!f.has_data) {
+    NoDataSvg(out, width_, f.top, f.ph);
+    out += "</svg>\n";
+    return out;
+  }
+  AxesSvg(f, out);
+  RefsSvg(f, out);  // reference lines below the data
+  SeriesSvg(f, out);
+  for (const auto& n : notes_) {
+    out += Text(f.X(n.x) + 5, f.Y(n.y) - 5, n.text, "font-size=\"11\" fill=\"#444\"");
+  }
+  LegendSvg(f, out);
   out += "</svg>\n";
   return out;
 }

@@ -85,6 +85,16 @@ class Plot {
     double x, y;
     std::string text;
   };
+  struct Frame;  // the plot rectangle in pixels and its axes (svg.cc)
+
+  // the data ranges, the margins and the axes; has_data false when no series has a point
+  Frame Arrange() const;
+  // grid, frame, ticks and axis labels
+  void AxesSvg(const Frame& f, std::string& out) const;
+  void RefsSvg(const Frame& f, std::string& out) const;
+  void SeriesSvg(const Frame& f, std::string& out) const;
+  static void LineSvg(const Frame& f, const Series& s, std::string& out);
+  void LegendSvg(const Frame& f, std::string& out) const;
 
   int width_, height_;
   std::string title_, x_label_, y_label_;
