@@ -415,6 +415,105 @@ void RenderLanding(const RunData& run, const std::vector<std::string>& extra, st
        "<code>eval/&lt;row&gt;.json</code>.</p>\n";
 }
 
+// the kicks beyond the five rows, for colours and extra table rows: from the summary and the
+// eval files in *extra, from the summary alone (only those get Table 1 rows) in *extra_table
+void ExtraKeys(const RunData& run, std::vector<std::string>* extra,
+               std::vector<std::string>* extra_table) {
+  auto note_key = [&](const std::string& key) {
+    if (std::find(kRows.begin(), kRows.end(), key) == kRows.end() &&
+        std::find(extra->begin(), extra->end(), key) == extra->end()) {
+      extra->push_back(key);
+    }
+  };
+  for (const auto& k : run.summary) note_key(k.key);
+  *extra_table = *extra;
+  for (const auto& e : run.evals) note_key(e.key);
+}
+
+// the run's name from its configuration, else the directory's name
+std::string ReportTitle(const RunData& run) {
+  std::string title = ConfigLookup(run, {"name", "run_name", "title"});
+  if (title.empty()) {
+    fs::path p(run.dir);
+    if (p.filename().empty()) p = p.parent_path();
+    title = p.filename().string();
+    if (title.empty()) title = run.dir;
+  }
+  return title;
+}
+
+// the run's date from its configuration, else the time summary.json was written
+std::string ReportDate(const RunData& run) {
+  std::string date = ConfigLookup(run, {"date", "created", "started", "start_time", "timestamp"});
+  if (date.empty() && !run.summary_mtime.empty()) date = run.summary_mtime + " (summary.json)";
+  return date;
+}
+
+// the document's head and the page header with the navigation
+void RenderHead(const RunData& run, const std::string& title, const std::string& date,
+                std::string& h) {
+  h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+       "<title>ksobi report: " +
+       Esc(title) + "</title>\n<style>" + kCss +
+       "</style>\n</head>\n"
+       "<body>\n<main>\n<header>\n<p class=\"kicker\">ksobi kick learning report</p>\n<h1>" +
+       Esc(title) + "</h1>\n<p class=\"meta\"><span>Run directory <code>" + Esc(run.dir) +
+       "</code></span>";
+  if (!date.empty()) h += "<span>Date " + Esc(date) + "</span>";
+  h += "<span>Generated " + Esc(Now());
+#ifdef KSOBI_VERSION
+  h += " by ksobi " + Esc(KSOBI_VERSION);
+#endif
+  h += "</span></p>\n<nav><a href=\"#results\">Kick distances</a><a href=\"#curves\">Learning "
+       "curves</a><a href=\"#flight\">Ball flight</a><a href=\"#landing\">Landing points</a>"
+       "<a href=\"#config\">Configuration</a><a href=\"#reduction\">Parameter reduction</a>"
+       "<a href=\"#inputs\">Input files</a></nav>\n</header>\n";
+}
+
+// config.json as a key/value table
+void RenderConfig(const RunData& run, std::string& h) {
+  if (!run.has_config) {
+    h += "<p class=\"na\"><code>config.json</code>: not available</p>\n";
+  } else if (run.config.empty()) {
+    h += "<p class=\"na\"><code>config.json</code> is empty</p>\n";
+  } else {
+    h += "<table class=\"config\">\n<tr><th>Key</th><th>Value</th></tr>\n";
+    for (const auto& [k, v] : run.config) {
+      h += "<tr><td>" + Esc(k) + "</td><td>" + Esc(v) + "</td></tr>\n";
+    }
+    h += "</table>\n";
+  }
+}
+
+// which inputs were found
+void RenderInputs(const RunData& run, std::string& h) {
+  auto item = [&](const std::string& file, bool found) {
+    h += "<li><code>" + Esc(file) + "</code>: " +
+         (found ? std::string("read") : std::string("<span class=\"na\">not available</span>")) +
+         "</li>\n";
+  };
+  item("summary.json", true);
+  item("config.json", run.has_config);
+  item("reduction.txt", run.reduction.has_value());
+  for (const char* name : kCurves) {
+    const bool found = std::any_of(run.curves.begin(), run.curves.end(),
+                                   [&](const LearningCurve& c) { return c.name == name; });
+    item(std::string("opt_") + name + "/stats.csv", found);
+  }
+  std::vector<std::string> eval_keys(kRows.begin(), kRows.end());
+  for (const auto& e : run.evals) {
+    if (std::find(eval_keys.begin(), eval_keys.end(), e.key) == eval_keys.end()) {
+      eval_keys.push_back(e.key);
+    }
+  }
+  for (const std::string& key : eval_keys) {
+    const bool found = std::any_of(run.evals.begin(), run.evals.end(),
+                                   [&](const KickEval& e) { return e.key == key; });
+    item("eval/" + key + ".json", found);
+  }
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -482,47 +581,14 @@ RunData LoadRun(const std::string& run_dir) {
 // rendering
 
 std::string RenderHtml(const RunData& run) {
-  // kicks beyond the five rows (from summary or eval files), for colours and extra table rows
-  std::vector<std::string> extra;
-  auto note_key = [&](const std::string& key) {
-    if (std::find(kRows.begin(), kRows.end(), key) == kRows.end() &&
-        std::find(extra.begin(), extra.end(), key) == extra.end()) {
-      extra.push_back(key);
-    }
-  };
-  for (const auto& k : run.summary) note_key(k.key);
-  std::vector<std::string> extra_table = extra;  // only summary keys get Table 1 rows
-  for (const auto& e : run.evals) note_key(e.key);
-
-  std::string title = ConfigLookup(run, {"name", "run_name", "title"});
-  if (title.empty()) {
-    fs::path p(run.dir);
-    if (p.filename().empty()) p = p.parent_path();
-    title = p.filename().string();
-    if (title.empty()) title = run.dir;
-  }
-  std::string date = ConfigLookup(run, {"date", "created", "started", "start_time", "timestamp"});
-  if (date.empty() && !run.summary_mtime.empty()) date = run.summary_mtime + " (summary.json)";
+  std::vector<std::string> extra, extra_table;
+  ExtraKeys(run, &extra, &extra_table);
+  const std::string title = ReportTitle(run);
+  const std::string date = ReportDate(run);
 
   std::string h;
   h.reserve(1 << 16);
-  h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-       "<title>ksobi report: " +
-       Esc(title) + "</title>\n<style>" + kCss +
-       "</style>\n</head>\n"
-       "<body>\n<main>\n<header>\n<p class=\"kicker\">ksobi kick learning report</p>\n<h1>" +
-       Esc(title) + "</h1>\n<p class=\"meta\"><span>Run directory <code>" + Esc(run.dir) +
-       "</code></span>";
-  if (!date.empty()) h += "<span>Date " + Esc(date) + "</span>";
-  h += "<span>Generated " + Esc(Now());
-#ifdef KSOBI_VERSION
-  h += " by ksobi " + Esc(KSOBI_VERSION);
-#endif
-  h += "</span></p>\n<nav><a href=\"#results\">Kick distances</a><a href=\"#curves\">Learning "
-       "curves</a><a href=\"#flight\">Ball flight</a><a href=\"#landing\">Landing points</a>"
-       "<a href=\"#config\">Configuration</a><a href=\"#reduction\">Parameter reduction</a>"
-       "<a href=\"#inputs\">Input files</a></nav>\n</header>\n";
+  RenderHead(run, title, date, h);
 
   h += "<section id=\"results\">\n<h2>Kick distances (Table 1)</h2>\n";
   RenderTable1(run, extra_table, h);
@@ -541,17 +607,7 @@ std::string RenderHtml(const RunData& run) {
   h += "</section>\n";
 
   h += "<section id=\"config\">\n<h2>Configuration</h2>\n";
-  if (!run.has_config) {
-    h += "<p class=\"na\"><code>config.json</code>: not available</p>\n";
-  } else if (run.config.empty()) {
-    h += "<p class=\"na\"><code>config.json</code> is empty</p>\n";
-  } else {
-    h += "<table class=\"config\">\n<tr><th>Key</th><th>Value</th></tr>\n";
-    for (const auto& [k, v] : run.config) {
-      h += "<tr><td>" + Esc(k) + "</td><td>" + Esc(v) + "</td></tr>\n";
-    }
-    h += "</table>\n";
-  }
+  RenderConfig(run, h);
   h += "</section>\n";
 
   h += "<section id=\"reduction\">\n<h2>Parameter reduction</h2>\n";
@@ -562,36 +618,12 @@ std::string RenderHtml(const RunData& run) {
   }
   h += "</section>\n";
 
-  // which inputs were found
   // the two-agent kickoff (ksobi kickoff optimize/evaluate -o RUN_DIR/kickoff), when present
   if (fs::is_directory(fs::path(run.dir) / "kickoff"))
     h += RenderKickoffSection((fs::path(run.dir) / "kickoff").string());
 
   h += "<section id=\"inputs\">\n<h2>Input files</h2>\n<ul class=\"inputs\">\n";
-  auto item = [&](const std::string& file, bool found) {
-    h += "<li><code>" + Esc(file) + "</code>: " +
-         (found ? std::string("read") : std::string("<span class=\"na\">not available</span>")) +
-         "</li>\n";
-  };
-  item("summary.json", true);
-  item("config.json", run.has_config);
-  item("reduction.txt", run.reduction.has_value());
-  for (const char* name : kCurves) {
-    const bool found = std::any_of(run.curves.begin(), run.curves.end(),
-                                   [&](const LearningCurve& c) { return c.name == name; });
-    item(std::string("opt_") + name + "/stats.csv", found);
-  }
-  std::vector<std::string> eval_keys(kRows.begin(), kRows.end());
-  for (const auto& e : run.evals) {
-    if (std::find(eval_keys.begin(), eval_keys.end(), e.key) == eval_keys.end()) {
-      eval_keys.push_back(e.key);
-    }
-  }
-  for (const std::string& key : eval_keys) {
-    const bool found = std::any_of(run.evals.begin(), run.evals.end(),
-                                   [&](const KickEval& e) { return e.key == key; });
-    item("eval/" + key + ".json", found);
-  }
+  RenderInputs(run, h);
   h += "</ul>\n</section>\n";
 
   h += "<footer>Self-contained report: inline CSS and SVG, no external resources. Thesis "
