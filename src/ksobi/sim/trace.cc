@@ -344,6 +344,120 @@ double ParseNumber(const std::string& text, const std::string& name, int line,
   return v;
 }
 
+// one event line's fields after '# event ': the cycle, the kind and its values
+TraceEvent ParseEvent(const std::string& rest, int num_joints, const std::string& name, int ln) {
+  std::istringstream es(rest);
+  std::vector<std::string> f;
+  for (std::string w; es >> w;) f.push_back(w);
+  if (f.size() < 2) throw InputError(name, ln, "an event needs a cycle and a kind");
+  TraceEvent e;
+  e.cycle = static_cast<int>(ParseNumber(f[0], name, ln, "the event's cycle"));
+  if (e.cycle < 0) throw InputError(name, ln, "the event's cycle is negative");
+  auto num = [&](size_t i, const char* what) {
+    if (i >= f.size()) throw InputError(name, ln, std::string("missing ") + what);
+    return ParseNumber(f[i], name, ln, what);
+  };
+  const std::string& kind = f[1];
+  if (kind == "reset") {
+    e.kind = TraceEvent::Kind::kReset;
+  } else if (kind == "place_robot") {
+    e.kind = TraceEvent::Kind::kPlaceRobot;
+    e.robot = static_cast<int>(num(2, "robot"));
+    e.x = num(3, "x");
+    e.y = num(4, "y");
+    e.heading_deg = num(5, "heading");
+    e.noise = num(6, "noise") != 0;
+  } else if (kind == "place_ball") {
+    e.kind = TraceEvent::Kind::kPlaceBall;
+    e.pos = Vec3(num(2, "x"), num(3, "y"), num(4, "z"));
+    e.vel = Vec3(num(5, "vx"), num(6, "vy"), num(7, "vz"));
+  } else if (kind == "set_joint_angles") {
+    e.kind = TraceEvent::Kind::kSetJointAngles;
+    e.robot = static_cast<int>(num(2, "robot"));
+    e.applied = num(3, "applied") != 0;
+    for (int j = 0; j < num_joints; ++j) e.deg[j] = num(4 + j, "joint angle");
+  } else if (kind == "play_mode") {
+    e.kind = TraceEvent::Kind::kSetPlayMode;
+    if (f.size() < 3) throw InputError(name, ln, "missing play mode");
+    const auto m = PlayModeFromName(f[2]);
+    if (!m) throw InputError(name, ln, "unknown play mode '" + f[2] + "'");
+    e.mode = *m;
+  } else if (kind == "kick_off") {
+    e.kind = TraceEvent::Kind::kKickOff;
+    if (f.size() < 3) throw InputError(name, ln, "missing team");
+    e.team = f[2] == "Left" ? Team::kLeft : f[2] == "Right" ? Team::kRight : Team::kNone;
+  } else {
+    throw InputError(name, ln, "unknown event '" + kind + "'");
+  }
+  if (e.robot < 0) throw InputError(name, ln, "negative robot index");
+  return e;
+}
+
+// a '#' line: the world, note, robot type, joints and events go into t; other comments are
+// ignored
+void ParseCommentLine(const std::string& line, const std::string& name, int ln, Trace& t) {
+  std::istringstream is(line.substr(1));
+  std::string key;
+  is >> key;
+  std::string rest;
+  std::getline(is, rest);
+  if (!rest.empty() && rest[0] == ' ') rest.erase(0, 1);
+  if (key == "world") {
+    t.world = rest;
+  } else if (key == "note") {
+    t.note = rest;
+  } else if (key == "robot_type" || key == "joints") {
+    const double v = ParseNumber(rest, name, ln, key);
+    if (key == "robot_type") {
+      if (v < 0 || v > 4 || v != std::floor(v))
+        throw InputError(name, ln, "robot_type must be 0..4");
+      t.robot_type = static_cast<int>(v);
+    } else {
+      if (v != 22 && v != 24) throw InputError(name, ln, "joints must be 22 or 24");
+      t.num_joints = static_cast<int>(v);
+    }
+  } else if (key == "event") {
+    t.events.push_back(ParseEvent(rest, t.num_joints, name, ln));
+  }
+}
+
+// one cycle row: the time, the commands and the perception, in WriteTrace's column order
+TraceCycle ParseCycleRow(const std::string& line, int nj, const std::string& name, int ln) {
+  std::vector<std::string> f;
+  std::stringstream ss(line);
+  for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+  if (static_cast<int>(f.size()) != RowWidth(nj)) {
+    throw InputError(name, ln,
+                     "a cycle row has " + std::to_string(f.size()) + " values, expected " +
+                         std::to_string(RowWidth(nj)));
+  }
+  size_t i = 0;
+  auto next = [&](const char* what) { return ParseNumber(f[i++], name, ln, what); };
+  TraceCycle c;
+  Perception& p = c.perception;
+  p.num_joints = nj;
+  p.time = next("time");
+  for (int j = 0; j < nj; ++j) c.command[j] = next("a command");
+  for (int j = 0; j < nj; ++j) p.joint_deg[j] = next("a joint angle");
+  for (int k = 0; k < 3; ++k) p.gyro[k] = next("gyro");
+  for (int k = 0; k < 3; ++k) p.acc[k] = next("acc");
+  for (ForceResistance& fr : p.frp) {
+    fr.contact = next("contact") != 0;
+    for (int k = 0; k < 3; ++k) fr.point[k] = next("contact point");
+    for (int k = 0; k < 3; ++k) fr.force[k] = next("force");
+  }
+  for (int k = 0; k < 3; ++k) p.torso_pos[k] = next("torso position");
+  const double qw = next("torso quaternion"), qx = next("torso quaternion"),
+               qy = next("torso quaternion"), qz = next("torso quaternion");
+  p.torso_rot = Quat(qw, qx, qy, qz);
+  if (std::abs(p.torso_rot.norm() - 1.0) > 1e-3) {
+    throw InputError(name, ln, "the torso quaternion is not a unit quaternion");
+  }
+  p.torso_rot.normalize();
+  for (int k = 0; k < 3; ++k) p.ball_pos[k] = next("ball position");
+  return c;
+}
+
 }  // namespace
 
 Trace ReadTrace(std::istream& in, const std::string& name) {
@@ -360,74 +474,8 @@ Trace ReadTrace(std::istream& in, const std::string& name) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     if (line[0] == '#') {
-      std::istringstream is(line.substr(1));
-      std::string key;
-      is >> key;
-      std::string rest;
-      std::getline(is, rest);
-      if (!rest.empty() && rest[0] == ' ') rest.erase(0, 1);
-      if (key == "world") {
-        t.world = rest;
-      } else if (key == "note") {
-        t.note = rest;
-      } else if (key == "robot_type" || key == "joints") {
-        const double v = ParseNumber(rest, name, ln, key);
-        if (key == "robot_type") {
-          if (v < 0 || v > 4 || v != std::floor(v))
-            throw InputError(name, ln, "robot_type must be 0..4");
-          t.robot_type = static_cast<int>(v);
-        } else {
-          if (v != 22 && v != 24) throw InputError(name, ln, "joints must be 22 or 24");
-          t.num_joints = static_cast<int>(v);
-        }
-      } else if (key == "event") {
-        std::istringstream es(rest);
-        std::vector<std::string> f;
-        for (std::string w; es >> w;) f.push_back(w);
-        if (f.size() < 2) throw InputError(name, ln, "an event needs a cycle and a kind");
-        TraceEvent e;
-        e.cycle = static_cast<int>(ParseNumber(f[0], name, ln, "the event's cycle"));
-        if (e.cycle < 0) throw InputError(name, ln, "the event's cycle is negative");
-        auto num = [&](size_t i, const char* what) {
-          if (i >= f.size()) throw InputError(name, ln, std::string("missing ") + what);
-          return ParseNumber(f[i], name, ln, what);
-        };
-        const std::string& kind = f[1];
-        if (kind == "reset") {
-          e.kind = TraceEvent::Kind::kReset;
-        } else if (kind == "place_robot") {
-          e.kind = TraceEvent::Kind::kPlaceRobot;
-          e.robot = static_cast<int>(num(2, "robot"));
-          e.x = num(3, "x");
-          e.y = num(4, "y");
-          e.heading_deg = num(5, "heading");
-          e.noise = num(6, "noise") != 0;
-        } else if (kind == "place_ball") {
-          e.kind = TraceEvent::Kind::kPlaceBall;
-          e.pos = Vec3(num(2, "x"), num(3, "y"), num(4, "z"));
-          e.vel = Vec3(num(5, "vx"), num(6, "vy"), num(7, "vz"));
-        } else if (kind == "set_joint_angles") {
-          e.kind = TraceEvent::Kind::kSetJointAngles;
-          e.robot = static_cast<int>(num(2, "robot"));
-          e.applied = num(3, "applied") != 0;
-          for (int j = 0; j < t.num_joints; ++j) e.deg[j] = num(4 + j, "joint angle");
-        } else if (kind == "play_mode") {
-          e.kind = TraceEvent::Kind::kSetPlayMode;
-          if (f.size() < 3) throw InputError(name, ln, "missing play mode");
-          const auto m = PlayModeFromName(f[2]);
-          if (!m) throw InputError(name, ln, "unknown play mode '" + f[2] + "'");
-          e.mode = *m;
-        } else if (kind == "kick_off") {
-          e.kind = TraceEvent::Kind::kKickOff;
-          if (f.size() < 3) throw InputError(name, ln, "missing team");
-          e.team = f[2] == "Left" ? Team::kLeft : f[2] == "Right" ? Team::kRight : Team::kNone;
-        } else {
-          throw InputError(name, ln, "unknown event '" + kind + "'");
-        }
-        if (e.robot < 0) throw InputError(name, ln, "negative robot index");
-        t.events.push_back(e);
-      }
-      continue;  // other comments are ignored
+      ParseCommentLine(line, name, ln, t);
+      continue;
     }
     if (!header) {  // the column names
       if (line.rfind("time,", 0) != 0)
@@ -435,40 +483,7 @@ Trace ReadTrace(std::istream& in, const std::string& name) {
       header = true;
       continue;
     }
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
-    const int nj = t.num_joints;
-    if (static_cast<int>(f.size()) != RowWidth(nj)) {
-      throw InputError(name, ln,
-                       "a cycle row has " + std::to_string(f.size()) + " values, expected " +
-                           std::to_string(RowWidth(nj)));
-    }
-    size_t i = 0;
-    auto next = [&](const char* what) { return ParseNumber(f[i++], name, ln, what); };
-    TraceCycle c;
-    Perception& p = c.perception;
-    p.num_joints = nj;
-    p.time = next("time");
-    for (int j = 0; j < nj; ++j) c.command[j] = next("a command");
-    for (int j = 0; j < nj; ++j) p.joint_deg[j] = next("a joint angle");
-    for (int k = 0; k < 3; ++k) p.gyro[k] = next("gyro");
-    for (int k = 0; k < 3; ++k) p.acc[k] = next("acc");
-    for (ForceResistance& fr : p.frp) {
-      fr.contact = next("contact") != 0;
-      for (int k = 0; k < 3; ++k) fr.point[k] = next("contact point");
-      for (int k = 0; k < 3; ++k) fr.force[k] = next("force");
-    }
-    for (int k = 0; k < 3; ++k) p.torso_pos[k] = next("torso position");
-    const double qw = next("torso quaternion"), qx = next("torso quaternion"),
-                 qy = next("torso quaternion"), qz = next("torso quaternion");
-    p.torso_rot = Quat(qw, qx, qy, qz);
-    if (std::abs(p.torso_rot.norm() - 1.0) > 1e-3) {
-      throw InputError(name, ln, "the torso quaternion is not a unit quaternion");
-    }
-    p.torso_rot.normalize();
-    for (int k = 0; k < 3; ++k) p.ball_pos[k] = next("ball position");
-    t.cycles.push_back(c);
+    t.cycles.push_back(ParseCycleRow(line, t.num_joints, name, ln));
   }
   if (!header) throw InputError(name, ln, "no header row: a truncated trace");
   for (const TraceEvent& e : t.events) {
