@@ -655,137 +655,167 @@ void Server::StepCycle() {
   wait_start_ = now;
 }
 
+namespace {
+
+// the game state: time, play mode, score, and the agent's number and team once after its init
+void SenseGameState(const sim::Referee& ref, std::string_view mode, Server::Agent& a) {
+  net::GameStatePerception& gs = a.percept.game_state;
+  a.percept.has_game_state = true;
+  gs.time = ref.game_time();
+  gs.play_mode.assign(mode);
+  gs.unum.reset();
+  gs.team = net::Side::kNone;
+  if (a.announce) {
+    gs.unum = a.unum;
+    gs.team = ToSide(a.team);
+    a.announce = false;
+  }
+  gs.score_left = ref.score_left();
+  gs.score_right = ref.score_right();
+}
+
+// the body's own senses: gyro, accelerometer, joint angles (in the server's order), foot forces
+void SenseBody(const sim::Perception& p, net::PerceptorMessage& m) {
+  if (!m.gyro) m.gyro.emplace();
+  if (!m.accelerometer) m.accelerometer.emplace();
+  m.gyro->rate_deg_s = {p.gyro.x(), p.gyro.y(), p.gyro.z()};
+  m.accelerometer->acceleration = {p.acc.x(), p.acc.y(), p.acc.z()};
+  const int nj = p.num_joints;
+  m.joints.resize(nj);
+  for (int i = 0, k = 0; i < robot::kMaxJoints; ++i) {
+    const int j = kPerceptOrder[i];
+    if (j >= nj) continue;
+    net::HingeJointPerception& hj = m.joints[k++];
+    if (hj.name.empty()) hj.name.assign(robot::PerceptorName(j));
+    hj.angle_deg = p.joint_deg[j];
+  }
+  m.force_resistance.clear();
+  static constexpr std::string_view kFrpNames[4] = {"lf", "rf", "lf1", "rf1"};
+  for (int f = 0; f < 4; ++f) {
+    const sim::ForceResistance& fr = p.frp[f];
+    if (!fr.contact) continue;
+    m.force_resistance.push_back({std::string(kFrpNames[f]),
+                                  {fr.point.x(), fr.point.y(), fr.point.z()},
+                                  {fr.force.x(), fr.force.y(), fr.force.z()}});
+  }
+}
+
+// a world point as the camera sees it, with noise; false when it is out of view
+bool SeePoint(const Camera& cam, const Vec3& world_pos, Rng& rng, net::Polar* out) {
+  *out = ToPolar(cam.ToCamera(world_pos));
+  if (!Visible(*out)) return false;
+  AddNoise(out, rng);
+  return true;
+}
+
+// the field lines' parts in view, with noise at both ends
+void SeeLines(const Camera& cam, Rng& rng, net::VisionPerception& v) {
+  for (const FieldLine& l : FieldLines()) {
+    Vec3 c0 = cam.ToCamera(l.a), c1 = cam.ToCamera(l.b);
+    if (!ClipToView(&c0, &c1)) continue;
+    net::SeenLine seen{ToPolar(c0), ToPolar(c1)};
+    AddNoise(&seen.begin, rng);
+    AddNoise(&seen.end, rng);
+    v.lines.push_back(seen);
+  }
+}
+
+}  // namespace
+
 void Server::SendPercepts() {
   const sim::MujocoWorld& w = *world_;
-  const sim::Referee& ref = w.referee();
-  const std::string_view mode = sim::PlayModeName(ref.play_mode());
+  const std::string_view mode = sim::PlayModeName(w.referee().play_mode());
   for (auto& ap : agents_) {
     Agent& a = *ap;
     if (a.drop || a.robot < 0) continue;
     const sim::Perception& p = w.perception(a.robot);
     net::PerceptorMessage& m = a.percept;
     m.time = w.time();
-    m.has_game_state = true;
-    net::GameStatePerception& gs = m.game_state;
-    gs.time = ref.game_time();
-    gs.play_mode.assign(mode);
-    gs.unum.reset();
-    gs.team = net::Side::kNone;
-    if (a.announce) {
-      gs.unum = a.unum;
-      gs.team = ToSide(a.team);
-      a.announce = false;
-    }
-    gs.score_left = ref.score_left();
-    gs.score_right = ref.score_right();
-    // hear: own messages, and within 50 m one teammate and one opponent message per 2 cycles
-    m.hear.clear();
-    for (int& c : a.hear_capacity) c = std::min(kHearCapacity, c + 1);
-    for (const Say& s : says_) {
-      const Agent* sp = nullptr;
-      for (const auto& o : agents_)
-        if (o->id == s.speaker) sp = o.get();
-      if (!sp || sp->robot < 0) continue;
-      net::HearPerception h;
-      h.team = team_names_[static_cast<int>(sp->team)];
-      h.time = ref.game_time();
-      h.message = s.message;
-      if (sp == &a) {
-        h.self = true;
-      } else {
-        Vec3 d = w.perception(sp->robot).torso_pos - p.torso_pos;
-        if (d.head<2>().norm() > kHearDistance) continue;
-        int& cap = a.hear_capacity[sp->team == a.team ? 0 : 1];
-        if (cap < kHearCapacity) continue;
-        cap -= kHearCapacity;
-        if (a.team == sim::Team::kRight) d = -d;
-        h.direction_deg = RadToDeg(std::atan2(d.y(), d.x()));
-      }
-      m.hear.push_back(std::move(h));
-    }
-    if (!m.gyro) m.gyro.emplace();
-    if (!m.accelerometer) m.accelerometer.emplace();
-    m.gyro->rate_deg_s = {p.gyro.x(), p.gyro.y(), p.gyro.z()};
-    m.accelerometer->acceleration = {p.acc.x(), p.acc.y(), p.acc.z()};
-    const int nj = p.num_joints;
-    m.joints.resize(nj);
-    for (int i = 0, k = 0; i < robot::kMaxJoints; ++i) {
-      const int j = kPerceptOrder[i];
-      if (j >= nj) continue;
-      net::HingeJointPerception& hj = m.joints[k++];
-      if (hj.name.empty()) hj.name.assign(robot::PerceptorName(j));
-      hj.angle_deg = p.joint_deg[j];
-    }
-    m.force_resistance.clear();
-    static constexpr std::string_view kFrpNames[4] = {"lf", "rf", "lf1", "rf1"};
-    for (int f = 0; f < 4; ++f) {
-      const sim::ForceResistance& fr = p.frp[f];
-      if (!fr.contact) continue;
-      m.force_resistance.push_back({std::string(kFrpNames[f]),
-                                    {fr.point.x(), fr.point.y(), fr.point.z()},
-                                    {fr.force.x(), fr.force.y(), fr.force.z()}});
-    }
+    SenseGameState(w.referee(), mode, a);
+    Hear(a, p);
+    SenseBody(p, m);
     m.has_vision = a.percepts % 3 == 0;
     ++a.percepts;
-    if (m.has_vision) {
-      net::VisionPerception& v = m.vision;
-      v.Clear();
-      Camera cam;
-      w.BodyPose(a.head_body, &cam.pos, &cam.rot);
-      cam.calibration = a.calibration;
-      auto see = [&](const Vec3& world_pos, net::Polar* out) {
-        *out = ToPolar(cam.ToCamera(world_pos));
-        if (!Visible(*out)) return false;
-        AddNoise(out, rng_);
-        return true;
-      };
-      for (const Landmark& l : Landmarks()) {
-        net::Polar pol;
-        if (see(l.pos, &pol)) v.landmarks.push_back({std::string(l.name), pol});
-      }
-      {
-        Vec3 ball;
-        Quat rot;
-        w.BodyPose(w.model().ball_body(), &ball, &rot);
-        net::Polar pol;
-        if (see(ball, &pol)) v.ball = pol;
-      }
-      for (const auto& op : agents_) {
-        const Agent& o = *op;
-        if (o.drop || o.robot < 0 || o.team == sim::Team::kNone) continue;
-        net::SeenPlayer player;
-        for (int k = 0; k < 5; ++k) {
-          if (o.part_body[k] < 0) continue;
-          Vec3 pos;
-          Quat rot;
-          w.BodyPose(o.part_body[k], &pos, &rot);
-          net::Polar pol;
-          if (see(pos, &pol)) player.parts.push_back({std::string(kSeenParts[k]), pol});
-        }
-        if (player.parts.empty()) continue;
-        player.team = team_names_[static_cast<int>(o.team)];
-        player.id = o.unum;
-        v.players.push_back(std::move(player));
-      }
-      if (config_.ground_truth) {
-        Vec3 ball;
-        Quat rot;
-        w.BodyPose(w.model().ball_body(), &ball, &rot);
-        SenseGroundTruth(cam, ball, a.team == sim::Team::kRight, &v);
-      }
-      for (const FieldLine& l : FieldLines()) {
-        Vec3 c0 = cam.ToCamera(l.a), c1 = cam.ToCamera(l.b);
-        if (!ClipToView(&c0, &c1)) continue;
-        net::SeenLine seen{ToPolar(c0), ToPolar(c1)};
-        AddNoise(&seen.begin, rng_);
-        AddNoise(&seen.end, rng_);
-        v.lines.push_back(seen);
-      }
-    }
+    if (m.has_vision) See(a);
     const size_t begin = net::BeginFrame(&a.out);
     net::AppendPerceptorMessage(m, &a.out, 2, net::GroundTruthOrder::kBeforeLines);
     net::EndFrame(&a.out, begin);
   }
+}
+
+void Server::Hear(Agent& a, const sim::Perception& p) {
+  // own messages, and within 50 m one teammate and one opponent message per 2 cycles
+  const sim::MujocoWorld& w = *world_;
+  net::PerceptorMessage& m = a.percept;
+  m.hear.clear();
+  for (int& c : a.hear_capacity) c = std::min(kHearCapacity, c + 1);
+  for (const Say& s : says_) {
+    const Agent* sp = nullptr;
+    for (const auto& o : agents_)
+      if (o->id == s.speaker) sp = o.get();
+    if (!sp || sp->robot < 0) continue;
+    net::HearPerception h;
+    h.team = team_names_[static_cast<int>(sp->team)];
+    h.time = w.referee().game_time();
+    h.message = s.message;
+    if (sp == &a) {
+      h.self = true;
+    } else {
+      Vec3 d = w.perception(sp->robot).torso_pos - p.torso_pos;
+      if (d.head<2>().norm() > kHearDistance) continue;
+      int& cap = a.hear_capacity[sp->team == a.team ? 0 : 1];
+      if (cap < kHearCapacity) continue;
+      cap -= kHearCapacity;
+      if (a.team == sim::Team::kRight) d = -d;
+      h.direction_deg = RadToDeg(std::atan2(d.y(), d.x()));
+    }
+    m.hear.push_back(std::move(h));
+  }
+}
+
+void Server::See(Agent& a) {
+  // the noise is drawn in this order (landmarks, ball, players, lines): seeded runs repeat
+  const sim::MujocoWorld& w = *world_;
+  net::VisionPerception& v = a.percept.vision;
+  v.Clear();
+  Camera cam;
+  w.BodyPose(a.head_body, &cam.pos, &cam.rot);
+  cam.calibration = a.calibration;
+  for (const Landmark& l : Landmarks()) {
+    net::Polar pol;
+    if (SeePoint(cam, l.pos, rng_, &pol)) v.landmarks.push_back({std::string(l.name), pol});
+  }
+  {
+    Vec3 ball;
+    Quat rot;
+    w.BodyPose(w.model().ball_body(), &ball, &rot);
+    net::Polar pol;
+    if (SeePoint(cam, ball, rng_, &pol)) v.ball = pol;
+  }
+  for (const auto& op : agents_) {
+    const Agent& o = *op;
+    if (o.drop || o.robot < 0 || o.team == sim::Team::kNone) continue;
+    net::SeenPlayer player;
+    for (int k = 0; k < 5; ++k) {
+      if (o.part_body[k] < 0) continue;
+      Vec3 pos;
+      Quat rot;
+      w.BodyPose(o.part_body[k], &pos, &rot);
+      net::Polar pol;
+      if (SeePoint(cam, pos, rng_, &pol)) player.parts.push_back({std::string(kSeenParts[k]), pol});
+    }
+    if (player.parts.empty()) continue;
+    player.team = team_names_[static_cast<int>(o.team)];
+    player.id = o.unum;
+    v.players.push_back(std::move(player));
+  }
+  if (config_.ground_truth) {
+    Vec3 ball;
+    Quat rot;
+    w.BodyPose(w.model().ball_body(), &ball, &rot);
+    SenseGroundTruth(cam, ball, a.team == sim::Team::kRight, &v);
+  }
+  SeeLines(cam, rng_, v);
 }
 
 void Server::SendMonitorUpdates() {

@@ -149,6 +149,10 @@ class Server {
   void ApplyAgentActions();
   void ApplyTrainerCommands();
   void SendPercepts();
+  // an agent's hear perceptor: the says of this cycle that reach it
+  void Hear(Agent& a, const sim::Perception& p);
+  // an agent's vision perceptor: what its camera sees, with noise
+  void See(Agent& a);
   void SendMonitorUpdates();
   void UpdateMonitorState();
   void Flush();
