@@ -69,6 +69,9 @@ int MsLeft(Clock::time_point deadline) {
   return static_cast<int>(std::max<long long>(0, left));
 }
 
+// the time left for one blocking call: at least 1 ms
+int Budget(Clock::time_point deadline) { return std::max(1, MsLeft(deadline)); }
+
 }  // namespace
 
 // ---- address ----
@@ -275,22 +278,45 @@ void SimsparkWorld::Disconnect() {
 bool SimsparkWorld::Connect() {
   Disconnect();
   link_ = std::make_unique<Link>();
-  Link& l = *link_;
-  const SimsparkAddress& a = config_.address;
   const int n = num_robots();
-  l.agent.resize(n);
-  l.agent_decoder.resize(n);
+  link_->agent.resize(n);
+  link_->agent_decoder.resize(n);
   // one budget from the TCP connects to the confirmed inits (the server builds the scenes)
   const auto deadline = Clock::now() + std::chrono::milliseconds(config_.connect_timeout_ms);
-  auto budget = [&] { return std::max(1, MsLeft(deadline)); };
+  if (!OpenSockets(deadline)) return false;
+  net::SetQuickAck(link_->monitor, true);
+  joining_ = true;
+  for (Agent& ag : agents_) {
+    ag.unum = ag.spec.unum;
+    ag.team = Team::kNone;
+  }
+  if (!SendScenes(deadline) || !JoinAgents(deadline) || !CatchUp(deadline)) return false;
+  joining_ = false;
+  bool got = false;
+  if (!DrainMonitor(false, &got)) return false;
+  if (got && link_->monitor_state.has_full_state()) TakeGroundTruth();
+  if (config_.log) {
+    for (const Agent& ag : agents_) {
+      std::fprintf(stderr, "%s: connected as %s %d\n", label_.c_str(),
+                   ag.team == Team::kLeft ? "left" : "right", ag.unum);
+    }
+  }
+  return true;
+}
+
+bool SimsparkWorld::OpenSockets(Clock::time_point deadline) {
+  Link& l = *link_;
+  const SimsparkAddress& a = config_.address;
   try {
     // the monitor first, so that its full state arrives while the robots join
-    if (net::IoResult r = net::Connect(a.host, a.monitor_port, budget(), &l.monitor); !r.ok()) {
+    if (net::IoResult r = net::Connect(a.host, a.monitor_port, Budget(deadline), &l.monitor);
+        !r.ok()) {
       Fail("monitor port " + std::to_string(a.monitor_port) + ": " + r.Message());
       return false;
     }
-    for (int i = 0; i < n; ++i) {
-      if (net::IoResult r = net::Connect(a.host, a.agent_port, budget(), &l.agent[i]); !r.ok()) {
+    for (int i = 0; i < num_robots(); ++i) {
+      if (net::IoResult r = net::Connect(a.host, a.agent_port, Budget(deadline), &l.agent[i]);
+          !r.ok()) {
         Fail(r.Message());
         return false;
       }
@@ -299,23 +325,28 @@ bool SimsparkWorld::Connect() {
     Fail(e.what());
     return false;
   }
-  net::SetQuickAck(l.monitor, true);
-  joining_ = true;
-  for (Agent& ag : agents_) {
-    ag.unum = ag.spec.unum;
-    ag.team = Team::kNone;
-  }
+  return true;
+}
+
+bool SimsparkWorld::SendScenes(Clock::time_point deadline) {
   // every scene, each with one unprompted (syn) (simspark-domain.md 5.4)
-  for (int i = 0; i < n; ++i) {
+  Link& l = *link_;
+  for (int i = 0; i < num_robots(); ++i) {
     l.out.Clear();
     l.out.scene = net::SceneEffector{config_.scene, agents_[i].spec.robot_type};
     l.out.syn = true;
     l.text.clear();
     net::AppendAgentMessage(l.out, &l.text);
-    if (!Send(i, l.text, budget())) return false;
+    if (!Send(i, l.text, Budget(deadline))) return false;
   }
-  // then each agent in lockstep: its first percept -> init, later ones -> (syn) until the
-  // server confirms its number; a joined agent answers (syn) so that the server steps on
+  return true;
+}
+
+bool SimsparkWorld::JoinAgents(Clock::time_point deadline) {
+  // each agent in lockstep: its first percept -> init, later ones -> (syn) until the server
+  // confirms its number; a joined agent answers (syn) so that the server steps on
+  Link& l = *link_;
+  const int n = num_robots();
   enum class Stage { kScene, kInit, kJoined };
   std::vector<Stage> stage(n, Stage::kScene);
   std::vector<int> waited(n, 0);
@@ -327,7 +358,7 @@ bool SimsparkWorld::Connect() {
     for (int i = 0; i < n; ++i) {
       // a short look at each connection in turn (the scenes come at the server's pace)
       bool timed_out = false;
-      if (!Receive(i, n > 1 ? 5 : budget(), &timed_out)) {
+      if (!Receive(i, n > 1 ? 5 : Budget(deadline), &timed_out)) {
         if (!timed_out) return false;
         if (MsLeft(deadline) <= 0) {
           FailNoPercept(config_.connect_timeout_ms);
@@ -356,33 +387,29 @@ bool SimsparkWorld::Connect() {
           stage[i] = Stage::kJoined;
         }
       }
-      if (!reply.empty() && !Send(i, reply, budget())) return false;
+      if (!reply.empty() && !Send(i, reply, Budget(deadline))) return false;
     }
     bool got = false;
     if (!DrainMonitor(false, &got)) return false;
   }
+  return true;
+}
+
+bool SimsparkWorld::CatchUp(Clock::time_point deadline) {
   // every agent answered its last percept; one whose percept of the newest cycle is still
   // unread is brought up to it (the server waits for its answer), then the next percept of
   // each is taken unanswered, so that each Step sends first and then reads one per agent
+  const int n = num_robots();
+  const std::string syn = config_.sync_mode ? "(syn)" : "";
   double newest = 0;
   for (const Agent& ag : agents_) newest = std::max(newest, ag.perception.time);
   for (int i = 0; i < n; ++i) {
     while (agents_[i].perception.time < newest - 0.005) {
-      if (!Receive(i, budget()) || !Send(i, syn, budget())) return false;
+      if (!Receive(i, Budget(deadline)) || !Send(i, syn, Budget(deadline))) return false;
     }
   }
   for (int i = 0; i < n; ++i) {
-    if (!Receive(i, budget())) return false;
-  }
-  joining_ = false;
-  bool got = false;
-  if (!DrainMonitor(false, &got)) return false;
-  if (got && link_->monitor_state.has_full_state()) TakeGroundTruth();
-  if (config_.log) {
-    for (const Agent& ag : agents_) {
-      std::fprintf(stderr, "%s: connected as %s %d\n", label_.c_str(),
-                   ag.team == Team::kLeft ? "left" : "right", ag.unum);
-    }
+    if (!Receive(i, Budget(deadline))) return false;
   }
   return true;
 }

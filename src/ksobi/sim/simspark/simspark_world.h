@@ -24,6 +24,7 @@
 ///   world.SetJointVelocity(0, robot::kHe1, 0.5);
 ///   world.Step();             // effectors + syn out, the next perceptor message in
 
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -187,7 +188,16 @@ class SimsparkWorld final : public Simulator {
     PlayMode server_play_mode = PlayMode::kBeforeKickOff;  // as its last percept said
   };
 
+  using Clock = std::chrono::steady_clock;
+
   bool Connect();
+  // the steps of Connect, each false after a Fail: the monitor's and the agents' TCP
+  // connections, the scenes, the inits until every agent has joined, and the agents brought
+  // to the same cycle with one unanswered percept each
+  bool OpenSockets(Clock::time_point deadline);
+  bool SendScenes(Clock::time_point deadline);
+  bool JoinAgents(Clock::time_point deadline);
+  bool CatchUp(Clock::time_point deadline);
   void Disconnect();
   void Fail(const std::string& what);
   bool Send(int agent, const std::string& text, int timeout_ms);
