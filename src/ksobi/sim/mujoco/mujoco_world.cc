@@ -325,6 +325,21 @@ void MujocoWorld::SubStep() {
   const mjModel* m = mj();
   const PhysicsConfig& p = model_->scene().physics;
   mj_step1(m, d_);
+  ScanBallContacts();
+  const bool motor_constraint = p.motor_constraint > 0.5;
+  motor_rows_.clear();
+  if (motor_constraint) SetMotorConstraintRows();
+  for (int r = 0; r < num_robots(); ++r) {
+    if (!motor_constraint) DriveJointMotors(r);
+    ApplyBodyDrag(r);
+  }
+  ApplyBallContactForces();
+  ApplyBallDrag();
+  mj_step2(m, d_);
+  if (motor_constraint && p.motor_cycle_impulse > 0.5) SpendMotorImpulse();
+}
+
+void MujocoWorld::ScanBallContacts() {
   // contacts of this sub-step: who touches the ball, is the ball on the ground
   const int ball_geom = model_->ball_geom();
   ball_on_ground_ = false;
@@ -343,63 +358,76 @@ void MujocoWorld::SubStep() {
       touching_[r] = 1;
     }
   }
+}
+
+void MujocoWorld::SetMotorConstraintRows() {
+  const mjModel* m = mj();
+  const PhysicsConfig& p = model_->scene().physics;
+  const double h = p.timestep;
+  mju_zero(d_->ctrl, m->nu);
+  // ODE-like motor: each joint's dof-friction row (frictionloss = the torque limit) gets the
+  // reference acceleration that reaches the target velocity in this sub-step; the solver
+  // finds the torques together with the contacts, each within its bound
+  for (int i = 0; i < d_->nefc; ++i) {
+    if (d_->efc_type[i] != mjCNSTR_FRICTION_DOF) continue;
+    const int dof = d_->efc_id[i];
+    const auto [r, j] = dof_motor_[dof];
+    if (r < 0) continue;
+    const RobotIndex& ix = model_->index(r);
+    double target = motor_vel_[r][j];
+    const double q = d_->qpos[ix.qpos[j]];
+    if ((q >= ix.hi[j] && target > 0) || (q <= ix.lo[j] && target < 0)) target = 0;
+    d_->efc_aref[i] = (target - d_->qvel[dof]) / h;
+    if (p.motor_cycle_impulse > 0.5) d_->efc_frictionloss[i] = motor_budget_[r][j] / h;
+    motor_rows_.push_back(i);
+  }
+}
+
+void MujocoWorld::DriveJointMotors(int r) {
   // velocity motors, as ODE's: each sub-step the joint is driven to its target velocity with
   // at most the torque limit. Euler integrates the joint damping kv implicitly:
   // (M + h kv) dv = h (ctrl - kv qvel + other), so ctrl = kv qvel + (M / h + kv) dv gives the
   // velocity change dv for the joint's own inertia M (diagonal of the mass matrix), with dv
   // limited to what the torque limit allows in one sub-step (h tmax / M)
+  const mjModel* m = mj();
+  const PhysicsConfig& p = model_->scene().physics;
   const double kv = p.motor_kv, tmax = p.motor_max_torque, h = p.timestep;
-  const bool motor_constraint = p.motor_constraint > 0.5;
-  motor_rows_.clear();
-  if (motor_constraint) {
-    mju_zero(d_->ctrl, m->nu);
-    // ODE-like motor: each joint's dof-friction row (frictionloss = the torque limit) gets the
-    // reference acceleration that reaches the target velocity in this sub-step; the solver
-    // finds the torques together with the contacts, each within its bound
-    for (int i = 0; i < d_->nefc; ++i) {
-      if (d_->efc_type[i] != mjCNSTR_FRICTION_DOF) continue;
-      const int dof = d_->efc_id[i];
-      const auto [r, j] = dof_motor_[dof];
-      if (r < 0) continue;
-      const RobotIndex& ix = model_->index(r);
-      double target = motor_vel_[r][j];
-      const double q = d_->qpos[ix.qpos[j]];
-      if ((q >= ix.hi[j] && target > 0) || (q <= ix.lo[j] && target < 0)) target = 0;
-      d_->efc_aref[i] = (target - d_->qvel[dof]) / h;
-      if (p.motor_cycle_impulse > 0.5) d_->efc_frictionloss[i] = motor_budget_[r][j] / h;
-      motor_rows_.push_back(i);
-    }
+  const RobotIndex& ix = model_->index(r);
+  for (int j = 0; j < num_joints(r); ++j) {
+    const int dof = ix.dof[j];
+    const double qv = d_->qvel[dof];
+    const double inertia = d_->qM[m->dof_Madr[dof]];
+    const bool cycle_impulse = p.motor_cycle_impulse > 0.5;
+    const double dv_max = (cycle_impulse ? motor_budget_[r][j] : h * tmax) / inertia;
+    // at a stop the motor does not push further into it (ODE's stops are nearly rigid)
+    double target = motor_vel_[r][j];
+    const double q = d_->qpos[ix.qpos[j]];
+    if ((q >= ix.hi[j] && target > 0) || (q <= ix.lo[j] && target < 0)) target = 0;
+    const double dv = std::clamp(target - qv, -dv_max, dv_max);
+    if (cycle_impulse)
+      motor_budget_[r][j] = std::max(0.0, motor_budget_[r][j] - std::abs(dv) * inertia);
+    d_->ctrl[ix.actuator[j]] = kv * qv + (inertia / h + kv) * dv;
   }
-  for (int r = 0; r < num_robots(); ++r) {
-    const RobotIndex& ix = model_->index(r);
-    for (int j = 0; j < num_joints(r) && !motor_constraint; ++j) {
-      const int dof = ix.dof[j];
-      const double qv = d_->qvel[dof];
-      const double inertia = d_->qM[m->dof_Madr[dof]];
-      const bool cycle_impulse = p.motor_cycle_impulse > 0.5;
-      const double dv_max = (cycle_impulse ? motor_budget_[r][j] : h * tmax) / inertia;
-      // at a stop the motor does not push further into it (ODE's stops are nearly rigid)
-      double target = motor_vel_[r][j];
-      const double q = d_->qpos[ix.qpos[j]];
-      if ((q >= ix.hi[j] && target > 0) || (q <= ix.lo[j] && target < 0)) target = 0;
-      const double dv = std::clamp(target - qv, -dv_max, dv_max);
-      if (cycle_impulse)
-        motor_budget_[r][j] = std::max(0.0, motor_budget_[r][j] - std::abs(dv) * inertia);
-      d_->ctrl[ix.actuator[j]] = kv * qv + (inertia / h + kv) * dv;
-    }
-    // drag on every robot body: -c v and -c omega at the body's centre of mass
-    for (int b = ix.first_body; b < ix.first_body + ix.num_bodies; ++b) {
-      mjtNum vel[6];
-      mj_objectVelocity(m, d_, mjOBJ_BODY, b, vel, 0);
-      mjtNum* f = d_->xfrc_applied + 6 * b;
-      f[0] = -robot::kBodyLinearDrag * vel[3];
-      f[1] = -robot::kBodyLinearDrag * vel[4];
-      f[2] = -robot::kBodyLinearDrag * vel[5];
-      f[3] = -robot::kBodyAngularDrag * vel[0];
-      f[4] = -robot::kBodyAngularDrag * vel[1];
-      f[5] = -robot::kBodyAngularDrag * vel[2];
-    }
+}
+
+void MujocoWorld::ApplyBodyDrag(int r) {
+  // drag on every robot body: -c v and -c omega at the body's centre of mass
+  const mjModel* m = mj();
+  const RobotIndex& ix = model_->index(r);
+  for (int b = ix.first_body; b < ix.first_body + ix.num_bodies; ++b) {
+    mjtNum vel[6];
+    mj_objectVelocity(m, d_, mjOBJ_BODY, b, vel, 0);
+    mjtNum* f = d_->xfrc_applied + 6 * b;
+    f[0] = -robot::kBodyLinearDrag * vel[3];
+    f[1] = -robot::kBodyLinearDrag * vel[4];
+    f[2] = -robot::kBodyLinearDrag * vel[5];
+    f[3] = -robot::kBodyAngularDrag * vel[0];
+    f[4] = -robot::kBodyAngularDrag * vel[1];
+    f[5] = -robot::kBodyAngularDrag * vel[2];
   }
+}
+
+void MujocoWorld::ApplyBallContactForces() {
   // the ball's ODE contacts of this cycle push back on the robot parts (ball_robot_ode)
   for (const BallContact& c : ball_contacts_) {
     mjtNum* f = d_->xfrc_applied + 6 * c.body;
@@ -410,28 +438,32 @@ void MujocoWorld::SubStep() {
       f[3 + i] += torque[i];
     }
   }
+}
+
+void MujocoWorld::ApplyBallDrag() {
   // the ball: drag, and rolling resistance while it touches the ground
-  {
-    const int b = model_->ball_body();
-    const mjtNum* v = d_->qvel + model_->ball_dof();  // linear (world), angular (local)
-    mjtNum* f = d_->xfrc_applied + 6 * b;
-    const double roll = ball_on_ground_ ? p.ball_rolling_damping : 0.0;
-    f[0] = -(kBallLinearDrag + roll) * v[0];
-    f[1] = -(kBallLinearDrag + roll) * v[1];
-    f[2] = -kBallLinearDrag * v[2];
-    // angular drag: qvel is in the ball frame, xfrc in the world frame
-    const mjtNum* R = d_->xmat + 9 * b;
-    for (int i = 0; i < 3; ++i) {
-      f[3 + i] = -kBallAngularDrag * (R[3 * i] * v[3] + R[3 * i + 1] * v[4] + R[3 * i + 2] * v[5]);
-    }
+  const PhysicsConfig& p = model_->scene().physics;
+  const int b = model_->ball_body();
+  const mjtNum* v = d_->qvel + model_->ball_dof();  // linear (world), angular (local)
+  mjtNum* f = d_->xfrc_applied + 6 * b;
+  const double roll = ball_on_ground_ ? p.ball_rolling_damping : 0.0;
+  f[0] = -(kBallLinearDrag + roll) * v[0];
+  f[1] = -(kBallLinearDrag + roll) * v[1];
+  f[2] = -kBallLinearDrag * v[2];
+  // angular drag: qvel is in the ball frame, xfrc in the world frame
+  const mjtNum* R = d_->xmat + 9 * b;
+  for (int i = 0; i < 3; ++i) {
+    f[3 + i] = -kBallAngularDrag * (R[3 * i] * v[3] + R[3 * i + 1] * v[4] + R[3 * i + 2] * v[5]);
   }
-  mj_step2(m, d_);
-  if (motor_constraint && p.motor_cycle_impulse > 0.5) {
-    for (int i : motor_rows_) {
-      const DofMotor& k = dof_motor_[d_->efc_id[i]];
-      double& budget = motor_budget_[k.robot][k.joint];
-      budget = std::max(0.0, budget - std::abs(d_->efc_force[i]) * h);
-    }
+}
+
+void MujocoWorld::SpendMotorImpulse() {
+  // the motor constraint rows spent their force over the sub-step (motor_cycle_impulse)
+  const double h = model_->scene().physics.timestep;
+  for (int i : motor_rows_) {
+    const DofMotor& k = dof_motor_[d_->efc_id[i]];
+    double& budget = motor_budget_[k.robot][k.joint];
+    budget = std::max(0.0, budget - std::abs(d_->efc_force[i]) * h);
   }
 }
 

@@ -141,6 +141,17 @@ class MujocoWorld final : public Simulator {
 
  private:
   void SubStep();
+  // SubStep's parts, in its order: the ball's contacts (ball_on_ground_, touching_); the
+  // motors, as constraint rows (motor_constraint) or as ctrl per robot; the drag on each
+  // robot's bodies; the ball's ODE contact forces on the robots; the ball's drag; after the
+  // step, the motor rows' impulse taken from the cycle's budget
+  void ScanBallContacts();
+  void SetMotorConstraintRows();
+  void DriveJointMotors(int robot);
+  void ApplyBodyDrag(int robot);
+  void ApplyBallContactForces();
+  void ApplyBallDrag();
+  void SpendMotorImpulse();
   /// ODE's joint drift (PhysicsConfig::joint_drift), once per cycle at its end: each body's
   /// drift from moving straight along the velocity the step's start configuration allows,
   /// relaxed by joint_erp, relative to the torso; the robot's geoms are displaced by it.
