@@ -29,4 +29,10 @@ learn::RunControl ConsoleControl(const std::string& verb, bool quiet, const std:
   return c;
 }
 
+void EndRun(const eval::RunSummary& summary, int signal) {
+  if (summary.interrupted) throw ExitStatus{InterruptedStatus(signal), ""};
+  if (summary.AllWorldFaults())
+    throw WorldFaultRun("every evaluation of the run hit a world fault (is the --sim server up?)");
+}
+
 }  // namespace ksobi::app

@@ -69,17 +69,86 @@ task::StartPose ParseStart(const std::string& text) {
   return p;
 }
 
+namespace {
+
+struct EvaluateOpts {
+  std::string file, name, start, fitness = "initial";
+  std::vector<std::string> params;
+  SimOptions sim;
+  double settle = skill::kDefaultSettle, touch_weight = 1.0, ball_x = 0.0;
+  int type = 0, trials = 1, threads = 1;
+  uint64_t seed = 1;
+  bool json = false, slot = false;
+};
+void RunEvaluate(const EvaluateOpts& o) {
+  const std::vector<sim::SimsparkAddress> servers = o.sim.Servers();
+  const skill::Skill s = skill::LoadSkill(o.file, o.name, o.params);
+  task::FitnessConfig f;
+  f.name = o.fitness;
+  f.touch_weight = o.touch_weight;
+  if (const auto e = f.Validate(); !e.empty()) throw InputError("--fitness", 0, e);
+  task::KickTaskConfig tc;
+  tc.settle = o.settle;
+  tc.ball_x = o.ball_x;
+  tc.set_executor(skill::ChooseExecutor(o.file, s, o.slot));
+  task::AdaptTaskToFitness(f, &tc);
+  if (const auto e = tc.Validate(); !e.empty()) throw InputError("task config", 0, e);
+  const task::StartPose start = o.start.empty() ? task::SkillStartPose(s) : ParseStart(o.start);
+  const task::WorldFactory factory = o.sim.Factory(o.type);
+  int threads = o.threads;
+  if (!servers.empty()) {
+    // a server hosts one episode at a time: one worker per server
+    if (threads != static_cast<int>(servers.size()) && threads != 1 && !o.json) {
+      std::fprintf(stderr,
+                   "ksobi evaluate: --threads %d ignored: one worker per --sim server (%zu)\n",
+                   threads, servers.size());
+    }
+    threads = static_cast<int>(servers.size());
+  }
+  const task::Evaluation e =
+      task::EvaluateSkill(factory, task::KickTask(tc), f, s, start, o.trials, o.seed, threads);
+  nlohmann::json j = EvaluationJson(e, f);
+  j["skill"] = s.name;
+  j["start"] = {start.dx, start.dy, start.yaw};
+  j["robot_type"] = o.type;
+  j["sim"] = servers.empty() ? nlohmann::json("embedded") : nlohmann::json::array();
+  for (const auto& a : servers) j["sim"].push_back(a.ToString());
+  j["physics"] = o.sim.physics;
+  std::string where = servers.empty() ? "embedded" : "on";
+  for (const auto& a : servers) where += " " + a.ToString();
+  if (o.json) {
+    std::printf("%s\n", j.dump().c_str());
+    FailIfAllWorldFaults(e, where);
+    return;
+  }
+  std::printf("%s: %s fitness %.3f over %d trial(s) (seed %llu), failures %d\n", s.name.c_str(),
+              f.name.c_str(), e.fitness, e.trials, static_cast<unsigned long long>(e.seed),
+              e.failures);
+  std::printf(
+      "  ball at (%.2f, %.2f), %.2f m from its spot, angle offset %.1f deg, air distance %.2f m, "
+      "max height %.2f m\n",
+      e.ball_x, e.ball_y, e.distance, e.angle_offset_deg, e.air_distance, e.max_height);
+  for (size_t i = 0; i < e.per_trial.size() && e.per_trial.size() > 1; ++i) {
+    const auto& t = e.per_trial[i];
+    std::printf(
+        "  trial %zu: fitness %.3f ball (%.2f, %.2f)%s%s\n", i, t.fitness, t.result.ball_final.x(),
+        t.result.ball_final.y(), t.result.failure == task::Failure::kNone ? "" : " failure: ",
+        t.result.failure == task::Failure::kNone
+            ? ""
+            : (std::string(task::FailureName(t.result.failure)) + " (" + t.result.detail + ")")
+                  .c_str());
+  }
+  if (e.trials == 1 && e.failures)
+    std::printf("  failure: %s (%s)\n", std::string(task::FailureName(e.first_failure)).c_str(),
+                e.per_trial[0].result.detail.c_str());
+  FailIfAllWorldFaults(e, where);
+}
+
+}  // namespace
+
 void RegisterEvaluate(CLI::App& app) {
-  struct Opts {
-    std::string file, name, start, fitness = "initial";
-    std::vector<std::string> params;
-    SimOptions sim;
-    double settle = skill::kDefaultSettle, touch_weight = 1.0, ball_x = 0.0;
-    int type = 0, trials = 1, threads = 1;
-    uint64_t seed = 1;
-    bool json = false, slot = false;
-  };
-  auto o = std::make_shared<Opts>();
+  auto o = std::make_shared<EvaluateOpts>();
+
   CLI::App* cmd =
       app.add_subcommand("evaluate", "run the kick episode: metrics, fitness, failure reasons");
   cmd->add_option("skill", o->file, "skill file (.json, .skl, .xml)")->required();
@@ -104,70 +173,7 @@ void RegisterEvaluate(CLI::App& app) {
   cmd->add_flag("--slot", o->slot, "run with the slot executor (default for .xml)");
   cmd->add_flag("--json", o->json, "print one JSON object");
   AddSimOptions(cmd, &o->sim);
-  cmd->callback([o] {
-    const std::vector<sim::SimsparkAddress> servers = o->sim.Servers();
-    const skill::Skill s = skill::LoadSkill(o->file, o->name, o->params);
-    task::FitnessConfig f;
-    f.name = o->fitness;
-    f.touch_weight = o->touch_weight;
-    if (const auto e = f.Validate(); !e.empty()) throw InputError("--fitness", 0, e);
-    task::KickTaskConfig tc;
-    tc.settle = o->settle;
-    tc.ball_x = o->ball_x;
-    tc.set_executor(skill::ChooseExecutor(o->file, s, o->slot));
-    task::AdaptTaskToFitness(f, &tc);
-    if (const auto e = tc.Validate(); !e.empty()) throw InputError("task config", 0, e);
-    const task::StartPose start = o->start.empty() ? task::SkillStartPose(s) : ParseStart(o->start);
-    const task::WorldFactory factory = o->sim.Factory(o->type);
-    int threads = o->threads;
-    if (!servers.empty()) {
-      // a server hosts one episode at a time: one worker per server
-      if (threads != static_cast<int>(servers.size()) && threads != 1 && !o->json) {
-        std::fprintf(stderr,
-                     "ksobi evaluate: --threads %d ignored: one worker per --sim server (%zu)\n",
-                     threads, servers.size());
-      }
-      threads = static_cast<int>(servers.size());
-    }
-    const task::Evaluation e =
-        task::EvaluateSkill(factory, task::KickTask(tc), f, s, start, o->trials, o->seed, threads);
-    nlohmann::json j = EvaluationJson(e, f);
-    j["skill"] = s.name;
-    j["start"] = {start.dx, start.dy, start.yaw};
-    j["robot_type"] = o->type;
-    j["sim"] = servers.empty() ? nlohmann::json("embedded") : nlohmann::json::array();
-    for (const auto& a : servers) j["sim"].push_back(a.ToString());
-    j["physics"] = o->sim.physics;
-    std::string where = servers.empty() ? "embedded" : "on";
-    for (const auto& a : servers) where += " " + a.ToString();
-    if (o->json) {
-      std::printf("%s\n", j.dump().c_str());
-      FailIfAllWorldFaults(e, where);
-      return;
-    }
-    std::printf("%s: %s fitness %.3f over %d trial(s) (seed %llu), failures %d\n", s.name.c_str(),
-                f.name.c_str(), e.fitness, e.trials, static_cast<unsigned long long>(e.seed),
-                e.failures);
-    std::printf(
-        "  ball at (%.2f, %.2f), %.2f m from its spot, angle offset %.1f deg, air distance %.2f m, "
-        "max height %.2f m\n",
-        e.ball_x, e.ball_y, e.distance, e.angle_offset_deg, e.air_distance, e.max_height);
-    for (size_t i = 0; i < e.per_trial.size() && e.per_trial.size() > 1; ++i) {
-      const auto& t = e.per_trial[i];
-      std::printf(
-          "  trial %zu: fitness %.3f ball (%.2f, %.2f)%s%s\n", i, t.fitness,
-          t.result.ball_final.x(), t.result.ball_final.y(),
-          t.result.failure == task::Failure::kNone ? "" : " failure: ",
-          t.result.failure == task::Failure::kNone
-              ? ""
-              : (std::string(task::FailureName(t.result.failure)) + " (" + t.result.detail + ")")
-                    .c_str());
-    }
-    if (e.trials == 1 && e.failures)
-      std::printf("  failure: %s (%s)\n", std::string(task::FailureName(e.first_failure)).c_str(),
-                  e.per_trial[0].result.detail.c_str());
-    FailIfAllWorldFaults(e, where);
-  });
+  cmd->callback([o] { RunEvaluate(*o); });
 }
 
 }  // namespace ksobi::app

@@ -196,10 +196,7 @@ void RegisterOptimize(CLI::App* cmd) {
       r = learn::RunKickoffOptimization(c, dir, control);
     }
     Report(r, o->json);
-    if (r.summary.interrupted) throw ExitStatus{InterruptedStatus(signals.signal()), ""};
-    if (r.summary.AllWorldFaults())
-      throw WorldFaultRun(
-          "every evaluation of the run hit a world fault (is the --sim server up?)");
+    EndRun(r.summary, signals.signal());
   });
 }
 

@@ -37,6 +37,23 @@ void Report(const learn::KickRunResult& r, bool json) {
   }
 }
 
+// --validate, --max-fall-rate, --validate-sim
+void AddValidationOptions(CLI::App* cmd, learn::KickRunConfig* run) {
+  learn::KickRunConfig& c = *run;
+  cmd->add_option("--validate", c.validate,
+                  "after the run, evaluate the best candidate and the final mean on N fresh trials "
+                  "and write chosen.json")
+      ->check(kNonNegative)
+      ->capture_default_str();
+  cmd->add_option("--max-fall-rate", c.max_fall_rate,
+                  "with --validate: prefer options that fell in at most this fraction")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--validate-sim", c.validate_sims,
+                  "with --validate: validate on this simspark:// server instead of the run's world "
+                  "(e.g. an embedded run's choice on rcssserver3d); repeat for several servers");
+}
+
 }  // namespace
 
 void RegisterOptimize(CLI::App& app) {
@@ -87,20 +104,9 @@ void RegisterOptimize(CLI::App& app) {
   cmd->add_option("--resume", o->resume,
                   "continue the run in this directory (its seeds are the run's copies; with "
                   "--generations N: up to N; with --sim: the run's servers now)");
-  cmd->add_option("--validate", c.validate,
-                  "after the run, evaluate the best candidate and the final mean on N fresh trials "
-                  "and write chosen.json")
-      ->check(kNonNegative)
-      ->capture_default_str();
-  cmd->add_option("--max-fall-rate", c.max_fall_rate,
-                  "with --validate: prefer options that fell in at most this fraction")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
   cmd->add_flag("--json", o->json, "print one JSON object at the end");
   AddSimOptions(cmd, &c.world, "worker thread");
-  cmd->add_option("--validate-sim", c.validate_sims,
-                  "with --validate: validate on this simspark:// server instead of the run's world "
-                  "(e.g. an embedded run's choice on rcssserver3d); repeat for several servers");
+  AddValidationOptions(cmd, &c);
   cmd->callback([o, cmd] {
     const learn::StopOnSignals signals;
     const learn::RunControl control = ConsoleControl("optimize", o->json, signals.stop());
@@ -117,10 +123,7 @@ void RegisterOptimize(CLI::App& app) {
     }
     if (r.mpi_worker) return;
     Report(r, o->json);
-    if (r.summary.interrupted) throw ExitStatus{InterruptedStatus(signals.signal()), ""};
-    if (r.summary.AllWorldFaults())
-      throw WorldFaultRun(
-          "every evaluation of the run hit a world fault (is the --sim server up?)");
+    EndRun(r.summary, signals.signal());
   });
 }
 

@@ -35,25 +35,23 @@ skill::RunResult Run(const skill::Skill& s, int type, double settle, skill::Exec
 
 }  // namespace
 
-void RegisterSkill(CLI::App& app) {
-  CLI::App* skill = app.add_subcommand("skill", "keyframe skills: validate, convert, mirror, run");
-  skill->require_subcommand(1);
+namespace {
 
-  struct Common {
-    std::vector<std::string> files;
-    std::string in;
-    std::vector<std::string> params;
-    std::string name;
-    std::string out;
-    int type = 0;
-    double settle = skill::kDefaultSettle;
-    std::string record;
-    bool json = false;
-    bool slot = false;
-    bool strict = false;
-  };
-  auto o = std::make_shared<Common>();
-
+// the options of the skill verbs (one set: each verb reads its own)
+struct SkillOpts {
+  std::vector<std::string> files;
+  std::string in;
+  std::vector<std::string> params;
+  std::string name;
+  std::string out;
+  int type = 0;
+  double settle = skill::kDefaultSettle;
+  std::string record;
+  bool json = false;
+  bool slot = false;
+  bool strict = false;
+};
+void AddValidate(CLI::App* skill, const std::shared_ptr<SkillOpts>& o) {
   CLI::App* validate =
       skill->add_subcommand("validate", "check skill files; report file:line: what is wrong");
   validate->add_option("files", o->files, "skill files (.json, .skl, .xml)")->required();
@@ -91,7 +89,9 @@ void RegisterSkill(CLI::App& app) {
     }
     if (bad) throw CLI::RuntimeError(1);
   });
+}
 
+void AddConvert(CLI::App* skill, const std::shared_ptr<SkillOpts>& o) {
   CLI::App* convert = skill->add_subcommand("convert", "convert between formats (by extension)");
   convert->add_option("in", o->in, "input skill file")->required();
   convert->add_option("out", o->out, "output skill file")->required();
@@ -106,7 +106,9 @@ void RegisterSkill(CLI::App& app) {
     skill::SaveSkills(o->out, skills);
     std::printf("wrote %zu skill(s) to %s\n", skills.size(), o->out.c_str());
   });
+}
 
+void AddMirror(CLI::App* skill, const std::shared_ptr<SkillOpts>& o) {
   CLI::App* mirror =
       skill->add_subcommand("mirror", "swap left and right (the league's REFLECTSKILL rule)");
   mirror->add_option("in", o->in, "input skill file")->required();
@@ -118,7 +120,9 @@ void RegisterSkill(CLI::App& app) {
     skill::SaveSkills(o->out, {skill::Mirror(s)});
     std::printf("wrote %s (mirror of %s)\n", o->out.c_str(), s.name.c_str());
   });
+}
 
+void AddRun(CLI::App* skill, const std::shared_ptr<SkillOpts>& o) {
   CLI::App* run = skill->add_subcommand(
       "run", "run a skill on the embedded simulation: did it fall, where did the ball go");
   run->add_option("file", o->in, "skill file")->required();
@@ -153,6 +157,19 @@ void RegisterSkill(CLI::App& app) {
         r.fell ? "FELL" : "stayed up", r.ball.x(), r.ball.y(), r.ball_max_height, r.duration,
         r.fault ? "; world fault: " : "", r.fault_what.c_str());
   });
+}
+
+}  // namespace
+
+void RegisterSkill(CLI::App& app) {
+  CLI::App* skill = app.add_subcommand("skill", "keyframe skills: validate, convert, mirror, run");
+  skill->require_subcommand(1);
+
+  auto o = std::make_shared<SkillOpts>();
+  AddValidate(skill, o);
+  AddConvert(skill, o);
+  AddMirror(skill, o);
+  AddRun(skill, o);
 }
 
 }  // namespace ksobi::app

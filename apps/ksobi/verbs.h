@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "ksobi/eval/optimization_run.h"
 #include "ksobi/learn/run.h"
 #include "ksobi/learn/world_config.h"
 #include "ksobi/sim/scene.h"
@@ -47,6 +48,10 @@ struct ExitStatus {
 };
 /// The exit status of a run stopped by a signal: 128 + the signal (130 for Ctrl-C).
 inline int InterruptedStatus(int signal) { return 128 + (signal > 0 ? signal : 2); }
+
+/// After a run verb printed its result: ExitStatus 130 (143) if a signal stopped it, or
+/// WorldFaultRun if every evaluation hit a world fault; nothing else.
+void EndRun(const eval::RunSummary& summary, int signal);
 
 /// How a run verb shows a run: log lines as "ksobi VERB: LINE", a progress line per
 /// generation (every `every`-th), nothing with `quiet` (--json). `stop` is set by SIGINT and
