@@ -29,6 +29,14 @@ learn::RunControl ConsoleControl(const std::string& verb, bool quiet, const std:
   return c;
 }
 
+learn::ResumeOptions ResumeOptionsOf(const CLI::App& cmd, int generations,
+                                     const std::vector<std::string>& sims) {
+  learn::ResumeOptions ro;  // --resume alone finishes the run as configured
+  if (cmd.count("--generations") > 0) ro.generations = generations;
+  if (cmd.count("--sim") > 0) ro.sims = sims;
+  return ro;
+}
+
 void EndRun(const eval::RunSummary& summary, int signal) {
   if (summary.interrupted) throw ExitStatus{InterruptedStatus(signal), ""};
   if (summary.AllWorldFaults())

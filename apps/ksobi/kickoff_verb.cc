@@ -182,10 +182,8 @@ void RegisterOptimize(CLI::App* cmd) {
     const learn::RunControl control = ConsoleControl("kickoff optimize", o->json, signals.stop());
     learn::KickoffRunResult r;
     if (!o->resume.empty()) {
-      learn::ResumeOptions ro;  // --resume alone finishes the run as configured
-      if (op->count("--generations") > 0) ro.generations = o->run.optimize.generations;
-      if (op->count("--sim") > 0) ro.sims = o->run.world.sims;
-      r = learn::ResumeKickoffOptimization(o->resume, ro, control);
+      r = learn::ResumeKickoffOptimization(
+          o->resume, ResumeOptionsOf(*op, o->run.optimize.generations, o->run.world.sims), control);
     } else {
       learn::KickoffRunConfig c = o->run;
       c.objective.optimize_toucher = !o->fixed_toucher;

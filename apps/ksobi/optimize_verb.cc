@@ -112,10 +112,9 @@ void RegisterOptimize(CLI::App& app) {
     const learn::RunControl control = ConsoleControl("optimize", o->json, signals.stop());
     learn::KickRunResult r;
     if (!o->resume.empty()) {
-      learn::ResumeOptions ro;  // --resume alone finishes the run as configured
-      if (cmd->count("--generations") > 0) ro.generations = o->run.optimize.generations;
-      if (cmd->count("--sim") > 0) ro.sims = o->run.world.sims;
-      r = learn::ResumeKickOptimization(o->resume, ro, control);
+      r = learn::ResumeKickOptimization(
+          o->resume, ResumeOptionsOf(*cmd, o->run.optimize.generations, o->run.world.sims),
+          control);
     } else {
       const std::string dir =
           o->out.empty() ? "runs/optimize-" + std::to_string(o->run.optimize.seed) : o->out;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "ksobi/eval/optimization_run.h"
+#include "ksobi/learn/kick_run.h"
 #include "ksobi/learn/run.h"
 #include "ksobi/learn/world_config.h"
 #include "ksobi/sim/scene.h"
@@ -48,6 +49,11 @@ struct ExitStatus {
 };
 /// The exit status of a run stopped by a signal: 128 + the signal (130 for Ctrl-C).
 inline int InterruptedStatus(int signal) { return 128 + (signal > 0 ? signal : 2); }
+
+/// What --resume may change, as given on `cmd`: --generations N (more) and --sim (the
+/// servers' new addresses); the rest comes from the run's record.
+learn::ResumeOptions ResumeOptionsOf(const CLI::App& cmd, int generations,
+                                     const std::vector<std::string>& sims);
 
 /// After a run verb printed its result: ExitStatus 130 (143) if a signal stopped it, or
 /// WorldFaultRun if every evaluation hit a world fault; nothing else.
