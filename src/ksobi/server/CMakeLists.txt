@@ -1,6 +1,7 @@
 # ksobi serve: the embedded world behind SimSpark's agent and monitor protocols
 add_library(ksobi_server
   server.cc
+  trainer_limits.cc
   vision.cc
 )
 add_library(ksobi::server ALIAS ksobi_server)

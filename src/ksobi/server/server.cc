@@ -1,4 +1,5 @@
 #include "ksobi/server/server.h"
+#include "ksobi/server/trainer_limits.h"
 
 #include <algorithm>
 #include <cmath>
@@ -470,6 +471,11 @@ Server::Agent* Server::FindAgent(net::Side side, int unum) {
 void Server::ApplyTrainerCommands() {
   sim::MujocoWorld& w = *world_;
   for (const auto& c : pending_trainer_) {
+    // absurd values would fault the physics and reset the match: refused, the game goes on
+    if (const std::string why = CheckTrainerCommand(c); !why.empty()) {
+      Log("trainer: refused (%s)", why.c_str());
+      continue;
+    }
     if (const auto* pm = std::get_if<net::PlayModeCommand>(&c)) {
       if (const auto mode = sim::PlayModeFromName(pm->mode))
         w.SetPlayMode(*mode);

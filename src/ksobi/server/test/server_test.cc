@@ -476,6 +476,48 @@ TEST(ServerTest, MonitorGetsAFullStateOnConnectAndMovesAnAgent) {
   EXPECT_EQ(m.game_state.score_right.value_or(-1), 0);
 }
 
+TEST(ServerTest, AbsurdTrainerValuesAreRefusedAndTheGameGoesOn) {
+  Server s(TestConfig());
+  Client t(s.monitor_port());
+  Client a(s.agent_port());
+  Join(s, a, "steady", 5);
+  t.Send(
+      "(playMode PlayOn)(time 100)(score (left 2)(right 1))(agent (unum 5)(team Left)(move -3 1 "
+      "0.4 -90))");
+  s.Poll(kWaitMs);
+  a.Send("(syn)");
+  Cycle(s);
+  net::PerceptorMessage m;
+  ASSERT_TRUE(a.ReceivePercept(&m));
+  // each of these faulted the physics and reset the match to 0:0 at 0 s, BeforeKickOff
+  t.Send(
+      "(ball (pos 1e308 0 0))(ball (vel 1e308 0 0))(ball (pos 0 0 -1e6))"
+      "(agent (unum 5)(team Left)(move 1e300 0 0.4 0))(agent (unum 5)(team Left)(move 0 0 0.4 "
+      "1e308))(agent (unum 5)(team Left)(pos 0 -1e9 0.4))(time 1e308)(time -1)"
+      "(score (left -5))");
+  s.Poll(kWaitMs);
+  for (int i = 0; i < 5; ++i) {
+    a.Send("(syn)");
+    Cycle(s);
+    ASSERT_TRUE(a.ReceivePercept(&m));
+  }
+  EXPECT_EQ(m.game_state.play_mode, "PlayOn");
+  EXPECT_NEAR(m.game_state.time, 100.12, 0.05);  // six cycles after (time 100)
+  EXPECT_EQ(m.game_state.score_left.value_or(-1), 2);
+  EXPECT_EQ(m.game_state.score_right.value_or(-1), 1);
+  const sim::Perception& p = s.world().perception(0);
+  EXPECT_NEAR(p.torso_pos.x(), -3.0, 0.1);  // where the sane move put it
+  EXPECT_NEAR(p.ball_pos.x(), 0.0, 0.05);   // the ball still on its spot
+  EXPECT_FALSE(s.world().fault().active);
+  // a sane value after them is applied
+  t.Send("(time 200)");
+  s.Poll(kWaitMs);
+  a.Send("(syn)");
+  Cycle(s);
+  ASSERT_TRUE(a.ReceivePercept(&m));
+  EXPECT_NEAR(m.game_state.time, 200.0, 0.05);
+}
+
 TEST(ServerTest, KillSimStops) {
   Server s(TestConfig());
   Client t(s.monitor_port());
