@@ -1,5 +1,6 @@
 // what the run verbs print while a run goes: its news and a line per generation
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -8,16 +9,26 @@
 namespace ksobi::app {
 
 learn::RunControl ConsoleControl(const std::string& verb, bool quiet, const std::atomic<bool>* stop,
-                                 int every) {
+                                 int every, const Clock::time_point* since) {
   learn::RunControl c;
   c.stop = stop;
   if (quiet) return c;
-  c.log = [verb](const std::string& line) {
-    std::fprintf(stderr, "ksobi %s: %s\n", verb.c_str(), line.c_str());
+  // "ksobi VERB: " before a news line, or the seconds since `since` before every line
+  const auto lead = [verb, since](bool news) {
+    if (since)
+      std::fprintf(stderr, "[%6.1fs] ",
+                   std::chrono::duration<double>(Clock::now() - *since).count());
+    else if (news)
+      std::fprintf(stderr, "ksobi %s: ", verb.c_str());
   };
-  c.progress = [every](const learn::Progress& p) {
+  c.log = [lead](const std::string& line) {
+    lead(true);
+    std::fprintf(stderr, "%s\n", line.c_str());
+  };
+  c.progress = [every, lead](const learn::Progress& p) {
     const auto& st = p.stats;
     if (every > 1 && st.generation % every != 0 && st.generation != p.total_generations) return;
+    lead(false);
     std::fprintf(stderr,
                  "%s gen %4lld/%d  best %8.3f  so far %8.3f  mean %8.3f  fail %3lld  sigma %6.3f  "
                  "%6.1f evals/s  ETA %s\n",

@@ -35,7 +35,6 @@ void RegisterDemo(CLI::App& app) {
   cmd->add_option("--teacher", o->demo.teacher, "teacher skill to observe")->capture_default_str();
   cmd->add_option("--params", o->demo.teacher_params, "parameter files for a .skl teacher");
   cmd->callback([o] {
-    using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
     std::string dir = o->resume.empty() ? o->out : o->resume;
     if (dir.empty()) {
@@ -47,21 +46,7 @@ void RegisterDemo(CLI::App& app) {
     std::fprintf(stderr, "ksobi demo: run directory %s\n", dir.c_str());
     const learn::StopOnSignals signals;
     // every line and every fifth generation, with the time since the start
-    learn::RunControl control = ConsoleControl("demo", false, signals.stop(), 5);
-    const auto stamped = [t0](auto inner) {
-      return [t0, inner](const auto& x) {
-        std::fprintf(stderr, "[%6.1fs] ", std::chrono::duration<double>(Clock::now() - t0).count());
-        inner(x);
-      };
-    };
-    control.log =
-        stamped([](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
-    const auto progress = control.progress;
-    control.progress = [progress, t0](const learn::Progress& p) {
-      if (p.stats.generation % 5 && p.stats.generation != p.total_generations) return;
-      std::fprintf(stderr, "[%6.1fs] ", std::chrono::duration<double>(Clock::now() - t0).count());
-      progress(p);
-    };
+    const learn::RunControl control = ConsoleControl("demo", false, signals.stop(), 5, &t0);
     const learn::DemoResult r = learn::RunDemo(o->demo, dir, control);
     if (r.interrupted) {
       throw ExitStatus{InterruptedStatus(signals.signal()),

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -59,11 +60,13 @@ learn::ResumeOptions ResumeOptionsOf(const CLI::App& cmd, int generations,
 /// WorldFaultRun if every evaluation hit a world fault; nothing else.
 void EndRun(const eval::RunSummary& summary, int signal);
 
+using Clock = std::chrono::steady_clock;
 /// How a run verb shows a run: log lines as "ksobi VERB: LINE", a progress line per
-/// generation (every `every`-th), nothing with `quiet` (--json). `stop` is set by SIGINT and
-/// SIGTERM (learn::StopOnSignals).
+/// generation (every `every`-th and the last), nothing with `quiet` (--json). With `since`,
+/// every line starts with the seconds since then instead (the demo). `stop` is set by SIGINT
+/// and SIGTERM (learn::StopOnSignals).
 learn::RunControl ConsoleControl(const std::string& verb, bool quiet, const std::atomic<bool>* stop,
-                                 int every = 1);
+                                 int every = 1, const Clock::time_point* since = nullptr);
 
 /// Option checks whose errors say what is allowed ("--trials: must be a positive number, got
 /// '-1'"); CLI11's own name a range up to the largest double.

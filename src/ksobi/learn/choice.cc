@@ -20,9 +20,10 @@ std::optional<skill::Skill> FinalMeanSkill(const KickObjective& objective,
   return ms;
 }
 
-std::vector<eval::ValidationOption> RunOptions(const std::string& dir,
-                                               const KickObjective& objective,
-                                               const eval::RunSummary& summary, uint64_t run_seed) {
+std::vector<eval::ValidationOption> FinishedRunOptions(const std::string& dir,
+                                                       const KickObjective& objective,
+                                                       const eval::RunSummary& summary,
+                                                       uint64_t run_seed) {
   std::vector<eval::ValidationOption> options;
   if (std::filesystem::exists(dir + "/best.json"))
     options.push_back({"best", skill::LoadSkill(dir + "/best.json")});

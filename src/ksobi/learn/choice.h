@@ -21,9 +21,10 @@ std::optional<skill::Skill> FinalMeanSkill(const KickObjective& objective,
                                            const eval::RunSummary& summary, uint64_t run_seed);
 
 /// The best candidate (DIR/best.json, if the run has one) and the final mean (if it decodes).
-std::vector<eval::ValidationOption> RunOptions(const std::string& dir,
-                                               const KickObjective& objective,
-                                               const eval::RunSummary& summary, uint64_t run_seed);
+std::vector<eval::ValidationOption> FinishedRunOptions(const std::string& dir,
+                                                       const KickObjective& objective,
+                                                       const eval::RunSummary& summary,
+                                                       uint64_t run_seed);
 
 struct ChoiceConfig {
   int trials = 40;              ///< validation trials per option

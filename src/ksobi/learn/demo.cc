@@ -185,7 +185,7 @@ struct Demo {
     // with few noisy trials per candidate the best single evaluation is often a lucky one:
     // pick among it, the final mean and the skill the run started from (an optimization that
     // only found lucky candidates must not make the kick worse than its start)
-    std::vector<eval::ValidationOption> options = RunOptions(run, objective, s, oc.seed);
+    std::vector<eval::ValidationOption> options = FinishedRunOptions(run, objective, s, oc.seed);
     options.push_back({"start", from});
     ChoiceConfig cc;
     cc.trials = budget.validation_trials;

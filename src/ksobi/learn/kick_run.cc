@@ -115,8 +115,9 @@ KickRunResult Execute(KickRunConfig c, const std::string& dir, bool resume, bool
       cc.threads = static_cast<int>(vs.Servers().size());
       wf = vs.NetworkFactory(c.robot_type);
     }
-    out.choice = ChooseAndSave(
-        dir, wf, objective, RunOptions(dir, objective, out.summary, c.optimize.seed), cc, control);
+    out.choice = ChooseAndSave(dir, wf, objective,
+                               FinishedRunOptions(dir, objective, out.summary, c.optimize.seed), cc,
+                               control);
   }
   out.config = std::move(c);
   return out;
