@@ -18,16 +18,47 @@ std::atomic<bool> g_serve_stop{false};
 
 void OnServeSignal(int) { g_serve_stop.store(true); }
 
+struct ServeOpts {
+  server::ServerConfig config;
+  bool real_time = false;
+  double timeout = 10.0;
+  std::string beam_noise = "on";
+};
+
+// what a client may do: silence, connections, team sides
+void AddClientLimits(CLI::App* cmd, ServeOpts* o) {
+  cmd->add_option("--silent-timeout", o->timeout,
+                  "s an agent may go without a message (in sync mode also without (syn)) and a "
+                  "client may leave a message incomplete before it is dropped (0 = never; see "
+                  "docs/server.md)")
+      ->check(kNonNegative)
+      ->capture_default_str();
+  cmd->add_option("--max-connections", o->config.max_agent_connections,
+                  "agent connections open at once (more are closed at once)")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  cmd->add_option("--max-monitors", o->config.max_monitor_connections,
+                  "monitor / trainer connections open at once")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  cmd->add_flag("--free-empty-sides", o->config.free_empty_sides,
+                "a side whose last player left gives up its team name (default: names fixed "
+                "for the run, as rcssserver3d; a trainer's (releaseTeam Left|Right) frees one)");
+}
+
+void PrintSummary(const server::ServeSummary& sum) {
+  std::fprintf(stderr,
+               "ksobi serve: stopped (%s) after %lld cycles (%lld forced), %d agent and %d "
+               "monitor connections, %d dropped, %d refused, %d world faults (%d recovered)\n",
+               sum.reason.c_str(), static_cast<long long>(sum.cycles),
+               static_cast<long long>(sum.forced_cycles), sum.agents_served, sum.monitors_served,
+               sum.dropped, sum.refused, sum.world_faults, sum.restored);
+}
+
 }  // namespace
 
 void RegisterServe(CLI::App& app) {
-  struct Opts {
-    server::ServerConfig config;
-    bool real_time = false;
-    double timeout = 10.0;
-    std::string beam_noise = "on";
-  };
-  auto o = std::make_shared<Opts>();
+  auto o = std::make_shared<ServeOpts>();
   CLI::App* cmd = app.add_subcommand(
       "serve", "run the embedded world as a SimSpark-compatible server (agents, monitors)");
   cmd->add_option("--host", o->config.host, "interface to bind (0.0.0.0 = all)")
@@ -58,10 +89,7 @@ void RegisterServe(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--seed", o->config.seed, "random seed (0 = a random one, printed)")
       ->capture_default_str();
-  cmd->add_option("--silent-timeout", o->timeout,
-                  "s without a byte before a connection is dropped (0 = never; see docs/server.md)")
-      ->check(kNonNegative)
-      ->capture_default_str();
+  AddClientLimits(cmd, o.get());
   cmd->add_option("--sync-wait-ms", o->config.sync_wait_ms,
                   "sync mode: ms a cycle waits for missing syns before it runs anyway")
       ->check(kPositive)
@@ -90,12 +118,7 @@ void RegisterServe(CLI::App& app) {
     const server::ServeSummary sum = s.Run(g_serve_stop);
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
-    std::fprintf(stderr,
-                 "ksobi serve: stopped (%s) after %lld cycles (%lld forced), %d agent and %d "
-                 "monitor connections, %d dropped\n",
-                 sum.reason.c_str(), static_cast<long long>(sum.cycles),
-                 static_cast<long long>(sum.forced_cycles), sum.agents_served, sum.monitors_served,
-                 sum.dropped);
+    PrintSummary(sum);
   });
 }
 

@@ -225,6 +225,9 @@ struct CommandWriter {
   }
   void operator()(const ReqFullStateCommand&) { w.Open("reqfullstate").Close(); }
   void operator()(const GetAckCommand&) { w.Open("getAck").Close(); }
+  void operator()(const ReleaseTeamCommand& c) {
+    w.AtomList("releaseTeam", TrainerSideName(c.side));
+  }
   void operator()(const KillSimCommand&) { w.Open("killsim").Close(); }
 
   void Vec(std::string_view name, const Vec3d& v) {
@@ -353,6 +356,11 @@ ParseStatus ParseTrainerCommands(std::string_view text, SexpParser* parser,
       out->push_back(ReqFullStateCommand{});
     } else if (h == "getAck") {
       out->push_back(GetAckCommand{});
+    } else if (h == "releaseTeam") {
+      std::string_view side;
+      const auto s = ReadAtom(e, &side) ? SideFromName(side) : std::nullopt;
+      if (!s) return Bad(e, "releaseTeam: expected (releaseTeam Left|Right)");
+      out->push_back(ReleaseTeamCommand{*s});
     } else if (h == "killsim") {
       out->push_back(KillSimCommand{});
     } else if (h.empty()) {
@@ -388,6 +396,7 @@ void MonitorEncoder::AppendFullState(const MonitorState& s, std::string* out) {
   for (const std::string& m : environment_.play_modes) w.Atom(m);
   w.Close();
   WritePredicates(w, s, nullptr);
+  WriteRefusals(w);
   w.Close();
   w.Open("RSG").Int(0).Int(1).Close();
 
@@ -431,11 +440,42 @@ void MonitorEncoder::AppendFullState(const MonitorState& s, std::string* out) {
   first_delta_ = true;
 }
 
+void MonitorEncoder::AddRefusal(std::string_view why) {
+  if (refusals_.size() < kMaxNotices)
+    refusals_.emplace_back(why);
+  else
+    ++refusals_dropped_;
+}
+
+void MonitorEncoder::WriteRefusals(SexpWriter& w) {
+  // words as atoms: every byte that could end an atom becomes '_'
+  for (const std::string& why : refusals_) {
+    w.Open("refused");
+    std::string word;
+    for (size_t i = 0; i <= why.size(); ++i) {
+      const char c = i < why.size() ? why[i] : ' ';
+      if (c == ' ') {
+        if (!word.empty()) w.Atom(word);
+        word.clear();
+      } else {
+        const bool plain = c > ' ' && c < 127 && c != '(' && c != ')' && c != '"' && c != ';';
+        word += plain ? c : '_';
+      }
+    }
+    w.Close();
+  }
+  if (refusals_dropped_ > 0)
+    w.Open("refused").Int(refusals_dropped_).Atom("more").Atom("refusals").Close();
+  refusals_.clear();
+  refusals_dropped_ = 0;
+}
+
 void MonitorEncoder::AppendDelta(const MonitorState& s, std::string* out) {
   SexpWriter w(out);
   w.set_space_between_lists(false);
   w.Open();
   WritePredicates(w, s, &sent_);
+  WriteRefusals(w);
   w.Close();
   w.Open("RDS").Int(0).Int(1).Close();
 
@@ -505,6 +545,7 @@ ParseStatus MonitorDecoder::Parse(std::string_view message) {
 }
 
 ParseStatus MonitorDecoder::ParsePredicates(Sexp list) {
+  refusals_.clear();
   for (Sexp c : list.children()) {
     const std::string_view h = c.head();
     if (h.empty()) return Bad(c, "predicates: expected (NAME VALUE ...) lists");
@@ -531,6 +572,12 @@ ParseStatus MonitorDecoder::ParsePredicates(Sexp list) {
           if (!m.is_atom()) return Bad(m, "play_modes: expected names");
           environment_.play_modes.emplace_back(m.text());
         }
+    } else if (h == "refused") {
+      std::string why;
+      int i = 0;
+      for (Sexp m : c.children())
+        if (i++ > 0 && m.is_atom()) why.append(why.empty() ? "" : " ").append(m.text());
+      refusals_.push_back(std::move(why));
     } else {
       for (const EnvField& f : kEnvFields)
         if (h == f.name) ok = ReadDouble(c, &(environment_.*f.field));

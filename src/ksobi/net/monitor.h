@@ -130,6 +130,13 @@ struct ReqFullStateCommand {
 struct GetAckCommand {
   bool operator==(const GetAckCommand&) const = default;
 };
+/// (releaseTeam Left|Right): a ksobi serve extension: forgets the team name of a side that
+/// has no players, so that another team may take it (team names are otherwise fixed for the
+/// whole run, as in SimSpark).
+struct ReleaseTeamCommand {
+  Side side = Side::kNone;
+  bool operator==(const ReleaseTeamCommand&) const = default;
+};
 /// (killsim): the server quits.
 struct KillSimCommand {
   bool operator==(const KillSimCommand&) const = default;
@@ -138,7 +145,7 @@ struct KillSimCommand {
 using TrainerCommand =
     std::variant<PlayModeCommand, KickOffCommand, DropBallCommand, BallCommand, AgentCommand,
                  SelectCommand, KillCommand, ReposCommand, TimeCommand, ScoreCommand,
-                 ReqFullStateCommand, GetAckCommand, KillSimCommand>;
+                 ReqFullStateCommand, GetAckCommand, ReleaseTeamCommand, KillSimCommand>;
 
 /// Appends one command; numbers fixed with `decimals` digits (0-17). Names must be atoms.
 void AppendTrainerCommand(const TrainerCommand& command, std::string* out, int decimals = 4);
@@ -217,6 +224,11 @@ class MonitorEncoder {
   void AppendFullState(const MonitorState& state, std::string* out);
   /// The next AppendUpdate writes a full state (on a (reqfullstate) command).
   void RequestFullState() { need_full_ = true; }
+  /// A ksobi serve extension: the next message carries `(refused WORDS...)` among its
+  /// predicates, telling this connection's trainer why a command was refused (monitors
+  /// ignore predicates they do not know). At most kMaxNotices wait; later ones are counted.
+  void AddRefusal(std::string_view why);
+  static constexpr size_t kMaxNotices = 16;
 
   const MonitorEnvironment& environment() const { return environment_; }
 
@@ -228,6 +240,9 @@ class MonitorEncoder {
   bool first_delta_ = false;  // the first delta after a full state repeats setVisible
   MonitorState sent_;         // the predicates and poses as the monitor has them
   Matrix4 ball_sent_ = kIdentityMatrix;
+  std::vector<std::string> refusals_;  // for the next message
+  int refusals_dropped_ = 0;
+  void WriteRefusals(SexpWriter& w);
 };
 
 /// Reads the state stream (client side): keeps the scene of the last full state and applies
@@ -249,6 +264,8 @@ class MonitorDecoder {
   bool has_full_state() const { return has_full_state_; }
   /// The last successful Parse read a full state (RSG) rather than a delta (RDS).
   bool last_was_full() const { return last_was_full_; }
+  /// The `(refused ...)` predicates of the last message, their words joined by spaces.
+  const std::vector<std::string>& refusals() const { return refusals_; }
 
  private:
   struct SceneNode {
@@ -274,6 +291,7 @@ class MonitorDecoder {
   std::vector<int> torso_nodes_;  // per state_.robots entry
   bool has_full_state_ = false;
   bool last_was_full_ = false;
+  std::vector<std::string> refusals_;
 };
 
 }  // namespace ksobi::net

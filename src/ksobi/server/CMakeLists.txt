@@ -10,6 +10,7 @@ target_link_libraries(ksobi_server PUBLIC ksobi_net ksobi_sim_mujoco)
 # as ksobi_add_test, with the test names prefixed "server." so that `ctest -R server` finds them
 if(KSOBI_BUILD_TESTS)
   add_executable(ksobi_server_test
+    test/hostile_test.cc
     test/server_test.cc
     test/vision_test.cc
   )

@@ -1,7 +1,12 @@
 #include "ksobi/server/server.h"
 #include "ksobi/server/trainer_limits.h"
 
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -28,8 +33,28 @@ void Log(const char* fmt, ...) {
   std::fprintf(stderr, "ksobi serve: %s\n", line);
 }
 
-constexpr double kHearDistance = 50.0;  // m
-constexpr int kHearCapacity = 2;        // a message costs 2, +1 per cycle
+constexpr double kHearDistance = 50.0;       // m
+constexpr size_t kMaxTeamName = 64;          // characters
+constexpr int kSnapshotCycles = 25;          // the last good state is at most 0.5 s old
+constexpr int kMaxRestoresInARow = 3;        // then the world is reset
+constexpr size_t kMaxPendingTrainer = 4096;  // queued while no cycle runs
+constexpr auto kInputWindow = std::chrono::milliseconds(20);
+constexpr auto kAcceptPause = std::chrono::milliseconds(100);
+
+// a team name: 1..64 printable characters, none of them space, parenthesis or quote
+bool IsValidTeamName(std::string_view name) {
+  if (name.empty() || name.size() > kMaxTeamName) return false;
+  for (char c : name)
+    if (c <= ' ' || c >= 127 || c == '(' || c == ')' || c == '"') return false;
+  return true;
+}
+
+std::string Seconds(double s) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g s", s);
+  return b;
+}
+constexpr int kHearCapacity = 2;  // a message costs 2, +1 per cycle
 
 // the HJ order of the server's perceptor message (right side before left)
 constexpr int kPerceptOrder[robot::kMaxJoints] = {
@@ -71,8 +96,11 @@ struct Server::Agent {
   int id = 0;
   net::Socket socket;
   net::FrameDecoder decoder;
-  std::string out;  // framed bytes not yet sent
-  Clock::time_point last_rx;
+  std::string out;                  // framed bytes not yet sent
+  Clock::time_point last_rx;        // the last complete message
+  Clock::time_point last_syn;       // sync mode: the last (syn), or the scene
+  Clock::time_point partial_since;  // a message began and is not complete ({} = none)
+  size_t window_bytes = 0;          // received in the current input window
   bool drop = false;
   std::string drop_reason;
   bool quiet_drop = false;  // an orderly disconnect (logged only with log_connections)
@@ -109,6 +137,9 @@ struct Server::Monitor {
   std::string drop_reason;
   bool quiet_drop = false;
   net::MonitorEncoder encoder;
+  Clock::time_point partial_since;
+  size_t window_bytes = 0;
+  int window_commands = 0;
 
   explicit Monitor(size_t max_frame) : decoder(max_frame) {}
 };
@@ -126,6 +157,12 @@ std::string ServerConfig::Validate() const {
   if (monitor_interval < 1) return "monitor_interval must be >= 1";
   if (max_frame_bytes < 64) return "max_frame_bytes must be >= 64";
   if (max_pending_bytes < 64 * 1024) return "max_pending_bytes must be >= 64 KiB";
+  if (max_read_bytes < 1024) return "max_read_bytes must be >= 1 KiB";
+  if (max_input_bytes_per_cycle < max_read_bytes)
+    return "max_input_bytes_per_cycle must be >= max_read_bytes";
+  if (max_trainer_commands_per_cycle < 1) return "max_trainer_commands_per_cycle must be >= 1";
+  if (max_agent_connections < max_agents) return "max_agent_connections must be >= max_agents";
+  if (max_monitor_connections < 1) return "max_monitor_connections must be >= 1";
   sim::SceneConfig scene;
   scene.robots.clear();
   scene.physics = physics;
@@ -141,6 +178,20 @@ Server::Server(ServerConfig config) : config_(std::move(config)) {
   scene.robots.clear();
   scene.physics = config_.physics;
   world_ = std::make_unique<sim::MujocoWorld>(sim::WorldModel::Create(scene), seed_);
+  // the caps fit the descriptor limit (with room for the listeners, logs and MuJoCo)
+  agent_cap_ = config_.max_agent_connections;
+  monitor_cap_ = config_.max_monitor_connections;
+  rlimit lim{};
+  if (::getrlimit(RLIMIT_NOFILE, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY) {
+    const int budget = static_cast<int>(std::min<rlim_t>(lim.rlim_cur, 1 << 20)) - 32;
+    if (agent_cap_ + monitor_cap_ > budget) {
+      monitor_cap_ = std::clamp(budget / 8, 1, monitor_cap_);
+      agent_cap_ = std::max(config_.max_agents, budget - monitor_cap_);
+      Log("descriptor limit %d: at most %d agent and %d monitor connections",
+          static_cast<int>(lim.rlim_cur), agent_cap_, monitor_cap_);
+    }
+  }
+  spare_fd_ = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
   if (net::IoResult r = agent_listener_.Listen(config_.host, config_.agent_port, 64); !r.ok()) {
     throw InputError(
         "agent port", config_.agent_port,
@@ -151,10 +202,31 @@ Server::Server(ServerConfig config) : config_(std::move(config)) {
         "monitor port", config_.monitor_port,
         r.Message() + " (" + config_.host + ":" + std::to_string(config_.monitor_port) + ")");
   }
-  next_tick_ = wait_start_ = Clock::now();
+  next_tick_ = wait_start_ = window_start_ = last_silence_check_ = Clock::now();
 }
 
-Server::~Server() = default;
+Server::~Server() {
+  if (spare_fd_ >= 0) ::close(spare_fd_);
+}
+
+const std::string& Server::team_name(net::Side side) const {
+  return team_names_[static_cast<int>(ToTeam(side))];
+}
+
+void Server::LogLimited(RateLimit& limit, const std::string& line, int burst) {
+  const auto now = Clock::now();
+  if (now - limit.window >= std::chrono::seconds(1)) {
+    if (limit.suppressed > 0)
+      Log("(%d more log lines like the following held back in the last second)", limit.suppressed);
+    limit = RateLimit{now, 0, 0};
+  }
+  if (limit.lines >= burst) {
+    ++limit.suppressed;
+    return;
+  }
+  ++limit.lines;
+  Log("%s", line.c_str());
+}
 
 int Server::agent_port() const { return agent_listener_.port(); }
 int Server::monitor_port() const { return monitor_listener_.port(); }
@@ -162,114 +234,165 @@ int Server::monitor_port() const { return monitor_listener_.port(); }
 // ---- network ----
 
 void Server::Poll(int timeout_ms) {
+  const auto start = Clock::now();
+  if (start - window_start_ >= kInputWindow) ResetInputWindows(start);
+  // at the descriptor limit the listeners rest a while (a pending client keeps them readable)
+  const bool listen = start >= accept_paused_until_;
+  if (!listen) {
+    const int rest = static_cast<int>(
+        std::chrono::ceil<std::chrono::milliseconds>(accept_paused_until_ - start).count());
+    timeout_ms = timeout_ms < 0 ? rest : std::min(timeout_ms, rest);
+  }
   poller_.Clear();
-  const int agent_l = poller_.Add(agent_listener_.fd());
-  const int monitor_l = poller_.Add(monitor_listener_.fd());
+  const int agent_l = listen ? poller_.Add(agent_listener_.fd()) : -1;
+  const int monitor_l = listen ? poller_.Add(monitor_listener_.fd()) : -1;
+  const int first = static_cast<int>(poller_.size());
   for (const auto& a : agents_) poller_.Add(a->socket.fd(), true, !a->out.empty());
   for (const auto& m : monitors_) poller_.Add(m->socket.fd(), true, !m->out.empty());
   poller_.Wait(timeout_ms);
-  // the clients polled (Accept below appends new ones)
+  // the clients polled (Accept below appends new ones); each gets one read of at most
+  // max_read_bytes per pass, so that one flooding client cannot starve the others
   const size_t na = agents_.size(), nm = monitors_.size();
   for (size_t i = 0; i < na; ++i) {
-    const int k = 2 + static_cast<int>(i);
+    const int k = first + static_cast<int>(i);
     if (poller_.readable(k) || poller_.failed(k)) ReadAgent(*agents_[i]);
   }
   for (size_t i = 0; i < nm; ++i) {
-    const int k = 2 + static_cast<int>(na + i);
+    const int k = first + static_cast<int>(na + i);
     if (poller_.readable(k) || poller_.failed(k)) ReadMonitor(*monitors_[i]);
   }
-  if (poller_.readable(agent_l) || poller_.readable(monitor_l)) Accept();
+  if (listen && (poller_.readable(agent_l) || poller_.readable(monitor_l))) Accept();
   Flush();
+  const auto now = Clock::now();
+  if (now - last_silence_check_ >= std::chrono::milliseconds(100)) CheckSilence(now);
   RemoveDropped();
 }
 
+void Server::ResetInputWindows(Clock::time_point now) {
+  window_start_ = now;
+  for (auto& a : agents_) a->window_bytes = 0;
+  for (auto& m : monitors_) {
+    m->window_bytes = 0;
+    m->window_commands = 0;
+  }
+}
+
 void Server::Accept() {
+  AcceptFrom(agent_listener_, "agent", agents_, agent_cap_);
+  AcceptFrom(monitor_listener_, "monitor", monitors_, monitor_cap_);
+}
+
+template <typename Client>
+void Server::AcceptFrom(net::TcpListener& listener, const char* kind,
+                        std::vector<std::unique_ptr<Client>>& clients, int cap) {
   const auto now = Clock::now();
-  for (;;) {
+  for (int k = 0; k < 64; ++k) {  // a bounded batch: a connect storm cannot hold a cycle
     net::Socket s;
-    const net::IoResult r = agent_listener_.Accept(&s);
+    const net::IoResult r = listener.Accept(&s);
     if (r.status == net::IoStatus::kWouldBlock) break;
     if (!r.ok()) {
-      Log("agent accept failed: %s", r.Message().c_str());
+      if (r.error == EMFILE || r.error == ENFILE) {
+        // out of descriptors: give the spare one up to accept and close the client, so
+        // that it is told at once instead of waiting in the backlog
+        if (spare_fd_ >= 0) {
+          ::close(spare_fd_);
+          net::Socket shed;
+          if (listener.Accept(&shed).ok()) ++summary_.refused;
+          shed.Close();
+          spare_fd_ = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
+        }
+        accept_paused_until_ = now + kAcceptPause;
+      }
+      LogLimited(accept_log_, std::string(kind) + " accept failed: " + r.Message());
       break;
     }
-    auto a = std::make_unique<Agent>(config_.max_frame_bytes);
-    a->id = next_id_++;
-    a->socket = std::move(s);
-    a->last_rx = now;
-    if (config_.log_connections) Log("agent %d connected", a->id);
-    agents_.push_back(std::move(a));
-    ++summary_.agents_served;
-  }
-  for (;;) {
-    net::Socket s;
-    const net::IoResult r = monitor_listener_.Accept(&s);
-    if (r.status == net::IoStatus::kWouldBlock) break;
-    if (!r.ok()) {
-      Log("monitor accept failed: %s", r.Message().c_str());
-      break;
+    if (static_cast<int>(clients.size()) >= cap) {
+      ++summary_.refused;
+      LogLimited(refuse_log_, std::string(kind) + " connection refused: " + std::to_string(cap) +
+                                  " " + kind + " connections open (the cap)");
+      continue;  // s closes here
     }
-    auto m = std::make_unique<Monitor>(config_.max_frame_bytes);
-    m->id = next_id_++;
-    m->socket = std::move(s);
-    if (config_.log_connections) Log("monitor %d connected", m->id);
-    // a full state right away, as SimSpark (also while a sync-mode server waits)
-    UpdateMonitorState();
-    const size_t begin = net::BeginFrame(&m->out);
-    m->encoder.AppendUpdate(monitor_state_, &m->out);
-    net::EndFrame(&m->out, begin);
-    monitors_.push_back(std::move(m));
-    ++summary_.monitors_served;
+    auto c = std::make_unique<Client>(config_.max_frame_bytes);
+    c->id = next_id_++;
+    c->socket = std::move(s);
+    if (config_.log_connections)
+      LogLimited(client_log_, std::string(kind) + " " + std::to_string(c->id) + " connected", 50);
+    if constexpr (std::is_same_v<Client, Agent>) {
+      c->last_rx = c->last_syn = now;
+      ++summary_.agents_served;
+    } else {
+      StartMonitor(*c);
+      ++summary_.monitors_served;
+    }
+    clients.push_back(std::move(c));
   }
+}
+
+void Server::StartMonitor(Monitor& m) {
+  // a full state right away, as SimSpark (also while a sync-mode server waits)
+  UpdateMonitorState();
+  const size_t begin = net::BeginFrame(&m.out);
+  m.encoder.AppendUpdate(monitor_state_, &m.out);
+  net::EndFrame(&m.out, begin);
 }
 
 namespace {
 
-/// Reads what a client sent and hands each complete frame to `on_frame` (which returns false
-/// once the client is dropped); `drop(why, quiet)` ends the client on a bad frame, an error or
-/// a disconnect. Shared by the agent and the monitor connections.
+/// One read of at most `max_read` bytes from a client; hands each complete frame to
+/// `on_frame` (which returns false once the client is dropped). `drop(why, quiet)` ends the
+/// client on a bad frame, more than `window_max` bytes in the input window, an error or a
+/// disconnect. *partial_since tracks a message left incomplete. Returns the frames handled.
+/// Shared by the agent and the monitor connections.
 template <typename OnFrame, typename Drop>
-void ReadFrames(net::Socket& socket, net::FrameDecoder& decoder, bool* received, OnFrame on_frame,
-                Drop drop) {
-  for (;;) {
-    const net::IoResult r = net::Receive(socket, &decoder);
-    if (r.bytes > 0 && received) *received = true;
-    std::string_view msg;
-    for (;;) {
-      const auto st = decoder.Next(&msg);
-      if (st == net::FrameDecoder::Status::kFrame) {
-        if (!on_frame(msg)) return;
-        continue;
-      }
-      if (st == net::FrameDecoder::Status::kError) {
-        drop("bad frame: " + decoder.error(), false);
-        return;
-      }
-      break;
-    }
-    if (r.status == net::IoStatus::kOk) continue;
-    if (r.status == net::IoStatus::kWouldBlock) return;
-    if (r.status == net::IoStatus::kClosed) {
-      if (decoder.buffered() > 0)
-        drop("disconnected in the middle of a message", false);
-      else
-        drop("disconnected", true);
-      return;
-    }
-    drop(r.Message(), false);
-    return;
+int ReadFrames(net::Socket& socket, net::FrameDecoder& decoder, size_t max_read, size_t* window,
+               size_t window_max, std::chrono::steady_clock::time_point* partial_since,
+               OnFrame on_frame, Drop drop) {
+  const net::IoResult r = net::Receive(socket, &decoder, max_read);
+  *window += r.bytes;
+  if (*window > window_max) {
+    drop("sent more than " + std::to_string(window_max) + " bytes within one cycle", false);
+    return 0;
   }
+  int frames = 0;
+  std::string_view msg;
+  for (;;) {
+    const auto st = decoder.Next(&msg);
+    if (st == net::FrameDecoder::Status::kFrame) {
+      ++frames;
+      if (!on_frame(msg)) return frames;
+      continue;
+    }
+    if (st == net::FrameDecoder::Status::kError) {
+      drop("bad frame: " + decoder.error(), false);
+      return frames;
+    }
+    break;
+  }
+  // a message incomplete since its last progress (a dripping client is dropped on it)
+  if (decoder.buffered() == 0)
+    *partial_since = {};
+  else if (frames > 0 || *partial_since == std::chrono::steady_clock::time_point{})
+    *partial_since = std::chrono::steady_clock::now();
+  if (r.status == net::IoStatus::kOk || r.status == net::IoStatus::kWouldBlock) return frames;
+  if (r.status == net::IoStatus::kClosed) {
+    if (decoder.buffered() > 0)
+      drop("disconnected in the middle of a message", false);
+    else
+      drop("disconnected", true);
+    return frames;
+  }
+  drop(r.Message(), false);
+  return frames;
 }
 
 }  // namespace
 
 void Server::ReadAgent(Agent& a) {
   if (a.drop) return;
-  bool received = false;
-  ReadFrames(
-      a.socket, a.decoder, &received,
+  const int frames = ReadFrames(
+      a.socket, a.decoder, config_.max_read_bytes, &a.window_bytes,
+      config_.max_input_bytes_per_cycle, &a.partial_since,
       [&](std::string_view msg) {
-        a.last_rx = Clock::now();
         HandleAgentMessage(a, msg);
         return !a.drop;
       },
@@ -277,13 +400,14 @@ void Server::ReadAgent(Agent& a) {
         Drop(a, why);
         if (quiet) a.quiet_drop = true;
       });
-  if (received) a.last_rx = Clock::now();
+  if (frames > 0) a.last_rx = Clock::now();
 }
 
 void Server::ReadMonitor(Monitor& m) {
   if (m.drop) return;
   ReadFrames(
-      m.socket, m.decoder, nullptr,
+      m.socket, m.decoder, config_.max_read_bytes, &m.window_bytes,
+      config_.max_input_bytes_per_cycle, &m.partial_since,
       [&](std::string_view msg) {
         HandleTrainerMessage(m, msg);
         return !m.drop;
@@ -315,9 +439,9 @@ void Server::RemoveDropped() {
     }
     if (!a.quiet_drop) {
       ++summary_.dropped;
-      Log("agent %d dropped: %s", a.id, a.drop_reason.c_str());
+      LogLimited(client_log_, "agent " + std::to_string(a.id) + " dropped: " + a.drop_reason, 50);
     } else if (config_.log_connections) {
-      Log("agent %d left", a.id);
+      LogLimited(client_log_, "agent " + std::to_string(a.id) + " left", 50);
     }
     if (a.has_scene) roster_dirty_ = true;
     if (selected_agent_ == a.id) selected_agent_ = -1;
@@ -331,12 +455,40 @@ void Server::RemoveDropped() {
     }
     if (!m.quiet_drop) {
       ++summary_.dropped;
-      Log("monitor %d dropped: %s", m.id, m.drop_reason.c_str());
+      LogLimited(client_log_, "monitor " + std::to_string(m.id) + " dropped: " + m.drop_reason, 50);
     } else if (config_.log_connections) {
-      Log("monitor %d left", m.id);
+      LogLimited(client_log_, "monitor " + std::to_string(m.id) + " left", 50);
     }
     it = monitors_.erase(it);
   }
+  if (config_.free_empty_sides) FreeEmptySides();
+}
+
+void Server::FreeEmptySides() {
+  for (sim::Team t : {sim::Team::kLeft, sim::Team::kRight}) {
+    std::string& name = team_names_[static_cast<int>(t)];
+    if (name.empty()) continue;
+    bool players = false;
+    for (const auto& a : agents_) players = players || (!a->drop && a->team == t);
+    if (players) continue;
+    if (config_.log_connections) Log("team %s has no players left: its side is free", name.c_str());
+    name.clear();
+  }
+}
+
+void Server::ReleaseTeam(sim::Team team, Monitor* trainer) {
+  std::string& name = team_names_[static_cast<int>(team)];
+  int players = 0;
+  for (const auto& a : agents_) players += !a->drop && a->team == team;
+  if (players > 0) {
+    const std::string why = "releaseTeam: team " + name + " has " + std::to_string(players) +
+                            " player(s); kill them first";
+    Log("trainer: refused (%s)", why.c_str());
+    if (trainer) trainer->encoder.AddRefusal(why);
+    return;
+  }
+  if (!name.empty()) Log("trainer: team %s released, its side is free", name.c_str());
+  name.clear();
 }
 
 void Server::Flush() {
@@ -379,6 +531,7 @@ void Server::HandleAgentMessage(Agent& a, std::string_view payload) {
       return;
     } else {
       a.has_scene = true;
+      a.last_syn = Clock::now();
       a.type = type;
       a.calibration = DrawCalibration(rng_);
       roster_dirty_ = true;
@@ -393,6 +546,12 @@ void Server::HandleAgentMessage(Agent& a, std::string_view payload) {
     } else {
       // the first team name seen is Left, the second Right, for the whole run
       const std::string& name = msg.init->team_name;
+      if (!IsValidTeamName(name)) {
+        Drop(a, "team name of " + std::to_string(name.size()) + " characters refused (1.." +
+                    std::to_string(kMaxTeamName) +
+                    " printable characters, no space, parenthesis or quote)");
+        return;
+      }
       sim::Team team = sim::Team::kNone;
       for (sim::Team t : {sim::Team::kLeft, sim::Team::kRight}) {
         std::string& known = team_names_[static_cast<int>(t)];
@@ -435,8 +594,19 @@ void Server::HandleAgentMessage(Agent& a, std::string_view payload) {
     const std::optional<int> j = robot::JointFromName(h.name);
     if (j && *j < nj && std::isfinite(h.velocity)) a.command[*j] = h.velocity;
   }
-  if (msg.say && a.has_scene && net::IsValidSayMessage(*msg.say)) says_.push_back({a.id, *msg.say});
-  if (msg.syn) a.syn = true;
+  if (msg.say && a.has_scene && net::IsValidSayMessage(*msg.say)) {
+    // one message per agent and cycle (the last one), so that says_ stays bounded
+    auto it =
+        std::find_if(says_.begin(), says_.end(), [&](const Say& s) { return s.speaker == a.id; });
+    if (it != says_.end())
+      it->message = *msg.say;
+    else
+      says_.push_back({a.id, *msg.say});
+  }
+  if (msg.syn) {
+    a.syn = true;
+    a.last_syn = Clock::now();
+  }
 }
 
 // ---- trainer messages ----
@@ -450,12 +620,31 @@ void Server::HandleTrainerMessage(Monitor& m, std::string_view payload) {
     return;
   }
   if (unknown > 0) Log("monitor %d: %d unknown command(s) ignored", m.id, unknown);
+  m.window_commands += static_cast<int>(trainer_commands_.size());
+  if (m.window_commands > config_.max_trainer_commands_per_cycle) {
+    Drop(m, "sent more than " + std::to_string(config_.max_trainer_commands_per_cycle) +
+                " trainer commands within one cycle");
+    return;
+  }
   for (auto& c : trainer_commands_) {
+    // absurd values would fault the physics and reset the match: refused, and the trainer
+    // is told in its next update
+    if (const std::string why = CheckTrainerCommand(c); !why.empty()) {
+      Log("monitor %d: trainer command refused (%s)", m.id, why.c_str());
+      m.encoder.AddRefusal(why);
+      continue;
+    }
     if (std::holds_alternative<net::ReqFullStateCommand>(c)) {
       m.encoder.RequestFullState();
     } else if (std::holds_alternative<net::KillSimCommand>(c)) {
       Log("monitor %d: killsim", m.id);
       stopped_ = true;
+    } else if (const auto* rt = std::get_if<net::ReleaseTeamCommand>(&c)) {
+      ReleaseTeam(ToTeam(rt->side), &m);
+    } else if (pending_trainer_.size() >= kMaxPendingTrainer) {
+      Drop(m, "trainer queue full (" + std::to_string(kMaxPendingTrainer) +
+                  " commands wait for a cycle)");
+      return;
     } else {
       pending_trainer_.push_back(std::move(c));
     }
@@ -471,11 +660,6 @@ Server::Agent* Server::FindAgent(net::Side side, int unum) {
 void Server::ApplyTrainerCommands() {
   sim::MujocoWorld& w = *world_;
   for (const auto& c : pending_trainer_) {
-    // absurd values would fault the physics and reset the match: refused, the game goes on
-    if (const std::string why = CheckTrainerCommand(c); !why.empty()) {
-      Log("trainer: refused (%s)", why.c_str());
-      continue;
-    }
     if (const auto* pm = std::get_if<net::PlayModeCommand>(&c)) {
       if (const auto mode = sim::PlayModeFromName(pm->mode))
         w.SetPlayMode(*mode);
@@ -568,11 +752,14 @@ void Server::RebuildWorld() {
     scene.robots.push_back({a->type, a->team == sim::Team::kNone ? sim::Team::kLeft : a->team,
                             a->unum > 0 ? a->unum : 1});
   }
-  auto w = std::make_unique<sim::MujocoWorld>(sim::WorldModel::Create(scene), seed_);
+  const auto model = sim::WorldModel::Create(scene);
+  auto w = std::make_unique<sim::MujocoWorld>(model, seed_);
   std::vector<int> from(order.size());
   for (size_t i = 0; i < order.size(); ++i) from[i] = order[i]->robot;
   w->CopyStateFrom(*world_, from);
   world_ = std::move(w);
+  good_.reset();  // of the old robots
+  TakeSnapshot();
   for (size_t i = 0; i < order.size(); ++i) {
     Agent& a = *order[i];
     a.robot = static_cast<int>(i);
@@ -580,6 +767,31 @@ void Server::RebuildWorld() {
     for (int p = 0; p < 5; ++p) a.part_body[p] = world_->BodyId(a.robot, kSeenParts[p]);
     KSOBI_CHECK(a.head_body >= 0);
   }
+}
+
+void Server::TakeSnapshot() {
+  if (!good_) good_ = std::make_unique<sim::MujocoWorld>(world_->shared_model(), seed_);
+  good_->RestorePhysicsFrom(*world_);
+  good_cycle_ = world_->cycle();
+}
+
+void Server::RecoverFromFault() {
+  ++summary_.world_faults;
+  const std::string what = world_->fault().what;
+  if (good_cycle_ >= 0 && faults_in_a_row_ < kMaxRestoresInARow) {
+    ++faults_in_a_row_;
+    ++summary_.restored;
+    world_->RestorePhysicsFrom(*good_);
+    Log("world fault: %s; the robots and the ball are back where they were at cycle %lld, "
+        "the game goes on",
+        what.c_str(), static_cast<long long>(good_cycle_));
+    return;
+  }
+  Log("world fault: %s; %d faults in a row, the world is reset", what.c_str(),
+      faults_in_a_row_ + 1);
+  faults_in_a_row_ = 0;
+  world_->Reset();
+  TakeSnapshot();
 }
 
 void Server::ApplyAgentActions() {
@@ -644,8 +856,10 @@ void Server::StepCycle() {
   ApplyAgentActions();
   world_->Step();
   if (world_->fault().active) {
-    Log("world fault: %s; the world is reset", world_->fault().what.c_str());
-    world_->Reset();
+    RecoverFromFault();
+  } else {
+    faults_in_a_row_ = 0;
+    if (world_->cycle() - good_cycle_ >= kSnapshotCycles || good_cycle_ < 0) TakeSnapshot();
   }
   ++summary_.cycles;
   for (auto& a : agents_) a->syn = false;
@@ -654,6 +868,8 @@ void Server::StepCycle() {
   if (!monitors_.empty() && summary_.cycles % config_.monitor_interval == 0) SendMonitorUpdates();
   Flush();
   const auto now = Clock::now();
+  ResetInputWindows(now);
+  if (now - last_silence_check_ >= std::chrono::milliseconds(100)) CheckSilence(now);
   if (config_.real_time) {
     next_tick_ += std::chrono::milliseconds(20);
     if (next_tick_ + std::chrono::milliseconds(20) < now) next_tick_ = now;  // drop lost time
@@ -886,18 +1102,26 @@ CycleStatus Server::RunCycle(int timeout_ms) {
   }
 }
 
-void Server::CheckSilence() {
+void Server::CheckSilence(Clock::time_point now) {
+  last_silence_check_ = now;
   if (config_.silent_timeout_s <= 0) return;
-  const auto now = Clock::now();
   const auto limit = std::chrono::duration<double>(config_.silent_timeout_s);
+  const auto t = [&] { return Seconds(config_.silent_timeout_s); };
+  auto incomplete = [&](Clock::time_point since) {
+    return since != Clock::time_point{} && now - since > limit;
+  };
   for (auto& a : agents_) {
-    if (a->drop || now - a->last_rx < limit) continue;
-    if (!a->has_scene)
-      Drop(*a, "sent no scene within " + std::to_string(config_.silent_timeout_s) + " s");
-    else if (config_.sync_mode)
-      Drop(*a, "silent for " + std::to_string(config_.silent_timeout_s) + " s in sync mode");
+    if (a->drop) continue;
+    if (incomplete(a->partial_since))
+      Drop(*a, "left a message incomplete for " + t() + " (too slow a sender)");
+    else if (now - a->last_rx > limit)
+      Drop(*a, a->has_scene ? "silent for " + t() : "sent no scene within " + t());
+    else if (config_.sync_mode && a->has_scene && now - a->last_syn > limit)
+      Drop(*a, "sent no (syn) for " + t() + " in sync mode");
   }
-  RemoveDropped();
+  for (auto& m : monitors_)
+    if (!m->drop && incomplete(m->partial_since))
+      Drop(*m, "left a message incomplete for " + t() + " (too slow a sender)");
 }
 
 ServeSummary Server::Run(const std::atomic<bool>& stop) {
@@ -905,7 +1129,8 @@ ServeSummary Server::Run(const std::atomic<bool>& stop) {
     const CycleStatus s = RunCycle(50);  // slices, so that the stop flag is seen
     if (s == CycleStatus::kStopped) break;
     if (s == CycleStatus::kStepped) continue;
-    CheckSilence();
+    CheckSilence(Clock::now());
+    RemoveDropped();
     if (!config_.sync_mode) continue;
     int n = 0;
     AllSynced(&n);

@@ -57,13 +57,30 @@ struct ServerConfig {
   /// Sync mode: ms a cycle waits for missing (syn)s before it runs anyway (SimSpark's 1 s
   /// select timeout), so an agent that forgot its first (syn) still gets its percepts.
   int sync_wait_ms = 1000;
-  /// s without a byte from a connection before it is dropped: a connection that never sent
-  /// its scene (both modes), an agent with a robot (sync mode only). 0 = never.
+  /// s an agent connection may go without a complete message (before and after its scene),
+  /// in sync mode also without (syn), and any connection may leave a message incomplete
+  /// (a client that drips a byte a second), before it is dropped. Monitors that only read
+  /// are never silent. Checked every cycle, in both modes. 0 = never.
   double silent_timeout_s = 10.0;
   int monitor_interval = 2;            ///< cycles between monitor updates (SimSpark: 0.04 s)
   size_t max_frame_bytes = 64 * 1024;  ///< longer incoming frames drop the client
   /// Unsent bytes a client may accumulate (it does not read) before it is dropped.
   size_t max_pending_bytes = 8 * 1024 * 1024;
+  /// Fairness: bytes read from one connection per pass over all of them.
+  size_t max_read_bytes = 64 * 1024;
+  /// Bytes one connection may send within a cycle (or 20 ms while no cycle runs); more
+  /// drops it (a league agent sends ~1 kB a cycle).
+  size_t max_input_bytes_per_cycle = 256 * 1024;
+  /// Trainer commands one connection may send within a cycle (or 20 ms); more drops it.
+  int max_trainer_commands_per_cycle = 256;
+  /// Connections open at once; more are accepted and closed at once (logged once a second
+  /// at most). Lowered to fit the process's descriptor limit (RLIMIT_NOFILE).
+  int max_agent_connections = 64;
+  int max_monitor_connections = 16;
+  /// A side whose last player left gives its team name up, so another team may take it.
+  /// false = names fixed for the whole run, as SimSpark; a trainer's (releaseTeam Left|Right)
+  /// frees an empty side either way.
+  bool free_empty_sides = false;
   bool log_connections = true;  ///< stderr line per connect / scene / init / leave
   sim::PhysicsConfig physics;   ///< the embedded world's physics
 
@@ -78,6 +95,9 @@ struct ServeSummary {
   int agents_served = 0;      ///< agent connections accepted
   int monitors_served = 0;    ///< monitor connections accepted
   int dropped = 0;            ///< connections dropped for bad input, overflow or silence
+  int refused = 0;            ///< connections closed at once: over the cap or no descriptor
+  int world_faults = 0;       ///< physics faults (see restored)
+  int restored = 0;           ///< faults recovered by going back to the last good state
   std::string reason;         ///< "stop requested", "killsim"
 };
 
@@ -122,12 +142,19 @@ class Server {
   int num_agents() const { return static_cast<int>(agents_.size()); }
   /// Monitor / trainer connections.
   int num_monitors() const { return static_cast<int>(monitors_.size()); }
+  /// The connection caps in effect (the configuration's, lowered to the descriptor limit).
+  int agent_connection_cap() const { return agent_cap_; }
+  int monitor_connection_cap() const { return monitor_cap_; }
+  /// The team names by side ("" = the side is free).
+  const std::string& team_name(net::Side side) const;
   /// Robots in the world.
   int num_robots() const { return world_->num_robots(); }
   int64_t cycles() const { return summary_.cycles; }
   bool stopped() const { return stopped_; }
   /// The embedded world (for tests and tools; it is replaced when the robots change).
   const sim::MujocoWorld& world() const { return *world_; }
+  /// The same, writable: for tests that inject a physics fault.
+  sim::MujocoWorld& world_for_testing() { return *world_; }
   const ServeSummary& summary() const { return summary_; }
 
   struct Agent;
@@ -136,7 +163,25 @@ class Server {
  private:
   using Clock = std::chrono::steady_clock;
 
+  // at most `burst` log lines a second; the first line of the next second tells how many
+  // were held back (a client that reconnects in a loop cannot flood the log)
+  struct RateLimit {
+    Clock::time_point window{};
+    int lines = 0;
+    int suppressed = 0;
+  };
+  void LogLimited(RateLimit& limit, const std::string& line, int burst = 1);
+
   void Accept();
+  template <typename Client>
+  void AcceptFrom(net::TcpListener& listener, const char* kind,
+                  std::vector<std::unique_ptr<Client>>& clients, int cap);
+  void StartMonitor(Monitor& m);
+  void ResetInputWindows(Clock::time_point now);
+  void ReleaseTeam(sim::Team team, Monitor* trainer);
+  void FreeEmptySides();
+  void TakeSnapshot();
+  void RecoverFromFault();
   void ReadAgent(Agent& a);
   void ReadMonitor(Monitor& m);
   void HandleAgentMessage(Agent& a, std::string_view payload);
@@ -144,7 +189,7 @@ class Server {
   void Drop(Agent& a, const std::string& why);
   void Drop(Monitor& m, const std::string& why);
   void RemoveDropped();
-  void CheckSilence();
+  void CheckSilence(Clock::time_point now);
   void RebuildWorld();
   void ApplyAgentActions();
   void ApplyTrainerCommands();
@@ -171,6 +216,15 @@ class Server {
   std::vector<std::unique_ptr<Agent>> agents_;
   std::vector<std::unique_ptr<Monitor>> monitors_;
   std::unique_ptr<sim::MujocoWorld> world_;
+  std::unique_ptr<sim::MujocoWorld> good_;  // the last good state of world_ (same robots)
+  int64_t good_cycle_ = -1;                 // its cycle, -1 = none taken since the rebuild
+  int faults_in_a_row_ = 0;
+  int agent_cap_ = 0, monitor_cap_ = 0;
+  int spare_fd_ = -1;  // given up to accept-and-close a client at the descriptor limit
+  Clock::time_point accept_paused_until_{};
+  Clock::time_point window_start_{};  // of the input bounds (a cycle or 20 ms)
+  Clock::time_point last_silence_check_{};
+  RateLimit accept_log_, refuse_log_, client_log_;
   bool roster_dirty_ = false;  // the world must be rebuilt before the next step
   std::string team_names_[3];  // by sim::Team: the first name seen is Left
   int next_id_ = 1;

@@ -553,6 +553,23 @@ void MujocoWorld::CopyStateFrom(const MujocoWorld& from, std::span<const int> fr
   ApplyJointDrift();
 }
 
+void MujocoWorld::RestorePhysicsFrom(const MujocoWorld& snapshot) {
+  KSOBI_CHECK(snapshot.num_robots() == num_robots());
+  const Referee referee = referee_;
+  const Rng rng = rng_;
+  const int64_t cycle = cycle_;
+  std::vector<int> same(num_robots());
+  for (int r = 0; r < num_robots(); ++r) same[r] = r;
+  CopyStateFrom(snapshot, same);
+  referee_ = referee;
+  rng_ = rng;
+  cycle_ = cycle;
+  fault_ = Fault{};
+  // MuJoCo counts on after its own reset: the next fault is a new warning
+  for (int i = 0; i < mjNWARNING && i < 8; ++i) warnings_[i] = d_->warning[i].number;
+  RefreshGameState();
+}
+
 void MujocoWorld::ClearJointDrift(int robot) {
   JointDrift& drift = drift_[robot];
   std::fill(drift.error.begin(), drift.error.end(), 0.0);

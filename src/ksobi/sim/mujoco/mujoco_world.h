@@ -115,6 +115,7 @@ class MujocoWorld final : public Simulator {
   int64_t cycle() const { return cycle_; }
   Rng& rng() { return rng_; }
   const WorldModel& model() const { return *model_; }
+  const std::shared_ptr<const WorldModel>& shared_model() const { return model_; }
   /// For tests and benchmarks of the backend itself.
   mjData_* raw_data() { return d_; }
   /// The model this world steps: model().mj(), or its own copy whose robot geoms follow the
@@ -137,6 +138,11 @@ class MujocoWorld final : public Simulator {
   /// which must have the same number of joints. Robots with -1 keep their state. Used to
   /// grow or shrink a world by robots without disturbing the others.
   void CopyStateFrom(const MujocoWorld& from, std::span<const int> from_robot);
+  /// Takes the physical state of `snapshot` (a world with the same robots): the ball, and
+  /// each robot's pose, velocities, motor commands and perception. Keeps this world's time,
+  /// rules and generator and clears its fault: ksobi serve's way back from a world fault
+  /// to the last good state without resetting the match.
+  void RestorePhysicsFrom(const MujocoWorld& snapshot);
 
  private:
   void SubStep();
