@@ -239,6 +239,9 @@ check "resumed demo finishes with the same Table 1" bash -c "grep -A6 '^Table 1'
 # figures as json
 "$ksobi" bench sim --json --cycles 100 --cycles22 3 > "$tmp/bench.json"
 check "bench sim keys" python3 -c "import json,sys; r=json.load(open('$tmp/bench.json')); sys.exit(0 if all(k in r for k in ('world_cycles_per_s','bare_cycles_per_s','world22_cycles_per_s')) else 1)"
+# a short soak: 4 agents, a monitor, a misbehaving client every 0.5 s; none of the good ones dropped
+"$ksobi" bench soak --seconds 6 --agents 4 --monitors 1 --misbehave-every 0.5 --report-every 3 --json > "$tmp/soak.json" 2>/dev/null
+check "bench soak keeps the good clients" python3 -c "import json,sys; r=json.load(open('$tmp/soak.json')); sys.exit(0 if r['good_clients_dropped'] == 0 and r['server_alive'] and r['misbehaving_clients'] >= 4 and r['cycles_per_s'] > 10 and r['rss_end_kb'] > 0 else 1)"
 "$ksobi" calibrate --json > "$tmp/cal.json"
 check "calibrate json" python3 -c "import json,sys; r=json.load(open('$tmp/cal.json')); sys.exit(0 if 0.38 < r['embedded']['stand_torso_z'] < 0.386 else 1)"
 exit $fail

@@ -13,6 +13,7 @@ add_executable(ksobi
   bench_evaluate.cc
   serve_verb.cc
   bench_serve.cc
+  bench_soak.cc
   kickoff_verb.cc
   cli_errors.cc
   sim_options.cc

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   ksobi::app::RegisterBenchEvaluate(*bench);
   ksobi::app::RegisterServe(app);
   ksobi::app::RegisterBenchServe(*bench);
+  ksobi::app::RegisterBenchSoak(*bench);
   ksobi::app::RegisterKickoff(app);
   ksobi::app::RegisterTrace(app);
   ksobi::app::RegisterTransfer(app);

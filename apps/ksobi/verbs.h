@@ -99,6 +99,7 @@ void RegisterBenchCmaes(CLI::App& bench);
 void RegisterBenchEvaluate(CLI::App& bench);
 void RegisterServe(CLI::App& app);
 void RegisterBenchServe(CLI::App& bench);
+void RegisterBenchSoak(CLI::App& bench);
 void RegisterKickoff(CLI::App& app);
 void RegisterTrace(CLI::App& app);
 void RegisterTransfer(CLI::App& app);

@@ -75,7 +75,8 @@ class Client {
   std::string scratch_;
 };
 
-inline const net::HingeJointPerception* FindJoint(const net::PerceptorMessage& m, std::string_view name) {
+inline const net::HingeJointPerception* FindJoint(const net::PerceptorMessage& m,
+                                                  std::string_view name) {
   for (const auto& j : m.joints)
     if (j.name == name) return &j;
   return nullptr;
