@@ -3,12 +3,15 @@
 // core): the server runs a cycle, then each agent reads its perceptor message and answers
 // with a hinge command and (syn).
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "ksobi/common/error.h"
@@ -57,6 +60,46 @@ void Cycle(server::Server& s, std::vector<BenchAgent>& agents, bool all_joints, 
   }
 }
 
+long RssKb() {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  return -1;
+}
+
+// trainer connections that send 64 KB frames of (dropBall) as fast as they can, and connect
+// again when dropped, until destroyed (the flood of issue 18)
+class Flooders {
+ public:
+  Flooders(int n, int port) {
+    std::string payload;
+    while (payload.size() < 60 * 1024) payload += "(dropBall)";
+    net::AppendFrame(&frame_, payload);
+    for (int i = 0; i < n; ++i)
+      threads_.emplace_back([this, port] {
+        while (!stop_) {
+          net::Socket s;
+          if (!net::Connect("127.0.0.1", port, 500, &s).ok()) continue;
+          ++connections_;
+          while (!stop_ && net::SendAll(s, frame_, 200).ok()) {
+          }
+        }
+      });
+  }
+  ~Flooders() {
+    stop_ = true;
+    for (auto& t : threads_) t.join();
+  }
+  int connections() const { return connections_; }
+
+ private:
+  std::string frame_;
+  std::atomic<bool> stop_{false};
+  std::atomic<int> connections_{0};
+  std::vector<std::thread> threads_;
+};
+
 }  // namespace
 
 void RegisterBenchServe(CLI::App& bench) {
@@ -64,6 +107,7 @@ void RegisterBenchServe(CLI::App& bench) {
     int agents = 1;
     int cycles = 5000;
     bool all_joints = false;
+    int flood = 0;
     bool json = false;
   };
   auto o = std::make_shared<Opts>();
@@ -77,6 +121,11 @@ void RegisterBenchServe(CLI::App& bench) {
       ->capture_default_str();
   cmd->add_flag("--all-joints", o->all_joints,
                 "drive every joint with a sine each cycle (default: only he1)");
+  cmd->add_option("--flood", o->flood,
+                  "then measure again while N trainer connections flood the monitor port with "
+                  "64 KB frames (reconnecting when dropped); reports the ratio")
+      ->check(CLI::Range(0, 16))
+      ->capture_default_str();
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->callback([o] {
     server::ServerConfig c;
@@ -123,6 +172,23 @@ void RegisterBenchServe(CLI::App& bench) {
         {"all_joints", o->all_joints},
         {"mean_percept_bytes", percepts > 0 ? bytes / percepts : 0.0},
     };
+    if (o->flood > 0) {
+      const long rss0 = RssKb();
+      double fsecs = 0;
+      int connections = 0;
+      {
+        Flooders flood(o->flood, s.monitor_port());
+        const auto f0 = Clock::now();
+        for (int i = 0; i < o->cycles; ++i, ++k) cycle(k);
+        fsecs = std::chrono::duration<double>(Clock::now() - f0).count();
+        connections = flood.connections();
+      }
+      j["flood_connections"] = o->flood;
+      j["flood_reconnects"] = connections;
+      j["flood_cycles_per_s"] = o->cycles / fsecs;
+      j["flood_ratio"] = secs / fsecs;
+      j["flood_rss_growth_kb"] = RssKb() - rss0;
+    }
     if (o->json) {
       std::printf("%s\n", j.dump().c_str());
       return;
@@ -132,6 +198,12 @@ void RegisterBenchServe(CLI::App& bench) {
         "cycles/s = %.1fx real time (percepts %.0f bytes on average; one thread)\n",
         o->agents, s.num_robots(), o->cycles, secs, rate, rate * sim::kCycle,
         percepts > 0 ? bytes / percepts : 0.0);
+    if (o->flood > 0)
+      std::printf(
+          "  under a flood of %d trainer connections (%d connects): %.0f cycles/s = %.2f of "
+          "the above, server memory %+ld kB\n",
+          o->flood, j["flood_reconnects"].get<int>(), j["flood_cycles_per_s"].get<double>(),
+          j["flood_ratio"].get<double>(), j["flood_rss_growth_kb"].get<long>());
   });
 }
 

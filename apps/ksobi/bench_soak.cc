@@ -42,8 +42,8 @@ class ServeProcess {
     if (pid_ == 0) {
       ::dup2(fds[1], 2);
       ::close(fds[0]);
-      ::execl("/proc/self/exe", "ksobi", "serve", "--sync", "--agent-port", "0",
-              "--monitor-port", "0", "--seed", "7", "--quiet", static_cast<char*>(nullptr));
+      ::execl("/proc/self/exe", "ksobi", "serve", "--sync", "--agent-port", "0", "--monitor-port",
+              "0", "--seed", "7", "--quiet", static_cast<char*>(nullptr));
       ::_exit(127);
     }
     ::close(fds[1]);
@@ -53,7 +53,8 @@ class ServeProcess {
     char c;
     while (line.find('\n') == std::string::npos && ::read(err_, &c, 1) == 1) line += c;
     std::smatch m;
-    if (!std::regex_search(line, m, std::regex(R"(agents on [^:]+:(\d+), monitors on [^:]+:(\d+))")))
+    if (!std::regex_search(line, m,
+                           std::regex(R"(agents on [^:]+:(\d+), monitors on [^:]+:(\d+))")))
       throw InputError("bench soak", 0, "ksobi serve did not start: " + line);
     agent_port_ = std::stoi(m[1]);
     monitor_port_ = std::stoi(m[2]);
@@ -237,8 +238,9 @@ nlohmann::json Soak(const SoakOptions& o) {
 void RegisterBenchSoak(CLI::App& bench) {
   auto o = std::make_shared<SoakOptions>();
   CLI::App* cmd = bench.add_subcommand(
-      "soak", "ksobi serve --sync for a long time with good agents, monitors and a misbehaving "
-              "client: memory, cycle rate, dropped good clients");
+      "soak",
+      "ksobi serve --sync for a long time with good agents, monitors and a misbehaving "
+      "client: memory, cycle rate, dropped good clients");
   cmd->add_option("--seconds", o->seconds, "how long")->check(kPositive)->capture_default_str();
   cmd->add_option("--agents", o->agents, "good agents, 1..22")
       ->check(CLI::Range(1, 22))

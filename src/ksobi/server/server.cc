@@ -611,7 +611,27 @@ void Server::HandleAgentMessage(Agent& a, std::string_view payload) {
 
 // ---- trainer messages ----
 
+namespace {
+
+// the lists at the top level of a message, counted without parsing it (a flood is refused
+// before the parser's work)
+int TopLevelLists(std::string_view text) {
+  int depth = 0, lists = 0;
+  for (char c : text) {
+    if (c == '(') lists += depth++ == 0;
+    if (c == ')' && depth > 0) --depth;
+  }
+  return lists;
+}
+
+}  // namespace
+
 void Server::HandleTrainerMessage(Monitor& m, std::string_view payload) {
+  if (m.window_commands + TopLevelLists(payload) > config_.max_trainer_commands_per_cycle) {
+    Drop(m, "sent more than " + std::to_string(config_.max_trainer_commands_per_cycle) +
+                " trainer commands within one cycle");
+    return;
+  }
   int unknown = 0;
   if (const net::ParseStatus st =
           net::ParseTrainerCommands(payload, &parser_, &trainer_commands_, &unknown);
