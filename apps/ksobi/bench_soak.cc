@@ -183,7 +183,7 @@ nlohmann::json Soak(const SoakOptions& o) {
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   int64_t percepts = 0, last_percepts = 0;
   long rss_start = -1, rss_peak = 0;
-  double next_report = std::min(10.0, o.seconds / 2);
+  double next_report = std::min(10.0, o.seconds / 2), last_report = 0;
   net::Poller poller;
   while (elapsed() < o.seconds && serve.alive()) {
     poller.Clear();
@@ -207,8 +207,9 @@ nlohmann::json Soak(const SoakOptions& o) {
       if (rss_start < 0) rss_start = rss;  // after the warm-up: every robot built
       rss_peak = std::max(rss_peak, rss);
       const double rate = static_cast<double>(percepts - last_percepts) /
-                          std::max(1e-9, o.report_every) / std::max(1, o.agents);
+                          std::max(1e-9, elapsed() - last_report) / std::max(1, o.agents);
       last_percepts = percepts;
+      last_report = elapsed();
       std::fprintf(stderr, "soak: %6.0f s  server %ld kB  %.0f cycles/s  %d misbehaving clients\n",
                    elapsed(), rss, rate, misbehaved.load());
       next_report += o.report_every;
