@@ -54,6 +54,21 @@ void AddValidationOptions(CLI::App* cmd, learn::KickRunConfig* run) {
                   "(e.g. an embedded run's choice on rcssserver3d); repeat for several servers");
 }
 
+// --threads, --backend, --job-timeout
+void AddBackendOptions(CLI::App* cmd, learn::KickRunConfig* run) {
+  cmd->add_option("--threads", run->threads, "worker threads (0: all cores)")
+      ->check(kNonNegative)
+      ->capture_default_str();
+  cmd->add_option("--backend", run->backend, "threads | mpi (run under mpirun)")
+      ->check(CLI::IsMember({"threads", "mpi"}))
+      ->capture_default_str();
+  cmd->add_option("--job-timeout", run->job_timeout,
+                  "--backend mpi: seconds before a job that has not come back goes to another "
+                  "rank, which is given up (0: 30 + 10 x trials x (settle + 15 s time limit))")
+      ->check(kNonNegative)
+      ->capture_default_str();
+}
+
 }  // namespace
 
 void RegisterOptimize(CLI::App& app) {
@@ -94,12 +109,7 @@ void RegisterOptimize(CLI::App& app) {
                   "long kick); the fitness measures from it")
       ->capture_default_str();
   cmd->add_option("--restarts", c.optimize.restarts, "none | ipop | bipop")->capture_default_str();
-  cmd->add_option("--threads", c.threads, "worker threads (0: all cores)")
-      ->check(kNonNegative)
-      ->capture_default_str();
-  cmd->add_option("--backend", c.backend, "threads | mpi (run under mpirun)")
-      ->check(CLI::IsMember({"threads", "mpi"}))
-      ->capture_default_str();
+  AddBackendOptions(cmd, &c);
   cmd->add_option("-o,--out", o->out, "run directory (default runs/optimize-<seed>)");
   cmd->add_option("--resume", o->resume,
                   "continue the run in this directory (its seeds are the run's copies; with "

@@ -44,7 +44,7 @@ KickRunConfig FromFlatRecord(const nlohmann::json& j, const std::string& source)
 std::unique_ptr<eval::Backend> MakeBackend(const KickRunConfig& c,
                                            const eval::WorkerFactory& workers, int threads,
                                            std::unique_ptr<eval::MpiSession>* mpi,
-                                           bool* worker_rank) {
+                                           bool* worker_rank, const RunControl& control) {
   if (c.backend != "mpi") return eval::MakeThreadBackend(workers, threads);
   *mpi = std::make_unique<eval::MpiSession>(nullptr, nullptr);
   if ((*mpi)->rank() != 0) {
@@ -52,7 +52,7 @@ std::unique_ptr<eval::Backend> MakeBackend(const KickRunConfig& c,
     *worker_rank = true;
     return nullptr;
   }
-  return eval::MakeMpiBackend(workers);
+  return eval::MakeMpiBackend(workers, c.JobTimeout(), control.log);
 }
 
 KickRunResult Execute(KickRunConfig c, const std::string& dir, bool resume, bool slot_recorded,
@@ -80,7 +80,7 @@ KickRunResult Execute(KickRunConfig c, const std::string& dir, bool resume, bool
   const int threads = c.world.Workers(c.threads);
   std::unique_ptr<eval::MpiSession> mpi;
   std::unique_ptr<eval::Backend> backend =
-      MakeBackend(c, objective.Factory(worlds), threads, &mpi, &out.mpi_worker);
+      MakeBackend(c, objective.Factory(worlds), threads, &mpi, &out.mpi_worker, control);
   if (out.mpi_worker) return out;
   out.backend = backend->name();
   out.workers = backend->workers();
@@ -133,6 +133,7 @@ std::string KickRunConfig::Validate() const {
   if (objective.trials < 1) return "--trials must be 1 or more";
   if (backend != "threads" && backend != "mpi") return "--backend must be threads or mpi";
   if (threads < 0) return "--threads must be 0 (all cores) or more";
+  if (!(job_timeout >= 0)) return "--job-timeout must be 0 (from the episode length) or more";
   if (!world.sims.empty() && backend == "mpi")
     return "--sim: a simspark:// world runs with --backend threads";
   if (!validate_sims.empty()) {
@@ -141,6 +142,11 @@ std::string KickRunConfig::Validate() const {
     if (validate == 0) return "--validate-sim needs --validate N (the validation trials)";
   }
   return "";
+}
+
+double KickRunConfig::JobTimeout() const {
+  if (job_timeout > 0) return job_timeout;
+  return 30 + 10.0 * objective.trials * (objective.task.settle + objective.task.time_limit);
 }
 
 KickRunConfig ReadKickRunConfig(const nlohmann::json& record, const std::string& source) {

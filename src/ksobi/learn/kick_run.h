@@ -31,6 +31,9 @@ struct KickRunConfig {
   WorldConfig world;
   std::string backend = "threads";  ///< threads | mpi
   int threads = 0;                  ///< 0: all cores (on servers: one per server)
+  /// --backend mpi: seconds before a job that has not come back goes to another rank and its
+  /// rank is given up; 0: JobTimeout()'s default from the episode length
+  double job_timeout = 0;
   // set by the run: its copies of the seed and the reduction (read back on resume)
   std::string skill_copy, reduced_copy;
 
@@ -49,11 +52,17 @@ struct KickRunConfig {
     v("world", s.world);
     v("backend", s.backend);
     v("threads", s.threads);
+    v("job_timeout", s.job_timeout);
     v("skill_copy", s.skill_copy);
     v("reduced_copy", s.reduced_copy);
   }
   /// "" or what is wrong, naming the option.
   std::string Validate() const;
+  /// job_timeout, or if 0 a generous bound on what one job (the candidate's trials) costs:
+  /// 30 s + 10 x trials x the longest episode (settle + time limit, simulated seconds), e.g.
+  /// 210 s for one trial of the default 3 + 15 s. The embedded world runs an episode in a
+  /// small fraction of its simulated time, so only a stopped or hung rank reaches it.
+  double JobTimeout() const;
 };
 
 /// Reads a run's record: this code's (record 2), or the flat one written before it.

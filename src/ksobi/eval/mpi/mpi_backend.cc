@@ -5,9 +5,16 @@
 #ifdef KSOBI_HAVE_MPI
 #include <mpi.h>
 
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <deque>
+#include <map>
 #include <thread>
 #include <vector>
 #endif
@@ -23,7 +30,8 @@ MpiSession::MpiSession(int*, char***) {
       "rebuild)");
 }
 MpiSession::~MpiSession() = default;
-std::unique_ptr<Backend> MakeMpiBackend(const WorkerFactory&, double) {
+std::unique_ptr<Backend> MakeMpiBackend(const WorkerFactory&, double,
+                                        std::function<void(const std::string&)>) {
   throw std::runtime_error("MPI backend not available: this ksobi was built without MPI");
 }
 void RunMpiWorker(const WorkerFactory&) { throw std::runtime_error("MPI backend not available"); }
@@ -32,7 +40,82 @@ void RunMpiWorker(const WorkerFactory&) { throw std::runtime_error("MPI backend 
 
 namespace {
 
-constexpr int kTagJob = 1, kTagResult = 2, kTagStop = 3;
+constexpr int kTagJob = 1, kTagResult = 2, kTagStop = 3, kTagHello = 4;
+
+// A wait for a message: after each empty probe a sleep of 50 us, doubled up to 5 ms, and
+// 50 us again after a message. An idle rank wakes 200 times a second, a message waits at
+// most 5 ms (MPI_Probe would busy-poll a core for as long as the rank waits).
+class Backoff {
+ public:
+  void Sleep() {
+    std::this_thread::sleep_for(std::chrono::microseconds(us_));
+    us_ = std::min(2 * us_, kMaxUs);
+  }
+  void Reset() { us_ = kMinUs; }
+
+ private:
+  static constexpr int kMinUs = 50, kMaxUs = 5000;
+  int us_ = kMinUs;
+};
+
+// A worker's first message: its pid and host, for rank 0 to wake the worker (SIGCONT) if it
+// was given up while stopped, before it ends the job.
+struct Hello {
+  int32_t pid = 0;
+  char host[64] = {};
+};
+
+// What rank 0's backend gave up (one MPI job per process): the ranks and the hellos.
+struct GivenUp {
+  std::vector<int> ranks;
+  std::map<int, Hello> hellos;
+};
+GivenUp& Lost() {
+  static GivenUp g;
+  return g;
+}
+
+std::string HostName() {
+  char h[64] = {};
+  ::gethostname(h, sizeof h - 1);
+  return h;
+}
+
+void ReceiveHello(int source, MPI_Status* st) {
+  int count = 0;
+  MPI_Get_count(st, MPI_BYTE, &count);
+  Hello h;
+  std::vector<char> b(std::max(count, 0));
+  MPI_Recv(b.data(), count, MPI_BYTE, source, kTagHello, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  if (b.size() == sizeof h) {
+    std::memcpy(&h, b.data(), sizeof h);
+    h.host[sizeof h.host - 1] = 0;
+    Lost().hellos[source] = h;
+  }
+}
+
+// at exit, with a rank given up: MPI_Finalize would wait for it forever, so the job ends with
+// the process's exit status through MPI_Abort, after what the process printed
+void EndJobAtExit(int status, void*) {
+  std::fflush(stdout);
+  std::fflush(stderr);
+  for (int k = 0, flag = 1; flag && k < 1000; ++k) {  // hellos not yet received
+    MPI_Status st;
+    flag = 0;
+    MPI_Iprobe(MPI_ANY_SOURCE, kTagHello, MPI_COMM_WORLD, &flag, &st);
+    if (flag) ReceiveHello(st.MPI_SOURCE, &st);
+  }
+  bool woken = false;
+  const std::string host = HostName();
+  for (int r : Lost().ranks) {
+    const auto it = Lost().hellos.find(r);
+    if (it != Lost().hellos.end() && it->second.pid > 0 && host == it->second.host)
+      woken |= ::kill(it->second.pid, SIGCONT) == 0;
+  }
+  // mpirun 4.1 hangs or crashes in about one abort in three while a rank is stopped
+  if (woken) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  MPI_Abort(MPI_COMM_WORLD, status);
+}
 
 // job: int64 id, uint64 seed, int32 n, n doubles
 std::vector<char> PackJob(int64_t id, const Job& j) {
@@ -101,7 +184,8 @@ std::vector<char> Receive(int source, int tag, MPI_Status* st) {
 
 class MpiBackend final : public Backend {
  public:
-  MpiBackend(const WorkerFactory& f, double timeout) : factory_(f), timeout_(timeout) {
+  MpiBackend(const WorkerFactory& f, double timeout, std::function<void(const std::string&)> log)
+      : factory_(f), timeout_(timeout), log_(std::move(log)) {
     MPI_Comm_size(MPI_COMM_WORLD, &size_);
     alive_.assign(size_, true);
   }
@@ -121,6 +205,7 @@ class MpiBackend final : public Backend {
     std::vector<int64_t> busy(size_, -1);
     std::vector<Clock::time_point> started(size_);
     size_t done = 0;
+    Backoff wait;
     while (done < jobs.size()) {
       // hand out jobs to idle live ranks
       for (int r = 1; r < size_ && !queue.empty(); ++r) {
@@ -131,7 +216,7 @@ class MpiBackend final : public Backend {
             PackJob(id + static_cast<int64_t>(batch_) * (1LL << 32), jobs[id]);
         if (MPI_Send(b.data(), static_cast<int>(b.size()), MPI_BYTE, r, kTagJob, MPI_COMM_WORLD) !=
             MPI_SUCCESS) {
-          alive_[r] = false;
+          GiveUp(r, "a job could not be sent to it");
           queue.push_front(id);
           continue;
         }
@@ -156,10 +241,16 @@ class MpiBackend final : public Backend {
       }
       int flag = 0;
       MPI_Status st;
-      MPI_Iprobe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &flag, &st);
+      MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
       if (flag) {
+        wait.Reset();
         const int src = st.MPI_SOURCE;
-        const std::vector<char> b = Receive(src, kTagResult, &st);
+        if (st.MPI_TAG == kTagHello) {
+          ReceiveHello(src, &st);
+          continue;
+        }
+        const std::vector<char> b = Receive(src, st.MPI_TAG, &st);
+        if (st.MPI_TAG != kTagResult) continue;
         int64_t wire = 0;
         EvalResult r;
         if (UnpackResult(b, &wire, &r) && (wire >> 32) == static_cast<int64_t>(batch_)) {
@@ -177,20 +268,33 @@ class MpiBackend final : public Backend {
       for (int r = 1; r < size_; ++r) {
         if (busy[r] >= 0 &&
             std::chrono::duration<double>(Clock::now() - started[r]).count() > timeout_) {
-          alive_[r] = false;
+          char why[96];
+          std::snprintf(why, sizeof why, "no result within the job timeout (%.3g s)", timeout_);
+          GiveUp(r, why);
           if (!have[busy[r]]) queue.push_back(busy[r]);
           busy[r] = -1;
         }
       }
-      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      wait.Sleep();
     }
     ++batch_;
     return out;
   }
 
  private:
+  void GiveUp(int rank, const std::string& why) {
+    alive_[rank] = false;
+    Lost().ranks.push_back(rank);
+    if (log_) {
+      log_("MPI rank " + std::to_string(rank) + ": " + why +
+           "; its job goes to another rank and the rank is given up (after the run the job ends "
+           "with MPI_Abort: MPI_Finalize would wait for it)");
+    }
+  }
+
   WorkerFactory factory_;
   double timeout_;
+  std::function<void(const std::string&)> log_;
   int size_ = 1;
   std::vector<bool> alive_;
   std::unique_ptr<Worker> local_;
@@ -216,21 +320,38 @@ MpiSession::MpiSession(int* argc, char*** argv) {
 MpiSession::~MpiSession() {
   int finalized = 0;
   MPI_Finalized(&finalized);
-  if (!finalized) MPI_Finalize();
+  if (finalized) return;
+  if (rank_ == 0 && !Lost().ranks.empty()) {
+    ::on_exit(EndJobAtExit, nullptr);  // glibc: the handler gets the exit status
+    return;
+  }
+  MPI_Finalize();
 }
 
-std::unique_ptr<Backend> MakeMpiBackend(const WorkerFactory& factory, double timeout) {
+std::unique_ptr<Backend> MakeMpiBackend(const WorkerFactory& factory, double timeout,
+                                        std::function<void(const std::string&)> log) {
   int size = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   if (size == 1) return MakeSerialBackend(factory);
-  return std::make_unique<MpiBackend>(factory, timeout);
+  return std::make_unique<MpiBackend>(factory, timeout, std::move(log));
 }
 
 void RunMpiWorker(const WorkerFactory& factory) {
+  Hello hello;
+  hello.pid = static_cast<int32_t>(::getpid());
+  std::snprintf(hello.host, sizeof hello.host, "%s", HostName().c_str());
+  MPI_Send(&hello, sizeof hello, MPI_BYTE, 0, kTagHello, MPI_COMM_WORLD);
   std::unique_ptr<Worker> worker = factory();
+  Backoff wait;
   while (true) {
     MPI_Status st;
-    if (MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &st) != MPI_SUCCESS) return;
+    int flag = 0;
+    if (MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st) != MPI_SUCCESS) return;
+    if (!flag) {
+      wait.Sleep();
+      continue;
+    }
+    wait.Reset();
     if (st.MPI_TAG == kTagStop) {
       MPI_Recv(nullptr, 0, MPI_BYTE, 0, kTagStop, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       return;

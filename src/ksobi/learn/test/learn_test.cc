@@ -144,6 +144,25 @@ TEST(KickRun, AStoppedRunResumedEndsAsTheUninterruptedOne) {
   EXPECT_THROW(ResumeKickOptimization(empty.path, {}, {}), InputError);
 }
 
+TEST(KickRun, TheJobTimeoutIsRecordedAndDerivedFromTheEpisode) {
+  KickRunConfig c;
+  EXPECT_EQ(c.JobTimeout(), 30 + 10 * (c.objective.task.settle + c.objective.task.time_limit));
+  c.objective.trials = 3;
+  EXPECT_EQ(c.JobTimeout(), 30 + 30 * (c.objective.task.settle + c.objective.task.time_limit));
+  c.job_timeout = 2;
+  EXPECT_EQ(c.JobTimeout(), 2);
+  nlohmann::json j = ToRecord(c);
+  EXPECT_EQ(j.at("job_timeout"), 2.0);
+  j["record"] = 2;
+  EXPECT_EQ(ReadKickRunConfig(j, "config.json").job_timeout, 2);
+  j.erase("job_timeout");  // a record from before the option: derived
+  EXPECT_EQ(ReadKickRunConfig(j, "config.json").job_timeout, 0);
+  c.skill = "kick.json";
+  EXPECT_EQ(c.Validate(), "");
+  c.job_timeout = -1;
+  EXPECT_NE(c.Validate().find("--job-timeout"), std::string::npos) << c.Validate();
+}
+
 TEST(KickRun, ValidationWritesTheChoice) {
   TempDir d;
   KickRunConfig c = SmallRun(1);
