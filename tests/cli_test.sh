@@ -152,6 +152,14 @@ wait $pid 2> /dev/null
 check "resume after SIGKILL reproduces the run" bash -c "cut -d, -f1-9 '$tmp/opt_a/stats.csv' > '$tmp/sa' && cut -d, -f1-9 '$tmp/opt_b/stats.csv' > '$tmp/sb' && cmp -s '$tmp/sa' '$tmp/sb' && cmp -s '$tmp/opt_a/best.json' '$tmp/opt_b/best.json'"
 "$ksobi" optimize --resume "$tmp/opt_b" --generations 9 --threads 2 > /dev/null 2>&1
 check "resume --generations extends a finished run" bash -c "test \$(wc -l < '$tmp/opt_b/stats.csv') -eq 10 && grep -q '\"skill_copy\": \"seed.json\"' '$tmp/opt_b/config.json' && test -s '$tmp/opt_b/seed.json'"
+# --out: the root, a file, or a directory of other files is refused before anything is written
+"$ksobi" optimize "$kick" --out / > /dev/null 2> "$tmp/out1.err"; oc1=$?
+mkdir -p "$tmp/others" && echo x > "$tmp/others/notes.txt"
+"$ksobi" optimize "$kick" --out "$tmp/others" > /dev/null 2> "$tmp/out2.err"; oc2=$?
+"$ksobi" optimize "$kick" --out "$tmp/others/notes.txt/run" > /dev/null 2> "$tmp/out3.err"; oc3=$?
+check "optimize --out / is refused" bash -c "[ $oc1 -eq 1 ] && grep -q '^ksobi: /: is the root directory' '$tmp/out1.err'"
+check "optimize --out DIR of other files, or below a file, is refused and writes nothing" bash -c "[ $oc2 -eq 1 ] && [ $oc3 -eq 1 ] && grep -q 'holds no ksobi run (no config.json) and is not empty' '$tmp/out2.err' && grep -q 'notes.txt is not a directory' '$tmp/out3.err' && [ \"\$(ls '$tmp/others')\" = notes.txt ]"
+
 # Ctrl-C: the run stops after its generation, checkpointed, and exits 130 (128 + SIGINT)
 "$ksobi" optimize "$kick" --population 8 --generations 50 --threads 1 --out "$tmp/opt_c" > /dev/null 2> "$tmp/opt_c.err" &
 pid=$!

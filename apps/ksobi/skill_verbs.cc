@@ -1,7 +1,9 @@
 // `ksobi skill validate | convert | mirror | run`
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -27,7 +29,9 @@ skill::RunResult Run(const skill::Skill& s, int type, double settle, skill::Exec
   std::ofstream rec;
   if (!record_path.empty()) {
     rec.open(record_path);
-    if (!rec) throw InputError(record_path, 0, "cannot write the recording");
+    if (!rec)
+      throw InputError(record_path, 0,
+                       std::string("cannot write the recording: ") + std::strerror(errno));
     opt.record = &rec;
   }
   return skill::RunSkill(*w, 0, w->description(0), s, opt);

@@ -1,9 +1,11 @@
 #include "ksobi/eval/optimization_run.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -143,7 +145,11 @@ RunSummary OptimizationRun::Run(const ProgressFn& progress, const std::atomic<bo
   Impl& m = *impl_;
   RunSummary sum;
   sum.run_dir = m.dir;
-  std::ofstream csv(m.dir + "/stats.csv", std::ios::app);
+  const std::string stats = m.dir + "/stats.csv";
+  std::ofstream csv(stats, std::ios::app);
+  if (!csv)
+    throw InputError(stats, 0,
+                     std::string("cannot append to the statistics: ") + std::strerror(errno));
   while (!m.es->Done() && m.es->generation() < m.config.generations) {
     if (stop && stop->load()) {
       sum.interrupted = true;
@@ -219,6 +225,9 @@ RunSummary OptimizationRun::Run(const ProgressFn& progress, const std::atomic<bo
     st.evals_per_s = evals / std::max(1e-9, st.wall_s);
     csv << results::FormatStatsRow(st);
     csv.flush();
+    if (!csv)
+      throw InputError(stats, 0,
+                       std::string("cannot append to the statistics: ") + std::strerror(errno));
     m.es->Save(m.dir + "/checkpoint.json");
     if (progress) progress(st, m.config.generations);
   }

@@ -1,10 +1,14 @@
 #include "ksobi/learn/run.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include "ksobi/common/error.h"
@@ -53,10 +57,55 @@ void WriteRunRecord(const std::string& dir, const std::string& kind, nlohmann::j
   WriteFileAtomic(dir + "/config.json", config.dump(1) + "\n");
 }
 
+namespace {
+
+// "" if the process may create files in `dir`, else the system's reason
+std::string CannotWriteIn(const fs::path& dir) {
+  return ::access(dir.c_str(), W_OK | X_OK) == 0 ? "" : std::strerror(errno);
+}
+
+// what is wrong with `dir` as a new run's directory, "" if nothing
+std::string UnfitRunDirectory(const std::string& dir) {
+  if (dir.empty()) return "an empty path: give a directory for the run's files";
+  std::error_code ec;
+  const fs::path p = fs::absolute(dir, ec).lexically_normal();
+  if (ec) return "cannot resolve the path: " + ec.message();
+  if (p == p.root_path() || fs::weakly_canonical(p, ec) == p.root_path())
+    return "is the root directory: give a directory for the run's files (e.g. runs/NAME)";
+  const fs::file_status st = fs::status(p, ec);
+  if (fs::exists(st)) {
+    if (!fs::is_directory(st)) return "exists and is not a directory";
+    if (!fs::exists(p / "config.json") && !fs::is_empty(p, ec)) {
+      return "is a directory that holds no ksobi run (no config.json) and is not empty: the "
+             "run's files would mix with what is there; give a new or empty directory";
+    }
+    if (const std::string why = CannotWriteIn(p); !why.empty()) return "cannot write in it: " + why;
+    return "";
+  }
+  // a new directory: its nearest existing ancestor must be a directory we may write in
+  fs::path a = p.parent_path();
+  while (!a.empty() && a != a.root_path() && !fs::exists(a, ec)) a = a.parent_path();
+  if (!fs::is_directory(a, ec)) return "cannot be created: " + a.string() + " is not a directory";
+  if (const std::string why = CannotWriteIn(a); !why.empty())
+    return "cannot be created in " + a.string() + ": " + why;
+  return "";
+}
+
+}  // namespace
+
 void RefuseExistingRun(const std::string& dir) {
-  fs::create_directories(dir);
-  if (fs::exists(dir + "/checkpoint.json"))
+  if (const std::string why = UnfitRunDirectory(dir); !why.empty())
+    throw InputError(dir.empty() ? "--out" : dir, 0, why);
+  if (HoldsCheckpoint(dir))
     throw InputError(dir, 0, "holds a checkpoint already: use --resume, or another --out");
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(dir, 0, "cannot create the directory: " + ec.message());
+}
+
+bool HoldsCheckpoint(const std::string& dir) {
+  std::error_code ec;
+  return fs::exists(dir + "/checkpoint.json", ec);
 }
 
 nlohmann::json ReadRunRecord(const std::string& dir) {

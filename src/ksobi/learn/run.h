@@ -54,9 +54,15 @@ inline constexpr int kRecordVersion = 2;
 /// `config` (an object) with "record", "kind", "ksobi_version" and the embedded engine's
 /// version added, written to DIR/config.json atomically (the directory created).
 void WriteRunRecord(const std::string& dir, const std::string& kind, nlohmann::json config);
-/// Creates `dir` for a new run; InputError if it holds a run already (a checkpoint): --resume
-/// it, or another --out.
+/// Creates `dir` for a new run. InputError, before anything is written, if it holds a run
+/// already (a checkpoint: --resume it, or another --out) or cannot hold one: "" or the root
+/// directory; an existing file; an existing directory that is not empty and holds no run
+/// record (config.json), e.g. --out / or --out . (the run's files would mix with others); a
+/// directory it cannot write in; a new path below a file or below a directory it cannot
+/// write in. The message names the path and the reason.
 void RefuseExistingRun(const std::string& dir);
+/// True if `dir` holds a run to continue (DIR/checkpoint.json).
+bool HoldsCheckpoint(const std::string& dir);
 /// DIR/config.json; InputError if missing ("not a ksobi run directory") or malformed.
 nlohmann::json ReadRunRecord(const std::string& dir);
 /// A copy of `file` as DIR/name (its bytes), for --resume to read back: the original may

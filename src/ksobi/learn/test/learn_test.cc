@@ -1,6 +1,7 @@
 // the run layer: records read back exactly (also the flat records of earlier runs), and a
 // kick optimization stopped and resumed that ends as the uninterrupted one
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <filesystem>
@@ -142,6 +143,59 @@ TEST(KickRun, AStoppedRunResumedEndsAsTheUninterruptedOne) {
   TempDir empty;
   fs::create_directories(empty.path);
   EXPECT_THROW(ResumeKickOptimization(empty.path, {}, {}), InputError);
+}
+
+// the message of the InputError `f` throws ("" if none)
+template <class F>
+std::string Refusal(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RunDirectory, ANewRunRefusesAPathThatCannotHoldItBeforeWritingAnything) {
+  TempDir t;
+  fs::create_directories(t.path);
+  const auto refusal = [](const std::string& dir) {
+    return Refusal([&] { RefuseExistingRun(dir); });
+  };
+  EXPECT_NE(refusal("/").find("/: is the root directory"), std::string::npos) << refusal("/");
+  EXPECT_NE(refusal("/.").find("is the root directory"), std::string::npos);
+  EXPECT_NE(refusal("").find("an empty path"), std::string::npos);
+  // an existing file, and a new path below it
+  WriteFileAtomic(t.path + "/file", "x");
+  EXPECT_NE(refusal(t.path + "/file").find("exists and is not a directory"), std::string::npos);
+  const std::string below = refusal(t.path + "/file/run/x");
+  EXPECT_NE(below.find("cannot be created: " + t.path + "/file is not a directory"),
+            std::string::npos)
+      << below;
+  // a directory with other files and no run record: the run's files would mix with them
+  fs::create_directories(t.path + "/other");
+  WriteFileAtomic(t.path + "/other/notes.txt", "x");
+  EXPECT_NE(refusal(t.path + "/other").find("holds no ksobi run (no config.json)"),
+            std::string::npos);
+  EXPECT_NE(refusal(t.path + "/other/notes.txt/").find("notes.txt is not a directory"),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(t.path + "/other/config.json"));
+  if (::geteuid() != 0) {  // root may write anywhere
+    fs::create_directories(t.path + "/locked");
+    fs::permissions(t.path + "/locked", fs::perms::owner_read | fs::perms::owner_exec);
+    EXPECT_NE(refusal(t.path + "/locked/run").find("cannot be created in"), std::string::npos);
+    fs::permissions(t.path + "/locked", fs::perms::owner_all);
+  }
+  // fit: a new path (its parents created), an empty directory, a run without a checkpoint
+  EXPECT_EQ(refusal(t.path + "/new/run"), "");
+  EXPECT_TRUE(fs::is_directory(t.path + "/new/run"));
+  fs::create_directories(t.path + "/empty");
+  EXPECT_EQ(refusal(t.path + "/empty"), "");
+  WriteFileAtomic(t.path + "/empty/config.json", "{}");
+  WriteFileAtomic(t.path + "/empty/seed.json", "{}");
+  EXPECT_EQ(refusal(t.path + "/empty"), "");
+  WriteFileAtomic(t.path + "/empty/checkpoint.json", "{}");
+  EXPECT_NE(refusal(t.path + "/empty").find("holds a checkpoint already"), std::string::npos);
 }
 
 TEST(KickRun, TheJobTimeoutIsRecordedAndDerivedFromTheEpisode) {
