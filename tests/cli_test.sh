@@ -152,6 +152,10 @@ wait $pid 2> /dev/null
 check "resume after SIGKILL reproduces the run" bash -c "cut -d, -f1-9 '$tmp/opt_a/stats.csv' > '$tmp/sa' && cut -d, -f1-9 '$tmp/opt_b/stats.csv' > '$tmp/sb' && cmp -s '$tmp/sa' '$tmp/sb' && cmp -s '$tmp/opt_a/best.json' '$tmp/opt_b/best.json'"
 "$ksobi" optimize --resume "$tmp/opt_b" --generations 9 --threads 2 > /dev/null 2>&1
 check "resume --generations extends a finished run" bash -c "test \$(wc -l < '$tmp/opt_b/stats.csv') -eq 10 && grep -q '\"skill_copy\": \"seed.json\"' '$tmp/opt_b/config.json' && test -s '$tmp/opt_b/seed.json'"
+# --or-resume: the same options continue (here: end) the run in --out; other options are refused
+"$ksobi" optimize "$kick" --population 8 --generations 8 --threads 2 --out "$tmp/opt_a" --or-resume --json > "$tmp/orr.json" 2> /dev/null; orc=$?
+"$ksobi" optimize "$kick" --population 8 --generations 8 --threads 2 --seed 5 --out "$tmp/opt_a" --or-resume > /dev/null 2> "$tmp/orr.err"; orc2=$?
+check "optimize --or-resume resumes a run with the same options, refuses other ones" bash -c "[ $orc -eq 0 ] && [ $orc2 -eq 1 ] && python3 -c \"import json,sys; a=json.load(open('$tmp/opt_a.json')); b=json.load(open('$tmp/orr.json')); sys.exit(0 if a['best_fitness']==b['best_fitness'] and b['generations']==8 else 1)\" && grep -q 'holds a run with another configuration (optimize.seed: recorded 1, given 5)' '$tmp/orr.err' && test -s '$tmp/opt_a/finished.json'"
 # --out: the root, a file, or a directory of other files is refused before anything is written
 "$ksobi" optimize "$kick" --out / > /dev/null 2> "$tmp/out1.err"; oc1=$?
 mkdir -p "$tmp/others" && echo x > "$tmp/others/notes.txt"
@@ -190,6 +194,12 @@ cp "$root/data/skills/kickoff_kicker.json" "$tmp/kk.json"
 cp "$root/data/skills/toucher.json" "$tmp/kt.json"  # the seed's path now holds another skill
 "$ksobi" kickoff optimize --resume "$tmp/ko" --generations 2 --threads 2 --json > "$tmp/ko.out" 2>&1
 check "kickoff optimize resumes from its seed copies" bash -c "test -s '$tmp/ko/seed_toucher.json' && test -s '$tmp/ko/seed_kicker.json' && test \$(wc -l < '$tmp/ko/stats.csv') -eq 3 && python3 -c \"import json,os,sys; r=json.load(open('$tmp/ko.out')); sys.exit(0 if r['generations'] == 2 and (r['best_kicker'] is None) == (not os.path.exists('$tmp/ko/best_kicker.json')) else 1)\""
+
+"$ksobi" kickoff optimize --toucher "$tmp/kt.json" --kicker "$tmp/kk.json" --population 4 --generations 2 \
+  --trials 1 --seed 3 --threads 2 -o "$tmp/ko" --or-resume --json > "$tmp/ko2.out" 2> /dev/null; kc1=$?
+"$ksobi" kickoff optimize --toucher "$tmp/kt.json" --kicker "$tmp/kk.json" --population 4 --generations 2 \
+  --trials 2 --seed 3 --threads 2 -o "$tmp/ko" --or-resume > /dev/null 2> "$tmp/ko3.err"; kc2=$?
+check "kickoff optimize --or-resume resumes the run with the same options, refuses other ones" bash -c "[ $kc1 -eq 0 ] && [ $kc2 -eq 1 ] && python3 -c \"import json,sys; a=json.load(open('$tmp/ko.out')); b=json.load(open('$tmp/ko2.out')); sys.exit(0 if b['generations'] == 2 and a['best_fitness'] == b['best_fitness'] else 1)\" && grep -q 'another configuration (objective.trials: recorded 1, given 2)' '$tmp/ko3.err'"
 
 # the figures of a kick and of the kick-off pair are those stored (tests/data/evaluate_seed3.json)
 "$ksobi" evaluate "$root/data/skills/learned_kick.json" --trials 20 --seed 3 --json > "$tmp/ev20.json" 2> /dev/null

@@ -50,8 +50,17 @@ struct EvalOpts {
 struct OptOpts {
   learn::KickoffRunConfig run;
   std::string out, resume;
-  bool fixed_toucher = false, json = false;
+  bool fixed_toucher = false, json = false, or_resume = false;
 };
+
+// the run's configuration as the options give it (the default seeds filled in)
+learn::KickoffRunConfig GivenRun(const OptOpts& o) {
+  learn::KickoffRunConfig c = o.run;
+  c.objective.optimize_toucher = !o.fixed_toucher;
+  if (c.toucher.empty()) c.toucher = kData + "/skills/toucher.json";
+  if (c.kicker.empty()) c.kicker = kData + "/skills/learned_kick.json";
+  return c;
+}
 
 void RegisterEvaluate(CLI::App* cmd) {
   auto e = std::make_shared<EvalOpts>();
@@ -175,24 +184,27 @@ void RegisterOptimize(CLI::App* cmd) {
   op->add_option("--resume", o->resume,
                  "continue the run in this directory (its seeds are the run's copies; with "
                  "--generations N: up to N; with --sim: the run's servers now)");
+  op->add_flag("--or-resume", o->or_resume,
+               "if --out holds a run with a checkpoint, resume it (refused if these options "
+               "differ from its record), else start it there: for `ksobi supervise`")
+      ->excludes("--resume");
   op->add_flag("--json", o->json, "print one JSON object at the end");
   AddSimOptions(op, &c.world);
   op->callback([o, op] {
     const learn::StopOnSignals signals;
     const learn::RunControl control = ConsoleControl("kickoff optimize", o->json, signals.stop());
+    const learn::ResumeOptions ro =
+        ResumeOptionsOf(*op, o->run.optimize.generations, o->run.world.sims);
+    const learn::KickoffRunConfig c = GivenRun(*o);
+    const std::string dir =
+        o->out.empty() ? "runs/kickoff-" + std::to_string(c.optimize.seed) : o->out;
     learn::KickoffRunResult r;
-    if (!o->resume.empty()) {
-      r = learn::ResumeKickoffOptimization(
-          o->resume, ResumeOptionsOf(*op, o->run.optimize.generations, o->run.world.sims), control);
-    } else {
-      learn::KickoffRunConfig c = o->run;
-      c.objective.optimize_toucher = !o->fixed_toucher;
-      if (c.toucher.empty()) c.toucher = kData + "/skills/toucher.json";
-      if (c.kicker.empty()) c.kicker = kData + "/skills/learned_kick.json";
-      const std::string dir =
-          o->out.empty() ? "runs/kickoff-" + std::to_string(c.optimize.seed) : o->out;
+    if (!o->resume.empty())
+      r = learn::ResumeKickoffOptimization(o->resume, ro, control);
+    else if (o->or_resume)
+      r = learn::RunOrResumeKickoffOptimization(c, dir, ro, control);
+    else
       r = learn::RunKickoffOptimization(c, dir, control);
-    }
     Report(r, o->json);
     EndRun(r.summary, signals.signal());
   });

@@ -13,7 +13,7 @@ namespace {
 struct OptimizeOpts {
   learn::KickRunConfig run;
   std::string out, resume;
-  bool json = false;
+  bool or_resume = false, json = false;
 };
 
 void Report(const learn::KickRunResult& r, bool json) {
@@ -111,25 +111,31 @@ void RegisterOptimize(CLI::App& app) {
   cmd->add_option("--restarts", c.optimize.restarts, "none | ipop | bipop")->capture_default_str();
   AddBackendOptions(cmd, &c);
   cmd->add_option("-o,--out", o->out, "run directory (default runs/optimize-<seed>)");
-  cmd->add_option("--resume", o->resume,
-                  "continue the run in this directory (its seeds are the run's copies; with "
-                  "--generations N: up to N; with --sim: the run's servers now)");
+  CLI::Option* resume =
+      cmd->add_option("--resume", o->resume,
+                      "continue the run in this directory (its seeds are the run's copies; with "
+                      "--generations N: up to N; with --sim: the run's servers now)");
+  cmd->add_flag("--or-resume", o->or_resume,
+                "if --out holds a run with a checkpoint, resume it (refused if these options "
+                "differ from its record), else start it there: for `ksobi supervise`")
+      ->excludes(resume);
   cmd->add_flag("--json", o->json, "print one JSON object at the end");
   AddSimOptions(cmd, &c.world, "worker thread");
   AddValidationOptions(cmd, &c);
   cmd->callback([o, cmd] {
     const learn::StopOnSignals signals;
     const learn::RunControl control = ConsoleControl("optimize", o->json, signals.stop());
+    const learn::ResumeOptions ro =
+        ResumeOptionsOf(*cmd, o->run.optimize.generations, o->run.world.sims);
+    const std::string dir =
+        o->out.empty() ? "runs/optimize-" + std::to_string(o->run.optimize.seed) : o->out;
     learn::KickRunResult r;
-    if (!o->resume.empty()) {
-      r = learn::ResumeKickOptimization(
-          o->resume, ResumeOptionsOf(*cmd, o->run.optimize.generations, o->run.world.sims),
-          control);
-    } else {
-      const std::string dir =
-          o->out.empty() ? "runs/optimize-" + std::to_string(o->run.optimize.seed) : o->out;
+    if (!o->resume.empty())
+      r = learn::ResumeKickOptimization(o->resume, ro, control);
+    else if (o->or_resume)
+      r = learn::RunOrResumeKickOptimization(o->run, dir, ro, control);
+    else
       r = learn::RunKickOptimization(o->run, dir, control);
-    }
     if (r.mpi_worker) return;
     Report(r, o->json);
     EndRun(r.summary, signals.signal());

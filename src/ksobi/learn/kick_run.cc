@@ -84,6 +84,7 @@ KickRunResult Execute(KickRunConfig c, const std::string& dir, bool resume, bool
   if (out.mpi_worker) return out;
   out.backend = backend->name();
   out.workers = backend->workers();
+  if (resume) ClearRunFinished(dir);
   if (!resume) {
     RefuseExistingRun(dir);
     c.world.RecordPhysics();
@@ -98,7 +99,7 @@ KickRunResult Execute(KickRunConfig c, const std::string& dir, bool resume, bool
   control.Log(seed.name + ", " + std::to_string(out.parameters) + " parameters, fitness " +
               c.objective.fitness.name + ", " + std::to_string(c.objective.trials) +
               " trial(s) per candidate, " + out.backend + " x " + std::to_string(out.workers) +
-              ", run " + dir);
+              (resume ? ", resuming the run " : ", run ") + dir);
   out.summary = RunGenerations(objective, *backend, c.optimize, dir, resume, "optimize", control);
   if (c.validate > 0 && !out.summary.interrupted) {
     // a server hosts one agent's episode at a time: the run's network worlds hang up first
@@ -119,6 +120,8 @@ KickRunResult Execute(KickRunConfig c, const std::string& dir, bool resume, bool
                                FinishedRunOptions(dir, objective, out.summary, c.optimize.seed), cc,
                                control);
   }
+  // the results are written: a relaunch by `ksobi supervise` has nothing left to do
+  if (!out.summary.interrupted) MarkRunFinished(dir, out.summary);
   out.config = std::move(c);
   return out;
 }
@@ -199,6 +202,16 @@ KickRunResult ResumeKickOptimization(const std::string& dir, const ResumeOptions
   }
   if (!c.reduced_copy.empty()) c.reduced = dir + "/" + c.reduced_copy;
   return Execute(std::move(c), dir, true, copied, control);
+}
+
+KickRunResult RunOrResumeKickOptimization(const KickRunConfig& config, const std::string& dir,
+                                          const ResumeOptions& resume, const RunControl& control) {
+  if (!HoldsCheckpoint(dir)) return RunKickOptimization(config, dir, control);
+  const KickRunConfig recorded = ReadKickRunConfig(ReadRunRecord(dir), dir + "/config.json");
+  RequireSameConfiguration(dir, ToRecord(recorded), ToRecord(config),
+                           {"skill_copy", "reduced_copy", "objective.task.slot_executor",
+                            "world.physics_in_effect", "optimize.generations", "world.sim"});
+  return ResumeKickOptimization(dir, resume, control);
 }
 
 }  // namespace ksobi::learn

@@ -96,5 +96,12 @@ KickRunResult RunKickOptimization(KickRunConfig config, const std::string& dir,
 /// The run in `dir`, continued from its checkpoint with its recorded configuration.
 KickRunResult ResumeKickOptimization(const std::string& dir, const ResumeOptions& resume,
                                      const RunControl& control);
+/// `ksobi optimize --or-resume` (for `ksobi supervise`'s relaunches): the run in `dir`
+/// continued if it holds a checkpoint, else a new run there. InputError if the recorded
+/// configuration differs from `config` in more than what --resume may change (`resume`) and
+/// what the run sets itself (its copies of the seeds, the slot executor, the physics in
+/// effect).
+KickRunResult RunOrResumeKickOptimization(const KickRunConfig& config, const std::string& dir,
+                                          const ResumeOptions& resume, const RunControl& control);
 
 }  // namespace ksobi::learn

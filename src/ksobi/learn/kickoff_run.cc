@@ -76,6 +76,7 @@ KickoffRunResult Execute(KickoffRunConfig c, const std::string& dir, bool resume
   out.toucher_parameters = objective.toucher_size();
   out.kicker_parameters = kp->size();
   auto backend = eval::MakeThreadBackend(objective.Factory(worlds), c.world.Workers(c.threads));
+  if (resume) ClearRunFinished(dir);
   if (!resume) {
     RefuseExistingRun(dir);
     c.world.RecordPhysics();
@@ -107,6 +108,7 @@ KickoffRunResult Execute(KickoffRunConfig c, const std::string& dir, bool resume
         mean, dir + "/mean_toucher.json", dir + "/mean_kicker.json",
         [&](skill::Skill* sk) { eval::MarkAsFinalMean("kickoff", generations, seed, sk); });
   }
+  if (!out.summary.interrupted) MarkRunFinished(dir, out.summary);
   out.config = std::move(c);
   return out;
 }
@@ -225,6 +227,17 @@ KickoffRunResult ResumeKickoffOptimization(const std::string& dir, const ResumeO
   if (!c.toucher_copy.empty() && !c.kicker_copy.empty()) c.skill_params.clear();  // JSON copies
   if (!c.kicker_reduced_copy.empty()) c.kicker_reduced = dir + "/" + c.kicker_reduced_copy;
   return Execute(std::move(c), dir, true, control);
+}
+
+KickoffRunResult RunOrResumeKickoffOptimization(const KickoffRunConfig& config,
+                                                const std::string& dir, const ResumeOptions& resume,
+                                                const RunControl& control) {
+  if (!HoldsCheckpoint(dir)) return RunKickoffOptimization(config, dir, control);
+  const KickoffRunConfig recorded = ReadKickoffRunConfig(ReadRunRecord(dir), dir + "/config.json");
+  RequireSameConfiguration(dir, ToRecord(recorded), ToRecord(config),
+                           {"toucher_copy", "kicker_copy", "kicker_reduced_copy",
+                            "world.physics_in_effect", "optimize.generations", "world.sim"});
+  return ResumeKickoffOptimization(dir, resume, control);
 }
 
 nlohmann::json EvaluateKickoffTable(const KickoffEvalConfig& c, const RunControl& control) {

@@ -67,6 +67,13 @@ KickoffRunResult RunKickoffOptimization(KickoffRunConfig config, const std::stri
 /// The run in `dir`, continued from its checkpoint.
 KickoffRunResult ResumeKickoffOptimization(const std::string& dir, const ResumeOptions& resume,
                                            const RunControl& control);
+/// `ksobi kickoff optimize --or-resume`: the run in `dir` continued if it holds a checkpoint,
+/// else a new run there; InputError if the recorded configuration differs from `config` in
+/// more than what --resume may change and the run's copies of its seeds (as
+/// RunOrResumeKickOptimization).
+KickoffRunResult RunOrResumeKickoffOptimization(const KickoffRunConfig& config,
+                                                const std::string& dir, const ResumeOptions& resume,
+                                                const RunControl& control);
 
 /// The goal rates of a pair (`ksobi kickoff evaluate`, the demo's kick-off step).
 struct KickoffEvalConfig {

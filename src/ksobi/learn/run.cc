@@ -91,6 +91,43 @@ std::string UnfitRunDirectory(const std::string& dir) {
   return "";
 }
 
+void CollectDifferences(const nlohmann::json& a, const nlohmann::json& b, const std::string& at,
+                        const std::vector<std::string>& ignored, std::vector<std::string>* out) {
+  if (std::find(ignored.begin(), ignored.end(), at) != ignored.end()) return;
+  if (a.is_object() && b.is_object()) {
+    std::vector<std::string> keys;
+    for (const auto& [k, v] : a.items()) keys.push_back(k);
+    for (const auto& [k, v] : b.items())
+      if (!a.contains(k)) keys.push_back(k);
+    for (const std::string& k : keys) {
+      const std::string key = at.empty() ? k : at + "." + k;
+      if (!a.contains(k) || !b.contains(k)) {
+        if (std::find(ignored.begin(), ignored.end(), key) == ignored.end()) out->push_back(key);
+        continue;
+      }
+      CollectDifferences(a.at(k), b.at(k), key, ignored, out);
+    }
+    return;
+  }
+  if (a != b) out->push_back(at);
+}
+
+// the value at a dotted key, null if absent
+nlohmann::json At(const nlohmann::json& j, const std::string& key) {
+  const nlohmann::json* v = &j;
+  size_t from = 0;
+  while (from <= key.size()) {
+    const size_t dot = std::min(key.find('.', from), key.size());
+    const std::string k = key.substr(from, dot - from);
+    if (!v->is_object() || !v->contains(k)) return nullptr;
+    v = &v->at(k);
+    from = dot + 1;
+  }
+  return *v;
+}
+
+const char* const kFinished = "/finished.json";
+
 }  // namespace
 
 void RefuseExistingRun(const std::string& dir) {
@@ -106,6 +143,47 @@ void RefuseExistingRun(const std::string& dir) {
 bool HoldsCheckpoint(const std::string& dir) {
   std::error_code ec;
   return fs::exists(dir + "/checkpoint.json", ec);
+}
+
+std::vector<std::string> RecordDifferences(const nlohmann::json& a, const nlohmann::json& b,
+                                           std::initializer_list<const char*> ignored) {
+  std::vector<std::string> out;
+  CollectDifferences(a, b, "", std::vector<std::string>(ignored.begin(), ignored.end()), &out);
+  return out;
+}
+
+void RequireSameConfiguration(const std::string& dir, const nlohmann::json& recorded,
+                              const nlohmann::json& given,
+                              std::initializer_list<const char*> ignored) {
+  const std::vector<std::string> diff = RecordDifferences(recorded, given, ignored);
+  if (diff.empty()) return;
+  std::string what;
+  for (size_t i = 0; i < diff.size() && i < 5; ++i) {
+    what += (i ? "; " : "") + diff[i] + ": recorded " + At(recorded, diff[i]).dump() + ", given " +
+            At(given, diff[i]).dump();
+  }
+  if (diff.size() > 5) what += "; and " + std::to_string(diff.size() - 5) + " more";
+  throw InputError(dir, 0,
+                   "holds a run with another configuration (" + what +
+                       "): give the run's options again, --resume " + dir + ", or another --out");
+}
+
+void MarkRunFinished(const std::string& dir, const eval::RunSummary& s) {
+  const nlohmann::json j = {{"reason", s.reason},
+                            {"generations", s.generations},
+                            {"evaluations", s.evaluations},
+                            {"best_fitness", JsonOrNull(s.best_fitness)}};
+  WriteFileAtomic(dir + kFinished, j.dump(1) + "\n");
+}
+
+void ClearRunFinished(const std::string& dir) {
+  std::error_code ec;
+  fs::remove(dir + kFinished, ec);
+}
+
+bool RunFinished(const std::string& dir) {
+  std::error_code ec;
+  return !dir.empty() && fs::exists(dir + kFinished, ec);
 }
 
 nlohmann::json ReadRunRecord(const std::string& dir) {

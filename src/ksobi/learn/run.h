@@ -10,6 +10,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "ksobi/eval/backend.h"
 #include "ksobi/eval/optimization_run.h"
@@ -63,6 +64,24 @@ void WriteRunRecord(const std::string& dir, const std::string& kind, nlohmann::j
 void RefuseExistingRun(const std::string& dir);
 /// True if `dir` holds a run to continue (DIR/checkpoint.json).
 bool HoldsCheckpoint(const std::string& dir);
+/// --or-resume: InputError unless the configuration a run in `dir` recorded and the one given
+/// again (both ToRecord of the run's configuration) agree in every key but `ignored` (dotted
+/// keys: what --resume may change, what the run sets itself). The message names the keys
+/// that differ with both values.
+void RequireSameConfiguration(const std::string& dir, const nlohmann::json& recorded,
+                              const nlohmann::json& given,
+                              std::initializer_list<const char*> ignored);
+/// The dotted keys ("optimize.seed") whose values differ between two records, objects
+/// compared key by key (a key in one only differs), except `ignored` and the keys below them.
+std::vector<std::string> RecordDifferences(const nlohmann::json& a, const nlohmann::json& b,
+                                           std::initializer_list<const char*> ignored);
+
+/// DIR/finished.json (reason, generations, evaluations, best fitness): written when a run
+/// verb has done all it was asked, the generations and any validation. `ksobi supervise` does
+/// not relaunch a run that finished. A resumed run removes it before it goes on.
+void MarkRunFinished(const std::string& dir, const eval::RunSummary& summary);
+void ClearRunFinished(const std::string& dir);
+bool RunFinished(const std::string& dir);
 /// DIR/config.json; InputError if missing ("not a ksobi run directory") or malformed.
 nlohmann::json ReadRunRecord(const std::string& dir);
 /// A copy of `file` as DIR/name (its bytes), for --resume to read back: the original may

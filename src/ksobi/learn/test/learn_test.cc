@@ -198,6 +198,53 @@ TEST(RunDirectory, ANewRunRefusesAPathThatCannotHoldItBeforeWritingAnything) {
   EXPECT_NE(refusal(t.path + "/empty").find("holds a checkpoint already"), std::string::npos);
 }
 
+TEST(RunDirectory, RecordDifferencesNameTheKeysButTheIgnoredOnes) {
+  const nlohmann::json a = nlohmann::json::parse(
+      R"({"x": 1, "o": {"seed": 7, "generations": 4, "deep": {"k": [1, 2]}}, "only_a": 1})");
+  const nlohmann::json b = nlohmann::json::parse(
+      R"({"x": 1, "o": {"seed": 8, "generations": 9, "deep": {"k": [1, 3]}}, "only_b": 2})");
+  EXPECT_EQ(RecordDifferences(a, b, {"o.generations"}),
+            (std::vector<std::string>{"o.deep.k", "o.seed", "only_a", "only_b"}));
+  EXPECT_EQ(RecordDifferences(a, b, {"o", "only_a", "only_b"}), std::vector<std::string>{});
+  EXPECT_EQ(RecordDifferences(a, a, {}), std::vector<std::string>{});
+}
+
+TEST(KickRun, OrResumeStartsOrContinuesTheRunAndRefusesAnotherConfiguration) {
+  TempDir whole, parts;
+  const KickRunResult a = RunKickOptimization(SmallRun(2), whole.path, {});
+  EXPECT_TRUE(RunFinished(whole.path));
+  // a new directory: a new run; stopped after its first generation
+  std::atomic<bool> stop{false};
+  RunControl control;
+  control.stop = &stop;
+  control.progress = [&](const Progress&) { stop = true; };
+  const KickRunResult b = RunOrResumeKickOptimization(SmallRun(2), parts.path, {}, control);
+  EXPECT_TRUE(b.summary.interrupted);
+  EXPECT_FALSE(RunFinished(parts.path));
+  // the same options again: the run resumed, ending as the uninterrupted one
+  const KickRunResult c = RunOrResumeKickOptimization(SmallRun(2), parts.path, {}, {});
+  EXPECT_FALSE(c.summary.interrupted);
+  EXPECT_EQ(c.summary.generations, 2);
+  EXPECT_EQ(c.summary.best_fitness, a.summary.best_fitness);
+  EXPECT_EQ(ReadFile(parts.path + "/best.json"), ReadFile(whole.path + "/best.json"));
+  EXPECT_TRUE(RunFinished(parts.path));
+  // other options: refused, naming what differs
+  KickRunConfig other = SmallRun(2);
+  other.optimize.seed = 8;
+  other.job_timeout = 5;
+  const std::string why = Refusal([&] { RunOrResumeKickOptimization(other, parts.path, {}, {}); });
+  EXPECT_NE(why.find("holds a run with another configuration (job_timeout: recorded 0.0, given "
+                     "5.0; optimize.seed: recorded 7, given 8)"),
+            std::string::npos)
+      << why;
+  // more generations, as --resume --generations: resumed, and finished again only at the end
+  ResumeOptions more;
+  more.generations = 3;
+  const KickRunResult d = RunOrResumeKickOptimization(SmallRun(3), parts.path, more, {});
+  EXPECT_EQ(d.summary.generations, 3);
+  EXPECT_TRUE(RunFinished(parts.path));
+}
+
 TEST(KickRun, TheJobTimeoutIsRecordedAndDerivedFromTheEpisode) {
   KickRunConfig c;
   EXPECT_EQ(c.JobTimeout(), 30 + 10 * (c.objective.task.settle + c.objective.task.time_limit));
