@@ -24,6 +24,9 @@ if(KSOBI_BUILD_TESTS AND MPI_CXX_FOUND AND KSOBI_WITH_MPI)
   add_test(NAME mpi_backend COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np 3 $<TARGET_FILE:ksobi_mpi_backend_check>)
   set_tests_properties(mpi_backend PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "MPI CHECK OK"
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+  # a killed worker rank under `ksobi supervise`, a stopped one with --job-timeout 2
+  add_test(NAME mpi_lost_worker COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_lost_worker_test.sh $<TARGET_FILE:ksobi> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(mpi_lost_worker PROPERTIES TIMEOUT 300)
 endif()
 
 # against the league's real server, rcssserver3d (tools/rcss.sh; skipped with the reason when not installed)

@@ -164,6 +164,21 @@ mkdir -p "$tmp/others" && echo x > "$tmp/others/notes.txt"
 check "optimize --out / is refused" bash -c "[ $oc1 -eq 1 ] && grep -q '^ksobi: /: is the root directory' '$tmp/out1.err'"
 check "optimize --out DIR of other files, or below a file, is refused and writes nothing" bash -c "[ $oc2 -eq 1 ] && [ $oc3 -eq 1 ] && grep -q 'holds no ksobi run (no config.json) and is not empty' '$tmp/out2.err' && grep -q 'notes.txt is not a directory' '$tmp/out3.err' && [ \"\$(ls '$tmp/others')\" = notes.txt ]"
 
+# supervise: relaunches a command that fails (exit 9) twice until it succeeds; not one that
+# gives an error (exit 1); forwards SIGTERM and then relaunches nothing
+printf 'n=$(cat "$1" 2> /dev/null || echo 0)\necho $((n + 1)) > "$1"\n[ "$n" -ge 2 ] || exit 9\n' > "$tmp/flaky.sh"
+"$ksobi" supervise --backoff 0 -- bash "$tmp/flaky.sh" "$tmp/flaky.n" > /dev/null 2> "$tmp/sup1.err"; sc1=$?
+check "supervise relaunches a command that failed twice, and it succeeds" bash -c "[ $sc1 -eq 0 ] && [ \$(cat '$tmp/flaky.n') -eq 3 ] && [ \$(grep -c 'the command ended with exit status 9: relaunch [12] of 5' '$tmp/sup1.err') -eq 2 ]"
+"$ksobi" supervise --backoff 0 -- bash -c "echo >> '$tmp/err.n'; exit 1" > /dev/null 2>&1; sc3=$?
+check "supervise does not relaunch an error (exit 1)" bash -c "[ $sc3 -eq 1 ] && [ \$(wc -l < '$tmp/err.n') -eq 1 ]"
+"$ksobi" supervise -- sleep 60 > /dev/null 2> "$tmp/sup2.err" &
+sup=$!
+child=""
+for i in $(seq 1 200); do child=$(pgrep -P $sup); [ -n "$child" ] && break; sleep 0.02; done
+kill -TERM $sup
+wait $sup; sc2=$?
+check "supervise forwards SIGTERM to the command, exits 143 and relaunches nothing" bash -c "[ $sc2 -eq 143 ] && [ -n '$child' ] && ! kill -0 '$child' 2> /dev/null && grep -q 'interrupted by signal 15 (forwarded to the command, which ended with killed by signal 15' '$tmp/sup2.err'"
+
 # Ctrl-C: the run stops after its generation, checkpointed, and exits 130 (128 + SIGINT)
 "$ksobi" optimize "$kick" --population 8 --generations 50 --threads 1 --out "$tmp/opt_c" > /dev/null 2> "$tmp/opt_c.err" &
 pid=$!

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   ksobi::app::RegisterKickoff(app);
   ksobi::app::RegisterTrace(app);
   ksobi::app::RegisterTransfer(app);
+  ksobi::app::RegisterSupervise(app);
   app.failure_message([argc, argv](const CLI::App* a, const CLI::Error& e) {
     return ksobi::app::CommandLineError(*a, e, argc, argv);
   });

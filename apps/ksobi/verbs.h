@@ -102,5 +102,6 @@ void RegisterBenchServe(CLI::App& bench);
 void RegisterKickoff(CLI::App& app);
 void RegisterTrace(CLI::App& app);
 void RegisterTransfer(CLI::App& app);
+void RegisterSupervise(CLI::App& app);
 
 }  // namespace ksobi::app

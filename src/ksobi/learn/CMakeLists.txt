@@ -7,11 +7,12 @@ add_library(ksobi_learn
   kickoff_run.cc
   observe.cc
   run.cc
+  supervise.cc
   world_config.cc
 )
 target_link_libraries(ksobi_learn PUBLIC ksobi_eval ksobi_sampling ksobi_task ksobi_reduce
   ksobi_results ksobi_sim_worlds)
 
 ksobi_add_test(ksobi_learn_test
-  SOURCES test/kick_objective_test.cc test/kickoff_objective_test.cc test/learn_test.cc
+  SOURCES test/kick_objective_test.cc test/kickoff_objective_test.cc test/learn_test.cc test/supervise_test.cc
   LIBS ksobi_learn)
