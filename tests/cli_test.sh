@@ -152,6 +152,33 @@ wait $pid 2> /dev/null
 check "resume after SIGKILL reproduces the run" bash -c "cut -d, -f1-9 '$tmp/opt_a/stats.csv' > '$tmp/sa' && cut -d, -f1-9 '$tmp/opt_b/stats.csv' > '$tmp/sb' && cmp -s '$tmp/sa' '$tmp/sb' && cmp -s '$tmp/opt_a/best.json' '$tmp/opt_b/best.json'"
 "$ksobi" optimize --resume "$tmp/opt_b" --generations 9 --threads 2 > /dev/null 2>&1
 check "resume --generations extends a finished run" bash -c "test \$(wc -l < '$tmp/opt_b/stats.csv') -eq 10 && grep -q '\"skill_copy\": \"seed.json\"' '$tmp/opt_b/config.json' && test -s '$tmp/opt_b/seed.json'"
+# --or-resume: the same options continue (here: end) the run in --out; other options are refused
+"$ksobi" optimize "$kick" --population 8 --generations 8 --threads 2 --out "$tmp/opt_a" --or-resume --json > "$tmp/orr.json" 2> /dev/null; orc=$?
+"$ksobi" optimize "$kick" --population 8 --generations 8 --threads 2 --seed 5 --out "$tmp/opt_a" --or-resume > /dev/null 2> "$tmp/orr.err"; orc2=$?
+check "optimize --or-resume resumes a run with the same options, refuses other ones" bash -c "[ $orc -eq 0 ] && [ $orc2 -eq 1 ] && python3 -c \"import json,sys; a=json.load(open('$tmp/opt_a.json')); b=json.load(open('$tmp/orr.json')); sys.exit(0 if a['best_fitness']==b['best_fitness'] and b['generations']==8 else 1)\" && grep -q 'holds a run with another configuration (optimize.seed: recorded 1, given 5)' '$tmp/orr.err' && test -s '$tmp/opt_a/finished.json'"
+# --out: the root, a file, or a directory of other files is refused before anything is written
+"$ksobi" optimize "$kick" --out / > /dev/null 2> "$tmp/out1.err"; oc1=$?
+mkdir -p "$tmp/others" && echo x > "$tmp/others/notes.txt"
+"$ksobi" optimize "$kick" --out "$tmp/others" > /dev/null 2> "$tmp/out2.err"; oc2=$?
+"$ksobi" optimize "$kick" --out "$tmp/others/notes.txt/run" > /dev/null 2> "$tmp/out3.err"; oc3=$?
+check "optimize --out / is refused" bash -c "[ $oc1 -eq 1 ] && grep -q '^ksobi: /: is the root directory' '$tmp/out1.err'"
+check "optimize --out DIR of other files, or below a file, is refused and writes nothing" bash -c "[ $oc2 -eq 1 ] && [ $oc3 -eq 1 ] && grep -q 'holds no ksobi run (no config.json) and is not empty' '$tmp/out2.err' && grep -q 'notes.txt is not a directory' '$tmp/out3.err' && [ \"\$(ls '$tmp/others')\" = notes.txt ]"
+
+# supervise: relaunches a command that fails (exit 9) twice until it succeeds; not one that
+# gives an error (exit 1); forwards SIGTERM and then relaunches nothing
+printf 'n=$(cat "$1" 2> /dev/null || echo 0)\necho $((n + 1)) > "$1"\n[ "$n" -ge 2 ] || exit 9\n' > "$tmp/flaky.sh"
+"$ksobi" supervise --backoff 0 -- bash "$tmp/flaky.sh" "$tmp/flaky.n" > /dev/null 2> "$tmp/sup1.err"; sc1=$?
+check "supervise relaunches a command that failed twice, and it succeeds" bash -c "[ $sc1 -eq 0 ] && [ \$(cat '$tmp/flaky.n') -eq 3 ] && [ \$(grep -c 'the command ended with exit status 9: relaunch [12] of 5' '$tmp/sup1.err') -eq 2 ]"
+"$ksobi" supervise --backoff 0 -- bash -c "echo >> '$tmp/err.n'; exit 1" > /dev/null 2>&1; sc3=$?
+check "supervise does not relaunch an error (exit 1)" bash -c "[ $sc3 -eq 1 ] && [ \$(wc -l < '$tmp/err.n') -eq 1 ]"
+"$ksobi" supervise -- sleep 60 > /dev/null 2> "$tmp/sup2.err" &
+sup=$!
+child=""
+for i in $(seq 1 200); do child=$(pgrep -P $sup); [ -n "$child" ] && break; sleep 0.02; done
+kill -TERM $sup
+wait $sup; sc2=$?
+check "supervise forwards SIGTERM to the command, exits 143 and relaunches nothing" bash -c "[ $sc2 -eq 143 ] && [ -n '$child' ] && ! kill -0 '$child' 2> /dev/null && grep -q 'interrupted by signal 15 (forwarded to the command, which ended with killed by signal 15' '$tmp/sup2.err'"
+
 # Ctrl-C: the run stops after its generation, checkpointed, and exits 130 (128 + SIGINT)
 "$ksobi" optimize "$kick" --population 8 --generations 50 --threads 1 --out "$tmp/opt_c" > /dev/null 2> "$tmp/opt_c.err" &
 pid=$!
@@ -182,6 +209,12 @@ cp "$root/data/skills/kickoff_kicker.json" "$tmp/kk.json"
 cp "$root/data/skills/toucher.json" "$tmp/kt.json"  # the seed's path now holds another skill
 "$ksobi" kickoff optimize --resume "$tmp/ko" --generations 2 --threads 2 --json > "$tmp/ko.out" 2>&1
 check "kickoff optimize resumes from its seed copies" bash -c "test -s '$tmp/ko/seed_toucher.json' && test -s '$tmp/ko/seed_kicker.json' && test \$(wc -l < '$tmp/ko/stats.csv') -eq 3 && python3 -c \"import json,os,sys; r=json.load(open('$tmp/ko.out')); sys.exit(0 if r['generations'] == 2 and (r['best_kicker'] is None) == (not os.path.exists('$tmp/ko/best_kicker.json')) else 1)\""
+
+"$ksobi" kickoff optimize --toucher "$tmp/kt.json" --kicker "$tmp/kk.json" --population 4 --generations 2 \
+  --trials 1 --seed 3 --threads 2 -o "$tmp/ko" --or-resume --json > "$tmp/ko2.out" 2> /dev/null; kc1=$?
+"$ksobi" kickoff optimize --toucher "$tmp/kt.json" --kicker "$tmp/kk.json" --population 4 --generations 2 \
+  --trials 2 --seed 3 --threads 2 -o "$tmp/ko" --or-resume > /dev/null 2> "$tmp/ko3.err"; kc2=$?
+check "kickoff optimize --or-resume resumes the run with the same options, refuses other ones" bash -c "[ $kc1 -eq 0 ] && [ $kc2 -eq 1 ] && python3 -c \"import json,sys; a=json.load(open('$tmp/ko.out')); b=json.load(open('$tmp/ko2.out')); sys.exit(0 if b['generations'] == 2 and a['best_fitness'] == b['best_fitness'] else 1)\" && grep -q 'another configuration (objective.trials: recorded 1, given 2)' '$tmp/ko3.err'"
 
 # the figures of a kick and of the kick-off pair are those stored (tests/data/evaluate_seed3.json)
 "$ksobi" evaluate "$root/data/skills/learned_kick.json" --trials 20 --seed 3 --json > "$tmp/ev20.json" 2> /dev/null

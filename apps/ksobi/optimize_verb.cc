@@ -13,7 +13,7 @@ namespace {
 struct OptimizeOpts {
   learn::KickRunConfig run;
   std::string out, resume;
-  bool json = false;
+  bool or_resume = false, json = false;
 };
 
 void Report(const learn::KickRunResult& r, bool json) {
@@ -52,6 +52,21 @@ void AddValidationOptions(CLI::App* cmd, learn::KickRunConfig* run) {
   cmd->add_option("--validate-sim", c.validate_sims,
                   "with --validate: validate on this simspark:// server instead of the run's world "
                   "(e.g. an embedded run's choice on rcssserver3d); repeat for several servers");
+}
+
+// --threads, --backend, --job-timeout
+void AddBackendOptions(CLI::App* cmd, learn::KickRunConfig* run) {
+  cmd->add_option("--threads", run->threads, "worker threads (0: all cores)")
+      ->check(kNonNegative)
+      ->capture_default_str();
+  cmd->add_option("--backend", run->backend, "threads | mpi (run under mpirun)")
+      ->check(CLI::IsMember({"threads", "mpi"}))
+      ->capture_default_str();
+  cmd->add_option("--job-timeout", run->job_timeout,
+                  "--backend mpi: seconds before a job that has not come back goes to another "
+                  "rank, which is given up (0: 30 + 10 x trials x (settle + 15 s time limit))")
+      ->check(kNonNegative)
+      ->capture_default_str();
 }
 
 }  // namespace
@@ -94,32 +109,33 @@ void RegisterOptimize(CLI::App& app) {
                   "long kick); the fitness measures from it")
       ->capture_default_str();
   cmd->add_option("--restarts", c.optimize.restarts, "none | ipop | bipop")->capture_default_str();
-  cmd->add_option("--threads", c.threads, "worker threads (0: all cores)")
-      ->check(kNonNegative)
-      ->capture_default_str();
-  cmd->add_option("--backend", c.backend, "threads | mpi (run under mpirun)")
-      ->check(CLI::IsMember({"threads", "mpi"}))
-      ->capture_default_str();
+  AddBackendOptions(cmd, &c);
   cmd->add_option("-o,--out", o->out, "run directory (default runs/optimize-<seed>)");
-  cmd->add_option("--resume", o->resume,
-                  "continue the run in this directory (its seeds are the run's copies; with "
-                  "--generations N: up to N; with --sim: the run's servers now)");
+  CLI::Option* resume =
+      cmd->add_option("--resume", o->resume,
+                      "continue the run in this directory (its seeds are the run's copies; with "
+                      "--generations N: up to N; with --sim: the run's servers now)");
+  cmd->add_flag("--or-resume", o->or_resume,
+                "if --out holds a run with a checkpoint, resume it (refused if these options "
+                "differ from its record), else start it there: for `ksobi supervise`")
+      ->excludes(resume);
   cmd->add_flag("--json", o->json, "print one JSON object at the end");
   AddSimOptions(cmd, &c.world, "worker thread");
   AddValidationOptions(cmd, &c);
   cmd->callback([o, cmd] {
     const learn::StopOnSignals signals;
     const learn::RunControl control = ConsoleControl("optimize", o->json, signals.stop());
+    const learn::ResumeOptions ro =
+        ResumeOptionsOf(*cmd, o->run.optimize.generations, o->run.world.sims);
+    const std::string dir =
+        o->out.empty() ? "runs/optimize-" + std::to_string(o->run.optimize.seed) : o->out;
     learn::KickRunResult r;
-    if (!o->resume.empty()) {
-      r = learn::ResumeKickOptimization(
-          o->resume, ResumeOptionsOf(*cmd, o->run.optimize.generations, o->run.world.sims),
-          control);
-    } else {
-      const std::string dir =
-          o->out.empty() ? "runs/optimize-" + std::to_string(o->run.optimize.seed) : o->out;
+    if (!o->resume.empty())
+      r = learn::ResumeKickOptimization(o->resume, ro, control);
+    else if (o->or_resume)
+      r = learn::RunOrResumeKickOptimization(o->run, dir, ro, control);
+    else
       r = learn::RunKickOptimization(o->run, dir, control);
-    }
     if (r.mpi_worker) return;
     Report(r, o->json);
     EndRun(r.summary, signals.signal());

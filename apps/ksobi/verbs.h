@@ -103,5 +103,6 @@ void RegisterBenchSoak(CLI::App& bench);
 void RegisterKickoff(CLI::App& app);
 void RegisterTrace(CLI::App& app);
 void RegisterTransfer(CLI::App& app);
+void RegisterSupervise(CLI::App& app);
 
 }  // namespace ksobi::app

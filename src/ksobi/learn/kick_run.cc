@@ -44,7 +44,7 @@ KickRunConfig FromFlatRecord(const nlohmann::json& j, const std::string& source)
 std::unique_ptr<eval::Backend> MakeBackend(const KickRunConfig& c,
                                            const eval::WorkerFactory& workers, int threads,
                                            std::unique_ptr<eval::MpiSession>* mpi,
-                                           bool* worker_rank) {
+                                           bool* worker_rank, const RunControl& control) {
   if (c.backend != "mpi") return eval::MakeThreadBackend(workers, threads);
   *mpi = std::make_unique<eval::MpiSession>(nullptr, nullptr);
   if ((*mpi)->rank() != 0) {
@@ -52,7 +52,7 @@ std::unique_ptr<eval::Backend> MakeBackend(const KickRunConfig& c,
     *worker_rank = true;
     return nullptr;
   }
-  return eval::MakeMpiBackend(workers);
+  return eval::MakeMpiBackend(workers, c.JobTimeout(), control.log);
 }
 
 KickRunResult Execute(KickRunConfig c, const std::string& dir, bool resume, bool slot_recorded,
@@ -80,10 +80,11 @@ KickRunResult Execute(KickRunConfig c, const std::string& dir, bool resume, bool
   const int threads = c.world.Workers(c.threads);
   std::unique_ptr<eval::MpiSession> mpi;
   std::unique_ptr<eval::Backend> backend =
-      MakeBackend(c, objective.Factory(worlds), threads, &mpi, &out.mpi_worker);
+      MakeBackend(c, objective.Factory(worlds), threads, &mpi, &out.mpi_worker, control);
   if (out.mpi_worker) return out;
   out.backend = backend->name();
   out.workers = backend->workers();
+  if (resume) ClearRunFinished(dir);
   if (!resume) {
     RefuseExistingRun(dir);
     c.world.RecordPhysics();
@@ -98,7 +99,7 @@ KickRunResult Execute(KickRunConfig c, const std::string& dir, bool resume, bool
   control.Log(seed.name + ", " + std::to_string(out.parameters) + " parameters, fitness " +
               c.objective.fitness.name + ", " + std::to_string(c.objective.trials) +
               " trial(s) per candidate, " + out.backend + " x " + std::to_string(out.workers) +
-              ", run " + dir);
+              (resume ? ", resuming the run " : ", run ") + dir);
   out.summary = RunGenerations(objective, *backend, c.optimize, dir, resume, "optimize", control);
   if (c.validate > 0 && !out.summary.interrupted) {
     // a server hosts one agent's episode at a time: the run's network worlds hang up first
@@ -119,6 +120,8 @@ KickRunResult Execute(KickRunConfig c, const std::string& dir, bool resume, bool
                                FinishedRunOptions(dir, objective, out.summary, c.optimize.seed), cc,
                                control);
   }
+  // the results are written: a relaunch by `ksobi supervise` has nothing left to do
+  if (!out.summary.interrupted) MarkRunFinished(dir, out.summary);
   out.config = std::move(c);
   return out;
 }
@@ -133,6 +136,7 @@ std::string KickRunConfig::Validate() const {
   if (objective.trials < 1) return "--trials must be 1 or more";
   if (backend != "threads" && backend != "mpi") return "--backend must be threads or mpi";
   if (threads < 0) return "--threads must be 0 (all cores) or more";
+  if (!(job_timeout >= 0)) return "--job-timeout must be 0 (from the episode length) or more";
   if (!world.sims.empty() && backend == "mpi")
     return "--sim: a simspark:// world runs with --backend threads";
   if (!validate_sims.empty()) {
@@ -141,6 +145,11 @@ std::string KickRunConfig::Validate() const {
     if (validate == 0) return "--validate-sim needs --validate N (the validation trials)";
   }
   return "";
+}
+
+double KickRunConfig::JobTimeout() const {
+  if (job_timeout > 0) return job_timeout;
+  return 30 + 10.0 * objective.trials * (objective.task.settle + objective.task.time_limit);
 }
 
 KickRunConfig ReadKickRunConfig(const nlohmann::json& record, const std::string& source) {
@@ -193,6 +202,16 @@ KickRunResult ResumeKickOptimization(const std::string& dir, const ResumeOptions
   }
   if (!c.reduced_copy.empty()) c.reduced = dir + "/" + c.reduced_copy;
   return Execute(std::move(c), dir, true, copied, control);
+}
+
+KickRunResult RunOrResumeKickOptimization(const KickRunConfig& config, const std::string& dir,
+                                          const ResumeOptions& resume, const RunControl& control) {
+  if (!HoldsCheckpoint(dir)) return RunKickOptimization(config, dir, control);
+  const KickRunConfig recorded = ReadKickRunConfig(ReadRunRecord(dir), dir + "/config.json");
+  RequireSameConfiguration(dir, ToRecord(recorded), ToRecord(config),
+                           {"skill_copy", "reduced_copy", "objective.task.slot_executor",
+                            "world.physics_in_effect", "optimize.generations", "world.sim"});
+  return ResumeKickOptimization(dir, resume, control);
 }
 
 }  // namespace ksobi::learn

@@ -1,6 +1,7 @@
 // the run layer: records read back exactly (also the flat records of earlier runs), and a
 // kick optimization stopped and resumed that ends as the uninterrupted one
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <filesystem>
@@ -142,6 +143,125 @@ TEST(KickRun, AStoppedRunResumedEndsAsTheUninterruptedOne) {
   TempDir empty;
   fs::create_directories(empty.path);
   EXPECT_THROW(ResumeKickOptimization(empty.path, {}, {}), InputError);
+}
+
+// the message of the InputError `f` throws ("" if none)
+template <class F>
+std::string Refusal(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RunDirectory, ANewRunRefusesAPathThatCannotHoldItBeforeWritingAnything) {
+  TempDir t;
+  fs::create_directories(t.path);
+  const auto refusal = [](const std::string& dir) {
+    return Refusal([&] { RefuseExistingRun(dir); });
+  };
+  EXPECT_NE(refusal("/").find("/: is the root directory"), std::string::npos) << refusal("/");
+  EXPECT_NE(refusal("/.").find("is the root directory"), std::string::npos);
+  EXPECT_NE(refusal("").find("an empty path"), std::string::npos);
+  // an existing file, and a new path below it
+  WriteFileAtomic(t.path + "/file", "x");
+  EXPECT_NE(refusal(t.path + "/file").find("exists and is not a directory"), std::string::npos);
+  const std::string below = refusal(t.path + "/file/run/x");
+  EXPECT_NE(below.find("cannot be created: " + t.path + "/file is not a directory"),
+            std::string::npos)
+      << below;
+  // a directory with other files and no run record: the run's files would mix with them
+  fs::create_directories(t.path + "/other");
+  WriteFileAtomic(t.path + "/other/notes.txt", "x");
+  EXPECT_NE(refusal(t.path + "/other").find("holds no ksobi run (no config.json)"),
+            std::string::npos);
+  EXPECT_NE(refusal(t.path + "/other/notes.txt/").find("notes.txt is not a directory"),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(t.path + "/other/config.json"));
+  if (::geteuid() != 0) {  // root may write anywhere
+    fs::create_directories(t.path + "/locked");
+    fs::permissions(t.path + "/locked", fs::perms::owner_read | fs::perms::owner_exec);
+    EXPECT_NE(refusal(t.path + "/locked/run").find("cannot be created in"), std::string::npos);
+    fs::permissions(t.path + "/locked", fs::perms::owner_all);
+  }
+  // fit: a new path (its parents created), an empty directory, a run without a checkpoint
+  EXPECT_EQ(refusal(t.path + "/new/run"), "");
+  EXPECT_TRUE(fs::is_directory(t.path + "/new/run"));
+  fs::create_directories(t.path + "/empty");
+  EXPECT_EQ(refusal(t.path + "/empty"), "");
+  WriteFileAtomic(t.path + "/empty/config.json", "{}");
+  WriteFileAtomic(t.path + "/empty/seed.json", "{}");
+  EXPECT_EQ(refusal(t.path + "/empty"), "");
+  WriteFileAtomic(t.path + "/empty/checkpoint.json", "{}");
+  EXPECT_NE(refusal(t.path + "/empty").find("holds a checkpoint already"), std::string::npos);
+}
+
+TEST(RunDirectory, RecordDifferencesNameTheKeysButTheIgnoredOnes) {
+  const nlohmann::json a = nlohmann::json::parse(
+      R"({"x": 1, "o": {"seed": 7, "generations": 4, "deep": {"k": [1, 2]}}, "only_a": 1})");
+  const nlohmann::json b = nlohmann::json::parse(
+      R"({"x": 1, "o": {"seed": 8, "generations": 9, "deep": {"k": [1, 3]}}, "only_b": 2})");
+  EXPECT_EQ(RecordDifferences(a, b, {"o.generations"}),
+            (std::vector<std::string>{"o.deep.k", "o.seed", "only_a", "only_b"}));
+  EXPECT_EQ(RecordDifferences(a, b, {"o", "only_a", "only_b"}), std::vector<std::string>{});
+  EXPECT_EQ(RecordDifferences(a, a, {}), std::vector<std::string>{});
+}
+
+TEST(KickRun, OrResumeStartsOrContinuesTheRunAndRefusesAnotherConfiguration) {
+  TempDir whole, parts;
+  const KickRunResult a = RunKickOptimization(SmallRun(2), whole.path, {});
+  EXPECT_TRUE(RunFinished(whole.path));
+  // a new directory: a new run; stopped after its first generation
+  std::atomic<bool> stop{false};
+  RunControl control;
+  control.stop = &stop;
+  control.progress = [&](const Progress&) { stop = true; };
+  const KickRunResult b = RunOrResumeKickOptimization(SmallRun(2), parts.path, {}, control);
+  EXPECT_TRUE(b.summary.interrupted);
+  EXPECT_FALSE(RunFinished(parts.path));
+  // the same options again: the run resumed, ending as the uninterrupted one
+  const KickRunResult c = RunOrResumeKickOptimization(SmallRun(2), parts.path, {}, {});
+  EXPECT_FALSE(c.summary.interrupted);
+  EXPECT_EQ(c.summary.generations, 2);
+  EXPECT_EQ(c.summary.best_fitness, a.summary.best_fitness);
+  EXPECT_EQ(ReadFile(parts.path + "/best.json"), ReadFile(whole.path + "/best.json"));
+  EXPECT_TRUE(RunFinished(parts.path));
+  // other options: refused, naming what differs
+  KickRunConfig other = SmallRun(2);
+  other.optimize.seed = 8;
+  other.job_timeout = 5;
+  const std::string why = Refusal([&] { RunOrResumeKickOptimization(other, parts.path, {}, {}); });
+  EXPECT_NE(why.find("holds a run with another configuration (job_timeout: recorded 0.0, given "
+                     "5.0; optimize.seed: recorded 7, given 8)"),
+            std::string::npos)
+      << why;
+  // more generations, as --resume --generations: resumed, and finished again only at the end
+  ResumeOptions more;
+  more.generations = 3;
+  const KickRunResult d = RunOrResumeKickOptimization(SmallRun(3), parts.path, more, {});
+  EXPECT_EQ(d.summary.generations, 3);
+  EXPECT_TRUE(RunFinished(parts.path));
+}
+
+TEST(KickRun, TheJobTimeoutIsRecordedAndDerivedFromTheEpisode) {
+  KickRunConfig c;
+  EXPECT_EQ(c.JobTimeout(), 30 + 10 * (c.objective.task.settle + c.objective.task.time_limit));
+  c.objective.trials = 3;
+  EXPECT_EQ(c.JobTimeout(), 30 + 30 * (c.objective.task.settle + c.objective.task.time_limit));
+  c.job_timeout = 2;
+  EXPECT_EQ(c.JobTimeout(), 2);
+  nlohmann::json j = ToRecord(c);
+  EXPECT_EQ(j.at("job_timeout"), 2.0);
+  j["record"] = 2;
+  EXPECT_EQ(ReadKickRunConfig(j, "config.json").job_timeout, 2);
+  j.erase("job_timeout");  // a record from before the option: derived
+  EXPECT_EQ(ReadKickRunConfig(j, "config.json").job_timeout, 0);
+  c.skill = "kick.json";
+  EXPECT_EQ(c.Validate(), "");
+  c.job_timeout = -1;
+  EXPECT_NE(c.Validate().find("--job-timeout"), std::string::npos) << c.Validate();
 }
 
 TEST(KickRun, ValidationWritesTheChoice) {
