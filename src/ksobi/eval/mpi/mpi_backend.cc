@@ -42,20 +42,30 @@ namespace {
 
 constexpr int kTagJob = 1, kTagResult = 2, kTagStop = 3, kTagHello = 4;
 
-// A wait for a message: after each empty probe a sleep of 50 us, doubled up to 5 ms, and
-// 50 us again after a message. An idle rank wakes 200 times a second, a message waits at
-// most 5 ms (MPI_Probe would busy-poll a core for as long as the rank waits).
+// A wait for a message: for 1 ms after the last message each empty probe yields the core
+// (the next message is often that close: a job after a result), then it sleeps, 50 us
+// doubled up to `max_us`. A rank waiting at 5 ms wakes 200 times a second (MPI_Probe would
+// busy-poll a core for as long as the rank waits).
 class Backoff {
  public:
+  explicit Backoff(int max_us) : max_us_(max_us) {}
   void Sleep() {
+    if (std::chrono::steady_clock::now() - since_ < std::chrono::milliseconds(1)) {
+      std::this_thread::yield();
+      return;
+    }
     std::this_thread::sleep_for(std::chrono::microseconds(us_));
-    us_ = std::min(2 * us_, kMaxUs);
+    us_ = std::min(2 * us_, max_us_);
   }
-  void Reset() { us_ = kMinUs; }
+  void Reset() {
+    us_ = kMinUs;
+    since_ = std::chrono::steady_clock::now();
+  }
 
  private:
-  static constexpr int kMinUs = 50, kMaxUs = 5000;
-  int us_ = kMinUs;
+  static constexpr int kMinUs = 50;
+  int max_us_, us_ = kMinUs;
+  std::chrono::steady_clock::time_point since_ = std::chrono::steady_clock::now();
 };
 
 // A worker's first message: its pid and host, for rank 0 to wake the worker (SIGCONT) if it
@@ -65,10 +75,12 @@ struct Hello {
   char host[64] = {};
 };
 
-// What rank 0's backend gave up (one MPI job per process): the ranks and the hellos.
+// What rank 0's backend gave up (one MPI job per process): the ranks, the hellos, the job
+// timeout.
 struct GivenUp {
   std::vector<int> ranks;
   std::map<int, Hello> hellos;
+  double timeout_s = 0;
 };
 GivenUp& Lost() {
   static GivenUp g;
@@ -94,9 +106,13 @@ void ReceiveHello(int source, MPI_Status* st) {
   }
 }
 
-// at exit, with a rank given up: MPI_Finalize would wait for it forever, so the job ends with
-// the process's exit status through MPI_Abort, after what the process printed
-void EndJobAtExit(int status, void*) {
+// At exit, after a rank was given up. MPI_Finalize waits for every rank (Open MPI 4.1), and
+// a stopped rank never comes; MPI_Abort with a stopped or busy rank made mpirun 4.1.4 hang or
+// crash in about one try in three here. So the given-up ranks on this host are woken
+// (SIGCONT) to finish their job, take the stop and finalize with the others. If
+// MPI_Finalize has not returned after the job timeout + 10 s (a hung rank, or a stopped one
+// on another host), the process exits without it and mpirun ends the job.
+void FinalizeAtExit(int status, void*) {
   std::fflush(stdout);
   std::fflush(stderr);
   for (int k = 0, flag = 1; flag && k < 1000; ++k) {  // hellos not yet received
@@ -105,16 +121,22 @@ void EndJobAtExit(int status, void*) {
     MPI_Iprobe(MPI_ANY_SOURCE, kTagHello, MPI_COMM_WORLD, &flag, &st);
     if (flag) ReceiveHello(st.MPI_SOURCE, &st);
   }
-  bool woken = false;
   const std::string host = HostName();
   for (int r : Lost().ranks) {
     const auto it = Lost().hellos.find(r);
     if (it != Lost().hellos.end() && it->second.pid > 0 && host == it->second.host)
-      woken |= ::kill(it->second.pid, SIGCONT) == 0;
+      ::kill(it->second.pid, SIGCONT);
   }
-  // mpirun 4.1 hangs or crashes in about one abort in three while a rank is stopped
-  if (woken) std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  MPI_Abort(MPI_COMM_WORLD, status);
+  const double wait_s = Lost().timeout_s + 10;
+  std::thread([status, wait_s] {
+    std::this_thread::sleep_for(std::chrono::duration<double>(wait_s));
+    std::fprintf(stderr,
+                 "ksobi: MPI_Finalize did not return within %.0f s (a given-up rank hangs): "
+                 "exiting without it\n",
+                 wait_s);
+    ::_exit(status);
+  }).detach();
+  MPI_Finalize();
 }
 
 // job: int64 id, uint64 seed, int32 n, n doubles
@@ -205,7 +227,7 @@ class MpiBackend final : public Backend {
     std::vector<int64_t> busy(size_, -1);
     std::vector<Clock::time_point> started(size_);
     size_t done = 0;
-    Backoff wait;
+    Backoff wait(1000);  // results it is owed: at most 1 ms late
     while (done < jobs.size()) {
       // hand out jobs to idle live ranks
       for (int r = 1; r < size_ && !queue.empty(); ++r) {
@@ -285,10 +307,11 @@ class MpiBackend final : public Backend {
   void GiveUp(int rank, const std::string& why) {
     alive_[rank] = false;
     Lost().ranks.push_back(rank);
+    Lost().timeout_s = timeout_;
     if (log_) {
       log_("MPI rank " + std::to_string(rank) + ": " + why +
-           "; its job goes to another rank and the rank is given up (after the run the job ends "
-           "with MPI_Abort: MPI_Finalize would wait for it)");
+           "; its job goes to another rank and the rank is given up (at the end it is sent "
+           "SIGCONT, to end with the others)");
     }
   }
 
@@ -322,7 +345,7 @@ MpiSession::~MpiSession() {
   MPI_Finalized(&finalized);
   if (finalized) return;
   if (rank_ == 0 && !Lost().ranks.empty()) {
-    ::on_exit(EndJobAtExit, nullptr);  // glibc: the handler gets the exit status
+    ::on_exit(FinalizeAtExit, nullptr);  // glibc: the handler gets the exit status
     return;
   }
   MPI_Finalize();
@@ -342,7 +365,7 @@ void RunMpiWorker(const WorkerFactory& factory) {
   std::snprintf(hello.host, sizeof hello.host, "%s", HostName().c_str());
   MPI_Send(&hello, sizeof hello, MPI_BYTE, 0, kTagHello, MPI_COMM_WORLD);
   std::unique_ptr<Worker> worker = factory();
-  Backoff wait;
+  Backoff wait(5000);  // a job may be long in coming (validation, the end of the run)
   while (true) {
     MPI_Status st;
     int flag = 0;
@@ -371,6 +394,7 @@ void RunMpiWorker(const WorkerFactory& factory) {
     if (MPI_Send(out.data(), static_cast<int>(out.size()), MPI_BYTE, 0, kTagResult,
                  MPI_COMM_WORLD) != MPI_SUCCESS)
       return;
+    wait.Reset();  // the next job is likely on its way
   }
 }
 

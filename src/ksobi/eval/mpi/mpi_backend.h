@@ -17,12 +17,12 @@ bool MpiCompiled();
 /// MPI for the lifetime of the object (MPI_Init_thread / MPI_Finalize). Throws
 /// std::runtime_error("MPI backend not available ...") in a build without MPI.
 ///
-/// On rank 0, after its backend gave up a rank, the destructor does not call MPI_Finalize
-/// (which would wait for that rank forever: Open MPI 4.1 finalizes collectively): the job
-/// ends when the process exits, after everything it wrote and printed, with
-/// MPI_Abort(MPI_COMM_WORLD, exit status), so that mpirun exits with the process's status.
-/// Before that rank 0 sends SIGCONT to the given-up ranks on its host and waits 0.2 s
-/// (mpirun 4.1 hangs or crashes in about one abort in three while a rank is stopped).
+/// On rank 0, after its backend gave up a rank, the destructor leaves MPI_Finalize to the
+/// process's exit, after everything it wrote and printed: then rank 0 sends SIGCONT to the
+/// given-up ranks on its host (a stopped rank would never finalize), so that they finish
+/// their job, take the stop and finalize with the others; if MPI_Finalize has not returned
+/// after the job timeout + 10 s, the process exits without it (with its exit status) and
+/// mpirun ends the job.
 class MpiSession {
  public:
   MpiSession(int* argc, char*** argv);
@@ -39,12 +39,12 @@ class MpiSession {
 /// On rank 0: the backend. A job that has not come back within `job_timeout_s` (or whose
 /// rank failed) is sent to another live rank and its rank is given up (`log` says so); with
 /// no live rank left rank 0 evaluates itself. With one rank it evaluates locally. While it
-/// waits for results it polls with a sleep that grows from 50 us to 5 ms, so it uses next to
-/// no CPU.
+/// waits for results it polls, yielding for 1 ms after a message, then sleeping 50 us doubled
+/// up to 1 ms, so it uses next to no CPU.
 std::unique_ptr<Backend> MakeMpiBackend(const WorkerFactory& factory, double job_timeout_s,
                                         std::function<void(const std::string&)> log = {});
 /// On ranks > 0: serves jobs until rank 0's backend is destroyed. It waits for a job the
-/// same way, polling with a growing sleep (an idle rank uses next to no CPU).
+/// same way, with sleeps up to 5 ms (an idle rank uses next to no CPU).
 void RunMpiWorker(const WorkerFactory& factory);
 
 }  // namespace ksobi::eval
