@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # layer lint: fails when a lower layer includes a higher one (see docs/architecture.md).
 #
-# layers, lowest first: common robot sim net results skill sampling reduce task optimize
-# eval behavior planning learn server report, then apps/ on top.
+# layers, lowest first: common robot kinematics sim net results skill sampling reduce task
+# optimize eval behavior planning learn server report, then apps/ on top.
 #  - a file in src/ksobi/<layer>/ may include "ksobi/<other>/..." only when <other> is at
 #    or below <layer>;
 #  - net, optimize and results may include only common (and themselves);
-#  - sim/mujoco and sim/simspark are backends of sim: they may include sim, robot, common
-#    (and themselves), sim/simspark also net (the protocol codecs); the sim core includes
+#  - sim/mujoco and sim/simspark are backends of sim: they may include sim, kinematics, robot,
+#    common (and themselves), sim/simspark also net (the protocol codecs); the sim core includes
 #    neither, and neither includes the other;
 #  - sim/worlds (the world factory) is the one unit that knows both backends;
 #  - above sim, only sim/worlds and server include sim/mujoco (unit tests and the
@@ -31,7 +31,7 @@ done
     '^[[:space:]]*#[[:space:]]*include[[:space:]]*[<"]' "${dirs[@]}" || [[ $? -eq 1 ]]; } |
 awk '
 BEGIN {
-  n = split("common robot sim net results skill sampling reduce task optimize eval behavior planning learn server report", order, " ")
+  n = split("common robot kinematics sim net results skill sampling reduce task optimize eval behavior planning learn server report", order, " ")
   for (i = 1; i <= n; i++) rank[order[i]] = i
   # units that may include only common (besides themselves)
   only_common["net"] = 1; only_common["optimize"] = 1; only_common["results"] = 1
@@ -39,8 +39,10 @@ BEGIN {
   backend["sim/mujoco"] = 1; backend["sim/simspark"] = 1
   # the world factory over both backends
   factory_may["sim"] = 1; factory_may["sim/mujoco"] = 1; factory_may["sim/simspark"] = 1
-  factory_may["net"] = 1; factory_may["robot"] = 1; factory_may["common"] = 1
-  backend_may["sim"] = 1; backend_may["robot"] = 1; backend_may["common"] = 1
+  factory_may["net"] = 1; factory_may["kinematics"] = 1; factory_may["robot"] = 1
+  factory_may["common"] = 1
+  backend_may["sim"] = 1; backend_may["kinematics"] = 1; backend_may["robot"] = 1
+  backend_may["common"] = 1
   # sim/simspark speaks the SimSpark protocols through net (ranked above sim)
   simspark_may["net"] = 1
   bad = 0; files = 0; lines = 0
