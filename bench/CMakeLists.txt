@@ -4,3 +4,6 @@ target_link_libraries(ksobi_bench_world PRIVATE ksobi_sim_mujoco benchmark::benc
 
 add_executable(ksobi_bench_net net_bench.cc)
 target_link_libraries(ksobi_bench_net PRIVATE ksobi_net benchmark::benchmark benchmark::benchmark_main)
+
+add_executable(ksobi_bench_kinematics kinematics_bench.cc)
+target_link_libraries(ksobi_bench_kinematics PRIVATE ksobi_kinematics benchmark::benchmark benchmark::benchmark_main)
