@@ -115,14 +115,14 @@ TEST(LegIk, StraightLegsPerType) {
 }
 
 // FK(IK(FK(q))) = FK(q) for random angles within the limits, every type, both legs, every
-// foot point: 2,000 poses per type, leg and point (30,000 in all)
+// foot point: 2,000 poses per type, leg and point (60,000 in all)
 TEST(LegIk, RoundTripOfRandomReachablePoses) {
   Rng rng(19);
   for (int t = 0; t < robot::kNumTypes; ++t) {
     const auto d = robot::MakeNao(t);
     const KinematicModel m(d);
     const LegIk ik(d);
-    int worst_type_failures = 0;
+    int failures = 0;  // a few reported, then the test stops
     for (Side side : kSides) {
       for (FootPoint point : kPoints) {
         for (int trial = 0; trial < 2000; ++trial) {
@@ -146,7 +146,7 @@ TEST(LegIk, RoundTripOfRandomReachablePoses) {
             EXPECT_NEAR(r.angles_deg[i], q[FirstLegJoint(side) + i], 1e-6)
                 << "type " << t << " " << Name(side) << " joint " << i;
           }
-          if (!ok && ++worst_type_failures > 5) return;
+          if (!ok && ++failures > 5) return;
         }
       }
     }
