@@ -12,5 +12,6 @@ ksobi_add_test(ksobi_kinematics_test
     test/allocation_test.cc
     test/forward_kinematics_test.cc
     test/leg_ik_test.cc
+    test/pose_test.cc
   LIBS ksobi_kinematics
 )
