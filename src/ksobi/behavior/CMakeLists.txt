@@ -1,0 +1,17 @@
+# the robot's behaviours on skills and the simulator interface: the walk engine (issue 19)
+add_library(ksobi_behavior
+  walk/walk_params.cc
+  walk/walk_engine.cc
+  walk/walk_episode.cc
+)
+add_library(ksobi::behavior ALIAS ksobi_behavior)
+target_link_libraries(ksobi_behavior PUBLIC ksobi_kinematics ksobi_skill ksobi_sim
+  nlohmann_json::nlohmann_json)
+
+ksobi_add_test(ksobi_behavior_test
+  SOURCES
+    test/walk_params_test.cc
+    test/walk_engine_test.cc
+    test/walk_episode_test.cc
+  LIBS ksobi_behavior ksobi_sim_worlds
+)

@@ -1,0 +1,108 @@
+#include "ksobi/behavior/walk/walk_episode.h"
+
+#include <cmath>
+
+#include "ksobi/common/json.h"
+#include "ksobi/sim/field.h"
+#include "ksobi/skill/episode.h"
+
+namespace ksobi::behavior {
+
+WalkResult RunWalkEpisode(sim::Simulator& world, int robot, const WalkParams& params,
+                          const WalkEpisodeConfig& config) {
+  const robot::NaoDescription& nao = world.description(robot);
+  WalkEngine engine(nao, params);
+  WalkResult out;
+
+  // placed standing in the walk's pose, held while it settles
+  const int n_joints = nao.num_joints();
+  std::unique_ptr<skill::Executor> exec = skill::MakeExecutor(config.executor, nao);
+  robot::JointArray<double> targets = engine.standing_pose(), command{};
+  skill::PlaceInPose(world, robot, targets, config.x, config.y, config.heading_deg);
+  if (config.beam_noise)  // the world's seeded beam noise, in that pose
+    world.PlaceRobot(robot, config.x, config.y, config.heading_deg, true);
+  world.SetPlayMode(sim::PlayMode::kPlayOn);
+  exec->SetTargets(targets);
+  auto drive = [&] {
+    exec->Cycle(world.perception(robot).joint_deg, &command);
+    for (int j = 0; j < n_joints; ++j) world.SetJointVelocity(robot, j, command[j]);
+    world.Step();
+  };
+  for (int i = 0, n = sim::CyclesIn(config.settle); i < n && !world.fault().active; ++i) {
+    // the engine runs standing, so its filters know the robot when the walk starts
+    engine.Cycle(WalkRequest{}, SensorsOf(world.perception(robot)), &targets);
+    exec->SetTargets(targets);
+    drive();
+  }
+
+  // the walk
+  const sim::Perception& p0 = world.perception(robot);
+  const Vec3 start = p0.torso_pos;
+  const double h0 = sim::Heading(p0.torso_rot);
+  double heading = h0, last = h0;
+  const int cycles = sim::CyclesIn(config.seconds);
+  if (config.record) out.trajectory.reserve(cycles);
+  for (int i = 0; i < cycles; ++i) {
+    if (world.fault().active) break;
+    engine.Cycle(config.request, SensorsOf(world.perception(robot)), &targets);
+    exec->SetTargets(targets);
+    drive();
+    ++out.cycles;
+    // ground truth, for the measurement only
+    const sim::Perception& pc = world.perception(robot);
+    const double h = sim::Heading(pc.torso_rot);
+    heading += WrapDeg(h - last);
+    last = h;
+    const bool fallen = sim::Fallen(pc);
+    if (fallen) {
+      out.time_fallen_s += sim::kCycle;
+      if (!out.fell) out.fell_at_s = out.cycles * sim::kCycle;
+      out.fell = true;
+    }
+    if (config.record)
+      out.trajectory.push_back({out.cycles * sim::kCycle, pc.torso_pos, h, fallen});
+  }
+  out.fault = world.fault().active;
+  out.fault_what = world.fault().what;
+  out.seconds = out.cycles * sim::kCycle;
+  out.ik_not_ok = engine.status().ik_not_ok;
+
+  // the travel in the start heading's frame (forward, left)
+  const Vec3 d = world.perception(robot).torso_pos - start;
+  const double c = std::cos(DegToRad(h0)), s = std::sin(DegToRad(h0));
+  out.forward_m = c * d.x() + s * d.y();
+  out.sideways_m = -s * d.x() + c * d.y();
+  out.turn_deg = heading - h0;
+  const WalkRequest& r = config.request;
+  const double v = std::hypot(r.forward_mps, r.sideways_mps);
+  if (v > 0) {
+    const double uf = r.forward_mps / v, ul = r.sideways_mps / v;
+    out.distance_m = uf * out.forward_m + ul * out.sideways_m;
+    out.lateral_drift_m = -ul * out.forward_m + uf * out.sideways_m;
+  } else {
+    out.distance_m = std::hypot(out.forward_m, out.sideways_m);
+    out.lateral_drift_m = 0;
+  }
+  out.speed_mps = out.seconds > 0 ? out.distance_m / out.seconds : 0;
+  out.heading_drift_deg = out.turn_deg - RadToDeg(r.turn_radps) * out.seconds;
+  return out;
+}
+
+nlohmann::json WalkResultToJson(const WalkResult& r) {
+  return {{"distance_m", r.distance_m},
+          {"speed_mps", r.speed_mps},
+          {"lateral_drift_m", r.lateral_drift_m},
+          {"heading_drift_deg", r.heading_drift_deg},
+          {"fell", r.fell},
+          {"time_fallen_s", r.time_fallen_s},
+          {"fell_at_s", JsonOrNull(r.fell ? r.fell_at_s : NAN)},
+          {"forward_m", r.forward_m},
+          {"sideways_m", r.sideways_m},
+          {"turn_deg", r.turn_deg},
+          {"seconds", r.seconds},
+          {"cycles", r.cycles},
+          {"ik_not_ok_cycles", r.ik_not_ok},
+          {"fault", r.fault ? nlohmann::json(r.fault_what) : nlohmann::json(nullptr)}};
+}
+
+}  // namespace ksobi::behavior

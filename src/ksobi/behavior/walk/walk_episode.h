@@ -1,0 +1,87 @@
+#pragma once
+/// One walk: a robot placed standing in the walk's pose, settled, then driven by a WalkEngine
+/// through a skill::Executor (SetTargets + Cycle: the same command path as skills) for a
+/// given time, and measured. The engine sees only the robot's perceptors; the world's ground
+/// truth only measures the result. `ksobi walk run` and the tests run it.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ksobi/behavior/walk/walk_engine.h"
+#include "ksobi/behavior/walk/walk_params.h"
+#include "ksobi/sim/simulator.h"
+#include "ksobi/skill/executor.h"
+
+namespace ksobi::behavior {
+
+struct WalkEpisodeConfig {
+  WalkRequest request;     ///< the velocity asked for during the whole walk
+  double seconds = 10;     ///< s of walking (after the settle)
+  double settle = 2.0;     ///< s standing in the walk's pose before the walk starts
+  double x = -6, y = 3;    ///< m, where the torso is placed (world)
+  double heading_deg = 0;  ///< deg, facing (0: world +x)
+  bool beam_noise = true;  ///< the world's seeded placement noise (as SimSpark's beam)
+  /// the executor whose controller turns the walk's targets into velocities: the slot
+  /// executor's dead-beat controller by default (it follows the walk's trajectories a cycle
+  /// behind; the keyframe executor's P controller lags several)
+  skill::ExecutorKind executor = skill::ExecutorKind::kSlot;
+  bool record = false;  ///< keep the torso's trajectory, one sample per cycle
+
+  template <class V, class S>
+  static void Fields(V& v, S& s) {
+    v("forward_mps", s.request.forward_mps);
+    v("sideways_mps", s.request.sideways_mps);
+    v("turn_radps", s.request.turn_radps);
+    v("seconds", s.seconds);
+    v("settle_s", s.settle);
+    v("x_m", s.x);
+    v("y_m", s.y);
+    v("heading_deg", s.heading_deg);
+    v("beam_noise", s.beam_noise);
+  }
+};
+
+/// The torso after one cycle of the walk (ground truth).
+struct WalkSample {
+  double time = 0;            ///< s since the walk started
+  Vec3 torso = Vec3::Zero();  ///< m, world
+  double heading_deg = 0;     ///< deg
+  bool fallen = false;        ///< sim::Fallen
+};
+
+struct WalkResult {
+  /// m, the torso's travel along the requested direction of travel (forward, sideways), in
+  /// the frame of its heading at the start; with no translation requested, the travel's length
+  double distance_m = 0;
+  double speed_mps = 0;  ///< distance_m / seconds walked
+  /// m, the travel across the requested direction (positive to its left); with no
+  /// translation requested, 0 (the travel is all drift: see distance_m)
+  double lateral_drift_m = 0;
+  /// deg, the heading's change minus the requested turn rate times the time
+  double heading_drift_deg = 0;
+  bool fell = false;                     ///< the torso fell (sim::Fallen) at some cycle
+  double time_fallen_s = 0;              ///< s of the walk it spent fallen
+  double fell_at_s = -1;                 ///< s into the walk of the first fallen cycle, -1 if none
+  double forward_m = 0, sideways_m = 0;  ///< m, the travel in the start heading's frame
+  double turn_deg = 0;                   ///< deg, the heading's change (unwrapped)
+  double seconds = 0;                    ///< s walked
+  int cycles = 0;                        ///< walk cycles run
+  int ik_not_ok = 0;                     ///< cycles whose leg IK was clamped or unreachable
+  bool fault = false;                    ///< the world faulted (the walk stopped there)
+  std::string fault_what;
+  std::vector<WalkSample> trajectory;  ///< with config.record
+};
+
+/// Robot `robot` of `world` walks with `params` as `config` says. The robot is placed
+/// (skill::PlaceInPose) in the engine's standing pose and holds it for config.settle s, then
+/// walks config.seconds s; play mode PlayOn. A fall or a world fault is an outcome, not an
+/// exception.
+WalkResult RunWalkEpisode(sim::Simulator& world, int robot, const WalkParams& params,
+                          const WalkEpisodeConfig& config);
+
+/// The result as JSON (distance_m, speed_mps, lateral_drift_m, heading_drift_deg, fell,
+/// time_fallen_s, ...; no trajectory).
+nlohmann::json WalkResultToJson(const WalkResult& r);
+
+}  // namespace ksobi::behavior
