@@ -93,8 +93,11 @@ void WalkEngine::UpdateTilt(const WalkSensors& s) {
   status_.roll_deg = (1 - w) * (status_.roll_deg + s.gyro_dps.y() * kDt) + w * acc_roll;
 }
 
-void WalkEngine::BeginPhase(const WalkRequest& r) {
+void WalkEngine::BeginPhase(WalkRequest r) {
   const WalkParams& p = params_;
+  // the heading the gyro measured against the one asked for
+  if (r.forward_mps != 0 || r.sideways_mps != 0 || r.turn_radps != 0)
+    r.turn_radps += Clamp(p.gyro_yaw_gain * status_.yaw_error_rad, p.max_yaw_correction_radps);
   const double T = p.phase_s;
   const double turn_max = DegToRad(p.max_step_turn_deg);
   // the requested step, within the limits per axis and together (an ellipsoid)
@@ -158,6 +161,7 @@ void WalkEngine::Cycle(const WalkRequest& request, const WalkSensors& sensors,
     status_.phase_time_s = 0;
     status_.amplitude = 0;
     status_.step = {};
+    status_.yaw_error_rad = 0;
     stopping_ = false;
     const double lead = request.sideways_mps != 0 ? request.sideways_mps : request.turn_radps;
     status_.left_support = lead < 0;  // the left foot swings first unless going right
@@ -165,6 +169,7 @@ void WalkEngine::Cycle(const WalkRequest& request, const WalkSensors& sensors,
     BeginPhase(request);
   } else if (status_.walking) {
     status_.phase_time_s += kDt;
+    status_.yaw_error_rad += (request.turn_radps - DegToRad(sensors.gyro_dps.z())) * kDt;
     // the sway grows at a start and dies at a stop
     const double rate = kDt / (std::max(p.start_phases, 0.5) * T);
     const bool last = stopping_ && status_.step.forward_m == 0 && status_.step.left_m == 0 &&

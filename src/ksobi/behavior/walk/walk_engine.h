@@ -52,6 +52,7 @@ struct WalkStatus {
   double amplitude = 0;      ///< 0..1, the sway and lift (grows at a start, falls at a stop)
   double pitch_deg = 0;      ///< filtered forward tilt of the torso (IMU), deg
   double roll_deg = 0;       ///< filtered tilt to the right (IMU), deg
+  double yaw_error_rad = 0;  ///< requested minus gyro-integrated heading change of this walk
   int ik_not_ok = 0;         ///< cycles so far whose leg IK was not kOk (clamped, unreachable)
 };
 
@@ -75,7 +76,7 @@ class WalkEngine {
   const robot::NaoDescription& robot() const { return *robot_; }
 
  private:
-  void BeginPhase(const WalkRequest& request);
+  void BeginPhase(WalkRequest request);
   void UpdateTilt(const WalkSensors& sensors);
   // the joint targets for both feet at the given places and swing lift
   void Pose(const FootPlace& left, const FootPlace& right, double left_lift, double right_lift,

@@ -92,6 +92,8 @@ std::string WalkParams::Validate() const {
   if (stop_speed_fraction < 0 || stop_speed_fraction >= 1)
     return bad("stop_speed_fraction", "must be 0 or more and below 1");
   if (imu_acc_weight < 0 || imu_acc_weight > 1) return bad("imu_acc_weight", "must be 0..1");
+  if (gyro_yaw_gain < 0) return bad("gyro_yaw_gain", "must be 0 or more");
+  if (max_yaw_correction_radps < 0) return bad("max_yaw_correction_radps", "must be 0 or more");
   if (tilt_slow_deg < 0) return bad("tilt_slow_deg", "must be 0 or more");
   if (tilt_stop_deg <= tilt_slow_deg) return bad("tilt_stop_deg", "must be above tilt_slow_deg");
   return "";

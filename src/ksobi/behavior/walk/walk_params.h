@@ -49,8 +49,11 @@ struct WalkParams {
   double tilt_roll_gain = 0.2;   ///< of the measured sideways tilt error undone by the feet
   double gyro_pitch_gain = 0.0;  ///< deg of stance ankle pitch per deg/s of forward tilt rate
   double gyro_roll_gain = 0.0;   ///< deg of stance ankle roll per deg/s of sideways tilt rate
-  double tilt_slow_deg = 8.0;    ///< deg of tilt error from which the steps shrink
-  double tilt_stop_deg = 20.0;   ///< deg of tilt error at which the steps are 0
+  double gyro_yaw_gain = 0.0;    ///< rad/s of turn per rad of heading error (the gyro's z
+                                 ///< integrated against the requested turn)
+  double max_yaw_correction_radps = 0.3;  ///< rad/s, the largest turn that feedback adds
+  double tilt_slow_deg = 8.0;             ///< deg of tilt error from which the steps shrink
+  double tilt_stop_deg = 20.0;            ///< deg of tilt error at which the steps are 0
 
   // arms and head, held
   double arm_shoulder_pitch_deg = -90.0;  ///< deg, both shoulders (-90: arms hanging)
@@ -89,6 +92,8 @@ struct WalkParams {
     v("tilt_roll_gain", s.tilt_roll_gain);
     v("gyro_pitch_gain", s.gyro_pitch_gain);
     v("gyro_roll_gain", s.gyro_roll_gain);
+    v("gyro_yaw_gain", s.gyro_yaw_gain);
+    v("max_yaw_correction_radps", s.max_yaw_correction_radps);
     v("tilt_slow_deg", s.tilt_slow_deg);
     v("tilt_stop_deg", s.tilt_stop_deg);
     v("arm_shoulder_pitch_deg", s.arm_shoulder_pitch_deg);
