@@ -20,8 +20,10 @@ add_executable(ksobi
   trace_verb.cc
   transfer_verb.cc
   console.cc
+  walk_verb.cc
+  bench_walk.cc
 )
-target_link_libraries(ksobi PRIVATE ksobi_learn ksobi_server ksobi_report ksobi_eval ksobi_optimize ksobi_sampling ksobi_reduce ksobi_task ksobi_skill ksobi_sim_worlds ksobi_sim_mujoco ksobi_sim_simspark ksobi::mujoco CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(ksobi PRIVATE ksobi_behavior ksobi_learn ksobi_server ksobi_report ksobi_eval ksobi_optimize ksobi_sampling ksobi_reduce ksobi_task ksobi_skill ksobi_sim_worlds ksobi_sim_mujoco ksobi_sim_simspark ksobi::mujoco CLI11::CLI11 nlohmann_json::nlohmann_json)
 # the CLI lives at build/ksobi
 target_compile_definitions(ksobi PRIVATE KSOBI_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 set_target_properties(ksobi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
   ksobi::app::RegisterKickoff(app);
   ksobi::app::RegisterTrace(app);
   ksobi::app::RegisterTransfer(app);
+  ksobi::app::RegisterWalk(app);
+  ksobi::app::RegisterBenchWalk(*bench);
   app.failure_message([argc, argv](const CLI::App* a, const CLI::Error& e) {
     return ksobi::app::CommandLineError(*a, e, argc, argv);
   });

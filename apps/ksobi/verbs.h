@@ -103,5 +103,7 @@ void RegisterBenchSoak(CLI::App& bench);
 void RegisterKickoff(CLI::App& app);
 void RegisterTrace(CLI::App& app);
 void RegisterTransfer(CLI::App& app);
+void RegisterWalk(CLI::App& app);
+void RegisterBenchWalk(CLI::App& bench);
 
 }  // namespace ksobi::app
