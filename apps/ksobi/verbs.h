@@ -104,5 +104,7 @@ void RegisterKickoff(CLI::App& app);
 void RegisterTrace(CLI::App& app);
 void RegisterTransfer(CLI::App& app);
 void RegisterSupervise(CLI::App& app);
+void RegisterWalk(CLI::App& app);
+void RegisterBenchWalk(CLI::App& bench);
 
 }  // namespace ksobi::app
