@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -15,6 +14,7 @@
 #include <vector>
 
 #include "ksobi/common/error.h"
+#include "ksobi/common/file_io.h"
 #include "ksobi/robot/joints.h"
 #include "ksobi/server/server.h"
 #include "ksobi/sim/field.h"
@@ -58,14 +58,6 @@ void Cycle(server::Server& s, std::vector<BenchAgent>& agents, bool all_joints, 
     const net::IoResult w = net::SendFrame(a.socket, a.reply, 5000, &a.scratch);
     if (!w.ok()) throw InputError("bench serve", 0, "agent send: " + w.Message());
   }
-}
-
-long RssKb() {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
-  return -1;
 }
 
 // trainer connections that send 64 KB frames of (dropBall) as fast as they can, and connect
@@ -173,7 +165,7 @@ void RegisterBenchServe(CLI::App& bench) {
         {"mean_percept_bytes", percepts > 0 ? bytes / percepts : 0.0},
     };
     if (o->flood > 0) {
-      const long rss0 = RssKb();
+      const long rss0 = ResidentKb();
       double fsecs = 0;
       int connections = 0;
       {
@@ -187,7 +179,7 @@ void RegisterBenchServe(CLI::App& bench) {
       j["flood_reconnects"] = connections;
       j["flood_cycles_per_s"] = o->cycles / fsecs;
       j["flood_ratio"] = secs / fsecs;
-      j["flood_rss_growth_kb"] = RssKb() - rss0;
+      j["flood_rss_growth_kb"] = ResidentKb() - rss0;
     }
     if (o->json) {
       std::printf("%s\n", j.dump().c_str());

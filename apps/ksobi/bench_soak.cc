@@ -13,7 +13,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -22,6 +21,7 @@
 #include <vector>
 
 #include "ksobi/common/error.h"
+#include "ksobi/common/file_io.h"
 #include "ksobi/net/framing.h"
 #include "ksobi/net/socket.h"
 #include "verbs.h"
@@ -70,13 +70,7 @@ class ServeProcess {
     drain_.join();
     ::close(err_);
   }
-  long RssKb() const {
-    std::ifstream in("/proc/" + std::to_string(pid_) + "/status");
-    std::string line;
-    while (std::getline(in, line))
-      if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
-    return -1;
-  }
+  long RssKb() const { return ResidentKb(pid_); }
   bool alive() const { return ::kill(pid_, 0) == 0; }
   int agent_port() const { return agent_port_; }
   int monitor_port() const { return monitor_port_; }

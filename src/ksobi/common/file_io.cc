@@ -61,4 +61,13 @@ void WriteFileAtomic(const std::string& path, const std::string& text) {
   }
 }
 
+long ResidentKb(int pid) {
+  std::ifstream in(pid == 0 ? std::string("/proc/self/status")
+                            : "/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  return -1;
+}
+
 }  // namespace ksobi

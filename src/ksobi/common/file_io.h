@@ -16,4 +16,8 @@ std::string ReadFile(const std::string& path, const std::string& what = "file");
 /// reason) on failure.
 void WriteFileAtomic(const std::string& path, const std::string& text);
 
+/// The resident memory of process `pid` (0 = this one) in kB, from /proc/PID/status
+/// (VmRSS); -1 when it cannot be read (no such process, no /proc).
+long ResidentKb(int pid = 0);
+
 }  // namespace ksobi

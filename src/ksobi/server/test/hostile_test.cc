@@ -14,7 +14,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <future>
 #include <limits>
@@ -22,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "ksobi/common/file_io.h"
 #include "ksobi/net/monitor.h"
 #include "ksobi/server/test/server_test_util.h"
 
@@ -90,14 +90,6 @@ class GoodAgent {
   std::thread thread_;
 };
 
-long RssKb() {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
-  return -1;
-}
-
 // a raw loopback connection (no gtest assertions: also used in a forked child)
 int RawConnect(int port) {
   const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
@@ -144,7 +136,7 @@ TEST_P(FloodTest, FloodersAreDroppedAndTheAgentKeepsItsCycleRate) {
   GoodAgent agent(s.agent_port(), "steady");
   ASSERT_TRUE(agent.WaitForCycles(20));
   const int64_t base = agent.CyclesIn(1.0);
-  const long rss0 = RssKb();
+  const long rss0 = ResidentKb();
   std::atomic<bool> on{true};
   std::atomic<int> connections{0};
   std::thread f1(Flood, s.monitor_port(), std::cref(on), &connections);
@@ -153,7 +145,7 @@ TEST_P(FloodTest, FloodersAreDroppedAndTheAgentKeepsItsCycleRate) {
   on = false;
   f1.join();
   f2.join();
-  const long rss1 = RssKb();
+  const long rss1 = ResidentKb();
   const ServeSummary sum = run.Stop();
   RecordProperty("cycles_per_s_before", static_cast<int>(base));
   RecordProperty("cycles_per_s_during", static_cast<int>(during));
