@@ -277,4 +277,15 @@ check "bench sim keys" python3 -c "import json,sys; r=json.load(open('$tmp/bench
 check "bench soak keeps the good clients" python3 -c "import json,sys; r=json.load(open('$tmp/soak.json')); sys.exit(0 if r['good_clients_dropped'] == 0 and r['server_alive'] and r['misbehaving_clients'] >= 4 and r['cycles_per_s'] > 10 and r['rss_end_kb'] > 0 else 1)"
 "$ksobi" calibrate --json > "$tmp/cal.json"
 check "calibrate json" python3 -c "import json,sys; r=json.load(open('$tmp/cal.json')); sys.exit(0 if 0.38 < r['embedded']['stand_torso_z'] < 0.386 else 1)"
+# the walk: a run's figures, the course's figures, a short optimization resumed, a bad set named
+"$ksobi" walk run --forward 0.2 --seconds 3 --json > "$tmp/wr.json"
+check "walk run keys" python3 -c "import json,sys; r=json.load(open('$tmp/wr.json')); sys.exit(0 if all(k in r for k in ('distance_m','speed_mps','lateral_drift_m','heading_drift_deg','fell','time_fallen_s')) and r['distance_m'] > 0.2 and not r['fell'] else 1)"
+"$ksobi" walk evaluate --course short --trials 2 --json > "$tmp/we.json"
+check "walk evaluate keys" python3 -c "import json,sys; r=json.load(open('$tmp/we.json')); sys.exit(0 if all(k in r for k in ('targets_reached','targets_total','mean_course_time_s','fall_rate','trials')) and r['trials'] == 2 and r['targets_total'] == 6 else 1)"
+"$ksobi" walk optimize --course short --trials 1 --population 4 --generations 1 --validate 0 --keys phase_s sway_m --threads 2 --out "$tmp/wo" --json > "$tmp/wo1.json"
+"$ksobi" walk optimize --resume "$tmp/wo" --generations 2 --json > "$tmp/wo2.json"
+check "walk optimize writes a set and resumes" python3 -c "import json,sys; a=json.load(open('$tmp/wo1.json')); b=json.load(open('$tmp/wo2.json')); p=json.load(open(b['best_params'])); sys.exit(0 if a['generations'] == 1 and b['generations'] == 2 and b['parameters'] == 2 and 'phase_s' in p and 'about' in p else 1)"
+python3 -c "import json; d = json.load(open('$root/data/walk/normal.json')); d['phase_s'] = 'fast'; json.dump(d, open('$tmp/badwalk.json', 'w'))"
+"$ksobi" walk evaluate --params "$tmp/badwalk.json" --trials 1 > /dev/null 2> "$tmp/bw.err"; bw=$?
+check "a bad walk set is refused, naming its field" bash -c "[ $bw -eq 1 ] && grep -q 'phase_s' '$tmp/bw.err'"
 exit $fail

@@ -45,12 +45,12 @@ double WorldRate(const behavior::WalkParams& p, int type, const behavior::WalkRe
   const auto world = sim::MakeWorldFactory(sim::MakeScene(1, type))();
   behavior::WalkEpisodeConfig c;
   c.request = request;
-  c.settle = 0.2;
+  c.start.settle = 0.2;
   c.seconds = cycles * sim::kCycle;
   const auto t0 = Clock::now();
   const behavior::WalkResult r = behavior::RunWalkEpisode(*world, 0, p, c);
   *fell = r.fell;
-  return (r.cycles + sim::CyclesIn(c.settle)) / Seconds(t0);
+  return (r.cycles + sim::CyclesIn(c.start.settle)) / Seconds(t0);
 }
 
 }  // namespace

@@ -54,22 +54,23 @@ void AddValidationOptions(CLI::App* cmd, learn::KickRunConfig* run) {
                   "(e.g. an embedded run's choice on rcssserver3d); repeat for several servers");
 }
 
-// --threads, --backend, --job-timeout
-void AddBackendOptions(CLI::App* cmd, learn::KickRunConfig* run) {
-  cmd->add_option("--threads", run->threads, "worker threads (0: all cores)")
+}  // namespace
+
+void AddBackendOptions(CLI::App* cmd, int* threads, std::string* backend, double* job_timeout,
+                       const std::string& timeout_default) {
+  cmd->add_option("--threads", *threads, "worker threads (0: all cores)")
       ->check(kNonNegative)
       ->capture_default_str();
-  cmd->add_option("--backend", run->backend, "threads | mpi (run under mpirun)")
+  cmd->add_option("--backend", *backend, "threads | mpi (run under mpirun)")
       ->check(CLI::IsMember({"threads", "mpi"}))
       ->capture_default_str();
-  cmd->add_option("--job-timeout", run->job_timeout,
+  cmd->add_option("--job-timeout", *job_timeout,
                   "--backend mpi: seconds before a job that has not come back goes to another "
-                  "rank, which is given up (0: 30 + 10 x trials x (settle + 15 s time limit))")
+                  "rank, which is given up (0: " +
+                      timeout_default + ")")
       ->check(kNonNegative)
       ->capture_default_str();
 }
-
-}  // namespace
 
 void RegisterOptimize(CLI::App& app) {
   auto o = std::make_shared<OptimizeOpts>();
@@ -109,7 +110,8 @@ void RegisterOptimize(CLI::App& app) {
                   "long kick); the fitness measures from it")
       ->capture_default_str();
   cmd->add_option("--restarts", c.optimize.restarts, "none | ipop | bipop")->capture_default_str();
-  AddBackendOptions(cmd, &c);
+  AddBackendOptions(cmd, &c.threads, &c.backend, &c.job_timeout,
+                    "30 + 10 x trials x (settle + 15 s time limit)");
   cmd->add_option("-o,--out", o->out, "run directory (default runs/optimize-<seed>)");
   CLI::Option* resume =
       cmd->add_option("--resume", o->resume,

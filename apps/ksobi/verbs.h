@@ -85,6 +85,9 @@ sim::SceneConfig WithPhysics(sim::SceneConfig scene, const std::vector<std::stri
 /// Registers --sim, --physics, --connect-timeout and --cycle-timeout; `what` is the unit per server
 /// ("worker", "worker thread").
 void AddSimOptions(CLI::App* cmd, SimOptions* o, const char* what = "worker");
+/// --threads, --backend threads|mpi, --job-timeout (its 0 explained by `timeout_default`).
+void AddBackendOptions(CLI::App* cmd, int* threads, std::string* backend, double* job_timeout,
+                       const std::string& timeout_default);
 
 void RegisterBenchSim(CLI::App& bench);
 void RegisterCalibrate(CLI::App& app);

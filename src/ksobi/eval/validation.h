@@ -35,6 +35,9 @@ struct ValidationChoice {
   std::string ToJson(double max_fall_rate, uint64_t seed) const;
 };
 
+/// The choice among options already validated (in order), by the rule above.
+ValidationChoice ChooseValidated(std::vector<ValidatedOption> results, double max_fall_rate);
+
 /// Evaluates every option on the same `trials` seeded trials (task::TrialSeed(seed, i)) and
 /// chooses as described above. Ties keep the earlier option.
 ValidationChoice ChooseByValidation(const task::WorldFactory& make_world,

@@ -8,11 +8,14 @@ add_library(ksobi_learn
   observe.cc
   run.cc
   supervise.cc
+  walk_objective.cc
+  walk_run.cc
   world_config.cc
 )
 target_link_libraries(ksobi_learn PUBLIC ksobi_eval ksobi_sampling ksobi_task ksobi_reduce
-  ksobi_results ksobi_sim_worlds)
+  ksobi_results ksobi_sim_worlds ksobi_behavior)
 
 ksobi_add_test(ksobi_learn_test
-  SOURCES test/kick_objective_test.cc test/kickoff_objective_test.cc test/learn_test.cc test/supervise_test.cc
+  SOURCES test/kick_objective_test.cc test/kickoff_objective_test.cc test/learn_test.cc
+    test/supervise_test.cc test/walk_run_test.cc
   LIBS ksobi_learn)

@@ -41,20 +41,6 @@ KickRunConfig FromFlatRecord(const nlohmann::json& j, const std::string& source)
   return c;
 }
 
-std::unique_ptr<eval::Backend> MakeBackend(const KickRunConfig& c,
-                                           const eval::WorkerFactory& workers, int threads,
-                                           std::unique_ptr<eval::MpiSession>* mpi,
-                                           bool* worker_rank, const RunControl& control) {
-  if (c.backend != "mpi") return eval::MakeThreadBackend(workers, threads);
-  *mpi = std::make_unique<eval::MpiSession>(nullptr, nullptr);
-  if ((*mpi)->rank() != 0) {
-    eval::RunMpiWorker(workers);
-    *worker_rank = true;
-    return nullptr;
-  }
-  return eval::MakeMpiBackend(workers, c.JobTimeout(), control.log);
-}
-
 KickRunResult Execute(KickRunConfig c, const std::string& dir, bool resume, bool slot_recorded,
                       const RunControl& control) {
   if (const std::string e = c.Validate(); !e.empty()) throw InputError("ksobi optimize", 0, e);
@@ -80,7 +66,8 @@ KickRunResult Execute(KickRunConfig c, const std::string& dir, bool resume, bool
   const int threads = c.world.Workers(c.threads);
   std::unique_ptr<eval::MpiSession> mpi;
   std::unique_ptr<eval::Backend> backend =
-      MakeBackend(c, objective.Factory(worlds), threads, &mpi, &out.mpi_worker, control);
+      MakeRunBackend(c.backend, objective.Factory(worlds), threads, c.JobTimeout(), &mpi,
+                     &out.mpi_worker, control);
   if (out.mpi_worker) return out;
   out.backend = backend->name();
   out.workers = backend->workers();

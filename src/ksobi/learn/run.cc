@@ -207,6 +207,21 @@ std::string RunCopy(const nlohmann::json& config, const std::string& dir, const 
              : fallback;
 }
 
+std::unique_ptr<eval::Backend> MakeRunBackend(const std::string& backend,
+                                              const eval::WorkerFactory& workers, int threads,
+                                              double job_timeout_s,
+                                              std::unique_ptr<eval::MpiSession>* mpi,
+                                              bool* worker_rank, const RunControl& control) {
+  if (backend != "mpi") return eval::MakeThreadBackend(workers, threads);
+  *mpi = std::make_unique<eval::MpiSession>(nullptr, nullptr);
+  if ((*mpi)->rank() != 0) {
+    eval::RunMpiWorker(workers);
+    *worker_rank = true;
+    return nullptr;
+  }
+  return eval::MakeMpiBackend(workers, job_timeout_s, control.log);
+}
+
 eval::RunSummary RunGenerations(const eval::RunProblem& problem, eval::Backend& backend,
                                 const eval::OptimizeConfig& optimize, const std::string& dir,
                                 bool resume, const std::string& step, const RunControl& control) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "ksobi/eval/backend.h"
+#include "ksobi/eval/mpi/mpi_backend.h"
 #include "ksobi/eval/optimization_run.h"
 #include "ksobi/eval/run_problem.h"
 
@@ -90,6 +91,16 @@ std::string CopyIntoRun(const std::string& dir, const std::string& file, const s
 /// DIR/name if config[copy_key] names a copy, else `fallback`.
 std::string RunCopy(const nlohmann::json& config, const std::string& dir, const char* copy_key,
                     const std::string& fallback);
+
+/// The backend of a run verb's --backend: "threads" (`threads` workers) or "mpi". Under MPI a
+/// worker rank serves jobs here until rank 0 is done and gets null with `*worker_rank` set;
+/// rank 0 gets the MPI backend (`job_timeout_s` before a job goes to another rank). `*mpi`
+/// holds the MPI session for as long as the backend is used.
+std::unique_ptr<eval::Backend> MakeRunBackend(const std::string& backend,
+                                              const eval::WorkerFactory& workers, int threads,
+                                              double job_timeout_s,
+                                              std::unique_ptr<eval::MpiSession>* mpi,
+                                              bool* worker_rank, const RunControl& control);
 
 /// Starts (resume: continues from DIR/checkpoint.json) the CMA-ES generations of `problem`
 /// in `dir` and runs them to `optimize.generations` or a stop, reporting progress as `step`.

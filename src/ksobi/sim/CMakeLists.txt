@@ -4,6 +4,7 @@ add_library(ksobi_sim
   play_mode.cc
   referee.cc
   trace.cc
+  trials.cc
 )
 target_link_libraries(ksobi_sim PUBLIC ksobi_robot)
 

@@ -1,8 +1,8 @@
 #include "ksobi/task/evaluate.h"
 
 #include <algorithm>
-#include <atomic>
-#include <thread>
+
+#include "ksobi/sim/trials.h"
 
 namespace ksobi::task {
 
@@ -42,28 +42,16 @@ Evaluation EvaluateSkill(const WorldFactory& make_world, const KickTask& task,
                          const StartPose& start, int trials, uint64_t seed, int threads,
                          bool keep_trajectories) {
   std::vector<TrialOutcome> out(std::max(0, trials));
-  std::atomic<int> next{0};
-  auto worker = [&] {
-    std::unique_ptr<sim::Simulator> world = make_world();
-    for (int i = next++; i < trials; i = next++) {
-      TrialOutcome& t = out[i];
-      t.seed = TrialSeed(seed, i);
-      t.result = task.RunTrial(*world, s, start, t.seed, true);
-      t.fitness = Fitness(fitness, t.result);
-      if (!keep_trajectories) {
-        t.result.trajectory.clear();
-        t.result.trajectory.shrink_to_fit();
-      }
+  sim::RunTrials(make_world, trials, threads, [&](sim::Simulator& world, int i) {
+    TrialOutcome& t = out[i];
+    t.seed = TrialSeed(seed, i);
+    t.result = task.RunTrial(world, s, start, t.seed, true);
+    t.fitness = Fitness(fitness, t.result);
+    if (!keep_trajectories) {
+      t.result.trajectory.clear();
+      t.result.trajectory.shrink_to_fit();
     }
-  };
-  const int n = std::clamp(threads, 1, std::max(1, trials));
-  if (n == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (int i = 0; i < n; ++i) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-  }
+  });
   return Aggregate(std::move(out), seed);
 }
 

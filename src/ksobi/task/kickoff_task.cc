@@ -1,17 +1,16 @@
 #include "ksobi/task/kickoff_task.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <memory>
-#include <thread>
 
 #include "ksobi/common/check.h"
 #include "ksobi/common/format.h"
 #include "ksobi/common/rng.h"
 #include "ksobi/sim/field.h"
+#include "ksobi/sim/trials.h"
 #include "ksobi/skill/episode.h"
 
 namespace ksobi::task {
@@ -437,20 +436,11 @@ KickoffEvaluation EvaluateKickoff(const WorldFactory& make_world, const KickoffT
                                   const KickoffPlayers& players, const Formation* formation,
                                   int trials, uint64_t seed, int threads, bool keep_trajectories) {
   std::vector<KickoffTrial> out(std::max(0, trials));
-  std::atomic<int> next{0};
-  auto work = [&] {
-    std::unique_ptr<sim::Simulator> world = make_world();
-    for (int i = next++; i < trials; i = next++) {
-      out[i].seed = TrialSeed(seed, i);
-      out[i].result = task.RunTrial(*world, players, formation, out[i].seed, keep_trajectories);
-      out[i].fitness = KickoffFitness(fitness, out[i].result);
-    }
-  };
-  const int nt = std::clamp(threads, 1, std::max(1, trials));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < nt; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+  sim::RunTrials(make_world, trials, threads, [&](sim::Simulator& world, int i) {
+    out[i].seed = TrialSeed(seed, i);
+    out[i].result = task.RunTrial(world, players, formation, out[i].seed, keep_trajectories);
+    out[i].fitness = KickoffFitness(fitness, out[i].result);
+  });
 
   KickoffEvaluation e;
   e.seed = seed;

@@ -8,32 +8,35 @@
 
 namespace ksobi::behavior {
 
+WalkDriver::WalkDriver(sim::Simulator& world, int robot, const WalkParams& params,
+                       const WalkStart& start)
+    : world_(&world),
+      robot_(robot),
+      engine_(world.description(robot), params),
+      exec_(skill::MakeExecutor(start.executor, world.description(robot))),
+      targets_(engine_.standing_pose()) {
+  skill::PlaceInPose(world, robot, targets_, start.x, start.y, start.heading_deg);
+  if (start.beam_noise)  // the world's seeded beam noise, in that pose
+    world.PlaceRobot(robot, start.x, start.y, start.heading_deg, true);
+  world.SetPlayMode(sim::PlayMode::kPlayOn);
+  exec_->SetTargets(targets_);
+  for (int i = 0, n = sim::CyclesIn(start.settle); i < n; ++i) Cycle(WalkRequest{});
+}
+
+void WalkDriver::Cycle(const WalkRequest& request) {
+  if (world_->fault().active) return;
+  engine_.Cycle(request, SensorsOf(world_->perception(robot_)), &targets_);
+  exec_->SetTargets(targets_);
+  exec_->Cycle(world_->perception(robot_).joint_deg, &command_);
+  for (int j = 0, n = world_->num_joints(robot_); j < n; ++j)
+    world_->SetJointVelocity(robot_, j, command_[j]);
+  world_->Step();
+}
+
 WalkResult RunWalkEpisode(sim::Simulator& world, int robot, const WalkParams& params,
                           const WalkEpisodeConfig& config) {
-  const robot::NaoDescription& nao = world.description(robot);
-  WalkEngine engine(nao, params);
+  WalkDriver walk(world, robot, params, config.start);
   WalkResult out;
-
-  // placed standing in the walk's pose, held while it settles
-  const int n_joints = nao.num_joints();
-  std::unique_ptr<skill::Executor> exec = skill::MakeExecutor(config.executor, nao);
-  robot::JointArray<double> targets = engine.standing_pose(), command{};
-  skill::PlaceInPose(world, robot, targets, config.x, config.y, config.heading_deg);
-  if (config.beam_noise)  // the world's seeded beam noise, in that pose
-    world.PlaceRobot(robot, config.x, config.y, config.heading_deg, true);
-  world.SetPlayMode(sim::PlayMode::kPlayOn);
-  exec->SetTargets(targets);
-  auto drive = [&] {
-    exec->Cycle(world.perception(robot).joint_deg, &command);
-    for (int j = 0; j < n_joints; ++j) world.SetJointVelocity(robot, j, command[j]);
-    world.Step();
-  };
-  for (int i = 0, n = sim::CyclesIn(config.settle); i < n && !world.fault().active; ++i) {
-    // the engine runs standing, so its filters know the robot when the walk starts
-    engine.Cycle(WalkRequest{}, SensorsOf(world.perception(robot)), &targets);
-    exec->SetTargets(targets);
-    drive();
-  }
 
   // the walk
   const sim::Perception& p0 = world.perception(robot);
@@ -44,9 +47,7 @@ WalkResult RunWalkEpisode(sim::Simulator& world, int robot, const WalkParams& pa
   if (config.record) out.trajectory.reserve(cycles);
   for (int i = 0; i < cycles; ++i) {
     if (world.fault().active) break;
-    engine.Cycle(config.request, SensorsOf(world.perception(robot)), &targets);
-    exec->SetTargets(targets);
-    drive();
+    walk.Cycle(config.request);
     ++out.cycles;
     // ground truth, for the measurement only
     const sim::Perception& pc = world.perception(robot);
@@ -65,7 +66,7 @@ WalkResult RunWalkEpisode(sim::Simulator& world, int robot, const WalkParams& pa
   out.fault = world.fault().active;
   out.fault_what = world.fault().what;
   out.seconds = out.cycles * sim::kCycle;
-  out.ik_not_ok = engine.status().ik_not_ok;
+  out.ik_not_ok = walk.engine().status().ik_not_ok;
 
   // the travel in the start heading's frame (forward, left)
   const Vec3 d = world.perception(robot).torso_pos - start;

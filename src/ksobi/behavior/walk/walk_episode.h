@@ -5,6 +5,7 @@
 /// truth only measures the result. `ksobi walk run` and the tests run it.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -15,9 +16,9 @@
 
 namespace ksobi::behavior {
 
-struct WalkEpisodeConfig {
-  WalkRequest request;     ///< the velocity asked for during the whole walk
-  double seconds = 10;     ///< s of walking (after the settle)
+/// Where and how a walking robot starts: placed standing in the walk's pose, held there while
+/// it settles. Shared by single walks (RunWalkEpisode) and courses (RunWalkCourse).
+struct WalkStart {
   double settle = 2.0;     ///< s standing in the walk's pose before the walk starts
   double x = -6, y = 3;    ///< m, where the torso is placed (world)
   double heading_deg = 0;  ///< deg, facing (0: world +x)
@@ -26,6 +27,33 @@ struct WalkEpisodeConfig {
   /// executor's dead-beat controller by default (it follows the walk's trajectories a cycle
   /// behind; the keyframe executor's P controller lags several)
   skill::ExecutorKind executor = skill::ExecutorKind::kSlot;
+};
+
+/// A robot of a world walking: placed and settled at construction (the engine runs standing
+/// meanwhile, so its filters know the robot), then one Cycle per agent cycle, each turning a
+/// request into joint targets (the engine, from the perceptors only) and the targets into
+/// joint velocities (the executor), then stepping the world. The one loop every walk runs.
+class WalkDriver {
+ public:
+  WalkDriver(sim::Simulator& world, int robot, const WalkParams& params, const WalkStart& start);
+  /// One agent cycle toward `request`; nothing once the world has faulted.
+  void Cycle(const WalkRequest& request);
+  const WalkEngine& engine() const { return engine_; }
+  const sim::Perception& perception() const { return world_->perception(robot_); }
+  sim::Simulator& world() { return *world_; }
+
+ private:
+  sim::Simulator* world_;
+  int robot_;
+  WalkEngine engine_;
+  std::unique_ptr<skill::Executor> exec_;
+  robot::JointArray<double> targets_{}, command_{};
+};
+
+struct WalkEpisodeConfig {
+  WalkRequest request;  ///< the velocity asked for during the whole walk
+  double seconds = 10;  ///< s of walking (after the settle)
+  WalkStart start;
   bool record = false;  ///< keep the torso's trajectory, one sample per cycle
 
   template <class V, class S>
@@ -34,11 +62,11 @@ struct WalkEpisodeConfig {
     v("sideways_mps", s.request.sideways_mps);
     v("turn_radps", s.request.turn_radps);
     v("seconds", s.seconds);
-    v("settle_s", s.settle);
-    v("x_m", s.x);
-    v("y_m", s.y);
-    v("heading_deg", s.heading_deg);
-    v("beam_noise", s.beam_noise);
+    v("settle_s", s.start.settle);
+    v("x_m", s.start.x);
+    v("y_m", s.start.y);
+    v("heading_deg", s.start.heading_deg);
+    v("beam_noise", s.start.beam_noise);
   }
 };
 
@@ -73,10 +101,9 @@ struct WalkResult {
   std::vector<WalkSample> trajectory;  ///< with config.record
 };
 
-/// Robot `robot` of `world` walks with `params` as `config` says. The robot is placed
-/// (skill::PlaceInPose) in the engine's standing pose and holds it for config.settle s, then
-/// walks config.seconds s; play mode PlayOn. A fall or a world fault is an outcome, not an
-/// exception.
+/// Robot `robot` of `world` walks with `params` as `config` says (a WalkDriver: placed and
+/// settled as config.start says, then config.seconds s of walking); play mode PlayOn. A fall or a
+/// world fault is an outcome, not an exception.
 WalkResult RunWalkEpisode(sim::Simulator& world, int robot, const WalkParams& params,
                           const WalkEpisodeConfig& config);
 

@@ -22,13 +22,14 @@ struct KeyCollector {
   }
 };
 
-// throws for a key of `obj` that is no parameter ("types" allowed where `allow_types`)
+// throws for a key of `obj` that is no parameter ("types" and "about", the file's free-form
+// provenance, allowed where `allow_types`)
 void CheckKeys(const nlohmann::json& obj, const std::string& source, const std::string& ctx,
                bool allow_types) {
   static const std::vector<std::string> keys = WalkParamKeys();
   static const std::set<std::string> known(keys.begin(), keys.end());
   for (auto it = obj.begin(); it != obj.end(); ++it) {
-    if (allow_types && it.key() == "types") continue;
+    if (allow_types && (it.key() == "types" || it.key() == "about")) continue;
     if (!known.count(it.key()))
       throw InputError(source, 0,
                        "field '" + JoinField(ctx, it.key()) +
@@ -44,6 +45,35 @@ std::vector<std::string> WalkParamKeys() {
   WalkParams p;
   WalkParams::Fields(c, p);
   return keys;
+}
+
+namespace {
+// finds the numeric field `key` of a set
+struct FieldFinder {
+  const std::string* key;
+  double* found = nullptr;
+  void operator()(const char* k, double& v) {
+    if (*key == k) found = &v;
+  }
+  void operator()(const char*, std::string&) {}
+};
+}  // namespace
+
+bool GetWalkParam(const WalkParams& p, const std::string& key, double* value) {
+  WalkParams copy = p;
+  FieldFinder f{&key};
+  WalkParams::Fields(f, copy);
+  if (!f.found) return false;
+  *value = *f.found;
+  return true;
+}
+
+bool SetWalkParam(WalkParams* p, const std::string& key, double value) {
+  FieldFinder f{&key};
+  WalkParams::Fields(f, *p);
+  if (!f.found) return false;
+  *f.found = value;
+  return true;
 }
 
 double WalkParams::max_turn_radps() const { return DegToRad(max_step_turn_deg) / phase_s; }

@@ -115,8 +115,14 @@ struct WalkParams {
 /// The keys of a parameter set (WalkParams::Fields), in order.
 std::vector<std::string> WalkParamKeys();
 
+/// The numeric parameter `key` of `p` (a WalkParamKeys() entry but "name"); false for
+/// another key. What an optimizer's vector is decoded through.
+bool GetWalkParam(const WalkParams& p, const std::string& key, double* value);
+bool SetWalkParam(WalkParams* p, const std::string& key, double value);
+
 /// The set in `j` for robot `type` (0-4): the built-in defaults, then the object's keys, then
-/// those of j["types"]["<type>"] if present. Every key must be a WalkParams key ("types"
+/// those of j["types"]["<type>"] if present. Every key must be a WalkParams key ("types" and
+/// "about", an object of free-form provenance,
 /// apart); an unknown key, a wrong type or a value Validate refuses throws InputError naming
 /// `source` and the field ("types.3.phase_s").
 WalkParams WalkParamsFromJson(const nlohmann::json& j, int type, const std::string& source);
