@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ksobi/behavior/walk/walk_episode.h"
+#include "ksobi/common/file_io.h"
 #include "ksobi/learn/walk_run.h"
 #include "ksobi/sim/worlds/worlds.h"
 #include "verbs.h"
@@ -33,7 +34,7 @@ void AddSetOptions(CLI::App* cmd, std::string* params, std::string* set) {
 
 struct WalkOpts {
   behavior::WalkEpisodeConfig episode;
-  std::string params, set = "normal";
+  std::string params, set = "normal", trace;
   int type = 0;
   uint64_t seed = 1;
   bool json = false, keyframe = false;
@@ -45,10 +46,12 @@ void RunWalk(const WalkOpts& o) {
   const behavior::WalkParams params = behavior::LoadWalkParams(file, o.type);
   behavior::WalkEpisodeConfig c = o.episode;
   c.start.executor = o.keyframe ? skill::ExecutorKind::kKeyframe : skill::ExecutorKind::kSlot;
+  c.record = !o.trace.empty();
   const sim::WorldFactory make =
       sim::MakeWorldFactory(o.sim.Scene(sim::MakeScene(1, o.type)), o.sim.Network(), o.seed);
   const std::unique_ptr<sim::Simulator> world = make();
   const behavior::WalkResult r = behavior::RunWalkEpisode(*world, 0, params, c);
+  if (!o.trace.empty()) WriteFileAtomic(o.trace, behavior::WalkTraceCsv(r.trajectory));
   nlohmann::json j = behavior::WalkResultToJson(r);
   j["request"] = {{"forward_mps", c.request.forward_mps},
                   {"sideways_mps", c.request.sideways_mps},
@@ -181,6 +184,9 @@ void RegisterWalk(CLI::App& app) {
   cmd->add_flag("--keyframe-controller", o->keyframe,
                 "drive the joints by the keyframe executor's P controller (default: the slot "
                 "executor's dead-beat controller)");
+  cmd->add_option("--trace", o->trace,
+                  "CSV of every walking cycle: torso, engine phase, sole forces, leg joints "
+                  "measured and targeted");
   AddSimOptions(cmd, &o->sim);
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->callback([o] { RunWalk(*o); });

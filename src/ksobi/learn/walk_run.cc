@@ -25,8 +25,7 @@ eval::ValidatedOption Validated(const std::string& label, const behavior::Course
 
 WalkRunResult Execute(WalkRunConfig c, const std::string& dir, bool resume,
                       const RunControl& control) {
-  if (const std::string e = c.Validate(); !e.empty())
-    throw InputError("ksobi walk optimize", 0, e);
+  if (const std::string e = c.Validate(); !e.empty()) throw InputError("ksobi walk optimize", 0, e);
   WalkRunResult out;
   out.dir = dir;
   const nlohmann::json seed_json = ParseJson(ReadFile(c.params), c.params);
@@ -63,10 +62,10 @@ WalkRunResult Execute(WalkRunConfig c, const std::string& dir, bool resume,
     WriteRunRecord(dir, "walk_optimize", record);
   }
   control.Log(objective.seed().name + " (type " + std::to_string(c.robot_type) + "), " +
-              std::to_string(out.parameters) + " parameters, course " + c.objective.course +
-              ", " + std::to_string(c.objective.trials) + " trial(s) per candidate, " +
-              out.backend + " x " + std::to_string(out.workers) +
-              (resume ? ", resuming the run " : ", run ") + dir);
+              std::to_string(out.parameters) + " parameters, course " + c.objective.course + ", " +
+              std::to_string(c.objective.trials) + " trial(s) per candidate, " + out.backend +
+              " x " + std::to_string(out.workers) + (resume ? ", resuming the run " : ", run ") +
+              dir);
   out.summary = RunGenerations(objective, *backend, c.optimize, dir, resume, "walk", control);
 
   // the final mean (the recommendation under noise), then the validation of both
@@ -90,9 +89,8 @@ WalkRunResult Execute(WalkRunConfig c, const std::string& dir, bool resume,
     std::vector<eval::ValidatedOption> results;
     for (const auto& [label, file] : options) {
       const behavior::WalkParams p = behavior::LoadWalkParams(file, c.robot_type);
-      const behavior::CourseEvaluation e =
-          behavior::EvaluateCourse(worlds, p, objective.course(), c.objective.course_config,
-                                   c.validate, vseed, threads);
+      const behavior::CourseEvaluation e = behavior::EvaluateCourse(
+          worlds, p, objective.course(), c.objective.course_config, c.validate, vseed, threads);
       results.push_back(Validated(label, e));
       char line[256];
       std::snprintf(line, sizeof line,
@@ -109,8 +107,7 @@ WalkRunResult Execute(WalkRunConfig c, const std::string& dir, bool resume,
                                         options[out.validation->chosen].second);
       chosen["about"]["chosen_from"] = out.chosen_from;
       WriteFileAtomic(dir + "/chosen.json", chosen.dump(1) + "\n");
-      WriteFileAtomic(dir + "/validation.json",
-                      out.validation->ToJson(c.max_fall_rate, vseed));
+      WriteFileAtomic(dir + "/validation.json", out.validation->ToJson(c.max_fall_rate, vseed));
       control.Log("chosen: the " + out.chosen_from + ", " + dir + "/chosen.json");
     }
   }
@@ -141,16 +138,16 @@ std::string WalkRunConfig::Validate() const {
 }
 
 nlohmann::json WalkRunResult::ToJson() const {
-  nlohmann::json j = {{"run_dir", dir},
-                      {"generations", summary.generations},
-                      {"evaluations", summary.evaluations},
-                      {"best_fitness", JsonOrNull(summary.best_fitness)},
-                      {"reason", summary.reason},
-                      {"interrupted", summary.interrupted},
-                      {"best_params", has_best() ? nlohmann::json(dir + "/best.json")
-                                                 : nlohmann::json(nullptr)},
-                      {"seed", config.optimize.seed},
-                      {"parameters", parameters}};
+  nlohmann::json j = {
+      {"run_dir", dir},
+      {"generations", summary.generations},
+      {"evaluations", summary.evaluations},
+      {"best_fitness", JsonOrNull(summary.best_fitness)},
+      {"reason", summary.reason},
+      {"interrupted", summary.interrupted},
+      {"best_params", has_best() ? nlohmann::json(dir + "/best.json") : nlohmann::json(nullptr)},
+      {"seed", config.optimize.seed},
+      {"parameters", parameters}};
   if (validation) {
     j["chosen_params"] = dir + "/chosen.json";
     j["chosen_from"] = chosen_from;
@@ -175,14 +172,13 @@ WalkRunResult ResumeWalkOptimization(const std::string& dir, const ResumeOptions
 }
 
 WalkRunResult RunOrResumeWalkOptimization(const WalkRunConfig& config, const std::string& dir,
-                                          const ResumeOptions& resume,
-                                          const RunControl& control) {
+                                          const ResumeOptions& resume, const RunControl& control) {
   if (!HoldsCheckpoint(dir)) return RunWalkOptimization(config, dir, control);
   WalkRunConfig recorded;
   FromRecord(ReadRunRecord(dir), dir + "/config.json", &recorded);
-  RequireSameConfiguration(dir, ToRecord(recorded), ToRecord(config),
-                           {"params_copy", "world.physics_in_effect", "optimize.generations",
-                            "world.sim"});
+  RequireSameConfiguration(
+      dir, ToRecord(recorded), ToRecord(config),
+      {"params_copy", "world.physics_in_effect", "optimize.generations", "world.sim"});
   return ResumeWalkOptimization(dir, resume, control);
 }
 
@@ -190,8 +186,8 @@ nlohmann::json EvaluateWalkCourse(const WalkEvalConfig& c) {
   const behavior::WalkParams p = behavior::LoadWalkParams(c.params, c.robot_type);
   const behavior::WalkCourse course = behavior::CourseByName(c.course);
   const behavior::CourseEvaluation e =
-      behavior::EvaluateCourse(c.world.Factory(c.robot_type), p, course, c.course_config,
-                               c.trials, c.seed, c.world.Workers(c.threads));
+      behavior::EvaluateCourse(c.world.Factory(c.robot_type), p, course, c.course_config, c.trials,
+                               c.seed, c.world.Workers(c.threads));
   nlohmann::json j = behavior::CourseEvaluationToJson(e);
   j["params"] = c.params;
   j["set"] = p.name;

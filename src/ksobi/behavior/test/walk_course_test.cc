@@ -76,11 +76,14 @@ TEST(WalkCourse, CoursesAreNamedAndTheFitnessCountsTargetsTimeAndFalls) {
   CourseConfig c;
   CourseResult r;
   r.total = 3;
-  r.legs = {{true, 0.5 * s.legs[0].time_limit_s, 1}, {false, -1, 0.5}};
+  r.legs = {{true, 2 * s.legs[0].par_time_s, 1}, {false, -1, 0.5}};
   r.reached = 1;
   EXPECT_NEAR(CourseFitness(r, s, c), 1.5 + 0.5, 1e-12);
   r.fell = true;
   EXPECT_NEAR(CourseFitness(r, s, c), 2.0 - c.fall_penalty, 1e-12);
+  r.fell = false;
+  r.legs[0].time_s = 0.5 * s.legs[0].par_time_s;  // faster than par: no more than 2
+  EXPECT_NEAR(CourseFitness(r, s, c), 2.0 + 0.5, 1e-12);
   c.fall_penalty = std::nan("");
   EXPECT_NE(c.Validate(), "");
 }

@@ -18,7 +18,8 @@ namespace {
 
 double WrapRad(double a) { return DegToRad(WrapDeg(RadToDeg(a))); }
 
-// the leg's time limit: a slow walk's time for its distance and turn, and a start
+// the leg's time limit: a slow walk's time for its distance and turn, and a start; its par
+// time: the goals (0.8 m/s, 90 deg/s; a second more for facing the target)
 CourseLeg Leg(const char* name, double forward, double left, double turn, bool face, double hold) {
   CourseLeg l;
   l.name = name;
@@ -28,6 +29,7 @@ CourseLeg Leg(const char* name, double forward, double left, double turn, bool f
   l.face_target = face;
   l.hold_s = hold;
   l.time_limit_s = 4 + std::hypot(forward, left) / 0.1 + std::abs(turn) / 30 + (face ? 4 : 0);
+  l.par_time_s = std::hypot(forward, left) / 0.8 + std::abs(turn) / 90 + (face ? 1 : 0);
   return l;
 }
 
@@ -65,10 +67,11 @@ WalkCourse CourseByName(const std::string& name) {
   if (name == "gototarget") {
     WalkCourse c;
     c.name = name;
-    c.legs = {Leg("forward", 2.0, 0, 0, true, 1.0),       Leg("left", 0, 0.6, 0, false, 0),
-              Leg("backward", -0.6, 0, 0, false, 0.5),    Leg("turn_left", 0, 0, 90, false, 0),
-              Leg("curve_right", 1.2, 0, -90, false, 0),  Leg("right", 0, -0.5, 0, false, 0),
-              Leg("turn_around", -1.5, 0, 180, true, 0.5), Leg("diagonal", 0.6, 0.4, 0, false, 1.0)};
+    c.legs = {
+        Leg("forward", 2.0, 0, 0, true, 1.0),        Leg("left", 0, 0.6, 0, false, 0),
+        Leg("backward", -0.6, 0, 0, false, 0.5),     Leg("turn_left", 0, 0, 90, false, 0),
+        Leg("curve_right", 1.2, 0, -90, false, 0),   Leg("right", 0, -0.5, 0, false, 0),
+        Leg("turn_around", -1.5, 0, 180, true, 0.5), Leg("diagonal", 0.6, 0.4, 0, false, 1.0)};
     return c;
   }
   if (name == "short") {
@@ -99,9 +102,8 @@ WalkRequest GoToRequest(const Pose2& pose, const Pose2& target, bool face_target
   const double ch = std::cos(pose.heading), sh = std::sin(pose.heading);
   const double uf = (ch * ex + sh * ey) / d, ul = (-sh * ex + ch * ey) / d;
   const double fmax = uf >= 0 ? p.max_forward_mps() : p.max_backward_mps();
-  const double q = std::hypot(fmax > 0 ? uf / fmax : 0, p.max_sideways_mps() > 0
-                                                            ? ul / p.max_sideways_mps()
-                                                            : 0);
+  const double q = std::hypot(fmax > 0 ? uf / fmax : 0,
+                              p.max_sideways_mps() > 0 ? ul / p.max_sideways_mps() : 0);
   const double vmax = q > 0 ? 1 / q : 0;
   const double v = std::min(vmax, std::sqrt(2 * c.decel_mps2 * d));
   r.forward_mps = v * uf;
@@ -132,7 +134,7 @@ double CourseFitness(const CourseResult& r, const WalkCourse& course, const Cour
   for (size_t i = 0; i < r.legs.size() && i < course.legs.size(); ++i) {
     const CourseLegResult& l = r.legs[i];
     if (l.reached)
-      f += 1 + std::max(0.0, 1 - l.time_s / course.legs[i].time_limit_s);
+      f += 1 + std::min(1.0, course.legs[i].par_time_s / std::max(l.time_s, 1e-9));
     else
       f += l.progress;
   }
@@ -169,9 +171,7 @@ CourseResult RunWalkCourse(sim::Simulator& world, int robot, const WalkParams& p
     ++cycle;
     const sim::Perception& p = walk.perception();
     const bool fallen = sim::Fallen(p);
-    if (record)
-      out.trajectory.push_back(
-          {cycle * sim::kCycle, p.torso_pos, sim::Heading(p.torso_rot), fallen});
+    if (record) out.trajectory.push_back(walk.Sample(cycle * sim::kCycle));
     if (fallen && !out.fell) {
       out.fell = true;
       out.fell_at_s = cycle * sim::kCycle;
@@ -194,8 +194,8 @@ CourseResult RunWalkCourse(sim::Simulator& world, int robot, const WalkParams& p
         going = false;
         break;
       }
-      going = step(GoToRequest(PoseOf(walk.perception()), target, leg.face_target, params,
-                               config.go_to));
+      going = step(
+          GoToRequest(PoseOf(walk.perception()), target, leg.face_target, params, config.go_to));
       ++leg_cycles;
     }
     if (going) {
@@ -243,8 +243,7 @@ CourseEvaluation EvaluateCourse(const sim::WorldFactory& make_world, const WalkP
     fitness += r.fitness;
   }
   e.fall_rate = e.trials ? static_cast<double>(e.falls) / e.trials : 0;
-  e.mean_course_time_s =
-      e.finished ? time / e.finished : std::numeric_limits<double>::quiet_NaN();
+  e.mean_course_time_s = e.finished ? time / e.finished : std::numeric_limits<double>::quiet_NaN();
   e.mean_fitness = e.trials ? fitness / e.trials : 0;
   return e;
 }

@@ -27,8 +27,10 @@ struct CourseLeg {
   double turn_deg = 0;               ///< deg, the target heading from the previous one
   /// walk facing the target (turn toward it, then forward) until near it; else omnidirectional
   bool face_target = false;
-  double hold_s = 0;          ///< s standing still at the target (a stop) before the next leg
-  double time_limit_s = 10;   ///< s to reach the target; the course ends when it passes
+  double hold_s = 0;         ///< s standing still at the target (a stop) before the next leg
+  double time_limit_s = 10;  ///< s to reach the target; the course ends when it passes
+  /// s a walk at the goal speeds (0.8 m/s, 90 deg/s) takes: the time the fitness rewards fully
+  double par_time_s = 1;
 };
 
 struct WalkCourse {
@@ -51,12 +53,12 @@ struct Pose2 {
 
 /// The go-to controller's settings.
 struct GoToConfig {
-  double reach_m = 0.08;      ///< m: the target is reached this near
-  double reach_deg = 8;       ///< deg: and within this of its heading
-  double turn_gain = 2.0;     ///< rad/s of turn per rad of heading error
-  double decel_mps2 = 0.5;    ///< m/s^2: the speed near a target is at most sqrt(2 a d)
-  double face_dist_m = 0.3;   ///< m: a facing leg faces the target until this near
-  double turn_first_deg = 30; ///< deg: a facing leg turns in place while off by more
+  double reach_m = 0.08;       ///< m: the target is reached this near
+  double reach_deg = 8;        ///< deg: and within this of its heading
+  double turn_gain = 2.0;      ///< rad/s of turn per rad of heading error
+  double decel_mps2 = 0.5;     ///< m/s^2: the speed near a target is at most sqrt(2 a d)
+  double face_dist_m = 0.3;    ///< m: a facing leg faces the target until this near
+  double turn_first_deg = 30;  ///< deg: a facing leg turns in place while off by more
   template <class V, class S>
   static void Fields(V& v, S& s) {
     v("reach_m", s.reach_m);
@@ -80,11 +82,11 @@ bool Reached(const Pose2& pose, const Pose2& target, const GoToConfig& config);
 struct CourseConfig {
   WalkStart start;
   GoToConfig go_to;
-  double target_noise_m = 0.05;    ///< m, each target moved by up to this (uniform, x and y)
-  double target_noise_deg = 5;     ///< deg, each target heading turned by up to this
-  double settle_noise_s = 0.5;     ///< s, the settle lengthened by up to this
-  double start_noise_deg = 10;     ///< deg, the start heading turned by up to this
-  double fall_penalty = 2;         ///< subtracted from the fitness of a course that fell
+  double target_noise_m = 0.05;  ///< m, each target moved by up to this (uniform, x and y)
+  double target_noise_deg = 5;   ///< deg, each target heading turned by up to this
+  double settle_noise_s = 0.5;   ///< s, the settle lengthened by up to this
+  double start_noise_deg = 10;   ///< deg, the start heading turned by up to this
+  double fall_penalty = 2;       ///< subtracted from the fitness of a course that fell
   template <class V, class S>
   static void Fields(V& v, S& s) {
     v("settle_s", s.start.settle);
@@ -123,8 +125,9 @@ struct CourseResult {
   std::vector<WalkSample> trajectory;  ///< with `record`
 };
 
-/// The fitness of a course: per target reached 1 + (1 - its time / its limit) (at least 1),
-/// plus the progress of the leg it ended in, minus fall_penalty if it fell. At most 2 x legs.
+/// The fitness of a course: per target reached 1 + min(1, par time / its time) (a walk twice
+/// as fast earns twice as much, up to the goal speeds), plus the progress (0..1) of the leg it
+/// ended in, minus fall_penalty if it fell. At most 2 x legs.
 double CourseFitness(const CourseResult& r, const WalkCourse& course, const CourseConfig& config);
 
 /// One trial of `course` by robot `robot` of `world` with `params`: the robot placed and

@@ -79,7 +79,9 @@ void WalkEngine::UpdateTilt(const WalkSensors& s) {
   // the gyro's rates: forward pitch turns about -x, a roll to the right about +y
   const double acc_pitch = RadToDeg(std::atan2(-s.acc_mps2.y(), s.acc_mps2.z()));
   const double acc_roll = RadToDeg(std::atan2(-s.acc_mps2.x(), s.acc_mps2.z()));
-  const bool acc_ok = s.acc_mps2.norm() > 1.0;
+  // a reading far from g is a foot strike's or a push's spike, not gravity: left out
+  const bool acc_ok =
+      std::abs(s.acc_mps2.norm() - kGravity) < params_.imu_acc_tolerance_mps2 && s.acc_mps2.z() > 0;
   if (!have_tilt_) {
     if (acc_ok) {
       status_.pitch_deg = acc_pitch;

@@ -1,8 +1,11 @@
 #include "ksobi/behavior/walk/walk_episode.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "ksobi/common/json.h"
+#include "ksobi/robot/joints.h"
 #include "ksobi/sim/field.h"
 #include "ksobi/skill/episode.h"
 
@@ -33,6 +36,67 @@ void WalkDriver::Cycle(const WalkRequest& request) {
   world_->Step();
 }
 
+WalkSample WalkDriver::Sample(double t) const {
+  const sim::Perception& p = perception();
+  WalkSample s;
+  s.time = t;
+  s.torso = p.torso_pos;
+  s.heading_deg = sim::Heading(p.torso_rot);
+  s.fallen = sim::Fallen(p);
+  s.phase = engine_.status().phase;
+  s.left_support = engine_.status().left_support;
+  s.step_forward_m = engine_.status().step.forward_m;
+  s.pitch_deg = engine_.status().pitch_deg;
+  s.roll_deg = engine_.status().roll_deg;
+  // the torso's forward (y) and right (x) axes against world up
+  const Vec3 fwd = p.torso_rot * Vec3::UnitY(), right = p.torso_rot * Vec3::UnitX();
+  s.true_pitch_deg = RadToDeg(-std::asin(std::clamp(fwd.z(), -1.0, 1.0)));
+  s.true_roll_deg = RadToDeg(-std::asin(std::clamp(right.z(), -1.0, 1.0)));
+  s.gyro_dps = p.gyro;
+  s.acc_mps2 = p.acc;
+  for (int f = 0; f < 2; ++f) s.foot_force_n[f] = p.frp[f].contact ? p.frp[f].force.z() : 0.0;
+  s.joint_deg = p.joint_deg;
+  s.target_deg = targets_;
+  return s;
+}
+
+std::string WalkTraceCsv(const std::vector<WalkSample>& trajectory) {
+  std::string out =
+      "time_s,x_m,y_m,z_m,heading_deg,fallen,phase,left_support,step_forward_m,pitch_deg,roll_deg,"
+      "true_pitch_deg,true_roll_deg,gyro_x,gyro_y,gyro_z,acc_x,acc_y,acc_z,left_force_n,"
+      "right_force_n";
+  const int first = kinematics::FirstLegJoint(kinematics::Side::kLeft);
+  for (const char* prefix : {"", "T_"})
+    for (int j = first; j < first + 12; ++j)
+      out += "," + std::string(prefix) + std::string(robot::PerceptorName(j));
+  out += "\n";
+  char buf[64];
+  auto num = [&](double v, const char* fmt) {
+    std::snprintf(buf, sizeof buf, fmt, v);
+    out += buf;
+  };
+  for (const WalkSample& s : trajectory) {
+    num(s.time, "%.2f");
+    for (int i = 0; i < 3; ++i) num(s.torso[i], ",%.4f");
+    num(s.heading_deg, ",%.2f");
+    out += s.fallen ? ",1" : ",0";
+    out += "," + std::to_string(s.phase) + (s.left_support ? ",1" : ",0");
+    num(s.step_forward_m, ",%.4f");
+    num(s.pitch_deg, ",%.2f");
+    num(s.roll_deg, ",%.2f");
+    num(s.true_pitch_deg, ",%.2f");
+    num(s.true_roll_deg, ",%.2f");
+    for (int i = 0; i < 3; ++i) num(s.gyro_dps[i], ",%.2f");
+    for (int i = 0; i < 3; ++i) num(s.acc_mps2[i], ",%.2f");
+    num(s.foot_force_n[0], ",%.2f");
+    num(s.foot_force_n[1], ",%.2f");
+    for (const auto* q : {&s.joint_deg, &s.target_deg})
+      for (int j = first; j < first + 12; ++j) num((*q)[j], ",%.2f");
+    out += "\n";
+  }
+  return out;
+}
+
 WalkResult RunWalkEpisode(sim::Simulator& world, int robot, const WalkParams& params,
                           const WalkEpisodeConfig& config) {
   WalkDriver walk(world, robot, params, config.start);
@@ -60,8 +124,7 @@ WalkResult RunWalkEpisode(sim::Simulator& world, int robot, const WalkParams& pa
       if (!out.fell) out.fell_at_s = out.cycles * sim::kCycle;
       out.fell = true;
     }
-    if (config.record)
-      out.trajectory.push_back({out.cycles * sim::kCycle, pc.torso_pos, h, fallen});
+    if (config.record) out.trajectory.push_back(walk.Sample(out.cycles * sim::kCycle));
   }
   out.fault = world.fault().active;
   out.fault_what = world.fault().what;

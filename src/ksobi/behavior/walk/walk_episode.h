@@ -29,6 +29,30 @@ struct WalkStart {
   skill::ExecutorKind executor = skill::ExecutorKind::kSlot;
 };
 
+/// The robot after one cycle of the walk: the torso (ground truth), and for traces what the
+/// engine and the perceptors said.
+struct WalkSample {
+  double time = 0;                               ///< s since the walk started
+  Vec3 torso = Vec3::Zero();                     ///< m, world
+  double heading_deg = 0;                        ///< deg
+  bool fallen = false;                           ///< sim::Fallen
+  int phase = 0;                                 ///< the engine's phase count (WalkStatus::phase)
+  bool left_support = true;                      ///< the engine's stance foot is the left
+  double step_forward_m = 0;                     ///< the engine's forward step of this phase
+  double pitch_deg = 0, roll_deg = 0;            ///< the engine's filtered torso tilt (IMU), deg
+  double true_pitch_deg = 0, true_roll_deg = 0;  ///< the torso's tilt (ground truth), deg
+  Vec3 gyro_dps = Vec3::Zero(), acc_mps2 = Vec3::Zero();  ///< the perceptors (GYR, ACC)
+  /// N, the vertical contact force on the left and right sole (FRP lf, rf; 0 without contact)
+  double foot_force_n[2] = {0, 0};
+  robot::JointArray<double> joint_deg{};   ///< measured (HJ), deg
+  robot::JointArray<double> target_deg{};  ///< the engine's targets this cycle, deg
+};
+/// A recorded walk as CSV, one row per sample: time_s, x_m, y_m, z_m, heading_deg, fallen,
+/// phase, left_support, step_forward_m, pitch_deg, roll_deg, true_pitch_deg, true_roll_deg,
+/// gyro_x..z, acc_x..z, left_force_n, right_force_n, then the 12 leg joints measured
+/// (llj1..rlj6) and their targets (T_llj1..).
+std::string WalkTraceCsv(const std::vector<WalkSample>& trajectory);
+
 /// A robot of a world walking: placed and settled at construction (the engine runs standing
 /// meanwhile, so its filters know the robot), then one Cycle per agent cycle, each turning a
 /// request into joint targets (the engine, from the perceptors only) and the targets into
@@ -39,6 +63,10 @@ class WalkDriver {
   /// One agent cycle toward `request`; nothing once the world has faulted.
   void Cycle(const WalkRequest& request);
   const WalkEngine& engine() const { return engine_; }
+  /// The joint targets of the last cycle (deg).
+  const robot::JointArray<double>& targets() const { return targets_; }
+  /// The state after the last cycle as a sample (time `t`).
+  WalkSample Sample(double t) const;
   const sim::Perception& perception() const { return world_->perception(robot_); }
   sim::Simulator& world() { return *world_; }
 
@@ -68,14 +96,6 @@ struct WalkEpisodeConfig {
     v("heading_deg", s.start.heading_deg);
     v("beam_noise", s.start.beam_noise);
   }
-};
-
-/// The torso after one cycle of the walk (ground truth).
-struct WalkSample {
-  double time = 0;            ///< s since the walk started
-  Vec3 torso = Vec3::Zero();  ///< m, world
-  double heading_deg = 0;     ///< deg
-  bool fallen = false;        ///< sim::Fallen
 };
 
 struct WalkResult {

@@ -122,6 +122,7 @@ std::string WalkParams::Validate() const {
   if (stop_speed_fraction < 0 || stop_speed_fraction >= 1)
     return bad("stop_speed_fraction", "must be 0 or more and below 1");
   if (imu_acc_weight < 0 || imu_acc_weight > 1) return bad("imu_acc_weight", "must be 0..1");
+  if (!(imu_acc_tolerance_mps2 > 0)) return bad("imu_acc_tolerance_mps2", "must be above 0");
   if (gyro_yaw_gain < 0) return bad("gyro_yaw_gain", "must be 0 or more");
   if (max_yaw_correction_radps < 0) return bad("max_yaw_correction_radps", "must be 0 or more");
   if (tilt_slow_deg < 0) return bad("tilt_slow_deg", "must be 0 or more");

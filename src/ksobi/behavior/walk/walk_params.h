@@ -45,6 +45,10 @@ struct WalkParams {
 
   // feedback from the gyro and accelerometer (never ground truth)
   double imu_acc_weight = 0.05;  ///< per cycle, the accelerometer's weight in the tilt filter
+  /// m/s^2: an accelerometer reading whose magnitude is further than this from g is not a
+  /// tilt (a foot strike's spike: rcssserver3d's ACC reads up to 26 m/s^2 and below 0 up) and
+  /// is left out of the filter for that cycle
+  double imu_acc_tolerance_mps2 = 2.5;
   double tilt_pitch_gain = 0.2;  ///< of the measured forward tilt error undone by the feet
   double tilt_roll_gain = 0.2;   ///< of the measured sideways tilt error undone by the feet
   double gyro_pitch_gain = 0.0;  ///< deg of stance ankle pitch per deg/s of forward tilt rate
@@ -88,6 +92,7 @@ struct WalkParams {
     v("start_phases", s.start_phases);
     v("stop_speed_fraction", s.stop_speed_fraction);
     v("imu_acc_weight", s.imu_acc_weight);
+    v("imu_acc_tolerance_mps2", s.imu_acc_tolerance_mps2);
     v("tilt_pitch_gain", s.tilt_pitch_gain);
     v("tilt_roll_gain", s.tilt_roll_gain);
     v("gyro_pitch_gain", s.gyro_pitch_gain);

@@ -66,8 +66,8 @@ TEST(WalkObjective, DecodesTheSeedScoresLikeTheCourseAndRefusesWhatDoesNotDecode
 
   // workers: the course's fitness for the seed, the same for the same trial seed, and a failed
   // evaluation (not a crash) for a NaN
-  auto backend = eval::MakeThreadBackend(
-      obj.Factory(sim::MakeWorldFactory(sim::MakeScene(1, 0), {}, 1)), 2);
+  auto backend =
+      eval::MakeThreadBackend(obj.Factory(sim::MakeWorldFactory(sim::MakeScene(1, 0), {}, 1)), 2);
   std::vector<eval::Job> jobs = {{x0, 21}, {x0, 21}, {x, 22}};
   const auto r = backend->EvaluateBatch(jobs);
   ASSERT_EQ(r[0].status, eval::EvalStatus::kOk) << r[0].detail;
