@@ -32,6 +32,38 @@ TEST(WalkEngine, StandsWithoutARequest) {
   EXPECT_EQ(e.status().ik_not_ok, 0);
 }
 
+TEST(WalkEngine, TheTiltFilterFollowsGravityAndLeavesOutFootStrikeSpikes) {
+  const robot::NaoDescription nao = robot::MakeNao(0);
+  WalkParams p;
+  p.imu_acc_weight = 0.1;
+  WalkEngine e(nao, p);
+  robot::JointArray<double> q = e.standing_pose();
+  // tilted 10 deg forward, as the accelerometer feels gravity: y = -g sin, z = g cos
+  const double a = DegToRad(10.0);
+  WalkSensors s = Upright(q);
+  s.acc_mps2 = Vec3(0, -9.81 * std::sin(a), 9.81 * std::cos(a));
+  for (int i = 0; i < 200; ++i) e.Cycle(WalkRequest{}, s, &q);
+  EXPECT_NEAR(e.status().pitch_deg, 10.0, 0.05);
+  EXPECT_NEAR(e.status().roll_deg, 0.0, 0.05);
+  // rcssserver3d's readings at foot strikes: 26 m/s^2 up, or pointing down; neither moves it
+  for (const Vec3 spike : {Vec3(-1.3, -8.9, 25.9), Vec3(0.4, 0.6, -3.6), Vec3(0, 0, 14)}) {
+    s.acc_mps2 = spike;
+    e.Cycle(WalkRequest{}, s, &q);
+    EXPECT_NEAR(e.status().pitch_deg, 10.0, 0.05) << spike.transpose();
+    EXPECT_NEAR(e.status().roll_deg, 0.0, 0.05) << spike.transpose();
+  }
+  // a tolerance that takes everything takes the spike too (the filter is what leaves it out)
+  p.imu_acc_tolerance_mps2 = 100;
+  WalkEngine loose(nao, p);
+  s.acc_mps2 = Vec3(0, -9.81 * std::sin(a), 9.81 * std::cos(a));
+  for (int i = 0; i < 200; ++i) loose.Cycle(WalkRequest{}, s, &q);
+  s.acc_mps2 = Vec3(-1.3, -8.9, 25.9);
+  loose.Cycle(WalkRequest{}, s, &q);
+  EXPECT_GT(std::abs(loose.status().pitch_deg - 10.0), 0.5);
+  p.imu_acc_tolerance_mps2 = 0;
+  EXPECT_NE(p.Validate(), "");
+}
+
 TEST(WalkEngine, StepsAlternateAndReachTheRequest) {
   const robot::NaoDescription nao = robot::MakeNao(0);
   WalkParams p;

@@ -74,6 +74,12 @@ WalkCourse CourseByName(const std::string& name) {
         Leg("turn_around", -1.5, 0, 180, true, 0.5), Leg("diagonal", 0.6, 0.4, 0, false, 1.0)};
     return c;
   }
+  if (name == "sprint") {
+    WalkCourse c;
+    c.name = name;
+    c.legs = {Leg("sprint", 8.0, 0, 0, false, 0)};
+    return c;
+  }
   if (name == "short") {
     WalkCourse c;
     c.name = name;

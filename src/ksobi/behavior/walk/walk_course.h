@@ -39,11 +39,12 @@ struct WalkCourse {
 };
 
 /// The course names CourseByName knows.
-inline constexpr const char* kWalkCourses[] = {"gototarget", "short"};
+inline constexpr const char* kWalkCourses[] = {"gototarget", "sprint", "short"};
 /// "gototarget": 8 legs, 2 m forward and a stop, 0.6 m left, 0.6 m back, 90 deg left in
 /// place, 1.2 m forward turning 90 deg right, 0.5 m right, a turn-around and 1.5 m back, a
-/// diagonal and a stop. "short": 0.5 m forward and a stop, 0.25 m left, 45 deg left (quick
-/// checks and tests). InputError for an unknown name.
+/// diagonal and a stop. "sprint": 8 m straight ahead from standing (the sprint set's).
+/// "short": 0.5 m forward and a stop, 0.25 m left, 45 deg left (quick checks and tests).
+/// InputError for an unknown name.
 WalkCourse CourseByName(const std::string& name);
 
 /// A pose on the field: m, m, rad (heading counter-clockwise from +x).
