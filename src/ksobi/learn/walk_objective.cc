@@ -40,7 +40,8 @@ std::vector<WalkParamRange> DefaultWalkSpace() {
           {"tilt_roll_gain", 0, 1, 0.05},
           {"gyro_pitch_gain", 0, 0.2, 0.01},
           {"gyro_roll_gain", 0, 0.2, 0.01},
-          {"gyro_yaw_gain", 0, 3, 0.1},
+          {"gyro_yaw_gain", 0, 5, 0.1},
+          {"max_yaw_correction_radps", 0.1, 1.5, 0.05},
           {"arm_swing_deg_per_m", -300, 300, 20}};
 }
 

@@ -68,6 +68,7 @@ constexpr PhysicsField kPhysicsFields[] = {
     {"joint_limit_timeconst", &PhysicsConfig::joint_limit_timeconst},
     {"joint_drift", &PhysicsConfig::joint_drift},
     {"joint_erp", &PhysicsConfig::joint_erp},
+    {"imu_cycle_mean", &PhysicsConfig::imu_cycle_mean},
 };
 
 }  // namespace

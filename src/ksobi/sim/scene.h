@@ -76,6 +76,11 @@ struct PhysicsConfig {
   /// collision shapes are displaced by that drift, relative to the torso. 0: rigid joints.
   double joint_drift = 1.0;
   double joint_erp = 0.2;  ///< ODE's global ERP on rcssserver3d (the drift's decay per cycle)
+  /// 1: GYR and ACC from the torso's motion over the cycle, as rcssserver3d's single ODE step
+  /// gives them (the gyro times 0.02 s is the cycle's turn, docs/calibration.md; the ACC the
+  /// change of the cycle's mean velocity). 0: the rates at the cycle's last sub-step, which
+  /// miss the short slips and jolts at foot strikes between sub-steps.
+  double imu_cycle_mean = 1.0;
   int solver_iterations = 50;
   std::string solver = "Newton";  ///< MuJoCo constraint solver: Newton, CG or PGS
   std::string cone = "elliptic";  ///< friction cone: elliptic (isotropic) or pyramidal

@@ -133,6 +133,9 @@ MujocoWorld::MujocoWorld(std::shared_ptr<const WorldModel> model, uint64_t seed)
   motor_budget_.assign(n, {});
   perceptions_.assign(n, {});
   prev_torso_vel_.assign(n, Vec3::Zero());
+  prev_torso_pos_.assign(n, Vec3::Zero());
+  prev_torso_rot_.assign(n, Quat::Identity());
+  have_prev_.assign(n, 0);
   touching_.assign(n, 0);
   touches_.reserve(n);
   frp_weight_.assign(n, {});
@@ -170,6 +173,7 @@ void MujocoWorld::Reset() {
     delayed_[r].fill(0);
     motor_vel_[r].fill(0);
     prev_torso_vel_[r].setZero();
+    have_prev_[r] = 0;
     // SimSpark's automatic init slots: columns from the corner, 1.2 m apart
     const Team team = model_->scene().robots[r].team;
     const int k = slot[static_cast<int>(team)]++;
@@ -214,6 +218,7 @@ void MujocoWorld::PlaceRobot(int robot, double x, double y, double heading_deg, 
   q[6] = std::sin(yaw / 2);
   for (int i = 0; i < ix.num_dofs; ++i) d_->qvel[ix.first_dof + i] = 0;
   prev_torso_vel_[robot].setZero();
+  have_prev_[robot] = 0;
   ClearJointDrift(robot);
 }
 
@@ -298,7 +303,7 @@ void MujocoWorld::Step() {
     if (DetectFault()) return;
   }
   ++cycle_;
-  UpdatePerceptions();
+  UpdatePerceptions(true);
   // rules
   touches_.clear();
   for (int r = 0; r < n; ++r) {
@@ -534,6 +539,9 @@ void MujocoWorld::CopyStateFrom(const MujocoWorld& from, std::span<const int> fr
     delayed_[r] = from.delayed_[f];
     motor_vel_[r] = from.motor_vel_[f];
     prev_torso_vel_[r] = from.prev_torso_vel_[f];
+    prev_torso_pos_[r] = from.prev_torso_pos_[f];
+    prev_torso_rot_[r] = from.prev_torso_rot_[f];
+    have_prev_[r] = from.have_prev_[f];
     perceptions_[r] = from.perceptions_[f];
     if (own_ && from.own_) {
       drift_[r] = from.drift_[f];
@@ -661,7 +669,7 @@ void MujocoWorld::ApplyJointDrift() {
   }
 }
 
-void MujocoWorld::UpdatePerceptions() {
+void MujocoWorld::UpdatePerceptions(bool stepped) {
   const mjModel* m = mj();
   const int n = num_robots();
   const int bq = model_->ball_qpos(), bd = model_->ball_dof();
@@ -678,11 +686,21 @@ void MujocoWorld::UpdatePerceptions() {
     p.torso_pos = Vec3(q[0], q[1], q[2]);
     p.torso_rot = Quat(q[3], q[4], q[5], q[6]).normalized();
     // free-joint angular velocity is already in the body frame
-    p.gyro = Vec3(RadToDeg(v[3]), RadToDeg(v[4]), RadToDeg(v[5]));
-    const Vec3 lin(v[0], v[1], v[2]);
+    Vec3 omega(v[3], v[4], v[5]);
+    Vec3 lin(v[0], v[1], v[2]);
+    if (stepped && have_prev_[r] && model_->scene().physics.imu_cycle_mean > 0.5) {
+      // the cycle's turn (in the torso frame) and travel over its 0.02 s, as ODE's one step
+      const Eigen::AngleAxisd turn(prev_torso_rot_[r].conjugate() * p.torso_rot);
+      omega = turn.axis() * (turn.angle() / kCycle);
+      lin = (p.torso_pos - prev_torso_pos_[r]) / kCycle;
+    }
+    p.gyro = Vec3(RadToDeg(omega.x()), RadToDeg(omega.y()), RadToDeg(omega.z()));
     const Vec3 acc_world = (lin - prev_torso_vel_[r]) / kCycle + Vec3(0, 0, kGravity);
     p.acc = p.torso_rot.conjugate() * acc_world;
     prev_torso_vel_[r] = lin;
+    prev_torso_pos_[r] = p.torso_pos;
+    prev_torso_rot_[r] = p.torso_rot;
+    have_prev_[r] = 1;
     p.ball_pos = ball_pos;
     p.ball_vel = ball_vel;
     p.touching_ball = touching_[r] != 0;

@@ -171,7 +171,8 @@ class MujocoWorld final : public Simulator {
   /// Displaces the robots' geoms by their bodies' drift (body frames of the current kinematics).
   void ApplyJointDrift();
   const mjModel_* mj() const { return own_ ? own_ : model_->mj(); }
-  void UpdatePerceptions();
+  /// `stepped`: a cycle has passed since the last perceptions (the IMU's cycle means)
+  void UpdatePerceptions(bool stepped = false);
   void RefreshGameState();
   bool DetectFault();
 
@@ -196,6 +197,10 @@ class MujocoWorld final : public Simulator {
       motor_budget_;  ///< impulse left this cycle (motor_cycle_impulse)
   std::vector<Perception> perceptions_;
   std::vector<Vec3> prev_torso_vel_;
+  // the torso at the previous perception (imu_cycle_mean); have_prev_ false after a placement
+  std::vector<Vec3> prev_torso_pos_;
+  std::vector<Quat> prev_torso_rot_;
+  std::vector<uint8_t> have_prev_;
   std::vector<uint8_t> touching_;
   std::vector<Touch> touches_;
   std::vector<std::array<double, 4>> frp_weight_;

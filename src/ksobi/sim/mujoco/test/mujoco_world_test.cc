@@ -96,6 +96,47 @@ TEST(World, StandingHeightFootForcesAndAccelerometerMatchTheRealServer) {
   EXPECT_NEAR(Heading(p.torso_rot), 0.0, 1.0);
 }
 
+// GYR times the cycle is the torso's turn over the cycle and ACC the change of its mean velocity,
+// as rcssserver3d's single ODE step reports them (physics imu_cycle_mean, the default)
+void ImuOverAFall(double cycle_mean, double* worst_gyro_dps, double* worst_acc) {
+  SceneConfig scene = MakeScene(1, 0);
+  scene.physics.imu_cycle_mean = cycle_mean;
+  const auto model = WorldModel::Create(scene);
+  MujocoWorld w(model, 1);
+  testing::StandAndSettle(w, 0, -2, 1, 0, model->description(0).StandingPose(), 1.0);
+  *worst_gyro_dps = *worst_acc = 0;
+  Perception prev = w.perception(0);
+  Vec3 prev_v = Vec3::Zero();
+  for (int c = 0; c < 60; ++c) {
+    // hips forward and knees straight: the robot tips over and lands
+    w.SetJointVelocity(0, robot::kLle3, 4);
+    w.SetJointVelocity(0, robot::kRle3, 4);
+    w.Step();
+    const Perception& p = w.perception(0);
+    const Eigen::AngleAxisd turn(prev.torso_rot.conjugate() * p.torso_rot);
+    const Vec3 omega = turn.axis() * RadToDeg(turn.angle()) / kCycle;
+    const Vec3 v = (p.torso_pos - prev.torso_pos) / kCycle;
+    const Vec3 acc = p.torso_rot.conjugate() * ((v - prev_v) / kCycle + Vec3(0, 0, kGravity));
+    if (c > 0) {
+      *worst_gyro_dps = std::max(*worst_gyro_dps, (p.gyro - omega).norm());
+      *worst_acc = std::max(*worst_acc, (p.acc - acc).norm());
+    }
+    prev = p;
+    prev_v = v;
+  }
+}
+
+TEST(World, TheImuReportsTheCyclesMotionAsOdesStep) {
+  double gyro = 0, acc = 0;
+  ImuOverAFall(1, &gyro, &acc);
+  EXPECT_LT(gyro, 1e-6);
+  EXPECT_LT(acc, 1e-6);
+  // the last sub-step's rates miss what happened in the cycle
+  ImuOverAFall(0, &gyro, &acc);
+  EXPECT_GT(gyro, 1.0);
+  EXPECT_GT(acc, 0.5);
+}
+
 TEST(World, ClampedJointSpeedAndRangeLimit) {
   const auto model = OneRobot(0);
   MujocoWorld w(model, 1);
