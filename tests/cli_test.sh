@@ -278,8 +278,9 @@ check "bench soak keeps the good clients" python3 -c "import json,sys; r=json.lo
 "$ksobi" calibrate --json > "$tmp/cal.json"
 check "calibrate json" python3 -c "import json,sys; r=json.load(open('$tmp/cal.json')); sys.exit(0 if 0.38 < r['embedded']['stand_torso_z'] < 0.386 else 1)"
 # the walk: a run's figures, the course's figures, a short optimization resumed, a bad set named
-"$ksobi" walk run --forward 0.2 --seconds 3 --json > "$tmp/wr.json"
+"$ksobi" walk run --forward 0.2 --seconds 3 --json --trace "$tmp/wr.csv" > "$tmp/wr.json"
 check "walk run keys" python3 -c "import json,sys; r=json.load(open('$tmp/wr.json')); sys.exit(0 if all(k in r for k in ('distance_m','speed_mps','lateral_drift_m','heading_drift_deg','fell','time_fallen_s')) and r['distance_m'] > 0.2 and not r['fell'] else 1)"
+check "walk run --trace writes a row per cycle" python3 -c "import csv,sys; r=list(csv.DictReader(open('$tmp/wr.csv'))); sys.exit(0 if len(r) == 150 and all(k in r[0] for k in ('time_s','x_m','phase','pitch_deg','true_pitch_deg','gyro_z','acc_z','left_force_n','llj3','T_llj3')) and float(r[-1]['x_m']) > float(r[0]['x_m']) else 1)"
 "$ksobi" walk evaluate --course short --trials 2 --json > "$tmp/we.json"
 check "walk evaluate keys" python3 -c "import json,sys; r=json.load(open('$tmp/we.json')); sys.exit(0 if all(k in r for k in ('targets_reached','targets_total','mean_course_time_s','fall_rate','trials')) and r['trials'] == 2 and r['targets_total'] == 6 else 1)"
 "$ksobi" walk optimize --course short --trials 1 --population 4 --generations 1 --validate 0 --keys phase_s sway_m --threads 2 --out "$tmp/wo" --json > "$tmp/wo1.json"
