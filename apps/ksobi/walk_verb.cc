@@ -233,6 +233,9 @@ void RegisterWalk(CLI::App& app) {
                   "with --validate: prefer sets that fell in at most this fraction")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  opt->add_flag("--also-embedded", c.also_embedded,
+                "with --sim: score each candidate on the embedded world too (the same trials; "
+                "the mean of both), and validate on both: a set that walks on both worlds");
   AddBackendOptions(opt, &c.threads, &c.backend, &c.job_timeout,
                     "30 + 10 x trials x the course's time limits");
   opt->add_option("-o,--out", op->out, "run directory (default runs/walk-<seed>)");

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "ksobi/common/check.h"
 #include "ksobi/common/error.h"
 #include "ksobi/common/file_io.h"
 #include "ksobi/common/json.h"
@@ -73,8 +74,8 @@ namespace {
 
 class WalkWorker final : public eval::Worker {
  public:
-  WalkWorker(const WalkObjective* objective, std::unique_ptr<sim::Simulator> world)
-      : objective_(objective), world_(std::move(world)) {}
+  WalkWorker(const WalkObjective* objective, std::vector<std::unique_ptr<sim::Simulator>> worlds)
+      : objective_(objective), worlds_(std::move(worlds)) {}
 
   EvalResult Evaluate(const std::vector<double>& x, uint64_t seed) override {
     EvalResult out;
@@ -87,26 +88,30 @@ class WalkWorker final : public eval::Worker {
     }
     const WalkObjectiveConfig& c = objective_->config();
     double sum = 0;
-    int falls = 0;
-    for (int i = 0; i < c.trials; ++i) {
-      const behavior::CourseResult r = behavior::RunWalkCourse(
-          *world_, 0, p, objective_->course(), c.course_config, task::TrialSeed(seed, i));
-      if (r.fault) {
-        out.status = EvalStatus::kRetry;
-        out.detail = "world fault: " + r.fault_what;
-        return out;
+    int falls = 0, runs = 0;
+    // the same trials (their noise) in every world
+    for (const auto& world : worlds_) {
+      for (int i = 0; i < c.trials; ++i) {
+        const behavior::CourseResult r = behavior::RunWalkCourse(
+            *world, 0, p, objective_->course(), c.course_config, task::TrialSeed(seed, i));
+        if (r.fault) {
+          out.status = EvalStatus::kRetry;
+          out.detail = "world fault: " + r.fault_what;
+          return out;
+        }
+        sum += r.fitness;
+        falls += r.fell;
+        ++runs;
       }
-      sum += r.fitness;
-      falls += r.fell;
     }
-    out.fitness = sum / c.trials;
-    if (falls) out.detail = std::to_string(falls) + " of " + std::to_string(c.trials) + " fell";
+    out.fitness = sum / runs;
+    if (falls) out.detail = std::to_string(falls) + " of " + std::to_string(runs) + " fell";
     return out;
   }
 
  private:
   const WalkObjective* objective_;
-  std::unique_ptr<sim::Simulator> world_;
+  std::vector<std::unique_ptr<sim::Simulator>> worlds_;
 };
 
 }  // namespace
@@ -213,8 +218,15 @@ bool WalkObjective::LoadBest(const std::string& dir, eval::BestCandidate* b) con
 }
 
 eval::WorkerFactory WalkObjective::Factory(sim::WorldFactory make_world) const {
-  return [this, make_world = std::move(make_world)] {
-    return std::make_unique<WalkWorker>(this, make_world());
+  return Factory(std::vector<sim::WorldFactory>{std::move(make_world)});
+}
+
+eval::WorkerFactory WalkObjective::Factory(std::vector<sim::WorldFactory> make_worlds) const {
+  KSOBI_CHECK(!make_worlds.empty());
+  return [this, make_worlds = std::move(make_worlds)] {
+    std::vector<std::unique_ptr<sim::Simulator>> worlds;
+    for (const sim::WorldFactory& make : make_worlds) worlds.push_back(make());
+    return std::make_unique<WalkWorker>(this, std::move(worlds));
   };
 }
 

@@ -76,6 +76,9 @@ class WalkObjective final : public eval::RunProblem {
   /// Workers: kOk with the mean course fitness; kFailed if x does not decode; kRetry on a
   /// world fault. Worlds of one robot from `make_world`.
   eval::WorkerFactory Factory(sim::WorldFactory make_world) const;
+  /// Workers that score each candidate in every world of `make_worlds` (the same trials in
+  /// each; the fitness their mean): a set that walks on rcssserver3d and the embedded world.
+  eval::WorkerFactory Factory(std::vector<sim::WorldFactory> make_worlds) const;
 
  private:
   nlohmann::json seed_json_;

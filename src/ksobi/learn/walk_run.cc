@@ -34,8 +34,12 @@ WalkRunResult Execute(WalkRunConfig c, const std::string& dir, bool resume,
   const sim::WorldFactory worlds = c.world.Factory(c.robot_type);
   const int threads = c.world.Workers(c.threads);
   std::unique_ptr<eval::MpiSession> mpi;
+  // the worlds a candidate is scored in: the run's, and with also_embedded the embedded too
+  std::vector<sim::WorldFactory> scored = {worlds};
+  if (c.also_embedded)
+    scored.push_back(sim::MakeWorldFactory(c.world.Scene(sim::MakeScene(1, c.robot_type)), {}));
   std::unique_ptr<eval::Backend> backend = MakeRunBackend(
-      c.backend, objective.Factory(worlds), threads,
+      c.backend, objective.Factory(scored), threads,
       c.job_timeout > 0 ? c.job_timeout
                         : 30 + 10.0 * c.objective.trials *
                                    [&] {
@@ -43,7 +47,8 @@ WalkRunResult Execute(WalkRunConfig c, const std::string& dir, bool resume,
                                      for (const auto& l : objective.course().legs)
                                        s += l.time_limit_s + l.hold_s;
                                      return s;
-                                   }(),
+                                   }() *
+                                   static_cast<double>(scored.size()),
       &mpi, &out.mpi_worker, control);
   if (out.mpi_worker) return out;
   out.backend = backend->name();
@@ -89,8 +94,26 @@ WalkRunResult Execute(WalkRunConfig c, const std::string& dir, bool resume,
     std::vector<eval::ValidatedOption> results;
     for (const auto& [label, file] : options) {
       const behavior::WalkParams p = behavior::LoadWalkParams(file, c.robot_type);
-      const behavior::CourseEvaluation e = behavior::EvaluateCourse(
-          worlds, p, objective.course(), c.objective.course_config, c.validate, vseed, threads);
+      // in every scored world, together (a fall anywhere counts)
+      behavior::CourseEvaluation e;
+      for (size_t w = 0; w < scored.size(); ++w) {
+        const behavior::CourseEvaluation one =
+            behavior::EvaluateCourse(scored[w], p, objective.course(), c.objective.course_config,
+                                     c.validate, vseed, w == 0 ? threads : 1);
+        if (w == 0) {
+          e = one;
+          continue;
+        }
+        e.mean_fitness =
+            (e.mean_fitness * e.trials + one.mean_fitness * one.trials) / (e.trials + one.trials);
+        e.trials += one.trials;
+        e.targets_reached += one.targets_reached;
+        e.targets_total += one.targets_total;
+        e.finished += one.finished;
+        e.falls += one.falls;
+        e.faults += one.faults;
+        e.fall_rate = static_cast<double>(e.falls) / e.trials;
+      }
       results.push_back(Validated(label, e));
       char line[256];
       std::snprintf(line, sizeof line,
@@ -132,6 +155,8 @@ std::string WalkRunConfig::Validate() const {
   if (backend != "threads" && backend != "mpi") return "--backend must be threads or mpi";
   if (threads < 0) return "--threads must be 0 (all cores) or more";
   if (!(job_timeout >= 0)) return "--job-timeout must be 0 (from the course length) or more";
+  if (also_embedded && world.sims.empty())
+    return "--also-embedded: the run's world is already the embedded one (give --sim)";
   if (!world.sims.empty() && backend == "mpi")
     return "--sim: a simspark:// world runs with --backend threads";
   return "";

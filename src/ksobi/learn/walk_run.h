@@ -30,7 +30,10 @@ struct WalkRunConfig {
   std::string backend = "threads";  ///< threads | mpi
   int threads = 0;                  ///< 0: all cores (on servers: one per server)
   double job_timeout = 0;           ///< --backend mpi; 0: 30 s + 10 x the trials' course limits
-  std::string params_copy;          ///< set by the run: its copy of the seed (read on resume)
+  /// with servers (world.sims): each candidate is also scored on the embedded world (the same
+  /// trials; the fitness the mean of both), and the validation runs on both
+  bool also_embedded = false;
+  std::string params_copy;  ///< set by the run: its copy of the seed (read on resume)
 
   WalkRunConfig();
   template <class V, class S>
@@ -46,6 +49,7 @@ struct WalkRunConfig {
     v("threads", s.threads);
     v("job_timeout", s.job_timeout);
     v("params_copy", s.params_copy);
+    v("also_embedded", s.also_embedded);
   }
   std::string Validate() const;
 };

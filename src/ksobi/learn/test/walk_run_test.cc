@@ -80,6 +80,30 @@ TEST(WalkObjective, DecodesTheSeedScoresLikeTheCourseAndRefusesWhatDoesNotDecode
   EXPECT_GT(r[0].fitness, 3.0);
 }
 
+TEST(WalkObjective, ACandidateScoredInSeveralWorldsGetsTheirMean) {
+  const nlohmann::json seed = ParseJson(ReadFile(kNormal), kNormal);
+  const WalkObjective obj(seed, 0, kNormal, ShortCourse());
+  sim::SceneConfig slippery = sim::MakeScene(1, 0);
+  slippery.physics.robot_friction = 0.6;
+  const sim::WorldFactory a = sim::MakeWorldFactory(sim::MakeScene(1, 0), {}, 1);
+  const sim::WorldFactory b = sim::MakeWorldFactory(slippery, {}, 1);
+  const std::vector<eval::Job> jobs = {{obj.Initial(), 31}};
+  const double fa = eval::MakeThreadBackend(obj.Factory(a), 1)->EvaluateBatch(jobs)[0].fitness;
+  const double fb = eval::MakeThreadBackend(obj.Factory(b), 1)->EvaluateBatch(jobs)[0].fitness;
+  const auto both = eval::MakeThreadBackend(obj.Factory(std::vector<sim::WorldFactory>{a, b}), 1)
+                        ->EvaluateBatch(jobs)[0];
+  ASSERT_EQ(both.status, eval::EvalStatus::kOk) << both.detail;
+  EXPECT_NE(fa, fb);
+  EXPECT_DOUBLE_EQ(both.fitness, 0.5 * (fa + fb));
+  // --also-embedded needs servers to be something else
+  WalkRunConfig c;
+  c.params = kNormal;
+  c.also_embedded = true;
+  EXPECT_NE(c.Validate().find("--also-embedded"), std::string::npos) << c.Validate();
+  c.world.sims = {"simspark://127.0.0.1:3100"};
+  EXPECT_EQ(c.Validate(), "");
+}
+
 WalkRunConfig SmallRun(int generations) {
   WalkRunConfig c;
   c.params = kNormal;
