@@ -5,6 +5,7 @@ add_library(ksobi_behavior
   walk/walk_episode.cc
   fall/fall.cc
   fall/fall_over.cc
+  fall/getup_episode.cc
 )
 add_library(ksobi::behavior ALIAS ksobi_behavior)
 target_link_libraries(ksobi_behavior PUBLIC ksobi_kinematics ksobi_skill ksobi_sim
@@ -16,5 +17,6 @@ ksobi_add_test(ksobi_behavior_test
     test/walk_engine_test.cc
     test/walk_episode_test.cc
     test/fall_test.cc
+    test/getup_episode_test.cc
   LIBS ksobi_behavior ksobi_sim_worlds
 )

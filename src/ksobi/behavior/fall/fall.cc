@@ -24,8 +24,8 @@ std::string_view FallStateName(FallState s) {
 }
 
 FallState FallStateFromName(std::string_view name) {
-  for (FallState s : {FallState::kStanding, FallState::kFront, FallState::kBack,
-                      FallState::kLeft, FallState::kRight})
+  for (FallState s : {FallState::kStanding, FallState::kFront, FallState::kBack, FallState::kLeft,
+                      FallState::kRight})
     if (FallStateName(s) == name) return s;
   throw InputError("unknown fall state '" + std::string(name) +
                    "' (standing, front, back, left, right)");

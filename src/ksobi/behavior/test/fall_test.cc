@@ -76,8 +76,8 @@ TEST(FallDetector, StillFromTheGyro) {
 }
 
 TEST(FallDetector, Names) {
-  for (FallState s : {FallState::kStanding, FallState::kFront, FallState::kBack,
-                      FallState::kLeft, FallState::kRight})
+  for (FallState s : {FallState::kStanding, FallState::kFront, FallState::kBack, FallState::kLeft,
+                      FallState::kRight})
     EXPECT_EQ(FallStateFromName(FallStateName(s)), s);
   EXPECT_THROW(FallStateFromName("up"), std::exception);
 }
