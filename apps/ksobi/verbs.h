@@ -105,6 +105,7 @@ void RegisterTrace(CLI::App& app);
 void RegisterTransfer(CLI::App& app);
 void RegisterSupervise(CLI::App& app);
 void RegisterWalk(CLI::App& app);
+void RegisterGetup(CLI::App& app);
 void RegisterBenchWalk(CLI::App& bench);
 
 }  // namespace ksobi::app
