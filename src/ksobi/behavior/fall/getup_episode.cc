@@ -1,8 +1,9 @@
 #include "ksobi/behavior/fall/getup_episode.h"
 
+#include <algorithm>
+
 #include "ksobi/behavior/fall/fall_over.h"
 #include "ksobi/sim/field.h"
-#include "ksobi/skill/executor.h"
 #include "ksobi/skill/formats/skill_io.h"
 
 namespace ksobi::behavior {
@@ -11,48 +12,90 @@ GetupSkills LoadGetupSkills(const std::string& dir) {
   return {skill::LoadSkill(dir + "/getup_front.json"), skill::LoadSkill(dir + "/getup_back.json")};
 }
 
+const skill::Skill* GetupSkillFor(const GetupSkills& skills, FallState lying) {
+  switch (lying) {
+    case FallState::kStanding:
+      return nullptr;
+    case FallState::kFront:
+      return &skills.front;
+    default:  // the back and the sides (UT)
+      return &skills.back;
+  }
+}
+
 GetupResult RunGetupEpisode(sim::Simulator& world, int robot, const GetupSkills& skills,
                             const GetupEpisodeConfig& config) {
-  const robot::NaoDescription& nao = world.description(robot);
-  std::unique_ptr<skill::Executor> exec = skill::MakeExecutor(skill::ExecutorKind::kKeyframe, nao);
+  std::unique_ptr<skill::Executor> exec =
+      skill::MakeExecutor(skill::ExecutorKind::kKeyframe, world.description(robot));
   FallDetector detector;
-  GetupResult out;
-  FallOver(world, robot, config.from, config.x, config.y, config.heading_deg, config.beam_noise,
-           exec.get(), &detector, config.fall_timeout);
-  out.lying = detector.state();
+  const int fall_cycles =
+      FallOver(world, robot, config.from, config.x, config.y, config.heading_deg, config.beam_noise,
+               exec.get(), &detector, config.fall_timeout);
+  GetupResult out = RunGetupController(world, robot, skills, config, exec.get(), &detector);
+  out.fall_s = fall_cycles * sim::kCycle;
+  return out;
+}
 
-  auto standing = [&] {
-    const sim::Perception& p = world.perception(robot);
+GetupResult RunGetupController(sim::Simulator& world, int robot, const GetupSkills& skills,
+                               const GetupEpisodeConfig& config, skill::Executor* exec,
+                               FallDetector* detector) {
+  const int n = world.description(robot).num_joints();
+  GetupResult out;
+  out.lying = detector->state();
+  auto standing = [&](const sim::Perception& p) {
     return sim::TiltDeg(p.torso_rot) < config.stand_tilt_deg &&
            p.torso_pos.z() > config.stand_height_m;
   };
   robot::JointArray<double> command{};
-  const int n = nao.num_joints();
-  const int cycles = sim::CyclesIn(config.seconds);
-  int still = 0;
-  for (int i = 0; i < cycles && !world.fault().active; ++i) {
-    // the controller: perceptors only
-    if (exec->done()) {
-      if (detector.fallen() && (out.attempts == 0 || still >= kStillCycles)) {
-        exec->Start(detector.state() == FallState::kFront ? skills.front : skills.back,
-                    world.perception(robot).joint_deg);
-        ++out.attempts;
-        still = 0;
-      }
+  const int cycles = sim::CyclesIn(config.seconds), hold = sim::CyclesIn(config.stand_hold_s);
+  // a robot that has been lying still (FallOver waited for it) may start at once
+  int still = detector->fallen() && detector->still() ? kStillCycles : 0;
+  int stand_start = -1;  // the cycle the current standing stretch began, -1 if none
+  bool was_standing = standing(world.perception(robot));
+  if (was_standing) stand_start = 0;
+  for (int i = 0; i < cycles + hold && !world.fault().active; ++i) {
+    // the controller: perceptors only; a skill starts once the robot lies still
+    if (exec->done() && detector->fallen() && still >= kStillCycles) {
+      if (out.attempts == 0) out.lying = detector->state();
+      exec->Start(*GetupSkillFor(skills, detector->state()), world.perception(robot).joint_deg);
+      ++out.attempts;
+      still = 0;
     }
     exec->Cycle(world.perception(robot).joint_deg, &command);
     for (int j = 0; j < n; ++j) world.SetJointVelocity(robot, j, command[j]);
     world.Step();
     const sim::Perception& p = world.perception(robot);
-    detector.Update(p.acc, p.gyro);
-    still = detector.fallen() && detector.still() ? still + 1 : 0;
+    detector->Update(p.acc, p.gyro);
+    still = detector->fallen() && detector->still() ? still + 1 : 0;
     // the measurement: ground truth
-    if (!out.success && standing()) {
-      out.success = true;
-      out.time_to_stand_s = (i + 1) * sim::kCycle;
+    const double tilt = sim::TiltDeg(p.torso_rot);
+    out.min_tilt_deg = std::min(out.min_tilt_deg, tilt);
+    out.max_torso_z = std::max(out.max_torso_z, p.torso_pos.z());
+    const bool now = standing(p);
+    if (now && !was_standing) stand_start = i + 1;
+    if (!now) stand_start = -1;
+    was_standing = now;
+    if (config.trace) {
+      GetupTraceRow row;
+      row.t = (i + 1) * sim::kCycle;
+      row.detected = detector->state();
+      row.attempt = out.attempts;
+      row.keyframe = exec->keyframe();
+      row.torso_z = p.torso_pos.z();
+      row.tilt_deg = tilt;
+      row.standing = now;
+      row.measured = &p.joint_deg;
+      row.target = &exec->targets();
+      config.trace(row);
     }
+    if (stand_start >= 0 && i + 1 - stand_start >= hold && stand_start <= cycles) {
+      out.success = true;
+      out.time_to_stand_s = stand_start * sim::kCycle;
+      break;
+    }
+    if (stand_start < 0 && i + 1 >= cycles) break;  // not standing at the deadline
   }
-  out.standing_at_end = standing();
+  out.standing_at_end = standing(world.perception(robot));
   out.fault = world.fault().active;
   out.fault_what = world.fault().what;
   return out;

@@ -3,15 +3,18 @@
 /// perceptors only (FallDetector) runs the get-up skill for the side it lies on (front:
 /// getup_front; back and the sides: getup_back, as UT treats side falls), and again if it is
 /// still down when the skill ends, until it stands or the time is up. Ground truth only
-/// measures: success when the torso is up (tilt below stand_tilt_deg) and its centre above
-/// stand_height_m within `seconds` of the first get-up's start. `ksobi getup evaluate` and the
-/// tests run it.
+/// measures: the robot stands when the torso is up (tilt below stand_tilt_deg) and its centre
+/// above stand_height_m; a get-up succeeds when a standing stretch that lasts stand_hold_s
+/// begins within `seconds` of the first get-up's start (a pass through upright is not a
+/// stand). `ksobi getup evaluate`, the get-up optimization and the tests run it.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "ksobi/behavior/fall/fall.h"
 #include "ksobi/sim/simulator.h"
+#include "ksobi/skill/executor.h"
 #include "ksobi/skill/skill.h"
 
 namespace ksobi::behavior {
@@ -22,28 +25,57 @@ struct GetupSkills {
 };
 /// Loads them from `dir` (data/skills).
 GetupSkills LoadGetupSkills(const std::string& dir);
+/// The skill the controller runs for a side the detector reports (kStanding: none).
+const skill::Skill* GetupSkillFor(const GetupSkills& skills, FallState lying);
+
+/// One cycle of an episode, for traces (`ksobi getup evaluate --trace`).
+struct GetupTraceRow {
+  double t = 0;           ///< s since the controller started
+  FallState detected{};   ///< the detector's state after the cycle
+  int attempt = 0;        ///< get-up skills started so far
+  int keyframe = -1;      ///< the executor's keyframe, -1 when none runs
+  double torso_z = 0;     ///< m, ground truth
+  double tilt_deg = 0;    ///< deg, ground truth
+  bool standing = false;  ///< the standing test of the config holds this cycle
+  const robot::JointArray<double>* measured = nullptr;  ///< deg
+  const robot::JointArray<double>* target = nullptr;    ///< deg
+};
 
 struct GetupEpisodeConfig {
   FallState from = FallState::kBack;  ///< the side to topple the robot onto
-  double seconds = 5;                 ///< s from the get-up's start to stand
+  double seconds = 5;                 ///< s from the get-up's start to be standing
+  double stand_hold_s = 1;            ///< s the robot must then stay standing
   double fall_timeout = 3;            ///< s at most to fall and lie still
   double stand_tilt_deg = 30;         ///< deg: standing when the torso tilts less
   double stand_height_m = 0.30;       ///< m: and its centre is higher
   double x = -6, y = 3, heading_deg = 0;
   bool beam_noise = true;
+  std::function<void(const GetupTraceRow&)> trace;  ///< every cycle, if set
 };
 
 struct GetupResult {
   FallState lying = FallState::kStanding;  ///< where the detector saw it lie before the get-up
-  bool success = false;                    ///< stood within config.seconds
-  double time_to_stand_s = -1;             ///< s from the get-up's start, -1 if it did not
-  bool standing_at_end = false;            ///< ground truth at the end of config.seconds
+  bool success = false;                    ///< a stand of stand_hold_s began within config.seconds
+  double time_to_stand_s = -1;             ///< s from the get-up's start to that stand, -1 if none
+  bool standing_at_end = false;            ///< ground truth at the end of the episode
   int attempts = 0;                        ///< get-up skills started
+  double min_tilt_deg = 180;  ///< deg, the most upright the torso came (a search signal)
+  double max_torso_z = 0;     ///< m, the highest the torso centre came
+  double fall_s = 0;          ///< s the topple took
   bool fault = false;
   std::string fault_what;
 };
 
+/// Topples robot `robot` onto config.from (FallOver), then RunGetupController.
 GetupResult RunGetupEpisode(sim::Simulator& world, int robot, const GetupSkills& skills,
                             const GetupEpisodeConfig& config);
+
+/// The get-up controller and the measurement from where the robot is now (fallen or not):
+/// `exec` holds the targets the robot has (they persist), `detector` its history. Runs
+/// config.seconds + config.stand_hold_s at most; stops early once a stand has lasted
+/// stand_hold_s. The time counts from this call.
+GetupResult RunGetupController(sim::Simulator& world, int robot, const GetupSkills& skills,
+                               const GetupEpisodeConfig& config, skill::Executor* exec,
+                               FallDetector* detector);
 
 }  // namespace ksobi::behavior
