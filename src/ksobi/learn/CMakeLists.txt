@@ -1,6 +1,8 @@
 add_library(ksobi_learn
   choice.cc
   demo.cc
+  getup_objective.cc
+  getup_run.cc
   kick_objective.cc
   kick_run.cc
   kickoff_objective.cc
@@ -11,7 +13,7 @@ add_library(ksobi_learn
   world_config.cc
 )
 target_link_libraries(ksobi_learn PUBLIC ksobi_eval ksobi_sampling ksobi_task ksobi_reduce
-  ksobi_results ksobi_sim_worlds)
+  ksobi_results ksobi_sim_worlds ksobi_behavior)
 
 ksobi_add_test(ksobi_learn_test
   SOURCES test/kick_objective_test.cc test/kickoff_objective_test.cc test/learn_test.cc test/supervise_test.cc

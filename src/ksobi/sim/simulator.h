@@ -47,6 +47,14 @@ class Simulator {
   virtual void PlaceRobot(int robot, double x, double y, double heading_deg,
                           bool noise = false) = 0;
   virtual void PlaceBall(const Vec3& pos, const Vec3& vel = Vec3::Zero()) = 0;
+  /// A push: adds `dv` (m/s, world frame) to the velocity of the robot's torso at once (an
+  /// impulse of mass x dv on it; the limbs keep theirs and follow through the joints). Not
+  /// every backend can (rcssserver3d's trainer cannot): returns false where unsupported.
+  virtual bool PushRobot(int robot, const Vec3& dv) {
+    (void)robot;
+    (void)dv;
+    return false;
+  }
   /// Sets joint angles (degrees) directly, velocities and commands zeroed. Not every backend
   /// can (the real server cannot): returns false where unsupported.
   virtual bool SetJointAngles(int robot, const robot::JointArray<double>& deg) = 0;

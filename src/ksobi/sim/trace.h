@@ -78,6 +78,8 @@ class TracingWorld final : public Simulator {
   void PlaceRobot(int robot, double x, double y, double heading_deg, bool noise = false) override;
   void PlaceBall(const Vec3& pos, const Vec3& vel = Vec3::Zero()) override;
   bool SetJointAngles(int robot, const robot::JointArray<double>& deg) override;
+  /// Passed on, not recorded (a trace of a pushed robot does not replay the push).
+  bool PushRobot(int robot, const Vec3& dv) override { return inner_.PushRobot(robot, dv); }
   void SetPlayMode(PlayMode mode) override;
   void KickOff(Team team) override;
   /// Forwarded, not recorded: a replay judges by the replay world's rules.

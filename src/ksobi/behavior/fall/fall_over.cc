@@ -3,6 +3,7 @@
 #include "ksobi/common/error.h"
 #include "ksobi/sim/field.h"
 #include "ksobi/skill/episode.h"
+#include "ksobi/skill/skill.h"
 
 namespace ksobi::behavior {
 
@@ -30,9 +31,13 @@ robot::JointArray<double> FallOverPose(const robot::NaoDescription& nao, FallSta
 
 int FallOver(sim::Simulator& world, int robot, FallState side, double x, double y,
              double heading_deg, bool noise, skill::Executor* exec, FallDetector* detector,
-             double timeout) {
+             double timeout, const robot::JointArray<double>* offset_deg) {
   const robot::NaoDescription& nao = world.description(robot);
-  const robot::JointArray<double> pose = FallOverPose(nao, side);
+  robot::JointArray<double> pose = FallOverPose(nao, side);
+  if (offset_deg) {
+    for (int j = 0; j < nao.num_joints(); ++j)
+      pose[j] = skill::ClampToRange(nao.joints[j], pose[j] + (*offset_deg)[j]);
+  }
   int cycles = skill::PlaceInPose(world, robot, pose, x, y, heading_deg);
   if (noise) world.PlaceRobot(robot, x, y, heading_deg, true);
   world.SetPlayMode(sim::PlayMode::kPlayOn);

@@ -25,8 +25,10 @@ robot::JointArray<double> FallOverPose(const robot::NaoDescription& nao, FallSta
 /// beam noise if `noise`), play mode PlayOn, and holds the pose through `exec` while `detector`
 /// (updated every cycle from the perceptors) waits for it to lie still, at most `timeout` s.
 /// Returns the cycles stepped. The side it lies on is detector->state() (a fall may roll).
+/// `offset_deg` (may be null) is added to the pose (then clamped to the joint ranges): seeded
+/// variations of the fall.
 int FallOver(sim::Simulator& world, int robot, FallState side, double x, double y,
              double heading_deg, bool noise, skill::Executor* exec, FallDetector* detector,
-             double timeout = 3.0);
+             double timeout = 3.0, const robot::JointArray<double>* offset_deg = nullptr);
 
 }  // namespace ksobi::behavior

@@ -3,7 +3,9 @@
 #include <algorithm>
 
 #include "ksobi/behavior/fall/fall_over.h"
+#include "ksobi/common/rng.h"
 #include "ksobi/sim/field.h"
+#include "ksobi/skill/episode.h"
 #include "ksobi/skill/formats/skill_io.h"
 
 namespace ksobi::behavior {
@@ -71,6 +73,8 @@ GetupResult RunGetupController(sim::Simulator& world, int robot, const GetupSkil
     const double tilt = sim::TiltDeg(p.torso_rot);
     out.min_tilt_deg = std::min(out.min_tilt_deg, tilt);
     out.max_torso_z = std::max(out.max_torso_z, p.torso_pos.z());
+    if (tilt < config.stand_tilt_deg)
+      out.best_upright_z = std::max(out.best_upright_z, p.torso_pos.z());
     const bool now = standing(p);
     if (now && !was_standing) stand_start = i + 1;
     if (!now) stand_start = -1;
@@ -98,6 +102,44 @@ GetupResult RunGetupController(sim::Simulator& world, int robot, const GetupSkil
   out.standing_at_end = standing(world.perception(robot));
   out.fault = world.fault().active;
   out.fault_what = world.fault().what;
+  return out;
+}
+
+PushResult RunPushEpisode(sim::Simulator& world, int robot, const GetupSkills& skills,
+                          const PushEpisodeConfig& config) {
+  const robot::NaoDescription& nao = world.description(robot);
+  std::unique_ptr<skill::Executor> exec = skill::MakeExecutor(skill::ExecutorKind::kKeyframe, nao);
+  const GetupEpisodeConfig& g = config.getup;
+  // stand in the pose the get-ups end in (the standing pose if they set none)
+  robot::JointArray<double> stand = nao.StandingPose();
+  for (const skill::Keyframe& k : skills.back.keyframes) {
+    for (int j = 0; j < nao.num_joints(); ++j)
+      if (k.joints[j].mode == skill::TargetMode::kAbsolute) stand[j] = k.joints[j].angle;
+  }
+  skill::PlaceInPose(world, robot, stand, g.x, g.y, g.heading_deg);
+  if (g.beam_noise) world.PlaceRobot(robot, g.x, g.y, g.heading_deg, true);
+  world.SetPlayMode(sim::PlayMode::kPlayOn);
+  exec->SetTargets(stand);
+  FallDetector detector;
+  robot::JointArray<double> command{};
+  const int n = nao.num_joints();
+  for (int i = 0, end = sim::CyclesIn(config.settle_s); i < end && !world.fault().active; ++i) {
+    exec->Cycle(world.perception(robot).joint_deg, &command);
+    for (int j = 0; j < n; ++j) world.SetJointVelocity(robot, j, command[j]);
+    world.Step();
+    const sim::Perception& p = world.perception(robot);
+    detector.Update(p.acc, p.gyro);
+  }
+  PushResult out;
+  out.pushed = world.PushRobot(robot, config.dv);
+  // the controller, watching whether it falls on the way
+  GetupEpisodeConfig watch = g;
+  auto user_trace = g.trace;
+  watch.trace = [&](const GetupTraceRow& r) {
+    if (r.detected != FallState::kStanding) out.fell = true;
+    if (user_trace) user_trace(r);
+  };
+  out.getup = RunGetupController(world, robot, skills, watch, exec.get(), &detector);
   return out;
 }
 

@@ -50,6 +50,10 @@ struct GetupEpisodeConfig {
   double stand_height_m = 0.30;       ///< m: and its centre is higher
   double x = -6, y = 3, heading_deg = 0;
   bool beam_noise = true;
+  /// 0: the fall as FallOverPose makes it; else the seed of its variation: every joint of the
+  /// fall pose moved by a uniform offset in +-pose_noise_deg (the robot lands differently)
+  uint64_t noise_seed = 0;
+  double pose_noise_deg = 5;                        ///< deg
   std::function<void(const GetupTraceRow&)> trace;  ///< every cycle, if set
 };
 
@@ -61,7 +65,10 @@ struct GetupResult {
   int attempts = 0;                        ///< get-up skills started
   double min_tilt_deg = 180;  ///< deg, the most upright the torso came (a search signal)
   double max_torso_z = 0;     ///< m, the highest the torso centre came
-  double fall_s = 0;          ///< s the topple took
+  /// m, the highest the torso centre came while the torso was up (tilt < stand_tilt_deg),
+  /// 0 if it never was: how near a failed get-up came to a stand (a search signal)
+  double best_upright_z = 0;
+  double fall_s = 0;  ///< s the topple took
   bool fault = false;
   std::string fault_what;
 };
@@ -77,5 +84,30 @@ GetupResult RunGetupEpisode(sim::Simulator& world, int robot, const GetupSkills&
 GetupResult RunGetupController(sim::Simulator& world, int robot, const GetupSkills& skills,
                                const GetupEpisodeConfig& config, skill::Executor* exec,
                                FallDetector* detector);
+
+/// A standing robot pushed (issue 19: "a standing robot that is pushed recovers or gets up").
+struct PushEpisodeConfig {
+  Vec3 dv{0.6, 0, 0};     ///< m/s added to the torso's velocity, world frame (+x: forward at 0 deg)
+  double settle_s = 1.0;  ///< s standing (the get-up skills' last pose held) before the push
+  /// the controller's and the measurement's settings (`from` unused); a stand must last 2 s
+  /// here, longer than a push takes to topple the robot
+  GetupEpisodeConfig getup = [] {
+    GetupEpisodeConfig c;
+    c.stand_hold_s = 2;
+    return c;
+  }();
+};
+
+struct PushResult {
+  bool pushed = false;  ///< the world applied the push (Simulator::PushRobot)
+  bool fell = false;    ///< the detector saw the robot fallen after the push
+  GetupResult getup;    ///< from the push on: success = standing (again) for stand_hold_s
+};
+
+/// Places robot `robot` standing (the standing pose; the world's beam noise if
+/// config.getup.beam_noise), holds it settle_s, pushes it by dv and runs RunGetupController
+/// from there: a robot that stays up succeeds at once (time 0), one that falls must get up.
+PushResult RunPushEpisode(sim::Simulator& world, int robot, const GetupSkills& skills,
+                          const PushEpisodeConfig& config);
 
 }  // namespace ksobi::behavior

@@ -243,6 +243,15 @@ void MujocoWorld::PlaceBall(const Vec3& pos, const Vec3& vel) {
   d_->qvel[da + 2] = vel.z();
 }
 
+bool MujocoWorld::PushRobot(int robot, const Vec3& dv) {
+  KSOBI_CHECK(robot >= 0 && robot < num_robots());
+  if (!dv.allFinite()) return false;
+  // the free joint's first three dofs: the torso's linear velocity, world frame
+  mjtNum* v = d_->qvel + model_->index(robot).root_dof;
+  for (int i = 0; i < 3; ++i) v[i] += dv[i];
+  return true;
+}
+
 void MujocoWorld::KickOff(Team team) {
   referee_.KickOff(team, rng_.Uniform());
   RefreshGameState();

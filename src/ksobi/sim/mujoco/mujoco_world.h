@@ -95,6 +95,7 @@ class MujocoWorld final : public Simulator {
   double time() const override { return static_cast<double>(cycle_) * kCycle; }
   void PlaceRobot(int robot, double x, double y, double heading_deg, bool noise = false) override;
   void PlaceBall(const Vec3& pos, const Vec3& vel = Vec3::Zero()) override;
+  bool PushRobot(int robot, const Vec3& dv) override;
   void SetPlayMode(PlayMode mode) override {
     referee_.SetPlayMode(mode);
     RefreshGameState();
