@@ -16,5 +16,5 @@ target_link_libraries(ksobi_learn PUBLIC ksobi_eval ksobi_sampling ksobi_task ks
   ksobi_results ksobi_sim_worlds ksobi_behavior)
 
 ksobi_add_test(ksobi_learn_test
-  SOURCES test/kick_objective_test.cc test/kickoff_objective_test.cc test/learn_test.cc test/supervise_test.cc
+  SOURCES test/getup_objective_test.cc test/kick_objective_test.cc test/kickoff_objective_test.cc test/learn_test.cc test/supervise_test.cc
   LIBS ksobi_learn)

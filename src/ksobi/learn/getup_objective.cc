@@ -21,7 +21,8 @@ bool IsRightLimb(int joint) {
 }
 
 const skill::Skill& SeedOf(const GetupSkills& skills, const GetupObjectiveConfig& c) {
-  if (const std::string e = c.Validate(); !e.empty()) throw InputError("ksobi getup optimize", 0, e);
+  if (const std::string e = c.Validate(); !e.empty())
+    throw InputError("ksobi getup optimize", 0, e);
   return c.side() == FallState::kFront ? skills.front : skills.back;
 }
 
@@ -225,8 +226,9 @@ std::string GetupEvalConfig::Validate() const {
   return trial.Validate();
 }
 
-GetupEvaluation EvaluateGetups(const GetupEvalConfig& config,
-                               const std::function<void(int, const behavior::GetupTraceRow&)>& trace) {
+GetupEvaluation EvaluateGetups(
+    const GetupEvalConfig& config,
+    const std::function<void(int, const behavior::GetupTraceRow&)>& trace) {
   if (const std::string e = config.Validate(); !e.empty())
     throw InputError("ksobi getup evaluate", 0, e);
   const GetupSkills skills = behavior::LoadGetupSkills(config.skills);
@@ -275,9 +277,9 @@ nlohmann::json GetupEvaluation::ToJson() const {
                       {"best_upright_z", r.best_upright_z},
                       {"fault", r.fault}});
   }
-  return {{"success_rate", success_rate}, {"mean_time_s", num(mean_time_s)},
-          {"max_time_s", num(max_time_s)}, {"trials", trials},
-          {"successes", successes},         {"faults", faults},
+  return {{"success_rate", success_rate},     {"mean_time_s", num(mean_time_s)},
+          {"max_time_s", num(max_time_s)},    {"trials", trials},
+          {"successes", successes},           {"faults", faults},
           {"lying_as_asked", lying_as_asked}, {"runs", runs_j}};
 }
 

@@ -58,9 +58,9 @@ double GetupFitness(const behavior::GetupResult& r, const GetupTrialConfig& conf
 struct GetupObjectiveConfig {
   std::string from = "back";  ///< front | back: the side toppled onto, the skill optimized
   GetupTrialConfig trial;
-  int trials = 3;          ///< trials per candidate (mean fitness)
-  bool symmetric = true;   ///< the right arm and leg mirror the left (half the parameters)
-  double hold_max = 1.0;   ///< s, upper bound of the hold-time parameters
+  int trials = 3;         ///< trials per candidate (mean fitness)
+  bool symmetric = true;  ///< the right arm and leg mirror the left (half the parameters)
+  double hold_max = 1.0;  ///< s, upper bound of the hold-time parameters
   template <class V, class S>
   static void Fields(V& v, S& s) {
     v("from", s.from);
@@ -110,9 +110,9 @@ class GetupObjective final : public eval::RunProblem {
   GetupObjectiveConfig config_;
   behavior::GetupSkills skills_;
   reduce::Parametrization params_;
-  std::vector<int> free_;       ///< the parametrization's index of each free parameter
-  std::vector<int> follows_;    ///< per parametrization index: the free one it follows
-  std::vector<double> sign_;    ///< per parametrization index: +-1 (the mirror's sign)
+  std::vector<int> free_;     ///< the parametrization's index of each free parameter
+  std::vector<int> follows_;  ///< per parametrization index: the free one it follows
+  std::vector<double> sign_;  ///< per parametrization index: +-1 (the mirror's sign)
 };
 
 /// `ksobi getup evaluate`: trials 0..N-1 (TrialSeed(seed, i)) in one world from `world`

@@ -22,7 +22,7 @@ struct GetupRunConfig {
   GetupObjectiveConfig objective;
   eval::OptimizeConfig optimize;
   WorldConfig world;
-  int threads = 1;  ///< 0: all cores (on servers: one per server)
+  int threads = 1;                    ///< 0: all cores (on servers: one per server)
   std::string front_copy, back_copy;  ///< set by the run: its copies of the seed pair
 
   template <class V, class S>

@@ -30,9 +30,16 @@ GetupResult RunGetupEpisode(sim::Simulator& world, int robot, const GetupSkills&
   std::unique_ptr<skill::Executor> exec =
       skill::MakeExecutor(skill::ExecutorKind::kKeyframe, world.description(robot));
   FallDetector detector;
+  // the seeded variation of the fall
+  robot::JointArray<double> offset{};
+  if (config.noise_seed != 0) {
+    Rng rng(config.noise_seed);
+    for (int j = 0; j < world.num_joints(robot); ++j)
+      offset[j] = rng.Uniform(-1, 1) * config.pose_noise_deg;
+  }
   const int fall_cycles =
       FallOver(world, robot, config.from, config.x, config.y, config.heading_deg, config.beam_noise,
-               exec.get(), &detector, config.fall_timeout);
+               exec.get(), &detector, config.fall_timeout, &offset);
   GetupResult out = RunGetupController(world, robot, skills, config, exec.get(), &detector);
   out.fall_s = fall_cycles * sim::kCycle;
   return out;

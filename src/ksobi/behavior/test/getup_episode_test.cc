@@ -1,5 +1,5 @@
-// the get-up in the embedded world: a robot toppled onto its front, back and side
-// (what the hand-written skills achieve today; see data/skills/getup_*.md)
+// the get-up in the embedded world: a robot toppled onto its front, back and side, and a
+// standing robot pushed (what the shipped skills achieve: data/skills/getup_*.md)
 
 #include "ksobi/behavior/fall/getup_episode.h"
 
@@ -13,35 +13,88 @@
 namespace ksobi::behavior {
 namespace {
 
-GetupResult Getup(FallState from, int type = 0, uint64_t seed = 1) {
-  const auto world = sim::MakeWorldFactory(sim::MakeScene(1, type), {}, seed)();
-  const GetupSkills skills = LoadGetupSkills(std::string(KSOBI_DATA_DIR) + "/skills");
+GetupSkills Skills() { return LoadGetupSkills(std::string(KSOBI_DATA_DIR) + "/skills"); }
+
+GetupResult Getup(FallState from, int type, uint64_t noise_seed = 0) {
+  const auto world = sim::MakeWorldFactory(sim::MakeScene(1, type), {}, 1)();
   GetupEpisodeConfig c;
   c.from = from;
-  const GetupResult r = RunGetupEpisode(*world, 0, skills, c);
-  std::printf("from %s: lying %s success %d time %.2f attempts %d end %d\n",
-              std::string(FallStateName(from)).c_str(), std::string(FallStateName(r.lying)).c_str(),
-              r.success, r.time_to_stand_s, r.attempts, r.standing_at_end);
+  c.noise_seed = noise_seed;
+  const GetupResult r = RunGetupEpisode(*world, 0, Skills(), c);
+  std::printf(
+      "type %d from %s: lying %s success %d time %.2f attempts %d max z %.3f min tilt %.1f\n", type,
+      std::string(FallStateName(from)).c_str(), std::string(FallStateName(r.lying)).c_str(),
+      r.success, r.time_to_stand_s, r.attempts, r.max_torso_z, r.min_tilt_deg);
   return r;
 }
 
-TEST(GetupEpisode, Front) {
-  const GetupResult r = Getup(FallState::kFront);
-  EXPECT_EQ(r.lying, FallState::kFront);
+// what every get-up does today: the detector names the side, a skill starts and lifts the
+// torso well off the ground (lying, its centre is 0.05-0.08 m high)
+void ExpectGetupStarted(const GetupResult& r, FallState from) {
+  EXPECT_EQ(r.lying, from);
   EXPECT_GE(r.attempts, 1);
-  EXPECT_FALSE(r.fault);
+  EXPECT_GT(r.max_torso_z, 0.12);
+  EXPECT_FALSE(r.fault) << r.fault_what;
 }
-TEST(GetupEpisode, Back) {
-  const GetupResult r = Getup(FallState::kBack);
-  EXPECT_EQ(r.lying, FallState::kBack);
-  EXPECT_GE(r.attempts, 1);
-  EXPECT_FALSE(r.fault);
+
+TEST(GetupEpisode, FrontType0) {
+  ExpectGetupStarted(Getup(FallState::kFront, 0), FallState::kFront);
 }
-TEST(GetupEpisode, Side) {
-  const GetupResult r = Getup(FallState::kLeft);
-  EXPECT_EQ(r.lying, FallState::kLeft);
-  EXPECT_GE(r.attempts, 1);
-  EXPECT_FALSE(r.fault);
+TEST(GetupEpisode, BackType0) { ExpectGetupStarted(Getup(FallState::kBack, 0), FallState::kBack); }
+TEST(GetupEpisode, SideType0) { ExpectGetupStarted(Getup(FallState::kLeft, 0), FallState::kLeft); }
+TEST(GetupEpisode, FrontType3) {
+  ExpectGetupStarted(Getup(FallState::kFront, 3), FallState::kFront);
+}
+TEST(GetupEpisode, BackType3) { ExpectGetupStarted(Getup(FallState::kBack, 3), FallState::kBack); }
+TEST(GetupEpisode, SideType3) {
+  ExpectGetupStarted(Getup(FallState::kRight, 3), FallState::kRight);
+}
+
+TEST(GetupEpisode, SeededFallVariationsDiffer) {
+  const GetupResult a = Getup(FallState::kBack, 0, 11), b = Getup(FallState::kBack, 0, 11);
+  const GetupResult c = Getup(FallState::kBack, 0, 12);
+  EXPECT_DOUBLE_EQ(a.min_tilt_deg, b.min_tilt_deg);
+  EXPECT_DOUBLE_EQ(a.max_torso_z, b.max_torso_z);
+  EXPECT_NE(a.max_torso_z, c.max_torso_z);
+}
+
+// issue 19's goal, not met yet by the shipped skills (data/skills/getup_*.md): enable when
+// `ksobi getup evaluate` reports them standing
+TEST(GetupEpisode, DISABLED_GetsUpWithin5s) {
+  for (int type : {0, 3}) {
+    for (FallState from : {FallState::kFront, FallState::kBack, FallState::kLeft}) {
+      const GetupResult r = Getup(from, type);
+      EXPECT_TRUE(r.success);
+      EXPECT_LT(r.time_to_stand_s, 5);
+    }
+  }
+}
+
+PushResult Push(double dv, double dir_deg) {
+  const auto world = sim::MakeWorldFactory(sim::MakeScene(1, 0), {}, 1)();
+  PushEpisodeConfig c;
+  const double a = dir_deg * M_PI / 180;
+  c.dv = Vec3(dv * std::cos(a), dv * std::sin(a), 0);
+  return RunPushEpisode(*world, 0, Skills(), c);
+}
+
+TEST(PushEpisode, ASmallPushIsWithstood) {
+  const PushResult r = Push(0.1, 0);
+  EXPECT_TRUE(r.pushed);
+  EXPECT_FALSE(r.fell);
+  EXPECT_TRUE(r.getup.success);
+  EXPECT_DOUBLE_EQ(r.getup.time_to_stand_s, 0);
+  EXPECT_EQ(r.getup.attempts, 0);
+}
+
+TEST(PushEpisode, AHardPushTopplesItAndTheGetupStarts) {
+  const PushResult fwd = Push(1.0, 0), back = Push(1.0, 180);
+  EXPECT_TRUE(fwd.fell);
+  EXPECT_EQ(fwd.getup.lying, FallState::kFront);
+  EXPECT_GE(fwd.getup.attempts, 1);
+  EXPECT_TRUE(back.fell);
+  EXPECT_EQ(back.getup.lying, FallState::kBack);
+  EXPECT_GE(back.getup.attempts, 1);
 }
 
 }  // namespace
