@@ -108,7 +108,9 @@ double GetupFitness(const GetupResult& r, const GetupTrialConfig& config) {
   if (r.success) return 10 + std::max(0.0, config.seconds - r.time_to_stand_s);
   const double up = std::min(1.0, r.best_upright_z / config.stand_height_m);
   const double tilt = std::max(0.0, 1 - r.min_tilt_deg / 90);
-  const double f = 6 * up + 3 * tilt;
+  const double held =
+      config.stand_hold_s > 0 ? std::min(1.0, r.longest_stand_s / config.stand_hold_s) : 0;
+  const double f = 5 * up + 2 * tilt + 2.5 * held;
   return std::isfinite(f) ? std::max(0.0, f) : 0.0;
 }
 

@@ -51,8 +51,9 @@ behavior::GetupResult RunGetupTrial(sim::Simulator& world, const behavior::Getup
                                     std::function<void(const behavior::GetupTraceRow&)> trace = {});
 
 /// The score of one get-up (larger is better): a success 10 + the seconds it left of
-/// config.seconds (10 .. 15); a failure how near it came, below 10: 6 x min(1, best_upright_z /
-/// stand_height_m) + 3 x (1 - min_tilt_deg / 90), at least 0.
+/// config.seconds (10 .. 15); a failure how near it came, below 10: 5 x min(1, best_upright_z /
+/// stand_height_m) + 2 x (1 - min_tilt_deg / 90) + 2.5 x min(1, longest_stand_s /
+/// stand_hold_s), at least 0.
 double GetupFitness(const behavior::GetupResult& r, const GetupTrialConfig& config);
 
 struct GetupObjectiveConfig {

@@ -86,6 +86,8 @@ GetupResult RunGetupController(sim::Simulator& world, int robot, const GetupSkil
     if (now && !was_standing) stand_start = i + 1;
     if (!now) stand_start = -1;
     was_standing = now;
+    if (stand_start >= 0)
+      out.longest_stand_s = std::max(out.longest_stand_s, (i + 1 - stand_start) * sim::kCycle);
     if (config.trace) {
       GetupTraceRow row;
       row.t = (i + 1) * sim::kCycle;

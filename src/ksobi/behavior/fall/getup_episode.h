@@ -68,7 +68,8 @@ struct GetupResult {
   /// m, the highest the torso centre came while the torso was up (tilt < stand_tilt_deg),
   /// 0 if it never was: how near a failed get-up came to a stand (a search signal)
   double best_upright_z = 0;
-  double fall_s = 0;  ///< s the topple took
+  double longest_stand_s = 0;  ///< s, the longest stretch the standing test held
+  double fall_s = 0;           ///< s the topple took
   bool fault = false;
   std::string fault_what;
 };
