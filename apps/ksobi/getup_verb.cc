@@ -30,9 +30,9 @@ struct EvalOpts {
 };
 
 void WriteTraceRow(FILE* f, int trial, const behavior::GetupTraceRow& r) {
-  std::fprintf(f, "%d,%.2f,%s,%d,%d,%.4f,%.2f,%d", trial, r.t,
+  std::fprintf(f, "%d,%.2f,%s,%d,%d,%.4f,%.2f,%.1f,%d", trial, r.t,
                std::string(behavior::FallStateName(r.detected)).c_str(), r.attempt, r.keyframe,
-               r.torso_z, r.tilt_deg, r.standing);
+               r.torso_z, r.tilt_deg, r.feet_n, r.standing);
   for (int j = 0; j < robot::kNumBaseJoints; ++j) std::fprintf(f, ",%.1f", (*r.measured)[j]);
   for (int j = 0; j < robot::kNumBaseJoints; ++j) std::fprintf(f, ",%.1f", (*r.target)[j]);
   std::fprintf(f, "\n");
@@ -43,7 +43,7 @@ void RunEvaluate(EvalOpts o) {
   FILE* trace = o.trace.empty() ? nullptr : std::fopen(o.trace.c_str(), "w");
   if (!o.trace.empty() && !trace) throw InputError(o.trace, 0, "cannot write the trace");
   if (trace) {
-    std::fprintf(trace, "trial,t,detected,attempt,keyframe,torso_z,tilt_deg,standing");
+    std::fprintf(trace, "trial,t,detected,attempt,keyframe,torso_z,tilt_deg,feet_n,standing");
     for (int j = 0; j < robot::kNumBaseJoints; ++j)
       std::fprintf(trace, ",%s", std::string(robot::PerceptorName(j)).c_str());
     for (int j = 0; j < robot::kNumBaseJoints; ++j)

@@ -79,6 +79,7 @@ std::string GetupTrialConfig::Validate() const {
   if (!(stand_hold_s >= 0)) return "--stand-hold must be 0 or more";
   if (!(stand_tilt_deg > 0 && stand_tilt_deg < 90)) return "--stand-tilt must be in (0, 90) deg";
   if (!(stand_height_m > 0)) return "--stand-height must be positive";
+  if (!(stand_feet_share >= 0 && stand_feet_share <= 1)) return "--feet-share must be in [0, 1]";
   if (!(pose_noise_deg >= 0)) return "--pose-noise must be 0 or more";
   return "";
 }
@@ -90,6 +91,7 @@ behavior::GetupEpisodeConfig GetupTrialConfig::Episode(FallState from, uint64_t 
   e.stand_hold_s = stand_hold_s;
   e.stand_tilt_deg = stand_tilt_deg;
   e.stand_height_m = stand_height_m;
+  e.stand_feet_share = stand_feet_share;
   e.pose_noise_deg = pose_noise_deg;
   e.noise_seed = trial_seed == 0 ? 1 : trial_seed;
   return e;

@@ -24,17 +24,19 @@ namespace ksobi::learn {
 
 /// What changes a get-up trial's result besides the skills and the seed.
 struct GetupTrialConfig {
-  double seconds = 5;            ///< s from the get-up's start to the stand (issue 19: 5 s)
-  double stand_hold_s = 1;       ///< s the stand must last
-  double stand_tilt_deg = 30;    ///< deg: the torso up when it tilts less
-  double stand_height_m = 0.30;  ///< m: and its centre is higher
-  double pose_noise_deg = 5;     ///< deg: the fall pose's joints moved by up to this
+  double seconds = 5;             ///< s from the get-up's start to the stand (issue 19: 5 s)
+  double stand_hold_s = 1;        ///< s the stand must last
+  double stand_tilt_deg = 30;     ///< deg: the torso up when it tilts less
+  double stand_height_m = 0.30;   ///< m: and its centre is higher
+  double stand_feet_share = 0.5;  ///< and the feet carry this share of the weight at least
+  double pose_noise_deg = 5;      ///< deg: the fall pose's joints moved by up to this
   template <class V, class S>
   static void Fields(V& v, S& s) {
     v("seconds", s.seconds);
     v("stand_hold_s", s.stand_hold_s);
     v("stand_tilt_deg", s.stand_tilt_deg);
     v("stand_height_m", s.stand_height_m);
+    v("stand_feet_share", s.stand_feet_share);
     v("pose_noise_deg", s.pose_noise_deg);
   }
   /// "" or what is wrong.

@@ -10,6 +10,12 @@
 
 namespace ksobi::behavior {
 
+double FeetLoad(const sim::Perception& p) {
+  double n = 0;
+  for (const sim::ForceResistance& f : p.frp) n += f.force.norm();
+  return n;
+}
+
 GetupSkills LoadGetupSkills(const std::string& dir) {
   return {skill::LoadSkill(dir + "/getup_front.json"), skill::LoadSkill(dir + "/getup_back.json")};
 }
@@ -51,9 +57,11 @@ GetupResult RunGetupController(sim::Simulator& world, int robot, const GetupSkil
   const int n = world.description(robot).num_joints();
   GetupResult out;
   out.lying = detector->state();
+  const double weight = world.description(robot).TotalMass() * 9.81;
   auto standing = [&](const sim::Perception& p) {
     return sim::TiltDeg(p.torso_rot) < config.stand_tilt_deg &&
-           p.torso_pos.z() > config.stand_height_m;
+           p.torso_pos.z() > config.stand_height_m &&
+           FeetLoad(p) >= config.stand_feet_share * weight;
   };
   robot::JointArray<double> command{};
   const int cycles = sim::CyclesIn(config.seconds), hold = sim::CyclesIn(config.stand_hold_s);
@@ -80,7 +88,7 @@ GetupResult RunGetupController(sim::Simulator& world, int robot, const GetupSkil
     const double tilt = sim::TiltDeg(p.torso_rot);
     out.min_tilt_deg = std::min(out.min_tilt_deg, tilt);
     out.max_torso_z = std::max(out.max_torso_z, p.torso_pos.z());
-    if (tilt < config.stand_tilt_deg)
+    if (tilt < config.stand_tilt_deg && FeetLoad(p) >= config.stand_feet_share * weight)
       out.best_upright_z = std::max(out.best_upright_z, p.torso_pos.z());
     const bool now = standing(p);
     if (now && !was_standing) stand_start = i + 1;
@@ -96,6 +104,7 @@ GetupResult RunGetupController(sim::Simulator& world, int robot, const GetupSkil
       row.keyframe = exec->keyframe();
       row.torso_z = p.torso_pos.z();
       row.tilt_deg = tilt;
+      row.feet_n = FeetLoad(p);
       row.standing = now;
       row.measured = &p.joint_deg;
       row.target = &exec->targets();

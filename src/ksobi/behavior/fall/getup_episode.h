@@ -25,6 +25,8 @@ struct GetupSkills {
 };
 /// Loads them from `dir` (data/skills).
 GetupSkills LoadGetupSkills(const std::string& dir);
+/// N: the contact force on the feet this cycle (the norms of every FRP sensor's force).
+double FeetLoad(const sim::Perception& p);
 /// The skill the controller runs for a side the detector reports (kStanding: none).
 const skill::Skill* GetupSkillFor(const GetupSkills& skills, FallState lying);
 
@@ -36,6 +38,7 @@ struct GetupTraceRow {
   int keyframe = -1;      ///< the executor's keyframe, -1 when none runs
   double torso_z = 0;     ///< m, ground truth
   double tilt_deg = 0;    ///< deg, ground truth
+  double feet_n = 0;      ///< N, the force on the feet (FRP, all sensors)
   bool standing = false;  ///< the standing test of the config holds this cycle
   const robot::JointArray<double>* measured = nullptr;  ///< deg
   const robot::JointArray<double>* target = nullptr;    ///< deg
@@ -48,6 +51,9 @@ struct GetupEpisodeConfig {
   double fall_timeout = 3;            ///< s at most to fall and lie still
   double stand_tilt_deg = 30;         ///< deg: standing when the torso tilts less
   double stand_height_m = 0.30;       ///< m: and its centre is higher
+  /// and the feet (FRP) carry at least this share of its weight (a robot kneeling upright
+  /// lifts its torso past stand_height_m too)
+  double stand_feet_share = 0.5;
   double x = -6, y = 3, heading_deg = 0;
   bool beam_noise = true;
   /// 0: the fall as FallOverPose makes it; else the seed of its variation: every joint of the
@@ -65,8 +71,9 @@ struct GetupResult {
   int attempts = 0;                        ///< get-up skills started
   double min_tilt_deg = 180;  ///< deg, the most upright the torso came (a search signal)
   double max_torso_z = 0;     ///< m, the highest the torso centre came
-  /// m, the highest the torso centre came while the torso was up (tilt < stand_tilt_deg),
-  /// 0 if it never was: how near a failed get-up came to a stand (a search signal)
+  /// m, the highest the torso centre came while the torso was up (tilt < stand_tilt_deg) on
+  /// the feet (stand_feet_share), 0 if it never was: how near a failed get-up came to a stand
+  /// (a search signal)
   double best_upright_z = 0;
   double longest_stand_s = 0;  ///< s, the longest stretch the standing test held
   double fall_s = 0;           ///< s the topple took
