@@ -110,6 +110,9 @@ TEST(PushEpisode, AHardPushTopplesItAndTheGetupStarts) {
   EXPECT_TRUE(fwd.fell);
   EXPECT_EQ(fwd.getup.lying, FallState::kFront);
   EXPECT_GE(fwd.getup.attempts, 1);
+  // face down the front get-up brings it back to a stand
+  EXPECT_TRUE(fwd.getup.success);
+  EXPECT_LT(fwd.getup.time_to_stand_s, 5);
   EXPECT_TRUE(back.fell);
   EXPECT_EQ(back.getup.lying, FallState::kBack);
   EXPECT_GE(back.getup.attempts, 1);
