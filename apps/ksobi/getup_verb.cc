@@ -74,8 +74,8 @@ void RunEvaluate(EvalOpts o) {
     std::printf(", time to stand mean %.2f s, max %.2f s\n", e.mean_time_s, e.max_time_s);
   else
     std::printf(", none stood within %.0f s\n", o.eval.trial.seconds);
-  std::printf("  lying on the side asked: %d of %d; world faults: %d\n", e.lying_as_asked, e.trials,
-              e.faults);
+  std::printf("  lying on the side asked: %d of %d; not toppled: %d; world faults: %d\n",
+              e.lying_as_asked, e.trials, e.not_toppled, e.faults);
 }
 
 struct OptimizeOpts {

@@ -248,10 +248,12 @@ GetupEvaluation EvaluateGetups(
     std::function<void(const behavior::GetupTraceRow&)> row;
     if (trace) row = [&trace, i](const behavior::GetupTraceRow& r) { trace(i, r); };
     const GetupResult r = RunGetupTrial(*world, skills, from, config.trial, seed, row);
-    out.successes += r.success;
+    // a trial whose topple left the robot up measures no get-up: not a success
+    out.successes += r.success && r.toppled;
+    out.not_toppled += !r.toppled;
     out.faults += r.fault;
     out.lying_as_asked += r.lying == from;
-    if (r.success) {
+    if (r.success && r.toppled) {
       sum += r.time_to_stand_s;
       max = std::max(max, r.time_to_stand_s);
     }
@@ -270,21 +272,28 @@ nlohmann::json GetupEvaluation::ToJson() const {
   nlohmann::json runs_j = nlohmann::json::array();
   for (size_t i = 0; i < runs.size(); ++i) {
     const GetupResult& r = runs[i];
-    runs_j.push_back({{"from", behavior::FallStateName(asked[i])},
-                      {"lying", behavior::FallStateName(r.lying)},
-                      {"seed", trial_seeds[i]},
-                      {"success", r.success},
-                      {"time_to_stand_s", r.success ? nlohmann::json(r.time_to_stand_s) : nullptr},
-                      {"standing_at_end", r.standing_at_end},
-                      {"attempts", r.attempts},
-                      {"min_tilt_deg", r.min_tilt_deg},
-                      {"best_upright_z", r.best_upright_z},
-                      {"fault", r.fault}});
+    runs_j.push_back(
+        {{"from", behavior::FallStateName(asked[i])},
+         {"lying", behavior::FallStateName(r.lying)},
+         {"seed", trial_seeds[i]},
+         {"toppled", r.toppled},
+         {"success", r.success && r.toppled},
+         {"time_to_stand_s", r.success && r.toppled ? nlohmann::json(r.time_to_stand_s) : nullptr},
+         {"standing_at_end", r.standing_at_end},
+         {"attempts", r.attempts},
+         {"min_tilt_deg", r.min_tilt_deg},
+         {"best_upright_z", r.best_upright_z},
+         {"fault", r.fault}});
   }
-  return {{"success_rate", success_rate},     {"mean_time_s", num(mean_time_s)},
-          {"max_time_s", num(max_time_s)},    {"trials", trials},
-          {"successes", successes},           {"faults", faults},
-          {"lying_as_asked", lying_as_asked}, {"runs", runs_j}};
+  return {{"success_rate", success_rate},
+          {"mean_time_s", num(mean_time_s)},
+          {"max_time_s", num(max_time_s)},
+          {"trials", trials},
+          {"successes", successes},
+          {"faults", faults},
+          {"not_toppled", not_toppled},
+          {"lying_as_asked", lying_as_asked},
+          {"runs", runs_j}};
 }
 
 }  // namespace ksobi::learn

@@ -133,6 +133,7 @@ struct GetupEvalConfig {
 
 struct GetupEvaluation {
   int trials = 0, successes = 0, faults = 0, lying_as_asked = 0;
+  int not_toppled = 0;  ///< trials whose topple left the robot up (counted as failures)
   double success_rate = 0;
   double mean_time_s = 0;  ///< NaN if none stood
   double max_time_s = 0;   ///< NaN if none stood
@@ -140,7 +141,8 @@ struct GetupEvaluation {
   std::vector<behavior::GetupResult> runs;
   std::vector<uint64_t> trial_seeds;
   /// success_rate, mean_time_s (null if none), max_time_s, trials, successes, faults,
-  /// lying_as_asked, runs [{from, lying, seed, success, time_to_stand_s, attempts, ...}].
+  /// not_toppled, lying_as_asked, runs [{from, lying, seed, success, time_to_stand_s, attempts,
+  /// ...}].
   nlohmann::json ToJson() const;
 };
 

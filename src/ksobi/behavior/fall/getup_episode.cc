@@ -46,7 +46,9 @@ GetupResult RunGetupEpisode(sim::Simulator& world, int robot, const GetupSkills&
   const int fall_cycles =
       FallOver(world, robot, config.from, config.x, config.y, config.heading_deg, config.beam_noise,
                exec.get(), &detector, config.fall_timeout, &offset);
+  const bool toppled = detector.fallen();
   GetupResult out = RunGetupController(world, robot, skills, config, exec.get(), &detector);
+  out.toppled = toppled;
   out.fall_s = fall_cycles * sim::kCycle;
   return out;
 }

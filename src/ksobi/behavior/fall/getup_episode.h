@@ -65,12 +65,15 @@ struct GetupEpisodeConfig {
 
 struct GetupResult {
   FallState lying = FallState::kStanding;  ///< where the detector saw it lie before the get-up
-  bool success = false;                    ///< a stand of stand_hold_s began within config.seconds
-  double time_to_stand_s = -1;             ///< s from the get-up's start to that stand, -1 if none
-  bool standing_at_end = false;            ///< ground truth at the end of the episode
-  int attempts = 0;                        ///< get-up skills started
-  double min_tilt_deg = 180;  ///< deg, the most upright the torso came (a search signal)
-  double max_torso_z = 0;     ///< m, the highest the torso centre came
+  /// RunGetupEpisode: the topple left the robot fallen (a varied fall pose may stay up; such a
+  /// trial measures no get-up)
+  bool toppled = true;
+  bool success = false;          ///< a stand of stand_hold_s began within config.seconds
+  double time_to_stand_s = -1;   ///< s from the get-up's start to that stand, -1 if none
+  bool standing_at_end = false;  ///< ground truth at the end of the episode
+  int attempts = 0;              ///< get-up skills started
+  double min_tilt_deg = 180;     ///< deg, the most upright the torso came (a search signal)
+  double max_torso_z = 0;        ///< m, the highest the torso centre came
   /// m, the highest the torso centre came while the torso was up (tilt < stand_tilt_deg) on
   /// the feet (stand_feet_share), 0 if it never was: how near a failed get-up came to a stand
   /// (a search signal)

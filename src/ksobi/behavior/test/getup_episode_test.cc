@@ -58,7 +58,7 @@ TEST(GetupEpisode, SeededFallVariationsDiffer) {
   EXPECT_NE(a.max_torso_z, c.max_torso_z);
 }
 
-// the front get-up stands (data/skills/getup_front.md: about 85-90 % of varied falls for types
+// the front get-up stands (data/skills/getup_front.md: about 90 % of varied falls for types
 // 0, 2 and 4): at least 4 of 5 seeded falls, each within 5 s
 void ExpectFrontGetups(int type) {
   int ok = 0;
