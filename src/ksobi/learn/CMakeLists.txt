@@ -1,6 +1,8 @@
 add_library(ksobi_learn
   choice.cc
   demo.cc
+  getup_objective.cc
+  getup_run.cc
   kick_objective.cc
   kick_run.cc
   kickoff_objective.cc
@@ -16,6 +18,6 @@ target_link_libraries(ksobi_learn PUBLIC ksobi_eval ksobi_sampling ksobi_task ks
   ksobi_results ksobi_sim_worlds ksobi_behavior)
 
 ksobi_add_test(ksobi_learn_test
-  SOURCES test/kick_objective_test.cc test/kickoff_objective_test.cc test/learn_test.cc
-    test/supervise_test.cc test/walk_run_test.cc
+  SOURCES test/getup_objective_test.cc test/kick_objective_test.cc
+    test/kickoff_objective_test.cc test/learn_test.cc test/supervise_test.cc test/walk_run_test.cc
   LIBS ksobi_learn)

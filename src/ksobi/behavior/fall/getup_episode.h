@@ -1,0 +1,124 @@
+#pragma once
+/// One get-up: a robot toppled onto a side (FallOver), lying still, then a controller on the
+/// perceptors only (FallDetector) runs the get-up skill for the side it lies on (front:
+/// getup_front; back and the sides: getup_back, as UT treats side falls), and again if it is
+/// still down when the skill ends, until it stands or the time is up. Ground truth only
+/// measures: the robot stands when the torso is up (tilt below stand_tilt_deg) and its centre
+/// above stand_height_m; a get-up succeeds when a standing stretch that lasts stand_hold_s
+/// begins within `seconds` of the first get-up's start (a pass through upright is not a
+/// stand). `ksobi getup evaluate`, the get-up optimization and the tests run it.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "ksobi/behavior/fall/fall.h"
+#include "ksobi/sim/simulator.h"
+#include "ksobi/skill/executor.h"
+#include "ksobi/skill/skill.h"
+
+namespace ksobi::behavior {
+
+/// The two get-up skills (data/skills/getup_front.json, getup_back.json).
+struct GetupSkills {
+  skill::Skill front, back;
+};
+/// Loads them from `dir` (data/skills).
+GetupSkills LoadGetupSkills(const std::string& dir);
+/// N: the contact force on the feet this cycle (the norms of every FRP sensor's force).
+double FeetLoad(const sim::Perception& p);
+/// The skill the controller runs for a side the detector reports (kStanding: none).
+const skill::Skill* GetupSkillFor(const GetupSkills& skills, FallState lying);
+
+/// One cycle of an episode, for traces (`ksobi getup evaluate --trace`).
+struct GetupTraceRow {
+  double t = 0;           ///< s since the controller started
+  FallState detected{};   ///< the detector's state after the cycle
+  int attempt = 0;        ///< get-up skills started so far
+  int keyframe = -1;      ///< the executor's keyframe, -1 when none runs
+  double torso_z = 0;     ///< m, ground truth
+  double tilt_deg = 0;    ///< deg, ground truth
+  double feet_n = 0;      ///< N, the force on the feet (FRP, all sensors)
+  bool standing = false;  ///< the standing test of the config holds this cycle
+  const robot::JointArray<double>* measured = nullptr;  ///< deg
+  const robot::JointArray<double>* target = nullptr;    ///< deg
+};
+
+struct GetupEpisodeConfig {
+  FallState from = FallState::kBack;  ///< the side to topple the robot onto
+  double seconds = 5;                 ///< s from the get-up's start to be standing
+  double stand_hold_s = 1;            ///< s the robot must then stay standing
+  double fall_timeout = 3;            ///< s at most to fall and lie still
+  double stand_tilt_deg = 30;         ///< deg: standing when the torso tilts less
+  double stand_height_m = 0.30;       ///< m: and its centre is higher
+  /// and the feet (FRP) carry at least this share of its weight (a robot kneeling upright
+  /// lifts its torso past stand_height_m too)
+  double stand_feet_share = 0.5;
+  double x = -6, y = 3, heading_deg = 0;
+  bool beam_noise = true;
+  /// 0: the fall as FallOverPose makes it; else the seed of its variation: every joint of the
+  /// fall pose moved by a uniform offset in +-pose_noise_deg (the robot lands differently)
+  uint64_t noise_seed = 0;
+  double pose_noise_deg = 5;                        ///< deg
+  std::function<void(const GetupTraceRow&)> trace;  ///< every cycle, if set
+};
+
+struct GetupResult {
+  FallState lying = FallState::kStanding;  ///< where the detector saw it lie before the get-up
+  /// RunGetupEpisode: the topple left the robot fallen (a varied fall pose may stay up; such a
+  /// trial measures no get-up)
+  bool toppled = true;
+  bool success = false;          ///< a stand of stand_hold_s began within config.seconds
+  double time_to_stand_s = -1;   ///< s from the get-up's start to that stand, -1 if none
+  bool standing_at_end = false;  ///< ground truth at the end of the episode
+  int attempts = 0;              ///< get-up skills started
+  double min_tilt_deg = 180;     ///< deg, the most upright the torso came (a search signal)
+  double max_torso_z = 0;        ///< m, the highest the torso centre came
+  /// m, the highest the torso centre came while the torso was up (tilt < stand_tilt_deg) on
+  /// the feet (stand_feet_share), 0 if it never was: how near a failed get-up came to a stand
+  /// (a search signal)
+  double best_upright_z = 0;
+  double longest_stand_s = 0;  ///< s, the longest stretch the standing test held
+  double fall_s = 0;           ///< s the topple took
+  bool fault = false;
+  std::string fault_what;
+};
+
+/// Topples robot `robot` onto config.from (FallOver), then RunGetupController.
+GetupResult RunGetupEpisode(sim::Simulator& world, int robot, const GetupSkills& skills,
+                            const GetupEpisodeConfig& config);
+
+/// The get-up controller and the measurement from where the robot is now (fallen or not):
+/// `exec` holds the targets the robot has (they persist), `detector` its history. Runs
+/// config.seconds + config.stand_hold_s at most; stops early once a stand has lasted
+/// stand_hold_s. The time counts from this call.
+GetupResult RunGetupController(sim::Simulator& world, int robot, const GetupSkills& skills,
+                               const GetupEpisodeConfig& config, skill::Executor* exec,
+                               FallDetector* detector);
+
+/// A standing robot pushed (issue 19: "a standing robot that is pushed recovers or gets up").
+struct PushEpisodeConfig {
+  Vec3 dv{0.6, 0, 0};     ///< m/s added to the torso's velocity, world frame (+x: forward at 0 deg)
+  double settle_s = 1.0;  ///< s standing (the get-up skills' last pose held) before the push
+  /// the controller's and the measurement's settings (`from` unused); a stand must last 2 s
+  /// here, longer than a push takes to topple the robot
+  GetupEpisodeConfig getup = [] {
+    GetupEpisodeConfig c;
+    c.stand_hold_s = 2;
+    return c;
+  }();
+};
+
+struct PushResult {
+  bool pushed = false;  ///< the world applied the push (Simulator::PushRobot)
+  bool fell = false;    ///< the detector saw the robot fallen after the push
+  GetupResult getup;    ///< from the push on: success = standing (again) for stand_hold_s
+};
+
+/// Places robot `robot` standing (the standing pose; the world's beam noise if
+/// config.getup.beam_noise), holds it settle_s, pushes it by dv and runs RunGetupController
+/// from there: a robot that stays up succeeds at once (time 0), one that falls must get up.
+PushResult RunPushEpisode(sim::Simulator& world, int robot, const GetupSkills& skills,
+                          const PushEpisodeConfig& config);
+
+}  // namespace ksobi::behavior
