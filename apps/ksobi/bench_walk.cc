@@ -75,8 +75,9 @@ void RegisterBenchWalk(CLI::App& bench) {
         std::string(KSOBI_DATA_DIR) + "/walk/" + o->set + ".json", o->type);
     const double engine = EngineRate(p, o->type, o->cycles);
     bool fell_walk = false, fell_stand = false;
+    // forward at 0.8 of the limit on a circle (a minute straight ahead would leave the field)
     const double walking =
-        WorldRate(p, o->type, {0.8 * p.max_forward_mps(), 0, 0}, o->world_cycles, &fell_walk);
+        WorldRate(p, o->type, {0.8 * p.max_forward_mps(), 0, 0.3}, o->world_cycles, &fell_walk);
     const double standing = WorldRate(p, o->type, {}, o->world_cycles, &fell_stand);
     const nlohmann::json j = {{"engine_cycles_per_s", engine},
                               {"engine_us_per_cycle", 1e6 / engine},
