@@ -177,17 +177,8 @@ void RegisterGetup(CLI::App& app) {
     cmd->add_option("--trials", c.objective.trials, "get-ups per candidate (mean fitness)")
         ->check(kPositive)
         ->capture_default_str();
-    cmd->add_option("--population", c.optimize.population, "lambda (0: CMA-ES default)")
-        ->capture_default_str();
-    cmd->add_option("--generations", c.optimize.generations, "generations")
-        ->check(kPositive)
-        ->capture_default_str();
-    cmd->add_option("--seed", c.optimize.seed, "seed of CMA-ES and of the trials")
-        ->capture_default_str();
-    cmd->add_option("--sigma", c.optimize.sigma0, "initial step (deg for angles, 10 ms for holds)")
-        ->capture_default_str();
-    cmd->add_option("--restarts", c.optimize.restarts, "none | ipop | bipop")
-        ->capture_default_str();
+    AddCmaesOptions(cmd, &c.optimize, "initial step (deg for angles, 10 ms for holds)",
+                    "seed of CMA-ES and of the trials");
     cmd->add_option("--hold-max", c.objective.hold_max, "s, upper bound of the holds")
         ->capture_default_str();
     cmd->add_flag("!--asymmetric", c.objective.symmetric,

@@ -56,6 +56,18 @@ void AddValidationOptions(CLI::App* cmd, learn::KickRunConfig* run) {
 
 }  // namespace
 
+void AddCmaesOptions(CLI::App* cmd, eval::OptimizeConfig* optimize, const char* sigma_help,
+                     const char* seed_help) {
+  cmd->add_option("--population", optimize->population, "lambda (0: CMA-ES default)")
+      ->capture_default_str();
+  cmd->add_option("--generations", optimize->generations, "generations")
+      ->check(kPositive)
+      ->capture_default_str();
+  cmd->add_option("--seed", optimize->seed, seed_help)->capture_default_str();
+  cmd->add_option("--sigma", optimize->sigma0, sigma_help)->capture_default_str();
+  cmd->add_option("--restarts", optimize->restarts, "none | ipop | bipop")->capture_default_str();
+}
+
 void AddBackendOptions(CLI::App* cmd, int* threads, std::string* backend, double* job_timeout,
                        const std::string& timeout_default) {
   cmd->add_option("--threads", *threads, "worker threads (0: all cores)")
@@ -87,18 +99,10 @@ void RegisterOptimize(CLI::App& app) {
   cmd->add_option("--touch-weight", c.objective.fitness.touch_weight,
                   "touch fitness: 10 - W x the distance the ball moved")
       ->capture_default_str();
-  cmd->add_option("--population", c.optimize.population, "lambda (0: CMA-ES default)")
-      ->capture_default_str();
-  cmd->add_option("--generations", c.optimize.generations, "generations")
-      ->check(kPositive)
-      ->capture_default_str();
+  AddCmaesOptions(cmd, &c.optimize,
+                  "initial step (deg for angles and yaw, cm for x/y, 10 ms for holds)");
   cmd->add_option("--trials", c.objective.trials, "trials per candidate (mean fitness)")
       ->check(kPositive)
-      ->capture_default_str();
-  cmd->add_option("--seed", c.optimize.seed, "seed of CMA-ES and of the trial noise")
-      ->capture_default_str();
-  cmd->add_option("--sigma", c.optimize.sigma0,
-                  "initial step (deg for angles and yaw, cm for x/y, 10 ms for holds)")
       ->capture_default_str();
   cmd->add_option("--settle", c.objective.task.settle, "seconds standing before the skill")
       ->capture_default_str();
@@ -109,7 +113,6 @@ void RegisterOptimize(CLI::App& app) {
                   "x of the ball's spot (0: the centre spot; e.g. -10 so that no goal net stops a "
                   "long kick); the fitness measures from it")
       ->capture_default_str();
-  cmd->add_option("--restarts", c.optimize.restarts, "none | ipop | bipop")->capture_default_str();
   AddBackendOptions(cmd, &c.threads, &c.backend, &c.job_timeout,
                     "30 + 10 x trials x (settle + 15 s time limit)");
   cmd->add_option("-o,--out", o->out, "run directory (default runs/optimize-<seed>)");

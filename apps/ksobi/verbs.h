@@ -86,6 +86,10 @@ sim::SceneConfig WithPhysics(sim::SceneConfig scene, const std::vector<std::stri
 /// ("worker", "worker thread").
 void AddSimOptions(CLI::App* cmd, SimOptions* o, const char* what = "worker");
 /// --threads, --backend threads|mpi, --job-timeout (its 0 explained by `timeout_default`).
+/// --population, --generations, --seed, --sigma (`sigma_help`: its unit), --restarts of a
+/// CMA-ES run, with their defaults shown.
+void AddCmaesOptions(CLI::App* cmd, eval::OptimizeConfig* optimize, const char* sigma_help,
+                     const char* seed_help = "seed of CMA-ES and of the trial noise");
 void AddBackendOptions(CLI::App* cmd, int* threads, std::string* backend, double* job_timeout,
                        const std::string& timeout_default);
 

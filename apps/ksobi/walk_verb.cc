@@ -214,16 +214,7 @@ void RegisterWalk(CLI::App& app) {
                    &c.objective.course_config);
   opt->add_option("--keys", c.objective.keys,
                   "the searched parameters (default: timing, posture, sway, steps, gains)");
-  opt->add_option("--population", c.optimize.population, "lambda (0: CMA-ES default)")
-      ->capture_default_str();
-  opt->add_option("--generations", c.optimize.generations, "generations")
-      ->check(kPositive)
-      ->capture_default_str();
-  opt->add_option("--seed", c.optimize.seed, "seed of CMA-ES and of the trial noise")
-      ->capture_default_str();
-  opt->add_option("--sigma", c.optimize.sigma0, "initial step in each parameter's unit")
-      ->capture_default_str();
-  opt->add_option("--restarts", c.optimize.restarts, "none | ipop | bipop")->capture_default_str();
+  AddCmaesOptions(opt, &c.optimize, "initial step in each parameter's unit");
   opt->add_option("--validate", c.validate,
                   "after the run, course trials validating the best and the final mean "
                   "(chosen.json)")
