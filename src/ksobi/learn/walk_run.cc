@@ -41,14 +41,9 @@ WalkRunResult Execute(WalkRunConfig c, const std::string& dir, bool resume,
   std::unique_ptr<eval::Backend> backend = MakeRunBackend(
       c.backend, objective.Factory(scored), threads,
       c.job_timeout > 0 ? c.job_timeout
-                        : 30 + 10.0 * c.objective.trials *
-                                   [&] {
-                                     double s = c.objective.course_config.start.settle + 1;
-                                     for (const auto& l : objective.course().legs)
-                                       s += l.time_limit_s + l.hold_s;
-                                     return s;
-                                   }() *
-                                   static_cast<double>(scored.size()),
+                        : 30 + 10.0 * c.objective.trials * static_cast<double>(scored.size()) *
+                                   (c.objective.course_config.start.settle + 1 +
+                                    behavior::CourseSeconds(objective.course())),
       &mpi, &out.mpi_worker, control);
   if (out.mpi_worker) return out;
   out.backend = backend->name();
@@ -95,25 +90,15 @@ WalkRunResult Execute(WalkRunConfig c, const std::string& dir, bool resume,
     for (const auto& [label, file] : options) {
       const behavior::WalkParams p = behavior::LoadWalkParams(file, c.robot_type);
       // in every scored world, together (a fall anywhere counts)
-      behavior::CourseEvaluation e;
+      std::vector<behavior::CourseResult> trials;
       for (size_t w = 0; w < scored.size(); ++w) {
-        const behavior::CourseEvaluation one =
+        behavior::CourseEvaluation one =
             behavior::EvaluateCourse(scored[w], p, objective.course(), c.objective.course_config,
                                      c.validate, vseed, w == 0 ? threads : 1);
-        if (w == 0) {
-          e = one;
-          continue;
-        }
-        e.mean_fitness =
-            (e.mean_fitness * e.trials + one.mean_fitness * one.trials) / (e.trials + one.trials);
-        e.trials += one.trials;
-        e.targets_reached += one.targets_reached;
-        e.targets_total += one.targets_total;
-        e.finished += one.finished;
-        e.falls += one.falls;
-        e.faults += one.faults;
-        e.fall_rate = static_cast<double>(e.falls) / e.trials;
+        for (behavior::CourseResult& r : one.per_trial) trials.push_back(std::move(r));
       }
+      const behavior::CourseEvaluation e =
+          behavior::SummarizeCourse(objective.course().name, vseed, std::move(trials));
       results.push_back(Validated(label, e));
       char line[256];
       std::snprintf(line, sizeof line,

@@ -92,6 +92,12 @@ WalkCourse CourseByName(const std::string& name) {
   throw InputError("unknown walk course '" + name + "' (known: " + known + ")");
 }
 
+double CourseSeconds(const WalkCourse& course) {
+  double s = 0;
+  for (const CourseLeg& l : course.legs) s += l.time_limit_s + l.hold_s;
+  return s;
+}
+
 WalkRequest GoToRequest(const Pose2& pose, const Pose2& target, bool face_target,
                         const WalkParams& p, const GoToConfig& c) {
   WalkRequest r;
@@ -166,11 +172,7 @@ CourseResult RunWalkCourse(sim::Simulator& world, int robot, const WalkParams& p
 
   // the targets, one from the other, each moved by the trial's noise
   Pose2 target = PoseOf(walk.perception());
-  const int cycles_max = [&] {
-    double s = 0;
-    for (const CourseLeg& l : course.legs) s += l.time_limit_s + l.hold_s;
-    return sim::CyclesIn(s) + 1;
-  }();
+  const int cycles_max = sim::CyclesIn(CourseSeconds(course)) + 1;
   int cycle = 0;
   auto step = [&](const WalkRequest& r) {
     walk.Cycle(r);
@@ -225,18 +227,13 @@ CourseResult RunWalkCourse(sim::Simulator& world, int robot, const WalkParams& p
   return out;
 }
 
-CourseEvaluation EvaluateCourse(const sim::WorldFactory& make_world, const WalkParams& params,
-                                const WalkCourse& course, const CourseConfig& config, int trials,
-                                uint64_t seed, int threads) {
+CourseEvaluation SummarizeCourse(const std::string& course, uint64_t seed,
+                                 std::vector<CourseResult> per_trial) {
   CourseEvaluation e;
-  e.course = course.name;
-  e.trials = std::max(0, trials);
+  e.course = course;
   e.seed = seed;
-  e.per_trial.resize(e.trials);
-  sim::RunTrials(make_world, e.trials, threads, [&](sim::Simulator& world, int i) {
-    e.per_trial[i] =
-        RunWalkCourse(world, 0, params, course, config, task::TrialSeed(seed, i), false);
-  });
+  e.per_trial = std::move(per_trial);
+  e.trials = static_cast<int>(e.per_trial.size());
   double time = 0, fitness = 0;
   for (const CourseResult& r : e.per_trial) {
     e.targets_reached += r.reached;
@@ -252,6 +249,18 @@ CourseEvaluation EvaluateCourse(const sim::WorldFactory& make_world, const WalkP
   e.mean_course_time_s = e.finished ? time / e.finished : std::numeric_limits<double>::quiet_NaN();
   e.mean_fitness = e.trials ? fitness / e.trials : 0;
   return e;
+}
+
+CourseEvaluation EvaluateCourse(const sim::WorldFactory& make_world, const WalkParams& params,
+                                const WalkCourse& course, const CourseConfig& config, int trials,
+                                uint64_t seed, int threads) {
+  std::vector<CourseResult> per_trial(std::max(0, trials));
+  sim::RunTrials(
+      make_world, static_cast<int>(per_trial.size()), threads, [&](sim::Simulator& world, int i) {
+        per_trial[i] =
+            RunWalkCourse(world, 0, params, course, config, task::TrialSeed(seed, i), false);
+      });
+  return SummarizeCourse(course.name, seed, std::move(per_trial));
 }
 
 nlohmann::json CourseEvaluationToJson(const CourseEvaluation& e) {

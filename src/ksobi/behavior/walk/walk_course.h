@@ -38,6 +38,9 @@ struct WalkCourse {
   std::vector<CourseLeg> legs;
 };
 
+/// s a course may last at most: every leg's time limit and hold.
+double CourseSeconds(const WalkCourse& course);
+
 /// The course names CourseByName knows.
 inline constexpr const char* kWalkCourses[] = {"gototarget", "sprint", "short"};
 /// "gototarget": 8 legs, 2 m forward and a stop, 0.6 m left, 0.6 m back, 90 deg left in
@@ -150,6 +153,9 @@ struct CourseEvaluation {
   uint64_t seed = 0;
   std::vector<CourseResult> per_trial;
 };
+/// The evaluation of these trials of `course`: the totals and means over `per_trial`.
+CourseEvaluation SummarizeCourse(const std::string& course, uint64_t seed,
+                                 std::vector<CourseResult> per_trial);
 /// `trials` trials (seeds task-style from `seed`: TrialSeed(seed, i)) on `threads` worlds.
 CourseEvaluation EvaluateCourse(const sim::WorldFactory& make_world, const WalkParams& params,
                                 const WalkCourse& course, const CourseConfig& config, int trials,
