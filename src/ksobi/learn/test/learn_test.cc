@@ -1,7 +1,6 @@
 // the run layer: records read back exactly (also the flat records of earlier runs), and a
 // kick optimization stopped and resumed that ends as the uninterrupted one
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <filesystem>
@@ -12,6 +11,7 @@
 #include "ksobi/learn/kick_run.h"
 #include "ksobi/learn/kickoff_run.h"
 #include "ksobi/learn/records.h"
+#include "ksobi/learn/test/temp_dir.h"
 
 namespace ksobi::learn {
 namespace {
@@ -20,16 +20,7 @@ namespace fs = std::filesystem;
 
 const std::string kData = KSOBI_DATA_DIR;
 
-struct TempDir {
-  std::string path;
-  TempDir() {
-    path = fs::temp_directory_path() /
-           ("ksobi_learn_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  static inline int counter = 0;
-};
+using testing::TempDir;
 
 TEST(Records, AKickRunConfigReadsBackWithEveryField) {
   KickRunConfig c;

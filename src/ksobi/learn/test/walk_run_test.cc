@@ -1,7 +1,6 @@
 // the walk optimization: the objective decodes and scores like the course, refuses what does
 // not decode, and a run stopped and resumed ends as the uninterrupted one, with its chosen set
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <cmath>
@@ -10,6 +9,7 @@
 #include "ksobi/common/error.h"
 #include "ksobi/common/file_io.h"
 #include "ksobi/common/json.h"
+#include "ksobi/learn/test/temp_dir.h"
 #include "ksobi/learn/walk_objective.h"
 #include "ksobi/learn/walk_run.h"
 #include "ksobi/sim/scene.h"
@@ -23,16 +23,7 @@ namespace fs = std::filesystem;
 
 const std::string kNormal = std::string(KSOBI_DATA_DIR) + "/walk/normal.json";
 
-struct TempDir {
-  std::string path;
-  TempDir() {
-    path = fs::temp_directory_path() /
-           ("ksobi_walk_run_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  static inline int counter = 0;
-};
+using testing::TempDir;
 
 WalkObjectiveConfig ShortCourse() {
   WalkObjectiveConfig c;
