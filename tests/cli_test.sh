@@ -277,6 +277,16 @@ check "bench sim keys" python3 -c "import json,sys; r=json.load(open('$tmp/bench
 check "bench soak keeps the good clients" python3 -c "import json,sys; r=json.load(open('$tmp/soak.json')); sys.exit(0 if r['good_clients_dropped'] == 0 and r['server_alive'] and r['misbehaving_clients'] >= 4 and r['cycles_per_s'] > 10 and r['rss_end_kb'] > 0 else 1)"
 "$ksobi" calibrate --json > "$tmp/cal.json"
 check "calibrate json" python3 -c "import json,sys; r=json.load(open('$tmp/cal.json')); sys.exit(0 if 0.38 < r['embedded']['stand_torso_z'] < 0.386 else 1)"
+# the get-up: evaluate's keys (sides in turn), a side get-up optimized for a generation and
+# resumed, a bad --trial-sides named
+"$ksobi" getup evaluate --from side --trials 2 --json > "$tmp/ge.json"
+check "getup evaluate keys, sides in turn" python3 -c "import json,sys; r=json.load(open('$tmp/ge.json')); sys.exit(0 if all(k in r for k in ('success_rate','mean_time_s','trials')) and r['trials'] == 2 and [x['from'] for x in r['runs']] == ['left','right'] and 0 <= r['success_rate'] <= 1 else 1)"
+"$ksobi" getup optimize --from side --trial-sides side,back --trials 1 --population 4 --generations 1 --threads 2 --out "$tmp/go" --json > "$tmp/go1.json"
+"$ksobi" getup optimize --resume "$tmp/go" --generations 2 --json > "$tmp/go2.json"
+check "getup optimize writes the side skill and resumes" python3 -c "import json,sys; a=json.load(open('$tmp/go1.json')); b=json.load(open('$tmp/go2.json')); s=json.load(open(b['best_skill'])); c=json.load(open('$tmp/go/config.json')); sys.exit(0 if a['generations'] == 1 and b['generations'] == 2 and b['evaluations'] == 8 and s['name'] == 'getup_side' and c['objective']['trial_sides'] == 'side,back' else 1)"
+"$ksobi" getup optimize --from front --trial-sides front,up --generations 1 --out "$tmp/gbad" > /dev/null 2> "$tmp/gbad.err"; gb=$?
+check "a bad --trial-sides is refused, naming it" bash -c "[ $gb -eq 1 ] && grep -q -- '--trial-sides' '$tmp/gbad.err' && grep -q \"'up'\" '$tmp/gbad.err' && [ ! -e '$tmp/gbad/stats.csv' ]"
+
 # the walk: a run's figures, the course's figures, a short optimization resumed, a bad set named
 "$ksobi" walk run --forward 0.2 --seconds 3 --json --trace "$tmp/wr.csv" > "$tmp/wr.json"
 check "walk run keys" python3 -c "import json,sys; r=json.load(open('$tmp/wr.json')); sys.exit(0 if all(k in r for k in ('distance_m','speed_mps','lateral_drift_m','heading_drift_deg','fell','time_fallen_s')) and r['distance_m'] > 0.2 and not r['fell'] else 1)"

@@ -29,31 +29,16 @@ struct EvalOpts {
   std::string trace;  // CSV of every cycle
 };
 
-void WriteTraceRow(FILE* f, int trial, const behavior::GetupTraceRow& r) {
-  std::fprintf(f, "%d,%.2f,%s,%d,%d,%.4f,%.2f,%.1f,%d", trial, r.t,
-               std::string(behavior::FallStateName(r.detected)).c_str(), r.attempt, r.keyframe,
-               r.torso_z, r.tilt_deg, r.feet_n, r.standing);
-  for (int j = 0; j < robot::kNumBaseJoints; ++j) std::fprintf(f, ",%.1f", (*r.measured)[j]);
-  for (int j = 0; j < robot::kNumBaseJoints; ++j) std::fprintf(f, ",%.1f", (*r.target)[j]);
-  std::fprintf(f, "\n");
-}
-
 void RunEvaluate(EvalOpts o) {
   if (o.eval.skills.empty()) o.eval.skills = DefaultSkills();
   FILE* trace = o.trace.empty() ? nullptr : std::fopen(o.trace.c_str(), "w");
   if (!o.trace.empty() && !trace) throw InputError(o.trace, 0, "cannot write the trace");
-  if (trace) {
-    std::fprintf(trace, "trial,t,detected,attempt,keyframe,torso_z,tilt_deg,feet_n,standing");
-    for (int j = 0; j < robot::kNumBaseJoints; ++j)
-      std::fprintf(trace, ",%s", std::string(robot::PerceptorName(j)).c_str());
-    for (int j = 0; j < robot::kNumBaseJoints; ++j)
-      std::fprintf(trace, ",T%s", std::string(robot::EffectorName(j)).c_str());
-    std::fprintf(trace, "\n");
-  }
+  if (trace) std::fputs(behavior::GetupTraceCsvHeader().c_str(), trace);
   const learn::GetupEvaluation e = learn::EvaluateGetups(
-      o.eval, trace
-                  ? [trace](int i, const behavior::GetupTraceRow& r) { WriteTraceRow(trace, i, r); }
-                  : std::function<void(int, const behavior::GetupTraceRow&)>());
+      o.eval,
+      trace ? [trace](int i, const behavior::GetupTraceRow&
+                                 r) { std::fputs(behavior::GetupTraceCsvRow(i, r).c_str(), trace); }
+            : std::function<void(int, const behavior::GetupTraceRow&)>());
   if (trace) std::fclose(trace);
   const std::vector<sim::SimsparkAddress> servers = o.eval.world.Servers();
   if (o.json) {
@@ -78,6 +63,15 @@ void RunEvaluate(EvalOpts o) {
               e.lying_as_asked, e.trials, e.not_toppled, e.faults);
 }
 
+// the trial's settings both verbs share
+void AddTrialOptions(CLI::App* cmd, learn::GetupTrialConfig* t) {
+  cmd->add_option("--seconds", t->seconds, "s from the get-up's start to the stand")
+      ->capture_default_str();
+  cmd->add_option("--pose-noise", t->pose_noise_deg,
+                  "deg, the fall pose's joints moved by up to this (the landing varies)")
+      ->capture_default_str();
+}
+
 struct OptimizeOpts {
   learn::GetupRunConfig run;
   std::string out, resume;
@@ -94,7 +88,7 @@ struct PushOpts {
 
 void RunPush(const PushOpts& o) {
   const behavior::GetupSkills skills =
-      behavior::LoadGetupSkills(o.skills.empty() ? DefaultSkills() : o.skills);
+      behavior::LoadGetupSkills(o.skills.empty() ? DefaultSkills() : o.skills, o.type);
   int fell = 0, ok = 0, pushed = 0;
   double sum = 0;
   nlohmann::json runs = nlohmann::json::array();
@@ -156,8 +150,10 @@ void RegisterGetup(CLI::App& app) {
     cmd->add_option("--seed", c.seed, "seed of the trials' fall variations")->capture_default_str();
     cmd->add_flag("--json", o->json, "print one JSON object");
     cmd->add_option("--skills", c.skills,
-                    "directory of getup_front.json and getup_back.json (default data/skills)");
+                    "directory of getup_front.json, getup_back.json, getup_side.json (default "
+                    "data/skills)");
     cmd->add_option("--trace", o->trace, "CSV file of every cycle");
+    AddTrialOptions(cmd, &c.trial);
     AddSimOptions(cmd, &c.world, "episode");
     cmd->callback([o] { RunEvaluate(*o); });
   }
@@ -168,17 +164,22 @@ void RegisterGetup(CLI::App& app) {
     c.optimize.sigma0 = 5;
     CLI::App* cmd = getup->add_subcommand(
         "optimize", "CMA-ES over one side's get-up skill (angles and holds, mirrored left/right)");
-    cmd->add_option("--from", c.objective.from, "front | back: the skill optimized")
-        ->check(CLI::IsMember({"front", "back"}));
-    cmd->add_option("--skills", c.skills,
-                    "directory of the seed pair getup_front.json, getup_back.json (default "
-                    "data/skills)");
+    cmd->add_option("--from", c.objective.from,
+                    "front | back | side: the skill optimized (side: the left's, mirrored)")
+        ->check(CLI::IsMember({"front", "back", "side"}));
+    cmd->add_option(
+        "--skills", c.skills,
+        "directory of the seeds getup_front.json, getup_back.json, getup_side.json (default "
+        "data/skills)");
     cmd->add_option("--type", c.robot_type, "NAO type")->check(CLI::Range(0, 4));
     cmd->add_option("--trials", c.objective.trials, "get-ups per candidate (mean fitness)")
         ->check(kPositive)
         ->capture_default_str();
     AddCmaesOptions(cmd, &c.optimize, "initial step (deg for angles, 10 ms for holds)",
                     "seed of CMA-ES and of the trials");
+    AddTrialOptions(cmd, &c.objective.trial);
+    cmd->add_option("--trial-sides", c.objective.trial_sides,
+                    "sides the trials topple onto in turn, e.g. front,back,side (default --from)");
     cmd->add_option("--hold-max", c.objective.hold_max, "s, upper bound of the holds")
         ->capture_default_str();
     cmd->add_flag("!--asymmetric", c.objective.symmetric,

@@ -12,8 +12,10 @@ void AddPhysicsOption(CLI::App* cmd, std::vector<std::string>* physics, const ch
                       "the embedded world's physics changed, KEY=VALUE (a sim::PhysicsConfig "
                       "field: motor_constraint, armature, robot_margin, ...); repeatable. The "
                       "physics before the calibration: motor_constraint=0 motor_cycle_impulse=0 "
-                      "armature=0.03 robot_margin=0 joint_drift=0 ball_robot_ode=0; before the "
-                      "ODE step (session 8): joint_drift=0 ball_robot_ode=0");
+                      "armature=0.03 robot_margin=0 joint_drift=0 ball_robot_ode=0 "
+                      "stop_takes_command_inside=0; before the ODE step (session 8): "
+                      "joint_drift=0 ball_robot_ode=0 stop_takes_command_inside=0; before the "
+                      "stops' fix (session 15): stop_takes_command_inside=0");
 }
 
 sim::SceneConfig WithPhysics(sim::SceneConfig scene, const std::vector<std::string>& physics) {

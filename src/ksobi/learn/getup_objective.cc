@@ -23,7 +23,7 @@ bool IsRightLimb(int joint) {
 const skill::Skill& SeedOf(const GetupSkills& skills, const GetupObjectiveConfig& c) {
   if (const std::string e = c.Validate(); !e.empty())
     throw InputError("ksobi getup optimize", 0, e);
-  return c.side() == FallState::kFront ? skills.front : skills.back;
+  return skills.For(c.side());
 }
 
 reduce::ReductionConfig Reduction(const GetupObjectiveConfig& c) {
@@ -55,7 +55,8 @@ class GetupWorker final : public eval::Worker {
     double sum = 0;
     for (int i = 0; i < c.trials; ++i) {
       const GetupResult r =
-          RunGetupTrial(*world_, skills, c.side(), c.trial, task::TrialSeed(seed, i));
+          RunGetupTrial(*world_, skills, objective_->sides()[i % objective_->sides().size()],
+                        c.trial, task::TrialSeed(seed, i));
       if (r.fault) {
         out.status = eval::EvalStatus::kRetry;
         out.detail = "world fault: " + r.fault_what;
@@ -112,19 +113,56 @@ double GetupFitness(const GetupResult& r, const GetupTrialConfig& config) {
   const double tilt = std::max(0.0, 1 - r.min_tilt_deg / 90);
   const double held =
       config.stand_hold_s > 0 ? std::min(1.0, r.longest_stand_s / config.stand_hold_s) : 0;
-  const double f = 5 * up + 2 * tilt + 2.5 * held;
+  const double turned = std::clamp((r.max_face_down + 1) / 2, 0.0, 1.0);
+  const double f = 4.5 * up + 2 * tilt + 2.4 * held + turned;
   return std::isfinite(f) ? std::max(0.0, f) : 0.0;
 }
 
 std::string GetupObjectiveConfig::Validate() const {
-  if (from != "front" && from != "back") return "--from must be front or back";
+  if (from != "front" && from != "back" && from != "side")
+    return "--from must be front, back or side";
+  if (!trial_sides.empty()) {
+    try {
+      ParseTrialSides(trial_sides, "--trial-sides");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+  }
   if (trials < 1) return "--trials must be 1 or more";
   if (!(hold_max > sim::kCycle)) return "--hold-max must be more than one cycle (0.02 s)";
   return trial.Validate();
 }
 
 FallState GetupObjectiveConfig::side() const {
+  if (from == "side") return FallState::kLeft;
   return from == "front" ? FallState::kFront : FallState::kBack;
+}
+
+std::vector<FallState> ParseTrialSides(const std::string& list, const std::string& option) {
+  std::vector<FallState> out;
+  size_t start = 0;
+  while (start <= list.size()) {
+    size_t end = list.find(',', start);
+    if (end == std::string::npos) end = list.size();
+    const std::string name = list.substr(start, end - start);
+    if (name == "side") {
+      out.push_back(FallState::kLeft);
+      out.push_back(FallState::kRight);
+    } else if (name == "front" || name == "back" || name == "left" || name == "right") {
+      out.push_back(behavior::FallStateFromName(name));
+    } else {
+      throw InputError(
+          option, 0,
+          "'" + name + "' in '" + list + "' is not a side (front, back, left, right or side)");
+    }
+    start = end + 1;
+  }
+  return out;
+}
+
+FallState TrialSide(const std::string& list, int trial) {
+  const std::vector<FallState> sides = ParseTrialSides(list);
+  return sides[trial % sides.size()];
 }
 
 GetupObjective::GetupObjective(const GetupSkills& skills, const robot::NaoDescription& nao,
@@ -132,6 +170,8 @@ GetupObjective::GetupObjective(const GetupSkills& skills, const robot::NaoDescri
     : config_(std::move(config)),
       skills_(skills),
       params_(reduce::Parametrization::Build(SeedOf(skills, config_), nao, Reduction(config_))) {
+  sides_ = ParseTrialSides(config_.trial_sides.empty() ? config_.from : config_.trial_sides,
+                           config_.trial_sides.empty() ? "--from" : "--trial-sides");
   const std::vector<reduce::Parameter>& p = params_.parameters();
   const int n = static_cast<int>(p.size());
   follows_.assign(n, -1);
@@ -186,7 +226,7 @@ bool GetupObjective::Decode(const std::vector<double>& x, GetupSkills* skills,
   skill::Skill s;
   if (!params_.Decode(full, &s, nullptr, error)) return false;
   *skills = skills_;
-  (config_.side() == FallState::kFront ? skills->front : skills->back) = std::move(s);
+  skills->Set(config_.side(), std::move(s));
   return true;
 }
 
@@ -212,7 +252,7 @@ void GetupObjective::SaveBest(const std::string& dir, const std::vector<double>&
   GetupSkills s;
   std::string error;
   if (!Decode(x, &s, &error)) return;
-  skill::Skill& best = config_.side() == FallState::kFront ? s.front : s.back;
+  skill::Skill best = s.For(config_.side());
   eval::WriteBestMetadata(b, "getup", config_.trials, &best);
   best.metadata["getup_from"] = config_.from;
   skill::SaveSkills(dir + "/best.json", {best});
@@ -235,15 +275,13 @@ GetupEvaluation EvaluateGetups(
     const std::function<void(int, const behavior::GetupTraceRow&)>& trace) {
   if (const std::string e = config.Validate(); !e.empty())
     throw InputError("ksobi getup evaluate", 0, e);
-  const GetupSkills skills = behavior::LoadGetupSkills(config.skills);
+  const GetupSkills skills = behavior::LoadGetupSkills(config.skills, config.robot_type);
   const std::unique_ptr<sim::Simulator> world = config.world.Factory(config.robot_type)();
   GetupEvaluation out;
   out.trials = config.trials;
   double sum = 0, max = 0;
   for (int i = 0; i < config.trials; ++i) {
-    const FallState from = config.from == "side"
-                               ? (i % 2 == 0 ? FallState::kLeft : FallState::kRight)
-                               : behavior::FallStateFromName(config.from);
+    const FallState from = TrialSide(config.from, i);
     const uint64_t seed = task::TrialSeed(config.seed, i);
     std::function<void(const behavior::GetupTraceRow&)> row;
     if (trace) row = [&trace, i](const behavior::GetupTraceRow& r) { trace(i, r); };
@@ -283,6 +321,7 @@ nlohmann::json GetupEvaluation::ToJson() const {
          {"attempts", r.attempts},
          {"min_tilt_deg", r.min_tilt_deg},
          {"best_upright_z", r.best_upright_z},
+         {"max_face_down", r.max_face_down},
          {"fault", r.fault}});
   }
   return {{"success_rate", success_rate},

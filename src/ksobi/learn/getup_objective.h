@@ -53,13 +53,28 @@ behavior::GetupResult RunGetupTrial(sim::Simulator& world, const behavior::Getup
                                     std::function<void(const behavior::GetupTraceRow&)> trace = {});
 
 /// The score of one get-up (larger is better): a success 10 + the seconds it left of
-/// config.seconds (10 .. 15); a failure how near it came, below 10: 5 x min(1, best_upright_z /
-/// stand_height_m) + 2 x (1 - min_tilt_deg / 90) + 2.5 x min(1, longest_stand_s /
-/// stand_hold_s), at least 0.
+/// config.seconds (10 .. 15); a failure how near it came, 9.9 at most: 4.5 x min(1,
+/// best_upright_z / stand_height_m) + 2 x (1 - min_tilt_deg / 90) + 2.4 x min(1,
+/// longest_stand_s / stand_hold_s) + (max_face_down + 1) / 2 (a roll from the back onto the
+/// front is on the way to a front get-up), at least 0.
 double GetupFitness(const behavior::GetupResult& r, const GetupTrialConfig& config);
 
+/// The sides of a comma-separated list of front, back, left, right and side (side: left, then
+/// right); throws InputError naming `option` for another name or an empty list.
+std::vector<behavior::FallState> ParseTrialSides(const std::string& list,
+                                                 const std::string& option = "--from");
+/// The side trial `trial` topples the robot onto: the list's sides in turn ("side": left on
+/// even trials, right on odd ones).
+behavior::FallState TrialSide(const std::string& list, int trial);
+
 struct GetupObjectiveConfig {
-  std::string from = "back";  ///< front | back: the side toppled onto, the skill optimized
+  /// front | back | side: the side toppled onto (side: left and right in turn), the skill
+  /// optimized (side: the left side's, mirrored for the right)
+  std::string from = "back";
+  /// the sides the trials topple the robot onto in turn (ParseTrialSides), "" for `from`: a
+  /// front get-up optimized over "front,back,side" must also stand the robot that the back's
+  /// and the side's skills tipped onto its front
+  std::string trial_sides;
   GetupTrialConfig trial;
   int trials = 3;         ///< trials per candidate (mean fitness)
   bool symmetric = true;  ///< the right arm and leg mirror the left (half the parameters)
@@ -67,6 +82,7 @@ struct GetupObjectiveConfig {
   template <class V, class S>
   static void Fields(V& v, S& s) {
     v("from", s.from);
+    v("trial_sides", s.trial_sides);
     v("trial", s.trial);
     v("trials", s.trials);
     v("symmetric", s.symmetric);
@@ -92,6 +108,8 @@ class GetupObjective final : public eval::RunProblem {
   bool Decode(const std::vector<double>& x, behavior::GetupSkills* skills,
               std::string* error) const;
   const GetupObjectiveConfig& config() const { return config_; }
+  /// the sides of the trials in turn (config.trial_sides, or config.from)
+  const std::vector<behavior::FallState>& sides() const { return sides_; }
   const reduce::Parametrization& parametrization() const { return params_; }
   /// The optimized vector's size (the free parameters) and their names.
   int size() const { return static_cast<int>(free_.size()); }
@@ -112,6 +130,7 @@ class GetupObjective final : public eval::RunProblem {
 
   GetupObjectiveConfig config_;
   behavior::GetupSkills skills_;
+  std::vector<behavior::FallState> sides_;
   reduce::Parametrization params_;
   std::vector<int> free_;     ///< the parametrization's index of each free parameter
   std::vector<int> follows_;  ///< per parametrization index: the free one it follows
@@ -125,7 +144,7 @@ struct GetupEvalConfig {
   int trials = 10;
   int robot_type = 0;
   uint64_t seed = 1;
-  std::string skills;  ///< directory of getup_front.json and getup_back.json
+  std::string skills;  ///< directory of the get-up skills (behavior::LoadGetupSkills)
   GetupTrialConfig trial;
   WorldConfig world;
   std::string Validate() const;

@@ -14,11 +14,16 @@ GetupRunResult Execute(GetupRunConfig c, const std::string& dir, bool resume,
     throw InputError("ksobi getup optimize", 0, e);
   GetupRunResult out;
   out.dir = dir;
+  // the seeds: the skills directory's, or on resume the run's copies of them
   behavior::GetupSkills seeds;
-  seeds.front = skill::LoadSkill(c.front_copy.empty() ? c.skills + "/getup_front.json"
-                                                      : dir + "/" + c.front_copy);
-  seeds.back = skill::LoadSkill(c.back_copy.empty() ? c.skills + "/getup_back.json"
-                                                    : dir + "/" + c.back_copy);
+  if (c.front_copy.empty()) {
+    seeds = behavior::LoadGetupSkills(c.skills, c.robot_type);
+  } else {
+    seeds.front = skill::LoadSkill(dir + "/" + c.front_copy);
+    seeds.back = skill::LoadSkill(dir + "/" + c.back_copy);
+    seeds.Set(behavior::FallState::kLeft,
+              skill::LoadSkill(dir + "/" + (c.side_copy.empty() ? c.back_copy : c.side_copy)));
+  }
   const robot::NaoDescription nao = robot::MakeNao(c.robot_type);
   const GetupObjective objective(seeds, nao, c.objective);
   out.parameters = objective.size();
@@ -31,8 +36,10 @@ GetupRunResult Execute(GetupRunConfig c, const std::string& dir, bool resume,
     c.world.RecordPhysics();
     c.front_copy = "seed_getup_front.json";
     c.back_copy = "seed_getup_back.json";
+    c.side_copy = "seed_getup_side.json";
     skill::SaveSkills(dir + "/" + c.front_copy, {seeds.front});
     skill::SaveSkills(dir + "/" + c.back_copy, {seeds.back});
+    skill::SaveSkills(dir + "/" + c.side_copy, {seeds.For(behavior::FallState::kLeft)});
     nlohmann::json record = ToRecord(c);
     record["parameters"] = out.parameters;
     record["parameter_names"] = objective.Names();
@@ -48,7 +55,7 @@ GetupRunResult Execute(GetupRunConfig c, const std::string& dir, bool resume,
   behavior::GetupSkills mean;
   std::string error;
   if (objective.Decode(out.summary.mean_x, &mean, &error)) {
-    skill::Skill& s = c.objective.side() == behavior::FallState::kFront ? mean.front : mean.back;
+    skill::Skill s = mean.For(c.objective.side());
     eval::MarkAsFinalMean("getup", out.summary.generations, c.optimize.seed, &s);
     s.metadata["getup_from"] = c.objective.from;
     skill::SaveSkills(dir + "/mean.json", {s});

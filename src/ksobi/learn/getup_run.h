@@ -17,13 +17,15 @@
 namespace ksobi::learn {
 
 struct GetupRunConfig {
-  std::string skills;  ///< directory of the seed pair getup_front.json, getup_back.json
+  /// directory of the seeds getup_front.json, getup_back.json, getup_side.json
+  std::string skills;
   int robot_type = 0;
   GetupObjectiveConfig objective;
   eval::OptimizeConfig optimize;
   WorldConfig world;
-  int threads = 1;                    ///< 0: all cores (on servers: one per server)
-  std::string front_copy, back_copy;  ///< set by the run: its copies of the seed pair
+  int threads = 1;  ///< 0: all cores (on servers: one per server)
+  /// set by the run: its copies of the seeds (seed_getup_front.json, ... in the run directory)
+  std::string front_copy, back_copy, side_copy;
 
   template <class V, class S>
   static void Fields(V& v, S& s) {
@@ -35,6 +37,7 @@ struct GetupRunConfig {
     v("threads", s.threads);
     v("front_copy", s.front_copy);
     v("back_copy", s.back_copy);
+    v("side_copy", s.side_copy);
   }
   /// "" or what is wrong, naming the option.
   std::string Validate() const;

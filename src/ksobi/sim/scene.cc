@@ -66,6 +66,7 @@ constexpr PhysicsField kPhysicsFields[] = {
     {"ball_rolling_damping", &PhysicsConfig::ball_rolling_damping},
     {"ball_robot_ode", &PhysicsConfig::ball_robot_ode},
     {"joint_limit_timeconst", &PhysicsConfig::joint_limit_timeconst},
+    {"stop_takes_command_inside", &PhysicsConfig::stop_takes_command_inside},
     {"joint_drift", &PhysicsConfig::joint_drift},
     {"joint_erp", &PhysicsConfig::joint_erp},
     {"imu_cycle_mean", &PhysicsConfig::imu_cycle_mean},

@@ -68,6 +68,12 @@ struct PhysicsConfig {
   double ball_rolling_damping =
       0.004;  ///< N per m/s, horizontal force while on the ground (rolls 0.677 m per m/s)
   double joint_limit_timeconst = 0.01;  ///< s, hard stops
+  /// 1: a joint at or beyond a stop takes a new motor velocity that points back inside, as
+  /// rcssserver3d's joints do (measured, docs/physics.md "Motor model": an ankle held at its
+  /// 75 deg stop and commanded back reads 68.0 deg one cycle later on the server and in this
+  /// world); 0: it ignores every command there, the old motor velocity stays, and a joint the
+  /// motor has driven into a stop stays there until something else moves it
+  double stop_takes_command_inside = 1.0;
   /// 1: emulates how rcssserver3d's joints give (docs/calibration.md, "ODE's joint drift"):
   /// ODE solves each 0.02 s step's velocities with the joint constraints of the step's start
   /// and then moves every body on a straight line, so a fast-swinging limb drifts outward

@@ -17,11 +17,13 @@ robot::JointArray<double> FallOverPose(const robot::NaoDescription& nao, FallSta
     case FallState::kBack:  // legs swung forward (+ hip pitch): the mass behind the feet
       q[kLle3] = q[kRle3] = kFallHipPitchDeg;
       break;
-    case FallState::kLeft:  // legs out to the right (- hip roll)
+    case FallState::kLeft:  // legs out to the right (- hip roll), the ankles rolled with them
       q[kLle2] = q[kRle2] = -kFallHipRollDeg;
+      q[kLle6] = q[kRle6] = -kFallAnkleRollDeg;
       break;
     case FallState::kRight:
       q[kLle2] = q[kRle2] = kFallHipRollDeg;
+      q[kLle6] = q[kRle6] = kFallAnkleRollDeg;
       break;
     case FallState::kStanding:
       throw InputError("FallOverPose: a side to fall on (front, back, left, right)");

@@ -11,10 +11,12 @@
 
 namespace ksobi::behavior {
 
-/// deg: the hip pitch, ankle pitch and hip roll of FallOverPose.
+/// deg: the hip pitch, ankle pitch, hip roll and ankle roll of FallOverPose (the ankle roll
+/// topples every varied side fall; with the hip roll alone about one in eight stayed up).
 inline constexpr double kFallHipPitchDeg = 40;
 inline constexpr double kFallAnklePitchDeg = 40;
 inline constexpr double kFallHipRollDeg = 25;
+inline constexpr double kFallAnkleRollDeg = 20;
 /// cycles the detector must say "fallen and still" before FallOver returns.
 inline constexpr int kStillCycles = 10;
 

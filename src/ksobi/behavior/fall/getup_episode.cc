@@ -1,9 +1,13 @@
 #include "ksobi/behavior/fall/getup_episode.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
 
 #include "ksobi/behavior/fall/fall_over.h"
 #include "ksobi/common/rng.h"
+#include "ksobi/robot/joints.h"
 #include "ksobi/sim/field.h"
 #include "ksobi/skill/episode.h"
 #include "ksobi/skill/formats/skill_io.h"
@@ -16,19 +20,92 @@ double FeetLoad(const sim::Perception& p) {
   return n;
 }
 
-GetupSkills LoadGetupSkills(const std::string& dir) {
-  return {skill::LoadSkill(dir + "/getup_front.json"), skill::LoadSkill(dir + "/getup_back.json")};
+const skill::Skill& GetupSkills::For(FallState lying) const {
+  switch (lying) {
+    case FallState::kFront:
+      return front;
+    case FallState::kBack:
+      return back;
+    case FallState::kLeft:
+      return side_left_;
+    case FallState::kRight:
+      return side_right_;
+    case FallState::kStanding:
+      break;
+  }
+  throw std::logic_error("GetupSkills::For: a standing robot has no get-up skill");
+}
+
+void GetupSkills::Set(FallState lying, skill::Skill s) {
+  switch (lying) {
+    case FallState::kFront:
+      front = std::move(s);
+      return;
+    case FallState::kBack:
+      back = std::move(s);
+      return;
+    case FallState::kLeft:
+    case FallState::kRight:
+      side_right_ = skill::Mirror(s, s.name);
+      side_left_ = std::move(s);
+      return;
+    case FallState::kStanding:
+      break;
+  }
+  throw std::logic_error("GetupSkills::Set: a standing robot has no get-up skill");
+}
+
+std::string GetupSkillFile(const std::string& dir, const std::string& name, int robot_type) {
+  const std::string own = dir + "/type" + std::to_string(robot_type) + "/" + name + ".json";
+  if (std::filesystem::exists(own)) return own;
+  const std::string shared = dir + "/" + name + ".json";
+  return std::filesystem::exists(shared) ? shared : "";
+}
+
+GetupSkills LoadGetupSkills(const std::string& dir, int robot_type) {
+  GetupSkills s;
+  auto load = [&](const char* name) {
+    const std::string f = GetupSkillFile(dir, name, robot_type);
+    return skill::LoadSkill(f.empty() ? dir + "/" + name + ".json" : f);  // names the file
+  };
+  s.front = load("getup_front");
+  s.back = load("getup_back");
+  if (!GetupSkillFile(dir, "getup_side", robot_type).empty()) {
+    s.Set(FallState::kLeft, load("getup_side"));
+  } else {
+    std::fprintf(stderr,
+                 "ksobi: warning: %s/getup_side.json: no such file; falls on a side use "
+                 "getup_back\n",
+                 dir.c_str());
+    s.Set(FallState::kLeft, s.back);
+  }
+  return s;
 }
 
 const skill::Skill* GetupSkillFor(const GetupSkills& skills, FallState lying) {
-  switch (lying) {
-    case FallState::kStanding:
-      return nullptr;
-    case FallState::kFront:
-      return &skills.front;
-    default:  // the back and the sides (UT)
-      return &skills.back;
-  }
+  return lying == FallState::kStanding ? nullptr : &skills.For(lying);
+}
+
+std::string GetupTraceCsvHeader() {
+  std::string out =
+      "trial,t,detected,attempt,keyframe,torso_z,tilt_deg,feet_n,standing,acc_x,acc_y,acc_z";
+  for (int j = 0; j < robot::kNumBaseJoints; ++j) (out += ',') += robot::PerceptorName(j);
+  for (int j = 0; j < robot::kNumBaseJoints; ++j) (out += ",T") += robot::EffectorName(j);
+  return out + "\n";
+}
+
+std::string GetupTraceCsvRow(int trial, const GetupTraceRow& r) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%d,%.2f,%s,%d,%d,%.4f,%.2f,%.1f,%d,%.2f,%.2f,%.2f", trial, r.t,
+                std::string(FallStateName(r.detected)).c_str(), r.attempt, r.keyframe, r.torso_z,
+                r.tilt_deg, r.feet_n, r.standing ? 1 : 0, r.acc.x(), r.acc.y(), r.acc.z());
+  std::string out = buf;
+  for (const auto* q : {r.measured, r.target})
+    for (int j = 0; j < robot::kNumBaseJoints; ++j) {
+      std::snprintf(buf, sizeof buf, ",%.1f", q ? (*q)[j] : 0.0);
+      out += buf;
+    }
+  return out + "\n";
 }
 
 GetupResult RunGetupEpisode(sim::Simulator& world, int robot, const GetupSkills& skills,
@@ -72,9 +149,14 @@ GetupResult RunGetupController(sim::Simulator& world, int robot, const GetupSkil
   int stand_start = -1;  // the cycle the current standing stretch began, -1 if none
   bool was_standing = standing(world.perception(robot));
   if (was_standing) stand_start = 0;
+  FallState running_for = FallState::kStanding;  // the side the running skill started for
   for (int i = 0; i < cycles + hold && !world.fault().active; ++i) {
-    // the controller: perceptors only; a skill starts once the robot lies still
-    if (exec->done() && detector->fallen() && still >= kStillCycles) {
+    // the controller: perceptors only; a skill starts once the robot lies still, and a running
+    // one gives way to the skill of another side once the robot lies still on that side (a
+    // get-up from the back that tipped the robot onto its front)
+    const bool other_side = !exec->done() && detector->state() != running_for;
+    if ((exec->done() || other_side) && detector->fallen() && still >= kStillCycles) {
+      running_for = detector->state();
       if (out.attempts == 0) out.lying = detector->state();
       exec->Start(*GetupSkillFor(skills, detector->state()), world.perception(robot).joint_deg);
       ++out.attempts;
@@ -90,6 +172,7 @@ GetupResult RunGetupController(sim::Simulator& world, int robot, const GetupSkil
     const double tilt = sim::TiltDeg(p.torso_rot);
     out.min_tilt_deg = std::min(out.min_tilt_deg, tilt);
     out.max_torso_z = std::max(out.max_torso_z, p.torso_pos.z());
+    out.max_face_down = std::max(out.max_face_down, -(p.torso_rot * Vec3::UnitY()).z());
     if (tilt < config.stand_tilt_deg && FeetLoad(p) >= config.stand_feet_share * weight)
       out.best_upright_z = std::max(out.best_upright_z, p.torso_pos.z());
     const bool now = standing(p);
@@ -108,6 +191,7 @@ GetupResult RunGetupController(sim::Simulator& world, int robot, const GetupSkil
       row.tilt_deg = tilt;
       row.feet_n = FeetLoad(p);
       row.standing = now;
+      row.acc = detector->filtered_acc();
       row.measured = &p.joint_deg;
       row.target = &exec->targets();
       config.trace(row);
@@ -130,9 +214,10 @@ PushResult RunPushEpisode(sim::Simulator& world, int robot, const GetupSkills& s
   const robot::NaoDescription& nao = world.description(robot);
   std::unique_ptr<skill::Executor> exec = skill::MakeExecutor(skill::ExecutorKind::kKeyframe, nao);
   const GetupEpisodeConfig& g = config.getup;
-  // stand in the pose the get-ups end in (the standing pose if they set none)
+  // stand in the pose the front get-up ends in (the back's and the side's hand over to it once
+  // the robot lies face down; the standing pose where it sets none)
   robot::JointArray<double> stand = nao.StandingPose();
-  for (const skill::Keyframe& k : skills.back.keyframes) {
+  for (const skill::Keyframe& k : skills.front.keyframes) {
     for (int j = 0; j < nao.num_joints(); ++j)
       if (k.joints[j].mode == skill::TargetMode::kAbsolute) stand[j] = k.joints[j].angle;
   }

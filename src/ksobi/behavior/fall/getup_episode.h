@@ -1,8 +1,8 @@
 #pragma once
 /// One get-up: a robot toppled onto a side (FallOver), lying still, then a controller on the
-/// perceptors only (FallDetector) runs the get-up skill for the side it lies on (front:
-/// getup_front; back and the sides: getup_back, as UT treats side falls), and again if it is
-/// still down when the skill ends, until it stands or the time is up. Ground truth only
+/// perceptors only (FallDetector) runs the get-up skill for the side it lies on (getup_front,
+/// getup_back, getup_side mirrored for the right), and again if it is still down when the
+/// skill ends, until it stands or the time is up. Ground truth only
 /// measures: the robot stands when the torso is up (tilt below stand_tilt_deg) and its centre
 /// above stand_height_m; a get-up succeeds when a standing stretch that lasts stand_hold_s
 /// begins within `seconds` of the first get-up's start (a pass through upright is not a
@@ -19,12 +19,27 @@
 
 namespace ksobi::behavior {
 
-/// The two get-up skills (data/skills/getup_front.json, getup_back.json).
+/// The get-up skills (data/skills/getup_front.json, getup_back.json, getup_side.json): face
+/// down, on the back, on the left side; lying on the right the side skill runs mirrored.
 struct GetupSkills {
   skill::Skill front, back;
+  /// The skill of a lying side (kRight: the left side's skill mirrored); kStanding throws
+  /// std::logic_error.
+  const skill::Skill& For(FallState lying) const;
+  /// Sets the skill of a side (kLeft or kRight: the left side's skill, its mirror follows).
+  void Set(FallState lying, skill::Skill s);
+
+ private:
+  skill::Skill side_left_, side_right_;
 };
-/// Loads them from `dir` (data/skills).
-GetupSkills LoadGetupSkills(const std::string& dir);
+/// Loads them from `dir` (data/skills): for robot type T each skill from dir/typeT/NAME.json
+/// where that file exists (a type's own get-up), else from dir/NAME.json. Without a
+/// getup_side.json the sides use the back's skill (as UT's agent treats side falls as falls
+/// on the back), with a warning on stderr.
+GetupSkills LoadGetupSkills(const std::string& dir, int robot_type = 0);
+/// The file LoadGetupSkills reads for skill `name` (getup_front, ...) of robot type T: "" if
+/// neither dir/typeT/NAME.json nor dir/NAME.json exists.
+std::string GetupSkillFile(const std::string& dir, const std::string& name, int robot_type);
 /// N: the contact force on the feet this cycle (the norms of every FRP sensor's force).
 double FeetLoad(const sim::Perception& p);
 /// The skill the controller runs for a side the detector reports (kStanding: none).
@@ -32,17 +47,23 @@ const skill::Skill* GetupSkillFor(const GetupSkills& skills, FallState lying);
 
 /// One cycle of an episode, for traces (`ksobi getup evaluate --trace`).
 struct GetupTraceRow {
-  double t = 0;           ///< s since the controller started
-  FallState detected{};   ///< the detector's state after the cycle
-  int attempt = 0;        ///< get-up skills started so far
-  int keyframe = -1;      ///< the executor's keyframe, -1 when none runs
-  double torso_z = 0;     ///< m, ground truth
-  double tilt_deg = 0;    ///< deg, ground truth
-  double feet_n = 0;      ///< N, the force on the feet (FRP, all sensors)
-  bool standing = false;  ///< the standing test of the config holds this cycle
+  double t = 0;             ///< s since the controller started
+  FallState detected{};     ///< the detector's state after the cycle
+  int attempt = 0;          ///< get-up skills started so far
+  int keyframe = -1;        ///< the executor's keyframe, -1 when none runs
+  double torso_z = 0;       ///< m, ground truth
+  double tilt_deg = 0;      ///< deg, ground truth
+  double feet_n = 0;        ///< N, the force on the feet (FRP, all sensors)
+  bool standing = false;    ///< the standing test of the config holds this cycle
+  Vec3 acc = Vec3::Zero();  ///< m/s^2, the detector's filtered accelerometer (torso frame)
   const robot::JointArray<double>* measured = nullptr;  ///< deg
   const robot::JointArray<double>* target = nullptr;    ///< deg
 };
+
+/// The trace as CSV (`ksobi getup evaluate --trace`): the header line, then one line per row
+/// of trial `trial` (measured and target angles of the base joints, deg).
+std::string GetupTraceCsvHeader();
+std::string GetupTraceCsvRow(int trial, const GetupTraceRow& row);
 
 struct GetupEpisodeConfig {
   FallState from = FallState::kBack;  ///< the side to topple the robot onto
@@ -79,7 +100,11 @@ struct GetupResult {
   /// (a search signal)
   double best_upright_z = 0;
   double longest_stand_s = 0;  ///< s, the longest stretch the standing test held
-  double fall_s = 0;           ///< s the topple took
+  /// the most the torso's front came to face the ground: the downward component of its
+  /// forward axis, ground truth (-1 lying on the back, 0 on a side or upright, 1 face down); a
+  /// search signal for a get-up that rolls onto the front
+  double max_face_down = -1;
+  double fall_s = 0;  ///< s the topple took
   bool fault = false;
   std::string fault_what;
 };
@@ -89,7 +114,10 @@ GetupResult RunGetupEpisode(sim::Simulator& world, int robot, const GetupSkills&
                             const GetupEpisodeConfig& config);
 
 /// The get-up controller and the measurement from where the robot is now (fallen or not):
-/// `exec` holds the targets the robot has (they persist), `detector` its history. Runs
+/// `exec` holds the targets the robot has (they persist), `detector` its history. The skill
+/// of the side the detector reports starts once the robot lies still (kStillCycles), again
+/// when it ends with the robot still down, and at once in place of a running skill when the
+/// robot lies still on another side (a get-up from the back that tipped it face down). Runs
 /// config.seconds + config.stand_hold_s at most; stops early once a stand has lasted
 /// stand_hold_s. The time counts from this call.
 GetupResult RunGetupController(sim::Simulator& world, int robot, const GetupSkills& skills,
@@ -99,7 +127,7 @@ GetupResult RunGetupController(sim::Simulator& world, int robot, const GetupSkil
 /// A standing robot pushed (issue 19: "a standing robot that is pushed recovers or gets up").
 struct PushEpisodeConfig {
   Vec3 dv{0.6, 0, 0};     ///< m/s added to the torso's velocity, world frame (+x: forward at 0 deg)
-  double settle_s = 1.0;  ///< s standing (the get-up skills' last pose held) before the push
+  double settle_s = 1.0;  ///< s standing (the front get-up's last pose held) before the push
   /// the controller's and the measurement's settings (`from` unused); a stand must last 2 s
   /// here, longer than a push takes to topple the robot
   GetupEpisodeConfig getup = [] {

@@ -250,6 +250,9 @@ void WalkEngine::Pose(const FootPlace& left, const FootPlace& right, double left
   if (legs.left.status != kinematics::IkStatus::kOk ||
       legs.right.status != kinematics::IkStatus::kOk)
     ++status_.ik_not_ok;
+  if (legs.left.status == kinematics::IkStatus::kUnreachable ||
+      legs.right.status == kinematics::IkStatus::kUnreachable)
+    ++status_.ik_unreachable;
   auto& q = *targets_deg;
   q.fill(0);
   kinematics::SetLegAngles(Side::kLeft, legs.left.angles_deg, &q);

@@ -54,6 +54,7 @@ struct WalkStatus {
   double roll_deg = 0;       ///< filtered tilt to the right (IMU), deg
   double yaw_error_rad = 0;  ///< requested minus gyro-integrated heading change of this walk
   int ik_not_ok = 0;         ///< cycles so far whose leg IK was not kOk (clamped, unreachable)
+  int ik_unreachable = 0;    ///< of them, cycles where a foot was out of the leg's reach
 };
 
 class WalkEngine {

@@ -130,6 +130,7 @@ WalkResult RunWalkEpisode(sim::Simulator& world, int robot, const WalkParams& pa
   out.fault_what = world.fault().what;
   out.seconds = out.cycles * sim::kCycle;
   out.ik_not_ok = walk.engine().status().ik_not_ok;
+  out.ik_unreachable = walk.engine().status().ik_unreachable;
 
   // the travel in the start heading's frame (forward, left)
   const Vec3 d = world.perception(robot).torso_pos - start;
@@ -166,6 +167,7 @@ nlohmann::json WalkResultToJson(const WalkResult& r) {
           {"seconds", r.seconds},
           {"cycles", r.cycles},
           {"ik_not_ok_cycles", r.ik_not_ok},
+          {"ik_unreachable_cycles", r.ik_unreachable},
           {"fault", r.fault ? nlohmann::json(r.fault_what) : nlohmann::json(nullptr)}};
 }
 

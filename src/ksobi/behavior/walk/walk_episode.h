@@ -116,6 +116,7 @@ struct WalkResult {
   double seconds = 0;                    ///< s walked
   int cycles = 0;                        ///< walk cycles run
   int ik_not_ok = 0;                     ///< cycles whose leg IK was clamped or unreachable
+  int ik_unreachable = 0;                ///< of them, cycles with a foot out of reach
   bool fault = false;                    ///< the world faulted (the walk stopped there)
   std::string fault_what;
   std::vector<WalkSample> trajectory;  ///< with config.record

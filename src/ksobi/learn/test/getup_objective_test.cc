@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "ksobi/common/error.h"
 #include "ksobi/sim/worlds/worlds.h"
 #include "ksobi/task/kick_task.h"
 
@@ -47,6 +49,68 @@ TEST(GetupObjective, MirrorsTheRightLimbs) {
   EXPECT_TRUE(checked);
 }
 
+TEST(GetupObjective, TheSideSkillIsTheLeftsAndTheTrialsAlternateSides) {
+  EXPECT_EQ(TrialSide("side", 0), behavior::FallState::kLeft);
+  EXPECT_EQ(TrialSide("side", 1), behavior::FallState::kRight);
+  EXPECT_EQ(TrialSide("back", 1), behavior::FallState::kBack);
+  EXPECT_EQ(TrialSide("right", 0), behavior::FallState::kRight);
+  using FS = behavior::FallState;
+  EXPECT_EQ(ParseTrialSides("front,back,side"),
+            (std::vector<FS>{FS::kFront, FS::kBack, FS::kLeft, FS::kRight}));
+  EXPECT_EQ(TrialSide("front,back", 3), FS::kBack);
+  EXPECT_THROW(ParseTrialSides("front,,back"), InputError);
+  EXPECT_THROW(ParseTrialSides(""), InputError);
+  try {
+    ParseTrialSides("front,up", "--trial-sides");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--trial-sides"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'up'"), std::string::npos) << e.what();
+  }
+  GetupObjectiveConfig c;
+  c.from = "side";
+  EXPECT_EQ(c.Validate(), "");
+  EXPECT_EQ(c.side(), behavior::FallState::kLeft);
+  c.from = "sideways";
+  EXPECT_NE(c.Validate(), "");
+  c.from = "side";
+  c.trial_sides = "front,lying";
+  EXPECT_NE(c.Validate().find("lying"), std::string::npos) << c.Validate();
+  c.trial_sides = "side,front";
+  c.symmetric = false;
+  const behavior::GetupSkills seeds = Skills();
+  const GetupObjective obj(seeds, robot::MakeNao(0), c);
+  EXPECT_EQ(obj.sides(), (std::vector<FS>{FS::kLeft, FS::kRight, FS::kFront}));
+  std::vector<double> x = obj.Initial();
+  const std::vector<std::string> names = obj.Names();
+  int arm = -1;  // the first left shoulder roll
+  for (size_t i = 0; i < names.size() && arm < 0; ++i)
+    if (names[i].rfind("lae2@", 0) == 0) arm = static_cast<int>(i);
+  ASSERT_GE(arm, 0);
+  x[arm] -= 4;
+  behavior::GetupSkills s;
+  std::string error;
+  ASSERT_TRUE(obj.Decode(x, &s, &error)) << error;
+  // the side skill changed (left and mirrored right), the others did not
+  const skill::Skill& left = s.For(behavior::FallState::kLeft);
+  const skill::Skill& right = s.For(behavior::FallState::kRight);
+  double moved = 0;
+  for (size_t k = 0; k < left.keyframes.size(); ++k) {
+    const skill::JointTarget& l = left.keyframes[k].joints[robot::kLae2];
+    const skill::JointTarget& r = right.keyframes[k].joints[robot::kRae2];
+    if (l.mode != skill::TargetMode::kAbsolute) continue;
+    moved = std::max(
+        moved,
+        std::abs(l.angle -
+                 seeds.For(behavior::FallState::kLeft).keyframes[k].joints[robot::kLae2].angle));
+    EXPECT_DOUBLE_EQ(r.angle, -l.angle);
+  }
+  EXPECT_NEAR(moved, 4, 1e-9);
+  EXPECT_EQ(s.back.keyframes.size(), seeds.back.keyframes.size());
+  EXPECT_EQ(s.back.keyframes[0].joints[robot::kLae2].angle,
+            seeds.back.keyframes[0].joints[robot::kLae2].angle);
+}
+
 TEST(GetupObjective, SameParametersAndSeedSameFitnessNanFails) {
   const robot::NaoDescription nao = robot::MakeNao(0);
   GetupObjectiveConfig c;
@@ -83,11 +147,16 @@ TEST(GetupFitness, SuccessOutranksEveryFailure) {
   behavior::GetupResult near;
   near.best_upright_z = 1.0;  // stood up briefly, fell again
   near.min_tilt_deg = 0;
+  near.longest_stand_s = 0.99 * c.stand_hold_s;
+  near.max_face_down = 1;
   EXPECT_GT(GetupFitness(up, c), GetupFitness(near, c));
   up.time_to_stand_s = 1;
   EXPECT_DOUBLE_EQ(GetupFitness(up, c), 10 + c.seconds - 1);
   behavior::GetupResult flat;
   EXPECT_LT(GetupFitness(flat, c), GetupFitness(near, c));
+  behavior::GetupResult rolled = flat;  // from the back onto the front, not up yet
+  rolled.max_face_down = 1;
+  EXPECT_GT(GetupFitness(rolled, c), GetupFitness(flat, c));
   flat.min_tilt_deg = NAN;
   EXPECT_GE(GetupFitness(flat, c), 0);
 }

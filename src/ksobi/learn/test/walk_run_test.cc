@@ -74,10 +74,10 @@ TEST(WalkObjective, DecodesTheSeedScoresLikeTheCourseAndRefusesWhatDoesNotDecode
 TEST(WalkObjective, ACandidateScoredInSeveralWorldsGetsTheirMean) {
   const nlohmann::json seed = ParseJson(ReadFile(kNormal), kNormal);
   const WalkObjective obj(seed, 0, kNormal, ShortCourse());
-  sim::SceneConfig slippery = sim::MakeScene(1, 0);
-  slippery.physics.robot_friction = 0.6;
+  sim::SceneConfig heavy = sim::MakeScene(1, 0);  // heavier joints: the pre-calibration rotors
+  heavy.physics.armature = 0.03;
   const sim::WorldFactory a = sim::MakeWorldFactory(sim::MakeScene(1, 0), {}, 1);
-  const sim::WorldFactory b = sim::MakeWorldFactory(slippery, {}, 1);
+  const sim::WorldFactory b = sim::MakeWorldFactory(heavy, {}, 1);
   const std::vector<eval::Job> jobs = {{obj.Initial(), 31}};
   const double fa = eval::MakeThreadBackend(obj.Factory(a), 1)->EvaluateBatch(jobs)[0].fitness;
   const double fb = eval::MakeThreadBackend(obj.Factory(b), 1)->EvaluateBatch(jobs)[0].fitness;

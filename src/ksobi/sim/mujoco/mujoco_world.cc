@@ -292,9 +292,12 @@ void MujocoWorld::Step() {
     const RobotIndex& ix = model_->index(r);
     const auto& cmd = latency_ ? delayed_[r] : commanded_[r];
     for (int j = 0; j < num_joints(r); ++j) {
-      // SimSpark writes a new motor velocity only while the joint is strictly inside its stops
+      // SimSpark writes a new motor velocity while the joint is strictly inside its stops, and
+      // (measured) one back inside while it is at a stop (stop_takes_command_inside)
       const double q = d_->qpos[ix.qpos[j]];
-      if (q > ix.lo[j] && q < ix.hi[j]) {
+      const bool inward = model_->scene().physics.stop_takes_command_inside > 0.5 &&
+                          ((q >= ix.hi[j] && cmd[j] < 0) || (q <= ix.lo[j] && cmd[j] > 0));
+      if ((q > ix.lo[j] && q < ix.hi[j]) || inward) {
         motor_vel_[r][j] = std::clamp(cmd[j], -ix.max_speed[j], ix.max_speed[j]);
       }
     }
