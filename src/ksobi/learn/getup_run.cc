@@ -96,6 +96,7 @@ GetupRunResult RunGetupOptimization(GetupRunConfig config, const std::string& di
                                     const RunControl& control) {
   config.front_copy.clear();
   config.back_copy.clear();
+  config.side_copy.clear();
   return Execute(std::move(config), dir, false, control);
 }
 
@@ -103,8 +104,7 @@ GetupRunResult ResumeGetupOptimization(const std::string& dir, const ResumeOptio
                                        const RunControl& control) {
   GetupRunConfig c;
   FromRecord(ReadRunRecord(dir), dir + "/config.json", &c);
-  if (resume.generations > 0) c.optimize.generations = resume.generations;
-  if (!resume.sims.empty()) c.world.sims = resume.sims;
+  resume.ApplyTo(&c);
   return Execute(std::move(c), dir, true, control);
 }
 

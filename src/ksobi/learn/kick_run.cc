@@ -178,8 +178,7 @@ KickRunResult ResumeKickOptimization(const std::string& dir, const ResumeOptions
                                      const RunControl& control) {
   const std::string source = dir + "/config.json";
   KickRunConfig c = ReadKickRunConfig(ReadRunRecord(dir), source);
-  if (resume.generations > 0) c.optimize.generations = resume.generations;
-  if (!resume.sims.empty()) c.world.sims = resume.sims;
+  resume.ApplyTo(&c);
   // the copy is one ksobi JSON skill: no name, no parameter files
   const bool copied = !c.skill_copy.empty();
   if (copied) {

@@ -72,6 +72,13 @@ KickRunConfig ReadKickRunConfig(const nlohmann::json& record, const std::string&
 struct ResumeOptions {
   int generations = 0;            ///< 0: as recorded
   std::vector<std::string> sims;  ///< given again: the run's servers now
+  /// Applies them to a recorded run configuration (any with optimize.generations and
+  /// world.sims: the kick, kick-off, walk and get-up runs).
+  template <class RunConfig>
+  void ApplyTo(RunConfig* c) const {
+    if (generations > 0) c->optimize.generations = generations;
+    if (!sims.empty()) c->world.sims = sims;
+  }
 };
 
 struct KickRunResult {

@@ -220,8 +220,7 @@ KickoffRunResult RunKickoffOptimization(KickoffRunConfig config, const std::stri
 KickoffRunResult ResumeKickoffOptimization(const std::string& dir, const ResumeOptions& resume,
                                            const RunControl& control) {
   KickoffRunConfig c = ReadKickoffRunConfig(ReadRunRecord(dir), dir + "/config.json");
-  if (resume.generations > 0) c.optimize.generations = resume.generations;
-  if (!resume.sims.empty()) c.world.sims = resume.sims;
+  resume.ApplyTo(&c);
   if (!c.toucher_copy.empty()) c.toucher = dir + "/" + c.toucher_copy;
   if (!c.kicker_copy.empty()) c.kicker = dir + "/" + c.kicker_copy;
   if (!c.toucher_copy.empty() && !c.kicker_copy.empty()) c.skill_params.clear();  // JSON copies

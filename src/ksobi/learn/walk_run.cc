@@ -175,8 +175,7 @@ WalkRunResult ResumeWalkOptimization(const std::string& dir, const ResumeOptions
                                      const RunControl& control) {
   WalkRunConfig c;
   FromRecord(ReadRunRecord(dir), dir + "/config.json", &c);
-  if (resume.generations > 0) c.optimize.generations = resume.generations;
-  if (!resume.sims.empty()) c.world.sims = resume.sims;
+  resume.ApplyTo(&c);
   if (!c.params_copy.empty()) c.params = dir + "/" + c.params_copy;
   return Execute(std::move(c), dir, true, control);
 }

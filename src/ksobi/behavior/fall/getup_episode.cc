@@ -70,8 +70,8 @@ GetupSkills LoadGetupSkills(const std::string& dir, int robot_type) {
   };
   s.front = load("getup_front");
   s.back = load("getup_back");
-  if (!GetupSkillFile(dir, "getup_side", robot_type).empty()) {
-    s.Set(FallState::kLeft, load("getup_side"));
+  if (const std::string side = GetupSkillFile(dir, "getup_side", robot_type); !side.empty()) {
+    s.Set(FallState::kLeft, skill::LoadSkill(side));
   } else {
     std::fprintf(stderr,
                  "ksobi: warning: %s/getup_side.json: no such file; falls on a side use "
