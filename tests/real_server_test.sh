@@ -159,4 +159,28 @@ z = [float(r['torso_z']) for r in rows]
 sys.exit(0 if max(z) - min(z) > 0.005 and len(set(z)) > 20 else 1)
 PY
 
+# the legs on the real server (data/walk/normal.md, docs/getup.md: 0.58-0.61 m/s forward,
+# 1 fall in 30 courses; get-ups from the back and the front 10 of 10 each)
+start --config sync
+"$ksobi" walk run --set normal --forward 1 --seconds 10 --sim "$sim" --json > "$tmp/walk.json"
+check "the normal walk goes on rcssserver3d" python3 -c "
+import json, sys
+r = json.load(open('$tmp/walk.json'))
+print('    %.3f m/s, heading drift %.1f deg, fell %s' % (r['speed_mps'], r['heading_drift_deg'], r['fell']))
+sys.exit(0 if not r['fell'] and r['speed_mps'] > 0.45 and abs(r['heading_drift_deg']) < 15 else 1)"
+"$ksobi" walk evaluate --set normal --trials 3 --seed 1 --sim "$sim" --json > "$tmp/course.json"
+check "go-to-target courses on rcssserver3d" python3 -c "
+import json, sys
+r = json.load(open('$tmp/course.json'))
+print('    targets %d/%d, fall rate %.2f' % (r['targets_reached'], r['targets_total'], r['fall_rate']))
+sys.exit(0 if r['faults'] == 0 and r['targets_reached'] >= 20 and r['fall_rate'] <= 1 / 3 else 1)"
+for from in back front; do
+  "$ksobi" getup evaluate --from $from --trials 3 --seed 5000 --sim "$sim" --json > "$tmp/getup_$from.json"
+  check "the get-up from the $from stands on rcssserver3d" python3 -c "
+import json, sys
+r = json.load(open('$tmp/getup_$from.json'))
+print('    %d of %d stood, mean %s s' % (r['successes'], r['trials'], r['mean_time_s']))
+sys.exit(0 if r['faults'] == 0 and r['successes'] >= 2 and r['mean_time_s'] < 5 else 1)"
+done
+
 exit $fail
