@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   ksobi::app::RegisterSupervise(app);
   ksobi::app::RegisterWalk(app);
   ksobi::app::RegisterGetup(app);
+  ksobi::app::RegisterApproach(app);
   ksobi::app::RegisterBenchWalk(*bench);
   app.failure_message([argc, argv](const CLI::App* a, const CLI::Error& e) {
     return ksobi::app::CommandLineError(*a, e, argc, argv);

@@ -113,6 +113,7 @@ void RegisterTransfer(CLI::App& app);
 void RegisterSupervise(CLI::App& app);
 void RegisterWalk(CLI::App& app);
 void RegisterGetup(CLI::App& app);
+void RegisterApproach(CLI::App& app);
 void RegisterBenchWalk(CLI::App& bench);
 
 }  // namespace ksobi::app

@@ -7,9 +7,13 @@ add_library(ksobi_behavior
   fall/fall.cc
   fall/fall_over.cc
   fall/getup_episode.cc
+  approach/stabilizer.cc
+  approach/plant_step.cc
+  approach/approach.cc
+  approach/approach_eval.cc
 )
 add_library(ksobi::behavior ALIAS ksobi_behavior)
-target_link_libraries(ksobi_behavior PUBLIC ksobi_kinematics ksobi_skill ksobi_sim ksobi_task
+target_link_libraries(ksobi_behavior PUBLIC ksobi_kinematics ksobi_skill ksobi_sim ksobi_task ksobi_results
   nlohmann_json::nlohmann_json)
 
 ksobi_add_test(ksobi_behavior_test
@@ -20,5 +24,6 @@ ksobi_add_test(ksobi_behavior_test
     test/walk_course_test.cc
     test/fall_test.cc
     test/getup_episode_test.cc
+    test/stabilizer_test.cc
   LIBS ksobi_behavior ksobi_sim_worlds
 )

@@ -22,5 +22,7 @@ inline double WrapDeg(double deg) {
   if (a > 180.0) a -= 360.0;
   return a;
 }
+/// The same in radians: into (-pi, pi].
+inline double WrapRad(double rad) { return DegToRad(WrapDeg(RadToDeg(rad))); }
 
 }  // namespace ksobi

@@ -172,7 +172,92 @@ class Reader {
   std::string source_, ctx_;
 };
 
+// every key of an object that names no field (nested structs checked too), as "a.b"
+class UnknownKeys {
+ public:
+  UnknownKeys(const nlohmann::json& in, std::string ctx, std::vector<std::string>* out)
+      : in_(in), ctx_(std::move(ctx)), out_(out) {}
+  template <class T>
+  void operator()(const char* key, T& value) {
+    known_.push_back(key);
+    const auto it = in_.find(key);
+    if constexpr (HasFields<T>::value) {
+      if (it != in_.end() && it->is_object()) {
+        UnknownKeys u(*it, JoinField(ctx_, key), out_);
+        RecordFields<T>::Visit(u, value);
+        u.Finish();
+      }
+    }
+  }
+  template <class T, class U>
+  void operator()(const char* key, T& value, const U&) {
+    (*this)(key, value);
+  }
+  void Finish() const {
+    for (auto it = in_.begin(); it != in_.end(); ++it) {
+      bool found = false;
+      for (const char* k : known_) found = found || it.key() == k;
+      if (!found) out_->push_back(JoinField(ctx_, it.key()));
+    }
+  }
+
+ private:
+  const nlohmann::json& in_;
+  std::string ctx_;
+  std::vector<std::string>* out_;
+  std::vector<const char*> known_;
+};
+
+// the numeric field at a dotted key ("plant.shift_s"), through nested structs
+class NumberFinder {
+ public:
+  explicit NumberFinder(std::string key) : key_(std::move(key)) {}
+  template <class T>
+  void operator()(const char* k, T& value) {
+    if constexpr (std::is_floating_point_v<T>) {
+      if (key_ == k) found = &value;
+    } else if constexpr (HasFields<T>::value) {
+      const std::string prefix = std::string(k) + ".";
+      if (key_.compare(0, prefix.size(), prefix) == 0) {
+        NumberFinder inner(key_.substr(prefix.size()));
+        RecordFields<T>::Visit(inner, value);
+        if (inner.found) found = inner.found;
+      }
+    }
+  }
+  template <class T, class U>
+  void operator()(const char* k, T& value, const U&) {
+    (*this)(k, value);
+  }
+  double* found = nullptr;
+
+ private:
+  std::string key_;
+};
+
 }  // namespace record_detail
+
+/// The floating-point field of `c` at `key` (dotted through nested structs: "plant.shift_s"),
+/// nullptr if there is none: the searched parameters of an optimization, by name.
+template <class C>
+double* RecordNumber(C* c, const std::string& key) {
+  record_detail::NumberFinder f(key);
+  RecordFields<C>::Visit(f, *c);
+  return f.found;
+}
+
+/// The keys of the object `j` (and of its nested objects) that name no field of C, as
+/// "a.b" (a record read strictly refuses them: a misspelt key would otherwise be ignored).
+template <class C>
+std::vector<std::string> UnknownRecordKeys(const nlohmann::json& j) {
+  std::vector<std::string> out;
+  if (!j.is_object()) return out;
+  C probe{};
+  record_detail::UnknownKeys u(j, "", &out);
+  RecordFields<C>::Visit(u, probe);
+  u.Finish();
+  return out;
+}
 
 /// The fields of `c` as a JSON object.
 template <class C>

@@ -12,6 +12,8 @@ add_library(ksobi_learn
   supervise.cc
   walk_objective.cc
   walk_run.cc
+  approach_objective.cc
+  approach_run.cc
   world_config.cc
 )
 target_link_libraries(ksobi_learn PUBLIC ksobi_eval ksobi_sampling ksobi_task ksobi_reduce

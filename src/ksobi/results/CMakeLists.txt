@@ -1,5 +1,6 @@
 add_library(ksobi_results
   kick_summary.cc
+  proportion.cc
   stats.cc
 )
 target_link_libraries(ksobi_results PUBLIC ksobi_common)

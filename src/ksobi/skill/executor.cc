@@ -23,6 +23,19 @@ std::string_view ExecutorName(ExecutorKind kind) {
 
 Executor::~Executor() = default;
 
+namespace {
+// the targets the controller drives to: the skill's plus the behaviour's offsets, in range
+robot::JointArray<double> WithOffsets(const robot::NaoDescription& nao,
+                                      const robot::JointArray<double>& target,
+                                      const robot::JointArray<double>& offsets) {
+  robot::JointArray<double> d = target;
+  for (int j = 0; j < nao.num_joints(); ++j) {
+    if (offsets[j] != 0) d[j] = ClampToRange(nao.joints[j], target[j] + offsets[j]);
+  }
+  return d;
+}
+}  // namespace
+
 std::unique_ptr<Executor> MakeExecutor(ExecutorKind kind, const robot::NaoDescription& robot,
                                        PdGains gains) {
   if (kind == ExecutorKind::kSlot) return std::make_unique<SlotExecutor>(robot);
@@ -90,11 +103,15 @@ void KeyframeExecutor::Cycle(const robot::JointArray<double>& measured,
       (*command)[j] = 0;
       continue;
     }
-    const double error = target_[j] - measured[j];
+    const double drive =
+        offsets_[j] == 0 ? target_[j] : ClampToRange(robot_->joints[j], target_[j] + offsets_[j]);
+    const double error = drive - measured[j];
     (*command)[j] = scale_[j] * (gains_.p * error + gains_.d * (error - prev_error_[j]));
     prev_error_[j] = error;
   }
-  if (recording_) record_.push_back({cycle_, keyframe(), target_, measured, *command});
+  if (recording_)
+    record_.push_back(
+        {cycle_, keyframe(), WithOffsets(*robot_, target_, offsets_), measured, *command});
   ++cycle_;
 }
 
@@ -152,12 +169,16 @@ void SlotExecutor::Cycle(const robot::JointArray<double>& measured,
     }
     const double pending =
         last_command_[j] / kDegPerCycleToRadPerS;  // deg the last command still moves
+    const double drive =
+        offsets_[j] == 0 ? target_[j] : ClampToRange(robot_->joints[j], target_[j] + offsets_[j]);
     const double to_go =
-        std::clamp(target_[j] - measured[j] - pending, -kMaxDegPerCycle, kMaxDegPerCycle);
+        std::clamp(drive - measured[j] - pending, -kMaxDegPerCycle, kMaxDegPerCycle);
     (*command)[j] = to_go * kDegPerCycleToRadPerS;
     last_command_[j] = (*command)[j];
   }
-  if (recording_) record_.push_back({cycle_, keyframe(), target_, measured, *command});
+  if (recording_)
+    record_.push_back(
+        {cycle_, keyframe(), WithOffsets(*robot_, target_, offsets_), measured, *command});
   ++cycle_;
   if (skill_ && !done()) {
     ++slot_cycle_;

@@ -63,6 +63,15 @@ class Executor {
   /// Records every cycle (off by default).
   virtual void set_recording(bool on) = 0;
   virtual const std::vector<CycleRecord>& record() const = 0;
+  /// Offsets (deg) the controller adds to the targets from now on (the sum clamped to the
+  /// joint ranges), without changing the targets a skill's relative keyframes add to: a
+  /// behaviour's correction on top of a running skill (the approach's stabilizer). Zero by
+  /// default; a cycle's record holds the target with its offset.
+  void SetOffsets(const robot::JointArray<double>& deg) { offsets_ = deg; }
+  const robot::JointArray<double>& offsets() const { return offsets_; }
+
+ protected:
+  robot::JointArray<double> offsets_{};
 };
 
 /// A new executor of `kind` for `robot` (kept by reference). `gains` apply to the keyframe

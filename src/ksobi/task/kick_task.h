@@ -4,11 +4,15 @@
 /// skill runs, and the world is simulated until the ball has stopped. It measures where the
 /// ball went and detects the failures the fitness functions punish.
 
+#include <Eigen/Core>
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "ksobi/common/geometry.h"
 #include "ksobi/common/rng.h"
+#include "ksobi/sim/field.h"
 #include "ksobi/sim/perception.h"
 #include "ksobi/sim/simulator.h"
 #include "ksobi/skill/episode.h"
@@ -111,6 +115,124 @@ double AirDistance(const std::vector<Vec3>& trajectory, double height);
 /// below the crossbar); a ball that stops short is extrapolated along its start-to-final line.
 bool CrossesGoal(const std::vector<Vec3>& trajectory, const Vec3& start, const Vec3& final_pos,
                  double goal_x, double half_width, double height);
+
+/// The failures and measurements of one kick trial, cycle by cycle, written into its result:
+/// the kick task's, and the approach's once its kick has started (behavior/approach).
+class KickJudge {
+ public:
+  KickJudge(const KickTaskConfig& c, const skill::Skill& s, const Vec3& ball, bool record,
+            KickResult* r)
+      : c_(c),
+        r_(*r),
+        ball_(ball),
+        record_(record),
+        num_keyframes_(static_cast<int>(s.keyframes.size())),
+        kick_keyframe_(KickKeyframeOf(s)),
+        still_cycles_(std::max(1, sim::CyclesIn(c.still_time))),
+        after_cycles_(sim::CyclesIn(c.after_skill)),
+        recent_(still_cycles_ + 1, ball) {
+    // "backward" is measured along the direction from the ball's start to the target
+    const Eigen::Vector2d d(c.target_x - ball.x(), c.target_y - ball.y());
+    toward_target_ = d.norm() > 1e-9 ? Eigen::Vector2d(d.normalized()) : Eigen::Vector2d(1, 0);
+    if (record) r_.trajectory.reserve(sim::CyclesIn(c.time_limit) + 1);
+  }
+
+  /// The first failure counts.
+  void Fail(Failure f, const std::string& why) {
+    if (r_.failure == Failure::kNone) {
+      r_.failure = f;
+      r_.detail = why;
+    }
+  }
+
+  /// After a settle cycle; false ends the trial.
+  bool Settling(const sim::Simulator& w) {
+    if (w.fault().active) {
+      Fail(Failure::kWorldFault, w.fault().what);
+      return false;
+    }
+    const sim::Perception& p = w.perception(0);
+    if (p.touching_ball) Fail(Failure::kRanIntoBall, "touched the ball while settling");
+    if (Fallen(p)) Fail(Failure::kFell, "fell while settling");
+    return r_.failure == Failure::kNone || !c_.stop_on_failure;
+  }
+
+  /// After skill cycle `cycle` (from 0), in which `keyframe` was active; true ends the trial.
+  bool Observe(const sim::Perception& p, int cycle, int keyframe, bool skill_over) {
+    if (record_) r_.trajectory.push_back(p.ball_pos);
+    recent_[cycle % recent_.size()] = p.ball_pos;
+    r_.max_height = std::max(r_.max_height, p.ball_pos.z() - sim::kBallRadius);
+    if (p.touching_ball && !prev_touch_) Touch(cycle, keyframe);
+    prev_touch_ = p.touching_ball;
+    if ((p.ball_pos - ball_).head<2>().dot(toward_target_) < c_.backward_x)
+      Fail(Failure::kKickedBackward,
+           "ball " + std::to_string(-c_.backward_x) + " m behind its start (away from the target)");
+    if (Fallen(p))
+      Fail(Failure::kFell,
+           "fell " + std::to_string((cycle + 1) * sim::kCycle) + " s after the start");
+    if (r_.failure != Failure::kNone && c_.stop_on_failure) return true;
+    // the ball has stopped: moved less than still_distance over still_time, skill over
+    if (skill_over && skill_end_ < 0) skill_end_ = cycle;
+    return skill_over && cycle >= still_cycles_ && cycle - skill_end_ >= after_cycles_ &&
+           (p.ball_pos - recent_[(cycle + 1) % recent_.size()]).norm() < c_.still_distance;
+  }
+
+  /// The measurements after `cycles` skill cycles, the ball at `ball_final`.
+  void Finish(const Vec3& ball_final, int cycles) {
+    r_.duration = cycles * sim::kCycle;
+    r_.ball_final = ball_final;
+    if (c_.require_touch && !r_.touched) Fail(Failure::kMissedBall, "never touched the ball");
+    const Vec3 d = r_.ball_final - r_.ball_start;
+    const Vec3 target(c_.target_x - r_.ball_start.x(), c_.target_y - r_.ball_start.y(), 0);
+    if (d.head<2>().norm() < 1e-6) {
+      r_.angle_offset_deg = 180.0;
+    } else {
+      const double a = std::atan2(d.y(), d.x()) - std::atan2(target.y(), target.x());
+      r_.angle_offset_deg = std::abs(WrapDeg(RadToDeg(a)));
+    }
+    std::vector<Vec3> path;
+    if (!r_.trajectory.empty()) {
+      path.reserve(r_.trajectory.size() + 1);
+      path.push_back(r_.ball_start);
+      path.insert(path.end(), r_.trajectory.begin(), r_.trajectory.end());
+      r_.air_distance = AirDistance(path, c_.air_height);
+    }
+    r_.goal_path = CrossesGoal(path, r_.ball_start, r_.ball_final, c_.target_x, sim::kGoalWidth / 2,
+                               sim::kGoalHeight);
+  }
+
+ private:
+  bool Fallen(const sim::Perception& p) const {
+    return sim::Fallen(p, c_.fall_tilt_deg, c_.fall_height);
+  }
+
+  // a fresh contact in skill cycle `cycle`
+  void Touch(int cycle, int keyframe) {
+    ++r_.touches;
+    if (!r_.touched) {
+      r_.touched = true;
+      r_.first_touch_time = (cycle + 1) * sim::kCycle;
+      r_.first_touch_keyframe = keyframe < 0 ? num_keyframes_ : keyframe;
+      if (kick_keyframe_ >= 0 && r_.first_touch_keyframe < kick_keyframe_) {
+        Fail(Failure::kRanIntoBall,
+             "touched the ball in keyframe " + std::to_string(r_.first_touch_keyframe) +
+                 ", before the kick keyframe " + std::to_string(kick_keyframe_));
+      }
+    }
+    if (c_.single_touch && r_.touches > 1)
+      Fail(Failure::kTouchedTwice, "touched the ball a second time");
+  }
+
+  const KickTaskConfig& c_;
+  KickResult& r_;
+  Vec3 ball_;
+  bool record_;
+  int num_keyframes_, kick_keyframe_, still_cycles_, after_cycles_;
+  std::vector<Vec3> recent_;  // ring of the last ball positions
+  Eigen::Vector2d toward_target_;
+  bool prev_touch_ = false;
+  int skill_end_ = -1;  // cycle at which the skill was over
+};
 
 /// One kick task: immutable configuration; RunTrial uses the caller's world (one per thread).
 class KickTask {

@@ -16,8 +16,6 @@ namespace ksobi::behavior {
 
 namespace {
 
-double WrapRad(double a) { return DegToRad(WrapDeg(RadToDeg(a))); }
-
 // the leg's time limit: a slow walk's time for its distance and turn, and a start; its par
 // time: the goals (0.8 m/s, 90 deg/s; a second more for facing the target)
 CourseLeg Leg(const char* name, double forward, double left, double turn, bool face, double hold) {
@@ -37,10 +35,6 @@ Pose2 Compose(const Pose2& a, double forward, double left, double turn_rad) {
   const double c = std::cos(a.heading), s = std::sin(a.heading);
   return {a.x + c * forward - s * left, a.y + s * forward + c * left,
           WrapRad(a.heading + turn_rad)};
-}
-
-Pose2 PoseOf(const sim::Perception& p) {
-  return {p.torso_pos.x(), p.torso_pos.y(), DegToRad(sim::Heading(p.torso_rot))};
 }
 
 // 0..1 of the way from `from` to `to` that `at` has covered (distance and turn averaged over
@@ -96,6 +90,10 @@ double CourseSeconds(const WalkCourse& course) {
   double s = 0;
   for (const CourseLeg& l : course.legs) s += l.time_limit_s + l.hold_s;
   return s;
+}
+
+Pose2 FieldPoseOf(const sim::Perception& p) {
+  return {p.torso_pos.x(), p.torso_pos.y(), DegToRad(sim::Heading(p.torso_rot))};
 }
 
 WalkRequest GoToRequest(const Pose2& pose, const Pose2& target, bool face_target,
@@ -171,7 +169,7 @@ CourseResult RunWalkCourse(sim::Simulator& world, int robot, const WalkParams& p
   WalkDriver walk(world, robot, params, start);
 
   // the targets, one from the other, each moved by the trial's noise
-  Pose2 target = PoseOf(walk.perception());
+  Pose2 target = FieldPoseOf(walk.perception());
   const int cycles_max = sim::CyclesIn(CourseSeconds(course)) + 1;
   int cycle = 0;
   auto step = [&](const WalkRequest& r) {
@@ -192,18 +190,18 @@ CourseResult RunWalkCourse(sim::Simulator& world, int robot, const WalkParams& p
                      DegToRad(leg.turn_deg + rng.Uniform(-1, 1) * config.target_noise_deg));
     out.legs.emplace_back();
     CourseLegResult& lr = out.legs.back();
-    const Pose2 leg_start = PoseOf(walk.perception());
+    const Pose2 leg_start = FieldPoseOf(walk.perception());
     bool going = true;
     int leg_cycles = 0;
     const int limit = sim::CyclesIn(leg.time_limit_s);
-    while (going && !Reached(PoseOf(walk.perception()), target, config.go_to)) {
+    while (going && !Reached(FieldPoseOf(walk.perception()), target, config.go_to)) {
       if (leg_cycles >= limit) {
         out.timed_out = true;
         going = false;
         break;
       }
-      going = step(
-          GoToRequest(PoseOf(walk.perception()), target, leg.face_target, params, config.go_to));
+      going = step(GoToRequest(FieldPoseOf(walk.perception()), target, leg.face_target, params,
+                               config.go_to));
       ++leg_cycles;
     }
     if (going) {
@@ -212,7 +210,7 @@ CourseResult RunWalkCourse(sim::Simulator& world, int robot, const WalkParams& p
     }
     if (!going) {
       lr.time_s = -1;
-      lr.progress = Progress(leg_start, target, PoseOf(walk.perception()));
+      lr.progress = Progress(leg_start, target, FieldPoseOf(walk.perception()));
       break;
     }
     lr.reached = true;

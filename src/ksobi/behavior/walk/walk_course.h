@@ -55,6 +55,8 @@ struct Pose2 {
   double x = 0, y = 0, heading = 0;
 };
 
+/// The torso's field pose from the world's ground truth (the referee's view of the robot).
+Pose2 FieldPoseOf(const sim::Perception& p);
 /// The go-to controller's settings.
 struct GoToConfig {
   double reach_m = 0.08;       ///< m: the target is reached this near

@@ -47,32 +47,18 @@ std::vector<std::string> WalkParamKeys() {
   return keys;
 }
 
-namespace {
-// finds the numeric field `key` of a set
-struct FieldFinder {
-  const std::string* key;
-  double* found = nullptr;
-  void operator()(const char* k, double& v) {
-    if (*key == k) found = &v;
-  }
-  void operator()(const char*, std::string&) {}
-};
-}  // namespace
-
 bool GetWalkParam(const WalkParams& p, const std::string& key, double* value) {
   WalkParams copy = p;
-  FieldFinder f{&key};
-  WalkParams::Fields(f, copy);
-  if (!f.found) return false;
-  *value = *f.found;
+  const double* v = RecordNumber(&copy, key);
+  if (!v) return false;
+  *value = *v;
   return true;
 }
 
 bool SetWalkParam(WalkParams* p, const std::string& key, double value) {
-  FieldFinder f{&key};
-  WalkParams::Fields(f, *p);
-  if (!f.found) return false;
-  *f.found = value;
+  double* v = RecordNumber(p, key);
+  if (!v) return false;
+  *v = value;
   return true;
 }
 
