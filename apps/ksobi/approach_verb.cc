@@ -33,8 +33,8 @@ behavior::ApproachParams Params(const ApproachOpts& o, const std::string& kick_n
   std::string file = o.params;
   const std::string shipped = std::string(KSOBI_DATA_DIR) + "/approach/" + kick_name + ".json";
   if (file.empty() && std::filesystem::exists(shipped)) file = shipped;
-  behavior::ApproachParams p = file.empty() ? behavior::ApproachParams{}
-                                            : behavior::LoadApproachParams(file);
+  behavior::ApproachParams p =
+      file.empty() ? behavior::ApproachParams{} : behavior::LoadApproachParams(file);
   if (!o.stabilize.empty()) p.mode = behavior::StabilizeModeFromName(o.stabilize);
   return p;
 }
@@ -54,9 +54,9 @@ void Run(ApproachOpts o, bool anywhere) {
   const skill::Skill kick = skill::LoadSkill(o.kick);
   const std::string kick_name = std::filesystem::path(o.kick).stem().string();
   const behavior::ApproachParams params = Params(o, kick_name);
-  const std::string walk_file = o.walk_params.empty() ? std::string(KSOBI_DATA_DIR) + "/walk/" +
-                                                            params.walk_set + ".json"
-                                                      : o.walk_params;
+  const std::string walk_file =
+      o.walk_params.empty() ? std::string(KSOBI_DATA_DIR) + "/walk/" + params.walk_set + ".json"
+                            : o.walk_params;
   const behavior::WalkParams walk = behavior::LoadWalkParams(walk_file, o.type);
   const sim::WorldFactory make = o.sim.Factory(o.type);
   o.run.threads = o.sim.Workers(o.run.threads);
@@ -83,15 +83,14 @@ void Run(ApproachOpts o, bool anywhere) {
     return;
   }
   std::printf("%s approach, %s stabilization, %s: %d trials (seed %llu)\n", e.experiment.c_str(),
-              e.mode.c_str(), kick_name.c_str(), e.trials,
-              static_cast<unsigned long long>(e.seed));
-  std::printf("  success %.1f %% (95 %% CI %.1f-%.1f %%): kicks of at least %.2f m (%.0f %% of the "
-              "fixed-spot %.2f m)\n",
-              100 * e.success.rate, 100 * e.success.lo, 100 * e.success.hi, e.min_distance_m,
-              100 * o.run.min_fraction, e.reference_distance_m);
+              e.mode.c_str(), kick_name.c_str(), e.trials, static_cast<unsigned long long>(e.seed));
+  std::printf(
+      "  success %.1f %% (95 %% CI %.1f-%.1f %%): kicks of at least %.2f m (%.0f %% of the "
+      "fixed-spot %.2f m)\n",
+      100 * e.success.rate, 100 * e.success.lo, 100 * e.success.hi, e.min_distance_m,
+      100 * o.run.min_fraction, e.reference_distance_m);
   std::printf("  mean distance %.2f m, angle error %.1f deg, time to kick %.2f s, falls %.1f %%\n",
-              e.mean_distance_m, e.mean_angle_error_deg, e.mean_time_to_kick_s,
-              100 * e.fall_rate);
+              e.mean_distance_m, e.mean_angle_error_deg, e.mean_time_to_kick_s, 100 * e.fall_rate);
   for (const auto& [why, n] : e.failures) std::printf("  %-18s %d\n", why.c_str(), n);
 }
 
@@ -133,7 +132,8 @@ struct OptimizeOpts {
 void Optimize(OptimizeOpts o, const CLI::App& cmd) {
   const learn::StopOnSignals signals;
   const learn::RunControl control = ConsoleControl("approach optimize", o.json, signals.stop());
-  const learn::ResumeOptions ro = ResumeOptionsOf(cmd, o.run.optimize.generations, o.run.world.sims);
+  const learn::ResumeOptions ro =
+      ResumeOptionsOf(cmd, o.run.optimize.generations, o.run.world.sims);
   learn::ApproachRunConfig& c = o.run;
   const std::string kick_name = std::filesystem::path(c.kick).stem().string();
   const std::string shipped = std::string(KSOBI_DATA_DIR) + "/approach/" + kick_name + ".json";
@@ -178,11 +178,11 @@ void RegisterApproach(CLI::App& app) {
   ex->callback([x] { Run(*x, false); });
   auto v = std::make_shared<ApproachOpts>();
   CLI::App* ev = ap->add_subcommand(
-      "evaluate", "from a random place MIN..MAX m from a ball at a random spot: walk, plant, kick "
-                  "at the goal");
+      "evaluate",
+      "from a random place MIN..MAX m from a ball at a random spot: walk, plant, kick "
+      "at the goal");
   AddOptions(ev, v.get());
-  ev->add_option("--from-distance", v->distance, "MIN..MAX m from the ball")
-      ->capture_default_str();
+  ev->add_option("--from-distance", v->distance, "MIN..MAX m from the ball")->capture_default_str();
   ev->add_flag("!--one-foot", v->run.both_feet, "kick with the kick's own foot only");
   ev->callback([v] { Run(*v, true); });
 

@@ -52,7 +52,8 @@ void RegisterDemo(CLI::App& app) {
       throw ExitStatus{InterruptedStatus(signals.signal()),
                        "interrupted: resume with  ksobi demo --resume " + dir};
     }
-    std::printf("\n%s\n%s", r.table1.c_str(), r.kickoff_table.c_str());
+    std::printf("\n%s\n%s\n%s", r.table1.c_str(), r.kickoff_table.c_str(),
+                r.approach_table.c_str());
     const std::string html = report::WriteReport(dir, dir + "/report.html");
     std::printf("\nwrote %s (%.0f s)\n", html.c_str(),
                 std::chrono::duration<double>(Clock::now() - t0).count());

@@ -25,5 +25,6 @@ ksobi_add_test(ksobi_behavior_test
     test/fall_test.cc
     test/getup_episode_test.cc
     test/stabilizer_test.cc
+    test/approach_test.cc
   LIBS ksobi_behavior ksobi_sim_worlds
 )

@@ -45,6 +45,9 @@ std::vector<ApproachParamRange> AllApproachParams() {
           {"stabilize.capture_gain_lateral", 0, 2, 0.1},
           {"stabilize.measured_gain", 0, 1, 0.05},
           {"stabilize.velocity_filter", 0.05, 1, 0.05},
+          {"stabilize.velocity_deadband", 0, 0.2, 0.01},
+          {"stabilize.max_rate_deg", 0.1, 3, 0.1},
+          {"plant.swing_out_m", -0.02, 0.06, 0.005},
           {"box.left_m", 0, 0.08, 0.005},
           {"box.right_m", 0, 0.08, 0.005},
           {"box.front_m", 0, 0.08, 0.005},
@@ -57,12 +60,10 @@ std::vector<ApproachParamRange> AllApproachParams() {
 }
 
 std::vector<ApproachParamRange> DefaultApproachSpace(StabilizeMode mode) {
-  std::vector<std::string> keys = {"start_right_m",   "start_forward_m",
-                                   "plant_right_m",   "plant_forward_m",
-                                   "plant_ccw_deg",   "plant_follow",
-                                   "plant.shift_s",   "plant.swing_s",
-                                   "plant.transfer_s", "plant.transfer_fraction",
-                                   "plant.lift_m",    "stabilize_s",
+  std::vector<std::string> keys = {"start_right_m",           "start_forward_m", "plant_right_m",
+                                   "plant_forward_m",         "plant_ccw_deg",   "plant_follow",
+                                   "plant.shift_s",           "plant.swing_s",   "plant.transfer_s",
+                                   "plant.transfer_fraction", "plant.lift_m",    "stabilize_s",
                                    "to_kick_pose_s"};
   if (mode == StabilizeMode::kKeyframe) {
     keys.insert(keys.end(), {"key_ankle_pitch_deg", "key_ankle_roll_deg", "key_hip_roll_deg"});
@@ -114,9 +115,9 @@ class ApproachWorker final : public eval::Worker {
                  const behavior::WalkParams& walk, std::unique_ptr<sim::Simulator> world)
       : objective_(o), walk_(walk), world_(std::move(world)) {
     const bool anywhere = o->config().experiment == "anywhere";
-    kicks_ = behavior::MakeApproachKicks(kick, world_->description(0), walk_,
-                                         anywhere && o->config().run.both_feet, &mirror_,
-                                         world_.get());
+    kicks_ =
+        behavior::MakeApproachKicks(kick, world_->description(0), walk_,
+                                    anywhere && o->config().run.both_feet, &mirror_, world_.get());
   }
 
   EvalResult Evaluate(const std::vector<double>& x, uint64_t seed) override {

@@ -33,7 +33,7 @@ std::vector<ApproachParamRange> ApproachSpace(const std::vector<std::string>& ke
                                               behavior::StabilizeMode mode);
 
 struct ApproachObjectiveConfig {
-  std::string experiment = "box";  ///< box | anywhere
+  std::string experiment = "box";   ///< box | anywhere
   behavior::ApproachRunConfig run;  ///< its box, distances, min_fraction (trials unused)
   int trials = 20;                  ///< trials per candidate (mean fitness)
   std::vector<std::string> keys;    ///< the searched parameters; empty: the mode's default

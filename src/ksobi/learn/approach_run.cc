@@ -39,10 +39,10 @@ ApproachRunResult Execute(ApproachRunConfig c, const std::string& dir, bool resu
   const ApproachObjective objective(seed, kick, walk, c.objective);
   out.parameters = objective.size();
   std::unique_ptr<eval::MpiSession> mpi;
-  std::unique_ptr<eval::Backend> backend = MakeRunBackend(
-      c.backend, objective.Factory(worlds), threads,
-      c.job_timeout > 0 ? c.job_timeout : 30 + 30.0 * c.objective.trials, &mpi, &out.mpi_worker,
-      control);
+  std::unique_ptr<eval::Backend> backend =
+      MakeRunBackend(c.backend, objective.Factory(worlds), threads,
+                     c.job_timeout > 0 ? c.job_timeout : 30 + 30.0 * c.objective.trials, &mpi,
+                     &out.mpi_worker, control);
   if (out.mpi_worker) return out;
   out.backend = backend->name();
   out.workers = backend->workers();
@@ -67,9 +67,8 @@ ApproachRunResult Execute(ApproachRunConfig c, const std::string& dir, bool resu
   control.Log(kick.name + ", " + std::string(behavior::StabilizeModeName(seed.mode)) +
               " stabilization, " + std::to_string(out.parameters) + " parameters, " +
               c.objective.experiment + " experiment, " + std::to_string(c.objective.trials) +
-              " trial(s) per candidate, fixed-spot distance " + ref + " m, " + out.backend +
-              " x " + std::to_string(out.workers) + (resume ? ", resuming the run " : ", run ") +
-              dir);
+              " trial(s) per candidate, fixed-spot distance " + ref + " m, " + out.backend + " x " +
+              std::to_string(out.workers) + (resume ? ", resuming the run " : ", run ") + dir);
   out.summary = RunGenerations(objective, *backend, c.optimize, dir, resume, "approach", control);
 
   behavior::ApproachParams mean;
@@ -204,8 +203,7 @@ ApproachRunResult RunOrResumeApproachOptimization(const ApproachRunConfig& confi
   FromRecord(ReadRunRecord(dir), dir + "/config.json", &recorded);
   RequireSameConfiguration(dir, ToRecord(recorded), ToRecord(config),
                            {"params_copy", "kick_copy", "walk_copy", "world.physics_in_effect",
-                            "optimize.generations", "world.sim",
-                            "objective.reference_distance_m"});
+                            "optimize.generations", "world.sim", "objective.reference_distance_m"});
   return ResumeApproachOptimization(dir, resume, control);
 }
 

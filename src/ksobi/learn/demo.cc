@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "ksobi/behavior/approach/approach_eval.h"
 #include "ksobi/common/error.h"
 #include "ksobi/common/file_io.h"
 #include "ksobi/common/json.h"
@@ -263,6 +264,63 @@ struct Demo {
     }
     return t;
   }
+
+  // the approach (thesis section 6) with the shipped learned kick and its approach parameters:
+  // the fixed box with each stabilization, the third-size box, and from anywhere
+  std::string Approaches() {
+    const std::string adir = dir + "/approach";
+    fs::create_directories(adir);
+    const skill::Skill kick = skill::LoadSkill(config.data_dir + "/skills/learned_kick.json");
+    const std::string pfile = config.data_dir + "/approach/learned_kick.json";
+    behavior::ApproachParams params =
+        fs::exists(pfile) ? behavior::LoadApproachParams(pfile) : behavior::ApproachParams{};
+    const behavior::WalkParams walk =
+        behavior::LoadWalkParams(config.data_dir + "/walk/" + params.walk_set + ".json", 0);
+    struct Exp {
+      const char* file;
+      const char* mode;
+      double box;
+      bool anywhere;
+    };
+    const Exp exps[] = {{"box_keyframe", "keyframe", 0.1, false},
+                        {"box_dynamic", "dynamic", 0.1, false},
+                        {"box_momentum", "momentum", 0.1, false},
+                        {"box_third_momentum", "momentum", 0.1 / 3, false},
+                        {"anywhere", "", 0, true}};
+    std::string t =
+        Format("Approach and kick (learned_kick, %d trials each)\n", budget.approach_trials);
+    t += Format("%-22s %-9s %9s %15s %7s %9s\n", "experiment", "stabilize", "success", "95% CI",
+                "falls", "distance");
+    for (const Exp& x : exps) {
+      const std::string file = adir + "/" + x.file + ".json";
+      json j;
+      if (fs::exists(file)) {
+        j = ParseJson(ReadFile(file), file);
+      } else {
+        behavior::ApproachParams p = params;
+        if (*x.mode) p.mode = behavior::StabilizeModeFromName(x.mode);
+        behavior::ApproachRunConfig rc;
+        rc.trials = x.anywhere ? std::max(2, budget.approach_trials / 2) : budget.approach_trials;
+        rc.seed = config.seed;
+        rc.threads = threads;
+        rc.box_m = x.box;
+        rc.reference_trials = std::max(2, std::min(20, budget.approach_trials));
+        control.Log(Format("approach: %s, %d trials", x.file, rc.trials));
+        const behavior::ApproachEvaluation e =
+            x.anywhere ? behavior::RunAnywhere(worlds, kick, p, walk, rc)
+                       : behavior::RunBoxExperiment(worlds, kick, p, walk, rc);
+        j = behavior::ApproachEvaluationToJson(e, true);
+        WriteFileAtomic(file, j.dump() + "\n");
+      }
+      t +=
+          Format("%-22s %-9s %8.1f%% %6.1f-%5.1f%% %6.1f%% %8.2f m\n", x.file,
+                 j.at("stabilize").get<std::string>().c_str(),
+                 100 * j.at("success_rate").get<double>(), 100 * j.at("ci95")[0].get<double>(),
+                 100 * j.at("ci95")[1].get<double>(), 100 * j.at("fall_rate").get<double>(),
+                 j.at("mean_distance_m").is_number() ? j.at("mean_distance_m").get<double>() : 0.0);
+    }
+    return t;
+  }
 };
 
 }  // namespace
@@ -273,6 +331,7 @@ Budget BudgetFor(const std::string& name) {
     b.population = 200;
     b.generations_initial = 400;
     b.generations_variant = 400;
+    b.approach_trials = 1000;
   } else if (name == "tiny") {
     b.population = 6;
     b.generations_initial = 3;
@@ -282,6 +341,7 @@ Budget BudgetFor(const std::string& name) {
     b.eval_trials = 4;
     b.validation_trials = 2;
     b.kickoff_trials = 2;
+    b.approach_trials = 4;
   } else if (name != "quick") {
     throw InputError("--budget", 0, "expected quick, full or tiny, got '" + name + "'");
   }
@@ -420,6 +480,8 @@ DemoResult RunDemo(DemoConfig config, const std::string& dir, const RunControl& 
   out.table1 = d.Table1();
   // 4. behaviour integration: the kick-off pair against the formations
   out.kickoff_table = d.Kickoffs();
+  // 5. the approach: walking to the ball, the IK plant, stabilization, the kick
+  out.approach_table = d.Approaches();
   json record = Record(config, d.budget, d.threads);
   record["wall_seconds"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

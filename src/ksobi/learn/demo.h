@@ -28,6 +28,7 @@ struct Budget {
   double max_fall_rate = 0.05;    ///< an option above it is chosen only if all are
   int kickoff_trials = 200;       ///< kick-offs of the shipped pair per formation
   int sampling_every = 3;         ///< cycles between two observed keyframes
+  int approach_trials = 100;      ///< approaches of the shipped learned kick per experiment
   template <class V, class S>
   static void Fields(V& v, S& s) {
     v("population", s.population);
@@ -44,6 +45,7 @@ struct Budget {
     v("max_fall_rate_of_chosen", s.max_fall_rate);
     v("kickoff_trials", s.kickoff_trials);
     v("sampling_every_cycles", s.sampling_every);
+    v("approach_trials", s.approach_trials);
   }
 };
 
@@ -74,6 +76,7 @@ struct DemoResult {
   std::vector<results::KickSummary> rows;  ///< the Table 1 rows done
   std::string table1;                      ///< Table 1 as text
   std::string kickoff_table;               ///< the kick-off table as text ("" if not run)
+  std::string approach_table;              ///< the approach experiments as text
 };
 
 /// Runs (or, if DIR/config.json exists, resumes) the demo in `dir`; a resumed demo takes its

@@ -2,6 +2,7 @@ add_library(ksobi_report
   svg.cc
   report.cc
   kickoff_report.cc
+  approach_report.cc
 )
 target_link_libraries(ksobi_report PUBLIC ksobi_common ksobi_results PRIVATE nlohmann_json::nlohmann_json)
 

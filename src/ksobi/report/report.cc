@@ -1,5 +1,6 @@
 #include "ksobi/report/report.h"
 
+#include "ksobi/report/approach_report.h"
 #include "ksobi/report/kickoff_report.h"
 
 #include <algorithm>
@@ -621,6 +622,10 @@ std::string RenderHtml(const RunData& run) {
   // the two-agent kickoff (ksobi kickoff optimize/evaluate -o RUN_DIR/kickoff), when present
   if (fs::is_directory(fs::path(run.dir) / "kickoff"))
     h += RenderKickoffSection((fs::path(run.dir) / "kickoff").string());
+
+  // the approach experiments (RUN_DIR/approach/*.json: the demo, or ksobi approach --json)
+  if (fs::is_directory(fs::path(run.dir) / "approach"))
+    h += RenderApproachSection((fs::path(run.dir) / "approach").string());
 
   h += "<section id=\"inputs\">\n<h2>Input files</h2>\n<ul class=\"inputs\">\n";
   RenderInputs(run, h);

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <tuple>
 #include <utility>
 
@@ -496,6 +497,96 @@ std::string Plot::Svg() const {
   LegendSvg(f, out);
   out += "</svg>\n";
   return out;
+}
+
+void BinRates(const std::vector<double>& xs, const std::vector<double>& ys,
+              const std::vector<bool>& ok, Heatmap* h) {
+  const int n = h->nx * h->ny;
+  h->value.assign(n, std::numeric_limits<double>::quiet_NaN());
+  h->count.assign(n, 0);
+  std::vector<int> good(n, 0);
+  for (size_t i = 0; i < xs.size() && i < ys.size() && i < ok.size(); ++i) {
+    const double fx = (xs[i] - h->x0) / (h->x1 - h->x0), fy = (ys[i] - h->y0) / (h->y1 - h->y0);
+    if (!(fx >= 0 && fx <= 1 && fy >= 0 && fy <= 1)) continue;
+    const int cx = std::min(h->nx - 1, static_cast<int>(fx * h->nx));
+    const int cy = std::min(h->ny - 1, static_cast<int>(fy * h->ny));
+    ++h->count[cy * h->nx + cx];
+    good[cy * h->nx + cx] += ok[i];
+  }
+  for (int c = 0; c < n; ++c)
+    if (h->count[c] > 0) h->value[c] = static_cast<double>(good[c]) / h->count[c];
+}
+
+namespace {
+// red (0) - yellow (0.5) - green (1)
+std::string RateColor(double v) {
+  v = std::clamp(v, 0.0, 1.0);
+  const double r0[3] = {215, 48, 39}, y[3] = {254, 224, 139}, g[3] = {26, 152, 80};
+  double c[3];
+  for (int k = 0; k < 3; ++k)
+    c[k] = v < 0.5 ? r0[k] + (y[k] - r0[k]) * v * 2 : y[k] + (g[k] - y[k]) * (v - 0.5) * 2;
+  char b[16];
+  std::snprintf(b, sizeof b, "#%02x%02x%02x", static_cast<int>(c[0]), static_cast<int>(c[1]),
+                static_cast<int>(c[2]));
+  return b;
+}
+}  // namespace
+
+std::string HeatmapSvg(const Heatmap& h, int width, int height) {
+  const double left = 64, right = 16, top = 34, bottom = 48;
+  const double pw = width - left - right, ph = height - top - bottom;
+  const double cw = pw / h.nx, ch = ph / h.ny;
+  std::string o;
+  char b[512];
+  std::snprintf(b, sizeof b,
+                "<svg class=\"plot\" xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" "
+                "height=\"%d\" viewBox=\"0 0 %d %d\" font-family=\"sans-serif\" "
+                "font-size=\"12\">\n<rect width=\"%d\" height=\"%d\" fill=\"white\"/>\n"
+                "<text x=\"%g\" y=\"20\" font-size=\"14\" font-weight=\"600\" "
+                "text-anchor=\"middle\">%s</text>\n",
+                width, height, width, height, width, height, width / 2.0,
+                XmlEscape(h.title).c_str());
+  o += b;
+  for (int cy = 0; cy < h.ny; ++cy) {
+    for (int cx = 0; cx < h.nx; ++cx) {
+      const int c = cy * h.nx + cx;
+      const double v = c < static_cast<int>(h.value.size()) ? h.value[c] : NAN;
+      const double x = left + cx * cw, y = top + (h.ny - 1 - cy) * ch;  // y up
+      const bool empty = !std::isfinite(v);
+      std::snprintf(b, sizeof b,
+                    "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"%s\" "
+                    "stroke=\"white\"/>\n",
+                    x, y, cw, ch, empty ? "#eeeeee" : RateColor(v).c_str());
+      o += b;
+      if (!empty) {
+        std::snprintf(b, sizeof b,
+                      "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\" font-size=\"11\">"
+                      "%.0f%% (%d)</text>\n",
+                      x + cw / 2, y + ch / 2 + 4, 100 * v,
+                      c < static_cast<int>(h.count.size()) ? h.count[c] : 0);
+        o += b;
+      }
+    }
+  }
+  // axes: the range ends and the labels
+  std::snprintf(b, sizeof b,
+                "<text x=\"%g\" y=\"%g\" text-anchor=\"start\">%s</text>\n"
+                "<text x=\"%g\" y=\"%g\" text-anchor=\"end\">%s</text>\n"
+                "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">%s</text>\n",
+                left, top + ph + 16, FormatTick(h.x0, (h.x1 - h.x0) / 10).c_str(), left + pw,
+                top + ph + 16, FormatTick(h.x1, (h.x1 - h.x0) / 10).c_str(), left + pw / 2,
+                top + ph + 36, XmlEscape(h.x_label).c_str());
+  o += b;
+  std::snprintf(b, sizeof b,
+                "<text x=\"%g\" y=\"%g\" text-anchor=\"end\">%s</text>\n"
+                "<text x=\"%g\" y=\"%g\" text-anchor=\"end\">%s</text>\n"
+                "<text x=\"14\" y=\"%g\" text-anchor=\"middle\" transform=\"rotate(-90 14 %g)\">"
+                "%s</text>\n</svg>",
+                left - 4, top + ph, FormatTick(h.y0, (h.y1 - h.y0) / 10).c_str(), left - 4,
+                top + 10, FormatTick(h.y1, (h.y1 - h.y0) / 10).c_str(), top + ph / 2, top + ph / 2,
+                XmlEscape(h.y_label).c_str());
+  o += b;
+  return o;
 }
 
 }  // namespace ksobi::report

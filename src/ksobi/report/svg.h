@@ -105,4 +105,21 @@ class Plot {
   bool equal_aspect_ = false;
 };
 
+/// A heatmap: a grid of nx x ny cells over [x0, x1] x [y0, y1], each coloured by its value in
+/// [0, 1] (red 0, yellow 0.5, green 1; NaN: an empty cell) and labelled with it in percent and
+/// the count of samples it holds. Cells are row-major from (x0, y0).
+struct Heatmap {
+  std::string title, x_label, y_label;
+  double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+  int nx = 1, ny = 1;
+  std::vector<double> value;  ///< nx x ny, NaN where no sample fell
+  std::vector<int> count;     ///< nx x ny
+};
+/// Bins (xs[i], ys[i]) with success ok[i] into `h`'s grid (points outside are left out):
+/// value = the share of successes in each cell.
+void BinRates(const std::vector<double>& xs, const std::vector<double>& ys,
+              const std::vector<bool>& ok, Heatmap* h);
+/// The heatmap as one <svg> element (with a viewBox, so CSS can scale it).
+std::string HeatmapSvg(const Heatmap& h, int width_px, int height_px);
+
 }  // namespace ksobi::report

@@ -6,7 +6,7 @@ namespace ksobi::results {
 
 struct Proportion {
   int successes = 0, trials = 0;
-  double rate = 0;       ///< successes / trials (0 without trials)
+  double rate = 0;        ///< successes / trials (0 without trials)
   double lo = 0, hi = 1;  ///< the 95 % interval
 };
 

@@ -63,7 +63,8 @@ std::string ApproachParams::Validate() const {
       return "start_*_m, plant_*_m, torso_*_m and com_*_m must be finite and within 0.1 m";
   if (!(std::abs(plant_ccw_deg) <= 30)) return "plant_ccw_deg must be within 30 deg";
   if (!(plant_follow >= 0 && plant_follow <= 1)) return "plant_follow must be 0..1";
-  if (!(to_kick_pose_s > 0 && to_kick_pose_s <= 3)) return "to_kick_pose_s must be above 0 and at most 3 s";
+  if (!(to_kick_pose_s > 0 && to_kick_pose_s <= 3))
+    return "to_kick_pose_s must be above 0 and at most 3 s";
   for (double v : {key_ankle_pitch_deg, key_ankle_roll_deg, key_hip_roll_deg})
     if (!(std::abs(v) <= 20)) return "key_*_deg must be within 20 deg";
   if (!(stabilize_s >= 0 && stabilize_s <= 3)) return "stabilize_s must be 0..3 s";
@@ -104,7 +105,8 @@ ApproachParams LoadApproachParams(const std::string& path) {
   try {
     f.p.mode = StabilizeModeFromName(f.mode);
   } catch (const InputError&) {
-    throw InputError(path, 0, "field 'mode': '" + f.mode + "' is not keyframe, dynamic or momentum");
+    throw InputError(path, 0,
+                     "field 'mode': '" + f.mode + "' is not keyframe, dynamic or momentum");
   }
   if (const std::string e = f.p.Validate(); !e.empty()) throw InputError(path, 0, e);
   return f.p;
@@ -138,7 +140,8 @@ KickGeometry MakeKickGeometry(const skill::Skill& kick, const robot::NaoDescript
   const kinematics::KinematicModel km(nao);
   KickGeometry g;
   g.kick_pose = skill::FirstPose(kick, nao);
-  const std::vector<robot::JointArray<double>> frames = skill::AccumulatedTargets(kick, g.kick_pose);
+  const std::vector<robot::JointArray<double>> frames =
+      skill::AccumulatedTargets(kick, g.kick_pose);
   // the kicking leg: the metadata, else the foot that rises most over the keyframes
   const auto leg = kick.metadata.find("kicking_leg");
   if (leg != kick.metadata.end() && (leg->second == "left" || leg->second == "right")) {
@@ -147,11 +150,12 @@ KickGeometry MakeKickGeometry(const skill::Skill& kick, const robot::NaoDescript
     double rise[2] = {0, 0};
     for (Side s : {Side::kLeft, Side::kRight}) {
       const Side o = Other(s);
-      const double z0 = (SolePose(km, g.kick_pose, o).Inverse() * SolePose(km, g.kick_pose, s)).position.z();
+      const double z0 =
+          (SolePose(km, g.kick_pose, o).Inverse() * SolePose(km, g.kick_pose, s)).position.z();
       for (const auto& q : frames)
-        rise[static_cast<int>(s)] = std::max(
-            rise[static_cast<int>(s)],
-            (SolePose(km, q, o).Inverse() * SolePose(km, q, s)).position.z() - z0);
+        rise[static_cast<int>(s)] =
+            std::max(rise[static_cast<int>(s)],
+                     (SolePose(km, q, o).Inverse() * SolePose(km, q, s)).position.z() - z0);
     }
     if (std::max(rise[0], rise[1]) < 0.01)
       throw InputError(kick.name + ": neither foot lifts and no kicking_leg metadata");
@@ -176,7 +180,8 @@ KickGeometry MakeKickGeometry(const skill::Skill& kick, const robot::NaoDescript
   const double z0 = (p0.Inverse() * k0).position.z();
   g.lift_keyframe = static_cast<int>(frames.size());
   for (size_t k = 0; k < frames.size(); ++k) {
-    const Pose rel = SolePose(km, frames[k], g.plant).Inverse() * SolePose(km, frames[k], g.kick_leg);
+    const Pose rel =
+        SolePose(km, frames[k], g.plant).Inverse() * SolePose(km, frames[k], g.kick_leg);
     if (rel.position.z() - z0 > 0.01) {
       g.lift_keyframe = static_cast<int>(k);
       break;
@@ -287,7 +292,7 @@ WalkRequest ApproachRequest(const Pose2& pose, const Pose& kick_world, const Kic
                             const ApproachParams& ap, const WalkParams& walk) {
   const Pose2 ideal = FieldPose(kick_world * IdealStart(g, ap, false));
   const Vec3 rk = kick_world.Inverse() * Vec3(pose.x, pose.y, 0);  // the robot in K
-  const double behind = std::atan2(rk.x(), -rk.y());  // 0: straight behind the ball
+  const double behind = std::atan2(rk.x(), -rk.y());               // 0: straight behind the ball
   const double r = std::hypot(rk.x(), rk.y());
   GoToConfig go = ap.go_to;
   if (std::abs(behind) > DegToRad(ap.nav_ball_angle_deg) && r < 3) {
@@ -313,7 +318,8 @@ double KickCost(const Pose2& pose, const Pose& kick_world, const KickGeometry& g
   const Vec2 a(pose.x, pose.y), b(ideal.x, ideal.y), c(ball.x(), ball.y());
   double cost = (b - a).norm() + 0.3 * std::abs(WrapRad(ideal.heading - pose.heading));
   const Vec2 ab = b - a;
-  const double t = ab.squaredNorm() > 1e-9 ? std::clamp((c - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0;
+  const double t =
+      ab.squaredNorm() > 1e-9 ? std::clamp((c - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0;
   if ((a + t * ab - c).norm() < 0.15) cost += 0.5;
   return cost;
 }
@@ -402,7 +408,11 @@ ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
   if (!watch()) return res;
   // the settle is over: a robot placed against the ball has pushed it meanwhile
   if ((world.perception(0).ball_pos - start.ball).head<2>().norm() > 0.01) {
-    fail("ran_into_ball", "the ball moved while the robot stood at its start");
+    const Vec3& b = world.perception(0).ball_pos;
+    char where[96];
+    std::snprintf(where, sizeof where, " (from %.3f, %.3f to %.3f, %.3f)", start.ball.x(),
+                  start.ball.y(), b.x(), b.y());
+    fail("ran_into_ball", std::string("the ball moved while the robot stood at its start") + where);
     return res;
   }
   // walk into the box (the box experiment starts there)
@@ -452,9 +462,8 @@ ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
   const Pose g_world = Flat(TorsoWorld(p0) * stand_sole);
   // the plant foot's place: ideal from the ball, moved with the kicking foot by plant_follow
   // of how far that stands from its own ideal place
-  Pose plant_world =
-      kick_world * g.plant_in_kick *
-      YawPose(ap.plant_right_m, ap.plant_forward_m, DegToRad(ap.plant_ccw_deg));
+  Pose plant_world = kick_world * g.plant_in_kick *
+                     YawPose(ap.plant_right_m, ap.plant_forward_m, DegToRad(ap.plant_ccw_deg));
   {
     const Pose nominal_foot = plant_world * g.kick_foot_in_plant;
     const Vec3 d = g_world.position - nominal_foot.position;
@@ -525,7 +534,8 @@ ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
     if (ap.to_kick_pose) {
       const double s = std::min(1.0, (i + 1.0) / std::max(1, sim::CyclesIn(ap.to_kick_pose_s)));
       const double w = 0.5 - 0.5 * std::cos(kPi * s);
-      for (int j = 0; j < robot::kMaxJoints; ++j) base[j] = planted[j] + w * (entry[j] - planted[j]);
+      for (int j = 0; j < robot::kMaxJoints; ++j)
+        base[j] = planted[j] + w * (entry[j] - planted[j]);
       exec->SetTargets(base);
     }
     if (ap.mode == StabilizeMode::kKeyframe) {
@@ -539,9 +549,8 @@ ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
         offsets[LegJoint(sd, 1)] = s * ap.key_hip_roll_deg;
       }
     } else {
-      const StabilizeStep st =
-          stab.Solve(base, true, com_goal, tipping(), stab.TipVelocity(world.perception(0).gyro),
-                     &offsets);
+      const StabilizeStep st = stab.Solve(base, true, com_goal, tipping(),
+                                          stab.TipVelocity(world.perception(0).gyro), &offsets);
       res.stabilizer_refusals += st.refusals;
     }
     exec->SetOffsets(offsets);
@@ -566,7 +575,7 @@ ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
   task::KickJudge judge(kc, *kick.skill, start.ball, true, &kr);
   int kcycles = 0, lift_cycle = -1;
   robot::JointArray<double> retarget{}, stab_off{}, total{};
-  stab.Reset();
+  // the stabilizer goes on from the stabilization's offsets (rate-limited: no jump)
   for (const int max_cycles = sim::CyclesIn(kc.time_limit); kcycles < max_cycles;) {
     const int kf = kexec->keyframe();
     // drive once to advance the keyframes and see this cycle's nominal targets
@@ -575,7 +584,8 @@ ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
     // retarget: the kicking foot where the plant put it, seen from the torso the plant leg's
     // nominal angles give
     double keep = 1;
-    if (lift_cycle >= 0) keep = std::max(0.0, 1 - (kcycles - lift_cycle) * sim::kCycle / ap.release_s);
+    if (lift_cycle >= 0)
+      keep = std::max(0.0, 1 - (kcycles - lift_cycle) * sim::kCycle / ap.release_s);
     retarget.fill(0);
     if (ap.retarget && keep > 0) {
       const robot::JointArray<double> a = adapted(nominal, keep);
@@ -590,9 +600,8 @@ ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
         for (int j = 0; j < robot::kMaxJoints; ++j) with[j] += retarget[j];
         const Vec2 goal = ComInSole(km, nominal, g.plant).head<2>();
         goal_now = goal;
-        const StabilizeStep st =
-            stab.Solve(with, lift_cycle < 0, goal, tipping(),
-                       stab.TipVelocity(world.perception(0).gyro), &stab_off);
+        const StabilizeStep st = stab.Solve(with, lift_cycle < 0, goal, tipping(),
+                                            stab.TipVelocity(world.perception(0).gyro), &stab_off);
         res.stabilizer_refusals += st.refusals;
         for (double& v : stab_off) v *= keep_s;
       }

@@ -138,11 +138,11 @@ nlohmann::json ApproachParamsToJson(const ApproachParams& p);
 struct KickGeometry {
   kinematics::Side kick_leg = kinematics::Side::kLeft, plant = kinematics::Side::kRight;
   robot::JointArray<double> kick_pose{};  ///< deg, the kick's first pose
-  kinematics::Pose plant_in_kick;        ///< the plant sole (flat) in K
-  kinematics::Pose kick_foot_in_plant;   ///< the kicking sole (flat) in the plant frame
-  kinematics::Pose torso_in_plant;       ///< the torso in the plant frame, kick pose
-  Vec2 com_in_plant = Vec2::Zero();      ///< m, the kick pose's CoM, thesis frame (fwd, left)
-  kinematics::Pose stand_torso_in_kick;  ///< the ideal start: the standing torso (flat) in K
+  kinematics::Pose plant_in_kick;         ///< the plant sole (flat) in K
+  kinematics::Pose kick_foot_in_plant;    ///< the kicking sole (flat) in the plant frame
+  kinematics::Pose torso_in_plant;        ///< the torso in the plant frame, kick pose
+  Vec2 com_in_plant = Vec2::Zero();       ///< m, the kick pose's CoM, thesis frame (fwd, left)
+  kinematics::Pose stand_torso_in_kick;   ///< the ideal start: the standing torso (flat) in K
   /// where to place a robot standing (the trainer's torso pose, upright, z = 0) so that it
   /// settles there: the box experiment's start (differs from the above by the settling)
   kinematics::Pose stand_place_in_kick;
@@ -185,9 +185,9 @@ struct ApproachStart {
   bool at_ideal = true;
   StartOffset offset;
   double x = -2, y = 0, heading_deg = 0;
-  Vec3 ball = Vec3(0, 0, 0.042);     ///< the ball's place (at rest)
-  Vec2 target = Vec2(15, 0);         ///< the kick's target: the kick direction is toward it
-  double settle_s = 2;               ///< s standing before anything
+  Vec3 ball = Vec3(0, 0, 0.042);  ///< the ball's place (at rest)
+  Vec2 target = Vec2(15, 0);      ///< the kick's target: the kick direction is toward it
+  double settle_s = 2;            ///< s standing before anything
   bool beam_noise = false;
 };
 
@@ -206,7 +206,7 @@ struct ApproachResult {
   double distance_m = 0;         ///< m, the ball's travel along the kick direction
   double angle_error_deg = 180;  ///< deg, between the ball's travel and the kick direction
   Vec3 ball_start = Vec3::Zero(), ball_final = Vec3::Zero();
-  int stabilizer_refusals = 0;   ///< equations refused (their part left out)
+  int stabilizer_refusals = 0;  ///< equations refused (their part left out)
   double max_plant_ik_error_m = 0;
   bool fault = false;
 };
@@ -229,9 +229,9 @@ ApproachKicks MakeApproachKicks(const skill::Skill& kick, const robot::NaoDescri
 /// One cycle of an approach, for traces (`ksobi approach experiment --trace`): ground truth
 /// of the torso and the ball, the soles placed by the measured angles under the true torso.
 struct ApproachTraceRow {
-  double t = 0;            ///< s since the settle ended
-  std::string phase;       ///< walk, plant, stabilize, kick
-  int keyframe = -1;       ///< the kick's keyframe, -1 before
+  double t = 0;       ///< s since the settle ended
+  std::string phase;  ///< walk, plant, stabilize, kick
+  int keyframe = -1;  ///< the kick's keyframe, -1 before
   Vec3 torso = Vec3::Zero();
   double heading_deg = 0, tilt_deg = 0;
   Vec3 ball = Vec3::Zero();

@@ -31,8 +31,8 @@ std::string ApproachRunConfig::Validate() const {
   return "";
 }
 
-double ReferenceDistance(const sim::WorldFactory& make_world, const skill::Skill& kick,
-                         int trials, uint64_t seed, int threads) {
+double ReferenceDistance(const sim::WorldFactory& make_world, const skill::Skill& kick, int trials,
+                         uint64_t seed, int threads) {
   const task::KickTask kt(task::KickTaskConfig{});
   const task::Evaluation e = task::EvaluateSkill(make_world, kt, task::FitnessConfig{}, kick,
                                                  task::SkillStartPose(kick), trials, seed, threads);
@@ -105,15 +105,15 @@ ApproachEvaluation Run(const char* experiment, const sim::WorldFactory& make_wor
                        const ApproachTrialTrace& trace) {
   if (const std::string e = c.Validate(); !e.empty()) throw InputError(e);
   if (const std::string e = params.Validate(); !e.empty()) throw InputError(e);
-  const double reference = ReferenceDistance(make_world, kick, c.reference_trials,
-                                             c.seed, c.threads);
+  const double reference =
+      ReferenceDistance(make_world, kick, c.reference_trials, c.seed, c.threads);
   std::vector<ApproachTrial> trials(c.trials);
   std::vector<std::vector<ApproachTraceRow>> rows(trace ? c.trials : 0);
   sim::RunTrials(make_world, c.trials, c.threads, [&](sim::Simulator& world, int i) {
     // per world: the kicks (a mirror is built once per trial; cheap next to the trial)
     skill::Skill mirror;
-    const ApproachKicks kicks =
-        MakeApproachKicks(kick, world.description(0), walk, anywhere && c.both_feet, &mirror, &world);
+    const ApproachKicks kicks = MakeApproachKicks(kick, world.description(0), walk,
+                                                  anywhere && c.both_feet, &mirror, &world);
     ApproachTrace keep;
     if (trace) keep = [&rows, i](const ApproachTraceRow& r) { rows[i].push_back(r); };
     trials[i] = RunApproachTrial(world, kicks, params, walk, c, anywhere, reference,
@@ -135,8 +135,7 @@ ApproachEvaluation RunBoxExperiment(const sim::WorldFactory& make_world, const s
 
 ApproachEvaluation RunAnywhere(const sim::WorldFactory& make_world, const skill::Skill& kick,
                                const ApproachParams& params, const WalkParams& walk,
-                               const ApproachRunConfig& config,
-                               const ApproachTrialTrace& trace) {
+                               const ApproachRunConfig& config, const ApproachTrialTrace& trace) {
   return Run("anywhere", make_world, kick, params, walk, config, true, trace);
 }
 

@@ -29,8 +29,8 @@ struct ApproachRunConfig {
   double min_fraction = 0.8;  ///< of the reference distance: a shorter kick is short_kick
   int reference_trials = 20;  ///< fixed-spot kicks measuring the reference distance
   // the box experiment
-  double box_m = 0.1;   ///< m, side of the square of start points
-  double yaw_deg = 0;   ///< deg, start headings uniform in +- this
+  double box_m = 0.1;  ///< m, side of the square of start points
+  double yaw_deg = 0;  ///< deg, start headings uniform in +- this
   // from anywhere
   double min_distance_m = 0.5, max_distance_m = 5;  ///< m from the ball
   bool both_feet = true;  ///< the kick and its mirror, the foot chosen by cost
@@ -50,21 +50,21 @@ struct ApproachEvaluation {
   int trials = 0, successes = 0;
   results::Proportion success;
   std::map<std::string, int> failures;  ///< by reason
-  double mean_distance_m = 0;         ///< over the trials that kicked (no failure but short_kick)
-  double mean_time_to_kick_s = 0;     ///< over the successes (NaN without)
-  double mean_angle_error_deg = 0;    ///< over the trials that kicked
+  double mean_distance_m = 0;           ///< over the trials that kicked (no failure but short_kick)
+  double mean_time_to_kick_s = 0;       ///< over the successes (NaN without)
+  double mean_angle_error_deg = 0;      ///< over the trials that kicked
   double fall_rate = 0;
-  double reference_distance_m = 0;    ///< the kick's fixed-spot mean distance
-  double min_distance_m = 0;          ///< min_fraction x reference
-  int plant_refusals = 0;             ///< plant_unreachable trials
+  double reference_distance_m = 0;  ///< the kick's fixed-spot mean distance
+  double min_distance_m = 0;        ///< min_fraction x reference
+  int plant_refusals = 0;           ///< plant_unreachable trials
   uint64_t seed = 0;
   std::vector<ApproachTrial> per_trial;
 };
 
 /// The kick's mean distance on its fixed spot (task::KickTask, the default noise) over
 /// `trials` seeded trials, failures counting 0.
-double ReferenceDistance(const sim::WorldFactory& make_world, const skill::Skill& kick,
-                         int trials, uint64_t seed, int threads);
+double ReferenceDistance(const sim::WorldFactory& make_world, const skill::Skill& kick, int trials,
+                         uint64_t seed, int threads);
 
 /// Where trial `i` of an experiment starts (from its seed alone).
 ApproachStart BoxStart(const ApproachRunConfig& c, uint64_t trial_seed);
@@ -75,9 +75,8 @@ ApproachStart AnywhereStart(const ApproachRunConfig& c, uint64_t trial_seed);
 /// `reference_m`. `kicks`: the kick (and its mirror from anywhere), measured on this world.
 ApproachTrial RunApproachTrial(sim::Simulator& world, const ApproachKicks& kicks,
                                const ApproachParams& params, const WalkParams& walk,
-                               const ApproachRunConfig& config, bool anywhere,
-                               double reference_m, uint64_t trial_seed,
-                               const ApproachTrace& trace = nullptr);
+                               const ApproachRunConfig& config, bool anywhere, double reference_m,
+                               uint64_t trial_seed, const ApproachTrace& trace = nullptr);
 
 /// One trial's score for the optimization (larger is better): a success 1 + 0.25 x
 /// min(1.5, distance / reference) (longer kicks are better), less 0.02 per second to the kick

@@ -55,6 +55,8 @@ std::string PlantStepConfig::Validate() const {
   if (!(swing_s >= 0.06 && swing_s <= 2)) return "plant.swing_s must be 0.06..2 s";
   if (!(transfer_s >= 0.04 && transfer_s <= 2)) return "plant.transfer_s must be 0.04..2 s";
   if (!(lift_m >= 0 && lift_m <= 0.1)) return "plant.lift_m must be 0..0.1 m";
+  if (!(swing_out_m >= -0.05 && swing_out_m <= 0.08))
+    return "plant.swing_out_m must be -0.05..0.08 m";
   if (!(transfer_fraction >= 0 && transfer_fraction <= 1))
     return "plant.transfer_fraction must be 0..1";
   if (!(shift_fraction >= 0 && shift_fraction <= 1.2)) return "plant.shift_fraction must be 0..1.2";
@@ -102,6 +104,9 @@ PlantCheck PlantStep::Begin(const robot::JointArray<double>& q, const Pose& plan
       const double s = static_cast<double>(i - n_shift) / n_swing;
       foot = Blend(plant_start_, plant_target, Smooth(s));
       foot.position.z() += config_.lift_m * std::sin(kPi * s);
+      // outward: away from the standing foot, G's x toward the plant side
+      foot.position.x() +=
+          (plant_ == Side::kRight ? 1 : -1) * config_.swing_out_m * std::sin(kPi * s);
       // the torso starts toward its end pose as the foot lands
       torso = Blend(torso_shift, torso_end, 0.25 * config_.transfer_fraction * Smooth(s));
     } else {

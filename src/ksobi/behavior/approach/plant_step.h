@@ -21,6 +21,9 @@ struct PlantStepConfig {
   double swing_s = 0.40;     ///< s the plant foot is in the air
   double transfer_s = 0.60;  ///< s moving the torso to its end pose
   double lift_m = 0.025;     ///< m, the plant foot's highest lift
+  /// m, the plant foot's swing bowed outward (away from the standing foot) by up to this at
+  /// mid-swing: round the ball rather than past it
+  double swing_out_m = 0.0;
   /// of the way from over the standing foot to its end pose the torso goes in the transfer
   /// (the rest is left to what follows: the approach blends into the kick's pose)
   double transfer_fraction = 0.6;
@@ -28,14 +31,15 @@ struct PlantStepConfig {
   /// it), and where over the standing sole (m, G frame: right, forward)
   double shift_fraction = 0.8;
   double shift_x_m = 0, shift_y_m = 0;
-  double ik_tolerance_m = 0.01;   ///< m: a foot the IK misses by more is out of reach
-  double ik_tolerance_deg = 5;    ///< deg: likewise for its orientation
+  double ik_tolerance_m = 0.01;  ///< m: a foot the IK misses by more is out of reach
+  double ik_tolerance_deg = 5;   ///< deg: likewise for its orientation
   template <class V, class S>
   static void Fields(V& v, S& s) {
     v("shift_s", s.shift_s);
     v("swing_s", s.swing_s);
     v("transfer_s", s.transfer_s);
     v("lift_m", s.lift_m);
+    v("swing_out_m", s.swing_out_m);
     v("transfer_fraction", s.transfer_fraction);
     v("shift_fraction", s.shift_fraction);
     v("shift_x_m", s.shift_x_m);

@@ -100,7 +100,8 @@ StabilizeAngles SingleSupportAnkle(const Vec2& dir, double body_mass, double foo
                                    double roll_old_deg) {
   if (!dir.allFinite() || !std::isfinite(pitch_old_deg) || !std::isfinite(roll_old_deg))
     return Refuse("ankle: an input is not finite");
-  if (!(body_mass > foot_mass && foot_mass >= 0)) return Refuse("ankle: needs body mass > foot mass");
+  if (!(body_mass > foot_mass && foot_mass >= 0))
+    return Refuse("ankle: needs body mass > foot mass");
   if (!(com_mag_x > 0) || !(com_mag_y > 0)) return Refuse("ankle: the CoM is at the foot");
   const double k = body_mass / (body_mass - foot_mass);
   StabilizeAngles r;
@@ -115,8 +116,7 @@ StabilizeAngles SingleSupportAnkle(const Vec2& dir, double body_mass, double foo
 }
 
 StabilizeAngles DoubleSupportRoll(double dir_y, double body_mass, double leg_m, double llm,
-                                  double rlm, double ll_com_m, double rl_com_m,
-                                  double theta0_deg) {
+                                  double rlm, double ll_com_m, double rl_com_m, double theta0_deg) {
   for (double v : {dir_y, body_mass, leg_m, llm, rlm, ll_com_m, rl_com_m, theta0_deg})
     if (!std::isfinite(v)) return Refuse("double support: an input is not finite");
   const double denom = leg_m * (body_mass - llm - rlm) + ll_com_m * llm + rl_com_m * rlm;
@@ -144,7 +144,8 @@ std::string_view StabilizeModeName(StabilizeMode m) {
 }
 
 StabilizeMode StabilizeModeFromName(const std::string& name) {
-  for (StabilizeMode m : {StabilizeMode::kKeyframe, StabilizeMode::kDynamic, StabilizeMode::kMomentum})
+  for (StabilizeMode m :
+       {StabilizeMode::kKeyframe, StabilizeMode::kDynamic, StabilizeMode::kMomentum})
     if (name == StabilizeModeName(m)) return m;
   throw InputError("--stabilize: '" + name + "' is not keyframe, dynamic or momentum");
 }
@@ -152,11 +153,15 @@ StabilizeMode StabilizeModeFromName(const std::string& name) {
 std::string StabilizeConfig::Validate() const {
   if (!(arm_weight >= 0 && arm_weight <= 1)) return "stabilize.arm_weight must be 0..1";
   if (!(ankle_threshold_m >= 0)) return "stabilize.ankle_threshold_m must be >= 0";
-  if (!(max_offset_deg >= 0 && max_offset_deg <= 45)) return "stabilize.max_offset_deg must be 0..45";
-  if (!(capture_gain >= 0 && capture_gain <= 5) || !(capture_gain_lateral >= 0 && capture_gain_lateral <= 5))
+  if (!(max_offset_deg >= 0 && max_offset_deg <= 45))
+    return "stabilize.max_offset_deg must be 0..45";
+  if (!(capture_gain >= 0 && capture_gain <= 5) ||
+      !(capture_gain_lateral >= 0 && capture_gain_lateral <= 5))
     return "stabilize.capture_gain and capture_gain_lateral must be 0..5";
   if (!(measured_gain >= 0 && measured_gain <= 2)) return "stabilize.measured_gain must be 0..2";
   if (!(com_height_m > 0.05 && com_height_m < 1)) return "stabilize.com_height_m must be 0.05..1 m";
+  if (!(velocity_deadband >= 0)) return "stabilize.velocity_deadband must be >= 0";
+  if (!(max_rate_deg >= 0)) return "stabilize.max_rate_deg must be >= 0 (0: no limit)";
   if (!(velocity_filter > 0 && velocity_filter <= 1))
     return "stabilize.velocity_filter must be above 0 and at most 1";
   return "";
@@ -227,6 +232,7 @@ Stabilizer::LegGeometry Stabilizer::Legs(const robot::JointArray<double>& q) con
 void Stabilizer::Reset() {
   have_last_ = false;
   velocity_.setZero();
+  last_offsets_.fill(0);
 }
 
 Vec2 Stabilizer::TipVelocity(const Vec3& gyro_dps) const {
@@ -241,8 +247,8 @@ Vec2 Stabilizer::Com(const robot::JointArray<double>& q) const {
 }
 
 StabilizeStep Stabilizer::Solve(const robot::JointArray<double>& targets, bool double_support,
-                                const Vec2& desired, const Vec2& tipping,
-                                const Vec2& tip_velocity, robot::JointArray<double>* offsets) {
+                                const Vec2& desired, const Vec2& tipping, const Vec2& tip_velocity,
+                                robot::JointArray<double>* offsets) {
   StabilizeStep st;
   offsets->fill(0);
   robot::JointArray<double> q = targets;
@@ -253,10 +259,11 @@ StabilizeStep Stabilizer::Solve(const robot::JointArray<double>& targets, bool d
                            : tip_velocity;
     have_last_ = true;
     const double omega = std::sqrt(kG / config_.com_height_m);
-    goal = desired -
-           Vec2(config_.capture_gain * velocity_.x(), config_.capture_gain_lateral * velocity_.y()) /
-               omega -
-           config_.measured_gain * tipping;
+    goal =
+        desired -
+        Vec2(config_.capture_gain * velocity_.x(), config_.capture_gain_lateral * velocity_.y()) /
+            omega -
+        config_.measured_gain * tipping;
   }
   if (mode_ == StabilizeMode::kKeyframe) return st;  // keyframes carry it
   st.error = goal - Com(q);
@@ -340,10 +347,14 @@ StabilizeStep Stabilizer::Solve(const robot::JointArray<double>& targets, bool d
     err = goal - Com(q);
   }
   for (int j = 0; j < robot_->num_joints(); ++j) {
-    const double o = std::clamp(q[j] - targets[j], -config_.max_offset_deg, config_.max_offset_deg);
+    double o = std::clamp(q[j] - targets[j], -config_.max_offset_deg, config_.max_offset_deg);
+    if (config_.max_rate_deg > 0)
+      o = std::clamp(o, last_offsets_[j] - config_.max_rate_deg,
+                     last_offsets_[j] + config_.max_rate_deg);
     (*offsets)[j] = skill::ClampToRange(robot_->joints[j], targets[j] + o) - targets[j];
     q[j] = targets[j] + (*offsets)[j];
   }
+  last_offsets_ = *offsets;
   st.residual = goal - Com(q);
   return st;
 }

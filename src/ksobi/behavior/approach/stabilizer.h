@@ -20,7 +20,7 @@ using Vec2 = Eigen::Vector2d;
 /// [-1, 1], a zero length, a value that is not finite, an angle outside its joint's range).
 struct StabilizeAngles {
   bool ok = false;
-  std::string why;  ///< why it was refused ("" when ok)
+  std::string why;      ///< why it was refused ("" when ok)
   double a = 0, b = 0;  ///< arms: A1 (shoulder pitch), A2 (shoulder roll); ankle: pitch, roll
 };
 
@@ -41,8 +41,7 @@ StabilizeAngles SingleSupportAnkle(const Vec2& dir, double body_mass, double foo
 /// llCom llm + rlCom rlm)); the ankle rolls go from theta0 to theta, the hip rolls by the
 /// opposite amount (the feet stay flat). Returns theta in `a`.
 StabilizeAngles DoubleSupportRoll(double dir_y, double body_mass, double leg_m, double llm,
-                                  double rlm, double ll_com_m, double rl_com_m,
-                                  double theta0_deg);
+                                  double rlm, double ll_com_m, double rl_com_m, double theta0_deg);
 
 /// How the approach stabilizes the robot between the plant and the kick, and during the
 /// kick's double support.
@@ -57,10 +56,10 @@ StabilizeMode StabilizeModeFromName(const std::string& name);
 
 /// The Stabilizer's switches and gains.
 struct StabilizeConfig {
-  bool arms = true;         ///< 6.2.1 first
-  bool ankles = true;       ///< then 6.2.2
-  bool hips = true;         ///< in double support, the hip rolls with the ankle rolls
-  double arm_weight = 1;    ///< of the way from the arms' angles to the equations' (0..1)
+  bool arms = true;                 ///< 6.2.1 first
+  bool ankles = true;               ///< then 6.2.2
+  bool hips = true;                 ///< in double support, the hip rolls with the ankle rolls
+  double arm_weight = 1;            ///< of the way from the arms' angles to the equations' (0..1)
   double ankle_threshold_m = 0.02;  ///< the ankles act only when the arms leave more than this
   double max_offset_deg = 12;       ///< largest offset on any joint
   /// momentum mode: the desired point moved against the CoM velocity by this many
@@ -68,8 +67,10 @@ struct StabilizeConfig {
   double capture_gain = 0.5;
   double capture_gain_lateral = 0.2;  ///< the same to the sides
   double measured_gain = 0;
-  double com_height_m = 0.26;   ///< the pendulum's height for omega = sqrt(g / h)
-  double velocity_filter = 0.5;  ///< weight of a new CoM velocity sample (per cycle)
+  double com_height_m = 0.26;       ///< the pendulum's height for omega = sqrt(g / h)
+  double velocity_filter = 0.5;     ///< weight of a new CoM velocity sample (per cycle)
+  double velocity_deadband = 0.03;  ///< m/s: a tip velocity below this is left alone
+  double max_rate_deg = 1.0;        ///< deg per cycle an offset changes at most (0: any)
   template <class V, class S>
   static void Fields(V& v, S& s) {
     v("arms", s.arms);
@@ -83,6 +84,8 @@ struct StabilizeConfig {
     v("measured_gain", s.measured_gain);
     v("com_height_m", s.com_height_m);
     v("velocity_filter", s.velocity_filter);
+    v("velocity_deadband", s.velocity_deadband);
+    v("max_rate_deg", s.max_rate_deg);
   }
   std::string Validate() const;
 };
@@ -148,6 +151,7 @@ class Stabilizer {
   double pitch_sign_[2] = {1, 1}, roll_sign_[2] = {1, 1}, hip_per_ankle_[2] = {-1, -1};
   bool have_last_ = false;
   Vec2 velocity_ = Vec2::Zero();
+  robot::JointArray<double> last_offsets_{};
 };
 
 }  // namespace ksobi::behavior

@@ -78,12 +78,12 @@ TEST(DoubleSupportRoll, RefusesOutOfRange) {
   EXPECT_FALSE(DoubleSupportRoll(0.5, 4.607, 0.3, 1.04, 1.04, 0.15, 0.15, 0).ok);
   EXPECT_FALSE(DoubleSupportRoll(0.01, 4.607, 0, 1.04, 1.04, 0, 0, 0).ok);  // no moment
   EXPECT_FALSE(
-      DoubleSupportRoll(std::numeric_limits<double>::infinity(), 4.607, 0.3, 1, 1, 0.1, 0.1, 0)
-          .ok);
+      DoubleSupportRoll(std::numeric_limits<double>::infinity(), 4.607, 0.3, 1, 1, 0.1, 0.1, 0).ok);
 }
 
 TEST(StabilizeMode, Names) {
-  for (StabilizeMode m : {StabilizeMode::kKeyframe, StabilizeMode::kDynamic, StabilizeMode::kMomentum})
+  for (StabilizeMode m :
+       {StabilizeMode::kKeyframe, StabilizeMode::kDynamic, StabilizeMode::kMomentum})
     EXPECT_EQ(StabilizeModeFromName(std::string(StabilizeModeName(m))), m);
   EXPECT_THROW(StabilizeModeFromName("magic"), InputError);
 }
@@ -103,6 +103,7 @@ TEST(Stabilizer, MovesThePredictedComTowardTheGoal) {
       StabilizeConfig c;
       c.arms = false;  // the ankles (and hips) alone: their effect is the large one
       c.ankle_threshold_m = 0;
+      c.max_rate_deg = 0;  // one solve, the whole way
       Stabilizer st(nao, Side::kRight, StabilizeMode::kDynamic, c);
       const Vec2 now = ComInSole(km, q, Side::kRight).head<2>();
       robot::JointArray<double> off{};
@@ -134,6 +135,26 @@ TEST(Stabilizer, MovesThePredictedComTowardTheGoal) {
   }
 }
 
+TEST(Stabilizer, OffsetsChangeAtMostTheRateLimitPerSolve) {
+  const robot::NaoDescription nao = robot::MakeNao(0);
+  const kinematics::KinematicModel km(nao);
+  const robot::JointArray<double> q = Standing(nao);
+  StabilizeConfig c;
+  c.arms = false;
+  c.ankle_threshold_m = 0;
+  c.max_rate_deg = 0.5;
+  Stabilizer st(nao, Side::kRight, StabilizeMode::kDynamic, c);
+  const Vec2 goal = ComInSole(km, q, Side::kRight).head<2>() + Vec2(0.03, 0);
+  robot::JointArray<double> off{}, prev{};
+  double residual = 1;
+  for (int i = 0; i < 40; ++i) {
+    residual = st.Solve(q, false, goal, Vec2::Zero(), Vec2::Zero(), &off).residual.norm();
+    for (int j = 0; j < robot::kMaxJoints; ++j) EXPECT_LE(std::abs(off[j] - prev[j]), 0.5 + 1e-12);
+    prev = off;
+  }
+  EXPECT_LT(residual, 0.01);  // it gets there, a step at a time
+}
+
 TEST(Stabilizer, KeyframeModeLeavesTheTargetsAlone) {
   const robot::NaoDescription nao = robot::MakeNao(0);
   const robot::JointArray<double> q = Standing(nao);
@@ -149,6 +170,7 @@ TEST(Stabilizer, OffsetsStayWithinTheirLimit) {
   const robot::JointArray<double> q = Standing(nao);
   StabilizeConfig c;
   c.max_offset_deg = 2;
+  c.max_rate_deg = 0;
   Stabilizer st(nao, Side::kLeft, StabilizeMode::kDynamic, c);
   robot::JointArray<double> off{};
   st.Solve(q, false, Vec2(0.2, -0.2), Vec2::Zero(), Vec2::Zero(), &off);
@@ -166,6 +188,8 @@ TEST(Stabilizer, MomentumLeansAgainstATopple) {
   c.ankle_threshold_m = 0;
   c.measured_gain = 0;
   c.velocity_filter = 1;
+  c.velocity_deadband = 0;
+  c.max_rate_deg = 0;
   Stabilizer st(nao, Side::kRight, StabilizeMode::kMomentum, c);
   const Vec2 now = ComInSole(km, q, Side::kRight).head<2>();
   robot::JointArray<double> off{};

@@ -88,4 +88,22 @@ TEST(Record, AWrongTypeNamesTheSourceAndTheField) {
 }
 
 }  // namespace
+TEST(Record, NumbersByDottedKey) {
+  Outer o;
+  ASSERT_NE(RecordNumber(&o, "settle"), nullptr);
+  *RecordNumber(&o, "inner.noise") = 5;
+  EXPECT_EQ(o.inner.noise, 5);
+  EXPECT_EQ(RecordNumber(&o, "trials"), nullptr);  // not a floating-point field
+  EXPECT_EQ(RecordNumber(&o, "name"), nullptr);
+  EXPECT_EQ(RecordNumber(&o, "inner"), nullptr);
+  EXPECT_EQ(RecordNumber(&o, "nothing.noise"), nullptr);
+}
+
+TEST(Record, UnknownKeysAreFoundAtEveryLevel) {
+  const nlohmann::json j =
+      nlohmann::json::parse(R"({"settle": 1, "setle": 2, "inner": {"noise": 1, "b": 2}})");
+  EXPECT_EQ(UnknownRecordKeys<Outer>(j), (std::vector<std::string>{"inner.b", "setle"}));
+  EXPECT_TRUE(UnknownRecordKeys<Outer>(nlohmann::json::parse(R"({"inner": {}})")).empty());
+}
+
 }  // namespace ksobi

@@ -5,6 +5,7 @@
 
 #include "ksobi/common/error.h"
 #include "ksobi/results/kick_summary.h"
+#include "ksobi/results/proportion.h"
 #include "ksobi/results/stats.h"
 
 namespace ksobi::results {
@@ -175,4 +176,24 @@ TEST(KickEvalFile, TheWriterAndTheReaderAgree) {
 }
 
 }  // namespace
+TEST(Proportion, WilsonIntervals) {
+  // 0 of 10: [0, 0.2775]; 5 of 10: [0.2366, 0.7634]; 2911 of 10000 (the thesis's keyframe
+  // figure): +- 0.0089
+  Proportion p = WilsonInterval(0, 10);
+  EXPECT_EQ(p.rate, 0);
+  EXPECT_EQ(p.lo, 0);
+  EXPECT_NEAR(p.hi, 0.2775, 1e-4);
+  p = WilsonInterval(5, 10);
+  EXPECT_NEAR(p.lo, 0.2366, 1e-4);
+  EXPECT_NEAR(p.hi, 0.7634, 1e-4);
+  p = WilsonInterval(2911, 10000);
+  EXPECT_NEAR(p.rate, 0.2911, 1e-12);
+  EXPECT_NEAR(p.hi - p.lo, 2 * 0.0089, 4e-4);
+  p = WilsonInterval(10, 10);
+  EXPECT_NEAR(p.hi, 1, 1e-12);
+  EXPECT_LT(p.lo, 1);
+  EXPECT_THROW(WilsonInterval(3, 2), std::invalid_argument);
+  EXPECT_EQ(WilsonInterval(0, 0).trials, 0);
+}
+
 }  // namespace ksobi::results

@@ -76,6 +76,46 @@ TEST(KeyframeExecutor, RelativeKeyframesAccumulateOnTheTarget) {
   EXPECT_DOUBLE_EQ(ex2.targets()[kLle3], 100);
 }
 
+TEST(Executor, OffsetsAddToTheDrivenTargetsWithoutAccumulating) {
+  const auto nao = MakeNao(0);
+  Skill s;
+  s.name = "rel";
+  Keyframe a;
+  a.Set(kLle3, 10);
+  a.hold = 0.02;
+  Keyframe b;
+  b.Increment(kLle3, 5);
+  b.hold = 0.02;
+  s.keyframes = {a, b, b};
+  for (ExecutorKind kind : {ExecutorKind::kKeyframe, ExecutorKind::kSlot}) {
+    const auto ex = MakeExecutor(kind, nao);
+    JointArray<double> measured{}, cmd{}, plain{}, off{};
+    off[kLle3] = 4;
+    off[kLle2] = 200;  // past the range: the driven target is clamped to it
+    ex->SetOffsets(off);
+    EXPECT_EQ(ex->offsets()[kLle3], 4);
+    ex->set_recording(true);
+    ex->Start(s, measured);
+    const auto ref = MakeExecutor(kind, nao);
+    ref->Start(s, measured);
+    for (int i = 0; i < 3; ++i) {
+      ex->Cycle(measured, &cmd);
+      ref->Cycle(measured, &plain);
+      // the skill's own targets are those of an executor without offsets
+      EXPECT_EQ(ex->targets()[kLle3], ref->targets()[kLle3]) << i;
+      // the controller drove toward target + offset: a larger command than without (the slot
+      // executor's may both be at its cap)
+      if (kind == ExecutorKind::kKeyframe)
+        EXPECT_GT(cmd[kLle3], plain[kLle3]) << i;
+      else
+        EXPECT_GE(cmd[kLle3], plain[kLle3]) << i;
+      EXPECT_EQ(ex->record().back().target[kLle3], ex->targets()[kLle3] + 4);
+      EXPECT_EQ(ex->record().back().target[kLle2], nao.joints[kLle2].max_deg);
+    }
+    EXPECT_EQ(ex->targets()[kLle3], 20);  // 10 + 5 + 5: the offsets never entered the sum
+  }
+}
+
 TEST(KeyframeExecutor, ControllerAndScales) {
   const auto nao = MakeNao(0);
   Skill s;
