@@ -229,6 +229,26 @@ for key, f in (('evaluate learned_kick --trials 20 --seed 3', '$tmp/ev20.json'),
 print('    differs:', bad[:5]) if bad else None
 sys.exit(1 if bad else 0)"
 
+# the approach: the box experiment's keys, the same seed the same figures, bad input named
+"$ksobi" approach experiment --trials 3 --reference-trials 2 --threads 2 --json > "$tmp/ap1.json"; ca=$?
+"$ksobi" approach experiment --trials 3 --reference-trials 2 --threads 1 --json > "$tmp/ap2.json"
+check "approach experiment prints its keys" python3 -c "
+import json, sys
+a = json.load(open('$tmp/ap1.json'))
+ok = $ca == 0 and all(k in a for k in ('success_rate', 'ci95', 'trials', 'failures', 'mean_distance_m', 'reference_distance_m'))
+sys.exit(0 if ok and a['trials'] == 3 and a['stabilize'] == 'momentum' else 1)"
+check "approach experiment: the same seed gives the same result" python3 -c "
+import json, sys
+a, b = json.load(open('$tmp/ap1.json')), json.load(open('$tmp/ap2.json'))
+a.pop('threads'); b.pop('threads'); sys.exit(0 if a == b else 1)"
+echo '{"plant": {"swing": 0.4}}' > "$tmp/bad_ap.json"
+"$ksobi" approach experiment --trials 1 --params "$tmp/bad_ap.json" > /dev/null 2> "$tmp/e_ap"; cap=$?
+check "a bad approach parameter file names the field" bash -c "[ $cap -eq 1 ] && grep -q \"plant.swing\" '$tmp/e_ap'"
+"$ksobi" approach evaluate --trials 1 --from-distance 5..x > /dev/null 2> "$tmp/e_ap2"; cap2=$?
+check "a bad --from-distance is named" bash -c "[ $cap2 -eq 1 ] && grep -q -- '--from-distance' '$tmp/e_ap2'"
+"$ksobi" approach optimize --generations 1 --population 4 --trials 1 --validate 2 --reference-trials 1 --threads 2 --out "$tmp/apo" --json > "$tmp/apo.json" 2>/dev/null
+check "approach optimize writes best, mean and chosen sets that load" bash -c "[ -f '$tmp/apo/best.json' ] && [ -f '$tmp/apo/chosen.json' ] && '$ksobi' approach experiment --trials 1 --reference-trials 1 --params '$tmp/apo/chosen.json' --json > /dev/null"
+
 # the demo at a tiny budget: every artifact, the report, and resume after an interruption
 teacher="$root/data/skills/teacher_kick.xml"
 [ -f "$teacher" ] || teacher="$root/data/skills/kick_short_left.xml"
@@ -255,6 +275,12 @@ for run in ("opt_initial", "opt_accuracy", "opt_air"):
 html = open(f"{d}/report.html").read()
 ok &= "Table 1" in html and html.count("<svg") >= 3 and "learned" in html
 ok &= os.path.getsize(f"{d}/seed.json") > 0 and os.path.getsize(f"{d}/reduction.txt") > 0
+# the approach step: every experiment with its trials, and the report's section with heatmaps
+for e in ("box_keyframe", "box_dynamic", "box_momentum", "box_third_momentum", "anywhere"):
+    a = json.load(open(f"{d}/approach/{e}.json"))
+    ok &= all(k in a for k in ("success_rate", "ci95", "trials", "failures", "mean_distance_m"))
+    ok &= len(a["per_trial"]) == a["trials"] and 0 <= a["success_rate"] <= 1
+ok &= 'id="approach"' in html and "success over the start" in html
 sys.exit(0 if ok else 1)
 PY
 "$ksobi" demo --budget tiny --out "$tmp/demo2" --teacher "$teacher" > /dev/null 2>&1 &

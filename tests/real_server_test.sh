@@ -183,4 +183,19 @@ print('    %d of %d stood, mean %s s' % (r['successes'], r['trials'], r['mean_ti
 sys.exit(0 if r['faults'] == 0 and r['successes'] >= 2 and r['mean_time_s'] < 5 else 1)"
 done
 
+# the approach on the real server (README, "The approach": the third-size box 98 % of 100,
+# from anywhere ...): a plant and a kick from the box, a walk to a ball and a kick
+"$ksobi" approach experiment --box 0.033 --trials 4 --reference-trials 2 --seed 1 --sim "$sim" --json > "$tmp/approach_box.json"
+check "the approach kicks from the third-size box on rcssserver3d" python3 -c "
+import json, sys
+r = json.load(open('$tmp/approach_box.json'))
+print('    %d of %d, %.2f m (fixed spot %.2f m), failures %s' % (r['successes'], r['trials'], r['mean_distance_m'] or 0, r['reference_distance_m'], r['failures']))
+sys.exit(0 if 'world_fault' not in r['failures'] and r['successes'] >= 3 else 1)"
+"$ksobi" approach evaluate --trials 4 --reference-trials 2 --seed 1 --sim "$sim" --json > "$tmp/approach_any.json"
+check "the approach walks to a ball and kicks on rcssserver3d" python3 -c "
+import json, sys
+r = json.load(open('$tmp/approach_any.json'))
+print('    %d of %d, time to kick %s s, failures %s' % (r['successes'], r['trials'], r['mean_time_to_kick_s'], r['failures']))
+sys.exit(0 if 'world_fault' not in r['failures'] and r['successes'] >= 1 else 1)"
+
 exit $fail

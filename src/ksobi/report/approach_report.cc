@@ -51,13 +51,29 @@ std::string Map(const nlohmann::json& e, const std::string& source) {
   if (box) {
     const double half = std::max(0.005, 0.5 * e.value("box_m", 0.1));
     h = Heatmap{"success over the start offsets (" + std::to_string(ok.size()) + " trials)",
-                "start: m right of the kick direction", "m along it (toward the ball)",
-                -half, half, -half, half, 5, 5, {}, {}};
+                "start: m right of the kick direction",
+                "m along it (toward the ball)",
+                -half,
+                half,
+                -half,
+                half,
+                5,
+                5,
+                {},
+                {}};
   } else {
-    h = Heatmap{"success over the start relative to the ball (" + std::to_string(ok.size()) +
-                    " trials)",
-                "m right of the kick direction", "m along it (behind the ball < 0)",
-                -5, 5, -5, 5, 5, 5, {}, {}};
+    h = Heatmap{
+        "success over the start relative to the ball (" + std::to_string(ok.size()) + " trials)",
+        "m right of the kick direction",
+        "m along it (behind the ball < 0)",
+        -5,
+        5,
+        -5,
+        5,
+        5,
+        5,
+        {},
+        {}};
   }
   BinRates(xs, ys, ok, &h);
   return "<figure>" + HeatmapSvg(h, 480, 420) + "</figure>\n";

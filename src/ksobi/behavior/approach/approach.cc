@@ -363,6 +363,10 @@ ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
     ws.heading_deg = start.heading_deg;
   }
   WalkDriver driver(world, 0, walk, ws);
+  // the ball again, now that the game is on (rcssserver3d puts it back on the centre spot when
+  // the play mode changes), and a few cycles for the placement to show
+  world.PlaceBall(start.ball);
+  for (int i = 0; i < 10; ++i) driver.Cycle(WalkRequest{});
   int cycle = 0;
   auto fail = [&](const std::string& why, const std::string& detail) {
     if (res.failure.empty()) {

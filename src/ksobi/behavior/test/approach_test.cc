@@ -161,8 +161,8 @@ TEST(KickGeometry, FromTheKickAndMeasuredOnTheWorld) {
   EXPECT_LT((g.plant_in_kick.position - kinematic.plant_in_kick.position).norm(), 0.05);
   // a mirrored kick is the other foot's, its geometry the mirror image
   skill::Skill mirror;
-  const ApproachKicks both = MakeApproachKicks(kick, world->description(0), walk, true, &mirror,
-                                               world.get());
+  const ApproachKicks both =
+      MakeApproachKicks(kick, world->description(0), walk, true, &mirror, world.get());
   ASSERT_EQ(both.kicks.size(), 2u);
   EXPECT_EQ(both.kicks[1].geometry.kick_leg, Side::kRight);
   EXPECT_NEAR(both.kicks[1].geometry.plant_in_kick.position.x(),
