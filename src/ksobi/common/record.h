@@ -252,7 +252,7 @@ template <class C>
 std::vector<std::string> UnknownRecordKeys(const nlohmann::json& j) {
   std::vector<std::string> out;
   if (!j.is_object()) return out;
-  C probe{};
+  C probe;
   record_detail::UnknownKeys u(j, "", &out);
   RecordFields<C>::Visit(u, probe);
   u.Finish();

@@ -99,7 +99,7 @@ TEST(Stabilizer, MovesThePredictedComTowardTheGoal) {
   const kinematics::KinematicModel km(nao);
   const robot::JointArray<double> q = Standing(nao);
   for (bool double_support : {false, true}) {
-    for (const Vec2 shift : {Vec2(0.03, 0), Vec2(-0.03, 0), Vec2(0, 0.025), Vec2(0.02, -0.02)}) {
+    for (const Vec2& shift : {Vec2(0.03, 0), Vec2(-0.03, 0), Vec2(0, 0.025), Vec2(0.02, -0.02)}) {
       StabilizeConfig c;
       c.arms = false;  // the ankles (and hips) alone: their effect is the large one
       c.ankle_threshold_m = 0;
