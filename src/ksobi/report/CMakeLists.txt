@@ -8,3 +8,4 @@ target_link_libraries(ksobi_report PUBLIC ksobi_common ksobi_results PRIVATE nlo
 
 ksobi_add_test(ksobi_report_test SOURCES test/report_test.cc LIBS ksobi_report)
 ksobi_add_test(ksobi_kickoff_report_test SOURCES test/kickoff_report_test.cc LIBS ksobi_report)
+ksobi_add_test(ksobi_approach_report_test SOURCES test/approach_report_test.cc LIBS ksobi_report)
