@@ -40,6 +40,7 @@ TEST(Heatmap, BinsRatesIntoCells) {
 
 TEST(ApproachReport, TableAndHeatmaps) {
   const std::string dir = ::testing::TempDir() + "/approach_report";
+  std::filesystem::remove_all(dir);  // an earlier run's files would be read too
   std::filesystem::create_directories(dir);
   WriteFileAtomic(dir + "/box_momentum.json", R"({"experiment": "box", "stabilize": "momentum",
     "box_m": 0.1, "trials": 2, "success_rate": 0.5, "ci95": [0.09, 0.91], "fall_rate": 0.5,
@@ -65,6 +66,7 @@ TEST(ApproachReport, TableAndHeatmaps) {
 
 TEST(ApproachReport, EmptyAndMalformed) {
   const std::string dir = ::testing::TempDir() + "/approach_report_bad";
+  std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   EXPECT_NE(RenderApproachSection(dir).find("no approach experiments"), std::string::npos);
   WriteFileAtomic(dir + "/box.json", "{\"experiment\": ");
