@@ -14,6 +14,7 @@ add_library(ksobi_learn
   walk_run.cc
   approach_objective.cc
   approach_run.cc
+  param_space.cc
   world_config.cc
 )
 target_link_libraries(ksobi_learn PUBLIC ksobi_eval ksobi_sampling ksobi_task ksobi_reduce

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
 #include "ksobi/common/error.h"
 #include "ksobi/common/file_io.h"
@@ -80,20 +79,7 @@ std::vector<ApproachParamRange> DefaultApproachSpace(StabilizeMode mode) {
 std::vector<ApproachParamRange> ApproachSpace(const std::vector<std::string>& keys,
                                               StabilizeMode mode) {
   if (keys.empty()) return DefaultApproachSpace(mode);
-  const std::vector<ApproachParamRange> all = AllApproachParams();
-  std::vector<ApproachParamRange> out;
-  for (const std::string& k : keys) {
-    auto it = std::find_if(all.begin(), all.end(), [&](const auto& r) { return r.key == k; });
-    if (it == all.end()) {
-      std::string known;
-      for (const auto& r : all) known += (known.empty() ? "" : ", ") + r.key;
-      throw InputError("--keys: '" + k + "' is not a searched approach parameter (" + known + ")");
-    }
-    if (std::any_of(out.begin(), out.end(), [&](const auto& r) { return r.key == k; }))
-      throw InputError("--keys: '" + k + "' given twice");
-    out.push_back(*it);
-  }
-  return out;
+  return PickRanges(AllApproachParams(), keys, "approach");
 }
 
 std::string ApproachObjectiveConfig::Validate() const {
@@ -171,54 +157,15 @@ ApproachObjective::ApproachObjective(behavior::ApproachParams seed, skill::Skill
   if (const std::string e = seed_.Validate(); !e.empty()) throw InputError("the seed set: " + e);
 }
 
-std::vector<double> ApproachObjective::Initial() const {
-  std::vector<double> x;
-  behavior::ApproachParams p = seed_;
-  for (const ApproachParamRange& r : space_) {
-    const double* v = RecordNumber(&p, r.key);
-    x.push_back(std::clamp(v ? *v : 0.0, r.lower, r.upper));
-  }
-  return x;
-}
-
-std::vector<double> ApproachObjective::Lower() const {
-  std::vector<double> v;
-  for (const ApproachParamRange& r : space_) v.push_back(r.lower);
-  return v;
-}
-
-std::vector<double> ApproachObjective::Upper() const {
-  std::vector<double> v;
-  for (const ApproachParamRange& r : space_) v.push_back(r.upper);
-  return v;
-}
-
-std::vector<double> ApproachObjective::Units() const {
-  std::vector<double> v;
-  for (const ApproachParamRange& r : space_) v.push_back(r.unit);
-  return v;
-}
+std::vector<double> ApproachObjective::Initial() const { return InitialOf(seed_, space_); }
+std::vector<double> ApproachObjective::Lower() const { return Lowers(space_); }
+std::vector<double> ApproachObjective::Upper() const { return Uppers(space_); }
+std::vector<double> ApproachObjective::Units() const { return learn::Units(space_); }
 
 bool ApproachObjective::Decode(const std::vector<double>& x, behavior::ApproachParams* out,
                                std::string* error) const {
-  if (x.size() != space_.size()) {
-    *error = "expected " + std::to_string(space_.size()) + " approach parameters, got " +
-             std::to_string(x.size());
-    return false;
-  }
   behavior::ApproachParams p = seed_;
-  for (size_t i = 0; i < x.size(); ++i) {
-    if (!std::isfinite(x[i])) {
-      *error = "approach parameter '" + space_[i].key + "' is not a number";
-      return false;
-    }
-    double* v = RecordNumber(&p, space_[i].key);
-    if (!v) {
-      *error = "no approach parameter '" + space_[i].key + "'";
-      return false;
-    }
-    *v = std::clamp(x[i], space_[i].lower, space_[i].upper);
-  }
+  if (!SetRanges(x, space_, "approach", &p, error)) return false;
   if (const std::string e = p.Validate(); !e.empty()) {
     *error = e;
     return false;
@@ -247,18 +194,11 @@ void ApproachObjective::SaveBest(const std::string& dir, const std::vector<doubl
                                  {"experiment", config_.experiment},
                                  {"kick", kick_.name}};
   SaveSet(p, record, dir + "/best.json");
-  WriteFileAtomic(dir + "/best_record.json", record.dump(1) + "\n");
+  WriteBestRecord(dir, record);
 }
 
 bool ApproachObjective::LoadBest(const std::string& dir, eval::BestCandidate* b) const {
-  const std::string path = dir + "/best_record.json";
-  if (!std::filesystem::exists(path)) return false;
-  const nlohmann::json j = ParseJson(ReadFile(path), path);
-  b->fitness = j.value("optimized_fitness", 0.0);
-  b->trial_seed = j.value("optimized_trial_seed", uint64_t{0});
-  b->generation = j.value("optimized_generation", int64_t{0});
-  b->run_seed = j.value("optimized_run_seed", uint64_t{0});
-  return true;
+  return ReadBestRecord(dir, b);
 }
 
 eval::WorkerFactory ApproachObjective::Factory(sim::WorldFactory make_world) const {

@@ -14,14 +14,12 @@
 #include "ksobi/behavior/approach/approach_eval.h"
 #include "ksobi/eval/backend.h"
 #include "ksobi/eval/run_problem.h"
+#include "ksobi/learn/param_space.h"
 
 namespace ksobi::learn {
 
-/// One searched approach parameter: its key, bounds and the optimizer's unit.
-struct ApproachParamRange {
-  std::string key;
-  double lower = 0, upper = 0, unit = 1;
-};
+/// One searched approach parameter (learn/param_space.h).
+using ApproachParamRange = ParamRange;
 /// The parameters searched by default for a stabilization mode (the plant's place and timing,
 /// the ideal start; the keyframe's offsets, or the CoM goal and the stabilizer's gains), with
 /// bounds inside what ApproachParams::Validate accepts.

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
 #include "ksobi/common/check.h"
 #include "ksobi/common/error.h"
@@ -47,21 +46,7 @@ std::vector<WalkParamRange> DefaultWalkSpace() {
 }
 
 std::vector<WalkParamRange> WalkSpace(const std::vector<std::string>& keys) {
-  const std::vector<WalkParamRange> all = DefaultWalkSpace();
-  if (keys.empty()) return all;
-  std::vector<WalkParamRange> out;
-  for (const std::string& k : keys) {
-    auto it = std::find_if(all.begin(), all.end(), [&](const auto& r) { return r.key == k; });
-    if (it == all.end()) {
-      std::string known;
-      for (const auto& r : all) known += (known.empty() ? "" : ", ") + r.key;
-      throw InputError("--keys: '" + k + "' is not a searched walk parameter (" + known + ")");
-    }
-    if (std::any_of(out.begin(), out.end(), [&](const auto& r) { return r.key == k; }))
-      throw InputError("--keys: '" + k + "' given twice");
-    out.push_back(*it);
-  }
-  return out;
+  return PickRanges(DefaultWalkSpace(), keys, "walk");
 }
 
 std::string WalkObjectiveConfig::Validate() const {
@@ -127,49 +112,15 @@ WalkObjective::WalkObjective(nlohmann::json seed_json, int type, const std::stri
   if (const std::string e = config_.Validate(); !e.empty()) throw InputError(e);
 }
 
-std::vector<double> WalkObjective::Initial() const {
-  std::vector<double> x;
-  for (const WalkParamRange& r : space_) {
-    double v = 0;
-    behavior::GetWalkParam(seed_, r.key, &v);
-    x.push_back(std::clamp(v, r.lower, r.upper));
-  }
-  return x;
-}
-
-std::vector<double> WalkObjective::Lower() const {
-  std::vector<double> v;
-  for (const WalkParamRange& r : space_) v.push_back(r.lower);
-  return v;
-}
-
-std::vector<double> WalkObjective::Upper() const {
-  std::vector<double> v;
-  for (const WalkParamRange& r : space_) v.push_back(r.upper);
-  return v;
-}
-
-std::vector<double> WalkObjective::Units() const {
-  std::vector<double> v;
-  for (const WalkParamRange& r : space_) v.push_back(r.unit);
-  return v;
-}
+std::vector<double> WalkObjective::Initial() const { return InitialOf(seed_, space_); }
+std::vector<double> WalkObjective::Lower() const { return Lowers(space_); }
+std::vector<double> WalkObjective::Upper() const { return Uppers(space_); }
+std::vector<double> WalkObjective::Units() const { return learn::Units(space_); }
 
 bool WalkObjective::Decode(const std::vector<double>& x, behavior::WalkParams* out,
                            std::string* error) const {
-  if (x.size() != space_.size()) {
-    *error = "expected " + std::to_string(space_.size()) + " walk parameters, got " +
-             std::to_string(x.size());
-    return false;
-  }
   behavior::WalkParams p = seed_;
-  for (size_t i = 0; i < x.size(); ++i) {
-    if (!std::isfinite(x[i])) {
-      *error = "walk parameter '" + space_[i].key + "' is not a number";
-      return false;
-    }
-    behavior::SetWalkParam(&p, space_[i].key, std::clamp(x[i], space_[i].lower, space_[i].upper));
-  }
+  if (!SetRanges(x, space_, "walk", &p, error)) return false;
   if (const std::string e = p.Validate(); !e.empty()) {
     *error = e;
     return false;
@@ -203,18 +154,11 @@ void WalkObjective::SaveBest(const std::string& dir, const std::vector<double>& 
                                  {"course", config_.course},
                                  {"robot_type", type_}};
   SaveSet(p, record, dir + "/best.json");
-  WriteFileAtomic(dir + "/best_record.json", record.dump(1) + "\n");
+  WriteBestRecord(dir, record);
 }
 
 bool WalkObjective::LoadBest(const std::string& dir, eval::BestCandidate* b) const {
-  const std::string path = dir + "/best_record.json";
-  if (!std::filesystem::exists(path)) return false;
-  const nlohmann::json j = ParseJson(ReadFile(path), path);
-  b->fitness = j.value("optimized_fitness", 0.0);
-  b->trial_seed = j.value("optimized_trial_seed", uint64_t{0});
-  b->generation = j.value("optimized_generation", int64_t{0});
-  b->run_seed = j.value("optimized_run_seed", uint64_t{0});
-  return true;
+  return ReadBestRecord(dir, b);
 }
 
 eval::WorkerFactory WalkObjective::Factory(sim::WorldFactory make_world) const {

@@ -15,15 +15,12 @@
 #include "ksobi/behavior/walk/walk_params.h"
 #include "ksobi/eval/backend.h"
 #include "ksobi/eval/run_problem.h"
+#include "ksobi/learn/param_space.h"
 
 namespace ksobi::learn {
 
-/// One searched walk parameter: its key, bounds and the optimizer's unit (a step of 1 in
-/// CMA-ES's space moves it by `unit`).
-struct WalkParamRange {
-  std::string key;
-  double lower = 0, upper = 0, unit = 1;
-};
+/// One searched walk parameter (learn/param_space.h).
+using WalkParamRange = ParamRange;
 /// The parameters a walk optimization searches by default (timing, posture, sway, step
 /// sizes, swing, feedback gains), with bounds inside what WalkParams::Validate accepts.
 std::vector<WalkParamRange> DefaultWalkSpace();

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "ksobi/behavior/approach/approach_eval.h"
@@ -171,17 +172,25 @@ TEST(KickGeometry, FromTheKickAndMeasuredOnTheWorld) {
               both.kicks[0].geometry.plant_in_kick.position.y(), 0.02);
 }
 
-TEST(Approach, AtTheIdealStartItPlantsAndKicksAsOnTheFixedSpot) {
-  const skill::Skill kick = Kick();
-  const auto world = sim::MakeWorldFactory(sim::MakeScene(1, 0), {}, 1)();
-  const WalkParams walk = Normal();
+// an embedded world with the learned kick's geometry measured on it (the kick's own foot)
+struct KickOnWorld {
+  skill::Skill kick = Kick();
+  std::unique_ptr<sim::Simulator> world = sim::MakeWorldFactory(sim::MakeScene(1, 0), {}, 1)();
+  WalkParams walk = Normal();
   skill::Skill mirror;
-  const ApproachKicks kicks =
+  ApproachKicks kicks =
       MakeApproachKicks(kick, world->description(0), walk, false, &mirror, world.get());
+};
+
+TEST(Approach, AtTheIdealStartItPlantsAndKicksAsOnTheFixedSpot) {
+  KickOnWorld k;
+  sim::Simulator& world = *k.world;
+  const WalkParams& walk = k.walk;
+  const ApproachKicks& kicks = k.kicks;
   ApproachParams ap;
   ap.mode = StabilizeMode::kKeyframe;
   ApproachStart s;  // at the ideal start, no offset
-  const ApproachResult r = RunApproach(*world, kicks, ap, walk, s, 4.0);
+  const ApproachResult r = RunApproach(world, kicks, ap, walk, s, 4.0);
   EXPECT_TRUE(r.success) << r.failure << ": " << r.detail;
   EXPECT_EQ(r.walk_s, 0);
   EXPECT_GT(r.distance_m, 4.0);
@@ -189,12 +198,10 @@ TEST(Approach, AtTheIdealStartItPlantsAndKicksAsOnTheFixedSpot) {
 }
 
 TEST(Approach, InsideTheBoxItPlantsOutsideItWalks) {
-  const skill::Skill kick = Kick();
-  const auto world = sim::MakeWorldFactory(sim::MakeScene(1, 0), {}, 1)();
-  const WalkParams walk = Normal();
-  skill::Skill mirror;
-  const ApproachKicks kicks =
-      MakeApproachKicks(kick, world->description(0), walk, false, &mirror, world.get());
+  KickOnWorld k;
+  sim::Simulator& world = *k.world;
+  const WalkParams& walk = k.walk;
+  const ApproachKicks& kicks = k.kicks;
   ApproachParams ap;
   ap.mode = StabilizeMode::kKeyframe;
   const Pose kick_world = KickFrame(Vec3(0, 0, sim::kBallRadius), 0);
@@ -206,13 +213,13 @@ TEST(Approach, InsideTheBoxItPlantsOutsideItWalks) {
   s.x = place.x;
   s.y = place.y;
   s.heading_deg = RadToDeg(place.heading);
-  ApproachResult r = RunApproach(*world, kicks, ap, walk, s, 0);
+  ApproachResult r = RunApproach(world, kicks, ap, walk, s, 0);
   EXPECT_EQ(r.walk_s, 0) << r.failure << " " << r.detail;
   EXPECT_NE(r.phase, "walk");
   // 0.4 m behind it: it walks, and plants only once inside the box
   s.x = ideal.x - 0.4;
   s.y = ideal.y + 0.1;
-  r = RunApproach(*world, kicks, ap, walk, s, 0);
+  r = RunApproach(world, kicks, ap, walk, s, 0);
   EXPECT_GT(r.walk_s, 0.5) << r.failure << " " << r.detail;
   EXPECT_NE(r.phase, "walk") << r.failure << " " << r.detail;
   EXPECT_TRUE(InBox(r.planted_from, ap.box))
@@ -220,16 +227,14 @@ TEST(Approach, InsideTheBoxItPlantsOutsideItWalks) {
 }
 
 TEST(Approach, APlantOutOfReachFailsByName) {
-  const skill::Skill kick = Kick();
-  const auto world = sim::MakeWorldFactory(sim::MakeScene(1, 0), {}, 1)();
-  const WalkParams walk = Normal();
-  skill::Skill mirror;
-  const ApproachKicks kicks =
-      MakeApproachKicks(kick, world->description(0), walk, false, &mirror, world.get());
+  KickOnWorld k;
+  sim::Simulator& world = *k.world;
+  const WalkParams& walk = k.walk;
+  const ApproachKicks& kicks = k.kicks;
   ApproachParams ap;
   ApproachStart s;
   s.offset.right_m = -0.25;  // the kicking foot 25 cm left of its place: the plant cannot reach
-  const ApproachResult r = RunApproach(*world, kicks, ap, walk, s, 0);
+  const ApproachResult r = RunApproach(world, kicks, ap, walk, s, 0);
   EXPECT_EQ(r.failure, "plant_unreachable") << r.detail;
   EXPECT_NE(r.detail.find("out of reach"), std::string::npos) << r.detail;
   EXPECT_FALSE(r.success);
