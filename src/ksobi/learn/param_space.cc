@@ -35,8 +35,12 @@ std::vector<double> Column(const std::vector<ParamRange>& ranges, double ParamRa
 }
 }  // namespace
 
-std::vector<double> Lowers(const std::vector<ParamRange>& r) { return Column(r, &ParamRange::lower); }
-std::vector<double> Uppers(const std::vector<ParamRange>& r) { return Column(r, &ParamRange::upper); }
+std::vector<double> Lowers(const std::vector<ParamRange>& r) {
+  return Column(r, &ParamRange::lower);
+}
+std::vector<double> Uppers(const std::vector<ParamRange>& r) {
+  return Column(r, &ParamRange::upper);
+}
 std::vector<double> Units(const std::vector<ParamRange>& r) { return Column(r, &ParamRange::unit); }
 
 void WriteBestRecord(const std::string& dir, const nlohmann::json& record) {

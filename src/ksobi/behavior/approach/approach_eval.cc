@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "ksobi/common/error.h"
 #include "ksobi/common/geometry.h"
@@ -107,13 +108,18 @@ ApproachEvaluation Run(const char* experiment, const sim::WorldFactory& make_wor
   if (const std::string e = params.Validate(); !e.empty()) throw InputError(e);
   const double reference =
       ReferenceDistance(make_world, kick, c.reference_trials, c.seed, c.threads);
+  // the kicks' geometry, measured once on a world of the factory (5 s of simulation: every
+  // trial would otherwise repeat it), shared by the trials
+  skill::Skill mirror;
+  ApproachKicks kicks;
+  {
+    const std::unique_ptr<sim::Simulator> world = make_world();
+    kicks = MakeApproachKicks(kick, world->description(0), walk, anywhere && c.both_feet, &mirror,
+                              world.get());
+  }
   std::vector<ApproachTrial> trials(c.trials);
   std::vector<std::vector<ApproachTraceRow>> rows(trace ? c.trials : 0);
   sim::RunTrials(make_world, c.trials, c.threads, [&](sim::Simulator& world, int i) {
-    // per world: the kicks (a mirror is built once per trial; cheap next to the trial)
-    skill::Skill mirror;
-    const ApproachKicks kicks = MakeApproachKicks(kick, world.description(0), walk,
-                                                  anywhere && c.both_feet, &mirror, &world);
     ApproachTrace keep;
     if (trace) keep = [&rows, i](const ApproachTraceRow& r) { rows[i].push_back(r); };
     trials[i] = RunApproachTrial(world, kicks, params, walk, c, anywhere, reference,
