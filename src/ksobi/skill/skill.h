@@ -65,7 +65,8 @@ inline constexpr const char* kMetaExecutor =
     "executor";  ///< "slot": run with the FC Portugal slot executor
 
 /// Mirrors left and right (robot::MirrorJoint / MirrorSign; the league's REFLECTSKILL rule).
-/// Mirroring twice gives the original skill. The start pose's lateral offset dy and yaw flip too.
+/// Mirroring twice gives the original skill. The start pose's lateral offset dy and yaw flip too,
+/// and a kicking_leg of left or right becomes the other.
 Skill Mirror(const Skill& s, const std::string& new_name = "");
 
 /// The start pose of metadata "start_pose" ("dx,dy,yaw": torso offset from the ball, m, m,

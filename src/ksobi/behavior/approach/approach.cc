@@ -80,6 +80,17 @@ std::string ApproachParams::Validate() const {
   return "";
 }
 
+ApproachParams ForKickingLeg(const ApproachParams& p, Side leg) {
+  if (leg == Side::kLeft) return p;
+  ApproachParams m = p;
+  std::swap(m.box.left_m, m.box.right_m);
+  std::swap(m.box.ccw_deg, m.box.cw_deg);
+  for (double* v : {&m.start_right_m, &m.plant_right_m, &m.plant_ccw_deg, &m.torso_right_m,
+                    &m.com_left_m, &m.key_ankle_roll_deg, &m.key_hip_roll_deg})
+    *v = -*v;
+  return m;
+}
+
 namespace {
 // the mode is a name in the file
 struct ParamsFile {
@@ -250,9 +261,7 @@ Pose2 FieldPose(const Pose& t) {
 }
 
 Pose IdealStart(const KickGeometry& g, const ApproachParams& ap, bool placement) {
-  // the offsets are the left kick's: mirrored sideways for a right one
-  const double side = g.kick_leg == Side::kLeft ? 1 : -1;
-  return YawPose(side * ap.start_right_m, ap.start_forward_m, 0) *
+  return YawPose(ap.start_right_m, ap.start_forward_m, 0) *
          (placement ? g.stand_place_in_kick : g.stand_torso_in_kick);
 }
 
@@ -271,13 +280,7 @@ ApproachKicks MakeApproachKicks(const skill::Skill& kick, const robot::NaoDescri
   ApproachKicks k;
   k.kicks.push_back({&kick, MakeKickGeometry(kick, nao, engine.standing_pose())});
   if (both_feet) {
-    *mirror = skill::Mirror(kick, kick.name + "_mirrored");
-    // the mirror's metadata: the other leg, the start pose reflected
-    const auto leg = mirror->metadata.find("kicking_leg");
-    if (leg != mirror->metadata.end())
-      leg->second = leg->second == "left" ? "right" : leg->second == "right" ? "left" : leg->second;
-    double dx = 0, dy = 0, yaw = 0;
-    if (skill::StartPoseOf(kick, &dx, &dy, &yaw)) skill::SetStartPose(mirror, dx, -dy, -yaw);
+    *mirror = skill::Mirror(kick, kick.name + "_mirrored");  // the other leg, the start reflected
     k.kicks.push_back({mirror, MakeKickGeometry(*mirror, nao, engine.standing_pose())});
   }
   if (world)
@@ -327,13 +330,17 @@ double KickCost(const Pose2& pose, const Pose& kick_world, const KickGeometry& g
 }  // namespace
 
 ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
-                           const ApproachParams& ap, const WalkParams& walk,
+                           const ApproachParams& params, const WalkParams& walk,
                            const ApproachStart& start, double min_distance_m,
                            const ApproachTrace& trace) {
   ApproachResult res;
   world.Reset();
   const robot::NaoDescription& nao = world.description(0);
   if (kicks.kicks.empty()) throw std::logic_error("RunApproach: no kick");
+  // each kick's parameters, reflected for a right-footed one
+  std::vector<ApproachParams> sided;
+  for (const ApproachKick& k : kicks.kicks)
+    sided.push_back(ForKickingLeg(params, k.geometry.kick_leg));
   for (const ApproachKick& k : kicks.kicks) {
     if (const std::string e = skill::Validate(*k.skill, nao); !e.empty()) {
       res.failure = "invalid";
@@ -352,7 +359,7 @@ ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
   ws.settle = start.settle_s;
   ws.beam_noise = start.beam_noise;
   if (start.at_ideal) {
-    const Pose2 ideal = FieldPose(kick_world * IdealStart(kicks.kicks[0].geometry, ap, true));
+    const Pose2 ideal = FieldPose(kick_world * IdealStart(kicks.kicks[0].geometry, sided[0], true));
     const Vec3 x = kick_world.rotation.col(0), y = kick_world.rotation.col(1);
     ws.x = ideal.x + start.offset.right_m * x.x() + start.offset.forward_m * y.x();
     ws.y = ideal.y + start.offset.right_m * x.y() + start.offset.forward_m * y.y();
@@ -426,11 +433,13 @@ ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
       const Pose2 pose = FieldPoseOf(world.perception(0));
       // the kicking foot by cost, kept for foot_hysteresis_s
       held += sim::kCycle;
-      if (kicks.kicks.size() > 1 && held >= ap.foot_hysteresis_s) {
+      if (kicks.kicks.size() > 1 && held >= params.foot_hysteresis_s) {
         int best = chosen;
-        double best_cost = KickCost(pose, kick_world, kicks.kicks[chosen].geometry, ap, start.ball);
+        double best_cost =
+            KickCost(pose, kick_world, kicks.kicks[chosen].geometry, sided[chosen], start.ball);
         for (int k = 0; k < static_cast<int>(kicks.kicks.size()); ++k) {
-          const double c = KickCost(pose, kick_world, kicks.kicks[k].geometry, ap, start.ball);
+          const double c =
+              KickCost(pose, kick_world, kicks.kicks[k].geometry, sided[k], start.ball);
           if (c < best_cost - 0.05) {
             best = k;
             best_cost = c;
@@ -440,6 +449,7 @@ ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
         chosen = best;
       }
       const KickGeometry& g = kicks.kicks[chosen].geometry;
+      const ApproachParams& ap = sided[chosen];
       const bool in = InBox(OffsetFromIdeal(pose, kick_world, g, ap), ap.box);
       if (in && !driver.engine().status().walking) break;
       if (cycle * sim::kCycle > ap.time_limit_s) {
@@ -454,6 +464,7 @@ ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
   res.walk_s = cycle * sim::kCycle;
   const ApproachKick& kick = kicks.kicks[chosen];
   const KickGeometry& g = kick.geometry;
+  const ApproachParams& ap = sided[chosen];
   res.kick_leg = g.kick_leg;
   res.planted_from = OffsetFromIdeal(FieldPoseOf(world.perception(0)), kick_world, g, ap);
 
@@ -525,7 +536,8 @@ ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
   const Vec2 com_goal = g.com_in_plant + Vec2(ap.com_forward_m, ap.com_left_m);
   // the robot tipping over its plant foot: the CoM from the plant sole's place under the
   // torso's orientation, minus the same from the perceived angles with the sole flat
-  auto tipping = [&]() {
+  // (a Vec2, not an Eigen expression of the lambda's dead temporaries)
+  auto tipping = [&]() -> Vec2 {
     const sim::Perception& p = world.perception(0);
     const Pose torso = TorsoWorld(p);
     const Pose sole = Flat(torso * SolePose(km, p.joint_deg, g.plant));

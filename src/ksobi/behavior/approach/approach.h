@@ -126,6 +126,12 @@ struct ApproachParams {
   }
   std::string Validate() const;
 };
+/// The parameters as a kick with `kicking_leg` uses them. A file's sideways values are the
+/// left-footed kick's (start_right_m, plant_right_m, plant_ccw_deg, torso_right_m, com_left_m,
+/// the stabilization keyframe's rolls, the box's sides and turns): for a right-footed kick
+/// (the mirror the approach offers) they are reflected, as the kick itself is.
+ApproachParams ForKickingLeg(const ApproachParams& p, kinematics::Side kicking_leg);
+
 /// Reads a parameter file (every key optional; an unknown key, a wrong type or a value out
 /// of range is an InputError naming the file and the field).
 ApproachParams LoadApproachParams(const std::string& path);
@@ -172,9 +178,11 @@ kinematics::Pose KickFrame(const Vec3& ball, double dir_rad);
 /// A field pose (m, m, rad heading: the forward axis's direction) of a torso pose.
 Pose2 FieldPose(const kinematics::Pose& torso_world);
 /// The ideal start in the kick frame: the standing torso (or, with `placement`, where the
-/// trainer places it to stand there) moved by the parameters' start offsets.
+/// trainer places it to stand there) moved by the parameters' start offsets (`ap` as
+/// ForKickingLeg gives it for g's kick).
 kinematics::Pose IdealStart(const KickGeometry& g, const ApproachParams& ap, bool placement);
-/// The robot at field pose `robot` against the ideal start in kick frame `kick_world`.
+/// The robot at field pose `robot` against the ideal start in kick frame `kick_world` (`ap` as
+/// ForKickingLeg gives it).
 StartOffset OffsetFromIdeal(const Pose2& robot, const kinematics::Pose& kick_world,
                             const KickGeometry& g, const ApproachParams& ap);
 

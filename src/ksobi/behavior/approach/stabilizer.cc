@@ -84,8 +84,11 @@ StabilizeAngles ArmAngles(const Vec2& dir, double arm_com_m) {
   if (dir.x() == 0 && dir.y() == 0) return Refuse("arms: no direction to move");
   if (!(arm_com_m > 0)) return Refuse("arms: the arm's centre of mass is at the shoulder");
   StabilizeAngles r;
-  // atan of +-inf is +-90 degrees: dir.y = 0 keeps its meaning (the arm along its axis)
-  r.a = RadToDeg(std::atan(dir.x() / dir.y())) - 90;
+  // atan of +-inf is +-90 degrees: dir.y = 0 keeps its meaning (the arm along its axis). The
+  // thesis's tan^-1(x / y) is its left move's (y > 0); for a move to the right it would swing
+  // the arms back when the CoM must go forward, so |y|: the mirror image of the left move (A2
+  // carries the side)
+  r.a = RadToDeg(std::atan(dir.x() / std::abs(dir.y()))) - 90;
   const double c = std::cos(DegToRad(r.a));
   if (std::abs(c) < 1e-9) return Refuse("arms: cos(A1) = 0 (A2 undefined)");
   if (!SafeAsin(dir.y() / (arm_com_m * c), &r.b))
@@ -259,11 +262,15 @@ StabilizeStep Stabilizer::Solve(const robot::JointArray<double>& targets, bool d
                            : tip_velocity;
     have_last_ = true;
     const double omega = std::sqrt(kG / config_.com_height_m);
-    goal =
-        desired -
-        Vec2(config_.capture_gain * velocity_.x(), config_.capture_gain_lateral * velocity_.y()) /
-            omega -
-        config_.measured_gain * tipping;
+    // the dead band: each component's speed beyond it (no step at its edge)
+    auto beyond = [&](double v) {
+      return std::copysign(std::max(0.0, std::abs(v) - config_.velocity_deadband), v);
+    };
+    goal = desired -
+           Vec2(config_.capture_gain * beyond(velocity_.x()),
+                config_.capture_gain_lateral * beyond(velocity_.y())) /
+               omega -
+           config_.measured_gain * tipping;
   }
   if (mode_ == StabilizeMode::kKeyframe) return st;  // keyframes carry it
   st.error = goal - Com(q);

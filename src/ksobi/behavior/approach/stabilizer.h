@@ -24,10 +24,12 @@ struct StabilizeAngles {
   double a = 0, b = 0;  ///< arms: A1 (shoulder pitch), A2 (shoulder roll); ankle: pitch, roll
 };
 
-/// 6.2.1: A1 = atan(dir.x / dir.y) - 90, A2 = asin(dir.y / (|armCom| cos A1)), with `dir` the
-/// CoM's way to go already multiplied by bodyMass / armMass and `arm_com_m` the magnitude of
-/// the arm's centre of mass relative to the shoulder. dir.y = 0 gives A1 = 0 or -180 (atan of
-/// +-inf); dir = 0 and cos A1 = 0 are refused, as is |asin argument| > 1.
+/// 6.2.1: A1 = atan(dir.x / |dir.y|) - 90, A2 = asin(dir.y / (|armCom| cos A1)), with `dir`
+/// the CoM's way to go already multiplied by bodyMass / armMass and `arm_com_m` the magnitude
+/// of the arm's centre of mass relative to the shoulder. The thesis writes atan(dir.x / dir.y),
+/// right for a move to the left (dir.y > 0) but swinging the arms backward for a forward move
+/// to the right: |dir.y| makes the right move the left one's mirror image. dir.y = 0 gives
+/// A1 = 0 or -180 (atan of +-inf); dir = 0 and cos A1 = 0 are refused, as is |asin| > 1.
 StabilizeAngles ArmAngles(const Vec2& dir, double arm_com_m);
 
 /// 6.2.2, one foot on the ground: Pitch = asin(M / (M - m_foot) dir.x / comMagX +
@@ -69,7 +71,7 @@ struct StabilizeConfig {
   double measured_gain = 0;
   double com_height_m = 0.26;       ///< the pendulum's height for omega = sqrt(g / h)
   double velocity_filter = 0.5;     ///< weight of a new CoM velocity sample (per cycle)
-  double velocity_deadband = 0.03;  ///< m/s: a tip velocity below this is left alone
+  double velocity_deadband = 0.03;  ///< m/s: each component of the tip velocity less this
   double max_rate_deg = 1.0;        ///< deg per cycle an offset changes at most (0: any)
   template <class V, class S>
   static void Fields(V& v, S& s) {

@@ -12,6 +12,7 @@
 #include "ksobi/behavior/walk/walk_params.h"
 #include "ksobi/common/error.h"
 #include "ksobi/common/geometry.h"
+#include "ksobi/robot/joints.h"
 #include "ksobi/robot/nao.h"
 
 namespace ksobi::behavior {
@@ -30,6 +31,12 @@ TEST(ArmAngles, HandComputedCases) {
   ASSERT_TRUE(a.ok) << a.why;
   EXPECT_NEAR(a.a, -11.309932474020215, 1e-9);
   EXPECT_NEAR(a.b, 24.07433722530343, 1e-9);
+  // the same move to the right: the mirror image (A1 alike, A2 negated; the thesis's
+  // tan^-1(x / y) would give A1 = -168.69, the arms swung back for a move forward)
+  a = ArmAngles({0.1, -0.02}, 0.05);
+  ASSERT_TRUE(a.ok) << a.why;
+  EXPECT_NEAR(a.a, -11.309932474020215, 1e-9);
+  EXPECT_NEAR(a.b, -24.07433722530343, 1e-9);
   // straight forward: atan(+inf) = 90, so A1 = 0 and A2 = 0
   a = ArmAngles({0.1, 0.0}, 0.05);
   ASSERT_TRUE(a.ok) << a.why;
@@ -204,7 +211,63 @@ TEST(Stabilizer, MomentumLeansAgainstATopple) {
   robot::JointArray<double> moved = q;
   for (int j = 0; j < robot::kMaxJoints; ++j) moved[j] += off[j];
   EXPECT_LT(ComInSole(km, moved, Side::kRight).x(), now.x());
+  // inside the dead band the goal stays the desired point; beyond it only the excess counts
+  for (double band : {0.5, 0.1}) {
+    c.velocity_deadband = band;
+    Stabilizer banded(nao, Side::kRight, StabilizeMode::kMomentum, c);
+    const StabilizeStep b = banded.Solve(q, false, now, Vec2::Zero(), v, &off);
+    const double omega = std::sqrt(9.81 / c.com_height_m);
+    const double expect = -c.capture_gain * std::max(0.0, v.x() - band) / omega;
+    EXPECT_NEAR(b.error.x(), expect, 1e-9) << band;
+  }
 }
 
 }  // namespace
+TEST(Stabilizer, TheOtherFootIsTheMirrorImage) {
+  // a right-footed kick's stabilization is the left-footed one's reflected: the same pose,
+  // goal, tipping and tip velocity mirrored give the mirrored offsets, in every mode
+  const robot::NaoDescription nao = robot::MakeNao(0);
+  const kinematics::KinematicModel km(nao);
+  robot::JointArray<double> q = Standing(nao);
+  q[robot::kLle2] += 4;  // not symmetric itself
+  q[robot::kLle3] += 6;
+  q[robot::kRae2] -= 10;
+  auto mirror = [](const robot::JointArray<double>& a) {
+    robot::JointArray<double> m{};
+    for (int j = 0; j < robot::kMaxJoints; ++j)
+      m[robot::MirrorJoint(j)] = robot::MirrorSign(j) * a[j];
+    return m;
+  };
+  auto flip = [](const Vec2& v) { return Vec2(v.x(), -v.y()); };
+  for (StabilizeMode mode : {StabilizeMode::kDynamic, StabilizeMode::kMomentum}) {
+    for (bool double_support : {false, true}) {
+      // (the small shifts are the arms' alone: for the larger ones their asin is refused)
+      for (const Vec2& shift : {Vec2(0.002, 0.0015), Vec2(0.002, -0.0015), Vec2(0.02, 0.015),
+                                Vec2(0.02, -0.015), Vec2(-0.01, 0.02)}) {
+        StabilizeConfig c;
+        c.ankle_threshold_m = 0;
+        c.max_rate_deg = 0;
+        Stabilizer right(nao, Side::kRight, mode, c), left(nao, Side::kLeft, mode, c);
+        const Vec2 goal = ComInSole(km, q, Side::kRight).head<2>() + shift;
+        const Vec2 tipping(0.004, -0.006), velocity(0.05, 0.08);
+        robot::JointArray<double> a{}, b{};
+        const StabilizeStep sa = right.Solve(q, double_support, goal, tipping, velocity, &a);
+        const StabilizeStep sb =
+            left.Solve(mirror(q), double_support, flip(goal), flip(tipping), flip(velocity), &b);
+        EXPECT_EQ(sa.refusals, sb.refusals) << sa.last_refusal << " / " << sb.last_refusal;
+        EXPECT_EQ(sa.arms_used, sb.arms_used);
+        EXPECT_EQ(sa.hips_used, sb.hips_used);
+        if (double_support && shift.norm() > 0.005) EXPECT_TRUE(sa.hips_used) << sa.last_refusal;
+        if (mode == StabilizeMode::kDynamic && shift.norm() < 0.005)
+          EXPECT_TRUE(sa.arms_used) << sa.last_refusal;
+        const robot::JointArray<double> ma = mirror(a);
+        for (int j = 0; j < robot::kMaxJoints; ++j)
+          EXPECT_NEAR(ma[j], b[j], 1e-6) << StabilizeModeName(mode) << " double " << double_support
+                                         << " shift " << shift.transpose() << " joint " << j;
+        EXPECT_NEAR((flip(sa.residual) - sb.residual).norm(), 0, 1e-6);
+      }
+    }
+  }
+}
+
 }  // namespace ksobi::behavior

@@ -65,6 +65,10 @@ TEST(Skill, StartPoseMetadataRoundTripsAndRejectsMalformedText) {
   ASSERT_TRUE(StartPoseOf(m, &dx, &dy, &yaw));
   EXPECT_EQ(dy, -0.05);
   EXPECT_EQ(yaw, 13.6);
+  // and the kicking leg, when named
+  s.metadata["kicking_leg"] = "left";
+  EXPECT_EQ(Mirror(s).metadata.at("kicking_leg"), "right");
+  EXPECT_EQ(Mirror(Mirror(s)).metadata.at("kicking_leg"), "left");
   for (const char* bad : {"-0.2,0", "-0.2;0;0", "-0.2,0,0 x", "nan,0,0", "a,b,c"}) {
     s.metadata[kMetaStartPose] = bad;
     try {
