@@ -197,6 +197,45 @@ TEST(Approach, AtTheIdealStartItPlantsAndKicksAsOnTheFixedSpot) {
   EXPECT_GT(r.time_to_kick_s, 0);
 }
 
+TEST(Approach, TheOtherFootsKickIsTheMirrorImage) {
+  // the approach's parameters are the left-footed kick's: the right-footed mirror the
+  // approach offers uses them reflected, and its trial is the left one's mirror image
+  const skill::Skill kick = Kick();
+  const std::unique_ptr<sim::Simulator> world =
+      sim::MakeWorldFactory(sim::MakeScene(1, 0), {}, 1)();
+  const WalkParams walk = Normal();
+  skill::Skill mirror;
+  const ApproachKicks both =
+      MakeApproachKicks(kick, world->description(0), walk, true, &mirror, world.get());
+  ASSERT_EQ(mirror.metadata.at("kicking_leg"), "right");
+  ApproachParams ap;  // momentum, with sideways values that must be reflected
+  ap.plant_right_m = 0.01;
+  ap.plant_ccw_deg = 3;
+  ap.com_left_m = 0.004;
+  ap.box.left_m = 0.02;
+  ap.box.ccw_deg = 4;
+  const ApproachParams m = ForKickingLeg(ap, Side::kRight);
+  EXPECT_EQ(m.plant_right_m, -0.01);
+  EXPECT_EQ(m.plant_ccw_deg, -3);
+  EXPECT_EQ(m.com_left_m, -0.004);
+  EXPECT_EQ(m.box.right_m, 0.02);
+  EXPECT_EQ(m.box.cw_deg, 4);
+  EXPECT_EQ(ForKickingLeg(ap, Side::kLeft).plant_right_m, 0.01);
+  ApproachResult r[2];
+  ApproachStart s;
+  s.offset.forward_m = -0.01;
+  for (int k = 0; k < 2; ++k) {
+    ApproachKicks one;
+    one.kicks.push_back(both.kicks[k]);
+    s.offset.right_m = k == 0 ? 0.005 : -0.005;  // the same start, reflected
+    r[k] = RunApproach(*world, one, ap, walk, s, 3.0);
+    EXPECT_TRUE(r[k].success) << k << " " << r[k].failure << ": " << r[k].detail;
+  }
+  EXPECT_EQ(r[1].kick_leg, Side::kRight);
+  EXPECT_NEAR(r[1].distance_m, r[0].distance_m, 0.05 * r[0].distance_m);
+  EXPECT_NEAR(r[1].ball_final.y(), -r[0].ball_final.y(), 0.1);
+}
+
 TEST(Approach, InsideTheBoxItPlantsOutsideItWalks) {
   KickOnWorld k;
   sim::Simulator& world = *k.world;
