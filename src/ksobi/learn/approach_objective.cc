@@ -55,7 +55,9 @@ std::vector<ApproachParamRange> AllApproachParams() {
           {"box.cw_deg", 1, 20, 1},
           {"go_to.decel_mps2", 0.1, 2, 0.1},
           {"go_to.turn_gain", 0.5, 4, 0.2},
-          {"nav_ball_dist_m", 0.2, 0.8, 0.05}};
+          {"nav_ball_dist_m", 0.2, 0.8, 0.05},
+          {"near_ball_mps", 0.2, 0.7, 0.05},
+          {"turn_slow_deg", 5, 90, 5}};
 }
 
 std::vector<ApproachParamRange> DefaultApproachSpace(StabilizeMode mode) {

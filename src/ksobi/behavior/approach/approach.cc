@@ -76,6 +76,8 @@ std::string ApproachParams::Validate() const {
     return "nav_ball_angle_deg must be 0..180";
   if (!(nav_ball_dist_m >= 0.1 && nav_ball_dist_m <= 2)) return "nav_ball_dist_m must be 0.1..2 m";
   if (!(foot_hysteresis_s >= 0)) return "foot_hysteresis_s must be >= 0";
+  if (!(turn_slow_deg >= 0 && turn_slow_deg <= 180)) return "turn_slow_deg must be 0..180";
+  if (!(near_ball_mps >= 0)) return "near_ball_mps must be >= 0";
   if (!(time_limit_s > 0)) return "time_limit_s must be above 0";
   return "";
 }
@@ -290,6 +292,16 @@ ApproachKicks MakeApproachKicks(const skill::Skill& kick, const robot::NaoDescri
 
 namespace {
 
+// within a metre of the ball, the steps at most near_ball_mps
+WalkRequest NearBall(WalkRequest req, double ball_dist_m, const ApproachParams& ap) {
+  const double v = std::hypot(req.forward_mps, req.sideways_mps);
+  if (ap.near_ball_mps > 0 && ball_dist_m < 1 && v > ap.near_ball_mps) {
+    req.forward_mps *= ap.near_ball_mps / v;
+    req.sideways_mps *= ap.near_ball_mps / v;
+  }
+  return req;
+}
+
 // The walk toward the stand point: around the ball when not behind it, then to the ideal start
 WalkRequest ApproachRequest(const Pose2& pose, const Pose& kick_world, const KickGeometry& g,
                             const ApproachParams& ap, const WalkParams& walk) {
@@ -306,11 +318,21 @@ WalkRequest ApproachRequest(const Pose2& pose, const Pose& kick_world, const Kic
     const Vec3 w = kick_world * wk;
     const Pose2 way{w.x(), w.y(), ideal.heading};
     go.decel_mps2 = 1e3;  // no slowing down at a waypoint
-    return GoToRequest(pose, way, true, walk, go);
+    return NearBall(GoToRequest(pose, way, true, walk, go), r, ap);
   }
   go.reach_m = 1e-3;  // the box decides when it is there
   go.reach_deg = 0.1;
-  return GoToRequest(pose, ideal, true, walk, go);
+  WalkRequest req = GoToRequest(pose, ideal, true, walk, go);
+  // near the stand point it turns to the kick's heading: the more it has to turn, the slower
+  // it steps (turning hard while stepping fast sideways or back is what fells a walk)
+  const double d = std::hypot(ideal.x - pose.x, ideal.y - pose.y);
+  const double off = RadToDeg(std::abs(WrapRad(ideal.heading - pose.heading)));
+  if (ap.turn_slow_deg > 0 && d <= go.face_dist_m && off > ap.turn_slow_deg) {
+    const double k = ap.turn_slow_deg / off;
+    req.forward_mps *= k;
+    req.sideways_mps *= k;
+  }
+  return NearBall(req, r, ap);
 }
 
 // the cost of kicking with a kick from here: the way to its stand point, the turn, the ball in
@@ -368,6 +390,14 @@ ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
     ws.x = start.x;
     ws.y = start.y;
     ws.heading_deg = start.heading_deg;
+  }
+  // the walk's share of the time floor: straight to the nearest ideal start at top speed
+  double floor_walk_s = 1e9;
+  for (size_t k = 0; k < kicks.kicks.size(); ++k) {
+    const Pose2 ideal =
+        FieldPose(kick_world * IdealStart(kicks.kicks[k].geometry, sided[k], false));
+    const double d = start.at_ideal ? 0 : std::hypot(ideal.x - ws.x, ideal.y - ws.y);
+    floor_walk_s = std::min(floor_walk_s, d / walk.max_forward_mps());
   }
   WalkDriver driver(world, 0, walk, ws);
   // the ball again, now that the game is on (rcssserver3d puts it back on the centre spot when
@@ -630,6 +660,12 @@ ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
       judge.Fail(task::Failure::kWorldFault, world.fault().what);
       break;
     }
+    // the game stopped (a goal, the ball out): the ball is measured where play stopped, before
+    // the server places it anew
+    if (world.perception(0).play_mode != sim::PlayMode::kPlayOn) {
+      res.goal = world.perception(0).play_mode == sim::PlayMode::kGoalLeft;
+      break;
+    }
     kf_now = kf;
     record();
     if (judge.Observe(world.perception(0), kcycles++, kf, kexec->done())) break;
@@ -640,10 +676,13 @@ ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
   const Vec2 u(std::cos(dir), std::sin(dir));
   res.distance_m = travel.dot(u);
   res.angle_error_deg = kr.angle_offset_deg;
-  if (kr.touched) res.time_to_kick_s = kick_start_cycle * sim::kCycle + kr.first_touch_time;
+  if (kr.touched) {
+    res.time_to_kick_s = kick_start_cycle * sim::kCycle + kr.first_touch_time;
+    res.time_floor_s = floor_walk_s + kr.first_touch_time;
+  }
   if (kr.failure != task::Failure::kNone) {
     fail(std::string(task::FailureName(kr.failure)), kr.detail);
-  } else if (res.distance_m < min_distance_m) {
+  } else if (res.distance_m < min_distance_m && !res.goal) {
     fail("short_kick", "the ball went " + std::to_string(res.distance_m) + " m, below " +
                            std::to_string(min_distance_m) + " m");
   }

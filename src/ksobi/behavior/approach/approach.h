@@ -92,7 +92,11 @@ struct ApproachParams {
   double nav_ball_angle_deg = 40;  ///< not behind the ball by more than this: go around it
   double nav_ball_dist_m = 0.45;   ///< m, the circle around the ball it goes around on
   double foot_hysteresis_s = 0.5;  ///< s a chosen kicking foot is kept
-  double time_limit_s = 25;        ///< s to reach the box
+  /// deg: near the stand point, turned from the kick's heading by more than this, the steps
+  /// shrink by this over the angle (0: off)
+  double turn_slow_deg = 30;
+  double near_ball_mps = 0;  ///< m/s, the most it steps within 1 m of the ball (0: no limit)
+  double time_limit_s = 25;  ///< s to reach the box
   template <class V, class S>
   static void Fields(V& v, S& s) {
     v("box", s.box);
@@ -122,6 +126,8 @@ struct ApproachParams {
     v("nav_ball_angle_deg", s.nav_ball_angle_deg);
     v("nav_ball_dist_m", s.nav_ball_dist_m);
     v("foot_hysteresis_s", s.foot_hysteresis_s);
+    v("turn_slow_deg", s.turn_slow_deg);
+    v("near_ball_mps", s.near_ball_mps);
     v("time_limit_s", s.time_limit_s);
   }
   std::string Validate() const;
@@ -208,15 +214,22 @@ struct ApproachResult {
   std::string detail;
   std::string phase;  ///< where it ended: walk, plant, stabilize, kick
   kinematics::Side kick_leg = kinematics::Side::kLeft;
-  StartOffset planted_from;      ///< the robot against its ideal start when it began to plant
-  double walk_s = 0;             ///< s walking
-  double time_to_kick_s = -1;    ///< s from the start to the kick's first touch of the ball
+  StartOffset planted_from;    ///< the robot against its ideal start when it began to plant
+  double walk_s = 0;           ///< s walking
+  double time_to_kick_s = -1;  ///< s from the start to the kick's first touch of the ball
+  /// s no approach with this walk and kick can beat: the straight way to the nearest ideal
+  /// start at the walk set's largest forward speed, plus the kick's own time from its first
+  /// keyframe to the touch (no turning, no plant, no stabilization); -1 without a touch
+  double time_floor_s = -1;
   double distance_m = 0;         ///< m, the ball's travel along the kick direction
   double angle_error_deg = 180;  ///< deg, between the ball's travel and the kick direction
   Vec3 ball_start = Vec3::Zero(), ball_final = Vec3::Zero();
   int stabilizer_refusals = 0;  ///< equations refused (their part left out)
   double max_plant_ik_error_m = 0;
   bool fault = false;
+  /// the kick scored: the trial ends as the game stops (both servers put the ball back on the
+  /// centre spot after a goal); a goal succeeds whatever distance the line left the ball
+  bool goal = false;
 };
 
 /// The kicks an approach can choose from (the skill and its mirror for the other foot) with

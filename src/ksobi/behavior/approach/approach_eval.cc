@@ -157,16 +157,18 @@ ApproachEvaluation Summarize(std::string experiment, const ApproachParams& param
   e.min_distance_m = c.min_fraction * reference;
   e.trials = static_cast<int>(trials.size());
   int kicked = 0, falls = 0;
-  double dist = 0, angle = 0, time = 0;
+  double dist = 0, angle = 0, time = 0, floor = 0;
   for (const ApproachTrial& t : trials) {
     const ApproachResult& r = t.result;
     if (r.success) {
       ++e.successes;
       time += r.time_to_kick_s;
+      floor += r.time_floor_s;
     } else {
       ++e.failures[r.failure];
     }
     if (r.failure == "fell") ++falls;
+    if (r.goal) ++e.goals;
     if (r.failure == "plant_unreachable") ++e.plant_refusals;
     if (r.success || r.failure == "short_kick") {
       ++kicked;
@@ -178,6 +180,7 @@ ApproachEvaluation Summarize(std::string experiment, const ApproachParams& param
   e.mean_distance_m = kicked ? dist / kicked : kNaN;
   e.mean_angle_error_deg = kicked ? angle / kicked : kNaN;
   e.mean_time_to_kick_s = e.successes ? time / e.successes : kNaN;
+  e.mean_time_floor_s = e.successes ? floor / e.successes : kNaN;
   e.fall_rate = e.trials ? static_cast<double>(falls) / e.trials : 0;
   e.per_trial = std::move(trials);
   return e;
@@ -190,6 +193,7 @@ nlohmann::json ApproachEvaluationToJson(const ApproachEvaluation& e, bool per_tr
   j["box_m"] = e.box_m;
   j["trials"] = e.trials;
   j["successes"] = e.successes;
+  j["goals"] = e.goals;
   j["success_rate"] = e.success.rate;
   j["ci95"] = {e.success.lo, e.success.hi};
   nlohmann::json f = nlohmann::json::object();
@@ -197,6 +201,7 @@ nlohmann::json ApproachEvaluationToJson(const ApproachEvaluation& e, bool per_tr
   j["failures"] = f;
   j["mean_distance_m"] = JsonOrNull(e.mean_distance_m);
   j["mean_time_to_kick_s"] = JsonOrNull(e.mean_time_to_kick_s);
+  j["time_floor_s"] = JsonOrNull(e.mean_time_floor_s);
   j["mean_angle_error_deg"] = JsonOrNull(e.mean_angle_error_deg);
   j["fall_rate"] = e.fall_rate;
   j["reference_distance_m"] = e.reference_distance_m;
@@ -217,6 +222,7 @@ nlohmann::json ApproachEvaluationToJson(const ApproachEvaluation& e, bool per_tr
         o["ball"] = {t.start.ball.x(), t.start.ball.y()};
       }
       o["success"] = r.success;
+      o["goal"] = r.goal;
       o["failure"] = r.failure;
       o["detail"] = r.detail;
       o["phase"] = r.phase;
@@ -225,6 +231,7 @@ nlohmann::json ApproachEvaluationToJson(const ApproachEvaluation& e, bool per_tr
       o["angle_error_deg"] = r.angle_error_deg;
       o["time_to_kick_s"] = JsonOrNull(r.time_to_kick_s >= 0 ? r.time_to_kick_s : kNaN);
       o["walk_s"] = r.walk_s;
+      o["time_floor_s"] = JsonOrNull(r.time_floor_s >= 0 ? r.time_floor_s : kNaN);
       o["planted_from"] = {r.planted_from.right_m, r.planted_from.forward_m,
                            r.planted_from.ccw_deg};
       o["stabilizer_refusals"] = r.stabilizer_refusals;

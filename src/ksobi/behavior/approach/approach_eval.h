@@ -48,10 +48,12 @@ struct ApproachEvaluation {
   std::string mode;        ///< the stabilization
   double box_m = 0;
   int trials = 0, successes = 0;
+  int goals = 0;  ///< kicks that scored (the game stopped there)
   results::Proportion success;
   std::map<std::string, int> failures;  ///< by reason
   double mean_distance_m = 0;           ///< over the trials that kicked (no failure but short_kick)
   double mean_time_to_kick_s = 0;       ///< over the successes (NaN without)
+  double mean_time_floor_s = 0;         ///< ApproachResult::time_floor_s over the same
   double mean_angle_error_deg = 0;      ///< over the trials that kicked
   double fall_rate = 0;
   double reference_distance_m = 0;  ///< the kick's fixed-spot mean distance
@@ -101,7 +103,7 @@ ApproachEvaluation Summarize(std::string experiment, const ApproachParams& param
                              std::vector<ApproachTrial> trials);
 
 /// Keys success_rate, ci95 ([lo, hi]), trials, successes, failures (by reason),
-/// mean_distance_m, mean_time_to_kick_s, mean_angle_error_deg, fall_rate,
+/// goals, mean_distance_m, mean_time_to_kick_s, time_floor_s, mean_angle_error_deg, fall_rate,
 /// reference_distance_m, min_distance_m, experiment, stabilize, box_m, seed; with
 /// `per_trial` one object per trial (seed, start, success, failure, distance_m, ...).
 nlohmann::json ApproachEvaluationToJson(const ApproachEvaluation& e, bool per_trial = false);

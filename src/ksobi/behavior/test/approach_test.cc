@@ -236,6 +236,22 @@ TEST(Approach, TheOtherFootsKickIsTheMirrorImage) {
   EXPECT_NEAR(r[1].ball_final.y(), -r[0].ball_final.y(), 0.1);
 }
 
+TEST(Approach, AKickThatScoresEndsAtTheGoalAndSucceeds) {
+  // the ball 4 m before the goal line: the kick goes in, the game stops there (the server puts
+  // the ball back on the centre spot), and the trial ends measured where the play stopped
+  KickOnWorld k;
+  ApproachParams ap;
+  ap.mode = StabilizeMode::kKeyframe;
+  ApproachStart s;
+  s.ball = Vec3(sim::kFieldLength / 2 - 4, 0, sim::kBallRadius);
+  const ApproachResult r = RunApproach(*k.world, k.kicks, ap, k.walk, s, 6.0);
+  EXPECT_TRUE(r.goal) << r.failure << ": " << r.detail;
+  EXPECT_TRUE(r.success) << r.failure << ": " << r.detail;  // though short of 6 m
+  EXPECT_GT(r.distance_m, 3.5);
+  EXPECT_LT(r.distance_m, 6.0);
+  EXPECT_GT(r.ball_final.x(), sim::kFieldLength / 2 - 0.5);  // not the centre spot
+}
+
 TEST(Approach, InsideTheBoxItPlantsOutsideItWalks) {
   KickOnWorld k;
   sim::Simulator& world = *k.world;
@@ -306,12 +322,43 @@ TEST(ApproachExperiment, TheSameSeedGivesTheSameResultOnAnyThreads) {
   EXPECT_NE(d.per_trial[0].start.offset.right_m, a.per_trial[0].start.offset.right_m);
 }
 
+TEST(ApproachExperiment, FromAnywhereTheShippedSetWalksRoundAndKicks) {
+  // the shipped parameters from random places 0.5-5 m from a ball: most approaches end in a
+  // kick of 80 % of the fixed-spot distance (or a goal), with either foot, and none beats
+  // the time floor
+  const skill::Skill kick = Kick();
+  const auto make = sim::MakeWorldFactory(sim::MakeScene(1, 0), {}, 1);
+  const ApproachParams ap =
+      LoadApproachParams(std::string(KSOBI_DATA_DIR) + "/approach/learned_kick.json");
+  ApproachRunConfig c;
+  c.trials = 8;
+  c.reference_trials = 3;
+  c.seed = 5;
+  c.threads = 2;
+  const ApproachEvaluation e = RunAnywhere(make, kick, ap, Normal(), c);
+  EXPECT_GE(e.successes, 6) << ApproachEvaluationToJson(e).dump();
+  int right = 0;
+  for (const ApproachTrial& t : e.per_trial) {
+    EXPECT_FALSE(t.start.at_ideal);
+    if (t.result.kick_leg == Side::kRight) ++right;
+    if (t.result.success) {
+      EXPECT_GT(t.result.walk_s, 0);
+      EXPECT_GT(t.result.time_to_kick_s, t.result.time_floor_s);
+      EXPECT_GT(t.result.time_floor_s, 0);
+    }
+  }
+  EXPECT_GT(right, 0);  // the mirror is chosen where it is nearer
+  EXPECT_LT(right, 8);
+}
+
 TEST(ApproachExperiment, SummaryCountsAndIntervals) {
   ApproachRunConfig c;
   std::vector<ApproachTrial> trials(4);
   trials[0].result.success = true;
   trials[0].result.distance_m = 6;
   trials[0].result.time_to_kick_s = 4;
+  trials[0].result.time_floor_s = 2.5;
+  trials[0].result.goal = true;
   trials[0].result.angle_error_deg = 2;
   trials[1].result.failure = "fell";
   trials[2].result.failure = "short_kick";
@@ -329,11 +376,14 @@ TEST(ApproachExperiment, SummaryCountsAndIntervals) {
   EXPECT_DOUBLE_EQ(e.mean_distance_m, 4);  // the two that kicked
   EXPECT_DOUBLE_EQ(e.mean_angle_error_deg, 3);
   EXPECT_DOUBLE_EQ(e.mean_time_to_kick_s, 4);
+  EXPECT_DOUBLE_EQ(e.mean_time_floor_s, 2.5);
+  EXPECT_EQ(e.goals, 1);
   EXPECT_DOUBLE_EQ(e.fall_rate, 0.25);
   EXPECT_DOUBLE_EQ(e.min_distance_m, 0.8 * 7.0);
   const nlohmann::json j = ApproachEvaluationToJson(e);
-  for (const char* k : {"success_rate", "ci95", "trials", "failures", "mean_distance_m",
-                        "mean_time_to_kick_s", "mean_angle_error_deg", "fall_rate"})
+  for (const char* k :
+       {"success_rate", "ci95", "trials", "failures", "mean_distance_m", "mean_time_to_kick_s",
+        "mean_angle_error_deg", "fall_rate", "goals", "time_floor_s"})
     EXPECT_TRUE(j.contains(k)) << k;
   // the fitness: a success beats a short kick beats a failure
   EXPECT_GT(ApproachFitness(trials[0].result, 7, false), 1);
