@@ -94,10 +94,12 @@ std::string RenderApproachSection(const std::string& dir) {
       "plant, stabilization, the kick (thesis 6.2.3: 29.11 % keyframe, 30.68 % dynamic in "
       "0.1 m, 84.41 % in a third of it). From anywhere: walk 0.5-5 m to a ball at a random "
       "spot, plant, kick at the goal. A success kicks at least the fraction asked of the "
-      "kick's fixed-spot distance without a failure.</p>\n"
+      "kick's fixed-spot distance without a failure, or scores. The time floor: the straight "
+      "way to the stand point at the walk's top speed plus the kick's own time to the touch, "
+      "which no approach with this walk and kick beats.</p>\n"
       "<table><tr><th>experiment</th><th>stabilization</th><th>trials</th><th>success %</th>"
       "<th>95 % CI</th><th>falls %</th><th>mean distance (m)</th><th>time to kick (s)</th>"
-      "<th>failures</th></tr>\n";
+      "<th>time floor (s)</th><th>goals</th><th>failures</th></tr>\n";
   std::string maps;
   for (const fs::path& p : files) {
     const nlohmann::json e = ParseJson(ReadFile(p.string()), p.string());
@@ -117,8 +119,9 @@ std::string RenderApproachSection(const std::string& dir) {
             Num(e.value("success_rate", nlohmann::json()), "%.1f", 100) + "</td><td>" + ci +
             "</td><td>" + Num(e.value("fall_rate", nlohmann::json()), "%.1f", 100) + "</td><td>" +
             Num(e.value("mean_distance_m", nlohmann::json()), "%.2f") + "</td><td>" +
-            Num(e.value("mean_time_to_kick_s", nlohmann::json()), "%.2f") + "</td><td>" + fails +
-            "</td></tr>\n";
+            Num(e.value("mean_time_to_kick_s", nlohmann::json()), "%.2f") + "</td><td>" +
+            Num(e.value("time_floor_s", nlohmann::json()), "%.2f") + "</td><td>" +
+            std::to_string(e.value("goals", 0)) + "</td><td>" + fails + "</td></tr>\n";
     const std::string m = Map(e, p.string());
     if (!m.empty()) maps += "<h3>" + XmlEscape(name + ", " + mode) + "</h3>\n" + m;
   }
