@@ -191,7 +191,7 @@ SampleResult SampleSkill(ObservationSource& source, const SamplerConfig& config)
       }
       s.metadata[skill::kMetaKickKeyframe] = std::to_string(r.kick_keyframe);
       s.metadata[skill::kMetaPlantKeyframe] = std::to_string(r.plant_keyframe);
-      s.metadata["kicking_leg"] = d.leg == 0 ? "left" : "right";
+      s.metadata[skill::kMetaKickingLeg] = d.leg == 0 ? "left" : "right";
     }
   }
   return r;

@@ -72,7 +72,7 @@ Skill Mirror(const Skill& s, const std::string& new_name) {
   if (StartPoseOf(s, &dx, &dy, &yaw))
     SetStartPose(&m, dx, dy == 0 ? 0.0 : -dy, yaw == 0 ? 0.0 : -yaw);
   // the kicking leg, where the metadata names one
-  if (auto leg = m.metadata.find("kicking_leg"); leg != m.metadata.end()) {
+  if (auto leg = m.metadata.find(kMetaKickingLeg); leg != m.metadata.end()) {
     if (leg->second == "left")
       leg->second = "right";
     else if (leg->second == "right")

@@ -60,6 +60,8 @@ inline constexpr const char* kMetaPlantKeyframe =
     "plant_keyframe";  ///< index where the plant foot is set
 inline constexpr const char* kMetaStartPose =
     "start_pose";  ///< "dx,dy,yaw": torso offset from the ball, m, m, deg
+inline constexpr const char* kMetaKickingLeg =
+    "kicking_leg";  ///< "left" or "right": the foot that kicks
 inline constexpr const char* kMetaRobotType = "robot_type";
 inline constexpr const char* kMetaExecutor =
     "executor";  ///< "slot": run with the FC Portugal slot executor

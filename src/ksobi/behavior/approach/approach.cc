@@ -156,7 +156,7 @@ KickGeometry MakeKickGeometry(const skill::Skill& kick, const robot::NaoDescript
   const std::vector<robot::JointArray<double>> frames =
       skill::AccumulatedTargets(kick, g.kick_pose);
   // the kicking leg: the metadata, else the foot that rises most over the keyframes
-  const auto leg = kick.metadata.find("kicking_leg");
+  const auto leg = kick.metadata.find(skill::kMetaKickingLeg);
   if (leg != kick.metadata.end() && (leg->second == "left" || leg->second == "right")) {
     g.kick_leg = leg->second == "left" ? Side::kLeft : Side::kRight;
   } else {
