@@ -31,6 +31,8 @@ nlohmann::json EvaluationJson(const task::Evaluation& e, const task::FitnessConf
                    {"touched", r.touched},
                    {"first_touch_keyframe", r.first_touch_keyframe},
                    {"goal_path", r.goal_path},
+                   {"goal", r.goal},
+                   {"play_stopped", r.play_stopped},
                    {"start", {r.start.dx, r.start.dy, r.start.yaw}}});
   }
   return {{"fitness", e.fitness},

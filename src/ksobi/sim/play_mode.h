@@ -36,6 +36,11 @@ enum class Team : int { kNone = 0, kLeft = 1, kRight = 2 };
 /// The server's name of a play mode ("BeforeKickOff", "KickOff_Left", "corner_kick_left", ...).
 std::string_view PlayModeName(PlayMode mode);
 std::optional<PlayMode> PlayModeFromName(std::string_view name);
+/// The game is stopped: neither play on nor a kick-off (a goal, the ball out, a foul, the
+/// game's end, before the kick-off): a kick judged from here on is judged where play stopped.
+inline bool IsStopOfPlay(PlayMode m) {
+  return m != PlayMode::kPlayOn && m != PlayMode::kKickOffLeft && m != PlayMode::kKickOffRight;
+}
 inline Team Opponent(Team t) {
   return t == Team::kLeft ? Team::kRight : (t == Team::kRight ? Team::kLeft : Team::kNone);
 }

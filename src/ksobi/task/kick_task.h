@@ -100,6 +100,11 @@ struct KickResult {
   int touches = 0;               ///< separate contacts
   double first_touch_time = -1;  ///< s after the skill started
   int first_touch_keyframe = -1;
+  /// the game stopped (sim::IsStopOfPlay: a goal, the ball out) and the trial ended there, the
+  /// ball measured where play stopped (both servers then place it anew); `goal`: it scored,
+  /// for the side that attacks the target (the left team toward +x)
+  bool play_stopped = false;
+  bool goal = false;
   double duration = 0;           ///< s simulated after the skill started
   StartPose start;               ///< the start pose actually used (noise included)
   std::vector<Vec3> trajectory;  ///< ball centre each cycle from the skill's start
@@ -171,6 +176,12 @@ class KickJudge {
       Fail(Failure::kFell,
            "fell " + std::to_string((cycle + 1) * sim::kCycle) + " s after the start");
     if (r_.failure != Failure::kNone && c_.stop_on_failure) return true;
+    if (sim::IsStopOfPlay(p.play_mode)) {
+      r_.play_stopped = true;
+      r_.goal =
+          p.play_mode == (c_.target_x >= 0 ? sim::PlayMode::kGoalLeft : sim::PlayMode::kGoalRight);
+      return true;
+    }
     // the ball has stopped: moved less than still_distance over still_time, skill over
     if (skill_over && skill_end_ < 0) skill_end_ = cycle;
     return skill_over && cycle >= still_cycles_ && cycle - skill_end_ >= after_cycles_ &&

@@ -16,11 +16,6 @@
 namespace ksobi::task {
 namespace {
 
-bool IsStopOfPlay(sim::PlayMode m) {
-  return m != sim::PlayMode::kPlayOn && m != sim::PlayMode::kKickOffLeft &&
-         m != sim::PlayMode::kKickOffRight;
-}
-
 const char* RobotName(int r) { return r == kToucher ? "toucher" : "kicker"; }
 
 }  // namespace
@@ -385,7 +380,7 @@ bool KickoffJudge::Observe(const KickoffCycle& o) {
     return over_ = true;
   }
   // play stopped: a goal, the ball out, a disallowed goal or a foul
-  if (stop_cycle_ < 0 && IsStopOfPlay(o.mode)) {
+  if (stop_cycle_ < 0 && sim::IsStopOfPlay(o.mode)) {
     stop_cycle_ = cycle;
     if (o.mode == sim::PlayMode::kGoalLeft) {
       r_.goal = true;

@@ -660,17 +660,13 @@ ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
       judge.Fail(task::Failure::kWorldFault, world.fault().what);
       break;
     }
-    // the game stopped (a goal, the ball out): the ball is measured where play stopped, before
-    // the server places it anew
-    if (world.perception(0).play_mode != sim::PlayMode::kPlayOn) {
-      res.goal = world.perception(0).play_mode == sim::PlayMode::kGoalLeft;
-      break;
-    }
     kf_now = kf;
     record();
+    // (it ends too where the game stops: a goal, the ball out)
     if (judge.Observe(world.perception(0), kcycles++, kf, kexec->done())) break;
   }
   judge.Finish(world.perception(0).ball_pos, kcycles);
+  res.goal = kr.goal;
   res.ball_final = kr.ball_final;
   const Vec2 travel = (kr.ball_final - kr.ball_start).head<2>();
   const Vec2 u(std::cos(dir), std::sin(dir));

@@ -67,6 +67,52 @@ TEST_F(Fixture, AKickFromAnotherSpotIsMeasuredFromThatSpot) {
   EXPECT_NE(config.Validate(), "");
 }
 
+// A kick that scores ends as the game stops, the ball measured at the goal line (the world puts
+// it back on the centre spot after a goal, as rcssserver3d does).
+TEST_F(Fixture, AKickThatScoresEndsWhereTheGameStops) {
+  const skill::Skill s = skill::LoadSkill(Data("kick_short_left.json"));
+  config.ball_x = 14;
+  const KickResult r = Run(s, SkillStartPose(s));
+  EXPECT_EQ(r.failure, Failure::kNone) << r.detail;
+  EXPECT_TRUE(r.play_stopped);
+  EXPECT_TRUE(r.goal);
+  EXPECT_GT(r.ball_final.x(), sim::kFieldLength / 2);
+  EXPECT_LT(r.ball_final.x(), sim::kFieldLength / 2 + 0.5);
+  EXPECT_TRUE(r.goal_path);
+  // from the centre the same kick stops on the field: play goes on
+  config.ball_x = 0;
+  const KickResult c = Run(s, SkillStartPose(s));
+  EXPECT_FALSE(c.play_stopped);
+  EXPECT_FALSE(c.goal);
+}
+
+// The judge on hand-made cycles: a kick-off goes on, the ball out ends the trial without a goal.
+TEST(KickJudge, EndsAtAStopOfPlayAndCountsOnlyAGoalForTheAttacker) {
+  skill::Skill s = skill::LoadSkill(Data("kick_short_left.json"));
+  KickTaskConfig c;
+  const Vec3 ball(0, 0, sim::kBallRadius);
+  for (const auto& [mode, goal] :
+       {std::pair{sim::PlayMode::kKickInRight, false}, std::pair{sim::PlayMode::kGoalLeft, true},
+        std::pair{sim::PlayMode::kGoalRight, false}}) {
+    KickResult r;
+    KickJudge judge(c, s, ball, true, &r);
+    sim::Perception p;
+    p.torso_pos = Vec3(-0.2, 0, 0.35);
+    p.ball_pos = ball;
+    p.play_mode = sim::PlayMode::kKickOffLeft;
+    EXPECT_FALSE(judge.Observe(p, 0, 0, false));
+    p.play_mode = sim::PlayMode::kPlayOn;
+    p.ball_pos.x() = 1;
+    EXPECT_FALSE(judge.Observe(p, 1, 0, false));
+    EXPECT_FALSE(r.play_stopped);
+    p.play_mode = mode;
+    EXPECT_TRUE(judge.Observe(p, 2, 0, false));
+    EXPECT_TRUE(r.play_stopped);
+    EXPECT_EQ(r.goal, goal) << sim::PlayModeName(mode);
+    EXPECT_EQ(r.failure, Failure::kNone) << r.detail;
+  }
+}
+
 TEST_F(Fixture, WalkingIntoTheBallIsARanIntoBallFailure) {
   skill::Skill s = skill::LoadSkill(Data("kick_short_left.json"));
   // the swing (keyframe 3) hits the ball, but the kick is declared to be keyframe 5
