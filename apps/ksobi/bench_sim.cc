@@ -25,7 +25,7 @@ struct Rates {
 };
 
 // every robot stands in place, its joints held by the UT-style P controller; the bare loop
-// then replays the motor controls and applied forces the world produced, from the same
+// then replays the motor controls and applied joint forces the world produced, from the same
 // start state, so both integrate the same motion and only our bookkeeping differs
 Rates Measure(const std::shared_ptr<const sim::WorldModel>& model, int cycles) {
   sim::MujocoWorld w(model, 1);
@@ -49,7 +49,7 @@ Rates Measure(const std::shared_ptr<const sim::WorldModel>& model, int cycles) {
   const mjModel* m = model->mj();
   mjData* start = mj_copyData(nullptr, m, w.raw_data());
   std::vector<mjtNum> ctrl(static_cast<size_t>(cycles) * m->nu),
-      xfrc(static_cast<size_t>(cycles) * 6 * m->nbody);
+      qfrc(static_cast<size_t>(cycles) * m->nv);
   Rates rates;
   double busy = 0;
   for (int i = 0; i < cycles; ++i) {
@@ -58,8 +58,7 @@ Rates Measure(const std::shared_ptr<const sim::WorldModel>& model, int cycles) {
     w.Step();
     busy += std::chrono::duration<double>(Clock::now() - t0).count();
     std::copy_n(w.raw_data()->ctrl, m->nu, ctrl.begin() + static_cast<long>(i) * m->nu);
-    std::copy_n(w.raw_data()->xfrc_applied, 6 * m->nbody,
-                xfrc.begin() + static_cast<long>(i) * 6 * m->nbody);
+    std::copy_n(w.raw_data()->qfrc_applied, m->nv, qfrc.begin() + static_cast<long>(i) * m->nv);
   }
   rates.world = cycles / busy;
   if (w.fault().active)
@@ -68,8 +67,7 @@ Rates Measure(const std::shared_ptr<const sim::WorldModel>& model, int cycles) {
   const auto t0 = Clock::now();
   for (int i = 0; i < cycles; ++i) {
     std::copy_n(ctrl.begin() + static_cast<long>(i) * m->nu, m->nu, start->ctrl);
-    std::copy_n(xfrc.begin() + static_cast<long>(i) * 6 * m->nbody, 6 * m->nbody,
-                start->xfrc_applied);
+    std::copy_n(qfrc.begin() + static_cast<long>(i) * m->nv, m->nv, start->qfrc_applied);
     for (int s = 0; s < sub; ++s) mj_step(m, start);
   }
   rates.bare = cycles / std::chrono::duration<double>(Clock::now() - t0).count();

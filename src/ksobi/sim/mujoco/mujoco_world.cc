@@ -52,6 +52,22 @@ int Id(const mjModel* m, mjtObj type, const std::string& name) {
 
 }  // namespace
 
+void AddWrench(const mjModel* m, const mjData* d, int body, const mjtNum force[3],
+               const mjtNum torque[3], const mjtNum point[3], mjtNum* qfrc) {
+  mjtNum offset[3];
+  mju_sub3(offset, point, d->subtree_com + 3 * m->body_rootid[body]);
+  while (body && !m->body_dofnum[body]) body = m->body_parentid[body];
+  if (!body) return;
+  for (int i = m->body_dofadr[body] + m->body_dofnum[body] - 1; i >= 0; i = m->dof_parentid[i]) {
+    const mjtNum* c = d->cdof + 6 * i;  // angular, then linear
+    mjtNum lever[3];
+    mju_cross(lever, c, offset);
+    qfrc[i] += (c[3] + lever[0]) * force[0] + (c[4] + lever[1]) * force[1] +
+               (c[5] + lever[2]) * force[2] + c[0] * torque[0] + c[1] * torque[1] +
+               c[2] * torque[2];
+  }
+}
+
 std::shared_ptr<const WorldModel> WorldModel::Create(const SceneConfig& scene) {
   if (const std::string e = scene.Validate(); !e.empty()) throw InputError("scene", 0, e);
   std::shared_ptr<WorldModel> w(new WorldModel());
@@ -342,6 +358,8 @@ void MujocoWorld::SubStep() {
   const mjModel* m = mj();
   const PhysicsConfig& p = model_->scene().physics;
   mj_step1(m, d_);
+  // this sub-step's applied forces (drag, the ball's ODE contacts), as joint forces
+  mju_zero(d_->qfrc_applied, m->nv);
   ScanBallContacts();
   const bool motor_constraint = p.motor_constraint > 0.5;
   motor_rows_.clear();
@@ -434,26 +452,21 @@ void MujocoWorld::ApplyBodyDrag(int r) {
   for (int b = ix.first_body; b < ix.first_body + ix.num_bodies; ++b) {
     mjtNum vel[6];
     mj_objectVelocity(m, d_, mjOBJ_BODY, b, vel, 0);
-    mjtNum* f = d_->xfrc_applied + 6 * b;
-    f[0] = -robot::kBodyLinearDrag * vel[3];
-    f[1] = -robot::kBodyLinearDrag * vel[4];
-    f[2] = -robot::kBodyLinearDrag * vel[5];
-    f[3] = -robot::kBodyAngularDrag * vel[0];
-    f[4] = -robot::kBodyAngularDrag * vel[1];
-    f[5] = -robot::kBodyAngularDrag * vel[2];
+    const mjtNum force[3] = {-robot::kBodyLinearDrag * vel[3], -robot::kBodyLinearDrag * vel[4],
+                             -robot::kBodyLinearDrag * vel[5]};
+    const mjtNum torque[3] = {-robot::kBodyAngularDrag * vel[0], -robot::kBodyAngularDrag * vel[1],
+                              -robot::kBodyAngularDrag * vel[2]};
+    AddWrench(m, d_, b, force, torque, d_->xipos + 3 * b, d_->qfrc_applied);
   }
 }
 
 void MujocoWorld::ApplyBallContactForces() {
   // the ball's ODE contacts of this cycle push back on the robot parts (ball_robot_ode)
+  const mjModel* m = mj();
   for (const BallContact& c : ball_contacts_) {
-    mjtNum* f = d_->xfrc_applied + 6 * c.body;
-    const Vec3 arm = c.pos - Vec3(d_->xipos + 3 * c.body);
-    const Vec3 torque = arm.cross(c.force);
-    for (int i = 0; i < 3; ++i) {
-      f[i] += c.force[i];
-      f[3 + i] += torque[i];
-    }
+    const mjtNum force[3] = {c.force.x(), c.force.y(), c.force.z()}, none[3] = {0, 0, 0};
+    const mjtNum at[3] = {c.pos.x(), c.pos.y(), c.pos.z()};
+    AddWrench(m, d_, c.body, force, none, at, d_->qfrc_applied);
   }
 }
 
@@ -462,16 +475,17 @@ void MujocoWorld::ApplyBallDrag() {
   const PhysicsConfig& p = model_->scene().physics;
   const int b = model_->ball_body();
   const mjtNum* v = d_->qvel + model_->ball_dof();  // linear (world), angular (local)
-  mjtNum* f = d_->xfrc_applied + 6 * b;
+  mjtNum f[6];
   const double roll = ball_on_ground_ ? p.ball_rolling_damping : 0.0;
   f[0] = -(kBallLinearDrag + roll) * v[0];
   f[1] = -(kBallLinearDrag + roll) * v[1];
   f[2] = -kBallLinearDrag * v[2];
-  // angular drag: qvel is in the ball frame, xfrc in the world frame
+  // angular drag: qvel is in the ball frame, the torque in the world frame
   const mjtNum* R = d_->xmat + 9 * b;
   for (int i = 0; i < 3; ++i) {
     f[3 + i] = -kBallAngularDrag * (R[3 * i] * v[3] + R[3 * i + 1] * v[4] + R[3 * i + 2] * v[5]);
   }
+  AddWrench(mj(), d_, b, f, f + 3, d_->xipos + 3 * b, d_->qfrc_applied);
 }
 
 void MujocoWorld::SpendMotorImpulse() {

@@ -25,6 +25,14 @@ namespace ksobi::sim {
 /// MuJoCo's version (mj_versionString).
 std::string MujocoVersion();
 
+/// qfrc += J' [force; torque] for `force` and `torque` (world frame) acting at world point
+/// `point` of `body`, J the body's Jacobian there (after the positions of `d` are computed):
+/// what MuJoCo adds for xfrc_applied (mj_applyFT), walking only the body's chain of dofs.
+/// mj_applyFT builds two dense 3 x nv Jacobians per body, so the drag on every body of 22
+/// robots (nv 622) cost O(bodies x nv) a sub-step, most of a crowded world's time.
+void AddWrench(const mjModel_* m, const mjData_* d, int body, const double force[3],
+               const double torque[3], const double point[3], double* qfrc);
+
 /// Index tables of one robot inside the generated model.
 struct RobotIndex {
   int root_qpos = 0, root_dof = 0;  ///< free joint of the torso

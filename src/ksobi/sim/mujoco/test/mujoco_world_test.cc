@@ -22,6 +22,39 @@ std::shared_ptr<const WorldModel> OneRobot(int type = 0) {
   return WorldModel::Create(MakeScene(1, type));
 }
 
+// The drag's and the ball contacts' joint forces: the same as MuJoCo's own mj_applyFT (which
+// the world used through xfrc_applied, at O(nv) a body) for bodies of every robot and the ball.
+TEST(AddWrench, AddsWhatMjApplyFTAdds) {
+  const auto model = WorldModel::Create(MakeScene(3));
+  MujocoWorld w(model, 1);
+  for (int r = 0; r < w.num_robots(); ++r) {
+    w.PlaceRobot(r, -2.0 + 1.5 * r, 0.5 * r, 30.0 * r);
+    JointArray<double> q = model->description(r).StandingPose();
+    q[3] += 10 * r;  // not a symmetric pose
+    w.SetJointAngles(r, q);
+  }
+  for (int i = 0; i < 5; ++i) w.Step();
+  const mjModel* m = model->mj();
+  mjData* d = w.raw_data();
+  mj_forward(m, d);
+  Rng rng(7);
+  std::vector<mjtNum> ours(m->nv), theirs(m->nv);
+  for (int b = 1; b < m->nbody; ++b) {
+    mjtNum f[3], t[3], p[3];
+    for (int k = 0; k < 3; ++k) {
+      f[k] = rng.Uniform(-5, 5);
+      t[k] = rng.Uniform(-1, 1);
+      p[k] = d->xipos[3 * b + k] + rng.Uniform(-0.05, 0.05);
+    }
+    std::fill(ours.begin(), ours.end(), 1.0);  // it adds
+    std::fill(theirs.begin(), theirs.end(), 1.0);
+    AddWrench(m, d, b, f, t, p, ours.data());
+    mj_applyFT(m, d, f, t, p, b, theirs.data());
+    for (int i = 0; i < m->nv; ++i)
+      ASSERT_NEAR(ours[i], theirs[i], 1e-12) << "body " << b << " dof " << i;
+  }
+}
+
 TEST(WorldModel, GeneratedModelHasTheSpecifiedMassAndJoints) {
   for (int t = 0; t < robot::kNumTypes; ++t) {
     const auto model = OneRobot(t);
