@@ -32,7 +32,10 @@ Rates Measure(const std::shared_ptr<const sim::WorldModel>& model, int cycles) {
   const int n = w.num_robots();
   for (int r = 0; r < n; ++r) {
     w.SetJointAngles(r, model->description(r).StandingPose());
-    w.PlaceRobot(r, -13.0 + 1.2 * (r % 11), -6.0 + 1.2 * (r / 11), 0);
+    // each team in its own half (the referee pushes a player out of the other one)
+    const bool right = model->scene().robots[r].team == sim::Team::kRight;
+    w.PlaceRobot(r, (right ? 1 : -1) * (13.0 - 1.2 * (r % 11)), -6.0 + 1.2 * (r / 11),
+                 right ? 180 : 0);
   }
   auto control = [&] {
     for (int r = 0; r < n; ++r) {

@@ -8,6 +8,7 @@
 
 namespace ksobi {
 
+using Vec2 = Eigen::Vector2d;
 using Vec3 = Eigen::Vector3d;
 using Quat = Eigen::Quaterniond;
 

@@ -45,6 +45,9 @@ double TiltDeg(const Quat& torso_rot);
 inline constexpr double kFallTiltDeg = 50.0;
 /// m: a torso centre lower than this counts as fallen.
 inline constexpr double kFallTorsoHeight = 0.25;
+/// m: a fallen robot whose torso centre is below this lies on the ground (the automatic
+/// referee's GroundMaxTime; a lying NAO's torso centre is at about 0.1 m)
+inline constexpr double kLyingTorsoHeight = 0.2;
 /// True if the robot's torso is tilted beyond `tilt_deg` or its centre is below `height` m.
 bool Fallen(const Perception& p, double tilt_deg = kFallTiltDeg, double height = kFallTorsoHeight);
 

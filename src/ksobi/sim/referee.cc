@@ -21,7 +21,18 @@
 //   over a goal line with no touch yet: goal kick.
 // * The kick-off team's scoring restriction ends at any mode change other than the
 //   kick-off -> PlayOn switch (out, foul, drop ball, trainer).
-// * Not modelled: player clearing, offside, goals from indirect free kicks / kick-ins.
+// * Players (PlacePlayers): "pushed out of the opponent half" puts a player at x = -/+2.5 m
+//   (its own side) keeping y; a kick-off's cleared defenders the same; the kicking team's
+//   players in the opponent half go back there too unless their centre is inside the centre
+//   circle. A set piece's defenders within 2 m of the ball go to 2.5 m from it on the line to
+//   their own goal centre, every cycle of the set piece. A robot that stood too long not
+//   standing, or lay too long, goes to its own half's touch line (x = -/+7.5 m, y = +10 m,
+//   outside play) with its timers reset; beyond three of a team in its own penalty area,
+//   the goalie and those nearest the ball stay, the others go 0.5 m in front of the area.
+//   A spot is safe when no other player is within 0.5 m; else it moves along y by 0.6 m
+//   steps, alternating sides, inside the field (up to 100 tries, then the last one).
+// * Not modelled: offside, goals from indirect free kicks / kick-ins, touch groups,
+//   charging, self-collision fouls.
 
 namespace ksobi::sim {
 namespace {
@@ -316,6 +327,138 @@ void Referee::BallOut(const Vec3& prev_ball, const Vec3& ball, RefereeOutput* ou
     StartSetPiece(ForTeam(defender, PlayMode::kGoalKickLeft, PlayMode::kGoalKickRight),
                   OnGround(s * (kHalfLength - kGoalKickDist), 0), out);
   }
+}
+
+namespace {
+
+// the own half's sign of x: -1 for Left (its goal at x < 0)
+double OwnSide(Team t) { return t == Team::kLeft ? -1.0 : 1.0; }
+
+bool InOwnArea(const PlayerState& p) {
+  const double s = OwnSide(p.team);
+  return s * p.pos.x() >= kHalfLength - kPenaltyLength && std::abs(p.pos.y()) <= kPenaltyHalfWidth;
+}
+
+}  // namespace
+
+double Referee::not_standing_time(int robot) const {
+  return robot >= 0 && robot < static_cast<int>(not_standing_s_.size()) ? not_standing_s_[robot]
+                                                                        : 0.0;
+}
+double Referee::ground_time(int robot) const {
+  return robot >= 0 && robot < static_cast<int>(ground_s_.size()) ? ground_s_[robot] : 0.0;
+}
+
+std::vector<Reposition> Referee::PlacePlayers(double dt, const std::vector<PlayerState>& players,
+                                              const Vec3& ball) {
+  std::vector<Reposition> out;
+  if (!config_.player_rules) return out;
+  // where every player stands (moved ones at their new spot): safe spots keep away from them
+  std::vector<Vec2> at;
+  for (const PlayerState& p : players) at.push_back(p.pos);
+  auto safe = [&](size_t self, Vec2 spot) {
+    spot.x() = std::clamp(spot.x(), -kHalfLength, kHalfLength);
+    const double y0 = std::clamp(spot.y(), -kHalfWidth - 0.5, kHalfWidth + 0.5);
+    for (int k = 0; k < config_.safe_attempts; ++k) {
+      // 0, +0.6, -0.6, +1.2, ... inside the field (the touch line spot may be on it)
+      const double step = 0.6 * ((k + 1) / 2) * (k % 2 ? 1.0 : -1.0);
+      spot.y() = std::clamp(y0 + step, -kHalfWidth - 0.5, kHalfWidth + 0.5);
+      bool clear = true;
+      for (size_t j = 0; j < at.size() && clear; ++j)
+        clear = j == self || (at[j] - spot).norm() >= config_.safe_distance_m;
+      if (clear) break;
+    }
+    return spot;
+  };
+  auto move = [&](size_t i, const Vec2& spot, const char* why) {
+    const Vec2 to = safe(i, spot);
+    at[i] = to;
+    out.push_back({players[i].robot, to, why});
+  };
+  std::vector<char> moved(players.size(), 0);
+  auto move_once = [&](size_t i, const Vec2& spot, const char* why) {
+    if (moved[i]) return;
+    moved[i] = 1;
+    move(i, spot, why);
+  };
+  const double clear = config_.clear_distance_m;
+  const bool paused = mode_ == PlayMode::kBeforeKickOff || mode_ == PlayMode::kGameOver ||
+                      mode_ == PlayMode::kGoalLeft || mode_ == PlayMode::kGoalRight;
+
+  if (paused && mode_ != PlayMode::kGameOver) {
+    for (size_t i = 0; i < players.size(); ++i) {
+      const double s = OwnSide(players[i].team);
+      if (s * players[i].pos.x() < 0)
+        move_once(i, Vec2(s * clear, players[i].pos.y()), "before_kickoff");
+    }
+  } else if (IsKickOff(mode_)) {
+    const Team kicking = mode_ == PlayMode::kKickOffLeft ? Team::kLeft : Team::kRight;
+    for (size_t i = 0; i < players.size(); ++i) {
+      const PlayerState& p = players[i];
+      const double s = OwnSide(p.team);
+      const bool in_opponent_half = s * p.pos.x() < 0;
+      const bool in_circle = p.pos.norm() < kCentreCircleRadius;
+      if (p.team != kicking ? (in_opponent_half || in_circle) : (in_opponent_half && !in_circle))
+        move_once(i, Vec2(s * clear, p.pos.y()), "kickoff");
+    }
+  } else if (const Team taker = SetPieceTeam(mode_); taker != Team::kNone) {
+    const Vec2 b = ball.head<2>();
+    for (size_t i = 0; i < players.size(); ++i) {
+      const PlayerState& p = players[i];
+      if (p.team == taker || (p.pos - b).norm() >= config_.free_kick_distance_m) continue;
+      const Vec2 goal(OwnSide(p.team) * kHalfLength, 0);
+      const Vec2 d = goal - b;
+      const Vec2 u = d.norm() > 1e-9 ? Vec2(d.normalized()) : Vec2(OwnSide(p.team), 0);
+      move_once(i, b + clear * u, "set_piece");
+    }
+  }
+
+  if (!paused) {
+    // the automatic referee: robots down too long
+    for (const PlayerState& p : players) {
+      const auto r = static_cast<size_t>(std::max(0, p.robot));
+      if (not_standing_s_.size() <= r) not_standing_s_.resize(r + 1, 0.0);
+      if (ground_s_.size() <= r) ground_s_.resize(r + 1, 0.0);
+    }
+    for (size_t i = 0; i < players.size(); ++i) {
+      const PlayerState& p = players[i];
+      const auto r = static_cast<size_t>(std::max(0, p.robot));
+      not_standing_s_[r] = p.standing ? 0.0 : not_standing_s_[r] + dt;
+      ground_s_[r] = p.on_ground ? ground_s_[r] + dt : 0.0;
+      const double ns_max =
+          p.goalie ? config_.goalie_not_standing_max_s : config_.not_standing_max_s;
+      const double g_max = p.goalie ? config_.goalie_ground_max_s : config_.ground_max_s;
+      const char* why = ground_s_[r] > g_max - kTimeEps          ? "on_ground"
+                        : not_standing_s_[r] > ns_max - kTimeEps ? "not_standing"
+                                                                 : nullptr;
+      if (why && !moved[i]) {
+        moved[i] = 1;
+        move(i, Vec2(OwnSide(p.team) * kHalfLength / 2, kHalfWidth), why);
+        not_standing_s_[r] = ground_s_[r] = 0;
+      }
+    }
+    // at most max_players_in_own_area of a team in its own penalty area
+    for (const Team t : {Team::kLeft, Team::kRight}) {
+      std::vector<size_t> inside;
+      for (size_t i = 0; i < players.size(); ++i)
+        if (players[i].team == t && !moved[i] && InOwnArea(players[i])) inside.push_back(i);
+      if (static_cast<int>(inside.size()) <= config_.max_players_in_own_area) continue;
+      // the goalie first, then the nearest to the ball
+      const Vec2 b = ball.head<2>();
+      std::stable_sort(inside.begin(), inside.end(), [&](size_t a, size_t c) {
+        if (players[a].goalie != players[c].goalie) return players[a].goalie;
+        return (players[a].pos - b).norm() < (players[c].pos - b).norm();
+      });
+      const double s = OwnSide(t);
+      for (size_t k = static_cast<size_t>(std::max(0, config_.max_players_in_own_area));
+           k < inside.size(); ++k) {
+        const size_t i = inside[k];
+        moved[i] = 1;
+        move(i, Vec2(s * (kHalfLength - kPenaltyLength - 0.5), players[i].pos.y()), "own_area");
+      }
+    }
+  }
+  return out;
 }
 
 }  // namespace ksobi::sim

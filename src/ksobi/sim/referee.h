@@ -3,8 +3,9 @@
 /// play modes, game time and halves, goals and ball out (section 7.5), the kick-off
 /// rules (7.4: first touch -> PlayOn, drop ball after 15 s, and with more than two agents
 /// the kick-off taker's double touch and the kick-off team's scoring restriction), goal
-/// pause and the next kick-off, set pieces after out. Pure logic: it sees the ball and
-/// who touched it, and asks the world to move the ball; it knows nothing of MuJoCo.
+/// pause and the next kick-off, set pieces after out, and the rules that move players
+/// (PlacePlayers). Pure logic: it sees the ball, the players and who touched the ball, and
+/// asks the world to move the ball and players; it knows nothing of MuJoCo.
 
 #include <optional>
 #include <vector>
@@ -29,6 +30,34 @@ struct RefereeConfig {
   /// true (the 2014 rule of the thesis, section 5.5): also any robot other than the
   /// kick-off taker touches it (a second player's touch legalizes the goal).
   bool second_touch_allows_goal = false;
+  /// The rules that move players (7.3, 7.4, 7.5's set pieces, 7.6): PlacePlayers.
+  bool player_rules = true;
+  double clear_distance_m = 2.5;      ///< FreeKickMoveDist; also 2.5 m from the halfway line
+  double free_kick_distance_m = 2.0;  ///< FreeKickDistance: opponents this near a set piece
+  double not_standing_max_s = 30.0;   ///< NotStandingMaxTime
+  double goalie_not_standing_max_s = 60.0;
+  double ground_max_s = 15.0;  ///< GroundMaxTime
+  double goalie_ground_max_s = 30.0;
+  int max_players_in_own_area = 3;  ///< MaxPlayersInsideOwnArea
+  int safe_attempts = 100;          ///< MaxNumSafeRepositionAttempts
+  double safe_distance_m = 0.5;     ///< a spot is safe this far from every other player
+};
+
+/// A player as the rules see it, each cycle.
+struct PlayerState {
+  int robot = 0;  ///< world robot index
+  Team team = Team::kLeft;
+  bool goalie = false;      ///< uniform number 1
+  Vec2 pos = Vec2::Zero();  ///< m, torso centre on the field
+  bool standing = true;     ///< upright (sim::Fallen false)
+  bool on_ground = false;   ///< lying (torso centre below 0.2 m)
+};
+
+/// A player the rules move (the world keeps its pose and joints: repositioned, not beamed).
+struct Reposition {
+  int robot = 0;
+  Vec2 to = Vec2::Zero();
+  const char* why = "";  ///< before_kickoff, kickoff, set_piece, not_standing, on_ground, own_area
 };
 
 /// A robot touching the ball in this cycle.
@@ -73,6 +102,23 @@ class Referee {
   /// is the number of robots in the world.
   RefereeOutput Update(double dt, const Vec3& prev_ball, const Vec3& ball,
                        const std::vector<Touch>& touches, int num_agents);
+
+  /// The rules that move players, after this cycle's Update (config().player_rules):
+  /// BeforeKickOff and the goal pause push every player out of the opponent half (to
+  /// clear_distance_m from the halfway line); a kick-off clears the defenders from the
+  /// kicking team's half and the centre circle and sends the kicking team's players in the
+  /// opponent half back unless inside the circle; a set piece moves defenders within
+  /// free_kick_distance_m of the ball to clear_distance_m from it toward their own goal; while
+  /// the game is not paused a player not standing for not_standing_max_s (lying for
+  /// ground_max_s; the goalie's own limits) is moved to its own half's touch line, and beyond
+  /// max_players_in_own_area of a team in its own penalty area the farthest from the ball
+  /// (the goalie stays) are moved out in front of it. Every spot is made safe: moved along y
+  /// until safe_distance_m from every other player, at most safe_attempts tries.
+  std::vector<Reposition> PlacePlayers(double dt, const std::vector<PlayerState>& players,
+                                       const Vec3& ball);
+  /// s a robot has not stood / lain (for the automatic referee; 0 for an unknown robot).
+  double not_standing_time(int robot) const;
+  double ground_time(int robot) const;
 
   /// Trainer/agent operations.
   void SetPlayMode(PlayMode mode);
@@ -132,6 +178,7 @@ class Referee {
   Vec3 out_position_ = Vec3::Zero();  ///< set-piece spot
   bool hold_ball_ = false;            ///< hold the ball at out_position_ during the pause
   std::vector<int> prev_touching_;    ///< robots touching the ball in the previous cycle
+  std::vector<double> not_standing_s_, ground_s_;  ///< per robot index
 };
 
 }  // namespace ksobi::sim

@@ -131,8 +131,10 @@ KickResult KickTask::RunTrial(sim::Simulator& w, const skill::Skill& s, const St
   KickJudge judge(c, s, ball, record_trajectory, &r);
   if (!ep.Settle(c.settle, [&] { return judge.Settling(w); })) return r;
 
-  // kick-off, then the skill until the ball has stopped
-  w.KickOff(sim::Team::kLeft);
+  // kick-off (from the centre spot: elsewhere play goes on, as a kick-off from the
+  // opponent half would have the referee clear the kicker), then the skill until the ball
+  // has stopped
+  if (std::abs(c.ball_x) < 1e-9) w.KickOff(sim::Team::kLeft);
   ep.Start();
   int cycles = 0;
   for (const int max_cycles = sim::CyclesIn(c.time_limit); cycles < max_cycles;) {

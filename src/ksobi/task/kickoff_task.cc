@@ -156,8 +156,10 @@ class KickoffRun {
 
   // everybody in place, holding its first pose; the ball at `ball`, BeforeKickOff
   void Place(const StartPose start[2], const Vec3& ball) {
-    for (int k = 0; k < 2; ++k)
+    for (int k = 0; k < 2; ++k) {
       episodes_[k].Place(ball.x() + start[k].dx, ball.y() + start[k].dy, start[k].yaw);
+      prev_x_[k] = ball.x() + start[k].dx;
+    }
     if (formation_ && !formation_->robots.empty()) {
       std::vector<robot::JointArray<double>> poses;
       PlaceFormation(w_, *formation_, &poses);
@@ -239,7 +241,7 @@ class KickoffRun {
   }
 
   // the players' failures in BeforeKickOff (`when` says whether settling or early)
-  void JudgeBeforeKickOff(const char* when, KickoffResult* r) const {
+  void JudgeBeforeKickOff(const char* when, KickoffResult* r) {
     for (int k = 0; k < 2; ++k) {
       const sim::Perception& p = w_.perception(k);
       if (p.touching_ball)
@@ -247,11 +249,19 @@ class KickoffRun {
              std::string(RobotName(k)) + " touched the ball" + when);
       if (Fallen(p)) Fail(r, KickoffFailure::kFell, k, std::string(RobotName(k)) + " fell" + when);
       // the server's BeforeKickOff rule: a Left player at x >= 0 is pushed back 2.5 m
-      if (const double x = p.torso_pos.x(); x >= -c_.halfway_margin) {
+      // (both worlds' referees push it in the cycle it crosses: seen as a jump back)
+      const double x = p.torso_pos.x();
+      if (x >= -c_.halfway_margin) {
         Fail(r, KickoffFailure::kOpponentHalf, k,
              std::string(RobotName(k)) + " in the opponent half" + when + " (torso x " +
                  ShortestDouble(x) + " m): the server would push it 2.5 m back");
+      } else if (prev_x_[k] - x > 1.0) {
+        Fail(r, KickoffFailure::kOpponentHalf, k,
+             std::string(RobotName(k)) + " in the opponent half" + when +
+                 ": pushed back by the referee (torso x " + ShortestDouble(prev_x_[k]) + " -> " +
+                 ShortestDouble(x) + " m)");
       }
+      prev_x_[k] = x;
     }
   }
 
@@ -262,6 +272,7 @@ class KickoffRun {
   int keeper_ = -1;                            // the tracking goalkeeper's robot, -1: none
   int settle_cycles_ = 0, kickoff_cycle_ = 0;
   int start_cycle_[2] = {0, 0};
+  double prev_x_[2] = {0, 0};  // the toucher's and kicker's torso x a cycle before
 };
 
 }  // namespace

@@ -14,8 +14,6 @@
 
 namespace ksobi::behavior {
 
-using Vec2 = Eigen::Vector2d;
-
 /// An equation's answer: angles (deg), or refused with the reason (an asin argument outside
 /// [-1, 1], a zero length, a value that is not finite, an angle outside its joint's range).
 struct StabilizeAngles {

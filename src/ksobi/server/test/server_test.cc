@@ -379,19 +379,28 @@ TEST(ServerTest, MonitorGetsAFullStateOnConnectAndMovesAnAgent) {
   Client a(s.agent_port());
   Join(s, a, "movers", 5);
   // the trainer's move: an absolute yaw of the model frame, -90 faces +x
-  t.Send("(agent (unum 5)(team Left)(move 3 2 0.4 -90))(time 42)(score (left 2))");
+  t.Send("(agent (unum 5)(team Left)(move -3 2 0.4 -90))(time 42)(score (left 2))");
   s.Poll(kWaitMs);
   a.Send("(syn)");
   Cycle(s);
   net::PerceptorMessage m;
   ASSERT_TRUE(a.ReceivePercept(&m));
   const sim::Perception& p = s.world().perception(0);
-  EXPECT_NEAR(p.torso_pos.x(), 3.0, 0.05);
+  EXPECT_NEAR(p.torso_pos.x(), -3.0, 0.05);
   EXPECT_NEAR(p.torso_pos.y(), 2.0, 0.05);
   EXPECT_NEAR(sim::Heading(p.torso_rot), 0.0, 2.0);
   EXPECT_NEAR(m.game_state.time, 42.0, 0.05);
   EXPECT_EQ(m.game_state.score_left.value_or(-1), 2);
   EXPECT_EQ(m.game_state.score_right.value_or(-1), 0);
+  // moved into the opponent half before the kick-off: the referee pushes it out, as
+  // rcssserver3d's does (2.5 m from the halfway line)
+  t.Send("(agent (unum 5)(team Left)(move 3 2 0.4 -90))");
+  s.Poll(kWaitMs);
+  a.Send("(syn)");
+  Cycle(s);
+  ASSERT_TRUE(a.ReceivePercept(&m));
+  EXPECT_NEAR(s.world().perception(0).torso_pos.x(), -2.5, 0.05);
+  EXPECT_NEAR(s.world().perception(0).torso_pos.y(), 2.0, 0.05);
 }
 
 TEST(ServerTest, AbsurdTrainerValuesAreRefusedAndTheGameGoesOn) {

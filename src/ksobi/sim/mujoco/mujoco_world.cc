@@ -238,6 +238,18 @@ void MujocoWorld::PlaceRobot(int robot, double x, double y, double heading_deg, 
   ClearJointDrift(robot);
 }
 
+void MujocoWorld::MoveRobotBy(int robot, const Vec2& delta) {
+  const RobotIndex& ix = model_->index(robot);
+  mjtNum* q = d_->qpos + ix.root_qpos;
+  q[0] += delta.x();
+  q[1] += delta.y();
+  // its perception and IMU history move with it (no jump in the estimated velocity)
+  const Vec3 d3(delta.x(), delta.y(), 0);
+  perceptions_[robot].torso_pos += d3;
+  prev_torso_pos_[robot] += d3;
+  ClearJointDrift(robot);
+}
+
 bool MujocoWorld::SetJointAngles(int robot, const robot::JointArray<double>& deg) {
   KSOBI_CHECK(robot >= 0 && robot < num_robots());
   const RobotIndex& ix = model_->index(robot);
@@ -340,10 +352,29 @@ void MujocoWorld::Step() {
   const Vec3 ball_now(d_->qpos[model_->ball_qpos()], d_->qpos[model_->ball_qpos() + 1],
                       d_->qpos[model_->ball_qpos() + 2]);
   const RefereeOutput out = referee_.Update(kCycle, prev_ball, ball_now, touches_, n);
-  if (out.place_ball) {
-    PlaceBall(*out.place_ball);
-    mj_kinematics(m, d_);
+  if (out.place_ball) PlaceBall(*out.place_ball);
+  // the rules that move players (kick-off clearing, set pieces, robots down too long, a
+  // crowded own area): each moved robot keeps its pose, joints and motion
+  bool moved = false;
+  if (referee_.config().player_rules) {
+    players_.clear();
+    for (int r = 0; r < n; ++r) {
+      const Perception& p = perceptions_[r];
+      PlayerState ps;
+      ps.robot = r;
+      ps.team = model_->scene().robots[r].team;
+      ps.goalie = model_->scene().robots[r].unum == 1;
+      ps.pos = p.torso_pos.head<2>();
+      ps.standing = !Fallen(p);
+      ps.on_ground = !ps.standing && p.torso_pos.z() < kLyingTorsoHeight;
+      players_.push_back(ps);
+    }
+    for (const Reposition& mv : referee_.PlacePlayers(kCycle, players_, ball_now)) {
+      MoveRobotBy(mv.robot, mv.to - players_[mv.robot].pos);
+      moved = true;
+    }
   }
+  if (out.place_ball || moved) mj_kinematics(m, d_);
   RefreshGameState();
   if (out.place_ball) {
     for (auto& p : perceptions_) {

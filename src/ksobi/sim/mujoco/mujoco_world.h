@@ -175,6 +175,8 @@ class MujocoWorld final : public Simulator {
   void OdeBallContacts();
   /// Forgets robot r's drift (after a placement or a set pose).
   void ClearJointDrift(int robot);
+  // translates a robot on the field (the referee's repositioning; not a beam)
+  void MoveRobotBy(int robot, const Vec2& delta);
   /// Records robot r's configuration as its drift cycle's start (kinematics must be current).
   void SnapshotJointDrift(int robot);
   /// Displaces the robots' geoms by their bodies' drift (body frames of the current kinematics).
@@ -212,6 +214,7 @@ class MujocoWorld final : public Simulator {
   std::vector<uint8_t> have_prev_;
   std::vector<uint8_t> touching_;
   std::vector<Touch> touches_;
+  std::vector<PlayerState> players_;  // the rules' view of the robots, this cycle
   std::vector<std::array<double, 4>> frp_weight_;
   bool ball_on_ground_ = false;
   struct JointDrift {

@@ -615,5 +615,146 @@ TEST(Referee, TouchTrackingInPlayOn) {
   EXPECT_EQ(g.ref.last_touch_team(), Team::kRight);
 }
 
+// ---- the rules that move players (PlacePlayers) ----
+
+PlayerState Player(int robot, Team team, double x, double y, bool goalie = false) {
+  PlayerState p;
+  p.robot = robot;
+  p.team = team;
+  p.pos = Vec2(x, y);
+  p.goalie = goalie;
+  return p;
+}
+
+const Reposition* MoveOf(const std::vector<Reposition>& moves, int robot) {
+  for (const Reposition& m : moves)
+    if (m.robot == robot) return &m;
+  return nullptr;
+}
+
+TEST(PlacePlayers, BeforeKickOffPushesEveryPlayerOutOfTheOpponentHalf) {
+  Referee ref;
+  const std::vector<PlayerState> players = {
+      Player(0, Team::kLeft, 3, 1), Player(1, Team::kLeft, -1, 0), Player(2, Team::kRight, -4, -2),
+      Player(3, Team::kRight, 0.5, 0)};
+  const auto moves = ref.PlacePlayers(kDt, players, Ground(0, 0));
+  ASSERT_EQ(moves.size(), 2u);
+  ASSERT_NE(MoveOf(moves, 0), nullptr);
+  EXPECT_DOUBLE_EQ(MoveOf(moves, 0)->to.x(), -2.5);
+  EXPECT_DOUBLE_EQ(MoveOf(moves, 0)->to.y(), 1);
+  EXPECT_STREQ(MoveOf(moves, 0)->why, "before_kickoff");
+  ASSERT_NE(MoveOf(moves, 2), nullptr);
+  EXPECT_DOUBLE_EQ(MoveOf(moves, 2)->to.x(), 2.5);
+  EXPECT_EQ(MoveOf(moves, 1), nullptr);
+  EXPECT_EQ(MoveOf(moves, 3), nullptr);
+  // the rules switched off move nobody
+  RefereeConfig off;
+  off.player_rules = false;
+  Referee quiet(off);
+  EXPECT_TRUE(quiet.PlacePlayers(kDt, players, Ground(0, 0)).empty());
+}
+
+TEST(PlacePlayers, AKickOffClearsTheDefendersAndKeepsTheTakersCircle) {
+  Referee ref;
+  ref.KickOff(Team::kLeft);
+  const std::vector<PlayerState> players = {
+      Player(0, Team::kLeft, 0.5, 0),     // kicking team in the circle on the other side: stays
+      Player(1, Team::kLeft, 4, 3),       // kicking team in the opponent half: back
+      Player(2, Team::kRight, 1.0, 0.5),  // defender in the circle: out to x = 2.5
+      Player(3, Team::kRight, -3, -1),    // defender in the kicking team's half: out
+      Player(4, Team::kRight, 6, 0)};     // defender at home: stays
+  const auto moves = ref.PlacePlayers(kDt, players, Ground(0, 0));
+  EXPECT_EQ(MoveOf(moves, 0), nullptr);
+  ASSERT_NE(MoveOf(moves, 1), nullptr);
+  EXPECT_DOUBLE_EQ(MoveOf(moves, 1)->to.x(), -2.5);
+  ASSERT_NE(MoveOf(moves, 2), nullptr);
+  EXPECT_DOUBLE_EQ(MoveOf(moves, 2)->to.x(), 2.5);
+  ASSERT_NE(MoveOf(moves, 3), nullptr);
+  EXPECT_DOUBLE_EQ(MoveOf(moves, 3)->to.x(), 2.5);
+  EXPECT_EQ(MoveOf(moves, 4), nullptr);
+  for (const Reposition& m : moves) EXPECT_STREQ(m.why, "kickoff");
+  // two cleared to the same spot are kept apart
+  const std::vector<PlayerState> pair = {Player(0, Team::kRight, -1, 0),
+                                         Player(1, Team::kRight, -2, 0.1)};
+  const auto two = ref.PlacePlayers(kDt, pair, Ground(0, 0));
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_GE((two[0].to - two[1].to).norm(), ref.config().safe_distance_m);
+}
+
+TEST(PlacePlayers, ASetPieceMovesNearbyDefendersTowardTheirGoal) {
+  Game g;
+  g.ref.SetPlayMode(PlayMode::kPlayOn);
+  // the ball out over the side line after a Right touch: kick-in Left at (5, 10)
+  g.Step(Ground(5, 9.9), {{1, Team::kRight}});
+  g.Step(Ground(5, 10.1));
+  ASSERT_EQ(g.ref.play_mode(), PlayMode::kKickInLeft);
+  const std::vector<PlayerState> players = {Player(0, Team::kLeft, 5.5, 9.5),
+                                            Player(1, Team::kRight, 5.5, 9.0),
+                                            Player(2, Team::kRight, 9, 5)};
+  const auto moves = g.ref.PlacePlayers(kDt, players, g.ball);
+  EXPECT_EQ(MoveOf(moves, 0), nullptr);  // the taker's team stays
+  EXPECT_EQ(MoveOf(moves, 2), nullptr);  // far enough
+  ASSERT_NE(MoveOf(moves, 1), nullptr);
+  const Vec2 to = MoveOf(moves, 1)->to;
+  EXPECT_NEAR((to - g.ball.head<2>()).norm(), 2.5, 1e-9);
+  EXPECT_GT(to.x(), g.ball.x());  // toward Right's goal at x = +15
+  EXPECT_STREQ(MoveOf(moves, 1)->why, "set_piece");
+}
+
+TEST(PlacePlayers, ARobotDownTooLongIsMovedToTheTouchLine) {
+  Referee ref;
+  ref.SetPlayMode(PlayMode::kPlayOn);
+  PlayerState lying = Player(0, Team::kLeft, -3, 2);
+  lying.standing = false;
+  lying.on_ground = true;
+  PlayerState keeper = Player(1, Team::kRight, 14, 0, true);
+  keeper.standing = false;
+  keeper.on_ground = true;
+  const int limit = static_cast<int>(std::lround(ref.config().ground_max_s / kDt));
+  std::vector<Reposition> moves;
+  for (int i = 0; i < limit - 1; ++i) {
+    moves = ref.PlacePlayers(kDt, {lying, keeper}, Ground(0, 0));
+    ASSERT_TRUE(moves.empty()) << "cycle " << i;
+  }
+  EXPECT_NEAR(ref.ground_time(0), (limit - 1) * kDt, 1e-9);
+  moves = ref.PlacePlayers(kDt, {lying, keeper}, Ground(0, 0));
+  ASSERT_EQ(moves.size(), 1u);  // the goalie may lie 30 s
+  EXPECT_EQ(moves[0].robot, 0);
+  EXPECT_STREQ(moves[0].why, "on_ground");
+  EXPECT_DOUBLE_EQ(moves[0].to.x(), -kHalfLength / 2);
+  EXPECT_DOUBLE_EQ(std::abs(moves[0].to.y()), kHalfWidth);
+  EXPECT_DOUBLE_EQ(ref.ground_time(0), 0);
+  // standing up resets the clock; sitting (not standing, not lying) counts 30 s
+  lying.on_ground = false;
+  for (int i = 0; i < static_cast<int>(std::lround(29.9 / kDt)); ++i)
+    ASSERT_EQ(MoveOf(ref.PlacePlayers(kDt, {lying}, Ground(0, 0)), 0), nullptr);
+  lying.standing = true;
+  ref.PlacePlayers(kDt, {lying}, Ground(0, 0));
+  EXPECT_DOUBLE_EQ(ref.not_standing_time(0), 0);
+  // the clocks stop in a paused game
+  Referee paused;
+  lying.standing = false;
+  paused.PlacePlayers(kDt, {lying}, Ground(0, 0));
+  EXPECT_DOUBLE_EQ(paused.not_standing_time(0), 0);
+}
+
+TEST(PlacePlayers, AFourthDefenderInTheOwnAreaIsMovedOut) {
+  Referee ref;
+  ref.SetPlayMode(PlayMode::kPlayOn);
+  const Vec3 ball = Ground(-13, 0);
+  const std::vector<PlayerState> players = {
+      Player(0, Team::kLeft, -14.5, 0, true), Player(1, Team::kLeft, -13.5, 1),
+      Player(2, Team::kLeft, -13.6, -1), Player(3, Team::kLeft, -14, 2.5),  // farthest
+      Player(4, Team::kRight, -12.9, 0.3)};
+  const auto moves = ref.PlacePlayers(kDt, players, ball);
+  ASSERT_EQ(moves.size(), 1u);
+  EXPECT_EQ(moves[0].robot, 3);
+  EXPECT_STREQ(moves[0].why, "own_area");
+  EXPECT_LT(std::abs(moves[0].to.x()), kHalfLength - kPenaltyLength);
+  // three are allowed
+  const std::vector<PlayerState> three(players.begin(), players.begin() + 3);
+  EXPECT_TRUE(ref.PlacePlayers(kDt, three, ball).empty());
+}
+
 }  // namespace
 }  // namespace ksobi::sim

@@ -55,6 +55,41 @@ TEST(AddWrench, AddsWhatMjApplyFTAdds) {
   }
 }
 
+// The referee's player rules act on the embedded world's robots: a kick-off clears a defender
+// out of the centre circle, and a robot lying too long goes to its touch line.
+TEST(MujocoWorld, TheRefereeMovesPlayers) {
+  const auto model = WorldModel::Create(MakeScene(2));  // robot 0 Left, robot 1 Right
+  MujocoWorld w(model, 1);
+  w.SetJointAngles(0, model->description(0).StandingPose());
+  w.SetJointAngles(1, model->description(1).StandingPose());
+  w.PlaceRobot(0, -3, 0, 0);
+  w.PlaceRobot(1, 1.0, 0.5, 180);
+  w.SetPlayMode(PlayMode::kPlayOn);
+  w.KickOff(Team::kLeft);
+  w.Step();
+  EXPECT_NEAR(w.perception(1).torso_pos.x(), 2.5, 1e-6);
+  EXPECT_NEAR(w.perception(1).torso_pos.y(), 0.5, 1e-6);
+  EXPECT_NEAR(w.perception(0).torso_pos.x(), -3, 0.05);  // the kicking team at home stays
+  // robot 0 lying on its back in play: moved after ground_max_s
+  RefereeConfig rc = w.referee().config();
+  rc.ground_max_s = rc.goalie_ground_max_s = 1.0;  // robot 0 is Left's number 1, the goalie
+  w.mutable_referee().set_config(rc);
+  w.SetPlayMode(PlayMode::kPlayOn);
+  mjData* d = w.raw_data();
+  mjtNum* q = d->qpos + model->index(0).root_qpos;
+  q[2] = 0.1;
+  q[3] = std::cos(kPi / 4);  // the torso turned 90 degrees about its x axis
+  q[4] = std::sin(kPi / 4);
+  q[5] = q[6] = 0;
+  bool moved = false;
+  for (int i = 0; i < 75 && !moved; ++i) {
+    w.Step();
+    moved = w.perception(0).torso_pos.y() > 9;
+  }
+  EXPECT_TRUE(moved) << "torso at " << w.perception(0).torso_pos.transpose();
+  EXPECT_NEAR(w.perception(0).torso_pos.x(), -kHalfLength / 2, 0.1);
+}
+
 TEST(WorldModel, GeneratedModelHasTheSpecifiedMassAndJoints) {
   for (int t = 0; t < robot::kNumTypes; ++t) {
     const auto model = OneRobot(t);
