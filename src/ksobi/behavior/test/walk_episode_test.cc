@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "ksobi/sim/scene.h"
 #include "ksobi/sim/worlds/worlds.h"
@@ -35,6 +36,33 @@ TEST(WalkEpisode, ZeroVelocityStandsStillFor10s) {
   for (const WalkSample& s : r.trajectory)
     top = std::max(top, (s.torso - r.trajectory[0].torso).norm());
   EXPECT_LT(top, 0.03);
+}
+
+// Several robots in one world, each driven by its own WalkDriver's Command before one step: both
+// walk, and the one asked to stand stands.
+TEST(WalkDriver, SeveralRobotsWalkInOneWorld) {
+  const auto world = sim::MakeWorldFactory(sim::MakeScene(3))();
+  world->Reset();
+  std::vector<WalkDriver> drivers;
+  for (int r = 0; r < 3; ++r) {
+    WalkStart s;
+    s.settle = 0;
+    s.x = r == 2 ? 4 : -4;  // robot 2 is Right: in its own half, facing -x
+    s.y = -3 + 3 * r;
+    s.heading_deg = r == 2 ? 180 : 0;
+    drivers.emplace_back(*world, r, Normal(), s);
+  }
+  std::vector<Vec3> start;
+  for (int i = 0; i < 250; ++i) {
+    if (i == 1)  // (the perceptions show the placement after the first step)
+      for (int r = 0; r < 3; ++r) start.push_back(world->perception(r).torso_pos);
+    for (int r = 0; r < 3; ++r) drivers[r].Command(r == 1 ? WalkRequest{} : WalkRequest{0.5, 0, 0});
+    world->Step();
+  }
+  for (int r = 0; r < 3; ++r) ASSERT_FALSE(sim::Fallen(world->perception(r))) << "robot " << r;
+  EXPECT_GT(world->perception(0).torso_pos.x() - start[0].x(), 1.0);
+  EXPECT_LT(world->perception(2).torso_pos.x() - start[2].x(), -1.0);
+  EXPECT_LT((world->perception(1).torso_pos - start[1]).head<2>().norm(), 0.1);
 }
 
 TEST(WalkEpisode, Forward5mKeepsHeading) {

@@ -26,13 +26,18 @@ WalkDriver::WalkDriver(sim::Simulator& world, int robot, const WalkParams& param
   for (int i = 0, n = sim::CyclesIn(start.settle); i < n; ++i) Cycle(WalkRequest{});
 }
 
-void WalkDriver::Cycle(const WalkRequest& request) {
+void WalkDriver::Command(const WalkRequest& request) {
   if (world_->fault().active) return;
   engine_.Cycle(request, SensorsOf(world_->perception(robot_)), &targets_);
   exec_->SetTargets(targets_);
   exec_->Cycle(world_->perception(robot_).joint_deg, &command_);
   for (int j = 0, n = world_->num_joints(robot_); j < n; ++j)
     world_->SetJointVelocity(robot_, j, command_[j]);
+}
+
+void WalkDriver::Cycle(const WalkRequest& request) {
+  if (world_->fault().active) return;
+  Command(request);
   world_->Step();
 }
 

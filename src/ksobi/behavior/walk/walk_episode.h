@@ -62,6 +62,9 @@ class WalkDriver {
   WalkDriver(sim::Simulator& world, int robot, const WalkParams& params, const WalkStart& start);
   /// One agent cycle toward `request`; nothing once the world has faulted.
   void Cycle(const WalkRequest& request);
+  /// The same without the world's step: this robot's joint velocities for the cycle, for a
+  /// world where several robots act before one Step (a crowd, a game).
+  void Command(const WalkRequest& request);
   const WalkEngine& engine() const { return engine_; }
   /// The joint targets of the last cycle (deg).
   const robot::JointArray<double>& targets() const { return targets_; }
