@@ -11,6 +11,7 @@ add_library(ksobi_behavior
   approach/plant_step.cc
   approach/approach.cc
   approach/approach_eval.cc
+  team/team_config.cc
 )
 add_library(ksobi::behavior ALIAS ksobi_behavior)
 target_link_libraries(ksobi_behavior PUBLIC ksobi_kinematics ksobi_skill ksobi_sim ksobi_task ksobi_results
@@ -26,5 +27,6 @@ ksobi_add_test(ksobi_behavior_test
     test/getup_episode_test.cc
     test/stabilizer_test.cc
     test/approach_test.cc
+    test/team_config_test.cc
   LIBS ksobi_behavior ksobi_sim_worlds
 )

@@ -187,6 +187,20 @@ class UnknownKeys {
         RecordFields<T>::Visit(u, value);
         u.Finish();
       }
+    } else if constexpr (IsVector<T>::value) {
+      // an array of structs: each element's keys, as "key[i].field"
+      using E = typename T::value_type;
+      if constexpr (HasFields<E>::value) {
+        if (it != in_.end() && it->is_array()) {
+          for (size_t i = 0; i < it->size(); ++i) {
+            if (!(*it)[i].is_object()) continue;
+            E probe{};
+            UnknownKeys u((*it)[i], JoinField(ctx_, key) + "[" + std::to_string(i) + "]", out_);
+            RecordFields<E>::Visit(u, probe);
+            u.Finish();
+          }
+        }
+      }
     }
   }
   template <class T, class U>
