@@ -351,6 +351,282 @@ double KickCost(const Pose2& pose, const Pose& kick_world, const KickGeometry& g
 
 }  // namespace
 
+ApproachBehavior::ApproachBehavior(sim::Simulator& world, int robot, WalkDriver& driver,
+                                   const ApproachKicks& kicks, const ApproachParams& params,
+                                   const WalkParams& walk, const Vec3& ball, const Vec2& target,
+                                   bool walk_first)
+    : world_(world),
+      robot_(robot),
+      driver_(driver),
+      kicks_(kicks),
+      params_(params),
+      walk_(walk),
+      ball_(ball),
+      km_(world.description(robot)),
+      ik_(world.description(robot)),
+      phase_(walk_first ? Phase::kWalk : Phase::kPlant) {
+  if (kicks.kicks.empty()) throw std::logic_error("ApproachBehavior: no kick");
+  // each kick's parameters, reflected for a right-footed one
+  for (const ApproachKick& k : kicks.kicks)
+    sided_.push_back(ForKickingLeg(params, k.geometry.kick_leg));
+  const Vec2 to_target = target - ball.head<2>();
+  kick_world_ = KickFrame(ball, std::atan2(to_target.y(), to_target.x()));
+  if (!walk_first) BeginPlant();
+}
+
+ApproachBehavior::~ApproachBehavior() = default;
+
+bool ApproachBehavior::kick_done() const { return kexec_ && kexec_->done(); }
+
+void ApproachBehavior::Send(skill::Executor& e) {
+  e.Cycle(world_.perception(robot_).joint_deg, &command_);
+  for (int j = 0, n = world_.num_joints(robot_); j < n; ++j)
+    world_.SetJointVelocity(robot_, j, command_[j]);
+}
+
+// the robot tipping over its plant foot: the CoM from the plant sole's place under the
+// torso's orientation, minus the same from the perceived angles with the sole flat
+Vec2 ApproachBehavior::Tipping() const {
+  const KickGeometry& g = kicks_.kicks[chosen_].geometry;
+  const sim::Perception& p = world_.perception(robot_);
+  const Pose torso = TorsoWorld(p);
+  const Pose sole = Flat(torso * SolePose(km_, p.joint_deg, g.plant));
+  const Vec3 l = sole.Inverse() * (torso * kinematics::CenterOfMass(km_, p.joint_deg));
+  return Vec2(l.y(), -l.x()) - ComInSole(km_, p.joint_deg, g.plant).head<2>();
+}
+
+// the kick's pose q with the kicking leg reaching its foot moved by delta in the plant frame:
+// q itself when the foot stands where the kick has it
+robot::JointArray<double> ApproachBehavior::Adapted(const robot::JointArray<double>& qk,
+                                                    double weight) const {
+  const KickGeometry& g = kicks_.kicks[chosen_].geometry;
+  robot::JointArray<double> out = qk;
+  const Pose pk = SolePose(km_, qk, g.plant), kk = SolePose(km_, qk, g.kick_leg);
+  const kinematics::LegIkResult r = ik_.Solve(g.kick_leg, pk * delta_ * pk.Inverse() * kk);
+  for (int i = 0; i < 6; ++i) {
+    const int j = LegJoint(g.kick_leg, i);
+    out[j] = qk[j] + weight * (r.angles_deg[i] - qk[j]);
+  }
+  return out;
+}
+
+void ApproachBehavior::BeginPlant() {
+  phase_ = Phase::kPlant;
+  const KickGeometry& g = kicks_.kicks[chosen_].geometry;
+  const ApproachParams& ap = sided_[chosen_];
+  planted_from_ = OffsetFromIdeal(FieldPoseOf(world_.perception(robot_)), kick_world_, g, ap);
+  // targets in the standing sole's ground frame G, planned from the held targets (the
+  // robot's commanded pose: no jump at the start)
+  const sim::Perception& p0 = world_.perception(robot_);
+  const robot::JointArray<double> q = driver_.targets();
+  const Pose stand_sole = SolePose(km_, q, g.kick_leg);
+  const Pose g_world = Flat(TorsoWorld(p0) * stand_sole);
+  // the plant foot's place: ideal from the ball, moved with the kicking foot by plant_follow
+  // of how far that stands from its own ideal place
+  Pose plant_world = kick_world_ * g.plant_in_kick *
+                     YawPose(ap.plant_right_m, ap.plant_forward_m, DegToRad(ap.plant_ccw_deg));
+  {
+    const Pose nominal_foot = plant_world * g.kick_foot_in_plant;
+    const Vec3 d = g_world.position - nominal_foot.position;
+    const double dyaw = WrapRad(YawOf(g_world.rotation) - YawOf(nominal_foot.rotation));
+    plant_world = YawPose(plant_world.position.x() + ap.plant_follow * d.x(),
+                          plant_world.position.y() + ap.plant_follow * d.y(),
+                          YawOf(plant_world.rotation) + ap.plant_follow * dyaw);
+  }
+  const Pose plant_g = Flat(g_world.Inverse() * plant_world);
+  // the kicking foot's displacement from where the kick has it, in the plant frame
+  delta_ = Flat(plant_g.Inverse() * g.kick_foot_in_plant.Inverse());
+  Pose torso_end = plant_g * g.torso_in_plant;
+  torso_end.position += plant_g.rotation * Vec3(ap.torso_right_m, ap.torso_forward_m, 0);
+  const robot::NaoDescription& nao = world_.description(robot_);
+  step_ = std::make_unique<PlantStep>(nao, g.plant, ap.plant);
+  const PlantCheck check = step_->Begin(q, plant_g, torso_end, g.kick_pose);
+  max_plant_ik_error_m_ = check.worst_position_error_m;
+  if (!check.ok) {
+    failure_ = "plant_unreachable";
+    detail_ = check.why;
+    failed_in_ = Phase::kPlant;
+    phase_ = Phase::kFailed;
+    return;
+  }
+  exec_ = skill::MakeExecutor(skill::ExecutorKind::kSlot, nao);
+  exec_->SetTargets(driver_.targets());
+  targets_ = driver_.targets();
+}
+
+void ApproachBehavior::BeginStabilize() {
+  phase_ = Phase::kStabilize;
+  const KickGeometry& g = kicks_.kicks[chosen_].geometry;
+  const ApproachParams& ap = sided_[chosen_];
+  planted_ = targets_;
+  base_ = planted_;
+  entry_ = Adapted(g.kick_pose, ap.retarget ? 1.0 : 0.0);
+  stab_ = std::make_unique<Stabilizer>(world_.description(robot_), g.plant, ap.mode, ap.stabilize);
+  com_goal_ = g.com_in_plant + Vec2(ap.com_forward_m, ap.com_left_m);
+  goal_now_ = com_goal_;
+  offsets_.fill(0);
+  stab_i_ = 0;
+  stab_n_ = sim::CyclesIn(ap.stabilize_s);
+}
+
+void ApproachBehavior::BeginKick() {
+  phase_ = Phase::kKick;
+  kexec_ = skill::MakeExecutor(skill::ExecutorKind::kKeyframe, world_.description(robot_));
+  kexec_->SetTargets(base_);
+  kexec_->Start(*kicks_.kicks[chosen_].skill, world_.perception(robot_).joint_deg);
+  kcycles_ = 0;
+  lift_cycle_ = -1;
+}
+
+ApproachBehavior::Phase ApproachBehavior::Command() {
+  for (;;) {
+    switch (phase_) {
+      case Phase::kFailed:
+        return phase_;
+      case Phase::kWalk: {
+        const Pose2 pose = FieldPoseOf(world_.perception(robot_));
+        // the kicking foot by cost, kept for foot_hysteresis_s
+        held_ += sim::kCycle;
+        if (kicks_.kicks.size() > 1 && held_ >= params_.foot_hysteresis_s) {
+          int best = chosen_;
+          double best_cost =
+              KickCost(pose, kick_world_, kicks_.kicks[chosen_].geometry, sided_[chosen_], ball_);
+          for (int k = 0; k < static_cast<int>(kicks_.kicks.size()); ++k) {
+            const double c =
+                KickCost(pose, kick_world_, kicks_.kicks[k].geometry, sided_[k], ball_);
+            if (c < best_cost - 0.05) {
+              best = k;
+              best_cost = c;
+            }
+          }
+          if (best != chosen_) held_ = 0;
+          chosen_ = best;
+        }
+        const KickGeometry& g = kicks_.kicks[chosen_].geometry;
+        const ApproachParams& ap = sided_[chosen_];
+        const bool in = InBox(OffsetFromIdeal(pose, kick_world_, g, ap), ap.box);
+        if (in && !driver_.engine().status().walking) {
+          BeginPlant();
+          continue;
+        }
+        if (cycles_ * sim::kCycle > ap.time_limit_s) {
+          failure_ = "approach_timeout";
+          detail_ = "not in the box after " + std::to_string(ap.time_limit_s) + " s";
+          failed_in_ = Phase::kWalk;
+          phase_ = Phase::kFailed;
+          return phase_;
+        }
+        driver_.Command(in ? WalkRequest{} : ApproachRequest(pose, kick_world_, g, ap, walk_));
+        ++cycles_;
+        return Phase::kWalk;
+      }
+      case Phase::kPlant: {
+        if (plant_done_) {  // the step's last targets went out last cycle
+          BeginStabilize();
+          continue;
+        }
+        plant_done_ = !step_->Cycle(&targets_);
+        exec_->SetTargets(targets_);
+        Send(*exec_);
+        ++cycles_;
+        return Phase::kPlant;
+      }
+      case Phase::kStabilize: {
+        if (stab_i_ >= stab_n_) {
+          BeginKick();
+          continue;
+        }
+        const ApproachParams& ap = sided_[chosen_];
+        const int i = stab_i_++;
+        if (ap.to_kick_pose) {
+          const double s = std::min(1.0, (i + 1.0) / std::max(1, sim::CyclesIn(ap.to_kick_pose_s)));
+          const double w = 0.5 - 0.5 * std::cos(kPi * s);
+          for (int j = 0; j < robot::kMaxJoints; ++j)
+            base_[j] = planted_[j] + w * (entry_[j] - planted_[j]);
+          exec_->SetTargets(base_);
+        }
+        if (ap.mode == StabilizeMode::kKeyframe) {
+          // the stabilization keyframe: the planted pose with its offsets, reached over the phase
+          const double s = std::min(1.0, (i + 1.0) / std::max(1, stab_n_ / 2));
+          offsets_.fill(0);
+          // (lle6 and rle6, lle2 and rle2 turn about the same axis: one sign is one direction)
+          for (Side sd : {Side::kLeft, Side::kRight}) {
+            offsets_[LegJoint(sd, 4)] = s * ap.key_ankle_pitch_deg;
+            offsets_[LegJoint(sd, 5)] = s * ap.key_ankle_roll_deg;
+            offsets_[LegJoint(sd, 1)] = s * ap.key_hip_roll_deg;
+          }
+        } else {
+          const StabilizeStep st =
+              stab_->Solve(base_, true, com_goal_, Tipping(),
+                           stab_->TipVelocity(world_.perception(robot_).gyro), &offsets_);
+          refusals_ += st.refusals;
+        }
+        exec_->SetOffsets(offsets_);
+        Send(*exec_);
+        ++cycles_;
+        return Phase::kStabilize;
+      }
+      case Phase::kKick: {
+        // the kick from its plant keyframe, the kicking leg kept on the ground by the IK until
+        // the kick lifts it; the stabilizer goes on from the stabilization's offsets
+        const KickGeometry& g = kicks_.kicks[chosen_].geometry;
+        const ApproachParams& ap = sided_[chosen_];
+        kf_ = kexec_->keyframe();
+        const robot::JointArray<double>& nominal = kexec_->targets();
+        if (lift_cycle_ < 0 && (kf_ < 0 || kf_ >= g.lift_keyframe)) lift_cycle_ = kcycles_;
+        // retarget: the kicking foot where the plant put it, seen from the torso the plant
+        // leg's nominal angles give
+        double keep = 1;
+        if (lift_cycle_ >= 0)
+          keep = std::max(0.0, 1 - (kcycles_ - lift_cycle_) * sim::kCycle / ap.release_s);
+        robot::JointArray<double> retarget{}, stab_off{}, total{};
+        if (ap.retarget && keep > 0) {
+          const robot::JointArray<double> a = Adapted(nominal, keep);
+          for (int j = 0; j < robot::kMaxJoints; ++j) retarget[j] = a[j] - nominal[j];
+        }
+        if (ap.stabilize_kick && ap.mode != StabilizeMode::kKeyframe && keep > 0) {
+          // through the double support, released as the kick lifts its foot
+          robot::JointArray<double> with = nominal;
+          for (int j = 0; j < robot::kMaxJoints; ++j) with[j] += retarget[j];
+          const Vec2 goal = ComInSole(km_, nominal, g.plant).head<2>();
+          goal_now_ = goal;
+          const StabilizeStep st =
+              stab_->Solve(with, lift_cycle_ < 0, goal, Tipping(),
+                           stab_->TipVelocity(world_.perception(robot_).gyro), &stab_off);
+          refusals_ += st.refusals;
+          for (double& v : stab_off) v *= keep;
+        }
+        for (int j = 0; j < robot::kMaxJoints; ++j) total[j] = retarget[j] + stab_off[j];
+        kexec_->SetOffsets(total);
+        Send(*kexec_);
+        ++cycles_;
+        ++kcycles_;
+        return Phase::kKick;
+      }
+    }
+  }
+}
+
+namespace {
+
+const char* PhaseName(ApproachBehavior::Phase p) {
+  switch (p) {
+    case ApproachBehavior::Phase::kWalk:
+      return "walk";
+    case ApproachBehavior::Phase::kPlant:
+      return "plant";
+    case ApproachBehavior::Phase::kStabilize:
+      return "stabilize";
+    case ApproachBehavior::Phase::kKick:
+      return "kick";
+    case ApproachBehavior::Phase::kFailed:
+      break;
+  }
+  return "failed";
+}
+
+}  // namespace
+
 ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
                            const ApproachParams& params, const WalkParams& walk,
                            const ApproachStart& start, double min_distance_m,
@@ -359,10 +635,6 @@ ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
   world.Reset();
   const robot::NaoDescription& nao = world.description(0);
   if (kicks.kicks.empty()) throw std::logic_error("RunApproach: no kick");
-  // each kick's parameters, reflected for a right-footed one
-  std::vector<ApproachParams> sided;
-  for (const ApproachKick& k : kicks.kicks)
-    sided.push_back(ForKickingLeg(params, k.geometry.kick_leg));
   for (const ApproachKick& k : kicks.kicks) {
     if (const std::string e = skill::Validate(*k.skill, nao); !e.empty()) {
       res.failure = "invalid";
@@ -370,13 +642,15 @@ ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
       return res;
     }
   }
+  std::vector<ApproachParams> sided;
+  for (const ApproachKick& k : kicks.kicks)
+    sided.push_back(ForKickingLeg(params, k.geometry.kick_leg));
   const Vec2 to_target = start.target - start.ball.head<2>();
   const double dir = std::atan2(to_target.y(), to_target.x());
   const Pose kick_world = KickFrame(start.ball, dir);
   world.PlaceBall(start.ball);
   res.ball_start = start.ball;
 
-  int chosen = 0;
   WalkStart ws;
   ws.settle = start.settle_s;
   ws.beam_noise = start.beam_noise;
@@ -412,11 +686,12 @@ ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
     }
   };
   const kinematics::KinematicModel km(nao);
+  const ApproachBehavior* behavior = nullptr;  // once it exists
   int kf_now = -1;
-  Vec2 goal_now = Vec2::Zero();
   auto record = [&]() {
     if (!trace) return;
     const sim::Perception& p = world.perception(0);
+    const int chosen = behavior ? behavior->kick_index() : 0;
     const ApproachKick& k = kicks.kicks[chosen];
     ApproachTraceRow r;
     r.t = cycle * sim::kCycle;
@@ -429,7 +704,7 @@ ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
     r.plant_sole = (TorsoWorld(p) * SolePose(km, p.joint_deg, k.geometry.plant)).position;
     r.kick_sole = (TorsoWorld(p) * SolePose(km, p.joint_deg, k.geometry.kick_leg)).position;
     r.com = ComInSole(km, p.joint_deg, k.geometry.plant).head<2>();
-    r.com_goal = goal_now;
+    r.com_goal = behavior ? behavior->com_goal() : Vec2::Zero();
     trace(r);
   };
   auto watch = [&]() {  // every cycle before the kick: false ends the trial
@@ -456,161 +731,21 @@ ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
     fail("ran_into_ball", std::string("the ball moved while the robot stood at its start") + where);
     return res;
   }
-  // walk into the box (the box experiment starts there)
-  if (!start.at_ideal) {
-    double held = 1e9;
-    for (;;) {
-      const Pose2 pose = FieldPoseOf(world.perception(0));
-      // the kicking foot by cost, kept for foot_hysteresis_s
-      held += sim::kCycle;
-      if (kicks.kicks.size() > 1 && held >= params.foot_hysteresis_s) {
-        int best = chosen;
-        double best_cost =
-            KickCost(pose, kick_world, kicks.kicks[chosen].geometry, sided[chosen], start.ball);
-        for (int k = 0; k < static_cast<int>(kicks.kicks.size()); ++k) {
-          const double c =
-              KickCost(pose, kick_world, kicks.kicks[k].geometry, sided[k], start.ball);
-          if (c < best_cost - 0.05) {
-            best = k;
-            best_cost = c;
-          }
-        }
-        if (best != chosen) held = 0;
-        chosen = best;
-      }
-      const KickGeometry& g = kicks.kicks[chosen].geometry;
-      const ApproachParams& ap = sided[chosen];
-      const bool in = InBox(OffsetFromIdeal(pose, kick_world, g, ap), ap.box);
-      if (in && !driver.engine().status().walking) break;
-      if (cycle * sim::kCycle > ap.time_limit_s) {
-        fail("approach_timeout", "not in the box after " + std::to_string(ap.time_limit_s) + " s");
-        return res;
-      }
-      driver.Cycle(in ? WalkRequest{} : ApproachRequest(pose, kick_world, g, ap, walk));
-      ++cycle;
-      if (!watch()) return res;
-    }
-  }
-  res.walk_s = cycle * sim::kCycle;
-  const ApproachKick& kick = kicks.kicks[chosen];
-  const KickGeometry& g = kick.geometry;
-  const ApproachParams& ap = sided[chosen];
-  res.kick_leg = g.kick_leg;
-  res.planted_from = OffsetFromIdeal(FieldPoseOf(world.perception(0)), kick_world, g, ap);
 
-  // the plant: targets in the standing sole's ground frame G
-  res.phase = "plant";
-  // planned from the held targets (the robot's commanded pose: no jump at the start)
-  const sim::Perception& p0 = world.perception(0);
-  const robot::JointArray<double> q = driver.targets();
-  const Pose stand_sole = SolePose(km, q, g.kick_leg);
-  const Pose g_world = Flat(TorsoWorld(p0) * stand_sole);
-  // the plant foot's place: ideal from the ball, moved with the kicking foot by plant_follow
-  // of how far that stands from its own ideal place
-  Pose plant_world = kick_world * g.plant_in_kick *
-                     YawPose(ap.plant_right_m, ap.plant_forward_m, DegToRad(ap.plant_ccw_deg));
-  {
-    const Pose nominal_foot = plant_world * g.kick_foot_in_plant;
-    const Vec3 d = g_world.position - nominal_foot.position;
-    const double dyaw = WrapRad(YawOf(g_world.rotation) - YawOf(nominal_foot.rotation));
-    plant_world = YawPose(plant_world.position.x() + ap.plant_follow * d.x(),
-                          plant_world.position.y() + ap.plant_follow * d.y(),
-                          YawOf(plant_world.rotation) + ap.plant_follow * dyaw);
-  }
-  const Pose plant_g = Flat(g_world.Inverse() * plant_world);
-  // the kicking foot's displacement from where the kick has it, in the plant frame
-  const Pose delta = Flat(plant_g.Inverse() * g.kick_foot_in_plant.Inverse());
-  Pose torso_end = plant_g * g.torso_in_plant;
-  torso_end.position += plant_g.rotation * Vec3(ap.torso_right_m, ap.torso_forward_m, 0);
-  PlantStep step(nao, g.plant, ap.plant);
-  const PlantCheck check = step.Begin(q, plant_g, torso_end, g.kick_pose);
-  res.max_plant_ik_error_m = check.worst_position_error_m;
-  if (!check.ok) {
-    fail("plant_unreachable", check.why);
-    return res;
-  }
-  std::unique_ptr<skill::Executor> exec = skill::MakeExecutor(skill::ExecutorKind::kSlot, nao);
-  exec->SetTargets(driver.targets());
-  robot::JointArray<double> targets = driver.targets(), command{};
-  auto send = [&](skill::Executor& e) {
-    e.Cycle(world.perception(0).joint_deg, &command);
-    for (int j = 0, n = world.num_joints(0); j < n; ++j) world.SetJointVelocity(0, j, command[j]);
-    world.Step();
-    ++cycle;
+  ApproachBehavior b(world, 0, driver, kicks, params, walk, start.ball, start.target,
+                     !start.at_ideal);
+  behavior = &b;
+  // the trial's measurements of the behaviour, also on an early end
+  auto sync = [&]() { res.stabilizer_refusals = b.stabilizer_refusals(); };
+  bool planting = false;
+  auto planted = [&]() {  // the walk is over: when and from where it plants
+    if (planting) return;
+    planting = true;
+    res.walk_s = cycle * sim::kCycle;
+    res.kick_leg = kicks.kicks[b.kick_index()].geometry.kick_leg;
+    res.planted_from = b.planted_from();
+    res.max_plant_ik_error_m = b.max_plant_ik_error_m();
   };
-  for (bool more = true; more;) {
-    more = step.Cycle(&targets);
-    exec->SetTargets(targets);
-    send(*exec);
-    if (!watch()) return res;
-  }
-  // stabilization between the plant and the kick
-  res.phase = "stabilize";
-  const robot::JointArray<double> planted = targets;
-  robot::JointArray<double> base = planted;
-  // the kick's pose q with the kicking leg reaching its foot moved by delta in the plant frame:
-  // q itself when the foot stands where the kick has it
-  const kinematics::LegIk ik(nao);
-  auto adapted = [&](const robot::JointArray<double>& qk, double weight) {
-    robot::JointArray<double> out = qk;
-    const Pose pk = SolePose(km, qk, g.plant), kk = SolePose(km, qk, g.kick_leg);
-    const kinematics::LegIkResult r = ik.Solve(g.kick_leg, pk * delta * pk.Inverse() * kk);
-    for (int i = 0; i < 6; ++i) {
-      const int j = LegJoint(g.kick_leg, i);
-      out[j] = qk[j] + weight * (r.angles_deg[i] - qk[j]);
-    }
-    return out;
-  };
-  const robot::JointArray<double> entry = adapted(g.kick_pose, ap.retarget ? 1.0 : 0.0);
-  Stabilizer stab(nao, g.plant, ap.mode, ap.stabilize);
-  const Vec2 com_goal = g.com_in_plant + Vec2(ap.com_forward_m, ap.com_left_m);
-  // the robot tipping over its plant foot: the CoM from the plant sole's place under the
-  // torso's orientation, minus the same from the perceived angles with the sole flat
-  // (a Vec2, not an Eigen expression of the lambda's dead temporaries)
-  auto tipping = [&]() -> Vec2 {
-    const sim::Perception& p = world.perception(0);
-    const Pose torso = TorsoWorld(p);
-    const Pose sole = Flat(torso * SolePose(km, p.joint_deg, g.plant));
-    const Vec3 l = sole.Inverse() * (torso * kinematics::CenterOfMass(km, p.joint_deg));
-    return Vec2(l.y(), -l.x()) - ComInSole(km, p.joint_deg, g.plant).head<2>();
-  };
-  goal_now = com_goal;
-  robot::JointArray<double> offsets{};
-  for (int i = 0, n = sim::CyclesIn(ap.stabilize_s); i < n; ++i) {
-    if (ap.to_kick_pose) {
-      const double s = std::min(1.0, (i + 1.0) / std::max(1, sim::CyclesIn(ap.to_kick_pose_s)));
-      const double w = 0.5 - 0.5 * std::cos(kPi * s);
-      for (int j = 0; j < robot::kMaxJoints; ++j)
-        base[j] = planted[j] + w * (entry[j] - planted[j]);
-      exec->SetTargets(base);
-    }
-    if (ap.mode == StabilizeMode::kKeyframe) {
-      // the stabilization keyframe: the planted pose with its offsets, reached over the phase
-      const double s = std::min(1.0, (i + 1.0) / std::max(1, n / 2));
-      offsets.fill(0);
-      // (lle6 and rle6, lle2 and rle2 turn about the same axis: one sign is one direction)
-      for (Side sd : {Side::kLeft, Side::kRight}) {
-        offsets[LegJoint(sd, 4)] = s * ap.key_ankle_pitch_deg;
-        offsets[LegJoint(sd, 5)] = s * ap.key_ankle_roll_deg;
-        offsets[LegJoint(sd, 1)] = s * ap.key_hip_roll_deg;
-      }
-    } else {
-      const StabilizeStep st = stab.Solve(base, true, com_goal, tipping(),
-                                          stab.TipVelocity(world.perception(0).gyro), &offsets);
-      res.stabilizer_refusals += st.refusals;
-    }
-    exec->SetOffsets(offsets);
-    send(*exec);
-    if (!watch()) return res;
-  }
-
-  // the kick from its plant keyframe, the kicking leg kept on the ground by the IK until the
-  // kick lifts it
-  res.phase = "kick";
-  const int kick_start_cycle = cycle;
-  std::unique_ptr<skill::Executor> kexec = skill::MakeExecutor(skill::ExecutorKind::kKeyframe, nao);
-  kexec->SetTargets(base);
-  kexec->Start(*kick.skill, world.perception(0).joint_deg);
   task::KickTaskConfig kc;
   kc.target_x = start.target.x();
   kc.target_y = start.target.y();
@@ -618,54 +753,47 @@ ApproachResult RunApproach(sim::Simulator& world, const ApproachKicks& kicks,
   task::KickResult kr;
   kr.ball_start = start.ball;
   kr.spot_x = start.ball.x();
-  task::KickJudge judge(kc, *kick.skill, start.ball, true, &kr);
-  int kcycles = 0, lift_cycle = -1;
-  robot::JointArray<double> retarget{}, stab_off{}, total{};
-  // the stabilizer goes on from the stabilization's offsets (rate-limited: no jump)
-  for (const int max_cycles = sim::CyclesIn(kc.time_limit); kcycles < max_cycles;) {
-    const int kf = kexec->keyframe();
-    // drive once to advance the keyframes and see this cycle's nominal targets
-    const robot::JointArray<double>& nominal = kexec->targets();
-    if (lift_cycle < 0 && (kf < 0 || kf >= g.lift_keyframe)) lift_cycle = kcycles;
-    // retarget: the kicking foot where the plant put it, seen from the torso the plant leg's
-    // nominal angles give
-    double keep = 1;
-    if (lift_cycle >= 0)
-      keep = std::max(0.0, 1 - (kcycles - lift_cycle) * sim::kCycle / ap.release_s);
-    retarget.fill(0);
-    if (ap.retarget && keep > 0) {
-      const robot::JointArray<double> a = adapted(nominal, keep);
-      for (int j = 0; j < robot::kMaxJoints; ++j) retarget[j] = a[j] - nominal[j];
+  std::unique_ptr<task::KickJudge> judge;
+  int kick_start_cycle = 0, kcycles = 0;
+  const int max_kick_cycles = sim::CyclesIn(kc.time_limit);
+  for (;;) {
+    const ApproachBehavior::Phase ph = b.Command();
+    if (ph == ApproachBehavior::Phase::kFailed) {
+      if (b.failed_in() != ApproachBehavior::Phase::kWalk) planted();
+      res.phase = PhaseName(b.failed_in());
+      fail(b.failure(), b.detail());
+      sync();
+      return res;
     }
-    stab_off.fill(0);
-    if (ap.stabilize_kick && ap.mode != StabilizeMode::kKeyframe) {
-      // through the double support, released as the kick lifts its foot
-      const double keep_s = keep;
-      if (keep_s > 0) {
-        robot::JointArray<double> with = nominal;
-        for (int j = 0; j < robot::kMaxJoints; ++j) with[j] += retarget[j];
-        const Vec2 goal = ComInSole(km, nominal, g.plant).head<2>();
-        goal_now = goal;
-        const StabilizeStep st = stab.Solve(with, lift_cycle < 0, goal, tipping(),
-                                            stab.TipVelocity(world.perception(0).gyro), &stab_off);
-        res.stabilizer_refusals += st.refusals;
-        for (double& v : stab_off) v *= keep_s;
+    if (ph != ApproachBehavior::Phase::kWalk) planted();
+    res.phase = PhaseName(ph);
+    if (ph == ApproachBehavior::Phase::kKick && !judge) {
+      kick_start_cycle = cycle;
+      judge = std::make_unique<task::KickJudge>(kc, *kicks.kicks[b.kick_index()].skill, start.ball,
+                                                true, &kr);
+    }
+    world.Step();
+    ++cycle;
+    if (ph != ApproachBehavior::Phase::kKick) {
+      if (!watch()) {
+        sync();
+        return res;
       }
+      continue;
     }
-    for (int j = 0; j < robot::kMaxJoints; ++j) total[j] = retarget[j] + stab_off[j];
-    kexec->SetOffsets(total);
-    send(*kexec);
     if (world.fault().active) {
       res.fault = true;
-      judge.Fail(task::Failure::kWorldFault, world.fault().what);
+      judge->Fail(task::Failure::kWorldFault, world.fault().what);
       break;
     }
-    kf_now = kf;
+    kf_now = b.keyframe();
     record();
     // (it ends too where the game stops: a goal, the ball out)
-    if (judge.Observe(world.perception(0), kcycles++, kf, kexec->done())) break;
+    if (judge->Observe(world.perception(0), kcycles++, b.keyframe(), b.kick_done())) break;
+    if (kcycles >= max_kick_cycles) break;
   }
-  judge.Finish(world.perception(0).ball_pos, kcycles);
+  sync();
+  judge->Finish(world.perception(0).ball_pos, kcycles);
   res.goal = kr.goal;
   res.ball_final = kr.ball_final;
   const Vec2 travel = (kr.ball_final - kr.ball_start).head<2>();

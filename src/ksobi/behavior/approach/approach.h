@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -17,9 +18,11 @@
 #include "ksobi/behavior/approach/plant_step.h"
 #include "ksobi/behavior/approach/stabilizer.h"
 #include "ksobi/behavior/walk/walk_course.h"
+#include "ksobi/behavior/walk/walk_episode.h"
 #include "ksobi/behavior/walk/walk_params.h"
 #include "ksobi/kinematics/pose.h"
 #include "ksobi/sim/simulator.h"
+#include "ksobi/skill/executor.h"
 #include "ksobi/skill/skill.h"
 
 namespace ksobi::behavior {
@@ -246,6 +249,79 @@ struct ApproachKicks {
 ApproachKicks MakeApproachKicks(const skill::Skill& kick, const robot::NaoDescription& robot,
                                 const WalkParams& walk, bool both_feet, skill::Skill* mirror_store,
                                 sim::Simulator* world = nullptr);
+
+/// One robot's approach and kick, cycle by cycle: walking into the box (unless it starts
+/// there), the IK plant, the stabilization and the kick from its plant keyframe. Command sets
+/// the robot's joint velocities for one cycle and the caller steps the world, so several
+/// robots can act in one step (a game). The robot's and the ball's places come from the
+/// world's ground truth. RunApproach is one trial of it.
+class ApproachBehavior {
+ public:
+  enum class Phase { kWalk, kPlant, kStabilize, kKick, kFailed };
+  /// `driver` walks the robot (the behaviour borrows it: it must outlive the behaviour);
+  /// `params` as in the file (each kick gets ForKickingLeg's); the kick at `target` from the
+  /// ball lying at `ball`; `walk_first` false: plant at once (the box experiment).
+  ApproachBehavior(sim::Simulator& world, int robot, WalkDriver& driver, const ApproachKicks& kicks,
+                   const ApproachParams& params, const WalkParams& walk, const Vec3& ball,
+                   const Vec2& target, bool walk_first);
+  ~ApproachBehavior();
+  ApproachBehavior(const ApproachBehavior&) = delete;
+  ApproachBehavior& operator=(const ApproachBehavior&) = delete;
+
+  /// This cycle's joint velocities; the phase they belong to. kFailed: nothing was commanded
+  /// (approach_timeout, plant_unreachable: failure() and detail(), failed_in() the phase).
+  Phase Command();
+
+  int kick_index() const { return chosen_; }  ///< the kick chosen (index in the kicks)
+  const std::string& failure() const { return failure_; }
+  const std::string& detail() const { return detail_; }
+  Phase failed_in() const { return failed_in_; }
+  /// the robot against its ideal start when it began to plant (valid from the plant on)
+  const StartOffset& planted_from() const { return planted_from_; }
+  double max_plant_ik_error_m() const { return max_plant_ik_error_m_; }
+  int stabilizer_refusals() const { return refusals_; }
+  /// the CoM goal of the last cycle (m, thesis frame from the plant sole)
+  const Vec2& com_goal() const { return goal_now_; }
+  /// in the kick: the keyframe this cycle's command belonged to, and whether the kick's
+  /// keyframes are over
+  int keyframe() const { return kf_; }
+  bool kick_done() const;
+
+ private:
+  void BeginPlant();
+  void BeginStabilize();
+  void BeginKick();
+  void Send(skill::Executor& e);
+  Vec2 Tipping() const;
+  robot::JointArray<double> Adapted(const robot::JointArray<double>& q, double weight) const;
+
+  sim::Simulator& world_;
+  int robot_;
+  WalkDriver& driver_;
+  const ApproachKicks& kicks_;
+  const ApproachParams params_;
+  const WalkParams& walk_;
+  std::vector<ApproachParams> sided_;
+  kinematics::Pose kick_world_;
+  Vec3 ball_;
+  kinematics::KinematicModel km_;
+  kinematics::LegIk ik_;
+  Phase phase_ = Phase::kWalk, failed_in_ = Phase::kWalk;
+  std::string failure_, detail_;
+  int chosen_ = 0, cycles_ = 0;
+  double held_ = 1e9;
+  StartOffset planted_from_;
+  double max_plant_ik_error_m_ = 0;
+  int refusals_ = 0;
+  kinematics::Pose delta_;
+  std::unique_ptr<PlantStep> step_;
+  std::unique_ptr<Stabilizer> stab_;
+  std::unique_ptr<skill::Executor> exec_, kexec_;
+  robot::JointArray<double> targets_{}, planted_{}, base_{}, entry_{}, offsets_{}, command_{};
+  Vec2 com_goal_ = Vec2::Zero(), goal_now_ = Vec2::Zero();
+  bool plant_done_ = false;
+  int stab_i_ = 0, stab_n_ = 0, kcycles_ = 0, lift_cycle_ = -1, kf_ = -1;
+};
 
 /// One cycle of an approach, for traces (`ksobi approach experiment --trace`): ground truth
 /// of the torso and the ball, the soles placed by the measured angles under the true torso.

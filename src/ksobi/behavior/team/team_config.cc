@@ -14,8 +14,7 @@
 namespace ksobi::behavior {
 
 std::string TeamConfig::Validate() const {
-  if (name.empty() || name.size() > 19 ||
-      name.find_first_of(" ()\t\n") != std::string::npos)
+  if (name.empty() || name.size() > 19 || name.find_first_of(" ()\t\n") != std::string::npos)
     return "name: 1-19 characters without spaces or parentheses";
   if (players.empty() || players.size() > 11) return "players: 1 to 11";
   std::array<int, 12> unums{};
@@ -39,7 +38,8 @@ std::string TeamConfig::Validate() const {
   if (sorted[0] > 7) return "players: at most 7 of one type (the league's MaxRobotTypeCount)";
   if (sorted[0] + sorted[1] > 9)
     return "players: at most 9 of any two types (the league's MaxSumTwoRobotTypes)";
-  const int kinds = static_cast<int>(std::count_if(types.begin(), types.end(), [](int c) { return c > 0; }));
+  const int kinds =
+      static_cast<int>(std::count_if(types.begin(), types.end(), [](int c) { return c > 0; }));
   if (players.size() == 11 && kinds < 3)
     return "players: at least 3 types in a team of 11 (the league's MinRobotTypesCount)";
   if (long_kick.empty() || short_kick.empty()) return "long_kick, short_kick: a skill name";

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "ksobi/behavior/approach/approach_eval.h"
 #include "ksobi/behavior/approach/plant_step.h"
@@ -195,6 +196,56 @@ TEST(Approach, AtTheIdealStartItPlantsAndKicksAsOnTheFixedSpot) {
   EXPECT_EQ(r.walk_s, 0);
   EXPECT_GT(r.distance_m, 4.0);
   EXPECT_GT(r.time_to_kick_s, 0);
+}
+
+// The behaviour cycle by cycle on another robot of a crowded world: robot 1 of three (the
+// others standing by, each commanded before one shared step) walks to the ball, plants,
+// stabilizes and kicks it toward the goal.
+TEST(ApproachBehavior, ARobotOfACrowdWalksPlantsAndKicks) {
+  KickOnWorld k;  // the geometry measured on a one-robot world
+  const auto world = sim::MakeWorldFactory(sim::MakeScene(3, 0), {}, 1)();
+  world->Reset();
+  const ApproachParams ap =
+      LoadApproachParams(std::string(KSOBI_DATA_DIR) + "/approach/learned_kick.json");
+  std::vector<std::unique_ptr<WalkDriver>> drivers;
+  for (int r = 0; r < 3; ++r) {
+    WalkStart s;
+    s.settle = 0;
+    s.x = r == 1 ? -3.0 : -6.0;
+    s.y = r == 1 ? -0.8 : (r == 0 ? 3 : -3);
+    s.heading_deg = r == 2 ? 180 : 20;  // robot 2 is Right's
+    if (r == 2) s.x = 6;
+    drivers.push_back(std::make_unique<WalkDriver>(*world, r, k.walk, s));
+  }
+  const Vec3 ball(-1.5, 0, sim::kBallRadius);
+  world->PlaceBall(ball);
+  for (int i = 0; i < 50; ++i) {
+    for (auto& d : drivers) d->Command(WalkRequest{});
+    world->Step();
+  }
+  world->PlaceBall(ball);
+  ApproachBehavior b(*world, 1, *drivers[1], k.kicks, ap, k.walk, ball, Vec2(15, 0), true);
+  ApproachBehavior::Phase ph = ApproachBehavior::Phase::kWalk;
+  bool planted = false, kicked = false;
+  for (int i = 0; i < 2000 && ph != ApproachBehavior::Phase::kFailed; ++i) {
+    ph = b.Command();
+    drivers[0]->Command(WalkRequest{});
+    drivers[2]->Command(WalkRequest{});
+    world->Step();
+    planted |= ph == ApproachBehavior::Phase::kPlant;
+    if (ph == ApproachBehavior::Phase::kKick && b.kick_done()) {
+      kicked = true;
+      break;
+    }
+    ASSERT_FALSE(sim::Fallen(world->perception(1))) << "cycle " << i;
+  }
+  EXPECT_NE(ph, ApproachBehavior::Phase::kFailed) << b.failure() << ": " << b.detail();
+  EXPECT_TRUE(planted);
+  EXPECT_TRUE(kicked);
+  for (int i = 0; i < 150; ++i) world->Step();  // the ball rolls on
+  EXPECT_GT(world->perception(1).ball_pos.x() - ball.x(), 3.0);
+  EXPECT_LT(std::abs(world->perception(1).ball_pos.y()), 2.0);
+  EXPECT_LT((world->perception(0).torso_pos - Vec3(-6, 3, 0)).head<2>().norm(), 0.2);
 }
 
 TEST(Approach, TheOtherFootsKickIsTheMirrorImage) {

@@ -33,7 +33,8 @@ std::string ErrorOf(const std::string& from, const std::string& to) {
   const size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   text.replace(at, from.size(), to);
-  const std::string path = (std::filesystem::temp_directory_path() / "ksobi_team_test.json").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "ksobi_team_test.json").string();
   std::filesystem::remove(path);
   std::ofstream(path) << text;
   try {
@@ -53,14 +54,14 @@ TEST(TeamConfig, BadFilesAreRefusedNamingTheField) {
             std::string::npos);
   EXPECT_NE(ErrorOf("\"unum\": 4,", "\"unum\": 3,").find("unum: 3 twice"), std::string::npos);
   EXPECT_NE(ErrorOf("\"unum\": 4,", "\"unum\": 12,").find("players[3].unum"), std::string::npos);
-  EXPECT_NE(ErrorOf("\"unum\": 4,", "\"unum\": \"4\",").find("players[3].unum"),
-            std::string::npos);
+  EXPECT_NE(ErrorOf("\"unum\": 4,", "\"unum\": \"4\",").find("players[3].unum"), std::string::npos);
   EXPECT_NE(ErrorOf("\"role\": \"field\"", "\"role\": \"goalkeeper\"").find("one goalkeeper"),
             std::string::npos);
   EXPECT_NE(ErrorOf("\"home_x\": -11", "\"home_x\": -16").find("players[1].home_x"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("\"formation_follow\": 0.6", "\"formation_follow\": 2").find("formation_follow"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf("\"formation_follow\": 0.6", "\"formation_follow\": 2").find("formation_follow"),
+      std::string::npos);
 }
 
 TEST(TeamConfig, TheLeaguesCompositionLimits) {
