@@ -370,16 +370,15 @@ std::vector<Reposition> Referee::PlacePlayers(double dt, const std::vector<Playe
     }
     return spot;
   };
-  auto move = [&](size_t i, const Vec2& spot, const char* why) {
+  // a player moves at most once a cycle (the first rule that moves it); true if it moved
+  std::vector<char> moved(players.size(), 0);
+  auto move_once = [&](size_t i, const Vec2& spot, const char* why) {
+    if (moved[i]) return false;
+    moved[i] = 1;
     const Vec2 to = safe(i, spot);
     at[i] = to;
     out.push_back({players[i].robot, to, why});
-  };
-  std::vector<char> moved(players.size(), 0);
-  auto move_once = [&](size_t i, const Vec2& spot, const char* why) {
-    if (moved[i]) return;
-    moved[i] = 1;
-    move(i, spot, why);
+    return true;
   };
   const double clear = config_.clear_distance_m;
   const bool paused = mode_ == PlayMode::kBeforeKickOff || mode_ == PlayMode::kGameOver ||
@@ -415,14 +414,11 @@ std::vector<Reposition> Referee::PlacePlayers(double dt, const std::vector<Playe
 
   if (!paused) {
     // the automatic referee: robots down too long
-    for (const PlayerState& p : players) {
-      const auto r = static_cast<size_t>(std::max(0, p.robot));
-      if (not_standing_s_.size() <= r) not_standing_s_.resize(r + 1, 0.0);
-      if (ground_s_.size() <= r) ground_s_.resize(r + 1, 0.0);
-    }
     for (size_t i = 0; i < players.size(); ++i) {
       const PlayerState& p = players[i];
       const auto r = static_cast<size_t>(std::max(0, p.robot));
+      if (not_standing_s_.size() <= r) not_standing_s_.resize(r + 1, 0.0);
+      if (ground_s_.size() <= r) ground_s_.resize(r + 1, 0.0);
       not_standing_s_[r] = p.standing ? 0.0 : not_standing_s_[r] + dt;
       ground_s_[r] = p.on_ground ? ground_s_[r] + dt : 0.0;
       const double ns_max =
@@ -431,11 +427,8 @@ std::vector<Reposition> Referee::PlacePlayers(double dt, const std::vector<Playe
       const char* why = ground_s_[r] > g_max - kTimeEps          ? "on_ground"
                         : not_standing_s_[r] > ns_max - kTimeEps ? "not_standing"
                                                                  : nullptr;
-      if (why && !moved[i]) {
-        moved[i] = 1;
-        move(i, Vec2(OwnSide(p.team) * kHalfLength / 2, kHalfWidth), why);
+      if (why && move_once(i, Vec2(OwnSide(p.team) * kHalfLength / 2, kHalfWidth), why))
         not_standing_s_[r] = ground_s_[r] = 0;
-      }
     }
     // at most max_players_in_own_area of a team in its own penalty area
     for (const Team t : {Team::kLeft, Team::kRight}) {
@@ -453,8 +446,8 @@ std::vector<Reposition> Referee::PlacePlayers(double dt, const std::vector<Playe
       for (size_t k = static_cast<size_t>(std::max(0, config_.max_players_in_own_area));
            k < inside.size(); ++k) {
         const size_t i = inside[k];
-        moved[i] = 1;
-        move(i, Vec2(s * (kHalfLength - kPenaltyLength - 0.5), players[i].pos.y()), "own_area");
+        move_once(i, Vec2(s * (kHalfLength - kPenaltyLength - 0.5), players[i].pos.y()),
+                  "own_area");
       }
     }
   }

@@ -359,7 +359,6 @@ ApproachBehavior::ApproachBehavior(sim::Simulator& world, int robot, WalkDriver&
       robot_(robot),
       driver_(driver),
       kicks_(kicks),
-      params_(params),
       walk_(walk),
       ball_(ball),
       km_(world.description(robot)),
@@ -487,7 +486,7 @@ ApproachBehavior::Phase ApproachBehavior::Command() {
         const Pose2 pose = FieldPoseOf(world_.perception(robot_));
         // the kicking foot by cost, kept for foot_hysteresis_s
         held_ += sim::kCycle;
-        if (kicks_.kicks.size() > 1 && held_ >= params_.foot_hysteresis_s) {
+        if (kicks_.kicks.size() > 1 && held_ >= sided_[chosen_].foot_hysteresis_s) {
           int best = chosen_;
           double best_cost =
               KickCost(pose, kick_world_, kicks_.kicks[chosen_].geometry, sided_[chosen_], ball_);

@@ -299,7 +299,6 @@ class ApproachBehavior {
   int robot_;
   WalkDriver& driver_;
   const ApproachKicks& kicks_;
-  const ApproachParams params_;
   const WalkParams& walk_;
   std::vector<ApproachParams> sided_;
   kinematics::Pose kick_world_;
