@@ -31,8 +31,10 @@
 //   the goalie and those nearest the ball stay, the others go 0.5 m in front of the area.
 //   A spot is safe when no other player is within 0.5 m; else it moves along y by 0.6 m
 //   steps, alternating sides, inside the field (up to 100 tries, then the last one).
-// * Not modelled: offside, goals from indirect free kicks / kick-ins, touch groups,
-//   charging, self-collision fouls.
+// * A touch group (players in contact, transitively) larger than two keeps the two nearest
+//   the ball; the others go 1 m from the group's centre toward their own goal.
+// * Not modelled: offside, goals from indirect free kicks / kick-ins, charging,
+//   self-collision fouls.
 
 namespace ksobi::sim {
 namespace {
@@ -448,6 +450,55 @@ std::vector<Reposition> Referee::PlacePlayers(double dt, const std::vector<Playe
         const size_t i = inside[k];
         move_once(i, Vec2(s * (kHalfLength - kPenaltyLength - 0.5), players[i].pos.y()),
                   "own_area");
+      }
+    }
+    // touch groups: connected components of the contact graph
+    if (config_.max_touch_group > 0) {
+      std::vector<int> group(players.size(), -1);
+      auto index_of = [&](int robot) {
+        for (size_t k = 0; k < players.size(); ++k)
+          if (players[k].robot == robot) return static_cast<int>(k);
+        return -1;
+      };
+      int groups = 0;
+      for (size_t i = 0; i < players.size(); ++i) {
+        if (group[i] >= 0) continue;
+        std::vector<size_t> todo = {i};
+        group[i] = groups;
+        while (!todo.empty()) {
+          const size_t a = todo.back();
+          todo.pop_back();
+          for (const int other : players[a].touching) {
+            const int b = index_of(other);
+            if (b >= 0 && group[b] < 0) {
+              group[b] = groups;
+              todo.push_back(static_cast<size_t>(b));
+            }
+          }
+        }
+        ++groups;
+      }
+      const Vec2 b = ball.head<2>();
+      for (int g = 0; g < groups; ++g) {
+        std::vector<size_t> members;
+        Vec2 centre = Vec2::Zero();
+        for (size_t i = 0; i < players.size(); ++i)
+          if (group[i] == g) {
+            members.push_back(i);
+            centre += players[i].pos;
+          }
+        if (static_cast<int>(members.size()) <= config_.max_touch_group) continue;
+        centre /= static_cast<double>(members.size());
+        std::stable_sort(members.begin(), members.end(), [&](size_t a, size_t c) {
+          return (players[a].pos - b).norm() < (players[c].pos - b).norm();
+        });
+        for (size_t k = static_cast<size_t>(config_.max_touch_group); k < members.size(); ++k) {
+          const size_t i = members[k];
+          const Vec2 goal(OwnSide(players[i].team) * kHalfLength, 0);
+          const Vec2 d = goal - centre;
+          const Vec2 u = d.norm() > 1e-9 ? Vec2(d.normalized()) : Vec2(OwnSide(players[i].team), 0);
+          move_once(i, centre + 1.0 * u, "touch_group");
+        }
       }
     }
   }

@@ -39,6 +39,7 @@ struct RefereeConfig {
   double ground_max_s = 15.0;  ///< GroundMaxTime
   double goalie_ground_max_s = 30.0;
   int max_players_in_own_area = 3;  ///< MaxPlayersInsideOwnArea
+  int max_touch_group = 2;          ///< MaxTouchGroupSize (0: off)
   int safe_attempts = 100;          ///< MaxNumSafeRepositionAttempts
   double safe_distance_m = 0.5;     ///< a spot is safe this far from every other player
 };
@@ -47,17 +48,19 @@ struct RefereeConfig {
 struct PlayerState {
   int robot = 0;  ///< world robot index
   Team team = Team::kLeft;
-  bool goalie = false;      ///< uniform number 1
-  Vec2 pos = Vec2::Zero();  ///< m, torso centre on the field
-  bool standing = true;     ///< upright (sim::Fallen false)
-  bool on_ground = false;   ///< lying (torso centre below 0.2 m)
+  bool goalie = false;        ///< uniform number 1
+  Vec2 pos = Vec2::Zero();    ///< m, torso centre on the field
+  bool standing = true;       ///< upright (sim::Fallen false)
+  bool on_ground = false;     ///< lying (torso centre below 0.2 m)
+  std::vector<int> touching;  ///< the robots (world indices) it is in contact with
 };
 
 /// A player the rules move (the world keeps its pose and joints: repositioned, not beamed).
 struct Reposition {
   int robot = 0;
   Vec2 to = Vec2::Zero();
-  const char* why = "";  ///< before_kickoff, kickoff, set_piece, not_standing, on_ground, own_area
+  /// before_kickoff, kickoff, set_piece, not_standing, on_ground, own_area, touch_group
+  const char* why = "";
 };
 
 /// A robot touching the ball in this cycle.
@@ -112,7 +115,10 @@ class Referee {
   /// the game is not paused a player not standing for not_standing_max_s (lying for
   /// ground_max_s; the goalie's own limits) is moved to its own half's touch line, and beyond
   /// max_players_in_own_area of a team in its own penalty area the farthest from the ball
-  /// (the goalie stays) are moved out in front of it. Every spot is made safe: moved along y
+  /// (the goalie stays) are moved out in front of it; a group of players touching each other
+  /// (through contacts, transitively) larger than max_touch_group keeps the members nearest
+  /// the ball and moves the others 1 m from the group toward their own goal. Every spot is
+  /// made safe: moved along y
   /// until safe_distance_m from every other player, at most safe_attempts tries.
   std::vector<Reposition> PlacePlayers(double dt, const std::vector<PlayerState>& players,
                                        const Vec3& ball);

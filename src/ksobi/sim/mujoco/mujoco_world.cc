@@ -369,6 +369,17 @@ void MujocoWorld::Step() {
       ps.on_ground = !ps.standing && p.torso_pos.z() < kLyingTorsoHeight;
       players_.push_back(ps);
     }
+    // who touches whom (the last sub-step's contacts)
+    for (int c = 0; c < d_->ncon; ++c) {
+      const int a = model_->geom_robot(d_->contact[c].geom1);
+      const int b = model_->geom_robot(d_->contact[c].geom2);
+      if (a < 0 || b < 0 || a == b) continue;
+      auto add = [](std::vector<int>& v, int r) {
+        if (std::find(v.begin(), v.end(), r) == v.end()) v.push_back(r);
+      };
+      add(players_[a].touching, b);
+      add(players_[b].touching, a);
+    }
     for (const Reposition& mv : referee_.PlacePlayers(kCycle, players_, ball_now)) {
       MoveRobotBy(mv.robot, mv.to - players_[mv.robot].pos);
       moved = true;

@@ -756,5 +756,26 @@ TEST(PlacePlayers, AFourthDefenderInTheOwnAreaIsMovedOut) {
   EXPECT_TRUE(ref.PlacePlayers(kDt, three, ball).empty());
 }
 
+TEST(PlacePlayers, ATouchGroupOfThreeIsBrokenUp) {
+  Referee ref;
+  ref.SetPlayMode(PlayMode::kPlayOn);
+  const Vec3 ball = Ground(2, 0);
+  std::vector<PlayerState> players = {
+      Player(0, Team::kLeft, 1.6, 0), Player(1, Team::kRight, 2.3, 0.1),
+      Player(2, Team::kLeft, 1.5, 0.4), Player(3, Team::kRight, 6, 0)};
+  players[0].touching = {1, 2};  // 0 touches 1 and 2: one group of three
+  players[1].touching = {0};
+  players[2].touching = {0};
+  const auto moves = ref.PlacePlayers(kDt, players, ball);
+  ASSERT_EQ(moves.size(), 1u);
+  EXPECT_EQ(moves[0].robot, 2);  // the farthest from the ball
+  EXPECT_STREQ(moves[0].why, "touch_group");
+  EXPECT_LT(moves[0].to.x(), 1.5);  // toward Left's goal
+  // two touching are allowed
+  players[0].touching = {1};
+  players[2].touching = {};
+  EXPECT_TRUE(ref.PlacePlayers(kDt, players, ball).empty());
+}
+
 }  // namespace
 }  // namespace ksobi::sim
