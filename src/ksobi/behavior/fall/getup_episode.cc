@@ -130,10 +130,38 @@ GetupResult RunGetupEpisode(sim::Simulator& world, int robot, const GetupSkills&
   return out;
 }
 
+GetupBehavior::GetupBehavior(const GetupSkills& skills, skill::Executor* exec,
+                             FallDetector* detector)
+    : skills_(skills),
+      exec_(exec),
+      detector_(detector),
+      // a robot that has been lying still (FallOver waited for it) may start at once
+      still_(detector->fallen() && detector->still() ? kStillCycles : 0) {}
+
+void GetupBehavior::Command(sim::Simulator& world, int robot) {
+  // a skill starts once the robot lies still, and a running one gives way to the skill of
+  // another side once the robot lies still on that side
+  const bool other_side = !exec_->done() && detector_->state() != running_for_;
+  if ((exec_->done() || other_side) && detector_->fallen() && still_ >= kStillCycles) {
+    running_for_ = detector_->state();
+    if (attempts_ == 0) first_ = detector_->state();
+    exec_->Start(*GetupSkillFor(skills_, detector_->state()), world.perception(robot).joint_deg);
+    ++attempts_;
+    still_ = 0;
+  }
+  exec_->Cycle(world.perception(robot).joint_deg, &command_);
+  for (int j = 0, n = world.num_joints(robot); j < n; ++j)
+    world.SetJointVelocity(robot, j, command_[j]);
+}
+
+void GetupBehavior::Observe(const sim::Perception& p) {
+  detector_->Update(p.acc, p.gyro);
+  still_ = detector_->fallen() && detector_->still() ? still_ + 1 : 0;
+}
+
 GetupResult RunGetupController(sim::Simulator& world, int robot, const GetupSkills& skills,
                                const GetupEpisodeConfig& config, skill::Executor* exec,
                                FallDetector* detector) {
-  const int n = world.description(robot).num_joints();
   GetupResult out;
   out.lying = detector->state();
   const double weight = world.description(robot).TotalMass() * 9.81;
@@ -142,32 +170,18 @@ GetupResult RunGetupController(sim::Simulator& world, int robot, const GetupSkil
            p.torso_pos.z() > config.stand_height_m &&
            FeetLoad(p) >= config.stand_feet_share * weight;
   };
-  robot::JointArray<double> command{};
   const int cycles = sim::CyclesIn(config.seconds), hold = sim::CyclesIn(config.stand_hold_s);
-  // a robot that has been lying still (FallOver waited for it) may start at once
-  int still = detector->fallen() && detector->still() ? kStillCycles : 0;
+  GetupBehavior controller(skills, exec, detector);
   int stand_start = -1;  // the cycle the current standing stretch began, -1 if none
   bool was_standing = standing(world.perception(robot));
   if (was_standing) stand_start = 0;
-  FallState running_for = FallState::kStanding;  // the side the running skill started for
   for (int i = 0; i < cycles + hold && !world.fault().active; ++i) {
-    // the controller: perceptors only; a skill starts once the robot lies still, and a running
-    // one gives way to the skill of another side once the robot lies still on that side (a
-    // get-up from the back that tipped the robot onto its front)
-    const bool other_side = !exec->done() && detector->state() != running_for;
-    if ((exec->done() || other_side) && detector->fallen() && still >= kStillCycles) {
-      running_for = detector->state();
-      if (out.attempts == 0) out.lying = detector->state();
-      exec->Start(*GetupSkillFor(skills, detector->state()), world.perception(robot).joint_deg);
-      ++out.attempts;
-      still = 0;
-    }
-    exec->Cycle(world.perception(robot).joint_deg, &command);
-    for (int j = 0; j < n; ++j) world.SetJointVelocity(robot, j, command[j]);
+    controller.Command(world, robot);
     world.Step();
     const sim::Perception& p = world.perception(robot);
-    detector->Update(p.acc, p.gyro);
-    still = detector->fallen() && detector->still() ? still + 1 : 0;
+    controller.Observe(p);
+    out.attempts = controller.attempts();
+    if (out.attempts > 0) out.lying = controller.first_lying();
     // the measurement: ground truth
     const double tilt = sim::TiltDeg(p.torso_rot);
     out.min_tilt_deg = std::min(out.min_tilt_deg, tilt);
@@ -185,7 +199,7 @@ GetupResult RunGetupController(sim::Simulator& world, int robot, const GetupSkil
       GetupTraceRow row;
       row.t = (i + 1) * sim::kCycle;
       row.detected = detector->state();
-      row.attempt = out.attempts;
+      row.attempt = controller.attempts();
       row.keyframe = exec->keyframe();
       row.torso_z = p.torso_pos.z();
       row.tilt_deg = tilt;

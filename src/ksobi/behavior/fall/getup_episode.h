@@ -113,6 +113,37 @@ struct GetupResult {
 GetupResult RunGetupEpisode(sim::Simulator& world, int robot, const GetupSkills& skills,
                             const GetupEpisodeConfig& config);
 
+/// The get-up controller cycle by cycle, on the perceptors only: the skill of the side the
+/// detector reports starts once the robot lies still (kStillCycles), again when it ends with
+/// the robot still down, and at once in place of a running skill when the robot lies still on
+/// another side (a get-up from the back that tipped it face down). Command sets one robot's
+/// joint velocities and leaves the step to the caller (a game's robots share it); Observe
+/// feeds the cycle's perceptors to the detector. RunGetupController is one episode of it.
+class GetupBehavior {
+ public:
+  /// `exec` holds the targets the robot has (they persist), `detector` its history; both are
+  /// borrowed. A robot already lying still (the detector says so) may start at once.
+  GetupBehavior(const GetupSkills& skills, skill::Executor* exec, FallDetector* detector);
+  /// This cycle's joint velocities for `robot` of `world` (a skill started when due).
+  void Command(sim::Simulator& world, int robot);
+  /// After the world's step: the detector sees robot's perceptors.
+  void Observe(const sim::Perception& p);
+  int attempts() const { return attempts_; }
+  /// the side the first skill started for (kStanding before any)
+  FallState first_lying() const { return first_; }
+  /// a get-up skill is running
+  bool running() const { return attempts_ > 0 && !exec_->done(); }
+  const skill::Executor& executor() const { return *exec_; }
+
+ private:
+  const GetupSkills& skills_;
+  skill::Executor* exec_;
+  FallDetector* detector_;
+  int still_ = 0, attempts_ = 0;
+  FallState running_for_ = FallState::kStanding, first_ = FallState::kStanding;
+  robot::JointArray<double> command_{};
+};
+
 /// The get-up controller and the measurement from where the robot is now (fallen or not):
 /// `exec` holds the targets the robot has (they persist), `detector` its history. The skill
 /// of the side the detector reports starts once the robot lies still (kStillCycles), again

@@ -18,10 +18,12 @@ WalkDriver::WalkDriver(sim::Simulator& world, int robot, const WalkParams& param
       engine_(world.description(robot), params),
       exec_(skill::MakeExecutor(start.executor, world.description(robot))),
       targets_(engine_.standing_pose()) {
-  skill::PlaceInPose(world, robot, targets_, start.x, start.y, start.heading_deg);
-  if (start.beam_noise)  // the world's seeded beam noise, in that pose
-    world.PlaceRobot(robot, start.x, start.y, start.heading_deg, true);
-  world.SetPlayMode(sim::PlayMode::kPlayOn);
+  if (start.place) {
+    skill::PlaceInPose(world, robot, targets_, start.x, start.y, start.heading_deg);
+    if (start.beam_noise)  // the world's seeded beam noise, in that pose
+      world.PlaceRobot(robot, start.x, start.y, start.heading_deg, true);
+    world.SetPlayMode(sim::PlayMode::kPlayOn);
+  }
   exec_->SetTargets(targets_);
   for (int i = 0, n = sim::CyclesIn(start.settle); i < n; ++i) Cycle(WalkRequest{});
 }

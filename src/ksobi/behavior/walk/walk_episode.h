@@ -23,6 +23,10 @@ struct WalkStart {
   double x = -6, y = 3;    ///< m, where the torso is placed (world)
   double heading_deg = 0;  ///< deg, facing (0: world +x)
   bool beam_noise = true;  ///< the world's seeded placement noise (as SimSpark's beam)
+  /// false: the robot is taken over where it is, in the pose it has (a game's player after a
+  /// kick or a get-up): no placement, no beam, the play mode left as it is; x, y, heading
+  /// unused
+  bool place = true;
   /// the executor whose controller turns the walk's targets into velocities: the slot
   /// executor's dead-beat controller by default (it follows the walk's trajectories a cycle
   /// behind; the keyframe executor's P controller lags several)
