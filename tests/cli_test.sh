@@ -325,4 +325,14 @@ check "walk optimize writes a set and resumes" python3 -c "import json,sys; a=js
 python3 -c "import json; d = json.load(open('$root/data/walk/normal.json')); d['phase_s'] = 'fast'; json.dump(d, open('$tmp/badwalk.json', 'w'))"
 "$ksobi" walk evaluate --params "$tmp/badwalk.json" --trials 1 > /dev/null 2> "$tmp/bw.err"; bw=$?
 check "a bad walk set is refused, naming its field" bash -c "[ $bw -eq 1 ] && grep -q 'phase_s' '$tmp/bw.err'"
+
+# games: one game's keys and its log; two games resumed in a run directory; a bad team named
+"$ksobi" game --half-time 1 --seed 2 --json --log "$tmp/game.log" > "$tmp/game.json"
+check "game keys and log" python3 -c "import json,sys; r=json.load(open('$tmp/game.json')); l=open('$tmp/game.log').read().splitlines(); sys.exit(0 if all(k in r for k in ('score_left','score_right','goals','possession_left','fouls','falls','wall_s','real_time_factor')) and abs(r['game_time_s'] - 2) < 1e-6 and not r['fault'] and len(l) == r['cycles'] // 2 and l[0].startswith('((FieldLength') else 1)"
+"$ksobi" games --half-time 1 --games 1 --threads 2 --out "$tmp/gr" --quiet --json > "$tmp/gr1.json"
+"$ksobi" games --half-time 1 --games 2 --threads 2 --out "$tmp/gr" --quiet --json > "$tmp/gr2.json"
+check "games keys, resumed with the missing game only" python3 -c "import json,sys; a=json.load(open('$tmp/gr1.json')); b=json.load(open('$tmp/gr2.json')); k=('games','wins','losses','ties','mean_goal_difference','stderr','per_game'); sys.exit(0 if all(x in b for x in k) and a['games'] == 1 and b['games'] == 2 and a['per_game'][0]['game_seed'] == b['per_game'][0]['game_seed'] and len(open('$tmp/gr/games.jsonl').read().splitlines()) == 2 else 1)"
+python3 -c "import json; d = json.load(open('$root/data/teams/baseline.json')); d['players'][3]['type'] = 7; json.dump(d, open('$tmp/badteam.json', 'w'))"
+"$ksobi" game --right "$tmp/badteam.json" --half-time 1 > /dev/null 2> "$tmp/bt.err"; bt=$?
+check "a bad team file is refused, naming its field" bash -c "[ $bt -eq 1 ] && grep -q 'players\[3\].type' '$tmp/bt.err'"
 exit $fail

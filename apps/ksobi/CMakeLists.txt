@@ -22,6 +22,7 @@ add_executable(ksobi
   console.cc
   supervise_verb.cc
   walk_verb.cc
+  game_verb.cc
   getup_verb.cc
   approach_verb.cc
   bench_walk.cc

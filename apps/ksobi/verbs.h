@@ -112,6 +112,7 @@ void RegisterTrace(CLI::App& app);
 void RegisterTransfer(CLI::App& app);
 void RegisterSupervise(CLI::App& app);
 void RegisterWalk(CLI::App& app);
+void RegisterGame(CLI::App& app);
 void RegisterGetup(CLI::App& app);
 void RegisterApproach(CLI::App& app);
 void RegisterBenchWalk(CLI::App& bench);

@@ -12,9 +12,11 @@ add_library(ksobi_behavior
   approach/approach.cc
   approach/approach_eval.cc
   team/team_config.cc
+  team/team.cc
+  team/game.cc
 )
 add_library(ksobi::behavior ALIAS ksobi_behavior)
-target_link_libraries(ksobi_behavior PUBLIC ksobi_kinematics ksobi_skill ksobi_sim ksobi_task ksobi_results
+target_link_libraries(ksobi_behavior PUBLIC ksobi_kinematics ksobi_skill ksobi_sim ksobi_task ksobi_results ksobi_net
   nlohmann_json::nlohmann_json)
 
 ksobi_add_test(ksobi_behavior_test
@@ -28,5 +30,6 @@ ksobi_add_test(ksobi_behavior_test
     test/stabilizer_test.cc
     test/approach_test.cc
     test/team_config_test.cc
+    test/game_test.cc
   LIBS ksobi_behavior ksobi_sim_worlds
 )

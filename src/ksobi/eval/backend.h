@@ -22,6 +22,9 @@ struct EvalResult {
   double penalty = 0;  ///< for failures: larger is better (e.g. seconds survived)
   std::string detail;  ///< why it failed, for logs
   double seconds = 0;  ///< wall time of the evaluation
+  /// a job's own result where the fitness does not say it all (a game's, as JSON text):
+  /// carried whole by every backend
+  std::string record;
 };
 
 struct Job {

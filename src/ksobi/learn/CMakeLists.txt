@@ -12,6 +12,7 @@ add_library(ksobi_learn
   supervise.cc
   walk_objective.cc
   walk_run.cc
+  games_run.cc
   approach_objective.cc
   approach_run.cc
   param_space.cc
@@ -23,4 +24,5 @@ target_link_libraries(ksobi_learn PUBLIC ksobi_eval ksobi_sampling ksobi_task ks
 ksobi_add_test(ksobi_learn_test
   SOURCES test/getup_objective_test.cc test/kick_objective_test.cc
     test/kickoff_objective_test.cc test/learn_test.cc test/supervise_test.cc test/walk_run_test.cc
+    test/games_run_test.cc
   LIBS ksobi_learn)

@@ -16,6 +16,7 @@
 #include "ksobi/learn/kick_objective.h"
 #include "ksobi/learn/kickoff_run.h"
 #include "ksobi/learn/observe.h"
+#include "ksobi/results/sample.h"
 #include "ksobi/skill/formats/skill_io.h"
 #include "ksobi/task/formation.h"
 #include "ksobi/task/start_search.h"
@@ -33,19 +34,7 @@ std::string Format(const char* fmt, auto... args) {
   return buf;
 }
 
-double Mean(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x;
-  return v.empty() ? 0.0 : s / v.size();
-}
-
-double Sd(const std::vector<double>& v) {
-  if (v.size() < 2) return 0.0;
-  const double m = Mean(v);
-  double s = 0;
-  for (double x : v) s += (x - m) * (x - m);
-  return std::sqrt(s / (v.size() - 1));
-}
+using results::Mean;
 
 // the configuration, the budget's sizes and the threads in effect
 json Record(DemoConfig c, const Budget& b, int threads) {
@@ -367,7 +356,7 @@ results::KickSummary SummarizeKicks(const std::string& key, const std::string& n
   k.key = key;
   k.name = name;
   k.mean_distance = Mean(d);
-  k.stderr_m = n > 0 ? Sd(d) / std::sqrt(static_cast<double>(n)) : 0.0;
+  k.stderr_m = results::StandardError(d);
   k.ci_lo = k.mean_distance - 1.96 * k.stderr_m;
   k.ci_hi = k.mean_distance + 1.96 * k.stderr_m;
   k.fall_rate = n ? static_cast<double>(falls) / n : 0.0;
@@ -375,9 +364,9 @@ results::KickSummary SummarizeKicks(const std::string& key, const std::string& n
   k.trials = n;
   k.fitness = e.fitness;
   k.angle_error_deg = Mean(a_ok);
-  k.angle_error_sd_deg = Sd(a_ok);
+  k.angle_error_sd_deg = results::SampleSd(a_ok);
   k.air_distance = Mean(air_ok);
-  k.air_distance_sd = Sd(air_ok);
+  k.air_distance_sd = results::SampleSd(air_ok);
   k.kicks_without_failure = static_cast<int64_t>(a_ok.size());
   k.max_height = n ? h / n : 0.0;
   return k;

@@ -75,14 +75,6 @@ class KickoffWorker final : public eval::Worker {
 
 }  // namespace
 
-double SkillKickoffDelay(const skill::Skill& kicker) {
-  auto it = kicker.metadata.find(kMetaKickoffDelay);
-  if (it == kicker.metadata.end()) return 0.0;
-  char* end = nullptr;
-  const double d = std::strtod(it->second.c_str(), &end);
-  return end != it->second.c_str() && std::isfinite(d) && d >= -60 && d <= 60 ? d : 0.0;
-}
-
 std::string KickoffObjectiveConfig::Validate() const {
   if (const std::string e = task.Validate(); !e.empty()) return e;
   if (trials < 1) return "trials must be >= 1";

@@ -19,11 +19,8 @@
 
 namespace ksobi::learn {
 
-/// Metadata key of the kicker's start delay after the kick-off (s) in a kicker skill file.
-inline constexpr const char* kMetaKickoffDelay = "kickoff_delay";
-
-/// The kicker's delay from its skill's metadata (0 if absent or malformed).
-double SkillKickoffDelay(const skill::Skill& kicker);
+using task::kMetaKickoffDelay;
+using task::SkillKickoffDelay;
 
 struct KickoffObjectiveConfig {
   task::KickoffTaskConfig task;

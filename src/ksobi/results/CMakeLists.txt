@@ -1,6 +1,7 @@
 add_library(ksobi_results
   kick_summary.cc
   proportion.cc
+  sample.cc
   stats.cc
 )
 target_link_libraries(ksobi_results PUBLIC ksobi_common)

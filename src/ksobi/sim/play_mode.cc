@@ -45,4 +45,33 @@ std::optional<PlayMode> PlayModeFromName(std::string_view name) {
   return std::nullopt;
 }
 
+Team SetPieceTeam(PlayMode m) {
+  switch (m) {
+    case PlayMode::kKickInLeft:
+    case PlayMode::kCornerKickLeft:
+    case PlayMode::kGoalKickLeft:
+    case PlayMode::kOffsideLeft:
+    case PlayMode::kFreeKickLeft:
+    case PlayMode::kDirectFreeKickLeft:
+    case PlayMode::kPassLeft:
+      return Team::kLeft;
+    case PlayMode::kKickInRight:
+    case PlayMode::kCornerKickRight:
+    case PlayMode::kGoalKickRight:
+    case PlayMode::kOffsideRight:
+    case PlayMode::kFreeKickRight:
+    case PlayMode::kDirectFreeKickRight:
+    case PlayMode::kPassRight:
+      return Team::kRight;
+    default:
+      return Team::kNone;
+  }
+}
+
+Team AwardedTeam(PlayMode m) {
+  if (m == PlayMode::kKickOffLeft) return Team::kLeft;
+  if (m == PlayMode::kKickOffRight) return Team::kRight;
+  return SetPieceTeam(m);
+}
+
 }  // namespace ksobi::sim

@@ -41,6 +41,14 @@ std::optional<PlayMode> PlayModeFromName(std::string_view name);
 inline bool IsStopOfPlay(PlayMode m) {
   return m != PlayMode::kPlayOn && m != PlayMode::kKickOffLeft && m != PlayMode::kKickOffRight;
 }
+inline bool IsKickOff(PlayMode m) {
+  return m == PlayMode::kKickOffLeft || m == PlayMode::kKickOffRight;
+}
+/// The team taking a set piece (kick-in, corner, goal kick, free kicks, ...), kNone if `m` is
+/// not one (a kick-off is not).
+Team SetPieceTeam(PlayMode m);
+/// The team a kick-off or a set piece is awarded to, kNone otherwise.
+Team AwardedTeam(PlayMode m);
 inline Team Opponent(Team t) {
   return t == Team::kLeft ? Team::kRight : (t == Team::kRight ? Team::kLeft : Team::kNone);
 }

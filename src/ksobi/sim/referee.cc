@@ -46,32 +46,6 @@ constexpr double kGoalKickDist = 1.0;  // goal-kick spot in front of the goal li
 Vec3 OnGround(double x, double y) { return Vec3(x, y, kBallRadius); }
 Vec3 Centre() { return OnGround(0, 0); }
 
-bool IsKickOff(PlayMode m) { return m == PlayMode::kKickOffLeft || m == PlayMode::kKickOffRight; }
-
-// the team taking a set piece, kNone if `m` is not one
-Team SetPieceTeam(PlayMode m) {
-  switch (m) {
-    case PlayMode::kKickInLeft:
-    case PlayMode::kCornerKickLeft:
-    case PlayMode::kGoalKickLeft:
-    case PlayMode::kOffsideLeft:
-    case PlayMode::kFreeKickLeft:
-    case PlayMode::kDirectFreeKickLeft:
-    case PlayMode::kPassLeft:
-      return Team::kLeft;
-    case PlayMode::kKickInRight:
-    case PlayMode::kCornerKickRight:
-    case PlayMode::kGoalKickRight:
-    case PlayMode::kOffsideRight:
-    case PlayMode::kFreeKickRight:
-    case PlayMode::kDirectFreeKickRight:
-    case PlayMode::kPassRight:
-      return Team::kRight;
-    default:
-      return Team::kNone;
-  }
-}
-
 PlayMode ForTeam(Team t, PlayMode left, PlayMode right) { return t == Team::kLeft ? left : right; }
 
 double Sign(double v) { return v < 0 ? -1.0 : 1.0; }

@@ -66,6 +66,17 @@ class Simulator {
   /// mirror of the server's game by them, while rcssserver3d keeps its own (with one or two
   /// agents it lifts the kick-off restrictions, simspark-domain.md 7.4).
   virtual void SetRefereeConfig(const RefereeConfig& config) = 0;
+  /// What the referee decided in the last Step: its events in order, and the players its
+  /// rules moved (a game's log and fouls). A world that does not see them (a network world:
+  /// the server keeps its referee) gives none.
+  virtual const std::vector<RefereeEvent>& events() const {
+    static const std::vector<RefereeEvent> none;
+    return none;
+  }
+  virtual const std::vector<Reposition>& repositions() const {
+    static const std::vector<Reposition> none;
+    return none;
+  }
 };
 
 /// Makes one new world per call (each worker owns one); sim::MakeWorldFactory

@@ -277,6 +277,14 @@ class KickoffRun {
 
 }  // namespace
 
+double SkillKickoffDelay(const skill::Skill& kicker) {
+  auto it = kicker.metadata.find(kMetaKickoffDelay);
+  if (it == kicker.metadata.end()) return 0.0;
+  char* end = nullptr;
+  const double d = std::strtod(it->second.c_str(), &end);
+  return end != it->second.c_str() && std::isfinite(d) && d >= -60 && d <= 60 ? d : 0.0;
+}
+
 KickoffResult KickoffTask::RunTrial(sim::Simulator& w, const KickoffPlayers& players,
                                     const Formation* formation, uint64_t seed,
                                     bool record_trajectory) const {

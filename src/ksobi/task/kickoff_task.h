@@ -47,6 +47,12 @@ enum class KickoffFailure {
 };
 std::string_view KickoffFailureName(KickoffFailure f);
 
+/// Metadata key of the kicker's start delay after the kick-off (s) in a kicker skill file.
+inline constexpr const char* kMetaKickoffDelay = "kickoff_delay";
+
+/// The kicker's delay from its skill's metadata (0 if absent or malformed).
+double SkillKickoffDelay(const skill::Skill& kicker);
+
 struct KickoffTaskConfig {
   /// s standing at the start poses before the kick-off (or before an early start)
   double settle = skill::kDefaultSettle;

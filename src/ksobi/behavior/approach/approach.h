@@ -272,6 +272,7 @@ class ApproachBehavior {
   /// (approach_timeout, plant_unreachable: failure() and detail(), failed_in() the phase).
   Phase Command();
 
+  Phase phase() const { return phase_; }
   int kick_index() const { return chosen_; }  ///< the kick chosen (index in the kicks)
   const std::string& failure() const { return failure_; }
   const std::string& detail() const { return detail_; }

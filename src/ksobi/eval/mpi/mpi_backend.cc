@@ -162,12 +162,14 @@ bool UnpackJob(const std::vector<char>& b, int64_t* id, Job* j) {
   return true;
 }
 
-// result: int64 id, int32 status, double fitness, penalty, seconds, int32 len, detail
+// result: int64 id, int32 status, double fitness, penalty, seconds, int32 len, detail,
+// int32 len, record
 std::vector<char> PackResult(int64_t id, const EvalResult& r) {
   const int32_t status = static_cast<int32_t>(r.status);
   const std::string d = r.detail.substr(0, 1000);
   const int32_t len = static_cast<int32_t>(d.size());
-  std::vector<char> b(8 + 4 + 24 + 4 + d.size());
+  const int32_t rlen = static_cast<int32_t>(r.record.size());
+  std::vector<char> b(8 + 4 + 24 + 4 + d.size() + 4 + r.record.size());
   char* p = b.data();
   std::memcpy(p, &id, 8);
   std::memcpy(p + 8, &status, 4);
@@ -176,11 +178,13 @@ std::vector<char> PackResult(int64_t id, const EvalResult& r) {
   std::memcpy(p + 28, &r.seconds, 8);
   std::memcpy(p + 36, &len, 4);
   if (len) std::memcpy(p + 40, d.data(), d.size());
+  std::memcpy(p + 40 + d.size(), &rlen, 4);
+  if (rlen) std::memcpy(p + 44 + d.size(), r.record.data(), r.record.size());
   return b;
 }
 
 bool UnpackResult(const std::vector<char>& b, int64_t* id, EvalResult* r) {
-  if (b.size() < 40) return false;
+  if (b.size() < 44) return false;
   int32_t status = 0, len = 0;
   const char* p = b.data();
   std::memcpy(id, p, 8);
@@ -189,10 +193,14 @@ bool UnpackResult(const std::vector<char>& b, int64_t* id, EvalResult* r) {
   std::memcpy(&r->penalty, p + 20, 8);
   std::memcpy(&r->seconds, p + 28, 8);
   std::memcpy(&len, p + 36, 4);
-  if (len < 0 || b.size() != 40 + static_cast<size_t>(len) || status < 0 || status > 2)
+  if (len < 0 || b.size() < 44 + static_cast<size_t>(len) || status < 0 || status > 2) return false;
+  int32_t rlen = 0;
+  std::memcpy(&rlen, p + 40 + len, 4);
+  if (rlen < 0 || b.size() != 44 + static_cast<size_t>(len) + static_cast<size_t>(rlen))
     return false;
   r->status = static_cast<EvalStatus>(status);
   r->detail.assign(p + 40, static_cast<size_t>(len));
+  r->record.assign(p + 44 + len, static_cast<size_t>(rlen));
   return true;
 }
 

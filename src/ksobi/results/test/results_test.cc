@@ -6,6 +6,7 @@
 #include "ksobi/common/error.h"
 #include "ksobi/results/kick_summary.h"
 #include "ksobi/results/proportion.h"
+#include "ksobi/results/sample.h"
 #include "ksobi/results/stats.h"
 
 namespace ksobi::results {
@@ -173,6 +174,16 @@ TEST(KickEvalFile, TheWriterAndTheReaderAgree) {
   EXPECT_TRUE(std::isnan(b.trials[1].angle_offset_deg));
   ASSERT_EQ(b.trajectory.size(), 2u);
   EXPECT_EQ(b.trajectory[0][2], 0.042);
+}
+
+TEST(Sample, MeanSampleSdAndStandardError) {
+  EXPECT_EQ(Mean({}), 0.0);
+  EXPECT_EQ(SampleSd({3.0}), 0.0);
+  EXPECT_EQ(StandardError({}), 0.0);
+  const std::vector<double> v = {1, 2, 3, 6};
+  EXPECT_DOUBLE_EQ(Mean(v), 3.0);
+  EXPECT_DOUBLE_EQ(SampleSd(v), std::sqrt(14.0 / 3.0));
+  EXPECT_DOUBLE_EQ(StandardError(v), std::sqrt(14.0 / 3.0) / 2.0);
 }
 
 }  // namespace

@@ -177,6 +177,8 @@ void MujocoWorld::Reset() {
   mj_resetData(m, d_);
   rng_ = Rng(seed_);
   referee_.Reset();
+  events_.clear();
+  repositions_.clear();
   fault_ = {};
   latency_ = model_->scene().physics.latency;
   cycle_ = 0;
@@ -352,6 +354,8 @@ void MujocoWorld::Step() {
   const Vec3 ball_now(d_->qpos[model_->ball_qpos()], d_->qpos[model_->ball_qpos() + 1],
                       d_->qpos[model_->ball_qpos() + 2]);
   const RefereeOutput out = referee_.Update(kCycle, prev_ball, ball_now, touches_, n);
+  events_ = out.events;
+  repositions_.clear();
   if (out.place_ball) PlaceBall(*out.place_ball);
   // the rules that move players (kick-off clearing, set pieces, robots down too long, a
   // crowded own area): each moved robot keeps its pose, joints and motion
@@ -380,7 +384,8 @@ void MujocoWorld::Step() {
       add(players_[a].touching, b);
       add(players_[b].touching, a);
     }
-    for (const Reposition& mv : referee_.PlacePlayers(kCycle, players_, ball_now)) {
+    repositions_ = referee_.PlacePlayers(kCycle, players_, ball_now);
+    for (const Reposition& mv : repositions_) {
       MoveRobotBy(mv.robot, mv.to - players_[mv.robot].pos);
       moved = true;
     }

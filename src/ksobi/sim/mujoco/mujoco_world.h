@@ -111,6 +111,8 @@ class MujocoWorld final : public Simulator {
   void KickOff(Team team) override;
   void SetRefereeConfig(const RefereeConfig& config) override { referee_.set_config(config); }
   const Referee& referee() const override { return referee_; }
+  const std::vector<RefereeEvent>& events() const override { return events_; }
+  const std::vector<Reposition>& repositions() const override { return repositions_; }
 
   /// Back to the initial state: robots at their init slots in the construction pose, ball
   /// at the centre, BeforeKickOff, time 0, commands 0, fault cleared, generator re-seeded.
@@ -214,7 +216,9 @@ class MujocoWorld final : public Simulator {
   std::vector<uint8_t> have_prev_;
   std::vector<uint8_t> touching_;
   std::vector<Touch> touches_;
-  std::vector<PlayerState> players_;  // the rules' view of the robots, this cycle
+  std::vector<RefereeEvent> events_;     // the last Step's referee events
+  std::vector<Reposition> repositions_;  // and the players its rules moved
+  std::vector<PlayerState> players_;     // the rules' view of the robots, this cycle
   std::vector<std::array<double, 4>> frp_weight_;
   bool ball_on_ground_ = false;
   struct JointDrift {

@@ -59,8 +59,6 @@ int FootIndex(std::string_view name) {
   return -1;
 }
 
-bool IsKickOff(PlayMode m) { return m == PlayMode::kKickOffLeft || m == PlayMode::kKickOffRight; }
-
 using Clock = std::chrono::steady_clock;
 
 int MsLeft(Clock::time_point deadline) {
