@@ -27,6 +27,9 @@ if(KSOBI_BUILD_TESTS AND MPI_CXX_FOUND AND KSOBI_WITH_MPI)
   # a killed worker rank under `ksobi supervise`, a stopped one with --job-timeout 2
   add_test(NAME mpi_lost_worker COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_lost_worker_test.sh $<TARGET_FILE:ksobi> ${PROJECT_SOURCE_DIR})
   set_tests_properties(mpi_lost_worker PROPERTIES TIMEOUT 300)
+  # games under MPI: the same per-game results as the thread backend
+  add_test(NAME mpi_games COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_games_test.sh $<TARGET_FILE:ksobi>)
+  set_tests_properties(mpi_games PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "MPI GAMES OK")
 endif()
 
 # against the league's real server, rcssserver3d (tools/rcss.sh; skipped with the reason when not installed)

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
+#include <string>
 #include <thread>
 
 #include "ksobi/common/rng.h"
@@ -29,6 +30,8 @@ class Sphere final : public Worker {
     EvalResult e;
     for (double v : x) e.fitness += v * v;
     e.fitness += 0.01 * r.Normal();
+    // a record of its own, longer than the detail's 1000 characters
+    e.record = std::string(1500 + seed % 7, 'r') + std::to_string(seed);
     return e;
   }
 
@@ -55,7 +58,8 @@ int main(int argc, char** argv) {
     for (int i = 0; i < 40; ++i) jobs.push_back({{r.Normal(), r.Normal()}, 500u + i});
     for (int batch = 0; batch < 3; ++batch) {
       const auto a = backend->EvaluateBatch(jobs), b = serial->EvaluateBatch(jobs);
-      for (size_t i = 0; i < jobs.size(); ++i) fails += a[i].fitness != b[i].fitness;
+      for (size_t i = 0; i < jobs.size(); ++i)
+        fails += a[i].fitness != b[i].fitness || a[i].record != b[i].record;
     }
     std::printf("identical to serial: %s\n", fails ? "NO" : "yes");
     jobs[3].x[0] = 1000;
