@@ -61,6 +61,10 @@ std::string GameConfig::Validate() const {
 sim::SceneConfig GameScene(const TeamConfig& left, const TeamConfig& right) {
   sim::SceneConfig scene;
   scene.robots.clear();
+  // 22 robots and a ball in one constraint solve: at the default 50 Newton iterations the solve
+  // stops unconverged once a ball player dribbles and every robot's contacts go soft (a
+  // scratch test of both shipped teams: 24 falls in 20 s; at 200: 2, for 5 % more time)
+  scene.physics.solver_iterations = kGameSolverIterations;
   for (const PlayerConfig& p : left.players)
     scene.robots.push_back({p.type, sim::Team::kLeft, p.unum});
   for (const PlayerConfig& p : right.players)

@@ -64,8 +64,12 @@ nlohmann::json GameResultToJson(const GameResult& r);
 /// Reads what GameResultToJson wrote (a batch's resume); InputError naming the field.
 GameResult GameResultFromJson(const nlohmann::json& j);
 
+/// Newton iterations of a game's world (the default physics has 50: enough for one robot, not
+/// for 22 and a dribbled ball).
+inline constexpr int kGameSolverIterations = 200;
+
 /// The scene of a game: the left team's players in order, then the right's, each with its
-/// type and number, the default physics.
+/// type and number, the default physics but kGameSolverIterations.
 sim::SceneConfig GameScene(const TeamConfig& left, const TeamConfig& right);
 
 /// Plays one game on `world` (a world of GameScene(left, right); reset first). `log`, if
