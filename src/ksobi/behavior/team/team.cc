@@ -7,6 +7,7 @@
 
 #include "ksobi/common/check.h"
 #include "ksobi/common/error.h"
+#include "ksobi/common/geometry.h"
 #include "ksobi/sim/field.h"
 #include "ksobi/skill/executor.h"
 #include "ksobi/skill/formats/skill_io.h"
@@ -16,7 +17,6 @@
 namespace ksobi::behavior {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kRecoverCycles = 25;  // 0.5 s from a skill's last pose to the walk's stance
 // a beamed robot lands from its placement (centimetres: the world places it upright) and
 // stands still this long before it walks
@@ -32,12 +32,6 @@ WalkRequest Gentle(WalkRequest r) {
   r.sideways_mps *= kGentleSpeed;
   r.turn_radps = std::clamp(r.turn_radps, -kGentleTurn, kGentleTurn);
   return r;
-}
-
-double Wrap(double a) {
-  while (a > kPi) a -= 2 * kPi;
-  while (a < -kPi) a += 2 * kPi;
-  return a;
 }
 
 std::unique_ptr<TeamKick> LoadKick(const std::string& name, const std::string& data_dir,
@@ -161,9 +155,6 @@ TeamPlay::Mode TeamPlay::mode(int player) const { return players_.at(player)->mo
 
 Vec2 TeamPlay::ToOwn(const Vec2& w) const { return side_ == sim::Team::kRight ? Vec2(-w) : w; }
 Vec2 TeamPlay::ToWorld(const Vec2& o) const { return side_ == sim::Team::kRight ? Vec2(-o) : o; }
-double TeamPlay::HeadingToWorld(double own) const {
-  return side_ == sim::Team::kRight ? Wrap(own + kPi) : Wrap(own);
-}
 Vec2 TeamPlay::BallOwn() const {
   return ToOwn(world_.perception(players_[0]->robot).ball_pos.head<2>());
 }
@@ -274,7 +265,7 @@ void TeamPlay::Formation(Player& p, const Vec2& spot_own, double face_world) {
   const Pose2 pose = FieldPoseOf(world_.perception(p.robot));
   const Vec2 at = ToWorld(spot_own);
   const double dist = std::hypot(at.x() - pose.x, at.y() - pose.y);
-  const double err = std::abs(Wrap(face_world - pose.heading));
+  const double err = std::abs(WrapRad(face_world - pose.heading));
   if (p.at_spot && (dist > 0.6 || err > 0.6)) p.at_spot = false;
   if (!p.at_spot && dist < 0.25 && err < 0.3) p.at_spot = true;
   WalkRequest r;
@@ -301,7 +292,7 @@ void TeamPlay::Dribble(Player& p) {
   // the ball in the robot's frame
   const double c = std::cos(pose.heading), s = std::sin(pose.heading);
   const Vec2 b(-rel.x() * c - rel.y() * s, rel.x() * s - rel.y() * c);  // forward, left
-  const double heading_err = Wrap(dir_heading - pose.heading);
+  const double heading_err = WrapRad(dir_heading - pose.heading);
   if (p.pushing &&
       !(b.x() > -0.02 && b.x() < 0.5 && std::abs(b.y()) < 0.14 && std::abs(heading_err) < 0.7))
     p.pushing = false;

@@ -105,7 +105,6 @@ class TeamPlay {
   // the world's ground truth in the team's own frame (its goal at x = -15)
   Vec2 ToOwn(const Vec2& world) const;
   Vec2 ToWorld(const Vec2& own) const;
-  double HeadingToWorld(double own_rad) const;
   Vec2 BallOwn() const;
   void ChooseBallPlayer();
   void Formation(Player& p, const Vec2& spot, double face_rad);
