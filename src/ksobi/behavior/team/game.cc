@@ -187,7 +187,14 @@ GameResult RunGame(sim::Simulator& world, const TeamAssets& left, const TeamAsse
 
 namespace {
 nlohmann::json StatsToJson(const TeamStats& s) {
-  return {{"falls", s.falls}, {"kicks", s.kicks}, {"getups", s.getups}, {"set_plays", s.set_plays}};
+  return {{"falls", s.falls},
+          {"kicks", s.kicks},
+          {"getups", s.getups},
+          {"set_plays", s.set_plays},
+          {"approaches", s.approaches},
+          {"approach_restarts", s.approach_restarts},
+          {"approach_failures", s.approach_failures},
+          {"dribble_pushes", s.dribble_pushes}};
 }
 TeamStats StatsFromJson(const nlohmann::json& j) {
   TeamStats s;
@@ -195,6 +202,11 @@ TeamStats StatsFromJson(const nlohmann::json& j) {
   s.kicks = j.at("kicks").get<int>();
   s.getups = j.at("getups").get<int>();
   s.set_plays = j.at("set_plays").get<int>();
+  // counts added in session 20: absent from older results
+  s.approaches = j.value("approaches", 0);
+  s.approach_restarts = j.value("approach_restarts", 0);
+  s.approach_failures = j.value("approach_failures", std::map<std::string, int>{});
+  s.dribble_pushes = j.value("dribble_pushes", 0);
   return s;
 }
 }  // namespace

@@ -314,7 +314,10 @@ void TeamPlay::Dribble(Player& p) {
     g.reach_deg = 12;
     r = GoToRequest(pose, target, true, w, g);
     const double off = std::hypot(pose.x - behind.x(), pose.y - behind.y());
-    if (off < 0.1 && std::abs(heading_err) < 0.3) p.pushing = true;
+    if (off < 0.1 && std::abs(heading_err) < 0.3) {
+      p.pushing = true;
+      ++stats_.dribble_pushes;
+    }
   }
   p.mode = Mode::kDribble;
   p.driver->Command(r);
@@ -324,8 +327,10 @@ void TeamPlay::Approach(Player& p) {
   const sim::Perception& per = world_.perception(p.robot);
   const Vec2 ball = per.ball_pos.head<2>();
   if (p.approach && p.approach->phase() == ApproachBehavior::Phase::kWalk &&
-      (ball - p.approach_ball).norm() > kReplanBallMoved)
+      (ball - p.approach_ball).norm() > kReplanBallMoved) {
     p.approach.reset();
+    ++stats_.approach_restarts;
+  }
   if (!p.approach) {
     const Vec2 goal = ToWorld(Vec2(sim::kHalfLength, 0));
     const double to_goal = (goal - ball).norm();
@@ -333,9 +338,7 @@ void TeamPlay::Approach(Player& p) {
     // the goalkeeper's, aside)
     bool open = true;
     for (int r = 0; r < world_.num_robots(); ++r) {
-      bool mine = false;
-      for (const auto& q : players_) mine |= q->robot == r;
-      if (mine) continue;
+      if (IsOwn(r)) continue;
       const Vec2 o = world_.perception(r).torso_pos.head<2>();
       const Vec2 d = goal - ball;
       const double t = std::clamp((o - ball).dot(d) / d.squaredNorm(), 0.0, 1.0);
@@ -347,10 +350,12 @@ void TeamPlay::Approach(Player& p) {
         world_, p.robot, *p.driver, k.kicks[p.type], k.params, assets_.walk[p.type],
         Vec3(ball.x(), ball.y(), sim::kBallRadius), goal, true);
     p.approach_ball = ball;
+    ++stats_.approaches;
   }
   p.mode = Mode::kApproach;
   const ApproachBehavior::Phase ph = p.approach->Command();
   if (ph == ApproachBehavior::Phase::kFailed) {
+    ++stats_.approach_failures[p.approach->failure()];
     p.approach.reset();  // anew next cycle
     p.driver->Command(WalkRequest{});
   } else if (ph == ApproachBehavior::Phase::kKick && p.approach->kick_done()) {
@@ -359,11 +364,41 @@ void TeamPlay::Approach(Player& p) {
   }
 }
 
+double TeamPlay::NearestOpponentToBall() const {
+  const Vec2 ball = world_.perception(players_[0]->robot).ball_pos.head<2>();
+  double best = std::numeric_limits<double>::infinity();
+  for (int r = 0; r < world_.num_robots(); ++r)
+    if (!IsOwn(r)) best = std::min(best, (world_.perception(r).torso_pos.head<2>() - ball).norm());
+  return best;
+}
+
+bool TeamPlay::IsOwn(int robot) const {
+  for (const auto& q : players_)
+    if (q->robot == robot) return true;
+  return false;
+}
+
 void TeamPlay::GoToBall(Player& p) {
-  if (assets_.config.long_kicks)
-    Approach(p);
-  else
+  const TeamConfig& c = assets_.config;
+  bool dribble = !c.long_kicks;
+  if (c.long_kicks && c.dribble_pressure_m > 0) {
+    // under pressure the ball player dribbles (hysteresis: 0.3 m), unless its kick is under way
+    const bool kicking = p.mode == Mode::kApproach && p.approach &&
+                         p.approach->phase() != ApproachBehavior::Phase::kWalk;
+    const double near = NearestOpponentToBall();
+    const double limit = c.dribble_pressure_m + (p.mode == Mode::kDribble ? 0.3 : 0.0);
+    dribble = !kicking && near < limit;
+  }
+  if (dribble) {
+    if (p.mode == Mode::kApproach) {
+      p.approach.reset();
+      p.pushing = false;
+    }
     Dribble(p);
+  } else {
+    if (p.mode == Mode::kDribble) p.pushing = false;
+    Approach(p);
+  }
 }
 
 void TeamPlay::Command() {
@@ -463,6 +498,7 @@ void TeamPlay::Observe() {
     }
     p.detector.Update(per.acc, per.gyro);
     if (p.detector.fallen()) {
+      if (p.mode == Mode::kApproach && p.approach) ++stats_.approach_failures["fell"];
       p.approach.reset();
       p.setplay.reset();
       p.hold = skill::MakeExecutor(skill::ExecutorKind::kKeyframe, world_.description(p.robot));

@@ -68,10 +68,14 @@ std::unique_ptr<const TeamAssets> LoadTeamAssets(const TeamConfig& team,
 
 /// What a team counts during a game.
 struct TeamStats {
-  int falls = 0;      ///< a player's changes from standing to fallen (sim::Fallen)
-  int kicks = 0;      ///< approaches that reached their kick
-  int getups = 0;     ///< get-ups begun (a fall the detector saw)
-  int set_plays = 0;  ///< kick-off set plays run
+  int falls = 0;              ///< a player's changes from standing to fallen (sim::Fallen)
+  int kicks = 0;              ///< approaches that reached their kick
+  int getups = 0;             ///< get-ups begun (a fall the detector saw)
+  int set_plays = 0;          ///< kick-off set plays run
+  int approaches = 0;         ///< approaches begun (restarts included)
+  int approach_restarts = 0;  ///< approaches begun anew because the ball rolled on
+  std::map<std::string, int> approach_failures;  ///< approaches that failed, by reason
+  int dribble_pushes = 0;  ///< dribbles that got behind the ball and walked it on
 };
 
 class TeamPlay {
@@ -114,6 +118,8 @@ class TeamPlay {
   void StartWalk(Player& p);
   void Recover(Player& p);
   bool OwnKickOff() const;
+  bool IsOwn(int robot) const;
+  double NearestOpponentToBall() const;  ///< m, ground truth
   bool ExcludedFromBall(const Player& p) const;
 
   sim::Simulator& world_;

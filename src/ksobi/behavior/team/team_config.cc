@@ -44,6 +44,7 @@ std::string TeamConfig::Validate() const {
     return "players: at least 3 types in a team of 11 (the league's MinRobotTypesCount)";
   if (long_kick.empty() || short_kick.empty()) return "long_kick, short_kick: a skill name";
   if (!(shoot_distance_m > 0 && shoot_distance_m <= 30)) return "shoot_distance_m: in (0, 30]";
+  if (!(dribble_pressure_m >= 0 && dribble_pressure_m <= 10)) return "dribble_pressure_m: 0 to 10";
   if (!(formation_follow >= 0 && formation_follow <= 1)) return "formation_follow: 0 to 1";
   return "";
 }

@@ -37,6 +37,10 @@ struct TeamConfig {
   std::string long_kick = "learned_kick";  ///< data/skills/NAME.json (its approach set too)
   std::string short_kick = "kick_short_left";
   double shoot_distance_m = 9;
+  /// m: a long-kicking team's ball player dribbles while an opponent is this near the ball
+  /// (too near for an approach and kick to finish first), and approaches again once none is
+  /// within this plus 0.3 m; 0: it always approaches
+  double dribble_pressure_m = 1.2;
   /// of the ball's offset from the centre spot, the share the formation spots move with it
   double formation_follow = 0.6;
   /// the world model from ground truth instead of the perceptors (experiments only)
@@ -50,6 +54,7 @@ struct TeamConfig {
     v("long_kick", s.long_kick);
     v("short_kick", s.short_kick);
     v("shoot_distance_m", s.shoot_distance_m);
+    v("dribble_pressure_m", s.dribble_pressure_m);
     v("formation_follow", s.formation_follow);
     v("ground_truth", s.ground_truth);
   }

@@ -77,6 +77,34 @@ TEST(Game, TheKickOffSetPlayRunsAtTheTeamsOwnKickOff) {
   EXPECT_EQ(r.right.set_plays, 0);
 }
 
+// the ball player of a long-kicking team: an approach and kick when no opponent is near the
+// ball, a dribble while one is within dribble_pressure_m (it would reach the ball first)
+TEST(Team, TheBallPlayerDribblesWhileAnOpponentIsNearTheBall) {
+  const auto ks = LoadTeamAssets(Small("ks", false, true, 1), kData, OneRobot);
+  const auto base = LoadTeamAssets(Small("base", false, false, 1), kData, OneRobot);
+  ASSERT_DOUBLE_EQ(ks->config.dribble_pressure_m, 1.2);
+  auto mode_with_ball_at = [&](const Vec3& ball) {
+    const auto world = sim::MakeWorldFactory(GameScene(ks->config, base->config), {}, 3)();
+    world->Reset();
+    TeamPlay left(*world, sim::Team::kLeft, {0, 1}, *ks),
+        right(*world, sim::Team::kRight, {2, 3}, *base);
+    left.Beam(false);
+    right.Beam(false);  // the opponent's field player stands at (1.5, 0)
+    world->SetPlayMode(sim::PlayMode::kPlayOn);
+    world->PlaceBall(ball);
+    for (int i = 0; i < 60; ++i) {  // the beamed players land (50 cycles), then play
+      left.Command();
+      world->Step();
+      left.Observe();
+      world->PlaceBall(ball);  // the ball stays put: only the choice is tested
+    }
+    EXPECT_EQ(left.ball_player(), 1);
+    return left.mode(1);
+  };
+  EXPECT_EQ(mode_with_ball_at(Vec3(0.9, 0, sim::kBallRadius)), TeamPlay::Mode::kDribble);
+  EXPECT_EQ(mode_with_ball_at(Vec3(-1, 3, sim::kBallRadius)), TeamPlay::Mode::kApproach);
+}
+
 TEST(Game, BadConfigurationsAreRefused) {
   GameConfig c;
   c.half_time_s = 0;

@@ -62,6 +62,9 @@ TEST(TeamConfig, BadFilesAreRefusedNamingTheField) {
   EXPECT_NE(
       ErrorOf("\"formation_follow\": 0.6", "\"formation_follow\": 2").find("formation_follow"),
       std::string::npos);
+  EXPECT_NE(ErrorOf("\"dribble_pressure_m\": 1.2", "\"dribble_pressure_m\": -1")
+                .find("dribble_pressure_m"),
+            std::string::npos);
 }
 
 TEST(TeamConfig, TheLeaguesCompositionLimits) {
