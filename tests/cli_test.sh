@@ -332,6 +332,9 @@ check "game keys and log" python3 -c "import json,sys; r=json.load(open('$tmp/ga
 "$ksobi" games --half-time 1 --games 1 --threads 2 --out "$tmp/gr" --quiet --json > "$tmp/gr1.json"
 "$ksobi" games --half-time 1 --games 2 --threads 2 --out "$tmp/gr" --quiet --json > "$tmp/gr2.json"
 check "games keys, resumed with the missing game only" python3 -c "import json,sys; a=json.load(open('$tmp/gr1.json')); b=json.load(open('$tmp/gr2.json')); k=('games','wins','losses','ties','mean_goal_difference','stderr','per_game'); sys.exit(0 if all(x in b for x in k) and a['games'] == 1 and b['games'] == 2 and a['per_game'][0]['game_seed'] == b['per_game'][0]['game_seed'] and len(open('$tmp/gr/games.jsonl').read().splitlines()) == 2 else 1)"
+mkdir -p "$tmp/grep" && echo '{}' > "$tmp/grep/summary.json"
+"$ksobi" report "$tmp/grep" --games "$tmp/gr" > /dev/null
+check "the report's Table 2 section from a games run" grep -q '<td>2</td><td>[0-9]*-[0-9]*-[0-9]*</td><td>[+-][0-9.]* &plusmn;' "$tmp/grep/report.html"
 python3 -c "import json; d = json.load(open('$root/data/teams/baseline.json')); d['players'][3]['type'] = 7; json.dump(d, open('$tmp/badteam.json', 'w'))"
 "$ksobi" game --right "$tmp/badteam.json" --half-time 1 > /dev/null 2> "$tmp/bt.err"; bt=$?
 check "a bad team file is refused, naming its field" bash -c "[ $bt -eq 1 ] && grep -q 'players\[3\].type' '$tmp/bt.err'"

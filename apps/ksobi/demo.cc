@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <string>
+#include <vector>
 
 #include "ksobi/learn/demo.h"
 #include "ksobi/report/report.h"
@@ -15,6 +17,7 @@ void RegisterDemo(CLI::App& app) {
   struct Opts {
     learn::DemoConfig demo;
     std::string out, resume;
+    std::vector<std::string> games;
   };
   auto o = std::make_shared<Opts>();
   o->demo.teacher = std::string(KSOBI_DATA_DIR) + "/skills/teacher_kick.xml";
@@ -34,6 +37,10 @@ void RegisterDemo(CLI::App& app) {
   cmd->add_option("--resume", o->resume, "continue the demo in this directory");
   cmd->add_option("--teacher", o->demo.teacher, "teacher skill to observe")->capture_default_str();
   cmd->add_option("--params", o->demo.teacher_params, "parameter files for a .skl teacher");
+  cmd->add_option("--games", o->games,
+                  "games run directories (ksobi games --out DIR) for the report's Table 2 "
+                  "section")
+      ->check(CLI::ExistingDirectory);
   cmd->callback([o] {
     const auto t0 = Clock::now();
     std::string dir = o->resume.empty() ? o->out : o->resume;
@@ -54,7 +61,7 @@ void RegisterDemo(CLI::App& app) {
     }
     std::printf("\n%s\n%s\n%s", r.table1.c_str(), r.kickoff_table.c_str(),
                 r.approach_table.c_str());
-    const std::string html = report::WriteReport(dir, dir + "/report.html");
+    const std::string html = report::WriteReport(dir, dir + "/report.html", o->games);
     std::printf("\nwrote %s (%.0f s)\n", html.c_str(),
                 std::chrono::duration<double>(Clock::now() - t0).count());
   });

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -82,10 +83,11 @@ class GameWorker final : public eval::Worker {
   const GamesConfig& c_;
 };
 
-// DIR/games.jsonl: the finished games by index; a torn last line is dropped (and the file
-// rewritten without it)
-std::map<int, behavior::GameResult> ReadFinished(const std::string& file, int games,
-                                                 const RunControl& control) {
+// DIR/games.jsonl: the finished games by index; a torn last line is dropped (with `rewrite`,
+// the file is written again without it)
+std::map<int, behavior::GameResult> ReadFinished(
+    const std::string& file, int games, const std::function<void(const std::string&)>& warn,
+    bool rewrite) {
   std::map<int, behavior::GameResult> done;
   if (!fs::exists(file)) return done;
   std::istringstream in(ReadFile(file, "games file"));
@@ -99,9 +101,8 @@ std::map<int, behavior::GameResult> ReadFinished(const std::string& file, int ga
       j = nlohmann::json::parse(line);
     } catch (const nlohmann::json::exception&) {
       if (in.peek() == EOF) {
-        control.Log(
-            "warning: " + file + ":" + std::to_string(n) +
-            ": a torn last line (an interrupted write), dropped; that game is played again");
+        warn("warning: " + file + ":" + std::to_string(n) +
+             ": a torn last line (an interrupted write), dropped; that game is played again");
         break;
       }
       throw InputError(file, n, "not a JSON line");
@@ -110,10 +111,14 @@ std::map<int, behavior::GameResult> ReadFinished(const std::string& file, int ga
       throw InputError(file, n, "no integer 'game'");
     const int i = j["game"].get<int>();
     if (i < 0 || i >= games) throw InputError(file, n, "game index out of range");
-    done[i] = behavior::GameResultFromJson(j);
+    try {
+      done[i] = behavior::GameResultFromJson(j);
+    } catch (const InputError& e) {
+      throw InputError(file, n, e.what());
+    }
     kept += line + "\n";
   }
-  WriteFileAtomic(file, kept);
+  if (rewrite) WriteFileAtomic(file, kept);
   return done;
 }
 
@@ -125,6 +130,28 @@ void AppendLine(const std::string& file, const std::string& line) {
 }
 
 }  // namespace
+
+GamesRun LoadGamesRun(const std::string& dir, const std::function<void(const std::string&)>& warn) {
+  GamesRun run;
+  run.dir = dir;
+  const std::string config = dir + "/config.json";
+  if (!fs::exists(config)) throw InputError(config + ": no such file (not a games run directory)");
+  try {
+    run.config = nlohmann::json::parse(ReadFile(config, "games run record"));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(config + ": " + e.what());
+  }
+  if (!run.config.is_object() || run.config.value("kind", std::string()) != "games")
+    throw InputError(config + ": not the record of a games run (kind is not \"games\")");
+  const nlohmann::json& g = run.config.contains("games") ? run.config["games"] : nlohmann::json();
+  const int games = g.is_number_integer() ? g.get<int>() : 0;
+  if (games < 1) throw InputError(config + ": games is missing or < 1");
+  const auto to_stderr = [](const std::string& m) { std::fprintf(stderr, "%s\n", m.c_str()); };
+  for (const auto& [i, r] :
+       ReadFinished(dir + "/games.jsonl", games, warn ? warn : to_stderr, false))
+    run.games.push_back(r);
+  return run;
+}
 
 behavior::GameResult PlayGame(const GamesConfig& c, int index, std::string* log) {
   const Teams teams = LoadTeams(c);
@@ -213,7 +240,8 @@ GamesSummary RunGames(const GamesConfig& c, const RunControl& control) {
       const nlohmann::json recorded = nlohmann::json::parse(ReadFile(c.out + "/config.json"));
       RequireSameConfiguration(c.out, recorded, given,
                                {"record", "kind", "ksobi_version", "mujoco_version", "games"});
-      done = ReadFinished(jsonl, c.games, control);
+      done = ReadFinished(
+          jsonl, c.games, [&control](const std::string& m) { control.Log(m); }, true);
       control.Log("resuming " + c.out + ": " + std::to_string(done.size()) + " of " +
                   std::to_string(c.games) + " games already played");
     } else {

@@ -9,6 +9,7 @@
 /// monitor stream when asked.
 
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -62,6 +63,19 @@ struct GamesSummary {
 nlohmann::json GamesSummaryToJson(const GamesSummary& s, bool per_game = true);
 /// The figures of `results` (games in order).
 GamesSummary Summarize(const std::vector<behavior::GameResult>& results);
+
+/// A games run directory as it stands (a finished run, or one still playing): its record
+/// (DIR/config.json: kind "games", left, right, games, seed, half_time_s, ...) and
+/// its finished games in index order. A torn last line of games.jsonl (a write under way or
+/// interrupted) is skipped with a message to `warn` (standard error without one); the files are not
+/// changed. InputError naming the file (and line) for a missing or malformed record or result.
+struct GamesRun {
+  std::string dir;
+  nlohmann::json config;
+  std::vector<behavior::GameResult> games;
+};
+GamesRun LoadGamesRun(const std::string& dir,
+                      const std::function<void(const std::string&)>& warn = {});
 
 /// Game `index` of the run `config` describes (the same game RunGames plays as game
 /// `index`), in this thread; `log`, if given, gets its monitor stream.

@@ -1,6 +1,7 @@
 #include "ksobi/report/report.h"
 
 #include "ksobi/report/approach_report.h"
+#include "ksobi/report/games_report.h"
 #include "ksobi/report/kickoff_report.h"
 
 #include <algorithm>
@@ -550,6 +551,7 @@ RunData LoadRun(const std::string& run_dir) {
     run.has_config = true;
   }
   run.reduction = ReadIfExists(dir / "reduction.txt");
+  run.games_dirs = GamesRunsIn(run_dir);
 
   for (const char* name : kCurves) {
     const fs::path p = dir / (std::string("opt_") + name) / "stats.csv";
@@ -627,6 +629,9 @@ std::string RenderHtml(const RunData& run) {
   if (fs::is_directory(fs::path(run.dir) / "approach"))
     h += RenderApproachSection((fs::path(run.dir) / "approach").string());
 
+  // the games of Table 2 (ksobi games --out RUN_DIR/games/NAME, or given), when present
+  if (!run.games_dirs.empty()) h += RenderGamesSection(run.games_dirs);
+
   h += "<section id=\"inputs\">\n<h2>Input files</h2>\n<ul class=\"inputs\">\n";
   RenderInputs(run, h);
   h += "</ul>\n</section>\n";
@@ -636,8 +641,12 @@ std::string RenderHtml(const RunData& run) {
   return h;
 }
 
-std::string WriteReport(const std::string& run_dir, const std::string& out_path) {
-  const RunData run = LoadRun(run_dir);
+std::string WriteReport(const std::string& run_dir, const std::string& out_path,
+                        const std::vector<std::string>& games_dirs) {
+  RunData run = LoadRun(run_dir);
+  for (const std::string& d : games_dirs)
+    if (std::find(run.games_dirs.begin(), run.games_dirs.end(), d) == run.games_dirs.end())
+      run.games_dirs.push_back(d);
   const std::string html = RenderHtml(run);
   const std::string out =
       out_path.empty() ? (fs::path(run_dir) / "report.html").string() : out_path;

@@ -40,6 +40,9 @@ struct RunData {
   std::vector<LearningCurve> curves;  ///< present curves in initial, accuracy, air order
   std::vector<KickEval> evals;        ///< present eval files in kRows order
   std::string summary_mtime;          ///< summary.json modification time (local, text)
+  /// games run directories for the Table 2 section (RUN_DIR/games/* and any given); the
+  /// section is left out when there are none
+  std::vector<std::string> games_dirs;
 };
 
 /// Flattens a JSON object into (dotted key, value text) pairs in file order.
@@ -53,8 +56,10 @@ RunData LoadRun(const std::string& run_dir);
 /// The whole HTML page.
 std::string RenderHtml(const RunData& run);
 
-/// LoadRun + RenderHtml, written to out_path (default RUN_DIR/report.html) atomically.
+/// LoadRun + RenderHtml, written to out_path (default RUN_DIR/report.html) atomically, with
+/// the games runs `games_dirs` (`ksobi games --out DIR`) added to the Table 2 section.
 /// Returns the path written.
-std::string WriteReport(const std::string& run_dir, const std::string& out_path = "");
+std::string WriteReport(const std::string& run_dir, const std::string& out_path = "",
+                        const std::vector<std::string>& games_dirs = {});
 
 }  // namespace ksobi::report
