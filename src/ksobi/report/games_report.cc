@@ -81,9 +81,8 @@ std::string RenderGamesSection(const std::vector<std::string>& dirs) {
          "</td><td>" + Fmt("%+.3f", s.mean_goal_difference) + " &plusmn; " +
          Fmt("%.3f", s.stderr_goal_difference) + "</td><td>" + Fmt("%.2f", s.goals_left) +
          "</td><td>" + Fmt("%.2f", s.goals_right) + "</td><td>" +
-         Fmt("%.0f %%", 100 * s.possession_left) + "</td><td>" + Fmt("%.1f", s.falls_left) +
-         ", " + Fmt("%.1f", s.falls_right) + "</td><td>" + std::to_string(s.faults) +
-         "</td></tr>\n";
+         Fmt("%.0f %%", 100 * s.possession_left) + "</td><td>" + Fmt("%.1f", s.falls_left) + ", " +
+         Fmt("%.1f", s.falls_right) + "</td><td>" + std::to_string(s.faults) + "</td></tr>\n";
   }
   h += "</table>\n";
   // the differences between rows against the same opponent at the same half time

@@ -126,7 +126,7 @@ TeamPlay::TeamPlay(sim::Simulator& world, sim::Team side, std::vector<int> robot
     p->robot = robots[i];
     p->cfg = &assets.config.players[i];
     p->type = p->cfg->type;
-    KSOBI_CHECK(world.description(p->robot).type == p->type);
+    KSOBI_CHECK(p->robot < 0 || world.description(p->robot).type == p->type);
     players_.push_back(std::move(p));
   }
 }
@@ -155,8 +155,20 @@ TeamPlay::Mode TeamPlay::mode(int player) const { return players_.at(player)->mo
 
 Vec2 TeamPlay::ToOwn(const Vec2& w) const { return side_ == sim::Team::kRight ? Vec2(-w) : w; }
 Vec2 TeamPlay::ToWorld(const Vec2& o) const { return side_ == sim::Team::kRight ? Vec2(-o) : o; }
-Vec2 TeamPlay::BallOwn() const {
-  return ToOwn(world_.perception(players_[0]->robot).ball_pos.head<2>());
+Vec2 TeamPlay::BallOwn() const { return ToOwn(view_.ball); }
+
+FieldView TeamPlay::GroundTruthView() const {
+  FieldView v;
+  v.own.resize(players_.size());
+  for (const auto& p : players_) {
+    if (p->robot < 0) continue;
+    const sim::Perception& per = world_.perception(p->robot);
+    v.ball = per.ball_pos.head<2>();
+    v.own[p->index] = per.torso_pos.head<2>();
+  }
+  for (int r = 0; r < world_.num_robots(); ++r)
+    if (!IsOwn(r)) v.opponents.push_back(world_.perception(r).torso_pos.head<2>());
+  return v;
 }
 
 bool TeamPlay::OwnKickOff() const {
@@ -194,6 +206,7 @@ void TeamPlay::Beam(bool own_kickoff) {
   const double turn = side_ == sim::Team::kRight ? 180.0 : 0.0;
   for (auto& pp : players_) {
     Player& p = *pp;
+    if (p.robot < 0) continue;
     p.detector.Reset();
     p.getup.reset();
     p.fallen = false;
@@ -248,8 +261,8 @@ void TeamPlay::ChooseBallPlayer() {
     const Player& p = *pp;
     if (p.mode == Mode::kGetup || p.mode == Mode::kSetPlay || ExcludedFromBall(p)) continue;
     if (p.goalkeeper() && !in_own_area) continue;
-    const sim::Perception& per = world_.perception(p.robot);
-    const Vec2 at = ToOwn(per.torso_pos.head<2>());
+    if (!view_.own[p.index]) continue;
+    const Vec2 at = ToOwn(*view_.own[p.index]);
     double cost = (ball - at).norm();
     if (p.mode == Mode::kRecover) cost += 0.5;
     if (p.index == ball_player_) cost -= kBallPlayerKeep;
@@ -279,9 +292,8 @@ void TeamPlay::Formation(Player& p, const Vec2& spot_own, double face_world) {
 }
 
 void TeamPlay::Dribble(Player& p) {
-  const sim::Perception& per = world_.perception(p.robot);
-  const Pose2 pose = FieldPoseOf(per);
-  const Vec2 ball = per.ball_pos.head<2>();
+  const Pose2 pose = FieldPoseOf(world_.perception(p.robot));
+  const Vec2 ball = view_.ball;
   const Vec2 goal = ToWorld(Vec2(sim::kHalfLength, 0));
   Vec2 dir = goal - ball;
   dir = dir.norm() > 1e-6 ? Vec2(dir.normalized()) : Vec2(1, 0);
@@ -324,8 +336,7 @@ void TeamPlay::Dribble(Player& p) {
 }
 
 void TeamPlay::Approach(Player& p) {
-  const sim::Perception& per = world_.perception(p.robot);
-  const Vec2 ball = per.ball_pos.head<2>();
+  const Vec2 ball = view_.ball;
   if (p.approach && p.approach->phase() == ApproachBehavior::Phase::kWalk &&
       (ball - p.approach_ball).norm() > kReplanBallMoved) {
     p.approach.reset();
@@ -337,9 +348,7 @@ void TeamPlay::Approach(Player& p) {
     // the goal is open: no opponent near the line from the ball to the goal (its last metre,
     // the goalkeeper's, aside)
     bool open = true;
-    for (int r = 0; r < world_.num_robots(); ++r) {
-      if (IsOwn(r)) continue;
-      const Vec2 o = world_.perception(r).torso_pos.head<2>();
+    for (const Vec2& o : view_.opponents) {
       const Vec2 d = goal - ball;
       const double t = std::clamp((o - ball).dot(d) / d.squaredNorm(), 0.0, 1.0);
       if ((o - goal).norm() > 1.0 && (ball + t * d - o).norm() < 0.5) open = false;
@@ -365,10 +374,8 @@ void TeamPlay::Approach(Player& p) {
 }
 
 double TeamPlay::NearestOpponentToBall() const {
-  const Vec2 ball = world_.perception(players_[0]->robot).ball_pos.head<2>();
   double best = std::numeric_limits<double>::infinity();
-  for (int r = 0; r < world_.num_robots(); ++r)
-    if (!IsOwn(r)) best = std::min(best, (world_.perception(r).torso_pos.head<2>() - ball).norm());
+  for (const Vec2& o : view_.opponents) best = std::min(best, (o - view_.ball).norm());
   return best;
 }
 
@@ -414,6 +421,8 @@ void TeamPlay::Command() {
     last_mode_ = m;
   }
   if (excluded_robot_ >= 0 && ref.last_touch_robot() != excluded_robot_) excluded_robot_ = -1;
+  view_ = view_source_ ? view_source_() : GroundTruthView();
+  view_.own.resize(players_.size());
 
   // a committed approach keeps the ball; otherwise the team chooses
   bool committed = false;
@@ -428,6 +437,7 @@ void TeamPlay::Command() {
   const double follow = assets_.config.formation_follow;
   for (auto& pp : players_) {
     Player& p = *pp;
+    if (p.robot < 0) continue;
     ++p.mode_cycles;
     const sim::Perception& per = world_.perception(p.robot);
     switch (p.mode) {
@@ -466,7 +476,7 @@ void TeamPlay::Command() {
     }
     p.approach.reset();
     p.mode = Mode::kFormation;
-    const Vec2 ball_w = per.ball_pos.head<2>();
+    const Vec2 ball_w = view_.ball;
     const Pose2 pose = FieldPoseOf(per);
     const double face = std::atan2(ball_w.y() - pose.y, ball_w.x() - pose.x);
     Vec2 spot;
@@ -488,6 +498,7 @@ void TeamPlay::Command() {
 void TeamPlay::Observe() {
   for (auto& pp : players_) {
     Player& p = *pp;
+    if (p.robot < 0) continue;
     const sim::Perception& per = world_.perception(p.robot);
     const bool fallen = sim::Fallen(per);
     if (fallen && !p.fallen) ++stats_.falls;

@@ -13,6 +13,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,15 @@ struct TeamAssets {
   int toucher_unum = 0, kicker_unum = 0;  ///< the players who run it (0: no set play)
 };
 
+/// What the team knows of the field this cycle, world frame: the ball, its own players (by
+/// player index, the team config's order; empty where unknown) and the opponents. The
+/// default is the world's ground truth; a world model (or a league agent's) gives its own.
+struct FieldView {
+  Vec2 ball = Vec2::Zero();
+  std::vector<std::optional<Vec2>> own;
+  std::vector<Vec2> opponents;
+};
+
 /// A one-robot world of a robot type (the kick geometries are measured on it).
 using TypeWorld = std::function<std::unique_ptr<sim::Simulator>(int type)>;
 
@@ -82,7 +92,9 @@ class TeamPlay {
  public:
   enum class Mode { kFormation, kApproach, kDribble, kSetPlay, kGetup, kRecover };
   /// The team `side` of `world`, whose robots `robots[i]` are the players of
-  /// assets.config.players[i] (the world's scene must give them those types and numbers).
+  /// assets.config.players[i] (the world's scene must give them those types and numbers); a
+  /// robot -1 is a player this process does not control (a league agent controls one; the
+  /// others are known through the FieldView only).
   TeamPlay(sim::Simulator& world, sim::Team side, std::vector<int> robots,
            const TeamAssets& assets);
   ~TeamPlay();
@@ -96,6 +108,12 @@ class TeamPlay {
   void Command();
   /// After the world's step: the perceptors' fall detectors, the counts.
   void Observe();
+
+  /// Where Command takes the FieldView from each cycle (default: GroundTruthView).
+  void SetViewSource(std::function<FieldView()> source) { view_source_ = std::move(source); }
+  /// The world's ground truth: the ball, the controlled players' robots, every other robot
+  /// of the world as an opponent.
+  FieldView GroundTruthView() const;
 
   const TeamStats& stats() const { return stats_; }
   sim::Team side() const { return side_; }
@@ -119,7 +137,7 @@ class TeamPlay {
   void Recover(Player& p);
   bool OwnKickOff() const;
   bool IsOwn(int robot) const;
-  double NearestOpponentToBall() const;  ///< m, ground truth
+  double NearestOpponentToBall() const;  ///< m, by the view
   bool ExcludedFromBall(const Player& p) const;
 
   sim::Simulator& world_;
@@ -131,6 +149,8 @@ class TeamPlay {
   sim::PlayMode last_mode_ = sim::PlayMode::kBeforeKickOff;
   int setplay_cycle_ = -1;  ///< cycles since the own kick-off began (set play), -1 none
   TeamStats stats_;
+  std::function<FieldView()> view_source_;
+  FieldView view_;  ///< this cycle's
 };
 
 }  // namespace ksobi::behavior

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "ksobi/common/error.h"
@@ -103,6 +104,40 @@ TEST(Team, TheBallPlayerDribblesWhileAnOpponentIsNearTheBall) {
   };
   EXPECT_EQ(mode_with_ball_at(Vec3(0.9, 0, sim::kBallRadius)), TeamPlay::Mode::kDribble);
   EXPECT_EQ(mode_with_ball_at(Vec3(-1, 3, sim::kBallRadius)), TeamPlay::Mode::kApproach);
+}
+
+// a team that controls one of its players (a league agent's) and knows the field from its
+// view: an opponent the view puts next to the ball (no robot is there) makes it dribble
+TEST(Team, APlayerControlledAloneDecidesFromTheTeamsView) {
+  const auto ks = LoadTeamAssets(Small("ks", false, true, 1), kData, OneRobot);
+  const auto base = LoadTeamAssets(Small("base", false, false, 1), kData, OneRobot);
+  const Vec2 ball(-1, 3);
+  auto mode_with_opponent_at = [&](std::optional<Vec2> opponent) {
+    const auto world = sim::MakeWorldFactory(GameScene(ks->config, base->config), {}, 3)();
+    world->Reset();
+    TeamPlay left(*world, sim::Team::kLeft, {-1, 1}, *ks);  // the goalkeeper is not ours
+    left.SetViewSource([&] {
+      FieldView v = left.GroundTruthView();
+      EXPECT_FALSE(v.own[0].has_value());
+      EXPECT_TRUE(v.own[1].has_value());
+      EXPECT_EQ(v.opponents.size(), 3u);  // every robot it does not control
+      v.opponents.clear();
+      if (opponent) v.opponents.push_back(*opponent);
+      return v;
+    });
+    left.Beam(false);
+    world->SetPlayMode(sim::PlayMode::kPlayOn);
+    for (int i = 0; i < 60; ++i) {
+      world->PlaceBall(Vec3(ball.x(), ball.y(), sim::kBallRadius));
+      left.Command();
+      world->Step();
+      left.Observe();
+    }
+    EXPECT_EQ(left.ball_player(), 1);
+    return left.mode(1);
+  };
+  EXPECT_EQ(mode_with_opponent_at(Vec2(-1.5, 3.2)), TeamPlay::Mode::kDribble);
+  EXPECT_EQ(mode_with_opponent_at(std::nullopt), TeamPlay::Mode::kApproach);
 }
 
 TEST(Game, BadConfigurationsAreRefused) {

@@ -19,8 +19,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path Fresh(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() /
-                     ("ksobi_games_report_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path p =
+      fs::temp_directory_path() / ("ksobi_games_report_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(p);
   fs::create_directories(p);
   return p;
@@ -30,15 +30,14 @@ fs::path Fresh(const std::string& name) {
 void WriteRun(const fs::path& dir, const std::string& left, int planned,
               const std::vector<std::pair<int, int>>& scores, const std::string& tail = "") {
   fs::create_directories(dir);
-  std::ofstream(dir / "config.json")
-      << nlohmann::json{{"kind", "games"},
-                        {"record", 2},
-                        {"left", "data/teams/" + left + ".json"},
-                        {"right", "data/teams/baseline.json"},
-                        {"games", planned},
-                        {"seed", 1},
-                        {"half_time_s", 30.0}}
-             .dump();
+  std::ofstream(dir / "config.json") << nlohmann::json{
+      {"kind", "games"},
+      {"record", 2},
+      {"left", "data/teams/" + left + ".json"},
+      {"right", "data/teams/baseline.json"},
+      {"games", planned},
+      {"seed", 1},
+      {"half_time_s", 30.0}}.dump();
   std::ofstream out(dir / "games.jsonl");
   for (size_t i = 0; i < scores.size(); ++i) {
     behavior::GameResult r;
