@@ -166,6 +166,13 @@ Matrix4 PoseMatrix(const Vec3d& p, const std::array<double, 9>& r) {
   return {r[0], r[3], r[6], 0, r[1], r[4], r[7], 0, r[2], r[5], r[8], 0, p[0], p[1], p[2], 1};
 }
 
+Matrix4 PoseMatrixFromQuaternion(const Vec3d& p, const std::array<double, 4>& q) {
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  return PoseMatrix(p, {1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
+                        2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
+                        2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)});
+}
+
 Matrix4 Multiply(const Matrix4& a, const Matrix4& b) {
   Matrix4 c{};
   for (int col = 0; col < 4; ++col)

@@ -49,6 +49,9 @@ using Matrix4 = std::array<double, 16>;
 inline constexpr Matrix4 kIdentityMatrix = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
 /// A transform from a position (m) and a rotation matrix given row by row.
 Matrix4 PoseMatrix(const Vec3d& position, const std::array<double, 9>& rotation_rows);
+/// A transform from a position (m) and a unit rotation quaternion (w, x, y, z).
+Matrix4 PoseMatrixFromQuaternion(const Vec3d& position,
+                                 const std::array<double, 4>& quaternion_wxyz);
 /// a * b.
 Matrix4 Multiply(const Matrix4& a, const Matrix4& b);
 

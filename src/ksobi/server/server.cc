@@ -1093,11 +1093,10 @@ void Server::UpdateMonitorState() {
             [](const Agent* x, const Agent* y) { return x->robot < y->robot; });
   for (const Agent* a : order) {
     const sim::Perception& p = w.perception(a->robot);
-    const Eigen::Matrix3d r = p.torso_rot.toRotationMatrix();
-    const std::array<double, 9> rows = {r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1),
-                                        r(1, 2), r(2, 0), r(2, 1), r(2, 2)};
     s.robots.push_back({ToSide(a->team), a->unum,
-                        net::PoseMatrix({p.torso_pos.x(), p.torso_pos.y(), p.torso_pos.z()}, rows),
+                        net::PoseMatrixFromQuaternion(
+                            {p.torso_pos.x(), p.torso_pos.y(), p.torso_pos.z()},
+                            {p.torso_rot.w(), p.torso_rot.x(), p.torso_rot.y(), p.torso_rot.z()}),
                         a->type});
   }
 }

@@ -36,13 +36,12 @@ net::MonitorState MonitorStateOf(const sim::Simulator& w, const TeamConfig& left
   const int nl = static_cast<int>(left.players.size());
   for (int r = 0; r < w.num_robots(); ++r) {
     const sim::Perception& p = w.perception(r);
-    const Eigen::Matrix3d m = p.torso_rot.toRotationMatrix();
-    const std::array<double, 9> rows = {m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1),
-                                        m(1, 2), m(2, 0), m(2, 1), m(2, 2)};
     const bool l = r < nl;
     const PlayerConfig& pc = l ? left.players[r] : right.players[r - nl];
     s.robots.push_back({l ? net::Side::kLeft : net::Side::kRight, pc.unum,
-                        net::PoseMatrix({p.torso_pos.x(), p.torso_pos.y(), p.torso_pos.z()}, rows),
+                        net::PoseMatrixFromQuaternion(
+                            {p.torso_pos.x(), p.torso_pos.y(), p.torso_pos.z()},
+                            {p.torso_rot.w(), p.torso_rot.x(), p.torso_rot.y(), p.torso_rot.z()}),
                         pc.type});
   }
   return s;

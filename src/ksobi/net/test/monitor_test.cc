@@ -146,6 +146,10 @@ TEST(Matrices, PoseAndMultiply) {
   EXPECT_DOUBLE_EQ(mt[12], 1);
   EXPECT_DOUBLE_EQ(mt[13], 12);
   EXPECT_DOUBLE_EQ(mt[14], 3);
+  // the same rotation as a quaternion: 90 deg about z
+  const double h = std::sqrt(0.5);
+  const Matrix4 q = PoseMatrixFromQuaternion({1, 2, 3}, {h, 0, 0, h});
+  for (int i = 0; i < 16; ++i) EXPECT_NEAR(q[i], m[i], 1e-12) << i;
 }
 
 // ---- the state stream ----
