@@ -3,6 +3,7 @@ add_library(ksobi_sim
   scene.cc
   play_mode.cc
   referee.cc
+  self_collision.cc
   trace.cc
   trials.cc
 )
@@ -15,7 +16,7 @@ add_library(ksobi_sim_mujoco
 )
 target_link_libraries(ksobi_sim_mujoco PUBLIC ksobi_sim PRIVATE ksobi::mujoco)
 
-ksobi_add_test(ksobi_sim_test SOURCES test/referee_test.cc LIBS ksobi_sim)
+ksobi_add_test(ksobi_sim_test SOURCES test/referee_test.cc test/self_collision_test.cc LIBS ksobi_sim)
 ksobi_add_test(ksobi_sim_mujoco_test
   SOURCES mujoco/test/mujoco_world_test.cc mujoco/test/calibration_test.cc mujoco/test/trace_test.cc
           mujoco/test/ode_contact_test.cc mujoco/test/kinematics_crosscheck_test.cc

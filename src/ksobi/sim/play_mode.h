@@ -41,6 +41,11 @@ std::optional<PlayMode> PlayModeFromName(std::string_view name);
 inline bool IsStopOfPlay(PlayMode m) {
   return m != PlayMode::kPlayOn && m != PlayMode::kKickOffLeft && m != PlayMode::kKickOffRight;
 }
+/// The game is paused (the automatic referee rests): before a kick-off, a goal's pause, its end.
+inline bool IsPaused(PlayMode m) {
+  return m == PlayMode::kBeforeKickOff || m == PlayMode::kGameOver || m == PlayMode::kGoalLeft ||
+         m == PlayMode::kGoalRight;
+}
 inline bool IsKickOff(PlayMode m) {
   return m == PlayMode::kKickOffLeft || m == PlayMode::kKickOffRight;
 }

@@ -357,8 +357,7 @@ std::vector<Reposition> Referee::PlacePlayers(double dt, const std::vector<Playe
     return true;
   };
   const double clear = config_.clear_distance_m;
-  const bool paused = mode_ == PlayMode::kBeforeKickOff || mode_ == PlayMode::kGameOver ||
-                      mode_ == PlayMode::kGoalLeft || mode_ == PlayMode::kGoalRight;
+  const bool paused = IsPaused(mode_);
 
   if (paused && mode_ != PlayMode::kGameOver) {
     for (size_t i = 0; i < players.size(); ++i) {

@@ -32,6 +32,10 @@ struct RefereeConfig {
   bool second_touch_allows_goal = false;
   /// The rules that move players (7.3, 7.4, 7.5's set pieces, 7.6): PlacePlayers.
   bool player_rules = true;
+  /// The self-collision rule (7.6, FoulOnSelfCollisions; sim/self_collision.h): the embedded
+  /// world freezes a robot's arm or leg whose boxes overlap. Off by default until every
+  /// shipped skill's figures are measured with it; games and `ksobi serve` turn it on.
+  bool self_collision_fouls = false;
   double clear_distance_m = 2.5;      ///< FreeKickMoveDist; also 2.5 m from the halfway line
   double free_kick_distance_m = 2.0;  ///< FreeKickDistance: opponents this near a set piece
   double not_standing_max_s = 30.0;   ///< NotStandingMaxTime
@@ -82,6 +86,7 @@ enum class RefereeEvent {
   kDropBall,
   kHalfTime,
   kGameOver,
+  kSelfCollisionFoul,  ///< a robot's joints were frozen (the world's, not Update's)
 };
 
 struct RefereeOutput {

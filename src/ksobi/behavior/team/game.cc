@@ -83,6 +83,7 @@ GameResult RunGame(sim::Simulator& world, const TeamAssets& left, const TeamAsse
   sim::RefereeConfig rc = world.referee().config();
   rc.half_time = c.half_time_s;
   rc.second_touch_allows_goal = c.thesis_kickoff_rule;
+  rc.self_collision_fouls = true;
   world.SetRefereeConfig(rc);
   world.Reset();
   std::vector<int> lr, rr;
@@ -144,6 +145,9 @@ GameResult RunGame(sim::Simulator& world, const TeamAssets& left, const TeamAsse
       } else if (e == sim::RefereeEvent::kDoubleTouchFoul) {
         ++r.fouls;
         ++r.foul_kinds["double_touch"];
+      } else if (e == sim::RefereeEvent::kSelfCollisionFoul) {
+        ++r.fouls;
+        ++r.foul_kinds["self_collision"];
       }
     }
     for (const sim::Reposition& mv : world.repositions()) {

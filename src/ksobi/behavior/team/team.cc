@@ -245,8 +245,7 @@ bool TeamPlay::ExcludedFromBall(const Player& p) const { return p.robot == exclu
 void TeamPlay::ChooseBallPlayer() {
   const sim::PlayMode m = world_.referee().play_mode();
   const sim::Team kickoff_or_set = sim::AwardedTeam(m);
-  const bool paused = m == sim::PlayMode::kBeforeKickOff || m == sim::PlayMode::kGameOver ||
-                      m == sim::PlayMode::kGoalLeft || m == sim::PlayMode::kGoalRight;
+  const bool paused = sim::IsPaused(m);
   // nobody goes to the ball while the game is paused or the other team has a set piece
   if (paused || (kickoff_or_set != sim::Team::kNone && kickoff_or_set != side_)) {
     ball_player_ = -1;

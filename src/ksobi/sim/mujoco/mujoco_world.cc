@@ -160,6 +160,24 @@ MujocoWorld::MujocoWorld(std::shared_ptr<const WorldModel> model, uint64_t seed)
     const RobotIndex& ix = model_->index(r);
     drift_[r].error.assign(3 * ix.num_bodies, 0.0);
   }
+  self_colliders_.resize(n);
+  self_collider_geoms_.resize(n);
+  self_collision_.assign(n, {});
+  for (int r = 0; r < n; ++r) {
+    self_colliders_[r] = MakeSelfColliders(model_->description(r));
+    for (const int b : self_colliders_[r].bodies) {
+      const std::string name =
+          "r" + std::to_string(r) + "_" + model_->description(r).bodies[b].name;
+      const int body = mj_name2id(mj(), mjOBJ_BODY, name.c_str());
+      KSOBI_CHECK(body >= 0);
+      int geom = -1;
+      for (int g = mj()->body_geomadr[body];
+           g < mj()->body_geomadr[body] + mj()->body_geomnum[body]; ++g)
+        if (mj()->geom_type[g] == mjGEOM_BOX && geom < 0) geom = g;
+      KSOBI_CHECK(geom >= 0);
+      self_collider_geoms_[r].push_back(geom);
+    }
+  }
   dof_motor_.assign(mj()->nv, DofMotor{});
   for (int r = 0; r < n; ++r) {
     for (int j = 0; j < num_joints(r); ++j) dof_motor_[model_->index(r).dof[j]] = {r, j};
@@ -177,6 +195,7 @@ void MujocoWorld::Reset() {
   mj_resetData(m, d_);
   rng_ = Rng(seed_);
   referee_.Reset();
+  for (auto& sc : self_collision_) sc.Reset();
   events_.clear();
   repositions_.clear();
   fault_ = {};
@@ -205,6 +224,24 @@ void MujocoWorld::Reset() {
   PlaceBall(Vec3(0, 0, kBallRadius));
   mj_forward(m, d_);
   UpdatePerceptions();
+}
+
+void MujocoWorld::CheckSelfCollisions() {
+  const mjModel* m = mj();
+  std::vector<Box> boxes;
+  for (int r = 0; r < num_robots(); ++r) {
+    boxes.clear();
+    for (const int g : self_collider_geoms_[r]) {
+      Box b;
+      b.center = Vec3(d_->geom_xpos[3 * g], d_->geom_xpos[3 * g + 1], d_->geom_xpos[3 * g + 2]);
+      b.axes =
+          Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d_->geom_xmat + 9 * g);
+      b.half = Vec3(m->geom_size[3 * g], m->geom_size[3 * g + 1], m->geom_size[3 * g + 2]);
+      boxes.push_back(b);
+    }
+    if (self_collision_[r].Update(self_colliders_[r], boxes, cycle_))
+      events_.push_back(RefereeEvent::kSelfCollisionFoul);
+  }
 }
 
 void MujocoWorld::SetJointVelocity(int robot, int joint, double v) {
@@ -330,6 +367,7 @@ void MujocoWorld::Step() {
       if ((q > ix.lo[j] && q < ix.hi[j]) || inward) {
         motor_vel_[r][j] = std::clamp(cmd[j], -ix.max_speed[j], ix.max_speed[j]);
       }
+      if (self_collision_[r].frozen(j, cycle_)) motor_vel_[r][j] = 0;  // a self-collision foul
     }
     if (latency_) delayed_[r] = commanded_[r];
     // the cycle's motor impulse (N m s) per joint, spent over the sub-steps
@@ -390,6 +428,8 @@ void MujocoWorld::Step() {
       moved = true;
     }
   }
+  if (referee_.config().self_collision_fouls && !IsPaused(referee_.play_mode()))
+    CheckSelfCollisions();
   if (out.place_ball || moved) mj_kinematics(m, d_);
   RefreshGameState();
   if (out.place_ball) {

@@ -15,6 +15,7 @@
 #include "ksobi/robot/nao.h"
 #include "ksobi/sim/field.h"
 #include "ksobi/sim/scene.h"
+#include "ksobi/sim/self_collision.h"
 #include "ksobi/sim/simulator.h"
 
 struct mjModel_;
@@ -216,6 +217,12 @@ class MujocoWorld final : public Simulator {
   std::vector<uint8_t> have_prev_;
   std::vector<uint8_t> touching_;
   std::vector<Touch> touches_;
+  // the self-collision rule (sim/self_collision.h): per robot its boxes' colliders, their
+  // geoms, and its frozen joints
+  std::vector<SelfColliders> self_colliders_;
+  std::vector<std::vector<int>> self_collider_geoms_;
+  std::vector<SelfCollisionState> self_collision_;
+  void CheckSelfCollisions();
   std::vector<RefereeEvent> events_;     // the last Step's referee events
   std::vector<Reposition> repositions_;  // and the players its rules moved
   std::vector<PlayerState> players_;     // the rules' view of the robots, this cycle

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <thread>
@@ -88,6 +89,41 @@ TEST(MujocoWorld, TheRefereeMovesPlayers) {
   }
   EXPECT_TRUE(moved) << "torso at " << w.perception(0).torso_pos.transpose();
   EXPECT_NEAR(w.perception(0).torso_pos.x(), -kHalfLength / 2, 0.1);
+}
+
+// the self-collision rule: the left leg rolled into the right freezes both legs' joints for
+// 1 s (their motors held), an arm moves; with the rule off the leg moves at once
+TEST(MujocoWorld, ASelfCollisionFreezesTheLegs) {
+  const auto model = WorldModel::Create(MakeScene(1));
+  for (const bool rule : {true, false}) {
+    MujocoWorld w(model, 1);
+    RefereeConfig rc = w.referee().config();
+    rc.self_collision_fouls = rule;
+    w.mutable_referee().set_config(rc);
+    robot::JointArray<double> q = model->description(0).StandingPose();
+    q[robot::kLle2] = -25;  // the left hip rolled inward as far as it goes: the shanks and
+                            // the feet overlap (rolled outward, +25, nothing does)
+    w.SetJointAngles(0, q);
+    w.SetPlayMode(PlayMode::kPlayOn);
+    w.Step();
+    const bool foul =
+        std::count(w.events().begin(), w.events().end(), RefereeEvent::kSelfCollisionFoul) == 1;
+    EXPECT_EQ(foul, rule);
+    const double l0 = w.perception(0).joint_deg[robot::kLle3];
+    const double r0 = w.perception(0).joint_deg[robot::kRae1];
+    for (int i = 0; i < 20; ++i) {  // 0.4 s: the hip, and an arm up
+      w.SetJointVelocity(0, robot::kLle3, 1.0);
+      w.SetJointVelocity(0, robot::kRae1, 1.0);
+      w.Step();
+    }
+    const double dl = w.perception(0).joint_deg[robot::kLle3] - l0;
+    const double dr = w.perception(0).joint_deg[robot::kRae1] - r0;
+    EXPECT_GT(dr, 15.0) << rule;
+    if (rule)
+      EXPECT_LT(std::abs(dl), 2.0);
+    else
+      EXPECT_GT(dl, 15.0);
+  }
 }
 
 TEST(WorldModel, GeneratedModelHasTheSpecifiedMassAndJoints) {
