@@ -26,6 +26,7 @@ add_executable(ksobi
   getup_verb.cc
   approach_verb.cc
   bench_walk.cc
+  worldmodel_verb.cc
 )
 target_link_libraries(ksobi PRIVATE ksobi_behavior ksobi_learn ksobi_server ksobi_report ksobi_eval ksobi_optimize ksobi_sampling ksobi_reduce ksobi_task ksobi_skill ksobi_sim_worlds ksobi_sim_mujoco ksobi_sim_simspark ksobi::mujoco CLI11::CLI11 nlohmann_json::nlohmann_json)
 # the CLI lives at build/ksobi

@@ -86,6 +86,7 @@ void RegisterBenchSim(CLI::App& bench) {
     int cycles22 = 500;
     int type = 0;
     bool json = false;
+    bool vision = false;
     std::string solver = "Newton";
     std::string cone = "elliptic";
     std::vector<std::string> physics;
@@ -97,6 +98,8 @@ void RegisterBenchSim(CLI::App& bench) {
   cmd->add_option("--cycles22", opts->cycles22, "cycles for the 22-robot scene")->check(kPositive);
   cmd->add_option("--type", opts->type, "NAO type 0..4")->check(CLI::Range(0, 4));
   cmd->add_flag("--json", opts->json, "print one JSON object");
+  cmd->add_flag("--vision", opts->vision,
+                "the robots' cameras on (SceneConfig::vision: Perception::vision every 3rd cycle)");
   cmd->add_option("--solver", opts->solver, "MuJoCo constraint solver")
       ->check(CLI::IsMember({"Newton", "CG", "PGS"}));
   cmd->add_option("--cone", opts->cone, "MuJoCo friction cone")
@@ -107,6 +110,7 @@ void RegisterBenchSim(CLI::App& bench) {
                      scene22 = sim::MakeScene(22, opts->type);
     scene1.physics.solver = scene22.physics.solver = opts->solver;
     scene1.physics.cone = scene22.physics.cone = opts->cone;
+    scene1.vision = scene22.vision = opts->vision;
     scene1 = WithPhysics(std::move(scene1), opts->physics);  // --physics has the last word
     scene22 = WithPhysics(std::move(scene22), opts->physics);
     const auto model1 = sim::WorldModel::Create(scene1);
@@ -131,6 +135,7 @@ void RegisterBenchSim(CLI::App& bench) {
         {"robot_type", opts->type},
         {"solver", opts->solver},
         {"cone", opts->cone},
+        {"vision", opts->vision},
         {"physics", opts->physics},
         {"mujoco_version", mj_versionString()},
     };

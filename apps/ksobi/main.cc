@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   ksobi::app::RegisterTransfer(app);
   ksobi::app::RegisterSupervise(app);
   ksobi::app::RegisterWalk(app);
+  ksobi::app::RegisterWorldModel(app);
   ksobi::app::RegisterGame(app);
   ksobi::app::RegisterGetup(app);
   ksobi::app::RegisterApproach(app);

@@ -116,5 +116,6 @@ void RegisterGame(CLI::App& app);
 void RegisterGetup(CLI::App& app);
 void RegisterApproach(CLI::App& app);
 void RegisterBenchWalk(CLI::App& bench);
+void RegisterWorldModel(CLI::App& app);
 
 }  // namespace ksobi::app

@@ -23,6 +23,7 @@
 #include <string_view>
 #include <vector>
 
+#include "ksobi/common/seen.h"
 #include "ksobi/net/sexp.h"
 
 namespace ksobi::net {
@@ -105,14 +106,12 @@ ParseStatus ParseAgentMessage(std::string_view text, SexpParser* parser, AgentMe
 
 // ---- server -> agent: perceptors (simspark-domain.md 5.3) ----
 
-/// (pol D THETA PHI): polar coordinates relative to the head, in its frame.
-struct Polar {
-  double distance = 0;       ///< m
-  double azimuth_deg = 0;    ///< deg, 0 straight ahead, positive to the left
-  double elevation_deg = 0;  ///< deg, positive up
-
-  bool operator==(const Polar&) const = default;
-};
+/// The See's parts (common/seen.h), by their protocol names.
+using Polar = ksobi::Polar;
+using SeenObject = ksobi::SeenObject;
+using SeenBodyPart = ksobi::SeenBodyPart;
+using SeenPlayer = ksobi::SeenPlayer;
+using SeenLine = ksobi::SeenLine;
 
 /// (GS (unum N) (team left|right) (sl A) (sr B) (t T) (pm MODE)).
 struct GameStatePerception {
@@ -168,39 +167,6 @@ struct ForceResistancePerception {
   Vec3d force{};    ///< N, foot frame
 
   bool operator==(const ForceResistancePerception&) const = default;
-};
-
-/// (NAME (pol D THETA PHI)): a landmark (F1L.., G1L..) or the ball (B).
-struct SeenObject {
-  std::string name;
-  Polar pol;
-
-  bool operator==(const SeenObject&) const = default;
-};
-
-/// (PART (pol D THETA PHI)) of a seen robot: head, rlowerarm, llowerarm, rfoot, lfoot.
-struct SeenBodyPart {
-  std::string name;
-  Polar pol;
-
-  bool operator==(const SeenBodyPart&) const = default;
-};
-
-/// (P (team NAME) (id UNUM) (PART (pol ...)) ...).
-struct SeenPlayer {
-  std::string team;
-  int id = 0;
-  std::vector<SeenBodyPart> parts;
-
-  bool operator==(const SeenPlayer&) const = default;
-};
-
-/// (L (pol ...) (pol ...)): a visible field-line segment.
-struct SeenLine {
-  Polar begin;
-  Polar end;
-
-  bool operator==(const SeenLine&) const = default;
 };
 
 /// (See ...). Formatted as landmarks, B, players, lines, then mypos, myorien, ballpos (or

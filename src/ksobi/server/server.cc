@@ -63,8 +63,13 @@ constexpr int kPerceptOrder[robot::kMaxJoints] = {
     robot::kRle3, robot::kRle4, robot::kRle5, robot::kRle6, robot::kRle7, robot::kLle1,
     robot::kLle2, robot::kLle3, robot::kLle4, robot::kLle5, robot::kLle6, robot::kLle7};
 
-// the parts of a robot that others see, as (vision name, body name)
-constexpr std::string_view kSeenParts[5] = {"head", "rlowerarm", "llowerarm", "rfoot", "lfoot"};
+using sim::Camera;
+using sim::DrawCalibration;
+using sim::kSeenParts;
+using sim::Landmark;
+using sim::Landmarks;
+using sim::SeeLines;
+using sim::SeePoint;
 
 int JointsOfType(int type) { return type == 4 ? robot::kMaxJoints : robot::kNumBaseJoints; }
 
@@ -942,26 +947,6 @@ void SenseBody(const sim::Perception& p, net::PerceptorMessage& m) {
   }
 }
 
-// a world point as the camera sees it, with noise; false when it is out of view
-bool SeePoint(const Camera& cam, const Vec3& world_pos, Rng& rng, net::Polar* out) {
-  *out = ToPolar(cam.ToCamera(world_pos));
-  if (!Visible(*out)) return false;
-  AddNoise(out, rng);
-  return true;
-}
-
-// the field lines' parts in view, with noise at both ends
-void SeeLines(const Camera& cam, Rng& rng, net::VisionPerception& v) {
-  for (const FieldLine& l : FieldLines()) {
-    Vec3 c0 = cam.ToCamera(l.a), c1 = cam.ToCamera(l.b);
-    if (!ClipToView(&c0, &c1)) continue;
-    net::SeenLine seen{ToPolar(c0), ToPolar(c1)};
-    AddNoise(&seen.begin, rng);
-    AddNoise(&seen.end, rng);
-    v.lines.push_back(seen);
-  }
-}
-
 }  // namespace
 
 void Server::SendPercepts() {
@@ -1057,7 +1042,7 @@ void Server::See(Agent& a) {
     w.BodyPose(w.model().ball_body(), &ball, &rot);
     SenseGroundTruth(cam, ball, a.team == sim::Team::kRight, &v);
   }
-  SeeLines(cam, rng_, v);
+  SeeLines(cam, rng_, &v.lines);
 }
 
 void Server::SendMonitorUpdates() {

@@ -5,6 +5,7 @@ add_library(ksobi_sim
   referee.cc
   trace.cc
   trials.cc
+  vision.cc
 )
 target_link_libraries(ksobi_sim PUBLIC ksobi_robot)
 
@@ -15,8 +16,9 @@ add_library(ksobi_sim_mujoco
 )
 target_link_libraries(ksobi_sim_mujoco PUBLIC ksobi_sim PRIVATE ksobi::mujoco)
 
-ksobi_add_test(ksobi_sim_test SOURCES test/referee_test.cc LIBS ksobi_sim)
+ksobi_add_test(ksobi_sim_test SOURCES test/referee_test.cc test/vision_test.cc LIBS ksobi_sim)
 ksobi_add_test(ksobi_sim_mujoco_test
   SOURCES mujoco/test/mujoco_world_test.cc mujoco/test/calibration_test.cc mujoco/test/trace_test.cc
           mujoco/test/ode_contact_test.cc mujoco/test/kinematics_crosscheck_test.cc
+          mujoco/test/vision_world_test.cc
   LIBS ksobi_sim_mujoco ksobi_kinematics ksobi::mujoco Threads::Threads)

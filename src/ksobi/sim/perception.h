@@ -5,6 +5,7 @@
 #include "ksobi/common/geometry.h"
 #include "ksobi/robot/joints.h"
 #include "ksobi/sim/play_mode.h"
+#include "ksobi/sim/vision.h"
 
 namespace ksobi::sim {
 
@@ -28,6 +29,11 @@ struct Perception {
   Vec3 gyro = Vec3::Zero();  ///< torso angular velocity in the torso frame, deg/s (GYR)
   Vec3 acc = Vec3::Zero();   ///< (v - v_prev)/dt - g in the torso frame, m/s^2 (ACC)
   ForceResistance frp[4];    ///< indexed by FootSensor
+  /// The camera's See perceptor (restricted vision with the server's noise): true every
+  /// kVisionEveryCycles-th cycle in a world that gives vision (SceneConfig::vision, a
+  /// network world); `vision` is this cycle's only then (it may keep an older one otherwise).
+  bool has_vision = false;
+  Vision vision;
   // ground truth (not sent to agents by the real server; for tasks and trainers)
   Vec3 torso_pos = Vec3::Zero();      ///< torso centre, world frame
   Quat torso_rot = Quat::Identity();  ///< torso (model) frame in the world frame

@@ -99,6 +99,10 @@ struct SceneConfig {
   std::vector<RobotSpec> robots = {RobotSpec{}};
   PhysicsConfig physics;
   bool goals = true;  ///< the goal frames and border walls as solid boxes
+  /// The robots' cameras: the embedded world fills Perception::vision every 3rd cycle as
+  /// rcssserver3d's RestrictedVisionPerceptor (noise and calibration error seeded from the
+  /// world's seed, drawn from a generator of their own). Off: no vision (no time spent).
+  bool vision = false;
   /// Returns an empty string if valid, else what is wrong.
   std::string Validate() const;
 };

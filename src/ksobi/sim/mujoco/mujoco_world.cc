@@ -164,6 +164,14 @@ MujocoWorld::MujocoWorld(std::shared_ptr<const WorldModel> model, uint64_t seed)
   for (int r = 0; r < n; ++r) {
     for (int j = 0; j < num_joints(r); ++j) dof_motor_[model_->index(r).dof[j]] = {r, j};
   }
+  if (model_->scene().vision) {
+    head_body_.assign(n, -1);
+    part_body_.assign(n, {-1, -1, -1, -1, -1});
+    for (int r = 0; r < n; ++r) {
+      head_body_[r] = BodyId(r, "head");
+      for (int k = 0; k < 5; ++k) part_body_[r][k] = BodyId(r, kSeenParts[k]);
+    }
+  }
   Reset();
 }
 
@@ -205,6 +213,60 @@ void MujocoWorld::Reset() {
   PlaceBall(Vec3(0, 0, kBallRadius));
   mj_forward(m, d_);
   UpdatePerceptions();
+  ResetVision();
+  See();
+}
+
+void MujocoWorld::ResetVision() {
+  // a stream apart from rng_'s (the same seed would repeat its draws)
+  vision_rng_ = Rng(seed_ ^ 0x76697369'6f6e0001ULL);
+  calibration_.assign(num_robots(), Vec3::Zero());
+  if (!model_->scene().vision) return;
+  for (Vec3& c : calibration_) c = DrawCalibration(vision_rng_);
+}
+
+void MujocoWorld::See() {
+  // as ksobi serve's See: landmarks, ball, robots (the seer's own parts too), lines, in this
+  // order of draws, robot after robot
+  const int n = num_robots();
+  const bool now = model_->scene().vision && cycle_ % kVisionEveryCycles == 0;
+  for (int r = 0; r < n; ++r) perceptions_[r].has_vision = now;
+  if (!now) return;
+  Vec3 ball;
+  Quat ball_rot;
+  BodyPose(model_->ball_body(), &ball, &ball_rot);
+  for (int r = 0; r < n; ++r) {
+    Vision& v = perceptions_[r].vision;
+    v.Clear();
+    if (head_body_[r] < 0) continue;
+    Camera cam;
+    BodyPose(head_body_[r], &cam.pos, &cam.rot);
+    cam.calibration = calibration_[r];
+    Polar pol;
+    for (const Landmark& l : Landmarks()) {
+      if (SeePoint(cam, l.pos, vision_rng_, &pol))
+        v.landmarks.push_back({std::string(l.name), pol});
+    }
+    if (SeePoint(cam, ball, vision_rng_, &pol)) v.ball = pol;
+    for (int o = 0; o < n; ++o) {
+      const RobotSpec& spec = model_->scene().robots[o];
+      if (spec.team == Team::kNone) continue;
+      SeenPlayer player;
+      for (int k = 0; k < 5; ++k) {
+        if (part_body_[o][k] < 0) continue;
+        Vec3 pos;
+        Quat rot;
+        BodyPose(part_body_[o][k], &pos, &rot);
+        if (SeePoint(cam, pos, vision_rng_, &pol))
+          player.parts.push_back({std::string(kSeenParts[k]), pol});
+      }
+      if (player.parts.empty()) continue;
+      player.team = kEmbeddedTeamNames[static_cast<int>(spec.team)];
+      player.id = spec.unum;
+      v.players.push_back(std::move(player));
+    }
+    SeeLines(cam, vision_rng_, &v.lines);
+  }
 }
 
 void MujocoWorld::SetJointVelocity(int robot, int joint, double v) {
@@ -346,6 +408,7 @@ void MujocoWorld::Step() {
   }
   ++cycle_;
   UpdatePerceptions(true);
+  See();
   // rules
   touches_.clear();
   for (int r = 0; r < n; ++r) {
@@ -616,6 +679,7 @@ void MujocoWorld::CopyStateFrom(const MujocoWorld& from, std::span<const int> fr
     prev_torso_rot_[r] = from.prev_torso_rot_[f];
     have_prev_[r] = from.have_prev_[f];
     perceptions_[r] = from.perceptions_[f];
+    if (f < static_cast<int>(from.calibration_.size())) calibration_[r] = from.calibration_[f];
     if (own_ && from.own_) {
       drift_[r] = from.drift_[f];
       drift_[r].have_start = false;  // its snapshot belongs to the other world's dof layout
@@ -625,6 +689,7 @@ void MujocoWorld::CopyStateFrom(const MujocoWorld& from, std::span<const int> fr
   }
   referee_ = from.referee_;
   rng_ = from.rng_;
+  vision_rng_ = from.vision_rng_;
   cycle_ = from.cycle_;
   latency_ = from.latency_;
   fault_ = from.fault_;
@@ -637,13 +702,14 @@ void MujocoWorld::CopyStateFrom(const MujocoWorld& from, std::span<const int> fr
 void MujocoWorld::RestorePhysicsFrom(const MujocoWorld& snapshot) {
   KSOBI_CHECK(snapshot.num_robots() == num_robots());
   const Referee referee = referee_;
-  const Rng rng = rng_;
+  const Rng rng = rng_, vision_rng = vision_rng_;
   const int64_t cycle = cycle_;
   std::vector<int> same(num_robots());
   for (int r = 0; r < num_robots(); ++r) same[r] = r;
   CopyStateFrom(snapshot, same);
   referee_ = referee;
   rng_ = rng;
+  vision_rng_ = vision_rng;
   cycle_ = cycle;
   fault_ = Fault{};
   // MuJoCo counts on after its own reset: the next fault is a new warning

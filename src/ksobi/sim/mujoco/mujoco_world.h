@@ -188,6 +188,11 @@ class MujocoWorld final : public Simulator {
   void UpdatePerceptions(bool stepped = false);
   void RefreshGameState();
   bool DetectFault();
+  /// Each robot's camera (SceneConfig::vision): Perception::vision and has_vision for this
+  /// cycle, every kVisionEveryCycles-th; without it has_vision stays false.
+  void See();
+  /// Vision's own generator re-seeded from the world's seed, the calibration errors drawn.
+  void ResetVision();
 
   std::shared_ptr<const WorldModel> model_;
   mjModel_* own_ = nullptr;  ///< this world's copy of the model, with joint_drift (geoms move)
@@ -236,6 +241,11 @@ class MujocoWorld final : public Simulator {
   };
   std::vector<BallContact> ball_contacts_;  ///< this cycle's (ball_robot_ode)
   std::array<int, 8> warnings_{};
+  // vision (SceneConfig::vision): its own generator, so that turning it on changes no other draw
+  Rng vision_rng_;
+  std::vector<Vec3> calibration_;              ///< per robot, m
+  std::vector<int> head_body_;                 ///< per robot
+  std::vector<std::array<int, 5>> part_body_;  ///< per robot, by kSeenParts (-1: none)
 };
 
 }  // namespace ksobi::sim

@@ -506,6 +506,14 @@ bool SimsparkWorld::ApplyPerceptorMessage(int agent, std::string_view payload) {
     out.frp[k].point = Vec3(f.contact[0], f.contact[1], f.contact[2]);
     out.frp[k].force = Vec3(f.force[0], f.force[1], f.force[2]);
   }
+  // the camera's See (the same parts as the embedded world's; lines with a nan end dropped)
+  out.has_vision = p.has_vision;
+  if (p.has_vision) {
+    out.vision.landmarks = p.vision.landmarks;
+    out.vision.ball = p.vision.ball;
+    out.vision.players = p.vision.players;
+    out.vision.lines = p.vision.lines;
+  }
   // See's ground-truth options (mypos, myorien, ballpos) stand in until the monitor has a
   // full state
   if (p.has_vision && !(link_->monitor_state.has_full_state())) {
