@@ -59,8 +59,11 @@ void RegisterWorldModel(CLI::App& app) {
   CLI::App* ev = wm->add_subcommand(
       "evaluate",
       "a robot walks about with a ball and other robots: its estimate against the ground truth");
-  ev->add_option("--trials", o->eval.trials, "trials")->check(CLI::PositiveNumber)->capture_default_str();
-  ev->add_option("--seed", o->eval.seed, "seed of the trials and the worlds")->capture_default_str();
+  ev->add_option("--trials", o->eval.trials, "trials")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  ev->add_option("--seed", o->eval.seed, "seed of the trials and the worlds")
+      ->capture_default_str();
   ev->add_option("--seconds", o->eval.seconds, "s of walking per trial")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

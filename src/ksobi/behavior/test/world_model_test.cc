@@ -49,8 +49,8 @@ struct Scene {
     return cam;
   }
 
-  sim::Perception Percept(double t, const Vec3& torso, double heading, const Vec3& ball,
-                          Rng* rng, bool vision = true, robot::JointArray<double> q = {}) {
+  sim::Perception Percept(double t, const Vec3& torso, double heading, const Vec3& ball, Rng* rng,
+                          bool vision = true, robot::JointArray<double> q = {}) {
     sim::Perception p;
     p.time = t;
     p.joint_deg = q;
@@ -302,8 +302,9 @@ TEST(WorldModel, LocalizesAStandingRobotInTheEmbeddedWorld) {
   const sim::Perception& p = w->perception(0);
   EXPECT_LT(std::hypot(wm.self().pose.x - p.torso_pos.x(), wm.self().pose.y - p.torso_pos.y()),
             0.05);
-  EXPECT_LT(std::abs(RadToDeg(WrapRad(wm.self().pose.heading - DegToRad(sim::Heading(p.torso_rot))))),
-            1.0);
+  EXPECT_LT(
+      std::abs(RadToDeg(WrapRad(wm.self().pose.heading - DegToRad(sim::Heading(p.torso_rot))))),
+      1.0);
   EXPECT_LT((wm.ball().pos - p.ball_pos.head<2>()).norm(), 0.1);
   // the robot ahead (right team, number 1) is seen where it stands
   ASSERT_EQ(wm.players().size(), 1u);

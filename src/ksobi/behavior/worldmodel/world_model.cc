@@ -11,7 +11,7 @@ namespace ksobi::behavior {
 namespace {
 
 constexpr double kGravityNorm = 9.81;
-constexpr double kRestAccTolerance = 0.7;  // m/s^2: |acc| this near g counts as near rest
+constexpr double kRestAccTolerance = 0.7;    // m/s^2: |acc| this near g counts as near rest
 constexpr double kCalibrationSigma = 0.005;  // m, the camera's fixed error (per axis, bound)
 // rad, the angular noise of an observation (the larger of azimuth / elevation, 5.3)
 constexpr double kAngleSigma = DegToRad(0.148);
@@ -92,8 +92,8 @@ void WorldModel::Update(const sim::Perception& p) {
 void WorldModel::Predict(const sim::Perception& p, double dt) {
   Quat& q = self_.torso_rot;
   const Vec3& acc = p.acc;
-  const bool at_rest = std::isfinite(acc.norm()) &&
-                       std::abs(acc.norm() - kGravityNorm) < kRestAccTolerance;
+  const bool at_rest =
+      std::isfinite(acc.norm()) && std::abs(acc.norm() - kGravityNorm) < kRestAccTolerance;
   if (!oriented_) {
     // the tilt from gravity; the heading is unknown until a fix
     if (at_rest) q = Quat::FromTwoVectors(acc.normalized(), Vec3::UnitZ());
@@ -205,7 +205,8 @@ void WorldModel::Localize(const sim::Vision& v) {
     // one landmark: the place at the carried heading
     pos = obs[0].w - Yaw(h0) * obs[0].v;
     sigma_h = 1e9;  // no heading information
-    sigma_p = std::hypot(ObservationSigma(obs[0].d), obs[0].v.head<2>().norm() * self_.sigma_heading_rad);
+    sigma_p =
+        std::hypot(ObservationSigma(obs[0].d), obs[0].v.head<2>().norm() * self_.sigma_heading_rad);
   } else {
     ++fixes_missed_;
     return;
@@ -272,8 +273,8 @@ void WorldModel::SeeBall(const sim::Vision& v) {
       const Eigen::Matrix<double, 4, 2> K = ball_cov_.leftCols<2>() * S.inverse();
       ball_.pos += K.topRows<2>() * innov;
       ball_.vel += K.bottomRows<2>() * innov;
-      ball_cov_ = (Eigen::Matrix4d::Identity() - K * Eigen::Matrix<double, 2, 4>::Identity()) *
-                  ball_cov_;
+      ball_cov_ =
+          (Eigen::Matrix4d::Identity() - K * Eigen::Matrix<double, 2, 4>::Identity()) * ball_cov_;
       ball_cov_ = 0.5 * (ball_cov_ + ball_cov_.transpose()).eval();
     }
   }

@@ -59,8 +59,8 @@ struct WorldModelConfig {
 
 /// The robot's own estimate.
 struct SelfEstimate {
-  bool localized = false;  ///< a landmark fix has set the pose (before: pose unknown)
-  Pose2 pose;              ///< torso on the field: m, m, rad (as FieldPoseOf)
+  bool localized = false;             ///< a landmark fix has set the pose (before: pose unknown)
+  Pose2 pose;                         ///< torso on the field: m, m, rad (as FieldPoseOf)
   Vec3 torso_pos = Vec3::Zero();      ///< m, field frame (z from the fixes)
   Quat torso_rot = Quat::Identity();  ///< torso frame in the field frame
   Vec2 velocity = Vec2::Zero();       ///< m/s, from the fixes (smoothed)

@@ -52,7 +52,8 @@ struct Series {
 };
 
 void RunTrial(sim::Simulator& world, const WalkParams& params,
-              const std::vector<sim::RobotSpec>& robots, const WorldModelEvalConfig& c, uint64_t seed, Series* s, WorldModelEvaluation* e) {
+              const std::vector<sim::RobotSpec>& robots, const WorldModelEvalConfig& c,
+              uint64_t seed, Series* s, WorldModelEvaluation* e) {
   Rng rng(seed);
   const int others = static_cast<int>(robots.size()) - 1;
   world.Reset();
@@ -100,7 +101,8 @@ void RunTrial(sim::Simulator& world, const WalkParams& params,
         if (wm.time() - pe.last_seen_time > 1.0) continue;
         for (int o = 1; o <= others; ++o) {
           const sim::RobotSpec& spec = robots[o];
-          if (pe.unum != spec.unum || pe.team != sim::kEmbeddedTeamNames[static_cast<int>(spec.team)])
+          if (pe.unum != spec.unum ||
+              pe.team != sim::kEmbeddedTeamNames[static_cast<int>(spec.team)])
             continue;
           s->player.push_back((pe.pos - world.perception(o).torso_pos.head<2>()).norm());
         }
@@ -118,13 +120,12 @@ void RunTrial(sim::Simulator& world, const WalkParams& params,
       const Vec2 at(truth.x + ahead * std::cos(h) - side * std::sin(h),
                     truth.y + ahead * std::sin(h) + side * std::cos(h));
       const double dir = rng.Uniform(-kPi, kPi), speed = rng.Uniform(0.2, 1.5);
-      world.PlaceBall(Vec3(std::clamp(at.x(), -14.0, 14.0), std::clamp(at.y(), -9.5, 9.5),
-                           sim::kBallRadius),
-                      Vec3(speed * std::cos(dir), speed * std::sin(dir), 0));
+      world.PlaceBall(
+          Vec3(std::clamp(at.x(), -14.0, 14.0), std::clamp(at.y(), -9.5, 9.5), sim::kBallRadius),
+          Vec3(speed * std::cos(dir), speed * std::sin(dir), 0));
     }
     // walk toward a random target, steered by the estimate
-    if (t >= target_until ||
-        (wm.self().localized && Reached(wm.self().pose, target, go))) {
+    if (t >= target_until || (wm.self().localized && Reached(wm.self().pose, target, go))) {
       const Vec2 at = RandomPlace(rng, 3.0);
       target = {at.x(), at.y(), rng.Uniform(-kPi, kPi)};
       target_until = t + 8.0;

@@ -9,10 +9,10 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 
-#include "ksobi/behavior/walk/walk_params.h"
-#include "ksobi/behavior/worldmodel/world_model.h"
 #include <string>
 #include <vector>
+#include "ksobi/behavior/walk/walk_params.h"
+#include "ksobi/behavior/worldmodel/world_model.h"
 
 #include "ksobi/sim/scene.h"
 #include "ksobi/sim/simulator.h"
@@ -22,11 +22,11 @@ namespace ksobi::behavior {
 struct WorldModelEvalConfig {
   int trials = 4;
   uint64_t seed = 1;
-  double seconds = 20;        ///< s of walking per trial (after a 1 s settle)
-  double head_pan_deg = 60;   ///< the head's yaw swings +/- this (0: looks straight ahead)
-  double head_pan_s = 4;      ///< s per swing
-  double ball_every_s = 4;    ///< s between the ball's rolls past the robot
-  double ball_seen_s = 1;     ///< s: the ball's error counts while seen this recently
+  double seconds = 20;       ///< s of walking per trial (after a 1 s settle)
+  double head_pan_deg = 60;  ///< the head's yaw swings +/- this (0: looks straight ahead)
+  double head_pan_s = 4;     ///< s per swing
+  double ball_every_s = 4;   ///< s between the ball's rolls past the robot
+  double ball_seen_s = 1;    ///< s: the ball's error counts while seen this recently
   WorldModelConfig model;
   std::string Validate() const;
 };
