@@ -258,6 +258,24 @@ TEST(WorldModel, GarbledOrEmptyVisionKeepsTheEstimateAndRaisesItsUncertainty) {
   EXPECT_EQ(wm.SelfAge(), 0);
 }
 
+TEST(WorldModel, AKnownPoseIsKeptUntilVisionCorrectsIt) {
+  // a beam: the pose set without vision, then a fix pulls a wrong one to the truth
+  Scene s;
+  WorldModel wm(s.nao);
+  wm.Update(s.Percept(0, Vec3(-6, 0, 0.35), 0, Vec3::Zero(), nullptr, false));
+  EXPECT_FALSE(wm.self().localized);
+  wm.SetPose({-6.2, 0.1, DegToRad(3)}, 0.3);
+  ASSERT_TRUE(wm.self().localized);
+  wm.Update(s.Percept(0.02, Vec3(-6, 0, 0.35), 0, Vec3::Zero(), nullptr, false));
+  EXPECT_NEAR(wm.self().pose.x, -6.2, 1e-9);
+  EXPECT_NEAR(wm.self().pose.heading, DegToRad(3), 1e-9);
+  for (int k = 2; k <= 20; ++k)
+    wm.Update(s.Percept(0.02 * k, Vec3(-6, 0, 0.35), 0, Vec3::Zero(), nullptr, k % 3 == 0));
+  EXPECT_NEAR(wm.self().pose.x, -6, 0.01);
+  EXPECT_NEAR(wm.self().pose.y, 0, 0.01);
+  EXPECT_NEAR(RadToDeg(wm.self().pose.heading), 0, 0.1);
+}
+
 TEST(WorldModel, NoHeadingFromASingleLandmarkBeforeAFix) {
   Scene s;
   WorldModel wm(s.nao);
