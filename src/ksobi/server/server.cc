@@ -18,6 +18,7 @@
 #include "ksobi/robot/joints.h"
 #include "ksobi/server/vision.h"
 #include "ksobi/sim/field.h"
+#include "ksobi/sim/see.h"
 
 namespace ksobi::server {
 
@@ -66,10 +67,6 @@ constexpr int kPerceptOrder[robot::kMaxJoints] = {
 using sim::Camera;
 using sim::DrawCalibration;
 using sim::kSeenParts;
-using sim::Landmark;
-using sim::Landmarks;
-using sim::SeeLines;
-using sim::SeePoint;
 
 int JointsOfType(int type) { return type == 4 ? robot::kMaxJoints : robot::kNumBaseJoints; }
 
@@ -1008,41 +1005,24 @@ void Server::See(Agent& a) {
   Camera cam;
   w.BodyPose(a.head_body, &cam.pos, &cam.rot);
   cam.calibration = a.calibration;
-  for (const Landmark& l : Landmarks()) {
-    net::Polar pol;
-    if (SeePoint(cam, l.pos, rng_, &pol)) v.landmarks.push_back({std::string(l.name), pol});
-  }
-  {
-    Vec3 ball;
-    Quat rot;
-    w.BodyPose(w.model().ball_body(), &ball, &rot);
-    net::Polar pol;
-    if (SeePoint(cam, ball, rng_, &pol)) v.ball = pol;
-  }
+  Vec3 ball;
+  Quat rot;
+  w.BodyPose(w.model().ball_body(), &ball, &rot);
+  std::vector<sim::VisibleRobot> robots;
   for (const auto& op : agents_) {
     const Agent& o = *op;
     if (o.drop || o.robot < 0 || o.team == sim::Team::kNone) continue;
-    net::SeenPlayer player;
+    sim::VisibleRobot r;
+    r.team = team_names_[static_cast<int>(o.team)];
+    r.unum = o.unum;
     for (int k = 0; k < 5; ++k) {
-      if (o.part_body[k] < 0) continue;
-      Vec3 pos;
-      Quat rot;
-      w.BodyPose(o.part_body[k], &pos, &rot);
-      net::Polar pol;
-      if (SeePoint(cam, pos, rng_, &pol)) player.parts.push_back({std::string(kSeenParts[k]), pol});
+      r.has[k] = o.part_body[k] >= 0;
+      if (r.has[k]) w.BodyPose(o.part_body[k], &r.parts[k], &rot);
     }
-    if (player.parts.empty()) continue;
-    player.team = team_names_[static_cast<int>(o.team)];
-    player.id = o.unum;
-    v.players.push_back(std::move(player));
+    robots.push_back(r);
   }
-  if (config_.ground_truth) {
-    Vec3 ball;
-    Quat rot;
-    w.BodyPose(w.model().ball_body(), &ball, &rot);
-    SenseGroundTruth(cam, ball, a.team == sim::Team::kRight, &v);
-  }
-  SeeLines(cam, rng_, &v.lines);
+  sim::SeeScene(cam, ball, robots, rng_, &v.landmarks, &v.ball, &v.players, &v.lines);
+  if (config_.ground_truth) SenseGroundTruth(cam, ball, a.team == sim::Team::kRight, &v);
 }
 
 void Server::SendMonitorUpdates() {

@@ -1,8 +1,11 @@
 #include "ksobi/sim/vision.h"
 
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "ksobi/sim/field.h"
+#include "ksobi/sim/see.h"
 
 namespace ksobi::sim {
 
@@ -118,6 +121,27 @@ Vec3 FromPolar(const Polar& p) {
   const double az = DegToRad(p.azimuth_deg + 90.0), el = DegToRad(p.elevation_deg);
   const double h = p.distance * std::cos(el);
   return Vec3(h * std::cos(az), h * std::sin(az), p.distance * std::sin(el));
+}
+
+void SeeScene(const Camera& cam, const Vec3& ball, std::span<const VisibleRobot> robots, Rng& rng,
+              std::vector<SeenObject>* landmarks, std::optional<Polar>* seen_ball,
+              std::vector<SeenPlayer>* players, std::vector<SeenLine>* lines) {
+  Polar pol;
+  for (const Landmark& l : Landmarks())
+    if (SeePoint(cam, l.pos, rng, &pol)) landmarks->push_back({std::string(l.name), pol});
+  if (SeePoint(cam, ball, rng, &pol)) *seen_ball = pol;
+  for (const VisibleRobot& r : robots) {
+    SeenPlayer player;
+    for (int k = 0; k < 5; ++k) {
+      if (r.has[k] && SeePoint(cam, r.parts[k], rng, &pol))
+        player.parts.push_back({std::string(kSeenParts[k]), pol});
+    }
+    if (player.parts.empty()) continue;
+    player.team = r.team;
+    player.id = r.unum;
+    players->push_back(std::move(player));
+  }
+  SeeLines(cam, rng, lines);
 }
 
 }  // namespace ksobi::sim

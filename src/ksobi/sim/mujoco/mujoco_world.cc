@@ -15,6 +15,7 @@
 #include "ksobi/sim/field.h"
 #include "ksobi/sim/mujoco/mjcf_builder.h"
 #include "ksobi/sim/mujoco/ode_contact.h"
+#include "ksobi/sim/see.h"
 
 namespace ksobi::sim {
 
@@ -226,15 +227,28 @@ void MujocoWorld::ResetVision() {
 }
 
 void MujocoWorld::See() {
-  // as ksobi serve's See: landmarks, ball, robots (the seer's own parts too), lines, in this
-  // order of draws, robot after robot
+  // as ksobi serve's See (SeeScene), robot after robot
   const int n = num_robots();
   const bool now = model_->scene().vision && cycle_ % kVisionEveryCycles == 0;
   for (int r = 0; r < n; ++r) perceptions_[r].has_vision = now;
   if (!now) return;
   Vec3 ball;
-  Quat ball_rot;
-  BodyPose(model_->ball_body(), &ball, &ball_rot);
+  Quat rot;
+  BodyPose(model_->ball_body(), &ball, &rot);
+  std::vector<VisibleRobot> visible;
+  visible.reserve(n);
+  for (int o = 0; o < n; ++o) {
+    const RobotSpec& spec = model_->scene().robots[o];
+    if (spec.team == Team::kNone) continue;
+    VisibleRobot v;
+    v.team = kEmbeddedTeamNames[static_cast<int>(spec.team)];
+    v.unum = spec.unum;
+    for (int k = 0; k < 5; ++k) {
+      v.has[k] = part_body_[o][k] >= 0;
+      if (v.has[k]) BodyPose(part_body_[o][k], &v.parts[k], &rot);
+    }
+    visible.push_back(v);
+  }
   for (int r = 0; r < n; ++r) {
     Vision& v = perceptions_[r].vision;
     v.Clear();
@@ -242,30 +256,7 @@ void MujocoWorld::See() {
     Camera cam;
     BodyPose(head_body_[r], &cam.pos, &cam.rot);
     cam.calibration = calibration_[r];
-    Polar pol;
-    for (const Landmark& l : Landmarks()) {
-      if (SeePoint(cam, l.pos, vision_rng_, &pol))
-        v.landmarks.push_back({std::string(l.name), pol});
-    }
-    if (SeePoint(cam, ball, vision_rng_, &pol)) v.ball = pol;
-    for (int o = 0; o < n; ++o) {
-      const RobotSpec& spec = model_->scene().robots[o];
-      if (spec.team == Team::kNone) continue;
-      SeenPlayer player;
-      for (int k = 0; k < 5; ++k) {
-        if (part_body_[o][k] < 0) continue;
-        Vec3 pos;
-        Quat rot;
-        BodyPose(part_body_[o][k], &pos, &rot);
-        if (SeePoint(cam, pos, vision_rng_, &pol))
-          player.parts.push_back({std::string(kSeenParts[k]), pol});
-      }
-      if (player.parts.empty()) continue;
-      player.team = kEmbeddedTeamNames[static_cast<int>(spec.team)];
-      player.id = spec.unum;
-      v.players.push_back(std::move(player));
-    }
-    SeeLines(cam, vision_rng_, &v.lines);
+    SeeScene(cam, ball, visible, vision_rng_, &v.landmarks, &v.ball, &v.players, &v.lines);
   }
 }
 
