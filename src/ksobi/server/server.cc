@@ -18,6 +18,7 @@
 #include "ksobi/robot/joints.h"
 #include "ksobi/server/vision.h"
 #include "ksobi/sim/field.h"
+#include "ksobi/sim/see.h"
 
 namespace ksobi::server {
 
@@ -63,8 +64,9 @@ constexpr int kPerceptOrder[robot::kMaxJoints] = {
     robot::kRle3, robot::kRle4, robot::kRle5, robot::kRle6, robot::kRle7, robot::kLle1,
     robot::kLle2, robot::kLle3, robot::kLle4, robot::kLle5, robot::kLle6, robot::kLle7};
 
-// the parts of a robot that others see, as (vision name, body name)
-constexpr std::string_view kSeenParts[5] = {"head", "rlowerarm", "llowerarm", "rfoot", "lfoot"};
+using sim::Camera;
+using sim::DrawCalibration;
+using sim::kSeenParts;
 
 int JointsOfType(int type) { return type == 4 ? robot::kMaxJoints : robot::kNumBaseJoints; }
 
@@ -942,26 +944,6 @@ void SenseBody(const sim::Perception& p, net::PerceptorMessage& m) {
   }
 }
 
-// a world point as the camera sees it, with noise; false when it is out of view
-bool SeePoint(const Camera& cam, const Vec3& world_pos, Rng& rng, net::Polar* out) {
-  *out = ToPolar(cam.ToCamera(world_pos));
-  if (!Visible(*out)) return false;
-  AddNoise(out, rng);
-  return true;
-}
-
-// the field lines' parts in view, with noise at both ends
-void SeeLines(const Camera& cam, Rng& rng, net::VisionPerception& v) {
-  for (const FieldLine& l : FieldLines()) {
-    Vec3 c0 = cam.ToCamera(l.a), c1 = cam.ToCamera(l.b);
-    if (!ClipToView(&c0, &c1)) continue;
-    net::SeenLine seen{ToPolar(c0), ToPolar(c1)};
-    AddNoise(&seen.begin, rng);
-    AddNoise(&seen.end, rng);
-    v.lines.push_back(seen);
-  }
-}
-
 }  // namespace
 
 void Server::SendPercepts() {
@@ -1023,41 +1005,24 @@ void Server::See(Agent& a) {
   Camera cam;
   w.BodyPose(a.head_body, &cam.pos, &cam.rot);
   cam.calibration = a.calibration;
-  for (const Landmark& l : Landmarks()) {
-    net::Polar pol;
-    if (SeePoint(cam, l.pos, rng_, &pol)) v.landmarks.push_back({std::string(l.name), pol});
-  }
-  {
-    Vec3 ball;
-    Quat rot;
-    w.BodyPose(w.model().ball_body(), &ball, &rot);
-    net::Polar pol;
-    if (SeePoint(cam, ball, rng_, &pol)) v.ball = pol;
-  }
+  Vec3 ball;
+  Quat rot;
+  w.BodyPose(w.model().ball_body(), &ball, &rot);
+  std::vector<sim::VisibleRobot> robots;
   for (const auto& op : agents_) {
     const Agent& o = *op;
     if (o.drop || o.robot < 0 || o.team == sim::Team::kNone) continue;
-    net::SeenPlayer player;
+    sim::VisibleRobot r;
+    r.team = team_names_[static_cast<int>(o.team)];
+    r.unum = o.unum;
     for (int k = 0; k < 5; ++k) {
-      if (o.part_body[k] < 0) continue;
-      Vec3 pos;
-      Quat rot;
-      w.BodyPose(o.part_body[k], &pos, &rot);
-      net::Polar pol;
-      if (SeePoint(cam, pos, rng_, &pol)) player.parts.push_back({std::string(kSeenParts[k]), pol});
+      r.has[k] = o.part_body[k] >= 0;
+      if (r.has[k]) w.BodyPose(o.part_body[k], &r.parts[k], &rot);
     }
-    if (player.parts.empty()) continue;
-    player.team = team_names_[static_cast<int>(o.team)];
-    player.id = o.unum;
-    v.players.push_back(std::move(player));
+    robots.push_back(r);
   }
-  if (config_.ground_truth) {
-    Vec3 ball;
-    Quat rot;
-    w.BodyPose(w.model().ball_body(), &ball, &rot);
-    SenseGroundTruth(cam, ball, a.team == sim::Team::kRight, &v);
-  }
-  SeeLines(cam, rng_, v);
+  sim::SeeScene(cam, ball, robots, rng_, &v.landmarks, &v.ball, &v.players, &v.lines);
+  if (config_.ground_truth) SenseGroundTruth(cam, ball, a.team == sim::Team::kRight, &v);
 }
 
 void Server::SendMonitorUpdates() {
