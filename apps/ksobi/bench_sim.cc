@@ -20,14 +20,20 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 struct Rates {
-  double world = 0;  ///< agent cycles per second of MujocoWorld
-  double bare = 0;   ///< the same physics by plain mj_step calls
+  double world = 0;        ///< agent cycles per second of MujocoWorld
+  double bare = 0;         ///< the same physics by plain mj_step calls
+  nlohmann::json profile;  ///< with --profile: where the world's cycles spend their time
 };
+
+// MuJoCo's timers (mjData::timer) read this clock, in ms, once mjcb_time points at it
+mjtNum ProfileClockMs() {
+  return std::chrono::duration<double, std::milli>(Clock::now().time_since_epoch()).count();
+}
 
 // every robot stands in place, its joints held by the UT-style P controller; the bare loop
 // then replays the motor controls and applied joint forces the world produced, from the same
 // start state, so both integrate the same motion and only our bookkeeping differs
-Rates Measure(const std::shared_ptr<const sim::WorldModel>& model, int cycles) {
+Rates Measure(const std::shared_ptr<const sim::WorldModel>& model, int cycles, bool profile) {
   sim::MujocoWorld w(model, 1);
   const int n = w.num_robots();
   for (int r = 0; r < n; ++r) {
@@ -55,15 +61,43 @@ Rates Measure(const std::shared_ptr<const sim::WorldModel>& model, int cycles) {
       qfrc(static_cast<size_t>(cycles) * m->nv);
   Rates rates;
   double busy = 0;
+  // with --profile: MuJoCo's timers over the measured cycles, and the constraint problem's
+  // size and solver iterations at each cycle's last sub-step
+  double nefc = 0, ncon = 0, iters = 0;
+  int max_iters = 0;
+  if (profile) {
+    std::fill(std::begin(w.raw_data()->timer), std::end(w.raw_data()->timer), mjTimerStat{});
+    mjcb_time = ProfileClockMs;
+  }
   for (int i = 0; i < cycles; ++i) {
     const auto t0 = Clock::now();
     control();
     w.Step();
     busy += std::chrono::duration<double>(Clock::now() - t0).count();
+    nefc += w.raw_data()->nefc;
+    ncon += w.raw_data()->ncon;
+    iters += w.raw_data()->solver_iter;
+    max_iters = std::max(max_iters, w.raw_data()->solver_iter);
     std::copy_n(w.raw_data()->ctrl, m->nu, ctrl.begin() + static_cast<long>(i) * m->nu);
     std::copy_n(w.raw_data()->qfrc_applied, m->nv, qfrc.begin() + static_cast<long>(i) * m->nv);
   }
   rates.world = cycles / busy;
+  if (profile) {
+    mjcb_time = nullptr;
+    // ms per cycle of each stage (a stage's time includes the stages nested in it)
+    nlohmann::json ms;
+    for (int t = 0; t < mjNTIMER; ++t) {
+      if (w.raw_data()->timer[t].number > 0)
+        ms[mjTIMERSTRING[t]] = w.raw_data()->timer[t].duration / cycles;
+    }
+    rates.profile = {{"ms_per_cycle", 1000 * busy / cycles},
+                     {"mujoco_ms_per_cycle", ms},
+                     {"nv", m->nv},
+                     {"mean_nefc", nefc / cycles},
+                     {"mean_ncon", ncon / cycles},
+                     {"mean_solver_iterations", iters / cycles},
+                     {"max_solver_iterations", max_iters}};
+  }
   if (w.fault().active)
     std::fprintf(stderr, "warning: world fault during bench: %s\n", w.fault().what.c_str());
   const int sub = model->substeps();
@@ -86,6 +120,7 @@ void RegisterBenchSim(CLI::App& bench) {
     int cycles22 = 500;
     int type = 0;
     bool json = false;
+    bool profile = false;
     std::string solver = "Newton";
     std::string cone = "elliptic";
     std::vector<std::string> physics;
@@ -97,6 +132,9 @@ void RegisterBenchSim(CLI::App& bench) {
   cmd->add_option("--cycles22", opts->cycles22, "cycles for the 22-robot scene")->check(kPositive);
   cmd->add_option("--type", opts->type, "NAO type 0..4")->check(CLI::Range(0, 4));
   cmd->add_flag("--json", opts->json, "print one JSON object");
+  cmd->add_flag("--profile", opts->profile,
+                "also report where each scene's cycles go (MuJoCo's stage timers in ms per "
+                "cycle, constraint rows, contacts, solver iterations); key profile");
   cmd->add_option("--solver", opts->solver, "MuJoCo constraint solver")
       ->check(CLI::IsMember({"Newton", "CG", "PGS"}));
   cmd->add_option("--cone", opts->cone, "MuJoCo friction cone")
@@ -115,8 +153,8 @@ void RegisterBenchSim(CLI::App& bench) {
       std::printf(
           "ksobi bench sim: %d cycles (one robot + ball), %d cycles (22 robots), one core\n",
           opts->cycles, opts->cycles22);
-    const Rates one = Measure(model1, opts->cycles);
-    const Rates many = Measure(model22, opts->cycles22);
+    const Rates one = Measure(model1, opts->cycles, opts->profile);
+    const Rates many = Measure(model22, opts->cycles22, opts->profile);
     const double world = one.world, bare = one.bare, world22 = many.world, bare22 = many.bare;
     const double overhead = bare / world - 1.0;
     nlohmann::json j = {
@@ -134,6 +172,7 @@ void RegisterBenchSim(CLI::App& bench) {
         {"physics", opts->physics},
         {"mujoco_version", mj_versionString()},
     };
+    if (opts->profile) j["profile"] = {{"one", one.profile}, {"many", many.profile}};
     if (opts->json) {
       std::printf("%s\n", j.dump().c_str());
       return;
@@ -149,6 +188,7 @@ void RegisterBenchSim(CLI::App& bench) {
     std::printf("  (%d MuJoCo sub-steps of %.4f s per %.2f s cycle; MuJoCo %s)\n",
                 model1->substeps(), model1->scene().physics.timestep, sim::kCycle,
                 mj_versionString());
+    if (opts->profile) std::printf("  profile: %s\n", j["profile"].dump(2).c_str());
   });
 }
 

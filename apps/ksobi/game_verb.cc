@@ -77,6 +77,7 @@ void RegisterGame(CLI::App& app) {
   auto o1 = std::make_shared<GameOpts>();
   Common(one, o1.get());
   one->add_option("--log", o1->log, "write the game's monitor stream here (one message per line)");
+  AddPhysicsOption(one, &o1->c.physics, "over the game's own (behavior::GameScene): ");
   one->callback([o1] {
     GameOpts o = *o1;
     o.c.games = 1;

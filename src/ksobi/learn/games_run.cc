@@ -46,6 +46,8 @@ Teams LoadTeams(const GamesConfig& c) {
   t.left = behavior::LoadTeamAssets(l, data, one);
   t.right = behavior::LoadTeamAssets(r, data, one);
   t.scene = behavior::GameScene(l, r);
+  if (const std::string e = sim::ApplyPhysicsSettings(&t.scene.physics, c.physics); !e.empty())
+    throw InputError("games: " + e);
   return t;
 }
 

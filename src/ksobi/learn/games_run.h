@@ -29,6 +29,9 @@ struct GamesConfig {
   std::string out;                  ///< run directory ("": no files, no resume)
   bool logs = false;                ///< DIR/logs/game_NNNN.log
   std::string data_dir;             ///< walk/, skills/, approach/ (the shipped data/)
+  /// KEY=VALUE physics settings over GameScene's (sim::ApplyPhysicsSettings; `ksobi game
+  /// --physics`, for measuring a setting in a game); not part of a run directory's record
+  std::vector<std::string> physics;
   template <class V, class S>
   static void Fields(V& v, S& s) {
     v("left", s.left);

@@ -23,6 +23,10 @@ std::string SceneConfig::Validate() const {
   if (physics.solver != "Newton" && physics.solver != "CG" && physics.solver != "PGS") {
     return "physics.solver must be Newton, CG or PGS";
   }
+  if (physics.jacobian != "auto" && physics.jacobian != "dense" && physics.jacobian != "sparse") {
+    return "physics.jacobian must be auto, dense or sparse";
+  }
+  if (!(physics.solver_tolerance >= 0)) return "physics.solver_tolerance must be >= 0";
   if (physics.cone != "elliptic" && physics.cone != "pyramidal") {
     return "physics.cone must be elliptic or pyramidal";
   }
@@ -70,6 +74,7 @@ constexpr PhysicsField kPhysicsFields[] = {
     {"joint_drift", &PhysicsConfig::joint_drift},
     {"joint_erp", &PhysicsConfig::joint_erp},
     {"imu_cycle_mean", &PhysicsConfig::imu_cycle_mean},
+    {"solver_tolerance", &PhysicsConfig::solver_tolerance},
 };
 
 }  // namespace
@@ -82,6 +87,10 @@ std::string SetPhysicsParameter(PhysicsConfig* p, const std::string& name,
   }
   if (name == "cone") {
     p->cone = value;
+    return "";
+  }
+  if (name == "jacobian") {
+    p->jacobian = value;
     return "";
   }
   char* end = nullptr;
@@ -132,6 +141,7 @@ std::vector<std::string> PhysicsSettings(const PhysicsConfig& p) {
   out.push_back("solver_iterations=" + std::to_string(p.solver_iterations));
   out.push_back("solver=" + p.solver);
   out.push_back("cone=" + p.cone);
+  out.push_back("jacobian=" + p.jacobian);
   return out;
 }
 

@@ -88,7 +88,13 @@ struct PhysicsConfig {
   /// miss the short slips and jolts at foot strikes between sub-steps.
   double imu_cycle_mean = 1.0;
   int solver_iterations = 50;
+  /// MuJoCo's solver tolerance: a solve stops once its relative cost improvement (or its
+  /// gradient) falls below it, else at solver_iterations
+  double solver_tolerance = 1e-8;
   std::string solver = "Newton";  ///< MuJoCo constraint solver: Newton, CG or PGS
+  /// MuJoCo's constraint Jacobian: auto (sparse from 60 dofs, so dense for one robot and
+  /// sparse for a crowd), dense or sparse
+  std::string jacobian = "auto";
   std::string cone = "elliptic";  ///< friction cone: elliptic (isotropic) or pyramidal
   bool latency = true;            ///< SimSpark's one-cycle action delay
   double beam_noise_xy = 0.05;    ///< m, half-width of the uniform beam noise (when requested)

@@ -80,7 +80,8 @@ std::string BuildMjcf(const SceneConfig& scene, const std::vector<robot::NaoDesc
         "boundinertia=\"0\"/>\n"
      << "  <option timestep=\"" << Num(p.timestep) << "\" gravity=\"0 0 " << Num(-kGravity)
      << "\" integrator=\"Euler\" cone=\"" << p.cone << "\" solver=\"" << p.solver
-     << "\" iterations=\"" << p.solver_iterations << "\" tolerance=\"1e-8\"/>\n"
+     << "\" iterations=\"" << p.solver_iterations << "\" tolerance=\"" << Num(p.solver_tolerance)
+     << "\" jacobian=\"" << p.jacobian << "\"/>\n"
      << "  <size njmax=\"" << 300 + 120 * n << "\" nconmax=\"" << 60 + 40 * n << "\"/>\n"
      << "  <default>\n"
      << "    <joint limited=\"true\" damping=\"" << Num(constraint_motor ? 0.0 : p.motor_kv)

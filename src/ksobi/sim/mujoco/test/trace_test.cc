@@ -1,5 +1,6 @@
 // Traces on the embedded world: recording, replay, comparison and the text format.
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
 #include <cmath>
 #include <memory>
@@ -223,8 +224,9 @@ TEST(Physics, PreCalibrationSettingsGiveBackTheOldModel) {
 
 TEST(Physics, SettingsOfAPhysicsGiveItBackOverTheDefaults) {
   PhysicsConfig p;
-  ASSERT_EQ(ApplyPhysicsSettings(&p, {"joint_drift=0", "armature=0.0123456789", "solver=CG",
-                                      "cone=pyramidal", "solver_iterations=20"}),
+  ASSERT_EQ(ApplyPhysicsSettings(
+                &p, {"joint_drift=0", "armature=0.0123456789", "solver=CG", "cone=pyramidal",
+                     "solver_iterations=20", "jacobian=dense", "solver_tolerance=1e-6"}),
             "");
   const std::vector<std::string> all = PhysicsSettings(p);
   PhysicsConfig q;  // the defaults
@@ -234,7 +236,27 @@ TEST(Physics, SettingsOfAPhysicsGiveItBackOverTheDefaults) {
   EXPECT_EQ(q.joint_drift, 0.0);
   EXPECT_EQ(q.solver, "CG");
   EXPECT_EQ(q.solver_iterations, 20);
+  EXPECT_EQ(q.jacobian, "dense");
+  EXPECT_EQ(q.solver_tolerance, 1e-6);
   EXPECT_NE(PhysicsSettings(PhysicsConfig{}), all);
+}
+
+TEST(Physics, JacobianAndToleranceReachTheModel) {
+  SceneConfig s = MakeScene(1);
+  EXPECT_EQ(s.physics.jacobian, "auto");
+  EXPECT_EQ(s.physics.solver_tolerance, 1e-8);
+  ASSERT_EQ(ApplyPhysicsSettings(&s.physics, {"jacobian=sparse", "solver_tolerance=1e-6"}), "");
+  const auto model = WorldModel::Create(s);
+  EXPECT_EQ(model->mj()->opt.jacobian, mjJAC_SPARSE);
+  EXPECT_DOUBLE_EQ(model->mj()->opt.tolerance, 1e-6);
+  EXPECT_EQ(WorldModel::Create(MakeScene(1))->mj()->opt.tolerance, 1e-8);
+  EXPECT_EQ(WorldModel::Create(MakeScene(1))->mj()->opt.jacobian, mjJAC_AUTO);
+  PhysicsConfig p;
+  EXPECT_NE(ApplyPhysicsSettings(&p, {"jacobian=banded"}).find("physics.jacobian"),
+            std::string::npos);
+  PhysicsConfig q;
+  EXPECT_NE(ApplyPhysicsSettings(&q, {"solver_tolerance=-1"}).find("physics.solver_tolerance"),
+            std::string::npos);
 }
 
 // rcssserver3d's resting ball sits 1.7 mm in the ground (centre z 0.04028); the embedded one
