@@ -65,6 +65,11 @@ sim::SceneConfig GameScene(const TeamConfig& left, const TeamConfig& right) {
   // stops unconverged once a ball player dribbles and every robot's contacts go soft (a
   // scratch test of both shipped teams: 24 falls in 20 s; at 200: 2, for 5 % more time)
   scene.physics.solver_iterations = kGameSolverIterations;
+  // the motors' constraint rows softer than the calibrated 0.9999: the one Newton solve of 22
+  // robots then takes 11.4 iterations instead of 20.1 (a 2 x 30 s game 1.6-1.7x less CPU
+  // time), the replayed traces keep their figures, and falls stay as they were within the
+  // games' spread (2 x 30 s games, seeds 1-5: 37 falls in all against 32; docs/physics.md)
+  scene.physics.motor_constraint_solimp = 0.999;
   for (const PlayerConfig& p : left.players)
     scene.robots.push_back({p.type, sim::Team::kLeft, p.unum});
   for (const PlayerConfig& p : right.players)

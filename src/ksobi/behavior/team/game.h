@@ -69,7 +69,8 @@ GameResult GameResultFromJson(const nlohmann::json& j);
 inline constexpr int kGameSolverIterations = 200;
 
 /// The scene of a game: the left team's players in order, then the right's, each with its
-/// type and number, the default physics but kGameSolverIterations.
+/// type and number, the default physics but kGameSolverIterations and the motors' constraint rows
+/// at solimp 0.999 (docs/physics.md, "Where a game's time goes").
 sim::SceneConfig GameScene(const TeamConfig& left, const TeamConfig& right);
 
 /// Plays one game on `world` (a world of GameScene(left, right); reset first). `log`, if

@@ -90,5 +90,13 @@ TEST(Game, BadConfigurationsAreRefused) {
   EXPECT_THROW(GameResultFromJson(nlohmann::json{{"score_left", 1}}), InputError);
 }
 
+TEST(Game, TheGamesWorldHasTheCrowdsPhysics) {
+  const sim::SceneConfig s = GameScene(Small("l", false, false, 1), Small("r", false, false, 1));
+  EXPECT_EQ(s.physics.solver_iterations, kGameSolverIterations);
+  EXPECT_EQ(s.physics.motor_constraint_solimp, 0.999);
+  EXPECT_EQ(sim::PhysicsConfig{}.motor_constraint_solimp, 0.9999);  // the calibrated default
+  EXPECT_EQ(s.Validate(), "");
+}
+
 }  // namespace
 }  // namespace ksobi::behavior
