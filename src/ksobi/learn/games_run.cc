@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -149,8 +150,8 @@ GamesRun LoadGamesRun(const std::string& dir, const std::function<void(const std
   const int games = g.is_number_integer() ? g.get<int>() : 0;
   if (games < 1) throw InputError(config + ": games is missing or < 1");
   const auto to_stderr = [](const std::string& m) { std::fprintf(stderr, "%s\n", m.c_str()); };
-  for (const auto& [i, r] :
-       ReadFinished(dir + "/games.jsonl", games, warn ? warn : to_stderr, false))
+  for (const auto& [i, r] : ReadFinished(dir + "/games.jsonl", std::numeric_limits<int>::max(),
+                                         warn ? warn : to_stderr, false))
     run.games.push_back(r);
   return run;
 }
@@ -244,6 +245,8 @@ GamesSummary RunGames(const GamesConfig& c, const RunControl& control) {
                                {"record", "kind", "ksobi_version", "mujoco_version", "games"});
       done = ReadFinished(
           jsonl, c.games, [&control](const std::string& m) { control.Log(m); }, true);
+      // the record says how many games the run now plays (the one thing a resume may change)
+      if (recorded.value("games", 0) != c.games) WriteRunRecord(c.out, "games", given);
       control.Log("resuming " + c.out + ": " + std::to_string(done.size()) + " of " +
                   std::to_string(c.games) + " games already played");
     } else {

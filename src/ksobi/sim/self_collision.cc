@@ -66,8 +66,8 @@ SelfColliders MakeSelfColliders(const robot::NaoDescription& nao) {
   return c;
 }
 
-bool SelfCollisionState::Update(const SelfColliders& c, const std::vector<Box>& boxes,
-                                long cycle, double tolerance) {
+bool SelfCollisionState::Update(const SelfColliders& c, const std::vector<Box>& boxes, long cycle,
+                                double tolerance) {
   bool foul = false;
   for (const auto& [i, j] : c.pairs) {
     if (BoxOverlap(boxes[i], boxes[j]) <= tolerance) continue;

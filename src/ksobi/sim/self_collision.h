@@ -34,8 +34,8 @@ double BoxOverlap(const Box& a, const Box& b);
 
 /// The box colliders of one NAO the rule checks, the joints each freezes and the pairs.
 struct SelfColliders {
-  std::vector<int> bodies;               ///< indices into NaoDescription::bodies
-  std::vector<std::vector<int>> freeze;  ///< per box: the JointIds it freezes
+  std::vector<int> bodies;                 ///< indices into NaoDescription::bodies
+  std::vector<std::vector<int>> freeze;    ///< per box: the JointIds it freezes
   std::vector<std::pair<int, int>> pairs;  ///< indices into `bodies`, each pair once
 };
 SelfColliders MakeSelfColliders(const robot::NaoDescription& nao);

@@ -83,6 +83,9 @@ TEST(Games, ARunDirectoryResumesWithTheMissingGamesOnly) {
   const GamesSummary second = RunGames(c, rc);
   ASSERT_EQ(second.games, 2);
   EXPECT_EQ(WithoutTimes(second.per_game[0]), WithoutTimes(first.per_game[0]));
+  // the record counts the games the run plays now, and the reader of the report sees both
+  EXPECT_EQ(LoadGamesRun(run.path).config.at("games"), 2);
+  EXPECT_EQ(LoadGamesRun(run.path).games.size(), 2u);
   bool warned = false;
   for (const std::string& l : news) warned |= l.find("torn last line") != std::string::npos;
   EXPECT_TRUE(warned);
