@@ -19,9 +19,7 @@ namespace fs = std::filesystem;
 
 std::string Num(const nlohmann::json& v, const char* fmt, double scale = 1) {
   if (!v.is_number()) return "&ndash;";
-  char b[64];
-  std::snprintf(b, sizeof b, fmt, scale * v.get<double>());
-  return b;
+  return FormatNumber(fmt, scale * v.get<double>());
 }
 
 // the heatmap of one experiment's trials over their start positions

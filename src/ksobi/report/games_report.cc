@@ -14,12 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Fmt(const char* fmt, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, fmt, v);
-  return b;
-}
-
 // "ksobi" for "data/teams/ksobi.json"
 std::string TeamName(const nlohmann::json& config, const char* key) {
   const std::string path = config.value(key, std::string("?"));
@@ -75,14 +69,15 @@ std::string RenderGamesSection(const std::vector<std::string>& dirs) {
   for (const Row& r : rows) {
     const learn::GamesSummary& s = r.s;
     h += "<tr><td>" + XmlEscape(r.left) + "</td><td>" + XmlEscape(r.right) + "</td><td>" +
-         Fmt("%.0f", r.half_time_s) + "</td><td>" + std::to_string(s.games) +
+         FormatNumber("%.0f", r.half_time_s) + "</td><td>" + std::to_string(s.games) +
          (s.games < r.planned ? " of " + std::to_string(r.planned) : "") + "</td><td>" +
          std::to_string(s.wins) + "-" + std::to_string(s.losses) + "-" + std::to_string(s.ties) +
-         "</td><td>" + Fmt("%+.3f", s.mean_goal_difference) + " &plusmn; " +
-         Fmt("%.3f", s.stderr_goal_difference) + "</td><td>" + Fmt("%.2f", s.goals_left) +
-         "</td><td>" + Fmt("%.2f", s.goals_right) + "</td><td>" +
-         Fmt("%.0f %%", 100 * s.possession_left) + "</td><td>" + Fmt("%.1f", s.falls_left) + ", " +
-         Fmt("%.1f", s.falls_right) + "</td><td>" + std::to_string(s.faults) + "</td></tr>\n";
+         "</td><td>" + FormatNumber("%+.3f", s.mean_goal_difference) + " &plusmn; " +
+         FormatNumber("%.3f", s.stderr_goal_difference) + "</td><td>" +
+         FormatNumber("%.2f", s.goals_left) + "</td><td>" + FormatNumber("%.2f", s.goals_right) +
+         "</td><td>" + FormatNumber("%.0f %%", 100 * s.possession_left) + "</td><td>" +
+         FormatNumber("%.1f", s.falls_left) + ", " + FormatNumber("%.1f", s.falls_right) +
+         "</td><td>" + std::to_string(s.faults) + "</td></tr>\n";
   }
   h += "</table>\n";
   // the differences between rows against the same opponent at the same half time
@@ -95,8 +90,9 @@ std::string RenderGamesSection(const std::vector<std::string>& dirs) {
       const double d = x.s.mean_goal_difference - y.s.mean_goal_difference;
       const double se = std::hypot(x.s.stderr_goal_difference, y.s.stderr_goal_difference);
       diffs += "<li>" + XmlEscape(x.left) + " minus " + XmlEscape(y.left) + " against " +
-               XmlEscape(x.right) + ": " + Fmt("%+.3f", d) + " &plusmn; " + Fmt("%.3f", se) +
-               " goals per game (" + Fmt("%.1f", se > 0 ? d / se : 0.0) +
+               XmlEscape(x.right) + ": " + FormatNumber("%+.3f", d) + " &plusmn; " +
+               FormatNumber("%.3f", se) + " goals per game (" +
+               FormatNumber("%.1f", se > 0 ? d / se : 0.0) +
                " standard errors; the goal of issue 21: at least +0.5)</li>\n";
     }
   if (!diffs.empty()) h += "<ul>\n" + diffs + "</ul>\n";

@@ -15,9 +15,7 @@ namespace {
 
 std::string Fixed(const nlohmann::json& v, const char* fmt) {
   if (!v.is_number()) return "&ndash;";
-  char b[64];
-  std::snprintf(b, sizeof b, fmt, v.get<double>());
-  return b;
+  return FormatNumber(fmt, v.get<double>());
 }
 
 std::string Row(const nlohmann::json& e) {

@@ -589,4 +589,10 @@ std::string HeatmapSvg(const Heatmap& h, int width, int height) {
   return o;
 }
 
+std::string FormatNumber(const char* fmt, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, fmt, v);
+  return b;
+}
+
 }  // namespace ksobi::report

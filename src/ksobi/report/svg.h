@@ -35,6 +35,8 @@ Axis NiceAxis(double lo, double hi, int target_ticks = 5);
 
 /// A tick label for v with as many decimals as `step` needs ("15", "0.5", "1e+07").
 std::string FormatTick(double v, double step);
+/// `v` printed by the printf format `fmt` (one double conversion, e.g. "%+.3f").
+std::string FormatNumber(const char* fmt, double v);
 
 /// Scatter marker shapes.
 enum class Marker { kCircle, kCross, kSquare };
