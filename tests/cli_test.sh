@@ -338,4 +338,25 @@ check "the report's Table 2 section from a games run" grep -q '<td>2</td><td>[0-
 python3 -c "import json; d = json.load(open('$root/data/teams/baseline.json')); d['players'][3]['type'] = 7; json.dump(d, open('$tmp/badteam.json', 'w'))"
 "$ksobi" game --right "$tmp/badteam.json" --half-time 1 > /dev/null 2> "$tmp/bt.err"; bt=$?
 check "a bad team file is refused, naming its field" bash -c "[ $bt -eq 1 ] && grep -q 'players\[3\].type' '$tmp/bt.err'"
+
+# league agents on ksobi serve: a game with two players a side, each `ksobi agent` its own
+# process on the agent port only, this one the referee; a player not in its team refused
+"$ksobi" serve --sync --agent-port 0 --monitor-port 0 --seed 3 --quiet 2> "$tmp/serve.err" &
+serve_pid=$!
+for i in $(seq 50); do grep -q 'monitors on' "$tmp/serve.err" && break; sleep 0.1; done
+ports=$(sed -n 's/.*agents on 127.0.0.1:\([0-9]*\), monitors on 127.0.0.1:\([0-9]*\).*/\1,\2/p' "$tmp/serve.err")
+"$ksobi" game --server "simspark://127.0.0.1:$ports" --players 2 --play-time 6 --agents-out "$tmp" --json > "$tmp/sgame.json"
+check "a game of league agents on ksobi serve" python3 -c "
+import json, sys
+r = json.load(open('$tmp/sgame.json'))
+a = r['agent_results']
+print('    %d:%d, agents %d joined %d crashed %d, localized %s' % (r['score_left'], r['score_right'], r['agents'], r['agents_joined'], r['agents_crashed'], [round(x.get('localized_fraction', 0), 2) for x in a]))
+ok = (not r['fault'] and r['agents'] == 4 and r['agents_joined'] == 4 and r['agents_crashed'] == 0
+      and r['game_time_s'] >= 6 - 1e-3 and all(k in r for k in ('score_left', 'score_right', 'goals', 'falls', 'wall_s', 'real_time_factor'))
+      and sorted(x['side'] for x in a) == ['left', 'left', 'right', 'right']
+      and all(x['ended'] == 'stopped' and x['cycles'] > 250 and x['localized_fraction'] > 0.5 for x in a))
+sys.exit(0 if ok else 1)"
+"$ksobi" agent --port "${ports%,*}" --unum 9 --team-file "$root/data/teams/ksobi_no_kickoff.json" --type 4 > /dev/null 2> "$tmp/ag.err"; agc=$?
+check "an agent of another type than its team file's is refused" bash -c "[ $agc -eq 1 ] && grep -q 'player 9 is type' '$tmp/ag.err'"
+kill $serve_pid; wait $serve_pid 2> /dev/null
 exit $fail

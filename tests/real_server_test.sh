@@ -198,4 +198,26 @@ r = json.load(open('$tmp/approach_any.json'))
 print('    %d of %d, time to kick %s s, failures %s' % (r['successes'], r['trials'], r['mean_time_to_kick_s'], r['failures']))
 sys.exit(0 if 'world_fault' not in r['failures'] and r['successes'] >= 1 else 1)"
 
+# league agents (issue 21): a game of 3 a side on a fresh server, each player a `ksobi agent`
+# process on the agent port only (its world model from the perceptors), this one the referee
+start --config sync
+"$ksobi" game --server "$sim" --players 3 --play-time 20 --agents-out "$tmp" --json > "$tmp/sgame.json"
+check "a game of league agents on rcssserver3d: no crash, every agent localized" python3 -c "
+import json, sys
+r = json.load(open('$tmp/sgame.json'))
+a = r['agent_results']
+print('    %d:%d after %.1f s (%.2f x real time), falls %s, agents %d joined %d crashed %d, localized %s' % (r['score_left'], r['score_right'], r['game_time_s'], r['real_time_factor'], r['falls'], r['agents'], r['agents_joined'], r['agents_crashed'], [round(x.get('localized_fraction', 0), 2) for x in a]))
+ok = (not r['fault'] and r['agents'] == 6 and r['agents_joined'] == 6 and r['agents_crashed'] == 0
+      and r['game_time_s'] >= 20 - 1e-3
+      and all(x['ended'] == 'stopped' and not x['fault'] and x['localized_fraction'] > 0.8 for x in a))
+sys.exit(0 if ok else 1)"
+# one agent in real-time mode: the server's 50 cycles a second, the agent keeping up
+start --config realtime
+"$ksobi" agent --port "$a" --unum 2 --max-time 4 --json > "$tmp/rt_agent.json" 2> "$tmp/rt_agent.err"
+check "an agent keeps up with rcssserver3d in real time" python3 -c "
+import json, sys
+r = json.load(open('$tmp/rt_agent.json'))
+print('    %d cycles in 4 s, localized %.2f, ended %s' % (r['cycles'], r['localized_fraction'], r['ended']))
+sys.exit(0 if not r['fault'] and r['ended'] == 'max_time' and r['cycles'] >= 100 and r['localized_fraction'] > 0.8 else 1)"
+
 exit $fail

@@ -23,6 +23,7 @@ add_executable(ksobi
   supervise_verb.cc
   walk_verb.cc
   game_verb.cc
+  agent_verb.cc
   getup_verb.cc
   approach_verb.cc
   bench_walk.cc

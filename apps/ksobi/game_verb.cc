@@ -3,12 +3,15 @@
 // [--backend mpi] [--out DIR] [--logs]`: many, resumable in DIR (learn::RunGames).
 
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "ksobi/common/error.h"
 #include "ksobi/common/file_io.h"
 #include "ksobi/learn/games_run.h"
+#include "ksobi/learn/server_game.h"
 #include "verbs.h"
 
 namespace ksobi::app {
@@ -63,6 +66,15 @@ void Print(const learn::GamesSummary& s, const GameOpts& o, bool one) {
                 s.stderr_goal_difference);
 }
 
+// this program, for the agents of a server game
+std::string SelfPath() { return std::filesystem::read_symlink("/proc/self/exe").string(); }
+
+std::string MakeTempDir(const std::string& stem) {
+  std::string t = (std::filesystem::temp_directory_path() / (stem + "-XXXXXX")).string();
+  if (!::mkdtemp(t.data())) throw InputError("cannot make a directory in " + t);
+  return t;
+}
+
 learn::RunControl Control(const GameOpts& o, const std::atomic<bool>* stop) {
   learn::RunControl rc;
   rc.stop = stop;
@@ -78,7 +90,48 @@ void RegisterGame(CLI::App& app) {
   Common(one, o1.get());
   one->add_option("--log", o1->log, "write the game's monitor stream here (one message per line)");
   AddPhysicsOption(one, &o1->c.physics, "over the game's own (behavior::GameScene): ");
-  one->callback([o1] {
+  auto server = std::make_shared<learn::ServerGameConfig>();
+  auto server_address = std::make_shared<std::string>();
+  one->add_option("--server", *server_address,
+                  "play on this league server instead (simspark://HOST:PORT,MONITOR_PORT): "
+                  "each player a `ksobi agent` process, this one the referee and watcher");
+  one->add_option("--players", server->players, "with --server: players per team (0: all)")
+      ->check(CLI::Range(0, 11))
+      ->capture_default_str();
+  one->add_option("--play-time", server->game_time_s,
+                  "with --server: s of game time to play (default: both halves)");
+  one->add_flag("!--realtime", server->sync_mode,
+                "with --server: the agents do not send (syn) (a server in real-time mode)");
+  one->add_option("--agents-out", server->out_dir,
+                  "with --server: the agents' output files go here (default: a new directory "
+                  "in /tmp)");
+  one->callback([o1, one, server, server_address] {
+    if (!server_address->empty()) {
+      learn::ServerGameConfig c = *server;
+      c.address = sim::ParseSimsparkAddress(*server_address, "--server");
+      c.left = o1->c.left;
+      c.right = o1->c.right;
+      c.half_time_s = o1->c.game.half_time_s;
+      if (one->count("--play-time") == 0) c.game_time_s = 2 * c.half_time_s;
+      c.agent_program = SelfPath();
+      if (c.out_dir.empty()) c.out_dir = MakeTempDir("ksobi-server-game");
+      const learn::ServerGameResult r = learn::RunServerGame(c);
+      nlohmann::json j = learn::ServerGameResultToJson(r);
+      j["left_team"] = c.left;
+      j["right_team"] = c.right;
+      j["agents_out"] = c.out_dir;
+      if (o1->json) {
+        std::printf("%s\n", j.dump().c_str());
+      } else {
+        std::printf(
+            "%d:%d after %.1f s of game time (%.2f x real time), falls %d/%d, agents %d "
+            "(joined %d, crashed %d)%s\n",
+            r.score_left, r.score_right, r.game_time_s, r.real_time_factor, r.falls_left,
+            r.falls_right, r.agents, r.agents_joined, r.agents_crashed,
+            r.fault ? (" fault: " + r.fault_what).c_str() : "");
+      }
+      return;
+    }
     GameOpts o = *o1;
     o.c.games = 1;
     o.c.data_dir = KSOBI_DATA_DIR;

@@ -117,5 +117,6 @@ void RegisterGetup(CLI::App& app);
 void RegisterApproach(CLI::App& app);
 void RegisterBenchWalk(CLI::App& bench);
 void RegisterWorldModel(CLI::App& app);
+void RegisterAgent(CLI::App& app);
 
 }  // namespace ksobi::app

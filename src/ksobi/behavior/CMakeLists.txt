@@ -14,8 +14,10 @@ add_library(ksobi_behavior
   team/team_config.cc
   team/team.cc
   team/game.cc
+  team/agent.cc
   worldmodel/world_model.cc
   worldmodel/world_model_eval.cc
+  worldmodel/modelled_world.cc
 )
 add_library(ksobi::behavior ALIAS ksobi_behavior)
 target_link_libraries(ksobi_behavior PUBLIC ksobi_kinematics ksobi_skill ksobi_sim ksobi_task ksobi_results ksobi_net
@@ -34,5 +36,6 @@ ksobi_add_test(ksobi_behavior_test
     test/team_config_test.cc
     test/game_test.cc
     test/world_model_test.cc
+    test/agent_test.cc
   LIBS ksobi_behavior ksobi_sim_worlds
 )

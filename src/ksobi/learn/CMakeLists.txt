@@ -13,6 +13,8 @@ add_library(ksobi_learn
   walk_objective.cc
   walk_run.cc
   games_run.cc
+  agent_run.cc
+  server_game.cc
   approach_objective.cc
   approach_run.cc
   param_space.cc

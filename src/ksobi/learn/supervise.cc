@@ -1,5 +1,6 @@
 #include "ksobi/learn/supervise.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,6 +13,7 @@
 #include <cstring>
 #include <thread>
 
+#include "ksobi/common/check.h"
 #include "ksobi/common/error.h"
 #include "ksobi/learn/run.h"
 
@@ -64,19 +66,7 @@ std::string CommandText(const std::vector<std::string>& command) {
 
 // one launch: fork, exec, wait (through the signals)
 LaunchEnd Launch(const std::vector<std::string>& command) {
-  std::vector<char*> argv;
-  for (const std::string& w : command) argv.push_back(const_cast<char*>(w.c_str()));
-  argv.push_back(nullptr);
-  std::fflush(stdout);
-  std::fflush(stderr);
-  const pid_t pid = ::fork();
-  if (pid < 0) throw InputError("ksobi supervise", 0, std::string("fork: ") + std::strerror(errno));
-  if (pid == 0) {
-    ::execvp(argv[0], argv.data());
-    const int e = errno;
-    std::fprintf(stderr, "ksobi supervise: cannot run %s: %s\n", argv[0], std::strerror(e));
-    ::_exit(e == ENOENT ? 127 : 126);
-  }
+  const pid_t pid = SpawnCommand(command, "", "ksobi supervise");
   g_child = pid;
   if (g_signal) ::kill(pid, g_signal);  // it came between fork and here
   int status = 0;
@@ -104,6 +94,36 @@ std::string Seconds(double s) {
 }
 
 }  // namespace
+
+int SpawnCommand(const std::vector<std::string>& command, const std::string& output_path,
+                 const std::string& who) {
+  KSOBI_CHECK(!command.empty());
+  std::vector<char*> argv;
+  for (const std::string& w : command) argv.push_back(const_cast<char*>(w.c_str()));
+  argv.push_back(nullptr);
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const pid_t pid = ::fork();
+  if (pid < 0) throw InputError(who, 0, std::string("fork: ") + std::strerror(errno));
+  if (pid == 0) {
+    if (!output_path.empty()) {
+      const int fd = ::open(output_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+      if (fd < 0) {
+        std::fprintf(stderr, "%s: cannot write %s: %s\n", who.c_str(), output_path.c_str(),
+                     std::strerror(errno));
+        ::_exit(126);
+      }
+      ::dup2(fd, 1);
+      ::dup2(fd, 2);
+      ::close(fd);
+    }
+    ::execvp(argv[0], argv.data());
+    const int e = errno;
+    std::fprintf(stderr, "%s: cannot run %s: %s\n", who.c_str(), argv[0], std::strerror(e));
+    ::_exit(e == ENOENT ? 127 : 126);
+  }
+  return pid;
+}
 
 LaunchEnd LaunchEnd::FromWaitStatus(int status) {
   LaunchEnd e;

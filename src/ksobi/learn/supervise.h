@@ -20,6 +20,12 @@ struct LaunchEnd {
   std::string Describe() const;
 };
 
+/// Starts `command` (fork, exec; command[0] looked up in PATH) with its standard output and
+/// error appended to `output_path` when not "" (the file created); returns its pid. A child
+/// that cannot exec ends with 127 (not found) or 126. InputError naming `who` if fork fails.
+int SpawnCommand(const std::vector<std::string>& command, const std::string& output_path,
+                 const std::string& who);
+
 /// False for the ends that are the command's answer, which a relaunch would only repeat:
 /// exit status 0 (done), 1 (ksobi: an error, e.g. bad input or a file it cannot write), 2 (a
 /// usage error), 3 (ksobi: every evaluation hit a world fault), 100-127 (a command line that

@@ -54,6 +54,10 @@ inline bool IsKickOff(PlayMode m) {
 Team SetPieceTeam(PlayMode m);
 /// The team a kick-off or a set piece is awarded to, kNone otherwise.
 Team AwardedTeam(PlayMode m);
+/// "left", "right" or "none".
+inline const char* SideName(Team t) {
+  return t == Team::kLeft ? "left" : t == Team::kRight ? "right" : "none";
+}
 inline Team Opponent(Team t) {
   return t == Team::kLeft ? Team::kRight : (t == Team::kRight ? Team::kLeft : Team::kNone);
 }

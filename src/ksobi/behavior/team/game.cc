@@ -11,10 +11,6 @@
 namespace ksobi::behavior {
 namespace {
 
-const char* SideName(sim::Team t) {
-  return t == sim::Team::kLeft ? "left" : t == sim::Team::kRight ? "right" : "none";
-}
-
 // the referee's moves that are fouls (not the kick-off's and set pieces' clearing)
 bool IsFoulMove(const std::string& why) {
   return why == "not_standing" || why == "on_ground" || why == "own_area" || why == "touch_group";
@@ -136,7 +132,7 @@ GameResult RunGame(sim::Simulator& world, const TeamAssets& left, const TeamAsse
         g.time = ref.game_time();
         const sim::Team scored =
             e == sim::RefereeEvent::kGoalLeft ? sim::Team::kLeft : sim::Team::kRight;
-        g.side = SideName(scored);
+        g.side = sim::SideName(scored);
         const int t = ref.last_touch_robot();
         if (t >= 0 && t < nl + nr) {
           g.scorer = t < nl ? left.config.players[t].unum : right.config.players[t - nl].unum;
@@ -193,8 +189,7 @@ GameResult RunGame(sim::Simulator& world, const TeamAssets& left, const TeamAsse
   return r;
 }
 
-namespace {
-nlohmann::json StatsToJson(const TeamStats& s) {
+nlohmann::json TeamStatsToJson(const TeamStats& s) {
   return {{"falls", s.falls},
           {"kicks", s.kicks},
           {"getups", s.getups},
@@ -204,6 +199,7 @@ nlohmann::json StatsToJson(const TeamStats& s) {
           {"approach_failures", s.approach_failures},
           {"dribble_pushes", s.dribble_pushes}};
 }
+namespace {
 TeamStats StatsFromJson(const nlohmann::json& j) {
   TeamStats s;
   s.falls = j.at("falls").get<int>();
@@ -231,8 +227,8 @@ nlohmann::json GameResultToJson(const GameResult& r) {
           {"fouls", r.fouls},
           {"foul_kinds", r.foul_kinds},
           {"falls", {{"left", r.falls_left}, {"right", r.falls_right}}},
-          {"left", StatsToJson(r.left)},
-          {"right", StatsToJson(r.right)},
+          {"left", TeamStatsToJson(r.left)},
+          {"right", TeamStatsToJson(r.right)},
           {"kickoffs", {{"left", r.kickoffs_left}, {"right", r.kickoffs_right}}},
           {"game_time_s", r.game_time_s},
           {"cycles", r.cycles},

@@ -61,6 +61,8 @@ struct GameResult {
   uint64_t world_seed = 0;
 };
 nlohmann::json GameResultToJson(const GameResult& r);
+/// A team's counts as the game JSON's "left" / "right" objects.
+nlohmann::json TeamStatsToJson(const TeamStats& s);
 /// Reads what GameResultToJson wrote (a batch's resume); InputError naming the field.
 GameResult GameResultFromJson(const nlohmann::json& j);
 

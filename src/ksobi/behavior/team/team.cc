@@ -437,6 +437,7 @@ void TeamPlay::Command() {
   for (auto& pp : players_) {
     Player& p = *pp;
     if (p.robot < 0) continue;
+    if (!p.driver) StartWalk(p);  // a player that joined without a beam (mid-game)
     ++p.mode_cycles;
     const sim::Perception& per = world_.perception(p.robot);
     switch (p.mode) {

@@ -1,6 +1,7 @@
 // many games: the same per-game results on one thread and on two, a run directory that
 // resumes (only the missing games are played) and drops a torn last line
 #include "ksobi/learn/games_run.h"
+#include "ksobi/learn/server_game.h"
 
 #include <gtest/gtest.h>
 
@@ -95,6 +96,44 @@ TEST(Games, ARunDirectoryResumesWithTheMissingGamesOnly) {
   // another run's settings in the same directory are refused
   c.game.half_time_s = 3;
   EXPECT_THROW(RunGames(c, {}), InputError);
+}
+
+TEST(ServerGame, BadConfigurationsAreRefusedBeforeAnyAgentStarts) {
+  ServerGameConfig c;
+  c.left = std::string(KSOBI_DATA_DIR) + "/teams/ksobi.json";
+  c.right = std::string(KSOBI_DATA_DIR) + "/teams/baseline.json";
+  c.agent_program = "/nonexistent/ksobi";
+  c.out_dir = ::testing::TempDir();
+  EXPECT_EQ(c.Validate(), "");
+  ServerGameConfig bad = c;
+  bad.game_time_s = 2 * c.half_time_s + 1;
+  EXPECT_NE(bad.Validate().find("game_time_s"), std::string::npos);
+  EXPECT_THROW(RunServerGame(bad), InputError);
+  bad = c;
+  bad.players = 12;
+  EXPECT_NE(bad.Validate().find("players"), std::string::npos);
+  bad = c;
+  bad.out_dir = "/nonexistent/dir";
+  EXPECT_NE(bad.Validate().find("/nonexistent/dir"), std::string::npos);
+  bad = c;
+  bad.right = c.out_dir + "/no_team.json";
+  EXPECT_THROW(RunServerGame(bad), InputError);  // the team file, before any agent
+}
+
+TEST(ServerGame, NoServerIsTheResultsFaultWithNoAgentStarted) {
+  ServerGameConfig c;
+  c.left = std::string(KSOBI_DATA_DIR) + "/teams/ksobi.json";
+  c.right = std::string(KSOBI_DATA_DIR) + "/teams/baseline.json";
+  c.agent_program = "/nonexistent/ksobi";
+  c.out_dir = ::testing::TempDir();
+  c.address.monitor_port = 1;  // nothing listens there
+  const ServerGameResult r = RunServerGame(c);
+  EXPECT_TRUE(r.fault);
+  EXPECT_NE(r.fault_what.find("monitor port 1"), std::string::npos) << r.fault_what;
+  EXPECT_EQ(r.agents, 0);
+  const nlohmann::json j = ServerGameResultToJson(r);
+  EXPECT_EQ(j.at("agents"), 0);
+  EXPECT_TRUE(j.at("fault").get<bool>());
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "ksobi/net/sexp.h"
 #include "ksobi/net/socket.h"
 #include "ksobi/sim/field.h"
+#include "ksobi/sim/simspark/monitor_link.h"
 
 namespace ksobi::sim {
 
@@ -190,13 +191,11 @@ std::string SimsparkConfig::Validate() const {
 // ---- the world ----
 
 struct SimsparkWorld::Link {
-  net::Socket monitor;
+  MonitorLink monitor;
   std::vector<net::Socket> agent;
   std::vector<net::FrameDecoder> agent_decoder;
-  net::FrameDecoder monitor_decoder;
   net::SexpParser parser;
   net::PerceptorMessage percept;
-  net::MonitorDecoder monitor_state;
   net::AgentMessage out;
   std::string text, scratch;
 };
@@ -247,7 +246,7 @@ int SimsparkWorld::unum(int robot) const {
 }
 
 bool SimsparkWorld::connected() const {
-  if (!link_ || !link_->monitor.valid()) return false;
+  if (!link_ || (config_.trainer && !link_->monitor.valid())) return false;
   for (const net::Socket& s : link_->agent)
     if (!s.valid()) return false;
   return true;
@@ -282,7 +281,6 @@ bool SimsparkWorld::Connect() {
   // one budget from the TCP connects to the confirmed inits (the server builds the scenes)
   const auto deadline = Clock::now() + std::chrono::milliseconds(config_.connect_timeout_ms);
   if (!OpenSockets(deadline)) return false;
-  net::SetQuickAck(link_->monitor, true);
   joining_ = true;
   for (Agent& ag : agents_) {
     ag.unum = ag.spec.unum;
@@ -292,7 +290,7 @@ bool SimsparkWorld::Connect() {
   joining_ = false;
   bool got = false;
   if (!DrainMonitor(false, &got)) return false;
-  if (got && link_->monitor_state.has_full_state()) TakeGroundTruth();
+  if (got && link_->monitor.has_full_state()) TakeGroundTruth();
   if (config_.log) {
     for (const Agent& ag : agents_) {
       std::fprintf(stderr, "%s: connected as %s %d\n", label_.c_str(),
@@ -307,10 +305,12 @@ bool SimsparkWorld::OpenSockets(Clock::time_point deadline) {
   const SimsparkAddress& a = config_.address;
   try {
     // the monitor first, so that its full state arrives while the robots join
-    if (net::IoResult r = net::Connect(a.host, a.monitor_port, Budget(deadline), &l.monitor);
-        !r.ok()) {
-      Fail("monitor port " + std::to_string(a.monitor_port) + ": " + r.Message());
-      return false;
+    if (config_.trainer) {
+      if (const std::string e = l.monitor.Connect(a.host, a.monitor_port, Budget(deadline));
+          !e.empty()) {
+        Fail(e);
+        return false;
+      }
     }
     for (int i = 0; i < num_robots(); ++i) {
       if (net::IoResult r = net::Connect(a.host, a.agent_port, Budget(deadline), &l.agent[i]);
@@ -452,6 +452,17 @@ bool SimsparkWorld::Receive(int agent, int timeout_ms, bool* timed_out) {
   return ApplyPerceptorMessage(agent, payload);
 }
 
+bool SimsparkWorld::CatchUpAgent(int agent) {
+  Perception& out = agents_[agent].perception;
+  bool vision = out.has_vision;
+  for (;;) {
+    bool timed_out = false;
+    if (!Receive(agent, 0, &timed_out)) return timed_out;  // none waiting, or a fault
+    vision = vision || out.has_vision;  // `vision` keeps the newest See among them
+    out.has_vision = vision;
+  }
+}
+
 bool SimsparkWorld::ApplyPerceptorMessage(int agent, std::string_view payload) {
   Link& l = *link_;
   net::PerceptorMessage& p = l.percept;
@@ -516,7 +527,7 @@ bool SimsparkWorld::ApplyPerceptorMessage(int agent, std::string_view payload) {
   }
   // See's ground-truth options (mypos, myorien, ballpos) stand in until the monitor has a
   // full state
-  if (p.has_vision && !(link_->monitor_state.has_full_state())) {
+  if (p.has_vision && !(link_->monitor.has_full_state())) {
     const net::VisionPerception& v = p.vision;
     if (v.my_pos) out.torso_pos = Vec3((*v.my_pos)[0], (*v.my_pos)[1], (*v.my_pos)[2]);
     if (v.my_orien) {
@@ -528,49 +539,21 @@ bool SimsparkWorld::ApplyPerceptorMessage(int agent, std::string_view payload) {
 }
 
 bool SimsparkWorld::DrainMonitor(bool wait_quiet, bool* got) {
-  Link& l = *link_;
-  const auto deadline = Clock::now() + std::chrono::milliseconds(std::min(config_.timeout_ms, 100));
-  for (;;) {
-    if (wait_quiet) {
-      const int wait = std::min(config_.monitor_quiet_ms, MsLeft(deadline));
-      if (wait <= 0 || !net::WaitReadable(l.monitor, wait).ok()) return true;  // quiet
-    }
-    const net::IoResult r = net::Receive(l.monitor, &l.monitor_decoder);
-    net::SetQuickAck(l.monitor, true);
-    std::string_view payload;
-    while (l.monitor_decoder.Next(&payload) == net::FrameDecoder::Status::kFrame) {
-      const net::ParseStatus st = l.monitor_state.Parse(payload);
-      ++monitor_messages_;
-      if (st.ok()) {
-        *got = true;
-      } else if (!l.monitor_state.has_full_state()) {
-        // a delta that does not match our scene: ask for a full state
-        std::string cmd;
-        net::AppendTrainerCommand(net::ReqFullStateCommand{}, &cmd);
-        if (!net::SendFrame(l.monitor, cmd, config_.timeout_ms, &l.scratch).ok()) {
-          Fail("monitor connection closed");
-          return false;
-        }
-      }
-    }
-    if (l.monitor_decoder.failed()) {
-      Fail("monitor stream: " + l.monitor_decoder.error());
-      return false;
-    }
-    if (r.status == net::IoStatus::kClosed) {
-      Fail("monitor connection closed");
-      return false;
-    }
-    if (r.status == net::IoStatus::kError) {
-      Fail("monitor: " + r.Message());
-      return false;
-    }
-    if (r.status == net::IoStatus::kWouldBlock && !wait_quiet) return true;
+  if (!config_.trainer) return true;  // no monitor: nothing to read
+  MonitorLink& m = link_->monitor;
+  const long long before = m.messages();
+  const std::string e = m.Drain(wait_quiet ? MonitorLink::Wait::kQuiet : MonitorLink::Wait::kNone,
+                                config_.monitor_quiet_ms, got, config_.timeout_ms);
+  monitor_messages_ += m.messages() - before;
+  if (!e.empty()) {
+    Fail(e);
+    return false;
   }
+  return true;
 }
 
 void SimsparkWorld::TakeGroundTruth() {
-  const net::MonitorState& s = link_->monitor_state.state();
+  const net::MonitorState& s = link_->monitor.state();
   Vec3 ball(s.ball[0], s.ball[1], s.ball[2]);
   if (ball_placed_) {
     if (ball == monitor_ball_at_place_)
@@ -604,7 +587,9 @@ void SimsparkWorld::TakeGroundTruth() {
   }
 }
 
-void SimsparkWorld::QueueTrainer(const std::string& text) { trainer_pending_ += text; }
+void SimsparkWorld::QueueTrainer(const std::string& text) {
+  if (config_.trainer) trainer_pending_ += text;
+}
 
 void SimsparkWorld::Reset() {
   if (fault_.active || !connected()) {
@@ -616,6 +601,7 @@ void SimsparkWorld::Reset() {
     ag.beam_pending.clear();
   }
   referee_.Reset();
+  if (!config_.trainer) return;  // a league agent: the game is the server's
   std::string t;
   net::AppendTrainerCommand(net::PlayModeCommand{"BeforeKickOff"}, &t);
   net::AppendTrainerCommand(net::TimeCommand{0.0}, &t);
@@ -657,11 +643,8 @@ void SimsparkWorld::Step() {
     // what the monitor sent before these commands take effect is no ground truth any more
     bool got = false;
     if (!DrainMonitor(true, &got)) return;
-    if (net::IoResult r =
-            net::SendFrame(l.monitor, trainer_pending_, config_.timeout_ms, &l.scratch);
-        !r.ok()) {
-      Fail(r.status == net::IoStatus::kClosed ? std::string("monitor connection closed")
-                                              : "trainer: " + r.Message());
+    if (const std::string e = l.monitor.Send(trainer_pending_, config_.timeout_ms); !e.empty()) {
+      Fail(e);
       return;
     }
     trainer_pending_.clear();
@@ -681,12 +664,14 @@ void SimsparkWorld::Step() {
   }
   for (int i = 0; i < num_robots(); ++i) {
     if (!Receive(i, config_.timeout_ms)) return;
+    if (!config_.sync_mode && !CatchUpAgent(i)) return;
   }
+  if (!config_.trainer) return;  // no ground truth, no touches
   if (pending_mode_ && (pending_confirmed_ || --pending_cycles_ <= 0)) pending_mode_.reset();
   bool got = false;
   if (!DrainMonitor(false, &got)) return;
   const Vec3 vel_before = agents_[0].perception.ball_vel;
-  const bool fresh = got && link_->monitor_state.has_full_state();
+  const bool fresh = got && link_->monitor.has_full_state();
   if (fresh) TakeGroundTruth();
   InferTouches(fresh, vel_before);
 }
@@ -717,7 +702,7 @@ void SimsparkWorld::InferTouches(bool fresh, const Vec3& vel_before) {
 void SimsparkWorld::PlaceRobot(int robot, double x, double y, double heading_deg, bool noise) {
   KSOBI_CHECK(robot >= 0 && robot < num_robots());
   Agent& ag = agents_[robot];
-  if (noise) {
+  if (noise || !config_.trainer) {
     // the server's own beam, in the team's view (mirrored for the right team)
     net::AgentMessage m;
     m.beam = ag.team == Team::kRight ? net::BeamEffector{-x, -y, WrapDeg(heading_deg - 180.0)}
@@ -738,6 +723,7 @@ void SimsparkWorld::PlaceRobot(int robot, double x, double y, double heading_deg
 }
 
 void SimsparkWorld::PlaceBall(const Vec3& pos, const Vec3& vel) {
+  if (!config_.trainer) return;  // a league agent cannot
   net::BallCommand c;
   c.pos = net::Vec3d{pos.x(), pos.y(), pos.z()};
   c.vel = net::Vec3d{vel.x(), vel.y(), vel.z()};
@@ -748,9 +734,9 @@ void SimsparkWorld::PlaceBall(const Vec3& pos, const Vec3& vel) {
     ag.perception.ball_pos = pos;
     ag.perception.ball_vel = vel;
   }
-  ball_placed_ = link_ != nullptr && link_->monitor_state.has_full_state();
+  ball_placed_ = link_ != nullptr && link_->monitor.has_full_state();
   if (ball_placed_) {
-    const auto& b = link_->monitor_state.state().ball;
+    const auto& b = link_->monitor.state().ball;
     monitor_ball_at_place_ = Vec3(b[0], b[1], b[2]);
     placed_ball_ = pos;
   }
@@ -770,6 +756,7 @@ void SimsparkWorld::ExpectPlayMode(PlayMode mode) {
 }
 
 void SimsparkWorld::SetPlayMode(PlayMode mode) {
+  if (!config_.trainer) return;  // a league agent cannot
   std::string t;
   net::AppendTrainerCommand(net::PlayModeCommand{std::string(PlayModeName(mode))}, &t);
   QueueTrainer(t);
@@ -777,6 +764,7 @@ void SimsparkWorld::SetPlayMode(PlayMode mode) {
 }
 
 void SimsparkWorld::KickOff(Team team) {
+  if (!config_.trainer) return;  // a league agent cannot
   std::string t;
   net::AppendTrainerCommand(net::KickOffCommand{ToSide(team)}, &t);
   QueueTrainer(t);

@@ -84,7 +84,17 @@ struct SimsparkConfig {
   /// robot_type, unum and team_name.
   std::vector<SimsparkAgent> agents;
   /// Send (syn) every cycle (the server's $agentSyncMode; required for repeatable results).
+  /// Without it (a real-time server) Step reads every percept that has come since the last
+  /// one and keeps the newest (with the newest vision among them), so a slow cycle does not
+  /// leave the agent behind the server.
   bool sync_mode = true;
+  /// Open the trainer (monitor) connection: its state stream is the ground truth, its
+  /// commands place robots and ball and set the play mode. A league agent has none (false):
+  /// Reset only (re)connects and zeroes the commands, PlaceRobot always beams (the server
+  /// honours a beam in BeforeKickOff and Goal_* only), PlaceBall, SetPlayMode and KickOff do
+  /// nothing, no touches are inferred, and the ground-truth fields of the perception stay as
+  /// the See's ground-truth options give them (none on a league server).
+  bool trainer = true;
   /// ms every blocking wait of a running episode (send, the next perceptor message) may take
   /// before the server counts as gone. rcssserver3d answers a sync-mode cycle in well under
   /// a millisecond; the default leaves room for a loaded 2-core machine.
@@ -147,8 +157,8 @@ class SimsparkWorld final : public Simulator {
   double time() const override;
 
   /// (agent (unum N)(team SIDE)(move X Y Z ROT)) with ROT = heading - 90 (noise = false);
-  /// with noise, a (beam ...) effector instead, with the server's own beam noise (honoured
-  /// only in BeforeKickOff and Goal_*).
+  /// with noise, or without a trainer, a (beam ...) effector instead, with the server's own
+  /// beam noise (honoured only in BeforeKickOff and Goal_*).
   void PlaceRobot(int robot, double x, double y, double heading_deg, bool noise = false) override;
   /// (ball (pos X Y Z)(vel VX VY VZ)).
   void PlaceBall(const Vec3& pos, const Vec3& vel = Vec3::Zero()) override;
@@ -204,6 +214,8 @@ class SimsparkWorld final : public Simulator {
   // waits for agent's next perceptor message and applies it; a timeout is a fault unless
   // `timed_out` is given (then *timed_out is set and false returned, no fault)
   bool Receive(int agent, int timeout_ms, bool* timed_out = nullptr);
+  // applies every perceptor message of `agent` already received or waiting (real-time mode)
+  bool CatchUpAgent(int agent);
   // the fault of a missing percept: the connect budget while joining, else the cycle's
   void FailNoPercept(int timeout_ms);
   bool ApplyPerceptorMessage(int agent, std::string_view payload);

@@ -26,7 +26,9 @@ namespace {
 /// Answers each agent message with one perceptor message and one monitor update.
 class FakeServer {
  public:
-  enum class Mode { kNormal, kSilent };
+  /// kRealTime: a perceptor message every 20 ms of wall clock from the scene on, whatever
+  /// the agent sends (a real-time server; the others answer each agent message)
+  enum class Mode { kNormal, kSilent, kRealTime };
 
   /// scene_delay_ms: the first percept of a connection comes that late (rcssserver3d builds
   /// the robot's scene first: 2-3 s).
@@ -56,6 +58,7 @@ class FakeServer {
     std::vector<net::TrainerCommand> trainer;
     std::string trainer_text;
     int connections = 0;
+    int monitor_connections = 0;
   };
   Record record() {
     std::lock_guard<std::mutex> lock(mu_);
@@ -89,9 +92,18 @@ class FakeServer {
         monitor_ = std::move(s);
         monitor_decoder_.Reset();
         encoder_ = net::MonitorEncoder();
+        std::lock_guard<std::mutex> lock(mu_);
+        ++record_.monitor_connections;
       }
       ReadMonitor();
       if (ia >= 0 && agent_.valid()) ReadAgent();
+      const auto now = std::chrono::steady_clock::now();
+      if (mode_ == Mode::kRealTime && agent_.valid() && answered_ > 0 &&
+          now - last_push_ >= std::chrono::milliseconds(20)) {
+        last_push_ = now;
+        ++cycle_;
+        SendPercept();
+      }
     }
   }
 
@@ -128,6 +140,10 @@ class FakeServer {
         record_.agent.push_back(m);
       }
       if (mode_ == Mode::kSilent) continue;
+      if (mode_ == Mode::kRealTime) {  // pushed by the loop
+        answered_ = 1;
+        continue;
+      }
       if (answered_++ == 0 && scene_delay_ms_ > 0) {
         std::this_thread::sleep_for(std::chrono::milliseconds(scene_delay_ms_));
       }
@@ -144,7 +160,17 @@ class FakeServer {
     if (r.status == net::IoStatus::kClosed) agent_.Close();
   }
 
-  void SendPercept() {
+  // `count` cycles' perceptor messages in one send
+  void SendPercept(int count = 1) {
+    std::string out;
+    for (int k = 0; k < count; ++k) {
+      if (k > 0) ++cycle_;
+      AppendPercept(&out);
+    }
+    net::SendAll(agent_, out, 1000);
+  }
+
+  void AppendPercept(std::string* out_text) {
     net::PerceptorMessage p;
     p.time = 10.0 + 0.02 * cycle_;
     p.has_game_state = true;
@@ -166,11 +192,9 @@ class FakeServer {
       p.joints.push_back({std::string(robot::PerceptorName(j)), j + 0.25});
     }
     p.force_resistance.push_back({"lf", {0.01, 0.02, -0.01}, {0, 0.5, 20}});
-    std::string out;
-    const size_t b = net::BeginFrame(&out);
-    net::AppendPerceptorMessage(p, &out);
-    net::EndFrame(&out, b);
-    net::SendAll(agent_, out, 1000);
+    const size_t b = net::BeginFrame(out_text);
+    net::AppendPerceptorMessage(p, out_text);
+    net::EndFrame(out_text, b);
   }
 
   void SendMonitor() {
@@ -204,6 +228,7 @@ class FakeServer {
   int cycle_ = 0;
   bool init_seen_ = false, sent_unum_ = false;
   std::atomic<bool> stop_{false};
+  std::chrono::steady_clock::time_point last_push_;
   std::mutex mu_;
   Record record_;
   std::string mode_name_ = "BeforeKickOff";
@@ -286,6 +311,64 @@ TEST(SimsparkWorld, TracksTheBallAndTorsoFromTheMonitorStream) {
   const long long n = w.monitor_messages();
   for (int i = 0; i < 50 && w.monitor_messages() < n + 3; ++i) w.Step();
   EXPECT_GT(w.perception(0).ball_vel.x(), 0.0);
+}
+
+TEST(SimsparkWorld, WithoutATrainerItIsALeagueAgentThatBeamsAndSendsNoTrainerCommand) {
+  FakeServer fake;
+  SimsparkConfig c = fake.Config();
+  c.trainer = false;
+  SimsparkWorld w(c);
+  ASSERT_FALSE(w.fault().active) << w.fault().what;
+  EXPECT_TRUE(w.connected());
+  w.Reset();
+  w.PlaceBall(Vec3(1, 2, 0.042));
+  w.SetPlayMode(PlayMode::kPlayOn);
+  w.KickOff(Team::kLeft);
+  w.PlaceRobot(0, -3.5, 1.25, 30.0);  // no trainer: a beam
+  for (int i = 0; i < 5; ++i) w.Step();
+  ASSERT_FALSE(w.fault().active) << w.fault().what;
+  const auto rec = fake.record();
+  EXPECT_EQ(rec.monitor_connections, 0);
+  EXPECT_TRUE(rec.trainer.empty());
+  int beams = 0;
+  for (const net::AgentMessage& m : rec.agent) {
+    if (!m.beam) continue;
+    ++beams;
+    EXPECT_DOUBLE_EQ(m.beam->x, -3.5);
+    EXPECT_DOUBLE_EQ(m.beam->y, 1.25);
+    EXPECT_DOUBLE_EQ(m.beam->rot_deg, 30.0);
+  }
+  EXPECT_EQ(beams, 1);
+  // the game is the server's: its play mode, not the one asked for
+  EXPECT_EQ(w.perception(0).play_mode, PlayMode::kBeforeKickOff);
+}
+
+TEST(SimsparkWorld, InRealTimeModeAStepTakesEveryPerceptThatCameAndKeepsTheNewest) {
+  for (const bool sync : {true, false}) {
+    FakeServer fake(FakeServer::Mode::kRealTime);
+    SimsparkConfig c = fake.Config();
+    c.sync_mode = sync;
+    SimsparkWorld w(c);
+    ASSERT_FALSE(w.fault().active) << w.fault().what;
+    for (int i = 0; i < 3; ++i) w.Step();
+    // a slow cycle: the server goes on (a percept every 20 ms)
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    const double t0 = w.time();
+    w.Step();
+    ASSERT_FALSE(w.fault().active) << w.fault().what;
+    const double caught_up = w.time() - t0;
+    w.Step();
+    const double next = w.time() - t0 - caught_up;
+    if (sync) {  // one percept a step: behind by the cycles it missed
+      EXPECT_NEAR(caught_up, 0.02, 1e-9);
+      EXPECT_NEAR(next, 0.02, 1e-9);
+    } else {  // the newest, then the one after it
+      EXPECT_GT(caught_up, 0.1);
+      EXPECT_LT(next, 0.07);
+    }
+    const auto rec = fake.record();
+    EXPECT_EQ(rec.agent.back().syn, sync);
+  }
 }
 
 template <typename T>

@@ -1,0 +1,175 @@
+#include "ksobi/behavior/team/agent.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "ksobi/behavior/team/game.h"
+#include "ksobi/behavior/worldmodel/modelled_world.h"
+#include "ksobi/common/error.h"
+#include "ksobi/sim/field.h"
+
+namespace ksobi::behavior {
+
+namespace {
+
+// rad/s that bring joint `j` from `now_deg` toward `want_deg` (half the way each cycle)
+double Toward(double want_deg, double now_deg) {
+  return std::clamp(DegToRad(want_deg - now_deg) / sim::kCycle * 0.5, -4.0, 4.0);
+}
+
+// which team kicks off after `m` (a BeforeKickOff at game time t, or a goal pause)
+sim::Team KicksOff(sim::PlayMode m, double game_time, double half_time) {
+  if (m == sim::PlayMode::kGoalLeft) return sim::Team::kRight;
+  if (m == sim::PlayMode::kGoalRight) return sim::Team::kLeft;
+  return game_time < half_time ? sim::Team::kLeft : sim::Team::kRight;
+}
+
+bool BeamAllowed(sim::PlayMode m) {
+  return m == sim::PlayMode::kBeforeKickOff || m == sim::PlayMode::kGoalLeft ||
+         m == sim::PlayMode::kGoalRight;
+}
+
+}  // namespace
+
+std::string AgentConfig::Validate() const {
+  if (team_name.empty()) return "team_name must not be empty";
+  if (unum < 1 || unum > 11) return "unum must be in 1..11";
+  if (!(half_time_s > 0)) return "half_time_s must be above 0";
+  if (!(max_time_s >= 0)) return "max_time_s must be >= 0";
+  if (game_over_cycles < 0) return "game_over_cycles must be >= 0";
+  if (!(head_pan_deg >= 0 && head_pan_deg <= 119)) return "head_pan_deg must be in [0, 119]";
+  if (!(head_pan_s > 0)) return "head_pan_s must be above 0";
+  if (!(teammate_age_s >= 0) || !(opponent_age_s >= 0)) return "ages must be >= 0";
+  return "";
+}
+
+nlohmann::json AgentResultToJson(const AgentResult& r) {
+  return {{"team", r.team_name},
+          {"unum", r.unum},
+          {"side", sim::SideName(r.side)},
+          {"cycles", r.cycles},
+          {"game_time_s", r.game_time_s},
+          {"score_own", r.score_own},
+          {"score_opponent", r.score_opponent},
+          {"beams", r.beams},
+          {"stats", TeamStatsToJson(r.stats)},
+          {"falls", r.stats.falls},
+          {"localized_fraction", r.localized_fraction},
+          {"ball_seen_fraction", r.ball_seen_fraction},
+          {"ended", r.ended},
+          {"fault", r.fault},
+          {"fault_what", r.fault_what}};
+}
+
+AgentResult RunAgent(sim::Simulator& world, sim::Team side, const TeamAssets& assets,
+                     const AgentConfig& c) {
+  if (const std::string e = c.Validate(); !e.empty()) throw InputError("agent: " + e);
+  const TeamConfig& team = assets.config;
+  int index = -1;
+  for (size_t i = 0; i < team.players.size(); ++i)
+    if (team.players[i].unum == c.unum) index = static_cast<int>(i);
+  if (index < 0)
+    throw InputError("agent: team " + team.name + " has no player " + std::to_string(c.unum));
+  if (world.num_robots() != 1)
+    throw InputError("agent: the world has " + std::to_string(world.num_robots()) +
+                     " robots, an agent plays one");
+  if (world.description(0).type != team.players[index].type)
+    throw InputError("agent: player " + std::to_string(c.unum) + " of team " + team.name +
+                     " is type " + std::to_string(team.players[index].type) + ", the robot " +
+                     std::to_string(world.description(0).type));
+  if (side != sim::Team::kLeft && side != sim::Team::kRight)
+    throw InputError("agent: no side (the server has not confirmed the agent)");
+
+  AgentResult r;
+  r.team_name = c.team_name;
+  r.unum = c.unum;
+  r.side = side;
+  WorldModelConfig wc;
+  wc.team = c.team_name;
+  wc.unum = c.unum;
+  ModelledWorld mw(world, {{0, wc}});
+  const WorldModel& wm = mw.model(0);
+  std::vector<int> robots(team.players.size(), -1);
+  robots[index] = 0;
+  TeamPlay play(mw, side, robots, assets);
+  play.SetViewSource([&] {
+    FieldView v;
+    v.own.resize(team.players.size());
+    if (wm.ball().known) v.ball = wm.ball().pos;
+    v.own[index] = Vec2(wm.self().pose.x, wm.self().pose.y);
+    for (const PlayerEstimate& pe : wm.players()) {
+      const double age = wm.time() - pe.last_seen_time;
+      if (pe.teammate) {
+        if (age > c.teammate_age_s) continue;
+        for (size_t j = 0; j < team.players.size(); ++j)
+          if (team.players[j].unum == pe.unum && static_cast<int>(j) != index) v.own[j] = pe.pos;
+      } else if (age <= c.opponent_age_s) {
+        v.opponents.push_back(pe.pos);
+      }
+    }
+    return v;
+  });
+
+  sim::PlayMode last = sim::PlayMode::kGameOver;  // anything but the first cycle's mode
+  int over = 0, localized = 0, ball_seen = 0;
+  const double t0 = mw.time();
+  for (;;) {
+    const sim::Perception& p = mw.perception(0);
+    const sim::PlayMode m = mw.referee().play_mode();
+    if (m != last && BeamAllowed(m)) {
+      play.Beam(KicksOff(m, p.game_time, c.half_time_s) == side);
+      ++r.beams;
+    }
+    last = m;
+    play.Command();
+    // the head: toward the ball while going for it, else a swing over the landmarks
+    const TeamPlay::Mode mode = play.mode(index);
+    if (mode == TeamPlay::Mode::kFormation || mode == TeamPlay::Mode::kApproach ||
+        mode == TeamPlay::Mode::kDribble) {
+      double want = 0;
+      const Pose2 me = wm.self().pose;
+      if (mode != TeamPlay::Mode::kFormation && wm.ball().known) {
+        const Vec2 d = wm.ball().pos - Vec2(me.x, me.y);
+        want = std::clamp(RadToDeg(WrapRad(std::atan2(d.y(), d.x()) - me.heading)), -60.0, 60.0);
+      } else if (c.head_pan_deg > 0) {
+        want = c.head_pan_deg * std::sin(2 * kPi * (p.time - t0) / c.head_pan_s);
+      }
+      mw.SetJointVelocity(0, robot::kHe1, Toward(want, p.joint_deg[robot::kHe1]));
+    }
+    mw.Step();
+    if (mw.fault().active) {
+      r.fault = true;
+      r.fault_what = mw.fault().what;
+      r.ended = "fault";
+      break;
+    }
+    ++r.cycles;
+    play.Observe();
+    localized += wm.SelfAge() < 1.0;
+    ball_seen += wm.BallAge() < 1.0;
+    if (mw.referee().play_mode() == sim::PlayMode::kGameOver && ++over > c.game_over_cycles) {
+      r.ended = "game_over";
+      break;
+    }
+    if (c.max_time_s > 0 && mw.time() - t0 >= c.max_time_s - 1e-9) {
+      r.ended = "max_time";
+      break;
+    }
+    if (c.stop && c.stop->load()) {
+      r.ended = "stopped";
+      break;
+    }
+  }
+  const sim::Perception& p = mw.perception(0);
+  r.game_time_s = p.game_time;
+  r.score_own = side == sim::Team::kLeft ? p.score_left : p.score_right;
+  r.score_opponent = side == sim::Team::kLeft ? p.score_right : p.score_left;
+  r.stats = play.stats();
+  r.localized_fraction = r.cycles > 0 ? static_cast<double>(localized) / r.cycles : 0;
+  r.ball_seen_fraction = r.cycles > 0 ? static_cast<double>(ball_seen) / r.cycles : 0;
+  return r;
+}
+
+}  // namespace ksobi::behavior
