@@ -61,12 +61,12 @@ void RegisterAgent(CLI::App& app) {
     if (o->json) {
       std::printf("%s\n", behavior::AgentResultToJson(r).dump().c_str());
     } else {
-      std::printf("%s %d (%s): %d cycles, game time %.1f s, score %d:%d, falls %d, kicks %d, "
-                  "localized %.0f %%, ended %s%s\n",
-                  r.team_name.c_str(), r.unum, sim::SideName(r.side), r.cycles, r.game_time_s,
-                  r.score_own, r.score_opponent, r.stats.falls, r.stats.kicks,
-                  100 * r.localized_fraction, r.ended.c_str(),
-                  r.fault ? (": " + r.fault_what).c_str() : "");
+      std::printf(
+          "%s %d (%s): %d cycles, game time %.1f s, score %d:%d, falls %d, kicks %d, "
+          "localized %.0f %%, ended %s%s\n",
+          r.team_name.c_str(), r.unum, sim::SideName(r.side), r.cycles, r.game_time_s, r.score_own,
+          r.score_opponent, r.stats.falls, r.stats.kicks, 100 * r.localized_fraction,
+          r.ended.c_str(), r.fault ? (": " + r.fault_what).c_str() : "");
     }
     if (r.fault && r.cycles == 0) throw ExitStatus{kExitWorldFaults, ""};
   });

@@ -15,6 +15,7 @@ add_library(ksobi_behavior
   team/team.cc
   team/game.cc
   team/agent.cc
+  team/model_view.cc
   worldmodel/world_model.cc
   worldmodel/world_model_eval.cc
   worldmodel/modelled_world.cc

@@ -18,7 +18,7 @@ struct AgentRunConfig {
   std::string data_dir;          ///< walk/, skills/, approach/
   std::string team_name;         ///< "" = the team file's name
   int unum = 1;
-  int type = -1;         ///< -1 = the team file's type for unum (another is an InputError)
+  int type = -1;           ///< -1 = the team file's type for unum (another is an InputError)
   bool sync_mode = false;  ///< send (syn) each cycle (a server in agent sync mode)
   int connect_timeout_ms = sim::kDefaultConnectTimeoutMs;
   int cycle_timeout_ms = sim::kDefaultCycleTimeoutMs;

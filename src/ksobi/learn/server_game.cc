@@ -24,7 +24,9 @@ namespace ksobi::learn {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double Since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 struct Child {
   int pid = -1;
@@ -50,14 +52,15 @@ void Reap(std::vector<Child>& children, bool early) {
 }
 
 int Running(const std::vector<Child>& children) {
-  return static_cast<int>(std::count_if(children.begin(), children.end(),
-                                        [](const Child& c) { return c.running; }));
+  return static_cast<int>(
+      std::count_if(children.begin(), children.end(), [](const Child& c) { return c.running; }));
 }
 
 // the robots of `side` on the monitor
 int OnField(const net::MonitorState& s, net::Side side) {
-  return static_cast<int>(std::count_if(s.robots.begin(), s.robots.end(),
-                                        [&](const net::MonitorRobot& r) { return r.team == side; }));
+  return static_cast<int>(
+      std::count_if(s.robots.begin(), s.robots.end(),
+                    [&](const net::MonitorRobot& r) { return r.team == side; }));
 }
 
 bool FallenTorso(const net::Matrix4& m) {
@@ -96,7 +99,8 @@ std::string ServerGameConfig::Validate() const {
 
 nlohmann::json ServerGameResultToJson(const ServerGameResult& r) {
   nlohmann::json goals = nlohmann::json::array();
-  for (const behavior::GoalRecord& g : r.goals) goals.push_back({{"time", g.time}, {"side", g.side}});
+  for (const behavior::GoalRecord& g : r.goals)
+    goals.push_back({{"time", g.time}, {"side", g.side}});
   return {{"score_left", r.score_left},
           {"score_right", r.score_right},
           {"goals", goals},

@@ -27,11 +27,11 @@ struct ServerGameConfig {
   std::string left, right;  ///< team files
   /// players of each team: the first N of its file (0: all); a full game is 11
   int players = 0;
-  std::string agent_program;  ///< the ksobi binary the agents run
-  bool sync_mode = true;      ///< the agents send (syn) (a server in agent sync mode)
-  double half_time_s = 300;   ///< the server's HalfTime
-  double game_time_s = 60;    ///< s of game time to play (at most two halves)
-  double kickoff_wait_s = 1;  ///< s of BeforeKickOff before the kick-off
+  std::string agent_program;        ///< the ksobi binary the agents run
+  bool sync_mode = true;            ///< the agents send (syn) (a server in agent sync mode)
+  double half_time_s = 300;         ///< the server's HalfTime
+  double game_time_s = 60;          ///< s of game time to play (at most two halves)
+  double kickoff_wait_s = 1;        ///< s of BeforeKickOff before the kick-off
   int connect_timeout_ms = 120000;  ///< for all agents of a team to appear on the monitor
   /// ms the monitor may stay silent once the game runs before the server counts as gone
   int stall_timeout_ms = 30000;
@@ -45,7 +45,7 @@ struct ServerGameResult {
   int falls_left = 0, falls_right = 0;      ///< from the monitor's torsos
   int agents = 0;                           ///< started
   int agents_joined = 0;                    ///< seen on the monitor
-  int agents_crashed = 0;  ///< ended before they were stopped, or without a result
+  int agents_crashed = 0;                   ///< ended before they were stopped, or without a result
   std::vector<nlohmann::json> agent_results;  ///< each agent's JSON (in start order)
   double game_time_s = 0;
   double wall_s = 0;

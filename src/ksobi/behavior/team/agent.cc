@@ -14,11 +14,6 @@ namespace ksobi::behavior {
 
 namespace {
 
-// rad/s that bring joint `j` from `now_deg` toward `want_deg` (half the way each cycle)
-double Toward(double want_deg, double now_deg) {
-  return std::clamp(DegToRad(want_deg - now_deg) / sim::kCycle * 0.5, -4.0, 4.0);
-}
-
 // which team kicks off after `m` (a BeforeKickOff at game time t, or a goal pause)
 sim::Team KicksOff(sim::PlayMode m, double game_time, double half_time) {
   if (m == sim::PlayMode::kGoalLeft) return sim::Team::kRight;
@@ -39,9 +34,9 @@ std::string AgentConfig::Validate() const {
   if (!(half_time_s > 0)) return "half_time_s must be above 0";
   if (!(max_time_s >= 0)) return "max_time_s must be >= 0";
   if (game_over_cycles < 0) return "game_over_cycles must be >= 0";
-  if (!(head_pan_deg >= 0 && head_pan_deg <= 119)) return "head_pan_deg must be in [0, 119]";
-  if (!(head_pan_s > 0)) return "head_pan_s must be above 0";
-  if (!(teammate_age_s >= 0) || !(opponent_age_s >= 0)) return "ages must be >= 0";
+  if (!(head.pan_deg >= 0 && head.pan_deg <= 119)) return "head.pan_deg must be in [0, 119]";
+  if (!(head.pan_s > 0)) return "head.pan_s must be above 0";
+  if (!(view.teammate_age_s >= 0) || !(view.opponent_age_s >= 0)) return "ages must be >= 0";
   return "";
 }
 
@@ -94,23 +89,7 @@ AgentResult RunAgent(sim::Simulator& world, sim::Team side, const TeamAssets& as
   std::vector<int> robots(team.players.size(), -1);
   robots[index] = 0;
   TeamPlay play(mw, side, robots, assets);
-  play.SetViewSource([&] {
-    FieldView v;
-    v.own.resize(team.players.size());
-    if (wm.ball().known) v.ball = wm.ball().pos;
-    v.own[index] = Vec2(wm.self().pose.x, wm.self().pose.y);
-    for (const PlayerEstimate& pe : wm.players()) {
-      const double age = wm.time() - pe.last_seen_time;
-      if (pe.teammate) {
-        if (age > c.teammate_age_s) continue;
-        for (size_t j = 0; j < team.players.size(); ++j)
-          if (team.players[j].unum == pe.unum && static_cast<int>(j) != index) v.own[j] = pe.pos;
-      } else if (age <= c.opponent_age_s) {
-        v.opponents.push_back(pe.pos);
-      }
-    }
-    return v;
-  });
+  play.SetViewSource([&] { return ModelView(mw, robots, team, c.view); });
 
   sim::PlayMode last = sim::PlayMode::kGameOver;  // anything but the first cycle's mode
   int over = 0, localized = 0, ball_seen = 0;
@@ -124,20 +103,7 @@ AgentResult RunAgent(sim::Simulator& world, sim::Team side, const TeamAssets& as
     }
     last = m;
     play.Command();
-    // the head: toward the ball while going for it, else a swing over the landmarks
-    const TeamPlay::Mode mode = play.mode(index);
-    if (mode == TeamPlay::Mode::kFormation || mode == TeamPlay::Mode::kApproach ||
-        mode == TeamPlay::Mode::kDribble) {
-      double want = 0;
-      const Pose2 me = wm.self().pose;
-      if (mode != TeamPlay::Mode::kFormation && wm.ball().known) {
-        const Vec2 d = wm.ball().pos - Vec2(me.x, me.y);
-        want = std::clamp(RadToDeg(WrapRad(std::atan2(d.y(), d.x()) - me.heading)), -60.0, 60.0);
-      } else if (c.head_pan_deg > 0) {
-        want = c.head_pan_deg * std::sin(2 * kPi * (p.time - t0) / c.head_pan_s);
-      }
-      mw.SetJointVelocity(0, robot::kHe1, Toward(want, p.joint_deg[robot::kHe1]));
-    }
+    MoveHead(mw, 0, wm, play.mode(index), c.head);
     mw.Step();
     if (mw.fault().active) {
       r.fault = true;

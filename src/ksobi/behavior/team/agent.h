@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "ksobi/behavior/team/model_view.h"
 #include "ksobi/behavior/team/team.h"
 #include "ksobi/sim/simulator.h"
 
@@ -26,12 +27,10 @@ struct AgentConfig {
   /// s: a BeforeKickOff before this game time is the first half's (the left team kicks off),
   /// after it the second's (the right team); rcssserver3d's HalfTime
   double half_time_s = 300;
-  double max_time_s = 0;           ///< s of the world's time to play (0: until the game ends)
-  int game_over_cycles = 25;       ///< cycles it stays after GameOver
-  double head_pan_deg = 60;        ///< the head's yaw swings +/- this while it walks to a spot
-  double head_pan_s = 4;           ///< s per swing
-  double teammate_age_s = 2;       ///< a teammate seen longer ago than this is not in the view
-  double opponent_age_s = 4;       ///< the same for an opponent
+  double max_time_s = 0;      ///< s of the world's time to play (0: until the game ends)
+  int game_over_cycles = 25;  ///< cycles it stays after GameOver
+  HeadConfig head;
+  ModelViewConfig view;
   const std::atomic<bool>* stop = nullptr;  ///< set: leave after this cycle
   std::string Validate() const;
 };

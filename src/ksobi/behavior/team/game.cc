@@ -1,5 +1,8 @@
 #include "ksobi/behavior/team/game.h"
 
+#include "ksobi/behavior/team/model_view.h"
+#include "ksobi/behavior/worldmodel/modelled_world.h"
+
 #include <chrono>
 #include <cmath>
 
@@ -65,6 +68,8 @@ sim::SceneConfig GameScene(const TeamConfig& left, const TeamConfig& right) {
   // time), the replayed traces keep their figures, and falls stay as they were within the
   // games' spread (2 x 30 s games, seeds 1-5: 37 falls in all against 32; docs/physics.md)
   scene.physics.motor_constraint_solimp = 0.999;
+  // a team on its world models needs its cameras (every robot's: they see each other)
+  scene.vision = !left.ground_truth || !right.ground_truth;
   for (const PlayerConfig& p : left.players)
     scene.robots.push_back({p.type, sim::Team::kLeft, p.unum});
   for (const PlayerConfig& p : right.players)
@@ -90,7 +95,32 @@ GameResult RunGame(sim::Simulator& world, const TeamAssets& left, const TeamAsse
   std::vector<int> lr, rr;
   for (int i = 0; i < nl; ++i) lr.push_back(i);
   for (int i = 0; i < nr; ++i) rr.push_back(nl + i);
-  TeamPlay L(world, sim::Team::kLeft, lr, left), R(world, sim::Team::kRight, rr, right);
+  // each team plays on the world itself (its ground truth) or on its players' world models
+  // of it (the perceptors'; the embedded world's vision names the teams left and right)
+  auto modelled = [&](const TeamAssets& a, const std::vector<int>& robots,
+                      const char* name) -> std::unique_ptr<ModelledWorld> {
+    if (a.config.ground_truth) return nullptr;
+    std::vector<ModelledRobot> m;
+    for (size_t i = 0; i < robots.size(); ++i) {
+      WorldModelConfig wc;
+      wc.team = name;
+      wc.unum = a.config.players[i].unum;
+      m.push_back({robots[i], wc});
+    }
+    return std::make_unique<ModelledWorld>(world, m);
+  };
+  const std::unique_ptr<ModelledWorld> lm = modelled(left, lr, "left");
+  const std::unique_ptr<ModelledWorld> rm = modelled(right, rr, "right");
+  TeamPlay L(lm ? static_cast<sim::Simulator&>(*lm) : world, sim::Team::kLeft, lr, left);
+  TeamPlay R(rm ? static_cast<sim::Simulator&>(*rm) : world, sim::Team::kRight, rr, right);
+  if (lm) L.SetViewSource([&] { return ModelView(*lm, lr, left.config); });
+  if (rm) R.SetViewSource([&] { return ModelView(*rm, rr, right.config); });
+  auto heads = [](const std::unique_ptr<ModelledWorld>& m, const TeamPlay& t,
+                  const std::vector<int>& robots) {
+    if (!m) return;
+    for (size_t i = 0; i < robots.size(); ++i)
+      MoveHead(*m, robots[i], m->model(robots[i]), t.mode(static_cast<int>(i)), HeadConfig{});
+  };
   Rng coin(c.seed);
   const sim::Team first = coin.Uniform(0, 1) < 0.5 ? sim::Team::kLeft : sim::Team::kRight;
   sim::Team next = first;
@@ -116,6 +146,8 @@ GameResult RunGame(sim::Simulator& world, const TeamAssets& left, const TeamAsse
     }
     L.Command();
     R.Command();
+    heads(lm, L, lr);
+    heads(rm, R, rr);
     world.Step();
     ++r.cycles;
     if (world.fault().active) {
@@ -123,6 +155,8 @@ GameResult RunGame(sim::Simulator& world, const TeamAssets& left, const TeamAsse
       r.fault_what = world.fault().what;
       break;
     }
+    if (lm) lm->Update();
+    if (rm) rm->Update();
     L.Observe();
     R.Observe();
     const sim::Referee& ref = world.referee();

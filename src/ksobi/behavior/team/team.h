@@ -4,10 +4,11 @@
 /// going to the ball as the team's one ball player (the approach and kick of section 6, or a
 /// dribble), running the shipped kick-off pair at its own kick-offs, getting up after a fall,
 /// and recovering the walk's stance after a skill. The team decides who goes to the ball
-/// (the field player nearest to it by the time a walk takes, kept against small changes). Its
-/// world model is the world's ground truth (TeamConfig.ground_truth; the model from the
-/// perceptors is not built yet). Command sets every player's joint velocities for one cycle;
-/// the caller steps the world (both teams share the step) and calls Observe. See docs/games.md.
+/// (the field player nearest to it by the time a walk takes, kept against small changes). It
+/// decides from a FieldView: the world's ground truth, or its players' world models
+/// (ModelledWorld and ModelView, team/model_view.h) when the world it is given is modelled. Command
+/// sets every player's joint velocities for one cycle; the caller steps the world (both teams share
+/// the step) and calls Observe. See docs/games.md.
 
 #include <array>
 #include <functional>

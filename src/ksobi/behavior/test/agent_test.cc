@@ -2,6 +2,8 @@
 // the world model) and one player run as an agent.
 
 #include "ksobi/behavior/team/agent.h"
+#include "ksobi/behavior/team/game.h"
+#include "ksobi/behavior/team/model_view.h"
 
 #include <gtest/gtest.h>
 
@@ -61,6 +63,37 @@ TEST(ModelledWorld, RefusesARobotNotInTheWorldOrListedTwice) {
   EXPECT_THROW(ModelledWorld(*world, {{1, {}}}), InputError);
   EXPECT_THROW(ModelledWorld(*world, {{-1, {}}}), InputError);
   EXPECT_THROW(ModelledWorld(*world, {{0, {}}, {0, {}}}), InputError);
+}
+
+TEST(ModelView, TheTeamsViewIsWhatItsPlayersSaw) {
+  TeamConfig left, right;
+  left.players = {{1, 0, "field", -5, 0}, {2, 0, "field", -5, 2}};
+  right.players = {{1, 0, "field", -5, 0}};
+  right.ground_truth = true;
+  const sim::SceneConfig scene = GameScene(left, right);
+  EXPECT_TRUE(scene.vision);  // a team on its models: the cameras on
+  const auto world = sim::MakeWorldFactory(scene, {}, 6)();
+  world->Reset();
+  world->SetPlayMode(sim::PlayMode::kPlayOn);
+  ModelledWorld mw(*world, {{0, {.team = "left", .unum = 1}}, {1, {.team = "left", .unum = 2}}});
+  mw.PlaceRobot(0, -3, 0, 0);
+  mw.PlaceRobot(1, -1.8, 1.3, -90);  // in 0's view
+  mw.PlaceRobot(2, -1, 0.5, 180);
+  world->PlaceBall(Vec3(-2, 0.4, sim::kBallRadius));
+  for (int i = 0; i < 60; ++i) mw.Step();
+  const FieldView v = ModelView(mw, {0, 1}, left);
+  ASSERT_TRUE(v.own[0] && v.own[1]);
+  EXPECT_LT((*v.own[0] - world->perception(0).torso_pos.head<2>()).norm(), 0.15);
+  EXPECT_LT((*v.own[1] - world->perception(1).torso_pos.head<2>()).norm(), 0.15);
+  EXPECT_LT((v.ball - Vec2(-2, 0.4)).norm(), 0.2);
+  ASSERT_EQ(v.opponents.size(), 1u);
+  EXPECT_LT((v.opponents[0] - world->perception(2).torso_pos.head<2>()).norm(), 0.3);
+  // a player not controlled here is where a teammate saw it (player 2 is in 1's view)
+  const FieldView alone = ModelView(mw, {0, -1}, left);
+  ASSERT_TRUE(alone.own[1].has_value());
+  EXPECT_LT((*alone.own[1] - world->perception(1).torso_pos.head<2>()).norm(), 0.3);
+  // no view without the controlled robots' models
+  EXPECT_FALSE(GameScene(right, right).vision);
 }
 
 TeamConfig Pair() {
@@ -132,7 +165,7 @@ TEST(Agent, RefusesANumberNotInTheTeamAWorldOfManyRobotsOrNoSide) {
   c.unum = 2;
   EXPECT_THROW(RunAgent(*two, sim::Team::kLeft, *assets, c), InputError);
   EXPECT_THROW(RunAgent(*one, sim::Team::kNone, *assets, c), InputError);
-  c.head_pan_deg = std::nan("");
+  c.head.pan_deg = std::nan("");
   EXPECT_THROW(RunAgent(*one, sim::Team::kLeft, *assets, c), InputError);
 }
 

@@ -69,9 +69,7 @@ class ModelledWorld final : public sim::Simulator {
     world_.SetRefereeConfig(config);
   }
   const std::vector<sim::RefereeEvent>& events() const override { return world_.events(); }
-  const std::vector<sim::Reposition>& repositions() const override {
-    return world_.repositions();
-  }
+  const std::vector<sim::Reposition>& repositions() const override { return world_.repositions(); }
 
   /// The model of a modelled robot (KSOBI_CHECK otherwise).
   const WorldModel& model(int robot) const;
