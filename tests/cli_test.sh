@@ -339,6 +339,15 @@ python3 -c "import json; d = json.load(open('$root/data/teams/baseline.json')); 
 "$ksobi" game --right "$tmp/badteam.json" --half-time 1 > /dev/null 2> "$tmp/bt.err"; bt=$?
 check "a bad team file is refused, naming its field" bash -c "[ $bt -eq 1 ] && grep -q 'players\[3\].type' '$tmp/bt.err'"
 
+# the charging rule's scripted collision: at full speed the walker is taken off, at 0.3 m/s not
+"$ksobi" rules charging --json > "$tmp/ch1.json"
+"$ksobi" rules charging --speed 0.3 --gap 1.2 --json > "$tmp/ch2.json"
+check "rules charging: full speed charges, 0.3 m/s does not" python3 -c "
+import json, sys
+a = json.load(open('$tmp/ch1.json')); b = json.load(open('$tmp/ch2.json'))
+sys.exit(0 if a['charged'] and a['contact_s'] > 0 and abs(a['walker_end'][1] + 10.5) < 0.7 and a['speed_mps'] > 0.4
+         and not b['charged'] and b['contact_s'] > 0 and b['speed_mps'] < 0.4 and not a['fault'] and not b['fault'] else 1)"
+
 # league agents on ksobi serve: a game with two players a side, each `ksobi agent` its own
 # process on the agent port only, this one the referee; a player not in its team refused
 "$ksobi" serve --sync --agent-port 0 --monitor-port 0 --seed 3 --quiet 2> "$tmp/serve.err" &

@@ -24,6 +24,7 @@ add_executable(ksobi
   walk_verb.cc
   game_verb.cc
   agent_verb.cc
+  rules_verb.cc
   getup_verb.cc
   approach_verb.cc
   bench_walk.cc

@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   ksobi::app::RegisterWorldModel(app);
   ksobi::app::RegisterGame(app);
   ksobi::app::RegisterAgent(app);
+  ksobi::app::RegisterRules(app);
   ksobi::app::RegisterGetup(app);
   ksobi::app::RegisterApproach(app);
   ksobi::app::RegisterBenchWalk(*bench);

@@ -118,5 +118,6 @@ void RegisterApproach(CLI::App& app);
 void RegisterBenchWalk(CLI::App& bench);
 void RegisterWorldModel(CLI::App& app);
 void RegisterAgent(CLI::App& app);
+void RegisterRules(CLI::App& app);
 
 }  // namespace ksobi::app

@@ -16,6 +16,7 @@ add_library(ksobi_behavior
   team/game.cc
   team/agent.cc
   team/model_view.cc
+  team/rules_check.cc
   worldmodel/world_model.cc
   worldmodel/world_model_eval.cc
   worldmodel/modelled_world.cc

@@ -325,10 +325,127 @@ double Referee::ground_time(int robot) const {
   return robot >= 0 && robot < static_cast<int>(ground_s_.size()) ? ground_s_[robot] : 0.0;
 }
 
+namespace {
+constexpr double kMovedJump = 0.3;  // m in one cycle: the player was moved, not walking
+// deg between two directions, in [0, 180]
+double AngleBetween(double a_rad, double b_rad) {
+  return std::abs(RadToDeg(std::remainder(a_rad - b_rad, 2 * kPi)));
+}
+}  // namespace
+
+std::vector<size_t> Referee::Charging(double dt, const std::vector<PlayerState>& players,
+                                      const Vec3& ball) {
+  for (const PlayerState& p : players) {
+    const auto r = static_cast<size_t>(std::max(0, p.robot));
+    if (charge_.size() <= r) charge_.resize(r + 1);
+    ChargeState& c = charge_[r];
+    c.since_touch += dt;
+    c.since_moved += dt;
+    c.charging += dt;
+    if (!c.trail.empty() && (p.pos - c.trail.front()).norm() > kMovedJump) {
+      c.trail.clear();
+      c.since_moved = 0;
+    }
+    c.trail.insert(c.trail.begin(), p.pos);
+    if (c.trail.size() > 4) c.trail.pop_back();
+    if (WasTouching(p.robot)) c.since_touch = 0;
+  }
+  std::vector<size_t> fouls;
+  if (!config_.charging || IsPaused(mode_)) return fouls;
+  const RefereeConfig& k = config_;
+  const Vec2 b = ball.head<2>();
+  auto index_of = [&](int robot) {
+    for (size_t q = 0; q < players.size(); ++q)
+      if (players[q].robot == robot) return static_cast<int>(q);
+    return -1;
+  };
+  // the mean velocity over the last 3 cycles (fewer after a move)
+  auto velocity = [&](const ChargeState& c) -> Vec2 {
+    if (c.trail.size() < 2) return Vec2::Zero();
+    return (c.trail.front() - c.trail.back()) / (dt * static_cast<double>(c.trail.size() - 1));
+  };
+  auto goalie_in_area = [](const PlayerState& p) {
+    const double s = p.team == Team::kLeft ? -1.0 : 1.0;
+    return p.goalie && s * p.pos.x() >= kHalfLength - kPenaltyLength &&
+           std::abs(p.pos.y()) <= kPenaltyHalfWidth;
+  };
+  for (size_t i = 0; i < players.size(); ++i) {
+    for (size_t t = 0; t < players[i].touching.size(); ++t) {
+      const int jj = index_of(players[i].touching[t]);
+      if (jj <= static_cast<int>(i)) continue;  // each pair once
+      const size_t idx[2] = {i, static_cast<size_t>(jj)};
+      const PlayerState* pl[2] = {&players[idx[0]], &players[idx[1]]};
+      if (pl[0]->team == pl[1]->team || !pl[0]->standing || !pl[1]->standing) continue;
+      ChargeState* cs[2] = {&charge_[static_cast<size_t>(pl[0]->robot)],
+                            &charge_[static_cast<size_t>(pl[1]->robot)]};
+      if (cs[0]->since_moved < 1.0 - kTimeEps || cs[1]->since_moved < 1.0 - kTimeEps) continue;
+      Vec2 v[2], pos[2];
+      double sp[2], d[2], avb[2], avo[2];
+      bool goalie[2], charging[2];
+      for (int q = 0; q < 2; ++q) {
+        pos[q] = pl[q]->pos;
+        v[q] = velocity(*cs[q]);
+        sp[q] = v[q].norm();
+        d[q] = (pos[q] - b).norm();
+        const double heading = std::atan2(v[q].y(), v[q].x());
+        avb[q] = AngleBetween(heading, std::atan2(b.y() - pos[q].y(), b.x() - pos[q].x()));
+        goalie[q] = goalie_in_area(*pl[q]);
+        charging[q] = true;
+      }
+      for (int q = 0; q < 2; ++q) {
+        const Vec2 to = pos[1 - q] - pos[q];
+        avo[q] = AngleBetween(std::atan2(v[q].y(), v[q].x()), std::atan2(to.y(), to.x()));
+      }
+      if (d[0] < k.charging_max_ball_rules_dist || d[1] < k.charging_max_ball_rules_dist) {
+        // near the ball: one heading for the ball rather than for the other is not charging
+        for (int q = 0; q < 2; ++q)
+          charging[q] = avb[q] >= avo[q] && avb[q] >= k.charging_min_ball_speed_angle &&
+                        sp[q] >= k.charging_min_speed;
+        if (!charging[0] && !charging[1] && std::abs(d[0] - d[1]) > k.charging_min_delta_dist) {
+          // both for the ball: the one farther from it, unless both head alike at the other
+          const double dav = std::abs(avo[0] - avo[1]);
+          charging[0] =
+              d[0] > d[1] && (dav > k.charging_min_delta_angle || sp[1] < k.charging_min_speed);
+          charging[1] =
+              d[1] > d[0] && (dav > k.charging_min_delta_angle || sp[0] < k.charging_min_speed);
+        }
+      }
+      // the collision point: the mean of the pair's contact points
+      const Vec2 cp = t < players[i].touch_points.size() ? players[i].touch_points[t]
+                                                         : Vec2(0.5 * (pos[0] + pos[1]));
+      for (int q = 0; q < 2; ++q) {
+        Vec2 u = 0.5 * (cp + pos[1 - q]) - pos[q];
+        u = u.norm() > 1e-9 ? Vec2(u.normalized()) : Vec2::Zero();
+        charging[q] = charging[q] && sp[q] >= k.charging_min_speed &&
+                      v[q].dot(u) >= k.charging_min_collision_speed;
+      }
+      // the charged one shares the charger's immunity and its clock
+      for (int q = 0; q < 2; ++q) {
+        if (!charging[q]) continue;
+        if (goalie[q])
+          cs[1 - q]->since_touch = 0;
+        else if (cs[q]->since_touch < k.charging_immunity_s - kTimeEps)
+          cs[1 - q]->since_touch = std::min(cs[1 - q]->since_touch, cs[q]->since_touch);
+        cs[1 - q]->charging = std::min(cs[1 - q]->charging, cs[q]->charging);
+      }
+      if ((charging[0] && charging[1]) || (cp - b).norm() < k.charging_min_coll_ball_dist)
+        charging[0] = charging[1] = false;
+      for (int q = 0; q < 2; ++q) {
+        if (charging[q] && !goalie[q] && cs[q]->charging >= k.charging_collision_min_s - kTimeEps &&
+            cs[q]->since_touch >= k.charging_immunity_s - kTimeEps)
+          fouls.push_back(idx[q]);
+      }
+      if (!charging[0] && !charging[1]) cs[0]->charging = cs[1]->charging = 0;
+    }
+  }
+  return fouls;
+}
+
 std::vector<Reposition> Referee::PlacePlayers(double dt, const std::vector<PlayerState>& players,
                                               const Vec3& ball) {
   std::vector<Reposition> out;
   if (!config_.player_rules) return out;
+  const std::vector<size_t> charging = Charging(dt, players, ball);
   // where every player stands (moved ones at their new spot): safe spots keep away from them
   std::vector<Vec2> at;
   for (const PlayerState& p : players) at.push_back(p.pos);
@@ -388,6 +505,13 @@ std::vector<Reposition> Referee::PlacePlayers(double dt, const std::vector<Playe
   }
 
   if (!paused) {
+    // charging: off to the touch line on the side away from the ball (its team's half)
+    for (const size_t i : charging) {
+      const PlayerState& p = players[i];
+      const double x = (p.team == Team::kLeft ? -0.6 : 0.6) * (7 - p.unum);
+      const double y = (ball.y() < 0 ? 1.0 : -1.0) * (kHalfWidth + 0.5);
+      move_once(i, Vec2(x, y), "charging");
+    }
     // the automatic referee: robots down too long
     for (size_t i = 0; i < players.size(); ++i) {
       const PlayerState& p = players[i];

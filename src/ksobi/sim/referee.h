@@ -46,6 +46,18 @@ struct RefereeConfig {
   int max_touch_group = 2;          ///< MaxTouchGroupSize (0: off)
   int safe_attempts = 100;          ///< MaxNumSafeRepositionAttempts
   double safe_distance_m = 0.5;     ///< a spot is safe this far from every other player
+  /// Charging fouls (7.6, UseCharging; rcssserver3d 0.7.3's rule, docs/games.md): of two
+  /// opponents in contact, one that runs into the other is taken off to the touch line.
+  bool charging = true;
+  double charging_min_speed = 0.4;            ///< ChargingMinSpeed, m/s (3-cycle mean)
+  double charging_min_ball_speed_angle = 30;  ///< ChargingMinBallSpeedAngle, deg
+  double charging_min_delta_dist = 0.05;      ///< ChargingMinDeltaDist, m
+  double charging_min_delta_angle = 15;       ///< ChargingMinDeltaAng, deg
+  double charging_immunity_s = 1;             ///< ChargingImmunityTime (after a ball touch)
+  double charging_collision_min_s = 0.2;      ///< ChargingCollisionMinTime
+  double charging_max_ball_rules_dist = 1;    ///< ChargingMaxBallRulesDist, m
+  double charging_min_coll_ball_dist = 0.1;   ///< ChargingMinCollBallDist, m
+  double charging_min_collision_speed = 0.2;  ///< ChargingMinCollisionSpeed, m/s
 };
 
 /// A player as the rules see it, each cycle.
@@ -56,14 +68,18 @@ struct PlayerState {
   Vec2 pos = Vec2::Zero();    ///< m, torso centre on the field
   bool standing = true;       ///< upright (sim::Fallen false)
   bool on_ground = false;     ///< lying (torso centre below 0.2 m)
+  int unum = 0;               ///< uniform number (where a charging foul sends it)
   std::vector<int> touching;  ///< the robots (world indices) it is in contact with
+  /// the mean point of its contacts with touching[k] (field plane); empty: its position
+  std::vector<Vec2> touch_points;
 };
 
 /// A player the rules move (the world keeps its pose and joints: repositioned, not beamed).
 struct Reposition {
   int robot = 0;
   Vec2 to = Vec2::Zero();
-  /// before_kickoff, kickoff, set_piece, not_standing, on_ground, own_area, touch_group
+  /// before_kickoff, kickoff, set_piece, not_standing, on_ground, own_area, touch_group,
+  /// charging
   const char* why = "";
 };
 
@@ -122,8 +138,12 @@ class Referee {
   /// max_players_in_own_area of a team in its own penalty area the farthest from the ball
   /// (the goalie stays) are moved out in front of it; a group of players touching each other
   /// (through contacts, transitively) larger than max_touch_group keeps the members nearest
-  /// the ball and moves the others 1 m from the group toward their own goal. Every spot is
-  /// made safe: moved along y
+  /// the ball and moves the others 1 m from the group toward their own goal; of two opponents
+  /// in contact, one charging the other (RefereeConfig::charging: running into it at 0.4 m/s
+  /// and more, not for the ball, not within 1 s of its own ball touch) goes off to
+  /// (-/+0.6 (7 - unum), +/-10.5), its team's side, the touch line away from the ball. A
+  /// player that moved more than 0.3 m in one cycle (a beam, a move by the rules) is not
+  /// judged for charging for 1 s. Every spot is made safe: moved along y
   /// until safe_distance_m from every other player, at most safe_attempts tries.
   std::vector<Reposition> PlacePlayers(double dt, const std::vector<PlayerState>& players,
                                        const Vec3& ball);
@@ -190,6 +210,16 @@ class Referee {
   bool hold_ball_ = false;            ///< hold the ball at out_position_ during the pause
   std::vector<int> prev_touching_;    ///< robots touching the ball in the previous cycle
   std::vector<double> not_standing_s_, ground_s_;  ///< per robot index
+  // charging, per robot index: the last 4 positions (newest first), s since its last ball
+  // touch, since it was moved, since a collision of it was last found not charging
+  struct ChargeState {
+    std::vector<Vec2> trail;
+    double since_touch = 1e9, since_moved = 1e9, charging = 1e9;
+  };
+  std::vector<ChargeState> charge_;
+  // the charging fouls of this cycle: indices into `players`
+  std::vector<size_t> Charging(double dt, const std::vector<PlayerState>& players,
+                               const Vec3& ball);
 };
 
 }  // namespace ksobi::sim

@@ -4,6 +4,8 @@
 #include "ksobi/behavior/team/agent.h"
 #include "ksobi/behavior/team/game.h"
 #include "ksobi/behavior/team/model_view.h"
+#include "ksobi/behavior/team/rules_check.h"
+#include "ksobi/behavior/walk/walk_params.h"
 
 #include <gtest/gtest.h>
 
@@ -167,6 +169,31 @@ TEST(Agent, RefusesANumberNotInTheTeamAWorldOfManyRobotsOrNoSide) {
   EXPECT_THROW(RunAgent(*one, sim::Team::kNone, *assets, c), InputError);
   c.head.pan_deg = std::nan("");
   EXPECT_THROW(RunAgent(*one, sim::Team::kLeft, *assets, c), InputError);
+}
+
+TEST(ChargeTrial, AtFullSpeedTheWalkerIsTakenOffAtAWalkNot) {
+  sim::SceneConfig scene = sim::MakeScene(1, 0);
+  scene.robots = {{0, sim::Team::kLeft, 4}, {0, sim::Team::kRight, 3}};
+  const WalkParams walk = LoadWalkParams(kData + "/walk/normal.json", 0);
+  auto trial = [&](double speed, double gap) {
+    const auto world = sim::MakeWorldFactory(scene)();
+    world->Reset();
+    ChargeTrialConfig c;
+    c.forward_mps = speed;
+    c.gap_m = gap;
+    return RunChargeTrial(*world, walk, walk, c);
+  };
+  const ChargeTrialResult fast = trial(1.0, 3.0);
+  EXPECT_FALSE(fast.fault) << fast.fault_what;
+  EXPECT_TRUE(fast.charged);
+  EXPECT_GT(fast.speed_mps, 0.4);
+  EXPECT_GT(fast.time_s, fast.contact_s);
+  EXPECT_NEAR(fast.walker_end.x(), -1.8, 0.3);
+  EXPECT_NEAR(fast.walker_end.y(), -10.5, 0.3);  // the ball at (5, 5): the other touch line
+  const ChargeTrialResult slow = trial(0.3, 1.2);
+  EXPECT_FALSE(slow.charged);
+  EXPECT_GT(slow.contact_s, 0);
+  EXPECT_LT(slow.speed_mps, 0.4);
 }
 
 }  // namespace

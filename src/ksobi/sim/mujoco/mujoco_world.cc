@@ -463,19 +463,34 @@ void MujocoWorld::Step() {
       ps.pos = p.torso_pos.head<2>();
       ps.standing = !Fallen(p);
       ps.on_ground = !ps.standing && p.torso_pos.z() < kLyingTorsoHeight;
+      ps.unum = model_->scene().robots[r].unum;
       players_.push_back(ps);
     }
-    // who touches whom (the last sub-step's contacts)
+    // who touches whom, and where on average (the last sub-step's contacts)
+    pair_contacts_.assign(static_cast<size_t>(n), {});
     for (int c = 0; c < d_->ncon; ++c) {
       const int a = model_->geom_robot(d_->contact[c].geom1);
       const int b = model_->geom_robot(d_->contact[c].geom2);
       if (a < 0 || b < 0 || a == b) continue;
-      auto add = [](std::vector<int>& v, int r) {
-        if (std::find(v.begin(), v.end(), r) == v.end()) v.push_back(r);
+      const Vec2 at(d_->contact[c].pos[0], d_->contact[c].pos[1]);
+      auto add = [&](int self, int other) {
+        std::vector<int>& v = players_[self].touching;
+        const auto it = std::find(v.begin(), v.end(), other);
+        const size_t k = static_cast<size_t>(it - v.begin());
+        if (it == v.end()) {
+          v.push_back(other);
+          players_[self].touch_points.push_back(Vec2::Zero());
+          pair_contacts_[self].push_back(0);
+        }
+        players_[self].touch_points[k] += at;
+        ++pair_contacts_[self][k];
       };
-      add(players_[a].touching, b);
-      add(players_[b].touching, a);
+      add(a, b);
+      add(b, a);
     }
+    for (int r = 0; r < n; ++r)
+      for (size_t k = 0; k < players_[r].touch_points.size(); ++k)
+        players_[r].touch_points[k] /= static_cast<double>(pair_contacts_[r][k]);
     repositions_ = referee_.PlacePlayers(kCycle, players_, ball_now);
     for (const Reposition& mv : repositions_) {
       MoveRobotBy(mv.robot, mv.to - players_[mv.robot].pos);

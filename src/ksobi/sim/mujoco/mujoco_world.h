@@ -228,9 +228,10 @@ class MujocoWorld final : public Simulator {
   std::vector<std::vector<int>> self_collider_geoms_;
   std::vector<SelfCollisionState> self_collision_;
   void CheckSelfCollisions();
-  std::vector<RefereeEvent> events_;     // the last Step's referee events
-  std::vector<Reposition> repositions_;  // and the players its rules moved
-  std::vector<PlayerState> players_;     // the rules' view of the robots, this cycle
+  std::vector<RefereeEvent> events_;             // the last Step's referee events
+  std::vector<Reposition> repositions_;          // and the players its rules moved
+  std::vector<PlayerState> players_;             // the rules' view of the robots, this cycle
+  std::vector<std::vector<int>> pair_contacts_;  // contacts behind each touch point
   std::vector<std::array<double, 4>> frp_weight_;
   bool ball_on_ground_ = false;
   struct JointDrift {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include <algorithm>
 #include <array>
 #include <string_view>
@@ -775,6 +777,73 @@ TEST(PlacePlayers, ATouchGroupOfThreeIsBrokenUp) {
   players[0].touching = {1};
   players[2].touching = {};
   EXPECT_TRUE(ref.PlacePlayers(kDt, players, ball).empty());
+}
+
+// robot 0 (Left, number 4) walks along +x from x = 0 into robot 1 (Right, number 3) at
+// x = 1.0 (or toward it at b_speed); returns the first move of the rules, if any, and the
+// cycle it came in. `touch_ball_at`: robot 0 touches the ball in that cycle (-1: never).
+struct ChargeRun {
+  std::optional<Reposition> move;
+  int cycle = -1;
+};
+ChargeRun Charge(double a_speed, double b_speed, const Vec3& ball, int touch_ball_at = -1) {
+  Referee ref;
+  ref.SetPlayMode(PlayMode::kPlayOn);
+  PlayerState a = Player(0, Team::kLeft, 0, 0), b = Player(1, Team::kRight, 1.0, 0);
+  a.unum = 4;
+  b.unum = 3;
+  for (int c = 0; c < 150; ++c) {
+    std::vector<Touch> touches;
+    if (c == touch_ball_at) touches.push_back({0, Team::kLeft});
+    ref.Update(kDt, ball, ball, touches, 2);
+    a.touching.clear();
+    b.touching.clear();
+    a.touch_points.clear();
+    b.touch_points.clear();
+    if (b.pos.x() - a.pos.x() < 0.3) {  // in contact: they stop
+      a.touching = {1};
+      b.touching = {0};
+      a.touch_points = b.touch_points = {Vec2(0.5 * (a.pos + b.pos))};
+    } else {
+      a.pos.x() += a_speed * kDt;
+      b.pos.x() -= b_speed * kDt;
+    }
+    const auto moves = ref.PlacePlayers(kDt, {a, b}, ball);
+    if (!moves.empty()) return {moves[0], c};
+  }
+  return {};
+}
+
+TEST(PlacePlayers, ARobotRunningIntoAnOpponentIsTakenOffForCharging) {
+  const Vec3 far = Ground(-5, 5);
+  const ChargeRun r = Charge(0.6, 0, far);
+  ASSERT_TRUE(r.move.has_value());
+  EXPECT_EQ(r.move->robot, 0);
+  EXPECT_STREQ(r.move->why, "charging");
+  EXPECT_NEAR(r.move->to.x(), -0.6 * (7 - 4), 1e-9);  // its team's side, by number
+  EXPECT_NEAR(r.move->to.y(), -10.5, 1e-9);           // the touch line away from the ball
+  // in the first cycle of contact (cycle 59: 0.708 m walked), its 3-cycle mean speed 0.6
+  EXPECT_EQ(r.cycle, 59);
+}
+
+TEST(PlacePlayers, NoChargingSlowerThanTheMinimumOrBothRunningOrRightAfterABallTouch) {
+  const Vec3 far = Ground(-5, 5);
+  EXPECT_FALSE(Charge(0.3, 0, far).move.has_value());    // below 0.4 m/s
+  EXPECT_FALSE(Charge(0.6, 0.6, far).move.has_value());  // both charging: nobody is
+  // immune for 1 s after its own ball touch (contact comes about 1.17 s in)
+  EXPECT_FALSE(Charge(0.6, 0, far, 40).move.has_value());
+  EXPECT_TRUE(Charge(0.6, 0, far, 5).move.has_value());
+}
+
+TEST(PlacePlayers, NearTheBallAContestForItIsNoChargingButRunningIntoTheOneNearerIs) {
+  // a collision at the ball (its point within 0.1 m of it): contesting the ball
+  EXPECT_FALSE(Charge(0.6, 0, Ground(0.86, 0.03)).move.has_value());
+  // the ball behind robot 1, 0.6 m from robot 0: it heads for the ball, through robot 1,
+  // which is nearer to it
+  const ChargeRun r = Charge(0.6, 0, Ground(1.3, 0.02));
+  ASSERT_TRUE(r.move.has_value());
+  EXPECT_EQ(r.move->robot, 0);
+  EXPECT_STREQ(r.move->why, "charging");
 }
 
 }  // namespace

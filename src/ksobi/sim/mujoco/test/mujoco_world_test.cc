@@ -126,6 +126,38 @@ TEST(MujocoWorld, ASelfCollisionFreezesTheLegs) {
   }
 }
 
+TEST(MujocoWorld, ARobotMovedIntoAnOpponentIsTakenOffForCharging) {
+  SceneConfig scene = MakeScene(1);
+  scene.robots = {{0, Team::kLeft, 4}, {0, Team::kRight, 3}};
+  const auto model = WorldModel::Create(scene);
+  for (const bool rule : {true, false}) {
+    MujocoWorld w(model, 1);
+    RefereeConfig rc = w.referee().config();
+    rc.charging = rule;
+    w.mutable_referee().set_config(rc);
+    w.SetPlayMode(PlayMode::kPlayOn);
+    w.PlaceBall(Vec3(-5, 5, kBallRadius));
+    w.PlaceRobot(1, 0.6, 0, 180);
+    double x = -0.6;
+    const char* why = nullptr;
+    // robot 0 carried toward robot 1 at 0.6 m/s (by placements of 12 mm a cycle: no jump)
+    for (int c = 0; c < 100 && !why; ++c) {
+      w.PlaceRobot(0, x, 0, 0);
+      x += 0.012;
+      w.Step();
+      for (const Reposition& mv : w.repositions())
+        if (mv.robot == 0) why = mv.why;
+    }
+    if (rule) {
+      ASSERT_NE(why, nullptr);
+      EXPECT_STREQ(why, "charging");
+      EXPECT_NEAR(w.perception(0).torso_pos.y(), -10.5, 0.7);  // the touch line, off the ball
+    } else {
+      EXPECT_EQ(why, nullptr);
+    }
+  }
+}
+
 TEST(WorldModel, GeneratedModelHasTheSpecifiedMassAndJoints) {
   for (int t = 0; t < robot::kNumTypes; ++t) {
     const auto model = OneRobot(t);
