@@ -18,7 +18,8 @@ import time
 
 # verbs cheap enough to run here (each takes a few seconds on the 2-core machine); a command
 # with a server (--sim simspark://, $port) is not run
-CHEAP = {("skill", "run"), ("skill", "mirror"), ("observe",), ("reduce",), ("evaluate",)}
+CHEAP = {("skill", "run"), ("skill", "mirror"), ("observe",), ("reduce",), ("evaluate",),
+         ("rules", "charging")}
 
 NUM = r"(-?\d+(?:\.\d+)?)"
 
@@ -32,6 +33,11 @@ RULES = [
      NUM + " angles -> " + NUM + " parameters \\+ " + NUM,
      r"^angles: .* = " + NUM + r"$.*^  angle parameters: " + NUM + "$.*^  start pose parameters: " +
      NUM + "$"),
+    (("rules", "charging"),
+     r"(charged|not charged) after " + NUM + r" s \(contact at " + NUM + " s, " + NUM +
+     r" m/s\), walker at \(" + NUM + ", " + NUM + r"\)",
+     r"(charged|not charged) after " + NUM + r" s \(contact at " + NUM + " s, " + NUM +
+     r" m/s\), walker at \(" + NUM + ", " + NUM + r"\)"),
     (("observe",),
      r"sample every " + NUM + " cycles",
      r"sampled every " + NUM + ":"),

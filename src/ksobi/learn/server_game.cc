@@ -63,9 +63,13 @@ int OnField(const net::MonitorState& s, net::Side side) {
                     [&](const net::MonitorRobot& r) { return r.team == side; }));
 }
 
+// deg: the torso's z axis from the world's
+double TorsoTilt(const net::Matrix4& m) {
+  return RadToDeg(std::acos(std::clamp(m[10], -1.0, 1.0)));
+}
+
 bool FallenTorso(const net::Matrix4& m) {
-  const double up = std::clamp(m[10], -1.0, 1.0);  // the torso's z axis, world z component
-  return RadToDeg(std::acos(up)) > sim::kFallTiltDeg || m[14] < sim::kFallTorsoHeight;
+  return TorsoTilt(m) > sim::kFallTiltDeg || m[14] < sim::kFallTorsoHeight;
 }
 
 // the last line of an agent's output that is a JSON object with its result
@@ -247,10 +251,14 @@ ServerGameResult RunServerGame(const ServerGameConfig& c) {
       last_right = s.score_right;
     }
     for (const net::MonitorRobot& rb : s.robots) {
+      // as the team counts its own: once until upright again (tilt under 30 deg)
       const bool f = FallenTorso(rb.torso);
       bool& was = fallen[{static_cast<int>(rb.team), rb.unum}];
       if (f && !was) (rb.team == net::Side::kLeft ? r.falls_left : r.falls_right) += 1;
-      was = f;
+      if (f)
+        was = true;
+      else if (TorsoTilt(rb.torso) < 30)
+        was = false;
     }
     r.game_time_s = s.time;
     r.score_left = s.score_left;

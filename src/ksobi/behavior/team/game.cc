@@ -115,6 +115,7 @@ GameResult RunGame(sim::Simulator& world, const TeamAssets& left, const TeamAsse
   TeamPlay R(rm ? static_cast<sim::Simulator&>(*rm) : world, sim::Team::kRight, rr, right);
   if (lm) L.SetViewSource([&] { return ModelView(*lm, lr, left.config); });
   if (rm) R.SetViewSource([&] { return ModelView(*rm, rr, right.config); });
+  std::vector<char> fallen(static_cast<size_t>(nl + nr), 0);
   auto heads = [](const std::unique_ptr<ModelledWorld>& m, const TeamPlay& t,
                   const std::vector<int>& robots) {
     if (!m) return;
@@ -157,6 +158,16 @@ GameResult RunGame(sim::Simulator& world, const TeamAssets& left, const TeamAsse
     }
     if (lm) lm->Update();
     if (rm) rm->Update();
+    // the falls by the world's ground truth (a team on its models judges its own by theirs)
+    for (int k = 0; k < nl + nr; ++k) {  // once until upright again, as TeamStats::falls
+      const sim::Perception& p = world.perception(k);
+      const bool f = sim::Fallen(p);
+      if (f && !fallen[k]) ++(k < nl ? r.falls_left : r.falls_right);
+      if (f)
+        fallen[k] = 1;
+      else if (sim::TiltDeg(p.torso_rot) < 30)
+        fallen[k] = 0;
+    }
     L.Observe();
     R.Observe();
     const sim::Referee& ref = world.referee();
@@ -212,8 +223,8 @@ GameResult RunGame(sim::Simulator& world, const TeamAssets& left, const TeamAsse
   r.possession_left = play_cycles > 0 ? static_cast<double>(left_cycles) / play_cycles : 0.5;
   r.left = L.stats();
   r.right = R.stats();
-  r.falls_left = r.left.falls;
-  r.falls_right = r.right.falls;
+  r.left.falls = r.falls_left;
+  r.right.falls = r.falls_right;
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.real_time_factor = r.wall_s > 0 ? r.cycles * sim::kCycle / r.wall_s : 0;
   if (!r.fault && ref.play_mode() != sim::PlayMode::kGameOver) {

@@ -48,6 +48,8 @@ struct GameResult {
   /// lying, crowding the own area, touch groups), by kind
   int fouls = 0;
   std::map<std::string, int> foul_kinds;
+  /// a player's changes from standing to fallen by the world's ground truth (sim::Fallen;
+  /// the teams' own counts, `left.falls`, are set to these)
   int falls_left = 0, falls_right = 0;
   TeamStats left, right;
   int kickoffs_left = 0, kickoffs_right = 0;

@@ -95,6 +95,8 @@ std::unique_ptr<const TeamAssets> LoadTeamAssets(const TeamConfig& team,
   return a;
 }
 
+constexpr double kUprightTiltDeg = 30;  // a fallen player is up again below this tilt
+
 struct TeamPlay::Player {
   int index = 0, robot = 0, type = 0;
   const PlayerConfig* cfg = nullptr;
@@ -500,9 +502,14 @@ void TeamPlay::Observe() {
     Player& p = *pp;
     if (p.robot < 0) continue;
     const sim::Perception& per = world_.perception(p.robot);
+    // a fall counts once until the player is upright again (tilt under 30 deg): a robot on
+    // its side that tries to get up rocks about the 50 deg line
     const bool fallen = sim::Fallen(per);
     if (fallen && !p.fallen) ++stats_.falls;
-    p.fallen = fallen;
+    if (fallen)
+      p.fallen = true;
+    else if (sim::TiltDeg(per.torso_rot) < kUprightTiltDeg)
+      p.fallen = false;
     if (p.mode == Mode::kGetup) {
       p.getup->Observe(per);
       continue;

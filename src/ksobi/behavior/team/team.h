@@ -79,7 +79,9 @@ std::unique_ptr<const TeamAssets> LoadTeamAssets(const TeamConfig& team,
 
 /// What a team counts during a game.
 struct TeamStats {
-  int falls = 0;              ///< a player's changes from standing to fallen (sim::Fallen)
+  /// a player's changes from standing to fallen (sim::Fallen of its perception), each counted
+  /// once until it is upright again (tilt under 30 deg)
+  int falls = 0;
   int kicks = 0;              ///< approaches that reached their kick
   int getups = 0;             ///< get-ups begun (a fall the detector saw)
   int set_plays = 0;          ///< kick-off set plays run
