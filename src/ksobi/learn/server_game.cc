@@ -68,10 +68,6 @@ double TorsoTilt(const net::Matrix4& m) {
   return RadToDeg(std::acos(std::clamp(m[10], -1.0, 1.0)));
 }
 
-bool FallenTorso(const net::Matrix4& m) {
-  return TorsoTilt(m) > sim::kFallTiltDeg || m[14] < sim::kFallTorsoHeight;
-}
-
 // the last line of an agent's output that is a JSON object with its result
 std::optional<nlohmann::json> AgentResultIn(const std::string& path) {
   std::ifstream in(path);
@@ -202,7 +198,7 @@ ServerGameResult RunServerGame(const ServerGameConfig& c) {
   if (mon.has_full_state()) r.agents_joined = static_cast<int>(mon.state().robots.size());
 
   // the game: the referee's kick-offs, the goals, the falls
-  std::map<std::pair<int, int>, bool> fallen;  // (side, unum)
+  std::map<std::pair<int, int>, sim::FallLatch> falls;  // (side, unum)
   int last_left = 0, last_right = 0;
   int before_msgs = -1;  // monitor messages since the BeforeKickOff began
   auto before_since = Clock::now();
@@ -223,10 +219,13 @@ ServerGameResult RunServerGame(const ServerGameConfig& c) {
     }
     if (!mon.has_full_state()) continue;
     const net::MonitorState& s = mon.state();
-    const std::string_view mode = s.play_mode >= 0 && s.play_mode < 21
-                                      ? net::kPlayModeNames[s.play_mode]
-                                      : std::string_view("?");
-    if (mode == "BeforeKickOff") {
+    // an index the list does not have counts as play going on
+    const sim::PlayMode mode =
+        s.play_mode >= 0 && s.play_mode < static_cast<int>(net::kPlayModeNames.size())
+            ? sim::PlayModeFromName(net::kPlayModeNames[s.play_mode])
+                  .value_or(sim::PlayMode::kPlayOn)
+            : sim::PlayMode::kPlayOn;
+    if (mode == sim::PlayMode::kBeforeKickOff) {
       if (before_msgs < 0) {
         before_msgs = 0;
         before_since = Clock::now();
@@ -251,19 +250,16 @@ ServerGameResult RunServerGame(const ServerGameConfig& c) {
       last_right = s.score_right;
     }
     for (const net::MonitorRobot& rb : s.robots) {
-      // as the team counts its own: once until upright again (tilt under 30 deg)
-      const bool f = FallenTorso(rb.torso);
-      bool& was = fallen[{static_cast<int>(rb.team), rb.unum}];
-      if (f && !was) (rb.team == net::Side::kLeft ? r.falls_left : r.falls_right) += 1;
-      if (f)
-        was = true;
-      else if (TorsoTilt(rb.torso) < 30)
-        was = false;
+      // sim::Fallen's rule on the monitor's torso, counted as a team counts its own
+      const double tilt = TorsoTilt(rb.torso);
+      const bool f = tilt > sim::kFallTiltDeg || rb.torso[14] < sim::kFallTorsoHeight;
+      if (falls[{static_cast<int>(rb.team), rb.unum}].Update(f, tilt))
+        (rb.team == net::Side::kLeft ? r.falls_left : r.falls_right) += 1;
     }
     r.game_time_s = s.time;
     r.score_left = s.score_left;
     r.score_right = s.score_right;
-    if (s.time >= c.game_time_s - 1e-6 || mode == "GameOver") break;
+    if (s.time >= c.game_time_s - 1e-6 || mode == sim::PlayMode::kGameOver) break;
   }
 
   // stop the agents: SIGTERM, then up to 15 s for their results, then SIGKILL

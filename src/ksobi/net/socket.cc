@@ -20,6 +20,12 @@
 
 namespace ksobi::net {
 
+int MsLeft(std::chrono::steady_clock::time_point deadline) {
+  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+      deadline - std::chrono::steady_clock::now());
+  return left.count() > 0 ? static_cast<int>(left.count()) : 0;
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -88,11 +94,7 @@ in_addr ResolveIpv4(std::string_view host, bool allow_any) {
 }
 
 // milliseconds left until the deadline; -1 = no deadline
-int Remaining(bool bounded, Clock::time_point deadline) {
-  if (!bounded) return -1;
-  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
-  return left.count() > 0 ? static_cast<int>(left.count()) : 0;
-}
+int Remaining(bool bounded, Clock::time_point deadline) { return bounded ? MsLeft(deadline) : -1; }
 
 // poll one descriptor for `events`, resuming after EINTR; kOk, kTimeout or kError
 IoResult PollOne(int fd, short events, int timeout_ms, const char* op) {

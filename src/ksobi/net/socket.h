@@ -24,6 +24,7 @@
 
 #include <poll.h>
 
+#include <chrono>
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -142,6 +143,9 @@ IoResult Receive(const Socket& socket, FrameDecoder* decoder, size_t max_bytes =
 /// Waits until the socket is readable (data, end of stream or error) for at most timeout_ms
 /// (< 0 = no limit): kOk or kTimeout.
 IoResult WaitReadable(const Socket& socket, int timeout_ms);
+
+/// Milliseconds from now until `deadline`, 0 once it has passed (a budget for the calls above).
+int MsLeft(std::chrono::steady_clock::time_point deadline);
 
 /// Frames `payload` (in *scratch, reused) and sends it with SendAll.
 IoResult SendFrame(const Socket& socket, std::string_view payload, int timeout_ms,

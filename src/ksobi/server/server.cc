@@ -819,8 +819,7 @@ void Server::RecoverFromFault() {
 void Server::ApplyAgentActions() {
   sim::MujocoWorld& w = *world_;
   const sim::PlayMode pm = w.referee().play_mode();
-  const bool beam_ok = pm == sim::PlayMode::kBeforeKickOff || pm == sim::PlayMode::kGoalLeft ||
-                       pm == sim::PlayMode::kGoalRight;
+  const bool beam_ok = sim::BeamAllowed(pm);
   for (auto& ap : agents_) {
     Agent& a = *ap;
     if (a.drop || a.robot < 0) continue;

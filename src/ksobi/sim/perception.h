@@ -57,4 +57,29 @@ inline constexpr double kLyingTorsoHeight = 0.2;
 /// True if the robot's torso is tilted beyond `tilt_deg` or its centre is below `height` m.
 bool Fallen(const Perception& p, double tilt_deg = kFallTiltDeg, double height = kFallTorsoHeight);
 
+/// deg: a fallen robot counts as up again once its torso's tilt is below this.
+inline constexpr double kUprightTiltDeg = 30.0;
+
+/// Counts a robot's falls: a change to fallen, counted once until the robot is upright again
+/// (tilt under kUprightTiltDeg). A robot on its side that tries to get up rocks about the
+/// fall line; a count of every change would take each rock for a fall.
+class FallLatch {
+ public:
+  /// This cycle's state (fallen by its rule, the torso's tilt); true when a new fall begins.
+  bool Update(bool fallen, double tilt_deg) {
+    const bool fell = fallen && !down_;
+    if (fallen)
+      down_ = true;
+    else if (tilt_deg < kUprightTiltDeg)
+      down_ = false;
+    return fell;
+  }
+  /// Up again (a beam).
+  void Reset() { down_ = false; }
+  bool down() const { return down_; }
+
+ private:
+  bool down_ = false;
+};
+
 }  // namespace ksobi::sim

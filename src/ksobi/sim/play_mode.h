@@ -46,6 +46,10 @@ inline bool IsPaused(PlayMode m) {
   return m == PlayMode::kBeforeKickOff || m == PlayMode::kGameOver || m == PlayMode::kGoalLeft ||
          m == PlayMode::kGoalRight;
 }
+/// A beam is honoured: before a kick-off and in a goal's pause.
+inline bool BeamAllowed(PlayMode m) {
+  return m == PlayMode::kBeforeKickOff || m == PlayMode::kGoalLeft || m == PlayMode::kGoalRight;
+}
 inline bool IsKickOff(PlayMode m) {
   return m == PlayMode::kKickOffLeft || m == PlayMode::kKickOffRight;
 }

@@ -333,8 +333,23 @@ double AngleBetween(double a_rad, double b_rad) {
 }
 }  // namespace
 
+Referee::PlayerIndex::PlayerIndex(const std::vector<PlayerState>& players) {
+  for (size_t i = 0; i < players.size(); ++i) {
+    const int r = players[i].robot;
+    if (r < 0) continue;
+    if (static_cast<int>(by_robot_.size()) <= r) by_robot_.resize(static_cast<size_t>(r) + 1, -1);
+    by_robot_[static_cast<size_t>(r)] = static_cast<int>(i);
+  }
+}
+
+int Referee::PlayerIndex::of(int robot) const {
+  return robot >= 0 && robot < static_cast<int>(by_robot_.size())
+             ? by_robot_[static_cast<size_t>(robot)]
+             : -1;
+}
+
 std::vector<size_t> Referee::Charging(double dt, const std::vector<PlayerState>& players,
-                                      const Vec3& ball) {
+                                      const PlayerIndex& index, const Vec3& ball) {
   for (const PlayerState& p : players) {
     const auto r = static_cast<size_t>(std::max(0, p.robot));
     if (charge_.size() <= r) charge_.resize(r + 1);
@@ -354,11 +369,6 @@ std::vector<size_t> Referee::Charging(double dt, const std::vector<PlayerState>&
   if (!config_.charging || IsPaused(mode_)) return fouls;
   const RefereeConfig& k = config_;
   const Vec2 b = ball.head<2>();
-  auto index_of = [&](int robot) {
-    for (size_t q = 0; q < players.size(); ++q)
-      if (players[q].robot == robot) return static_cast<int>(q);
-    return -1;
-  };
   // the mean velocity over the last 3 cycles (fewer after a move)
   auto velocity = [&](const ChargeState& c) -> Vec2 {
     if (c.trail.size() < 2) return Vec2::Zero();
@@ -371,7 +381,7 @@ std::vector<size_t> Referee::Charging(double dt, const std::vector<PlayerState>&
   };
   for (size_t i = 0; i < players.size(); ++i) {
     for (size_t t = 0; t < players[i].touching.size(); ++t) {
-      const int jj = index_of(players[i].touching[t]);
+      const int jj = index.of(players[i].touching[t]);
       if (jj <= static_cast<int>(i)) continue;  // each pair once
       const size_t idx[2] = {i, static_cast<size_t>(jj)};
       const PlayerState* pl[2] = {&players[idx[0]], &players[idx[1]]};
@@ -445,7 +455,8 @@ std::vector<Reposition> Referee::PlacePlayers(double dt, const std::vector<Playe
                                               const Vec3& ball) {
   std::vector<Reposition> out;
   if (!config_.player_rules) return out;
-  const std::vector<size_t> charging = Charging(dt, players, ball);
+  const PlayerIndex index(players);
+  const std::vector<size_t> charging = Charging(dt, players, index, ball);
   // where every player stands (moved ones at their new spot): safe spots keep away from them
   std::vector<Vec2> at;
   for (const PlayerState& p : players) at.push_back(p.pos);
@@ -552,11 +563,6 @@ std::vector<Reposition> Referee::PlacePlayers(double dt, const std::vector<Playe
     // touch groups: connected components of the contact graph
     if (config_.max_touch_group > 0) {
       std::vector<int> group(players.size(), -1);
-      auto index_of = [&](int robot) {
-        for (size_t k = 0; k < players.size(); ++k)
-          if (players[k].robot == robot) return static_cast<int>(k);
-        return -1;
-      };
       int groups = 0;
       for (size_t i = 0; i < players.size(); ++i) {
         if (group[i] >= 0) continue;
@@ -566,7 +572,7 @@ std::vector<Reposition> Referee::PlacePlayers(double dt, const std::vector<Playe
           const size_t a = todo.back();
           todo.pop_back();
           for (const int other : players[a].touching) {
-            const int b = index_of(other);
+            const int b = index.of(other);
             if (b >= 0 && group[b] < 0) {
               group[b] = groups;
               todo.push_back(static_cast<size_t>(b));

@@ -217,9 +217,18 @@ class Referee {
     double since_touch = 1e9, since_moved = 1e9, charging = 1e9;
   };
   std::vector<ChargeState> charge_;
+  // a world robot's index in a cycle's players (-1: none)
+  class PlayerIndex {
+   public:
+    explicit PlayerIndex(const std::vector<PlayerState>& players);
+    int of(int robot) const;
+
+   private:
+    std::vector<int> by_robot_;
+  };
   // the charging fouls of this cycle: indices into `players`
   std::vector<size_t> Charging(double dt, const std::vector<PlayerState>& players,
-                               const Vec3& ball);
+                               const PlayerIndex& index, const Vec3& ball);
 };
 
 }  // namespace ksobi::sim

@@ -21,11 +21,6 @@ sim::Team KicksOff(sim::PlayMode m, double game_time, double half_time) {
   return game_time < half_time ? sim::Team::kLeft : sim::Team::kRight;
 }
 
-bool BeamAllowed(sim::PlayMode m) {
-  return m == sim::PlayMode::kBeforeKickOff || m == sim::PlayMode::kGoalLeft ||
-         m == sim::PlayMode::kGoalRight;
-}
-
 }  // namespace
 
 std::string AgentConfig::Validate() const {
@@ -81,13 +76,10 @@ AgentResult RunAgent(sim::Simulator& world, sim::Team side, const TeamAssets& as
   r.team_name = c.team_name;
   r.unum = c.unum;
   r.side = side;
-  WorldModelConfig wc;
-  wc.team = c.team_name;
-  wc.unum = c.unum;
-  ModelledWorld mw(world, {{0, wc}});
-  const WorldModel& wm = mw.model(0);
   std::vector<int> robots(team.players.size(), -1);
   robots[index] = 0;
+  ModelledWorld mw(world, TeamModels(team, robots, c.team_name));
+  const WorldModel& wm = mw.model(0);
   TeamPlay play(mw, side, robots, assets);
   play.SetViewSource([&] { return ModelView(mw, robots, team, c.view); });
 
@@ -97,7 +89,7 @@ AgentResult RunAgent(sim::Simulator& world, sim::Team side, const TeamAssets& as
   for (;;) {
     const sim::Perception& p = mw.perception(0);
     const sim::PlayMode m = mw.referee().play_mode();
-    if (m != last && BeamAllowed(m)) {
+    if (m != last && sim::BeamAllowed(m)) {
       play.Beam(KicksOff(m, p.game_time, c.half_time_s) == side);
       ++r.beams;
     }

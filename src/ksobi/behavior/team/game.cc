@@ -100,14 +100,7 @@ GameResult RunGame(sim::Simulator& world, const TeamAssets& left, const TeamAsse
   auto modelled = [&](const TeamAssets& a, const std::vector<int>& robots,
                       const char* name) -> std::unique_ptr<ModelledWorld> {
     if (a.config.ground_truth) return nullptr;
-    std::vector<ModelledRobot> m;
-    for (size_t i = 0; i < robots.size(); ++i) {
-      WorldModelConfig wc;
-      wc.team = name;
-      wc.unum = a.config.players[i].unum;
-      m.push_back({robots[i], wc});
-    }
-    return std::make_unique<ModelledWorld>(world, m);
+    return std::make_unique<ModelledWorld>(world, TeamModels(a.config, robots, name));
   };
   const std::unique_ptr<ModelledWorld> lm = modelled(left, lr, "left");
   const std::unique_ptr<ModelledWorld> rm = modelled(right, rr, "right");
@@ -115,7 +108,7 @@ GameResult RunGame(sim::Simulator& world, const TeamAssets& left, const TeamAsse
   TeamPlay R(rm ? static_cast<sim::Simulator&>(*rm) : world, sim::Team::kRight, rr, right);
   if (lm) L.SetViewSource([&] { return ModelView(*lm, lr, left.config); });
   if (rm) R.SetViewSource([&] { return ModelView(*rm, rr, right.config); });
-  std::vector<char> fallen(static_cast<size_t>(nl + nr), 0);
+  std::vector<sim::FallLatch> falls(static_cast<size_t>(nl + nr));
   auto heads = [](const std::unique_ptr<ModelledWorld>& m, const TeamPlay& t,
                   const std::vector<int>& robots) {
     if (!m) return;
@@ -159,14 +152,10 @@ GameResult RunGame(sim::Simulator& world, const TeamAssets& left, const TeamAsse
     if (lm) lm->Update();
     if (rm) rm->Update();
     // the falls by the world's ground truth (a team on its models judges its own by theirs)
-    for (int k = 0; k < nl + nr; ++k) {  // once until upright again, as TeamStats::falls
+    for (int k = 0; k < nl + nr; ++k) {
       const sim::Perception& p = world.perception(k);
-      const bool f = sim::Fallen(p);
-      if (f && !fallen[k]) ++(k < nl ? r.falls_left : r.falls_right);
-      if (f)
-        fallen[k] = 1;
-      else if (sim::TiltDeg(p.torso_rot) < 30)
-        fallen[k] = 0;
+      if (falls[k].Update(sim::Fallen(p), sim::TiltDeg(p.torso_rot)))
+        ++(k < nl ? r.falls_left : r.falls_right);
     }
     L.Observe();
     R.Observe();

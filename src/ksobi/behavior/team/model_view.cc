@@ -9,6 +9,20 @@
 
 namespace ksobi::behavior {
 
+std::vector<ModelledRobot> TeamModels(const TeamConfig& team, const std::vector<int>& robots,
+                                      const std::string& vision_team) {
+  KSOBI_CHECK(robots.size() == team.players.size());
+  std::vector<ModelledRobot> m;
+  for (size_t i = 0; i < robots.size(); ++i) {
+    if (robots[i] < 0) continue;
+    WorldModelConfig wc;
+    wc.team = vision_team;
+    wc.unum = team.players[i].unum;
+    m.push_back({robots[i], wc});
+  }
+  return m;
+}
+
 FieldView ModelView(const ModelledWorld& world, const std::vector<int>& robots,
                     const TeamConfig& team, const ModelViewConfig& c) {
   KSOBI_CHECK(robots.size() == team.players.size());
@@ -52,12 +66,9 @@ void MoveHead(sim::Simulator& world, int robot, const WorldModel& model, TeamPla
     const Vec2 d = model.ball().pos - Vec2(me.x, me.y);
     want = std::clamp(RadToDeg(WrapRad(std::atan2(d.y(), d.x()) - me.heading)), -60.0, 60.0);
   } else if (c.pan_deg > 0) {
-    want = c.pan_deg * std::sin(2 * kPi * model.time() / c.pan_s);
+    want = HeadPanDeg(model.time(), c.pan_deg, c.pan_s);
   }
-  const double now = world.perception(robot).joint_deg[robot::kHe1];
-  // half the way each cycle
-  world.SetJointVelocity(robot, robot::kHe1,
-                         std::clamp(DegToRad(want - now) / sim::kCycle * 0.5, -4.0, 4.0));
+  TurnHead(world, robot, want);
 }
 
 }  // namespace ksobi::behavior

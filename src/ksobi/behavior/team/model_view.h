@@ -9,6 +9,7 @@
 /// (an agent's teammates) where a teammate saw it last, if lately; the opponents seen lately,
 /// each by its number where it was seen last.
 
+#include <string>
 #include <vector>
 
 #include "ksobi/behavior/team/team.h"
@@ -21,6 +22,11 @@ struct ModelViewConfig {
   double teammate_age_s = 2;  ///< a teammate seen longer ago than this is not in the view
   double opponent_age_s = 4;  ///< the same for an opponent
 };
+
+/// The world models of a team's controlled players (robots[i] >= 0: the world robot of
+/// team.players[i]), each knowing its number and its team as vision names it.
+std::vector<ModelledRobot> TeamModels(const TeamConfig& team, const std::vector<int>& robots,
+                                      const std::string& vision_team);
 
 /// `robots[i]`: the world robot of team.players[i], -1 where not controlled (each controlled
 /// one modelled in `world`).

@@ -95,8 +95,6 @@ std::unique_ptr<const TeamAssets> LoadTeamAssets(const TeamConfig& team,
   return a;
 }
 
-constexpr double kUprightTiltDeg = 30;  // a fallen player is up again below this tilt
-
 struct TeamPlay::Player {
   int index = 0, robot = 0, type = 0;
   const PlayerConfig* cfg = nullptr;
@@ -110,7 +108,7 @@ struct TeamPlay::Player {
   std::unique_ptr<skill::SkillEpisode> setplay;
   int setplay_start = -1;  // cycle of the team's kick-off clock its skill starts
   int mode_cycles = 0;
-  bool fallen = false;   // ground truth, for the counts
+  sim::FallLatch fall;   // by its perception, for the counts
   bool pushing = false;  // dribbling: behind the ball, walking it forward
   bool at_spot = false;  // formation: standing at the spot (hysteresis)
   int settle = 0;        // cycles left standing still after a beam
@@ -211,7 +209,7 @@ void TeamPlay::Beam(bool own_kickoff) {
     if (p.robot < 0) continue;
     p.detector.Reset();
     p.getup.reset();
-    p.fallen = false;
+    p.fall.Reset();
     const int unum = p.cfg->unum;
     if (set_play && (unum == assets_.toucher_unum || unum == assets_.kicker_unum)) {
       const bool kicker = unum == assets_.kicker_unum;
@@ -502,14 +500,7 @@ void TeamPlay::Observe() {
     Player& p = *pp;
     if (p.robot < 0) continue;
     const sim::Perception& per = world_.perception(p.robot);
-    // a fall counts once until the player is upright again (tilt under 30 deg): a robot on
-    // its side that tries to get up rocks about the 50 deg line
-    const bool fallen = sim::Fallen(per);
-    if (fallen && !p.fallen) ++stats_.falls;
-    if (fallen)
-      p.fallen = true;
-    else if (sim::TiltDeg(per.torso_rot) < kUprightTiltDeg)
-      p.fallen = false;
+    if (p.fall.Update(sim::Fallen(per), sim::TiltDeg(per.torso_rot))) ++stats_.falls;
     if (p.mode == Mode::kGetup) {
       p.getup->Observe(per);
       continue;

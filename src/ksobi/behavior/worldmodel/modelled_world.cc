@@ -1,5 +1,6 @@
 #include "ksobi/behavior/worldmodel/modelled_world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -12,6 +13,16 @@ namespace ksobi::behavior {
 namespace {
 constexpr double kBeamSigma = 0.1;  // m: a beam's place as the model takes it
 }  // namespace
+
+double HeadPanDeg(double t, double amplitude_deg, double period_s) {
+  return amplitude_deg * std::sin(2 * kPi * t / period_s);
+}
+
+void TurnHead(sim::Simulator& world, int robot, double yaw_deg) {
+  const double now = world.perception(robot).joint_deg[robot::kHe1];
+  world.SetJointVelocity(robot, robot::kHe1,
+                         std::clamp(DegToRad(yaw_deg - now) / sim::kCycle * 0.5, -4.0, 4.0));
+}
 
 struct ModelledWorld::Entry {
   int robot;

@@ -29,6 +29,12 @@ struct ModelledRobot {
   WorldModelConfig config;
 };
 
+/// The head's yaw (deg) of a pan over the landmarks at time t: +/- amplitude_deg, a swing
+/// every period_s.
+double HeadPanDeg(double t, double amplitude_deg, double period_s);
+/// Turns a robot's head yaw (he1) toward `yaw_deg` this cycle: half the way, at most 4 rad/s.
+void TurnHead(sim::Simulator& world, int robot, double yaw_deg);
+
 class ModelledWorld final : public sim::Simulator {
  public:
   /// `world` outlives this; every robot index must be in range and listed once

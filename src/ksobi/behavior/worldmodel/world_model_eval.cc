@@ -7,6 +7,7 @@
 
 #include "ksobi/behavior/walk/walk_course.h"
 #include "ksobi/behavior/walk/walk_episode.h"
+#include "ksobi/behavior/worldmodel/modelled_world.h"
 #include "ksobi/common/error.h"
 #include "ksobi/common/json.h"
 #include "ksobi/common/rng.h"
@@ -136,11 +137,7 @@ void RunTrial(sim::Simulator& world, const WalkParams& params,
     else
       req.turn_radps = 0.5;  // look about until a fix
     walk.Command(req);
-    if (c.head_pan_deg > 0) {
-      const double want = c.head_pan_deg * std::sin(2 * kPi * t / c.head_pan_s);
-      const double v = DegToRad(want - p.joint_deg[robot::kHe1]) / sim::kCycle * 0.5;
-      world.SetJointVelocity(0, robot::kHe1, std::clamp(v, -4.0, 4.0));
-    }
+    if (c.head_pan_deg > 0) TurnHead(world, 0, HeadPanDeg(t, c.head_pan_deg, c.head_pan_s));
     world.Step();
     if (world.fault().active) {
       ++e->faults;

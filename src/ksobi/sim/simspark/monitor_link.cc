@@ -7,10 +7,7 @@ namespace ksobi::sim {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-int MsLeft(Clock::time_point deadline) {
-  return static_cast<int>(std::max<long long>(
-      0, std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count()));
-}
+using net::MsLeft;
 }  // namespace
 
 std::string MonitorLink::Connect(const std::string& host, int port, int timeout_ms) {

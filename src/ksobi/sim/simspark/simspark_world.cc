@@ -61,12 +61,7 @@ int FootIndex(std::string_view name) {
 }
 
 using Clock = std::chrono::steady_clock;
-
-int MsLeft(Clock::time_point deadline) {
-  const auto left =
-      std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
-  return static_cast<int>(std::max<long long>(0, left));
-}
+using net::MsLeft;
 
 // the time left for one blocking call: at least 1 ms
 int Budget(Clock::time_point deadline) { return std::max(1, MsLeft(deadline)); }

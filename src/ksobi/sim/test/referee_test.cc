@@ -1,4 +1,5 @@
 #include "ksobi/sim/referee.h"
+#include "ksobi/sim/perception.h"
 
 #include <gtest/gtest.h>
 
@@ -844,6 +845,19 @@ TEST(PlacePlayers, NearTheBallAContestForItIsNoChargingButRunningIntoTheOneNeare
   ASSERT_TRUE(r.move.has_value());
   EXPECT_EQ(r.move->robot, 0);
   EXPECT_STREQ(r.move->why, "charging");
+}
+
+TEST(FallLatch, ARobotRockingAboutTheFallLineFallsOnceUntilItIsUpright) {
+  FallLatch f;
+  int falls = 0;
+  // falls, rocks between 45 and 55 deg trying to get up, stands, falls again
+  for (const double tilt : {5.0, 60.0, 90.0, 45.0, 55.0, 45.0, 55.0, 35.0, 20.0, 5.0, 70.0})
+    falls += f.Update(tilt > kFallTiltDeg, tilt);
+  EXPECT_EQ(falls, 2);
+  EXPECT_TRUE(f.down());
+  f.Reset();
+  EXPECT_FALSE(f.down());
+  EXPECT_TRUE(f.Update(true, 80));  // a beamed robot that falls again
 }
 
 }  // namespace
